@@ -1,0 +1,56 @@
+// Runs every test: Rust (fmt, clippy for host and wasm32, unit + property + doc tests), the build,
+// the TypeScript type check and lint, the Vitest unit tests, and the tests across the boundary
+// (packed package, browser). Installs whatever is missing first.
+//   npm test                 everything
+//   npm test -- --skip-rust  skip the Rust stage (quicker when only web/ changed)
+import {
+  ensureChromium,
+  ensureNodeModules,
+  ensureRustToolchain,
+  root,
+  run,
+  step,
+} from "./toolchain.mjs";
+
+const skipRust = process.argv.includes("--skip-rust");
+const started = Date.now();
+
+ensureNodeModules();
+ensureRustToolchain();
+ensureChromium();
+
+if (!skipRust) {
+  step("Rust: cargo fmt --check");
+  run("cargo", ["fmt", "--all", "--", "--check"]);
+  step("Rust: cargo clippy (host)");
+  run("cargo", ["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
+  step("Rust: cargo clippy (wasm32-unknown-unknown)");
+  run("cargo", [
+    "clippy",
+    "--workspace",
+    "--target",
+    "wasm32-unknown-unknown",
+    "--",
+    "-D",
+    "warnings",
+  ]);
+  step("Rust: cargo test (unit, property and doc tests)");
+  run("cargo", ["test", "--workspace"]);
+}
+
+step("Build (wasm-pack, tsc, esbuild, vite)");
+run("node", ["scripts/build.mjs"]);
+
+step("TypeScript: type check (tsc --noEmit)");
+run("tsc", ["-p", "web/tsconfig.json"]);
+
+step("Format and lint (biome check)");
+run("biome", ["check", "."]);
+
+step("Unit tests (vitest)");
+run("vitest", ["run"]);
+
+step("Package and browser tests (vitest + playwright-core + Chromium)");
+run("vitest", ["run", "--config", "tests/browser/vitest.config.ts"]);
+
+console.log(`\n✔ All tests passed in ${Math.round((Date.now() - started) / 1000)} s (${root}).`);

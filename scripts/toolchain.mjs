@@ -1,0 +1,121 @@
+// Finds or installs every tool the build and the tests need, so that a fresh machine needs only
+// cargo (rustup) and node. Plain Node built-ins only: this runs before `npm ci`.
+import { execFileSync, spawnSync } from "node:child_process";
+import { existsSync, readFileSync, statSync } from "node:fs";
+import { delimiter, dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+
+export const root = join(dirname(fileURLToPath(import.meta.url)), "..");
+export const WASM_PACK_VERSION = "0.15.1";
+export const CHROMIUM = process.env.CHROMIUM_PATH || "/usr/bin/chromium";
+
+// npm scripts put node_modules/.bin on PATH; make sure direct `node scripts/x.mjs` runs do too
+// (wasm-pack finds binaryen's wasm-opt there) and that cargo-installed tools are found.
+const home = process.env.HOME || "/root";
+process.env.PATH = [
+  join(root, "node_modules", ".bin"),
+  join(home, ".cargo", "bin"),
+  process.env.PATH,
+].join(delimiter);
+
+export function step(message) {
+  console.log(`\n▶ ${message}`);
+}
+
+export function fail(message) {
+  console.error(`\n✖ ${message}`);
+  process.exit(1);
+}
+
+/** Runs a command with inherited stdio; exits the process with a clear message if it fails. */
+export function run(command, args, options = {}) {
+  const result = spawnSync(command, args, { stdio: "inherit", cwd: root, ...options });
+  if (result.error) fail(`could not start ${command}: ${result.error.message}`);
+  if (result.status !== 0) fail(`${command} ${args.join(" ")} failed (exit code ${result.status})`);
+}
+
+function output(command, args) {
+  try {
+    return execFileSync(command, args, {
+      encoding: "utf8",
+      stdio: ["ignore", "pipe", "ignore"],
+    }).trim();
+  } catch {
+    return undefined;
+  }
+}
+
+function checkNode() {
+  const [major, minor] = process.versions.node.split(".").map(Number);
+  if (major < 20 || (major === 20 && minor < 19)) {
+    fail(`Node.js ${process.versions.node} is too old: bspline-lab needs Node.js 20.19 or newer.`);
+  }
+}
+
+function cargoLockVersion(name) {
+  const lock = readFileSync(join(root, "Cargo.lock"), "utf8");
+  const match = lock.match(new RegExp(`name = "${name}"\\nversion = "([^"]+)"`));
+  if (!match) fail(`Cargo.lock has no ${name} entry`);
+  return match[1];
+}
+
+/** Rust, the wasm32 target, wasm-pack and the wasm-bindgen CLI that matches Cargo.lock. */
+export function ensureRustToolchain() {
+  checkNode();
+  if (!output("cargo", ["--version"])) {
+    fail(
+      "cargo was not found. Install Rust with rustup (https://rustup.rs), then run this command again.",
+    );
+  }
+  const targets = output("rustup", ["target", "list", "--installed"]);
+  if (targets === undefined) {
+    fail(
+      "rustup was not found: the wasm32 target is installed through rustup (https://rustup.rs).",
+    );
+  }
+  if (!targets.split("\n").includes("wasm32-unknown-unknown")) {
+    step("Installing the Rust target wasm32-unknown-unknown");
+    run("rustup", ["target", "add", "wasm32-unknown-unknown"]);
+  }
+  const wasmPack = output("wasm-pack", ["--version"]);
+  if (!wasmPack?.includes(WASM_PACK_VERSION)) {
+    step(`Installing wasm-pack ${WASM_PACK_VERSION} from crates.io (about 2 minutes, once)`);
+    run("cargo", ["install", "wasm-pack", "--version", WASM_PACK_VERSION]);
+  }
+  const bindgenVersion = cargoLockVersion("wasm-bindgen");
+  const bindgen = output("wasm-bindgen", ["--version"]);
+  if (!bindgen?.includes(bindgenVersion)) {
+    step(
+      `Installing wasm-bindgen-cli ${bindgenVersion} to match Cargo.lock (about 3 minutes, once)`,
+    );
+    run("cargo", ["install", "wasm-bindgen-cli", "--version", bindgenVersion]);
+  }
+}
+
+/** `npm ci` when node_modules is missing or older than package-lock.json. */
+export function ensureNodeModules() {
+  checkNode();
+  const marker = join(root, "node_modules", ".package-lock.json");
+  const lock = join(root, "package-lock.json");
+  if (!existsSync(marker) || statSync(marker).mtimeMs < statSync(lock).mtimeMs) {
+    step("Installing npm packages (npm ci)");
+    run("npm", ["ci", "--no-audit", "--no-fund"]);
+  }
+}
+
+/** Debian's Chromium for the browser tests (Playwright's own browser download fails here). */
+export function ensureChromium() {
+  if (existsSync(CHROMIUM)) return;
+  const isRoot = typeof process.getuid === "function" && process.getuid() === 0;
+  if (!isRoot || !output("apt-get", ["--version"])) {
+    fail(
+      `Chromium was not found at ${CHROMIUM}. Install it (Debian: sudo apt-get install -y chromium) ` +
+        "or set CHROMIUM_PATH to a Chromium or Chrome binary.",
+    );
+  }
+  step("Installing Chromium from Debian (apt-get install chromium)");
+  run("apt-get", ["update"]);
+  run("apt-get", ["install", "-y", "--no-install-recommends", "chromium"], {
+    env: { ...process.env, DEBIAN_FRONTEND: "noninteractive" },
+  });
+}

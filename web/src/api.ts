@@ -1,0 +1,27 @@
+/**
+ * Everything the entry points export besides `init`, in one place so that the browser, Node and
+ * standalone entries cannot drift apart.
+ * @module
+ */
+
+export type {
+  CurveOptions,
+  SampleMethod,
+  SampleOptions,
+  Vec2,
+  WeightsAtParameter,
+} from "./curve.js";
+export {
+  BASIS_MATRIX,
+  BSplineCurve,
+  blendingDerivatives,
+  blendingFunctions,
+  sampleBezierOfPolygon,
+} from "./curve.js";
+export { isReady, type WasmInput } from "./loader.js";
+export {
+  MAX_ABS_COORDINATE,
+  type PointObject,
+  type PointsInput,
+  type PointTuple,
+} from "./points.js";

@@ -1,0 +1,96 @@
+/**
+ * Export and import of the control points as JSON, and small download helpers. The JSON written is
+ * `{ "format": "bspline-lab/points", "version": 1, "closed": false, "points": [[x, y], …] }`;
+ * import also accepts a bare array of `[x, y]` or `{x, y}`.
+ * @module
+ */
+import { type DemoPoint, MAX_COORDINATE, MAX_POINTS } from "./state.js";
+
+export interface PointsFile {
+  points: DemoPoint[];
+  closed?: boolean;
+}
+
+/** The JSON text for export (coordinates rounded to 0.01). */
+export function pointsToJSON(points: readonly DemoPoint[], closed: boolean): string {
+  const r = (v: number) => Math.round(v * 100) / 100;
+  return JSON.stringify(
+    {
+      format: "bspline-lab/points",
+      version: 1,
+      closed,
+      points: points.map((p) => [r(p.x), r(p.y)]),
+    },
+    null,
+    2,
+  );
+}
+
+/** Result of parsing: either the points or a message for the reader (naming the bad index). */
+export type ParseResult = { ok: true; value: PointsFile } | { ok: false; error: string };
+
+function readPoint(value: unknown, i: number): DemoPoint | string {
+  let x: unknown;
+  let y: unknown;
+  if (Array.isArray(value)) {
+    if (value.length !== 2) return `point ${i} must have exactly 2 numbers, has ${value.length}`;
+    [x, y] = value;
+  } else if (typeof value === "object" && value !== null) {
+    x = (value as Record<string, unknown>).x;
+    y = (value as Record<string, unknown>).y;
+  } else {
+    return `point ${i} must be [x, y] or {"x": …, "y": …}`;
+  }
+  if (typeof x !== "number" || typeof y !== "number") return `point ${i} has a non-number coordinate`;
+  if (!Number.isFinite(x) || !Number.isFinite(y)) return `point ${i} has a non-finite coordinate`;
+  if (Math.abs(x) > MAX_COORDINATE || Math.abs(y) > MAX_COORDINATE) {
+    return `point ${i} is out of range (|coordinate| ≤ ${MAX_COORDINATE})`;
+  }
+  return { x, y };
+}
+
+/** Parses imported text; never throws. */
+export function parsePointsJSON(text: string): ParseResult {
+  let data: unknown;
+  try {
+    data = JSON.parse(text);
+  } catch (e) {
+    return { ok: false, error: `not valid JSON (${(e as Error).message})` };
+  }
+  let list: unknown;
+  let closed: boolean | undefined;
+  if (Array.isArray(data)) {
+    list = data;
+  } else if (typeof data === "object" && data !== null && "points" in data) {
+    const obj = data as Record<string, unknown>;
+    list = obj.points;
+    if (obj.closed !== undefined) {
+      if (typeof obj.closed !== "boolean") return { ok: false, error: `"closed" must be true or false` };
+      closed = obj.closed;
+    }
+  } else {
+    return { ok: false, error: `expected an array of points or an object with "points"` };
+  }
+  if (!Array.isArray(list)) return { ok: false, error: `"points" must be an array` };
+  if (list.length > MAX_POINTS) return { ok: false, error: `too many points (at most ${MAX_POINTS})` };
+  const points: DemoPoint[] = [];
+  for (let i = 0; i < list.length; i++) {
+    const p = readPoint(list[i], i);
+    if (typeof p === "string") return { ok: false, error: p };
+    points.push(p);
+  }
+  return { ok: true, value: closed === undefined ? { points } : { points, closed } };
+}
+
+/** Starts a download of `blob` as `filename` (browser only). */
+export function download(blob: Blob, filename: string): void {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement("a");
+  a.href = url;
+  a.download = filename;
+  a.hidden = true;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}

@@ -1,0 +1,226 @@
+/**
+ * The demo's persistent state (points and settings) and its text form, used both for the shareable
+ * link (the URL hash) and for localStorage. Pure functions: no DOM, no curve maths.
+ *
+ * Hash format (all keys optional, `&`-separated, values URI-encoded):
+ * `p=x0,y0;x1,y1;…` points (world coordinates, rounded to 0.1) · `c=1` closed · `l=polygon.curve…`
+ * enabled layers · `d=0.05` sample step δ · `m=fd|bf` sampling method · `s=0.5` animation speed
+ * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3`.
+ * @module
+ */
+
+/** World coordinates of the figure (design pixels, y down). */
+export interface DemoPoint {
+  x: number;
+  y: number;
+}
+
+/** The figure's layer switches (mirrors the Figure contract). */
+export const LAYER_KEYS = [
+  "polygon",
+  "curve",
+  "segmentColors",
+  "labels",
+  "knots",
+  "hulls",
+  "samples",
+  "derivatives",
+  "comb",
+  "bezierPoints",
+  "bezierCurve",
+  "weights",
+] as const;
+export type LayerKey = (typeof LAYER_KEYS)[number];
+export type LayerState = Record<LayerKey, boolean>;
+
+export type SampleMethod = "direct" | "forward-differences";
+
+export interface DemoState {
+  points: DemoPoint[];
+  closed: boolean;
+  layers: LayerState;
+  sampleStep: number;
+  sampleMethod: SampleMethod;
+  speed: number;
+  /** Global parameter u ∈ [0, segmentCount], or undefined (start of the curve). */
+  parameter?: number;
+  /** Index into the lesson list, or undefined when no lesson is open. */
+  lesson?: number;
+}
+
+/** Layers shown on first visit. */
+export const DEFAULT_LAYERS: LayerState = {
+  polygon: true,
+  curve: true,
+  segmentColors: true,
+  labels: true,
+  knots: true,
+  hulls: true,
+  samples: false,
+  derivatives: false,
+  comb: false,
+  bezierPoints: false,
+  bezierCurve: false,
+  weights: true,
+};
+
+/** Seven points P₀…P₆ (m = 6): four segments Q₃…Q₆ in the default 640 × 360 figure. */
+export const DEFAULT_POINTS: DemoPoint[] = [
+  { x: 60, y: 280 },
+  { x: 120, y: 90 },
+  { x: 230, y: 70 },
+  { x: 300, y: 250 },
+  { x: 420, y: 290 },
+  { x: 500, y: 100 },
+  { x: 590, y: 170 },
+];
+
+export const DEFAULT_STATE: DemoState = {
+  points: DEFAULT_POINTS,
+  closed: false,
+  layers: DEFAULT_LAYERS,
+  sampleStep: 0.05,
+  sampleMethod: "direct",
+  speed: 0.5,
+};
+
+export const SAMPLE_STEP_RANGE = { min: 0.01, max: 0.5 } as const;
+export const SPEED_RANGE = { min: 0.05, max: 4 } as const;
+/** Coordinates beyond this are rejected when decoding (a link or import is not trusted). */
+export const MAX_COORDINATE = 100_000;
+export const MAX_POINTS = 500;
+
+/** A fresh deep copy of the defaults. */
+export function defaultState(): DemoState {
+  return cloneState(DEFAULT_STATE);
+}
+
+export function cloneState(s: DemoState): DemoState {
+  return {
+    ...s,
+    points: s.points.map((p) => ({ x: p.x, y: p.y })),
+    layers: { ...s.layers },
+  };
+}
+
+function round(v: number, digits: number): string {
+  const f = 10 ** digits;
+  const r = Math.round(v * f) / f;
+  return String(Object.is(r, -0) ? 0 : r);
+}
+
+/** The hash text (without `#`) for a state. */
+export function encodeState(s: DemoState): string {
+  const parts: string[] = [];
+  parts.push(`p=${s.points.map((p) => `${round(p.x, 1)},${round(p.y, 1)}`).join(";")}`);
+  if (s.closed) parts.push("c=1");
+  parts.push(`l=${LAYER_KEYS.filter((k) => s.layers[k]).join(".")}`);
+  parts.push(`d=${round(s.sampleStep, 3)}`);
+  parts.push(`m=${s.sampleMethod === "forward-differences" ? "fd" : "bf"}`);
+  parts.push(`s=${round(s.speed, 2)}`);
+  if (s.parameter !== undefined) parts.push(`u=${round(s.parameter, 3)}`);
+  if (s.lesson !== undefined) parts.push(`lesson=${s.lesson}`);
+  return parts.join("&");
+}
+
+function clamp(v: number, lo: number, hi: number): number {
+  return Math.min(hi, Math.max(lo, v));
+}
+
+function parsePoints(text: string): DemoPoint[] | undefined {
+  if (text === "") return [];
+  const pairs = text.split(";");
+  if (pairs.length > MAX_POINTS) return undefined;
+  const out: DemoPoint[] = [];
+  for (const pair of pairs) {
+    const xy = pair.split(",");
+    if (xy.length !== 2) return undefined;
+    const x = Number(xy[0]);
+    const y = Number(xy[1]);
+    if (xy[0].trim() === "" || xy[1].trim() === "") return undefined;
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return undefined;
+    if (Math.abs(x) > MAX_COORDINATE || Math.abs(y) > MAX_COORDINATE) return undefined;
+    out.push({ x, y });
+  }
+  return out;
+}
+
+/**
+ * Reads a hash (with or without `#`) over `base`: keys that are missing or malformed keep the
+ * base's value, so a damaged link still opens (with defaults where it is broken).
+ */
+export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): DemoState {
+  const s = cloneState(base);
+  s.parameter = undefined;
+  s.lesson = undefined;
+  const text = hash.startsWith("#") ? hash.slice(1) : hash;
+  if (text === "") return s;
+  for (const part of text.split("&")) {
+    const eq = part.indexOf("=");
+    if (eq < 0) continue;
+    const key = part.slice(0, eq);
+    let value: string;
+    try {
+      value = decodeURIComponent(part.slice(eq + 1));
+    } catch {
+      continue;
+    }
+    switch (key) {
+      case "p": {
+        const pts = parsePoints(value);
+        if (pts) s.points = pts;
+        break;
+      }
+      case "c":
+        s.closed = value === "1" || value === "true";
+        break;
+      case "l": {
+        const on = new Set(value.split(".").filter(Boolean));
+        for (const k of LAYER_KEYS) s.layers[k] = on.has(k);
+        break;
+      }
+      case "d": {
+        const d = Number(value);
+        if (value !== "" && Number.isFinite(d)) {
+          s.sampleStep = clamp(d, SAMPLE_STEP_RANGE.min, SAMPLE_STEP_RANGE.max);
+        }
+        break;
+      }
+      case "m":
+        if (value === "fd") s.sampleMethod = "forward-differences";
+        else if (value === "bf") s.sampleMethod = "direct";
+        break;
+      case "s": {
+        const v = Number(value);
+        if (value !== "" && Number.isFinite(v)) s.speed = clamp(v, SPEED_RANGE.min, SPEED_RANGE.max);
+        break;
+      }
+      case "u": {
+        const u = Number(value);
+        if (value !== "" && Number.isFinite(u) && u >= 0) s.parameter = u;
+        break;
+      }
+      case "lesson": {
+        const n = Number(value);
+        if (Number.isInteger(n) && n >= 0) s.lesson = n;
+        break;
+      }
+    }
+  }
+  return s;
+}
+
+/** Number of segments for n points: open n − 3 (none below 4 points), closed n (none below 3). */
+export function expectedSegmentCount(n: number, closed: boolean): number {
+  if (closed) return n >= 3 ? n : 0;
+  return n >= 4 ? n - 3 : 0;
+}
+
+/** Subscript digits for labels such as Q₃, P₁₂. */
+export function subscript(n: number): string {
+  const digits = "₀₁₂₃₄₅₆₇₈₉";
+  return String(n)
+    .split("")
+    .map((ch) => (ch === "-" ? "₋" : (digits[Number(ch)] ?? ch)))
+    .join("");
+}

@@ -1,0 +1,29 @@
+/**
+ * `bspline-lab` under Node.js: the same API as the browser entry, but `init()` reads the `.wasm`
+ * file from disk (Node's `fetch` cannot read `file://` URLs).
+ * @module
+ */
+import { readFile } from "node:fs/promises";
+import { initWith, type WasmInput } from "./loader.js";
+
+export * from "./api.js";
+
+const bundledWasm = () => new URL("./wasm/bspline_wasm_bg.wasm", import.meta.url);
+
+/**
+ * Loads the WebAssembly core. Idempotent.
+ * @param input by default the `.wasm` file next to this module is read from disk. A `file:` URL or
+ *   a path string is read from disk too; an `http(s):` URL, a `Response`, bytes or a
+ *   `WebAssembly.Module` are used as given.
+ */
+export function init(input?: WasmInput): Promise<void> {
+  if (input === undefined) return initWith(undefined, () => readFile(bundledWasm()));
+  if (input instanceof URL && input.protocol === "file:") {
+    return initWith(undefined, () => readFile(input));
+  }
+  if (typeof input === "string" && !/^(https?|data|blob):/i.test(input)) {
+    const location = input.startsWith("file:") ? new URL(input) : input;
+    return initWith(undefined, () => readFile(location));
+  }
+  return initWith(input, bundledWasm);
+}
