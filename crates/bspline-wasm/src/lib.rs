@@ -231,7 +231,10 @@ impl WasmCurve {
 }
 
 fn sample_count(value: f64) -> Result<usize, JsValue> {
-    if value.is_finite() && value >= 1.0 && value.fract() == 0.0 && value <= MAX_SAMPLE_POINTS as f64
+    if value.is_finite()
+        && value >= 1.0
+        && value.fract() == 0.0
+        && value <= MAX_SAMPLE_POINTS as f64
     {
         Ok(value as usize)
     } else {
@@ -254,7 +257,9 @@ pub fn blending_derivatives_js(t: f64, order: f64) -> Result<Vec<f64>, JsValue> 
     check_unit_parameter(t)?;
     let order = to_index("order", order)?;
     if order > 3 {
-        return Err(range_error(&format!("order must be 0, 1, 2 or 3, got {order}")));
+        return Err(range_error(&format!(
+            "order must be 0, 1, 2 or 3, got {order}"
+        )));
     }
     Ok(blending_derivatives(t, order as u32).to_vec())
 }
@@ -280,7 +285,9 @@ pub fn sample_bezier_of_polygon(coords: &[f64], samples: f64) -> Result<Vec<f64>
     // Reuse the curve constructor's validation of coordinates (finite, bounded, even length) by
     // checking them as a closed curve would, which only needs 3 points; then evaluate.
     if coords.len() % 2 != 0 {
-        return Err(to_js_error(CurveError::OddCoordinateCount { len: coords.len() }));
+        return Err(to_js_error(CurveError::OddCoordinateCount {
+            len: coords.len(),
+        }));
     }
     let points: Vec<Point> = coords
         .chunks_exact(2)
@@ -292,7 +299,11 @@ pub fn sample_bezier_of_polygon(coords: &[f64], samples: f64) -> Result<Vec<f64>
                 return Err(to_js_error(CurveError::NonFiniteCoordinate { index, axis }));
             }
             if value.abs() > bspline_core::MAX_ABS_COORDINATE {
-                return Err(to_js_error(CurveError::CoordinateTooLarge { index, axis, value }));
+                return Err(to_js_error(CurveError::CoordinateTooLarge {
+                    index,
+                    axis,
+                    value,
+                }));
             }
         }
     }

@@ -1,0 +1,190 @@
+//! Cubic Bézier form of a B-spline segment, and de Casteljau evaluation.
+
+use crate::curve::validate_coordinates;
+use crate::{CurveError, Point};
+
+/// A cubic Bézier curve `B(t) = (1−t)³p0 + 3(1−t)²t p1 + 3(1−t)t² p2 + t³p3`, `t ∈ [0, 1]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CubicBez {
+    /// The start point `B(0)`.
+    pub p0: Point,
+    /// The first inner control point; `B'(0) = 3(p1 − p0)`.
+    pub p1: Point,
+    /// The second inner control point; `B'(1) = 3(p3 − p2)`.
+    pub p2: Point,
+    /// The end point `B(1)`.
+    pub p3: Point,
+}
+
+impl CubicBez {
+    /// The Bézier form of the uniform cubic B-spline segment with control points
+    /// `p = [P_{i−3}, P_{i−2}, P_{i−1}, P_i]` (written `[P0, P1, P2, P3]` below):
+    ///
+    /// ```text
+    /// b0 = (P0 + 4P1 + P2)/6      (= Q(0))
+    /// b1 = (2P1 + P2)/3           (b0 + Q'(0)/3, Q'(0) = (P2 − P0)/2)
+    /// b2 = (P1 + 2P2)/3           (b3 − Q'(1)/3, Q'(1) = (P3 − P1)/2)
+    /// b3 = (P1 + 4P2 + P3)/6      (= Q(1))
+    /// ```
+    ///
+    /// The Bézier curve equals the segment for every `t` (both are the same cubic). All outputs
+    /// are convex combinations of the inputs, so they never overflow.
+    pub fn from_bspline(p: [Point; 4]) -> Self {
+        CubicBez {
+            p0: (p[0] + p[1] * 4.0 + p[2]) * (1.0 / 6.0),
+            p1: (p[1] * 2.0 + p[2]) * (1.0 / 3.0),
+            p2: (p[1] + p[2] * 2.0) * (1.0 / 3.0),
+            p3: (p[1] + p[2] * 4.0 + p[3]) * (1.0 / 6.0),
+        }
+    }
+
+    /// `B(t)` by de Casteljau's algorithm (three rounds of [`Point::lerp`]).
+    ///
+    /// Meaningful for `t ∈ [0, 1]` (exactly `p0` at 0 and `p3` at 1); other `t` extrapolate.
+    pub fn eval(&self, t: f64) -> Point {
+        let a = self.p0.lerp(self.p1, t);
+        let b = self.p1.lerp(self.p2, t);
+        let c = self.p2.lerp(self.p3, t);
+        let d = a.lerp(b, t);
+        let e = b.lerp(c, t);
+        d.lerp(e, t)
+    }
+}
+
+/// Evaluates, by de Casteljau's algorithm, the single Bézier curve of degree `n − 1` whose
+/// control polygon is `points` (`n = points.len()`):
+/// `B(t) = Σ_k C(n−1, k) (1−t)^{n−1−k} t^k points[k]`, `t ∈ [0, 1]`.
+///
+/// This is the "one polynomial for the whole polygon" counterpart of a B-spline, used for the
+/// notes' Bézier vs B-spline comparison: every point moves the whole curve.
+///
+/// # Errors
+/// - [`CurveError::TooFewPoints`] (`minimum: 2`) for fewer than 2 points;
+/// - [`CurveError::NonFiniteCoordinate`] / [`CurveError::CoordinateTooLarge`] for a coordinate
+///   that is not finite or exceeds [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE);
+/// - [`CurveError::ParameterOutOfDomain`] (`name: "t"`) if `t` is NaN, infinite or outside
+///   `[0, 1]`.
+///
+/// ```
+/// use bspline_core::{bezier_of_polygon, Point};
+/// let polygon = [Point::new(0.0, 0.0), Point::new(1.0, 2.0), Point::new(2.0, 0.0)];
+/// assert_eq!(bezier_of_polygon(&polygon, 0.5)?, Point::new(1.0, 1.0));
+/// # Ok::<(), bspline_core::CurveError>(())
+/// ```
+pub fn bezier_of_polygon(points: &[Point], t: f64) -> Result<Point, CurveError> {
+    if points.len() < 2 {
+        return Err(CurveError::TooFewPoints {
+            count: points.len(),
+            minimum: 2,
+        });
+    }
+    validate_coordinates(points)?;
+    if !(0.0..=1.0).contains(&t) {
+        return Err(CurveError::ParameterOutOfDomain {
+            name: "t",
+            value: t,
+            min: 0.0,
+            max: 1.0,
+        });
+    }
+    let mut work = points.to_vec();
+    for len in (1..work.len()).rev() {
+        for k in 0..len {
+            work[k] = work[k].lerp(work[k + 1], t);
+        }
+    }
+    Ok(work[0])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_util::{assert_close, four_points, points, scale_of, EVAL_REL};
+    use crate::{CubicSegment, MAX_ABS_COORDINATE};
+    use proptest::prelude::*;
+
+    #[test]
+    fn polygon_errors() {
+        assert_eq!(
+            bezier_of_polygon(&[Point::ZERO], 0.5),
+            Err(CurveError::TooFewPoints {
+                count: 1,
+                minimum: 2
+            })
+        );
+        let two = [Point::ZERO, Point::new(1.0, 1.0)];
+        for t in [-0.1, 1.1, f64::NAN, f64::INFINITY] {
+            match bezier_of_polygon(&two, t) {
+                Err(CurveError::ParameterOutOfDomain { name: "t", .. }) => {}
+                other => panic!("t = {t}: {other:?}"),
+            }
+        }
+        let bad = [Point::ZERO, Point::new(1.0, f64::NAN)];
+        assert!(matches!(
+            bezier_of_polygon(&bad, 0.5),
+            Err(CurveError::NonFiniteCoordinate { index: 1, .. })
+        ));
+        assert_eq!(bezier_of_polygon(&two, 0.25), Ok(Point::new(0.25, 0.25)));
+        let huge = [Point::new(MAX_ABS_COORDINATE, -MAX_ABS_COORDINATE); 5];
+        let huge_alt: Vec<Point> = huge
+            .iter()
+            .enumerate()
+            .map(|(k, p)| if k % 2 == 0 { *p } else { -*p })
+            .collect();
+        let r = bezier_of_polygon(&huge_alt, 0.3);
+        assert!(matches!(r, Ok(p) if p.is_finite()), "{r:?}");
+    }
+
+    /// The notes' comparison: the Bézier curve interpolates the ends of its polygon, the
+    /// B-spline of the same polygon starts at (P0 + 4P1 + P2)/6 instead.
+    #[test]
+    fn bezier_vs_bspline() {
+        let poly = [
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 3.0),
+            Point::new(3.0, 3.0),
+            Point::new(4.0, 0.0),
+        ];
+        assert_eq!(bezier_of_polygon(&poly, 0.0), Ok(poly[0]));
+        assert_eq!(bezier_of_polygon(&poly, 1.0), Ok(poly[3]));
+        let bspline_start = CubicSegment::from_control_points(poly).eval(0.0);
+        assert!(bspline_start.distance(poly[0]) > 1.0, "{bspline_start:?}");
+    }
+
+    proptest! {
+        #[test]
+        fn bezier_form_equals_direct_evaluation(p in four_points(), t in 0.0..=1.0f64) {
+            let bez = CubicBez::from_bspline(p);
+            let seg = CubicSegment::from_control_points(p);
+            let tol = EVAL_REL * scale_of(&p);
+            assert_close(bez.eval(t), seg.eval(t), tol, &format!("p = {p:?}, t = {t}"));
+        }
+
+        #[test]
+        fn polygon_of_four_is_the_cubic_bezier(p in four_points(), t in 0.0..=1.0f64) {
+            let bez = CubicBez { p0: p[0], p1: p[1], p2: p[2], p3: p[3] };
+            let r = bezier_of_polygon(&p, t);
+            prop_assert!(r.is_ok(), "{:?}", r);
+            if let Ok(q) = r {
+                assert_close(q, bez.eval(t), EVAL_REL * scale_of(&p), &format!("p = {p:?}, t = {t}"));
+            }
+        }
+
+        /// Degree elevation check: a polygon and its elevated polygon give the same curve.
+        #[test]
+        fn degree_elevation_preserves_curve(poly in points(2, 8), t in 0.0..=1.0f64) {
+            let n = poly.len();
+            let mut elevated = vec![poly[0]];
+            for k in 1..n {
+                let a = k as f64 / n as f64;
+                elevated.push(poly[k - 1] * a + poly[k] * (1.0 - a));
+            }
+            elevated.push(poly[n - 1]);
+            let (a, b) = (bezier_of_polygon(&poly, t), bezier_of_polygon(&elevated, t));
+            prop_assert!(a.is_ok() && b.is_ok());
+            if let (Ok(a), Ok(b)) = (a, b) {
+                assert_close(a, b, EVAL_REL * scale_of(&poly), &format!("poly = {poly:?}, t = {t}"));
+            }
+        }
+    }
+}

@@ -1,0 +1,364 @@
+//! The error type of every fallible operation in this crate.
+
+use core::fmt;
+
+/// A coordinate axis, used to say which coordinate of a point was rejected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// The `x` coordinate.
+    X,
+    /// The `y` coordinate.
+    Y,
+}
+
+impl Axis {
+    /// The lowercase name of the axis, `"x"` or `"y"`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Axis::X => "x",
+            Axis::Y => "y",
+        }
+    }
+}
+
+impl fmt::Display for Axis {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Whether an error is about the *type* of an input (a JavaScript `TypeError`: malformed data,
+/// not-a-number coordinates) or about its *range* (a JavaScript `RangeError`: too few points,
+/// a parameter or index outside its domain).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// The input is malformed: odd-length flat arrays, non-finite or oversized coordinates.
+    Type,
+    /// The input is well formed but outside the accepted range.
+    Range,
+}
+
+/// Everything that can go wrong when building or querying a curve.
+///
+/// The [`Display`](fmt::Display) messages are meant for the end user of the JavaScript package:
+/// they name the argument (and the index) that was rejected.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CurveError {
+    /// Fewer control points than the operation needs (4 for an open curve, 3 for a closed one,
+    /// 2 for a Bézier control polygon).
+    TooFewPoints {
+        /// How many points were given.
+        count: usize,
+        /// How many are needed at least.
+        minimum: usize,
+    },
+    /// A flat coordinate array `[x0, y0, x1, y1, …]` of odd length.
+    OddCoordinateCount {
+        /// The length of the array.
+        len: usize,
+    },
+    /// A coordinate is NaN or infinite.
+    NonFiniteCoordinate {
+        /// The index of the point (not of the flat coordinate).
+        index: usize,
+        /// Which coordinate.
+        axis: Axis,
+    },
+    /// A coordinate exceeds [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE) in magnitude.
+    CoordinateTooLarge {
+        /// The index of the point.
+        index: usize,
+        /// Which coordinate.
+        axis: Axis,
+        /// The rejected value.
+        value: f64,
+    },
+    /// A parameter is NaN, infinite or outside `[min, max]`.
+    ParameterOutOfDomain {
+        /// The name of the parameter (`"u"`, `"t"`).
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The smallest accepted value.
+        min: f64,
+        /// The largest accepted value.
+        max: f64,
+    },
+    /// An index is `>= len`. The name `"k"` denotes a segment index, anything else (`"i"`) a
+    /// control-point index.
+    IndexOutOfRange {
+        /// The name of the index argument.
+        name: &'static str,
+        /// The rejected index.
+        index: usize,
+        /// The number of segments (for `"k"`) or control points.
+        len: usize,
+    },
+    /// A sample count of zero, or one that would produce more than `max` points.
+    InvalidSampleCount {
+        /// The rejected samples-per-segment value.
+        value: usize,
+        /// The largest accepted number of output points.
+        max: usize,
+    },
+    /// A derivative order other than 1, 2 or 3.
+    InvalidDerivativeOrder {
+        /// The rejected order.
+        order: u32,
+    },
+}
+
+impl CurveError {
+    /// [`ErrorKind::Type`] for `OddCoordinateCount`, `NonFiniteCoordinate` and
+    /// `CoordinateTooLarge`; [`ErrorKind::Range`] for every other variant.
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            CurveError::OddCoordinateCount { .. }
+            | CurveError::NonFiniteCoordinate { .. }
+            | CurveError::CoordinateTooLarge { .. } => ErrorKind::Type,
+            CurveError::TooFewPoints { .. }
+            | CurveError::ParameterOutOfDomain { .. }
+            | CurveError::IndexOutOfRange { .. }
+            | CurveError::InvalidSampleCount { .. }
+            | CurveError::InvalidDerivativeOrder { .. } => ErrorKind::Range,
+        }
+    }
+}
+
+/// Formats a number the way JavaScript prints it for the common cases (`NaN`, `Infinity`,
+/// exponent notation for very large or very small magnitudes).
+struct JsNumber(f64);
+
+impl fmt::Display for JsNumber {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v.is_nan() {
+            f.write_str("NaN")
+        } else if v.is_infinite() {
+            f.write_str(if v > 0.0 { "Infinity" } else { "-Infinity" })
+        } else if v != 0.0 && (v.abs() >= 1e21 || v.abs() < 1e-6) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
+impl fmt::Display for CurveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            CurveError::TooFewPoints { count, minimum } => {
+                let what = match minimum {
+                    4 => "an open curve needs",
+                    3 => "a closed curve needs",
+                    2 => "a Bézier control polygon needs",
+                    _ => "this operation needs",
+                };
+                write!(f, "{what} at least {minimum} control points, got {count}")
+            }
+            CurveError::OddCoordinateCount { len } => write!(
+                f,
+                "points must be a flat array [x0, y0, x1, y1, ...] of even length, got length {len}"
+            ),
+            CurveError::NonFiniteCoordinate { index, axis } => {
+                write!(f, "points[{index}].{axis} is not a finite number")
+            }
+            CurveError::CoordinateTooLarge { index, axis, value } => write!(
+                f,
+                "points[{index}].{axis} = {} exceeds the largest accepted magnitude {}",
+                JsNumber(value),
+                JsNumber(crate::MAX_ABS_COORDINATE)
+            ),
+            CurveError::ParameterOutOfDomain {
+                name,
+                value,
+                min,
+                max,
+            } => {
+                if value.is_finite() {
+                    write!(
+                        f,
+                        "{name} = {} is outside the domain [{}, {}]",
+                        JsNumber(value),
+                        JsNumber(min),
+                        JsNumber(max)
+                    )
+                } else {
+                    write!(
+                        f,
+                        "{name} = {} is not a finite number (the domain is [{}, {}])",
+                        JsNumber(value),
+                        JsNumber(min),
+                        JsNumber(max)
+                    )
+                }
+            }
+            CurveError::IndexOutOfRange { name, index, len } => {
+                if name == "k" {
+                    write!(
+                        f,
+                        "segment index k = {index} is out of range (the curve has {len} segments)"
+                    )
+                } else {
+                    write!(
+                        f,
+                        "point index {name} = {index} is out of range (the curve has {len} control points)"
+                    )
+                }
+            }
+            CurveError::InvalidSampleCount { value, max } => write!(
+                f,
+                "samplesPerSegment must be a positive integer such that \
+                 segmentCount * samplesPerSegment + 1 <= {max}, got {value}"
+            ),
+            CurveError::InvalidDerivativeOrder { order } => {
+                write!(f, "order must be 1, 2 or 3, got {order}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for CurveError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_the_argument_and_index() {
+        let cases: Vec<(CurveError, &str)> = vec![
+            (
+                CurveError::NonFiniteCoordinate {
+                    index: 3,
+                    axis: Axis::Y,
+                },
+                "points[3].y is not a finite number",
+            ),
+            (
+                CurveError::CoordinateTooLarge {
+                    index: 2,
+                    axis: Axis::X,
+                    value: 1e305,
+                },
+                "points[2].x = 1e305 exceeds the largest accepted magnitude 1e300",
+            ),
+            (
+                CurveError::TooFewPoints {
+                    count: 3,
+                    minimum: 4,
+                },
+                "an open curve needs at least 4 control points, got 3",
+            ),
+            (
+                CurveError::TooFewPoints {
+                    count: 2,
+                    minimum: 3,
+                },
+                "a closed curve needs at least 3 control points, got 2",
+            ),
+            (
+                CurveError::ParameterOutOfDomain {
+                    name: "u",
+                    value: 7.5,
+                    min: 0.0,
+                    max: 5.0,
+                },
+                "u = 7.5 is outside the domain [0, 5]",
+            ),
+            (
+                CurveError::ParameterOutOfDomain {
+                    name: "u",
+                    value: f64::NAN,
+                    min: 0.0,
+                    max: 5.0,
+                },
+                "u = NaN is not a finite number (the domain is [0, 5])",
+            ),
+            (
+                CurveError::IndexOutOfRange {
+                    name: "i",
+                    index: 9,
+                    len: 6,
+                },
+                "point index i = 9 is out of range (the curve has 6 control points)",
+            ),
+            (
+                CurveError::IndexOutOfRange {
+                    name: "k",
+                    index: 3,
+                    len: 3,
+                },
+                "segment index k = 3 is out of range (the curve has 3 segments)",
+            ),
+            (
+                CurveError::InvalidDerivativeOrder { order: 4 },
+                "order must be 1, 2 or 3, got 4",
+            ),
+            (
+                CurveError::OddCoordinateCount { len: 7 },
+                "points must be a flat array [x0, y0, x1, y1, ...] of even length, got length 7",
+            ),
+        ];
+        for (error, expected) in cases {
+            assert_eq!(error.to_string(), expected, "for {error:?}");
+        }
+        let sample = CurveError::InvalidSampleCount {
+            value: 0,
+            max: 4_000_000,
+        }
+        .to_string();
+        assert!(
+            sample.starts_with("samplesPerSegment must be a positive integer"),
+            "{sample}"
+        );
+        assert!(sample.ends_with("got 0"), "{sample}");
+    }
+
+    #[test]
+    fn kinds() {
+        let type_errors = [
+            CurveError::OddCoordinateCount { len: 1 },
+            CurveError::NonFiniteCoordinate {
+                index: 0,
+                axis: Axis::X,
+            },
+            CurveError::CoordinateTooLarge {
+                index: 0,
+                axis: Axis::X,
+                value: 1e301,
+            },
+        ];
+        for e in &type_errors {
+            assert_eq!(e.kind(), ErrorKind::Type, "{e:?}");
+        }
+        let range_errors = [
+            CurveError::TooFewPoints {
+                count: 0,
+                minimum: 4,
+            },
+            CurveError::ParameterOutOfDomain {
+                name: "u",
+                value: -1.0,
+                min: 0.0,
+                max: 1.0,
+            },
+            CurveError::IndexOutOfRange {
+                name: "i",
+                index: 1,
+                len: 1,
+            },
+            CurveError::InvalidSampleCount { value: 0, max: 1 },
+            CurveError::InvalidDerivativeOrder { order: 0 },
+        ];
+        for e in &range_errors {
+            assert_eq!(e.kind(), ErrorKind::Range, "{e:?}");
+        }
+    }
+
+    #[test]
+    fn is_a_std_error() {
+        let e: Box<dyn std::error::Error> =
+            Box::new(CurveError::InvalidDerivativeOrder { order: 9 });
+        assert_eq!(e.to_string(), "order must be 1, 2 or 3, got 9");
+    }
+}

@@ -1,0 +1,134 @@
+//! Evaluation of a segment at equally spaced parameters by forward differences.
+
+use crate::{CubicSegment, Point};
+
+/// An iterator over the `steps + 1` points `Q(j/steps)`, `j = 0..=steps`, of one segment,
+/// computed by forward differences: with `h = 1/steps` and `Q(t) = a t³ + b t² + c t + d`,
+///
+/// ```text
+/// Q₀ = d,   Δ₁ = a h³ + b h² + c h,   Δ₂ = 6a h³ + 2b h²,   Δ₃ = 6a h³
+/// Q_{j+1} = Q_j + Δ₁,  Δ₁ += Δ₂,  Δ₂ += Δ₃
+/// ```
+///
+/// i.e. three additions per coordinate per point after the setup. The first point is exactly
+/// `Q(0)`; the others are exact up to rounding, and the last one is *not* snapped to `Q(1)`: it
+/// is what the differences give (the rounding error grows linearly with `steps`, about
+/// `steps · ε` relative to the coefficient scale).
+///
+/// `steps == 0` yields only the start point `Q(0)`.
+#[derive(Clone, Debug)]
+pub struct ForwardDifferences {
+    point: Point,
+    d1: Point,
+    d2: Point,
+    d3: Point,
+    remaining: usize,
+}
+
+impl ForwardDifferences {
+    /// Prepares the differences for `steps` equal steps over `t ∈ [0, 1]` (`steps + 1` points;
+    /// `steps == 0` gives the single point `Q(0)`).
+    pub fn new(segment: &CubicSegment, steps: usize) -> Self {
+        let h = if steps == 0 { 0.0 } else { 1.0 / steps as f64 };
+        let (h2, h3) = (h * h, h * h * h);
+        let diffs = |c: &[f64; 4]| {
+            (
+                c[0] * h3 + c[1] * h2 + c[2] * h,
+                6.0 * c[0] * h3 + 2.0 * c[1] * h2,
+                6.0 * c[0] * h3,
+            )
+        };
+        let (x1, x2, x3) = diffs(&segment.x);
+        let (y1, y2, y3) = diffs(&segment.y);
+        ForwardDifferences {
+            point: Point::new(segment.x[3], segment.y[3]),
+            d1: Point::new(x1, y1),
+            d2: Point::new(x2, y2),
+            d3: Point::new(x3, y3),
+            remaining: steps.saturating_add(1),
+        }
+    }
+}
+
+impl Iterator for ForwardDifferences {
+    type Item = Point;
+
+    fn next(&mut self) -> Option<Point> {
+        if self.remaining == 0 {
+            return None;
+        }
+        self.remaining -= 1;
+        let out = self.point;
+        if self.remaining > 0 {
+            self.point += self.d1;
+            self.d1 += self.d2;
+            self.d2 += self.d3;
+        }
+        Some(out)
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        (self.remaining, Some(self.remaining))
+    }
+}
+
+impl ExactSizeIterator for ForwardDifferences {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_util::{assert_close, four_points};
+    use proptest::prelude::*;
+
+    /// Relative tolerance (relative to the segment's coefficient scale) of forward differences
+    /// against Horner, per step: the error grows about linearly with the number of steps.
+    const FD_REL_PER_STEP: f64 = 1e-14;
+
+    #[test]
+    fn counts() {
+        let s = CubicSegment::from_control_points([
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 2.0),
+            Point::new(3.0, 1.0),
+            Point::new(4.0, 4.0),
+        ]);
+        assert_eq!(
+            ForwardDifferences::new(&s, 0).collect::<Vec<_>>(),
+            vec![s.eval(0.0)]
+        );
+        assert_eq!(ForwardDifferences::new(&s, 1).count(), 2);
+        let it = ForwardDifferences::new(&s, 10);
+        assert_eq!(it.len(), 11);
+        assert_eq!(it.count(), 11);
+    }
+
+    #[test]
+    fn exact_for_a_cubic_with_dyadic_steps() {
+        // Integer control points times 6 and h = 1/4: every value is a dyadic rational, so
+        // the differences are exact.
+        let s = CubicSegment::from_control_points([
+            Point::new(0.0, 6.0),
+            Point::new(6.0, -12.0),
+            Point::new(18.0, 0.0),
+            Point::new(24.0, 30.0),
+        ]);
+        for (j, p) in ForwardDifferences::new(&s, 4).enumerate() {
+            assert_eq!(p, s.eval(j as f64 / 4.0), "j = {j}");
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn forward_differences_equal_horner(p in four_points(), steps in 1usize..2000) {
+            let s = CubicSegment::from_control_points(p);
+            let tol = FD_REL_PER_STEP * steps as f64 * s.coefficient_scale().max(1.0);
+            let mut n = 0;
+            for (j, q) in ForwardDifferences::new(&s, steps).enumerate() {
+                let t = j as f64 / steps as f64;
+                assert_close(q, s.eval(t), tol, &format!("p = {p:?}, steps = {steps}, j = {j}"));
+                n += 1;
+            }
+            prop_assert_eq!(n, steps + 1);
+        }
+    }
+}

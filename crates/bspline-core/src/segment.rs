@@ -1,0 +1,150 @@
+//! One cubic polynomial segment in power (monomial) form.
+
+use crate::basis::BASIS_MATRIX;
+use crate::Point;
+
+/// One segment `Q_i(t) = a t³ + b t² + c t + d` of a uniform cubic B-spline, with
+/// `t = u − t_i ∈ [0, 1]`; `x` and `y` hold the coefficient arrays `[a, b, c, d]` of each
+/// coordinate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CubicSegment {
+    /// `[a, b, c, d]` of the x coordinate.
+    pub x: [f64; 4],
+    /// `[a, b, c, d]` of the y coordinate.
+    pub y: [f64; 4],
+}
+
+fn times_matrix(v: [f64; 4]) -> [f64; 4] {
+    let mut out = [0.0; 4];
+    for (o, row) in out.iter_mut().zip(&BASIS_MATRIX) {
+        *o = row[0] * v[0] + row[1] * v[1] + row[2] * v[2] + row[3] * v[3];
+    }
+    out
+}
+
+impl CubicSegment {
+    /// The coefficients `[a b c d]ᵀ = M_BS · [P_{i−3} P_{i−2} P_{i−1} P_i]ᵀ` (see
+    /// [`BASIS_MATRIX`](crate::BASIS_MATRIX)), i.e.
+    ///
+    /// ```text
+    /// a = (−P_{i−3} + 3P_{i−2} − 3P_{i−1} + P_i)/6
+    /// b = (3P_{i−3} − 6P_{i−2} + 3P_{i−1})/6
+    /// c = (−3P_{i−3} + 3P_{i−1})/6
+    /// d = (P_{i−3} + 4P_{i−2} + P_{i−1})/6
+    /// ```
+    ///
+    /// with `p = [P_{i−3}, P_{i−2}, P_{i−1}, P_i]`. Any finite points are accepted; for
+    /// `|coordinates| ≤ M` every coefficient is at most `2M` in magnitude.
+    pub fn from_control_points(p: [Point; 4]) -> Self {
+        CubicSegment {
+            x: times_matrix([p[0].x, p[1].x, p[2].x, p[3].x]),
+            y: times_matrix([p[0].y, p[1].y, p[2].y, p[3].y]),
+        }
+    }
+
+    /// `Q(t) = ((a t + b) t + c) t + d` by Horner's rule.
+    ///
+    /// Meaningful for `t ∈ [0, 1]`; other `t` extrapolate the polynomial.
+    pub fn eval(&self, t: f64) -> Point {
+        let h = |c: &[f64; 4]| ((c[0] * t + c[1]) * t + c[2]) * t + c[3];
+        Point::new(h(&self.x), h(&self.y))
+    }
+
+    /// The derivative of the given order with respect to `t` (which equals `d/du`, because the
+    /// knots are unit-spaced):
+    ///
+    /// ```text
+    /// order 0: Q(t)
+    /// order 1: Q'(t)   = (3a t + 2b) t + c
+    /// order 2: Q''(t)  = 6a t + 2b
+    /// order 3: Q'''(t) = 6a
+    /// order > 3: (0, 0)
+    /// ```
+    ///
+    /// Meaningful for `t ∈ [0, 1]`; other `t` extrapolate the polynomial.
+    pub fn derivative(&self, t: f64, order: u32) -> Point {
+        let f = |c: &[f64; 4]| match order {
+            0 => ((c[0] * t + c[1]) * t + c[2]) * t + c[3],
+            1 => (3.0 * c[0] * t + 2.0 * c[1]) * t + c[2],
+            2 => 6.0 * c[0] * t + 2.0 * c[1],
+            3 => 6.0 * c[0],
+            _ => 0.0,
+        };
+        Point::new(f(&self.x), f(&self.y))
+    }
+
+    /// The largest coefficient magnitude `max(|a|, |b|, |c|, |d|)` over both coordinates; an
+    /// upper bound for `|Q(t)|∞ / 4` on `[0, 1]`, used to scale tolerances.
+    pub fn coefficient_scale(&self) -> f64 {
+        self.x
+            .iter()
+            .chain(&self.y)
+            .fold(0.0, |m: f64, c| m.max(c.abs()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::blending_functions;
+    use crate::test_util::{assert_close, four_points, scale_of, EVAL_REL};
+    use proptest::prelude::*;
+
+    #[test]
+    fn coefficients_of_a_known_segment() {
+        let p = [
+            Point::new(0.0, 0.0),
+            Point::new(6.0, 0.0),
+            Point::new(6.0, 6.0),
+            Point::new(0.0, 6.0),
+        ];
+        let s = CubicSegment::from_control_points(p);
+        // a = (-0 + 18 - 18 + 0)/6 = 0, b = (0 - 36 + 18)/6 = -3, c = (0 + 18)/6 = 3,
+        // d = (0 + 24 + 6)/6 = 5 for x.
+        assert_eq!(s.x, [0.0, -3.0, 3.0, 5.0]);
+        // y: a = (0 + 0 - 18 + 6)/6 = -2, b = 18/6 = 3, c = 18/6 = 3, d = 6/6 = 1.
+        assert_eq!(s.y, [-2.0, 3.0, 3.0, 1.0]);
+        assert_eq!(s.eval(0.0), Point::new(5.0, 1.0));
+        assert_eq!(s.eval(1.0), Point::new(5.0, 5.0));
+        assert_eq!(s.derivative(0.5, 3), Point::new(0.0, -12.0));
+        assert_eq!(s.derivative(0.5, 4), Point::ZERO);
+    }
+
+    proptest! {
+        #[test]
+        fn horner_equals_blending_sum(p in four_points(), t in 0.0..=1.0f64) {
+            let s = CubicSegment::from_control_points(p);
+            let w = blending_functions(t);
+            let expected = p[0] * w[0] + p[1] * w[1] + p[2] * w[2] + p[3] * w[3];
+            let tol = EVAL_REL * scale_of(&p);
+            assert_close(s.eval(t), expected, tol, &format!("p = {p:?}, t = {t}"));
+        }
+
+        #[test]
+        fn derivatives_match_finite_differences(p in four_points(), t in 0.01..0.99f64) {
+            const H: f64 = 1e-5;
+            // Relative to the coordinate scale: truncation ~h²·|Q'''| ~ 1e-10·scale, rounding
+            // ~ 1e-16·scale/h = 1e-11·scale per order.
+            const FD_REL: f64 = 1e-7;
+            let s = CubicSegment::from_control_points(p);
+            let tol = FD_REL * scale_of(&p);
+            for order in 1..=3 {
+                let fd = (s.derivative(t + H, order - 1) - s.derivative(t - H, order - 1)) * (0.5 / H);
+                assert_close(fd, s.derivative(t, order), tol, &format!("p = {p:?}, t = {t}, order {order}"));
+            }
+        }
+
+        /// The notes' continuity conditions 1–4 for a random segment.
+        #[test]
+        fn notes_continuity_conditions(p in four_points()) {
+            let s = CubicSegment::from_control_points(p);
+            let tol = EVAL_REL * scale_of(&p);
+            let ctx = format!("p = {p:?}");
+            assert_close(s.derivative(0.0, 1), (p[2] - p[0]) * 0.5, tol, &ctx);
+            assert_close(s.derivative(1.0, 1), (p[3] - p[1]) * 0.5, tol, &ctx);
+            assert_close(s.derivative(0.0, 2), (p[2] - p[1]) - (p[1] - p[0]), tol, &ctx);
+            assert_close(s.derivative(1.0, 2), (p[3] - p[2]) - (p[2] - p[1]), tol, &ctx);
+            assert_close(s.eval(0.0), (p[0] + p[1] * 4.0 + p[2]) * (1.0 / 6.0), tol, &ctx);
+        }
+    }
+}
