@@ -62,7 +62,8 @@ export class History {
    */
   commit(next: Snapshot, coalesceKey?: string): boolean {
     if (sameSnapshot(next, this.#present)) return false;
-    const coalesce = coalesceKey !== undefined && coalesceKey === this.#lastKey && this.#past.length > 0;
+    const coalesce =
+      coalesceKey !== undefined && coalesceKey === this.#lastKey && this.#past.length > 0;
     if (!coalesce) {
       this.#past.push(this.#present);
       if (this.#past.length > this.limit) this.#past.shift();

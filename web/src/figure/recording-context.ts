@@ -5,11 +5,18 @@
  */
 import type { DrawingContext } from "./context.js";
 
-/** One recorded call. `style` is the state at the time of a stroke/fill/fillText. */
+/** One recorded call, with the drawing state in effect when it was made. */
 export interface RecordedCall {
   op: string;
   args: (number | string | boolean | number[])[];
-  style?: { strokeStyle: string; fillStyle: string; lineWidth: number; globalAlpha: number; dash: number[]; font: string };
+  style: {
+    strokeStyle: string;
+    fillStyle: string;
+    lineWidth: number;
+    globalAlpha: number;
+    dash: number[];
+    font: string;
+  };
 }
 
 /** Records drawing calls; property assignments are tracked as state (save/restore aware). */
@@ -25,21 +32,21 @@ export class RecordingContext implements DrawingContext {
   textAlign: CanvasTextAlign = "start";
   textBaseline: CanvasTextBaseline = "alphabetic";
   #dash: number[] = [];
-  #stack: Omit<RecordingContext, "calls">[] = [];
   #saved: Array<Record<string, unknown>> = [];
 
-  #rec(op: string, args: RecordedCall["args"], withStyle = false): void {
-    const call: RecordedCall = { op, args };
-    if (withStyle) {
-      call.style = {
+  #rec(op: string, args: RecordedCall["args"]): void {
+    const call: RecordedCall = {
+      op,
+      args,
+      style: {
         strokeStyle: String(this.strokeStyle),
         fillStyle: String(this.fillStyle),
         lineWidth: this.lineWidth,
         globalAlpha: this.globalAlpha,
         dash: [...this.#dash],
         font: this.font,
-      };
-    }
+      },
+    };
     this.calls.push(call);
   }
   save(): void {
@@ -55,7 +62,6 @@ export class RecordingContext implements DrawingContext {
       textBaseline: this.textBaseline,
       dash: [...this.#dash],
     });
-    void this.#stack;
     this.#rec("save", []);
   }
   restore(): void {
@@ -93,16 +99,16 @@ export class RecordingContext implements DrawingContext {
     this.#rec("rect", [x, y, w, h]);
   }
   stroke(): void {
-    this.#rec("stroke", [], true);
+    this.#rec("stroke", []);
   }
   fill(): void {
-    this.#rec("fill", [], true);
+    this.#rec("fill", []);
   }
   fillRect(x: number, y: number, w: number, h: number): void {
-    this.#rec("fillRect", [x, y, w, h], true);
+    this.#rec("fillRect", [x, y, w, h]);
   }
   fillText(text: string, x: number, y: number): void {
-    this.#rec("fillText", [text, x, y], true);
+    this.#rec("fillText", [text, x, y]);
   }
 
   /** Calls with the given op. */

@@ -26,12 +26,18 @@ function n(v: number): string {
 
 /** Escapes text for an XML text node or attribute value. */
 export function escapeXml(text: string): string {
-  return text.replace(/[&<>"']/g, (c) => `&${{ "&": "amp", "<": "lt", ">": "gt", '"': "quot", "'": "apos" }[c]};`);
+  return text.replace(
+    /[&<>"']/g,
+    (c) => `&${{ "&": "amp", "<": "lt", ">": "gt", '"': "quot", "'": "apos" }[c]};`,
+  );
 }
 
 /** Splits a CSS font shorthand ("600 13px system-ui") into SVG attributes, best effort. */
 function fontAttributes(font: string): string {
-  const m = /^\s*(?:(italic|oblique)\s+)?(?:(bold|bolder|lighter|[1-9]00|normal)\s+)?(\d+(?:\.\d+)?)px\s*(?:\/\S+\s+)?(.+)$/.exec(font);
+  const m =
+    /^\s*(?:(italic|oblique)\s+)?(?:(bold|bolder|lighter|[1-9]00|normal)\s+)?(\d+(?:\.\d+)?)px\s*(?:\/\S+\s+)?(.+)$/.exec(
+      font,
+    );
   if (!m) return ` font-family="sans-serif" font-size="12"`;
   let out = ` font-family="${escapeXml(m[4].trim())}" font-size="${m[3]}"`;
   if (m[1]) out += ` font-style="${m[1]}"`;
@@ -179,7 +185,9 @@ export class SvgContext implements DrawingContext {
   }
   fill(): void {
     if (!this.#path) return;
-    this.#elements.push(`<path d="${this.#path}" fill="${escapeXml(this.#state.fillStyle)}"${this.#alpha()}/>`);
+    this.#elements.push(
+      `<path d="${this.#path}" fill="${escapeXml(this.#state.fillStyle)}"${this.#alpha()}/>`,
+    );
   }
   fillRect(x: number, y: number, w: number, h: number): void {
     this.#elements.push(
@@ -189,7 +197,11 @@ export class SvgContext implements DrawingContext {
   fillText(text: string, x: number, y: number): void {
     const s = this.#state;
     const anchor =
-      s.textAlign === "center" ? "middle" : s.textAlign === "right" || s.textAlign === "end" ? "end" : "start";
+      s.textAlign === "center"
+        ? "middle"
+        : s.textAlign === "right" || s.textAlign === "end"
+          ? "end"
+          : "start";
     const baseline =
       s.textBaseline === "middle"
         ? "central"

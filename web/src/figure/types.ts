@@ -16,7 +16,11 @@ export type WorldPoint = { x: number; y: number; readonly [coordinateSpace]?: "w
  * A point in screen coordinates: CSS pixels relative to the canvas' top-left corner.
  * Only {@link Viewport} makes these (or {@link screenPoint}), so they cannot be mixed up with world points.
  */
-export type ScreenPoint = { readonly x: number; readonly y: number; readonly [coordinateSpace]: "screen" };
+export type ScreenPoint = {
+  readonly x: number;
+  readonly y: number;
+  readonly [coordinateSpace]: "screen";
+};
 
 /** Makes a {@link ScreenPoint} from CSS-pixel coordinates relative to the canvas. */
 export function screenPoint(x: number, y: number): ScreenPoint {
@@ -72,7 +76,10 @@ export const DEFAULT_LAYERS: Readonly<Layers> = Object.freeze({
 });
 
 /** What is selected: a control point, a segment (0-based, the notes' Q_{index+3}) or nothing. */
-export type Selection = { kind: "point"; index: number } | { kind: "segment"; index: number } | null;
+export type Selection =
+  | { kind: "point"; index: number }
+  | { kind: "segment"; index: number }
+  | null;
 
 /** How samples are computed (see `BSplineCurve.sample`). */
 export type FigureSampleMethod = "direct" | "forward-differences";

@@ -1,0 +1,63 @@
+/**
+ * The shared drawing + interaction layer of bspline-lab: the {@link Figure} (used by the demo page
+ * and by `<bspline-demo>`) and its pure, unit-testable pieces (viewport, renderer, drawing
+ * contexts, history, hit testing, theme, labels, styles).
+ *
+ * All curve maths comes from `../curve.js` (BSplineCurve, sampleBezierOfPolygon); nothing here
+ * evaluates a spline itself.
+ * @module
+ */
+export type { DrawingContext } from "./context.js";
+export { DEFAULT_HEIGHT, DEFAULT_SAMPLE_STEP, DEFAULT_WIDTH, Figure } from "./figure.js";
+export { History, type Snapshot, sameSnapshot } from "./history.js";
+export {
+  distanceToLineSegment,
+  HIT_RADIUS,
+  type Hit,
+  type HitScene,
+  hitRadiusFor,
+  hitTest,
+  nearestCurveSegment,
+  nearestEdge,
+  nearestPoint,
+} from "./hit-test.js";
+export {
+  handleName,
+  knotLabel,
+  minimumPoints,
+  pointLabel,
+  pointsNeededHint,
+  segmentLabel,
+  subscript,
+} from "./labels.js";
+export { type RecordedCall, RecordingContext } from "./recording-context.js";
+export {
+  coincidentGroups,
+  type Hover,
+  RENDER_SIZES,
+  type RenderState,
+  renderFigure,
+  segmentColor,
+} from "./render.js";
+export { adoptFigureStyles, FIGURE_CSS, FIGURE_STYLES } from "./styles.js";
+export { escapeXml, SvgContext } from "./svg-context.js";
+export {
+  DARK_THEME,
+  LIGHT_THEME,
+  OKABE_ITO,
+  readTheme,
+  THEME_PROPERTIES,
+  type Theme,
+} from "./theme.js";
+export {
+  DEFAULT_LAYERS,
+  type EditDetail,
+  type FigureOptions,
+  type FigureSampleMethod,
+  type Layers,
+  type ScreenPoint,
+  type Selection,
+  screenPoint,
+  type WorldPoint,
+} from "./types.js";
+export { Viewport, type ViewportInit } from "./viewport.js";

@@ -1,0 +1,53 @@
+/**
+ * Names used by the UI, in the lecture notes' notation: points P₀…P_m, segments Q₃…Q_m (segment k,
+ * 0-based, is Q_{k+3}), knots t₃… (knot k, at u = k, is t_{k+3}).
+ * @module
+ */
+
+const SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉";
+
+/** An integer in Unicode subscript digits: 12 → "₁₂", −1 → "₋₁". */
+export function subscript(n: number): string {
+  const text = String(Math.trunc(n));
+  let out = "";
+  for (const c of text) out += c === "-" ? "₋" : SUBSCRIPT_DIGITS[c.charCodeAt(0) - 48];
+  return out;
+}
+
+/** "P₀" for index 0. */
+export function pointLabel(i: number): string {
+  return `P${subscript(i)}`;
+}
+/** "Q₃" for segment 0. */
+export function segmentLabel(k: number): string {
+  return `Q${subscript(k + 3)}`;
+}
+/** "t₃" for the knot at u = 0. */
+export function knotLabel(k: number): string {
+  return `t${subscript(k + 3)}`;
+}
+
+/** Fewest points that make a curve: 4 open, 3 closed. */
+export function minimumPoints(closed: boolean): number {
+  return closed ? 3 : 4;
+}
+
+/** The accessible name of a point handle, e.g. "Control point P0 at (120, 45)" (ASCII digits). */
+export function handleName(i: number, p: { x: number; y: number }): string {
+  const r = (v: number) => {
+    const x = Math.round(v);
+    return Object.is(x, -0) ? 0 : x;
+  };
+  return `Control point P${i} at (${r(p.x)}, ${r(p.y)})`;
+}
+
+/**
+ * The hint shown while there are too few points, or "" when there are enough:
+ * "Add 2 more points to see the first segment Q₃".
+ */
+export function pointsNeededHint(count: number, closed: boolean): string {
+  const missing = minimumPoints(closed) - count;
+  if (missing <= 0) return "";
+  const what = missing === 1 ? "1 more point" : `${missing} more points`;
+  return closed ? `Add ${what} to see the closed curve` : `Add ${what} to see the first segment Q₃`;
+}

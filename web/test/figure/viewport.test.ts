@@ -1,0 +1,57 @@
+import { describe, expect, it } from "vitest";
+import { screenPoint } from "../../src/figure/types.js";
+import { Viewport } from "../../src/figure/viewport.js";
+
+describe("Viewport", () => {
+  it("defaults to scale 1 at the design size", () => {
+    const vp = new Viewport({ worldWidth: 640, worldHeight: 360 });
+    expect(vp.scale).toBe(1);
+    expect(vp.cssWidth).toBe(640);
+    expect(vp.cssHeight).toBe(360);
+    expect(vp.toScreen({ x: 120, y: 45 })).toEqual({ x: 120, y: 45 });
+  });
+
+  it("fits the container width uniformly, keeping the aspect ratio", () => {
+    const vp = Viewport.fit(640, 360, 320, 2);
+    expect(vp.scale).toBe(0.5);
+    expect(vp.cssHeight).toBe(180);
+    expect(vp.backingWidth).toBe(640);
+    expect(vp.backingHeight).toBe(360);
+    expect(vp.backingTransform()).toEqual([2, 0, 0, 2, 0, 0]);
+  });
+
+  it("round-trips world → screen → world", () => {
+    const vp = Viewport.fit(640, 360, 415.3, 1.5);
+    const p = { x: 123.25, y: 301.5 };
+    const back = vp.toWorld(vp.toScreen(p));
+    expect(back.x).toBeCloseTo(p.x, 10);
+    expect(back.y).toBeCloseTo(p.y, 10);
+    expect(vp.toWorld(screenPoint(415.3, 0)).x).toBeCloseTo(640, 10);
+  });
+
+  it("converts lengths and clamps into the design area", () => {
+    const vp = Viewport.fit(640, 360, 1280);
+    expect(vp.lengthToWorld(22)).toBe(11);
+    expect(vp.lengthToScreen(10)).toBe(20);
+    expect(vp.clamp({ x: -5, y: 400 })).toEqual({ x: 0, y: 360 });
+    expect(vp.contains({ x: 640, y: 0 })).toBe(true);
+    expect(vp.contains({ x: 641, y: 0 })).toBe(false);
+  });
+
+  it("falls back to sane values for zero or non-finite sizes", () => {
+    const vp = new Viewport({ worldWidth: 640, worldHeight: 360, cssWidth: 0, dpr: Number.NaN });
+    expect(vp.scale).toBe(1);
+    expect(vp.dpr).toBe(1);
+    expect(vp.with({ cssWidth: 320 }).scale).toBe(0.5);
+  });
+
+  it("keeps world and screen points apart at the type level", () => {
+    const vp = new Viewport({ worldWidth: 640, worldHeight: 360 });
+    const s = vp.toScreen({ x: 1, y: 2 });
+    // @ts-expect-error a ScreenPoint is not a WorldPoint
+    vp.toScreen(s);
+    // @ts-expect-error a plain object is not a ScreenPoint
+    vp.toWorld({ x: 1, y: 2 });
+    expect(s).toEqual({ x: 1, y: 2 });
+  });
+});
