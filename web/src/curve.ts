@@ -32,7 +32,8 @@ export type SampleMethod = "direct" | "forward-differences";
 /** Options of {@link BSplineCurve.sample}. */
 export interface SampleOptions {
   /** `"direct"` (Horner's rule at each t, the notes' brute force) or `"forward-differences"`
-   * (3 additions per point after a setup per segment). Both are exact to rounding. */
+   * (3 additions per coordinate per step after a setup per segment, summed relative to the
+   * segment's start point so that small steps survive large offsets). Both are exact to rounding. */
   method?: SampleMethod;
 }
 
@@ -126,7 +127,15 @@ export function sampleBezierOfPolygon(points: PointsInput, samples: number): Flo
 const registry =
   typeof FinalizationRegistry === "undefined"
     ? undefined
-    : new FinalizationRegistry<WasmCurve>((handle) => handle.free());
+    : new FinalizationRegistry<WasmCurve>((handle) => {
+        // An exception thrown here would surface as an uncaught error (and end a Node process)
+        // at an arbitrary moment: the safety net must never throw.
+        try {
+          handle.free();
+        } catch {
+          // Nothing useful to do: the handle is unusable either way.
+        }
+      });
 
 /**
  * A uniform cubic B-spline curve (open or closed) whose maths runs in WebAssembly.
@@ -187,6 +196,7 @@ export class BSplineCurve {
 
   /** Whether the curve wraps around (segment k uses indices mod n). */
   get closed(): boolean {
+    this.#live; // like every other member, refuse use after free()
     return this.#closed;
   }
 
@@ -257,11 +267,17 @@ export class BSplineCurve {
    * Each segment is sampled from its own coefficients (forward differences restart per segment),
    * so errors do not accumulate along the curve. For a closed curve the last point equals the first.
    * @throws RangeError if samplesPerSegment is not a positive integer (or the output would exceed
-   *   4 000 000 points); also for an unknown method.
+   *   4 000 000 points); also for an unknown method. TypeError if `options` is not an object.
    */
   sample(samplesPerSegment: number, options: SampleOptions = { method: "direct" }): Float64Array {
     checkNumber(samplesPerSegment, "samplesPerSegment");
-    const method = options?.method ?? "direct";
+    if (typeof options !== "object" || options === null) {
+      // e.g. `sample(8, "forward-differences")`, which would otherwise silently sample directly.
+      throw new TypeError(
+        `options must be an object such as { method: "forward-differences" }, got ${options === null ? "null" : typeof options}`,
+      );
+    }
+    const method = options.method ?? "direct";
     if (method !== "direct" && method !== "forward-differences") {
       throw new RangeError(
         `options.method must be "direct" or "forward-differences", got ${JSON.stringify(method)}`,

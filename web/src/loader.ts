@@ -43,8 +43,19 @@ export function initWith(
 ): Promise<void> {
   if (loading) return loading;
   loading = (async () => {
-    const source = input ?? (await defaultInput());
+    let source = input ?? (await defaultInput());
     checkInput(source);
+    source = await source; // a PromiseLike<Response> settles here
+    checkInput(source);
+    if (ArrayBuffer.isView(source) && !(source instanceof Uint8Array)) {
+      // Every BufferSource is accepted, but WebAssembly.instantiate refuses a DataView.
+      source = new Uint8Array(source.buffer, source.byteOffset, source.byteLength);
+    }
+    if (isNonWasmResponse(source)) {
+      // A Response built from bytes (or served without the application/wasm MIME type) cannot be
+      // streamed; reading it here spares the user the glue's failed attempt and console warning.
+      source = await source.arrayBuffer();
+    }
     await initGlue({ module_or_path: source as InitInput | Promise<InitInput> });
     ready = true;
   })();
@@ -52,6 +63,15 @@ export function initWith(
     loading = undefined;
   });
   return loading;
+}
+
+function isNonWasmResponse(source: unknown): source is Response {
+  return (
+    typeof Response !== "undefined" &&
+    source instanceof Response &&
+    source.ok &&
+    !/^application\/wasm\b/i.test(source.headers.get("Content-Type") ?? "")
+  );
 }
 
 function checkInput(source: unknown): void {

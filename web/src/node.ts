@@ -17,7 +17,11 @@ const bundledWasm = () => new URL("./wasm/bspline_wasm_bg.wasm", import.meta.url
  *   `WebAssembly.Module` are used as given.
  */
 export function init(input?: WasmInput): Promise<void> {
-  if (input === undefined) return initWith(undefined, () => readFile(bundledWasm()));
+  // null means "no argument" here as in the browser entry (whose default is then fetched); Node's
+  // fetch cannot read the default file: URL, so read it from disk.
+  if (input === undefined || input === null) {
+    return initWith(undefined, () => readFile(bundledWasm()));
+  }
   if (input instanceof URL && input.protocol === "file:") {
     return initWith(undefined, () => readFile(input));
   }

@@ -46,6 +46,7 @@ function describe(value: unknown): string {
   if (value === null) return "null";
   if (Array.isArray(value)) return "an array";
   if (typeof value === "string") return `the string ${JSON.stringify(value.slice(0, 20))}`;
+  if (ArrayBuffer.isView(value)) return `a typed array (${value.constructor.name})`;
   return typeof value;
 }
 

@@ -13,7 +13,7 @@ use crate::segment::CubicSegment;
 /// Every accepted input gives finite results. With `M = MAX_ABS_COORDINATE` and every
 /// `|coordinate| ≤ M`:
 /// - the coefficients `M_BS · P` satisfy `|a| ≤ 8M/6`, `|b| ≤ 2M`, `|c| ≤ M`, `|d| ≤ M`
-///   (row sums of `|M_BS|`), and so do all partial sums of the matrix product;
+///   (row sums of `|M_BS|`), and the differences they are computed from stay below `8M`;
 /// - on `t ∈ [0, 1]` (Horner and its partial results): `|Q| ≤ |a|+|b|+|c|+|d| ≤ 16M/3`,
 ///   `|Q'| ≤ 3|a| + 2|b| + |c| ≤ 9M`, `|Q''| ≤ 6|a| + 2|b| ≤ 12M`, `|Q'''| = 6|a| ≤ 8M`;
 /// - forward differences stay below a small multiple of these bounds;

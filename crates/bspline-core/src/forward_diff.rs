@@ -10,15 +10,22 @@ use crate::{CubicSegment, Point};
 /// Q_{j+1} = Q_j + Δ₁,  Δ₁ += Δ₂,  Δ₂ += Δ₃
 /// ```
 ///
-/// i.e. three additions per coordinate per point after the setup. The first point is exactly
-/// `Q(0)`; the others are exact up to rounding, and the last one is *not* snapped to `Q(1)`: it
-/// is what the differences give (the rounding error grows linearly with `steps`, about
-/// `steps · ε` relative to the coefficient scale).
+/// i.e. three additions per coordinate per point after the setup. The sums run relative to the
+/// start point, `Q_j = d + (Δ-sum)`, which costs one more addition per output point but keeps
+/// small steps from being rounded away against a large `d` (a curve of size 1000 at offset
+/// 1e12 sampled with 2 000 000 steps would otherwise drift by dozens of units). The first
+/// point is exactly `Q(0)`; the others are exact up to rounding, and the last one is *not*
+/// snapped to `Q(1)`: it is what the differences give (the rounding error grows about linearly
+/// with `steps`, `steps · ε` relative to the scale of `a`, `b`, `c`, plus `ε |d|`).
 ///
 /// `steps == 0` yields only the start point `Q(0)`.
 #[derive(Clone, Debug)]
 pub struct ForwardDifferences {
-    point: Point,
+    /// `Q(0) = d`.
+    origin: Point,
+    /// `Q(t_j) − d`, accumulated from the differences (starts at −0 so that `origin + offset`
+    /// is bit-for-bit `origin` at j = 0, whatever the sign of a zero coordinate).
+    offset: Point,
     d1: Point,
     d2: Point,
     d3: Point,
@@ -41,7 +48,8 @@ impl ForwardDifferences {
         let (x1, x2, x3) = diffs(&segment.x);
         let (y1, y2, y3) = diffs(&segment.y);
         ForwardDifferences {
-            point: Point::new(segment.x[3], segment.y[3]),
+            origin: Point::new(segment.x[3], segment.y[3]),
+            offset: Point::new(-0.0, -0.0),
             d1: Point::new(x1, y1),
             d2: Point::new(x2, y2),
             d3: Point::new(x3, y3),
@@ -58,9 +66,9 @@ impl Iterator for ForwardDifferences {
             return None;
         }
         self.remaining -= 1;
-        let out = self.point;
+        let out = self.origin + self.offset;
         if self.remaining > 0 {
-            self.point += self.d1;
+            self.offset += self.d1;
             self.d1 += self.d2;
             self.d2 += self.d3;
         }
@@ -100,6 +108,22 @@ mod tests {
         let it = ForwardDifferences::new(&s, 10);
         assert_eq!(it.len(), 11);
         assert_eq!(it.count(), 11);
+    }
+
+    #[test]
+    fn small_steps_are_not_lost_against_a_huge_offset() {
+        let offset = 1e12;
+        let s = CubicSegment::from_control_points(
+            [(0.0, 0.0), (1.0, 0.3), (0.2, 1.0), (1.0, 1.0)]
+                .map(|(x, y)| Point::new(offset + 1e3 * x, offset + 1e3 * y)),
+        );
+        let steps = 2_000_000;
+        let worst = ForwardDifferences::new(&s, steps)
+            .enumerate()
+            .map(|(j, q)| crate::test_util::max_diff(q, s.eval(j as f64 / steps as f64)))
+            .fold(0.0, f64::max);
+        // A few ulps of 1e12 (1.2e-4 each); accumulating on d directly drifted by about 44.
+        assert!(worst <= 1e-3, "worst = {worst:e}");
     }
 
     #[test]

@@ -1,6 +1,5 @@
 //! One cubic polynomial segment in power (monomial) form.
 
-use crate::basis::BASIS_MATRIX;
 use crate::Point;
 
 /// One segment `Q_i(t) = a t³ + b t² + c t + d` of a uniform cubic B-spline, with
@@ -14,12 +13,15 @@ pub struct CubicSegment {
     pub y: [f64; 4],
 }
 
+/// `M_BS · v` for one coordinate, evaluated through differences of the points (see
+/// [`CubicSegment::from_control_points`]).
 fn times_matrix(v: [f64; 4]) -> [f64; 4] {
-    let mut out = [0.0; 4];
-    for (o, row) in out.iter_mut().zip(&BASIS_MATRIX) {
-        *o = row[0] * v[0] + row[1] * v[1] + row[2] * v[2] + row[3] * v[3];
-    }
-    out
+    let [p0, p1, p2, p3] = v;
+    // Second differences: exact, or rounded relative to the spread of the points rather than to
+    // their magnitude (for nearby points far from the origin the subtractions are exact).
+    let e0 = (p2 - p1) - (p1 - p0);
+    let e1 = (p3 - p2) - (p2 - p1);
+    [(e1 - e0) / 6.0, e0 * 0.5, (p2 - p0) * 0.5, p1 + e0 / 6.0]
 }
 
 impl CubicSegment {
@@ -33,8 +35,19 @@ impl CubicSegment {
     /// d = (P_{i−3} + 4P_{i−2} + P_{i−1})/6
     /// ```
     ///
-    /// with `p = [P_{i−3}, P_{i−2}, P_{i−1}, P_i]`. Any finite points are accepted; for
-    /// `|coordinates| ≤ M` every coefficient is at most `2M` in magnitude.
+    /// with `p = [P_{i−3}, P_{i−2}, P_{i−1}, P_i]`, evaluated in the equivalent difference form
+    ///
+    /// ```text
+    /// e0 = (P_{i−1} − P_{i−2}) − (P_{i−2} − P_{i−3}),  e1 = (P_i − P_{i−1}) − (P_{i−1} − P_{i−2})
+    /// a = (e1 − e0)/6,   b = e0/2,   c = (P_{i−1} − P_{i−3})/2,   d = P_{i−2} + e0/6
+    /// ```
+    ///
+    /// so that `a`, `b`, `c` (and with them the derivatives) are translation invariant: their
+    /// rounding errors scale with the spread of the four points, not with their distance from
+    /// the origin (a polygon of size 1 at offset 1e12 keeps full relative accuracy in every
+    /// derivative, where the plain matrix product loses about 12 digits). Any finite points are
+    /// accepted; for `|coordinates| ≤ M` every coefficient and every intermediate value is at
+    /// most `8M` in magnitude.
     pub fn from_control_points(p: [Point; 4]) -> Self {
         CubicSegment {
             x: times_matrix([p[0].x, p[1].x, p[2].x, p[3].x]),
@@ -89,6 +102,32 @@ mod tests {
     use crate::blending_functions;
     use crate::test_util::{assert_close, four_points, scale_of, EVAL_REL};
     use proptest::prelude::*;
+
+    #[test]
+    fn derivatives_do_not_depend_on_a_huge_offset() {
+        // Translating the points by a power of two far from the origin changes nothing but d: the
+        // differences are exact, so a, b, c equal those of the untranslated polygon bit for bit.
+        let p = [
+            Point::new(0.125, -0.5),
+            Point::new(0.75, 0.3),
+            Point::new(-0.2, 0.9),
+            Point::new(0.6, 0.1),
+        ];
+        let offset = 2f64.powi(40); // about 1.1e12
+        let moved = p.map(|q| Point::new(q.x + offset, q.y + offset));
+        // The moved points are rounded to multiples of 2^-12; compare with those, at the origin.
+        let back = moved.map(|q| Point::new(q.x - offset, q.y - offset));
+        let (s, t) = (
+            CubicSegment::from_control_points(moved),
+            CubicSegment::from_control_points(back),
+        );
+        assert_eq!(s.x[..3], t.x[..3]);
+        assert_eq!(s.y[..3], t.y[..3]);
+        for order in 1..=3 {
+            assert_eq!(s.derivative(0.3, order), t.derivative(0.3, order));
+        }
+        assert!((s.x[3] - offset - t.x[3]).abs() <= 1e-3);
+    }
 
     #[test]
     fn coefficients_of_a_known_segment() {

@@ -25,6 +25,20 @@ fn to_js_error(error: CurveError) -> JsValue {
     }
 }
 
+/// A number as JavaScript would print it in the common cases (`NaN`, `Infinity`, `-Infinity`,
+/// exponent notation for very large or very small magnitudes), for error messages.
+fn js_number(v: f64) -> String {
+    if v.is_nan() {
+        "NaN".to_string()
+    } else if v.is_infinite() {
+        if v > 0.0 { "Infinity" } else { "-Infinity" }.to_string()
+    } else if v != 0.0 && (v.abs() >= 1e21 || v.abs() < 1e-6) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 fn range_error(message: &str) -> JsValue {
     js_sys::RangeError::new(message).into()
 }
@@ -35,7 +49,8 @@ fn to_index(name: &str, value: f64) -> Result<usize, JsValue> {
         Ok(value as usize)
     } else {
         Err(range_error(&format!(
-            "{name} must be a non-negative integer, got {value}"
+            "{name} must be a non-negative integer, got {}",
+            js_number(value)
         )))
     }
 }
@@ -155,7 +170,7 @@ impl WasmCurve {
             return Err(range_error("scale must be a finite number"));
         }
         let segments = self.inner.segment_count();
-        let total = segments * per_segment + 1;
+        let total = sample_total(segments, per_segment)?;
         let mut out = Vec::with_capacity(total * 4);
         for j in 0..total {
             let u = (j as f64 / per_segment as f64).min(segments as f64);
@@ -210,7 +225,7 @@ impl WasmCurve {
         let i = to_index("i", i)?;
         let per_segment = sample_count(per_segment)?;
         let segments = self.inner.segment_count();
-        let total = segments * per_segment + 1;
+        let total = sample_total(segments, per_segment)?;
         (0..total)
             .map(|j| {
                 let u = (j as f64 / per_segment as f64).min(segments as f64);
@@ -239,9 +254,25 @@ fn sample_count(value: f64) -> Result<usize, JsValue> {
         Ok(value as usize)
     } else {
         Err(range_error(&format!(
-            "samplesPerSegment must be a positive integer (at most {MAX_SAMPLE_POINTS}), got {value}"
+            "samplesPerSegment must be a positive integer (at most {MAX_SAMPLE_POINTS}), got {}",
+            js_number(value)
         )))
     }
+}
+
+/// `segments · per_segment + 1`, the number of points of a sampling, refused (like
+/// [`UniformCubicBSpline::sample`]) beyond [`MAX_SAMPLE_POINTS`] so that no allocation can fail.
+fn sample_total(segments: usize, per_segment: usize) -> Result<usize, JsValue> {
+    segments
+        .checked_mul(per_segment)
+        .and_then(|v| v.checked_add(1))
+        .filter(|&total| total <= MAX_SAMPLE_POINTS)
+        .ok_or_else(|| {
+            to_js_error(CurveError::InvalidSampleCount {
+                value: per_segment,
+                max: MAX_SAMPLE_POINTS,
+            })
+        })
 }
 
 /// `[B_{i−3}(t), B_{i−2}(t), B_{i−1}(t), B_i(t)]`.
@@ -282,31 +313,16 @@ pub fn basis_matrix() -> Vec<f64> {
 #[wasm_bindgen(js_name = sampleBezierOfPolygon)]
 pub fn sample_bezier_of_polygon(coords: &[f64], samples: f64) -> Result<Vec<f64>, JsValue> {
     let samples = sample_count(samples)?;
-    // Reuse the curve constructor's validation of coordinates (finite, bounded, even length) by
-    // checking them as a closed curve would, which only needs 3 points; then evaluate.
     if coords.len() % 2 != 0 {
         return Err(to_js_error(CurveError::OddCoordinateCount {
             len: coords.len(),
         }));
     }
+    // bezier_of_polygon validates the count and every coordinate (finite, bounded).
     let points: Vec<Point> = coords
         .chunks_exact(2)
         .map(|c| Point::new(c[0], c[1]))
         .collect();
-    for (index, p) in points.iter().enumerate() {
-        for (axis, value) in [(bspline_core::Axis::X, p.x), (bspline_core::Axis::Y, p.y)] {
-            if !value.is_finite() {
-                return Err(to_js_error(CurveError::NonFiniteCoordinate { index, axis }));
-            }
-            if value.abs() > bspline_core::MAX_ABS_COORDINATE {
-                return Err(to_js_error(CurveError::CoordinateTooLarge {
-                    index,
-                    axis,
-                    value,
-                }));
-            }
-        }
-    }
     let mut out = Vec::with_capacity((samples + 1) * 2);
     for j in 0..=samples {
         let p = bezier_of_polygon(&points, j as f64 / samples as f64).map_err(to_js_error)?;
