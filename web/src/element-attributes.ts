@@ -1,0 +1,508 @@
+/**
+ * Reading the attributes of `<bspline-demo>` (and the query of `embed.html`, which takes the same
+ * options) into a configuration. Pure functions with no DOM and no WebAssembly, so that every rule
+ * here is unit-tested in Node (web/test/element/).
+ *
+ * A bad value never throws: it yields an {@link AttributeError} that names the attribute, and the
+ * option falls back to its default (or, for `points`, to no points), so one typo in a course page
+ * costs one figure one option, not the page.
+ * @module
+ */
+import type { Layers } from "./figure/types.js";
+import { MAX_ABS_COORDINATE } from "./points.js";
+
+/** A control point as the element exposes it: `[x, y]` in the figure's design pixels, y down. */
+export type PointPair = [x: number, y: number];
+
+/** Every attribute the element observes, in the order they are documented. */
+export const ATTRIBUTES = [
+  "points",
+  "closed",
+  "lesson",
+  "layers",
+  "blending",
+  "controls",
+  "autoplay",
+  "speed",
+  "readonly",
+  "width",
+  "height",
+  "caption",
+] as const;
+
+/** The name of an observed attribute. */
+export type AttributeName = (typeof ATTRIBUTES)[number];
+
+/** A problem with one attribute value, phrased for the page author. */
+export interface AttributeError {
+  attribute: AttributeName;
+  /** Short, starts with the attribute name: `points: expected a JSON array of [x, y] pairs (…)`. */
+  message: string;
+  /** Set on the too-few-points message (the points themselves are fine and are used). */
+  tooFew?: true;
+}
+
+/** What the attributes ask for, with every default filled in. */
+export interface ElementConfig {
+  points: PointPair[];
+  closed: boolean;
+  /** Layers to show (always complete: defaults, then the lesson, then the `layers` attribute). */
+  layers: Layers;
+  blending: boolean;
+  controls: boolean;
+  autoplay: boolean;
+  /** Animation speed in segments per second. */
+  speed: number;
+  readOnly: boolean;
+  /** Design size: the world coordinate range, and the aspect ratio of the drawing area. */
+  width: number;
+  height: number;
+  caption: string;
+  /** From the lesson, if any. */
+  sampleMethod: "direct" | "forward-differences";
+  sampleStep: number;
+  /** The lesson name if it was valid, else "". */
+  lesson: string;
+}
+
+/** Default design size and animation speed. */
+export const DEFAULT_WIDTH = 640;
+export const DEFAULT_HEIGHT = 360;
+export const DEFAULT_SPEED = 0.5;
+/** Bounds on the design size, in pixels. */
+export const MIN_SIZE = 40;
+export const MAX_SIZE = 4000;
+/** Bounds on the speed, in segments per second. */
+export const MAX_SPEED = 20;
+
+/** The layers as a lecturer writes them in `layers="…"`, and the figure's names for them. */
+export const LAYER_NAMES: Readonly<Record<string, keyof Layers>> = Object.freeze({
+  polygon: "polygon",
+  curve: "curve",
+  "segment-colors": "segmentColors",
+  labels: "labels",
+  knots: "knots",
+  hulls: "hulls",
+  samples: "samples",
+  derivatives: "derivatives",
+  comb: "comb",
+  "bezier-points": "bezierPoints",
+  "bezier-curve": "bezierCurve",
+  weights: "weights",
+});
+
+/** The figure's defaults (kept equal to figure/types.ts DEFAULT_LAYERS; a unit test checks it). */
+export const BASE_LAYERS: Readonly<Layers> = Object.freeze({
+  polygon: true,
+  curve: true,
+  segmentColors: true,
+  labels: true,
+  knots: true,
+  hulls: false,
+  samples: false,
+  derivatives: false,
+  comb: false,
+  bezierPoints: false,
+  bezierCurve: false,
+  weights: false,
+});
+
+const NO_LAYERS: Readonly<Layers> = Object.freeze(
+  Object.fromEntries(Object.keys(BASE_LAYERS).map((k) => [k, false])) as unknown as Layers,
+);
+
+/** A preset: the figure that illustrates one claim of the lecture notes. */
+export interface Lesson {
+  points: PointPair[];
+  closed: boolean;
+  /** Layer names as in the `layers` attribute. */
+  layers: string;
+  caption: string;
+  blending?: boolean;
+  sampleMethod?: "direct" | "forward-differences";
+  sampleStep?: number;
+  /** A control point selected at the start (its segments' hulls are highlighted). */
+  select?: number;
+}
+
+const A: PointPair = [190, 80];
+const B: PointPair = [470, 70];
+const C: PointPair = [540, 280];
+const D: PointPair = [130, 290];
+
+/** The lessons, by name. Points are in the default 640 × 360 design size. */
+export const LESSONS: Readonly<Record<string, Readonly<Lesson>>> = Object.freeze({
+  "local-control": {
+    points: [
+      [40, 250],
+      [100, 110],
+      [180, 70],
+      [250, 230],
+      [320, 300],
+      [390, 120],
+      [460, 80],
+      [540, 240],
+      [600, 130],
+    ],
+    closed: false,
+    layers: "polygon curve segment-colors labels knots hulls",
+    select: 4,
+    caption:
+      "Local control: P₄ shapes only Q₄…Q₇, the four segments it belongs to. Select or drag it: Q₃ and Q₈ do not move.",
+  },
+  "convex-hull": {
+    points: [
+      [60, 280],
+      [150, 70],
+      [300, 60],
+      [330, 290],
+      [470, 300],
+      [520, 90],
+      [600, 200],
+    ],
+    closed: false,
+    layers: "polygon curve segment-colors labels hulls",
+    caption: "Each segment lies inside the convex hull of its four control points.",
+  },
+  "closed-m6": {
+    points: [A, B, C, D, A, B, C],
+    closed: false,
+    layers: "polygon curve segment-colors labels knots",
+    caption:
+      "Closed curve, m = 6: P₄ = P₀, P₅ = P₁, P₆ = P₂, so the segments Q₃…Q₆ join into a loop. Drag P₄ off P₀ to open it.",
+  },
+  triplicate: {
+    points: [
+      [50, 280],
+      [120, 80],
+      [250, 70],
+      [320, 250],
+      [320, 250],
+      [320, 250],
+      [400, 80],
+      [530, 80],
+      [600, 280],
+    ],
+    closed: false,
+    layers: "polygon curve segment-colors labels knots",
+    caption: "P₃ = P₄ = P₅: a control point repeated three times is interpolated.",
+  },
+  "bezier-vs-bspline": {
+    points: [
+      [50, 290],
+      [110, 70],
+      [230, 60],
+      [320, 280],
+      [420, 290],
+      [510, 70],
+      [600, 200],
+    ],
+    closed: false,
+    layers: "polygon curve bezier-curve labels",
+    caption:
+      "The same seven points as a uniform cubic B-spline (four segments, local) and as one Bézier curve of degree 6 (dashed, global).",
+  },
+  "forward-differences": {
+    points: [
+      [60, 270],
+      [150, 80],
+      [300, 70],
+      [360, 280],
+      [500, 290],
+      [590, 100],
+    ],
+    closed: false,
+    layers: "polygon curve samples knots labels",
+    sampleMethod: "forward-differences",
+    sampleStep: 0.05,
+    caption: "Samples at δ = 0.05 computed by forward differences: three additions per point.",
+  },
+  smoothness: {
+    points: [
+      [50, 260],
+      [130, 80],
+      [260, 90],
+      [320, 270],
+      [440, 280],
+      [500, 90],
+      [600, 150],
+    ],
+    closed: false,
+    layers: "polygon curve segment-colors knots comb",
+    caption:
+      "Level-2 continuity: the curvature comb changes smoothly across every knot, even when you drag a point.",
+  },
+  blending: {
+    points: [
+      [80, 270],
+      [170, 80],
+      [330, 70],
+      [420, 280],
+      [560, 200],
+    ],
+    closed: false,
+    layers: "polygon curve segment-colors labels weights",
+    blending: true,
+    caption:
+      "Q(t) = Σ B(t)·P: the four blending functions weight the four control points of a segment.",
+  },
+});
+
+/** The message shown for too few points, or "" when there are enough. */
+export function tooFewPointsMessage(count: number, closed: boolean): string {
+  const need = closed ? 3 : 4;
+  if (count >= need) return "";
+  const kind = closed ? "a closed curve" : "an open curve";
+  return `points: ${count} ${count === 1 ? "point makes" : "points make"} no segment; ${kind} needs at least ${need}`;
+}
+
+/** Segments of a curve with `count` points: open n − 3, closed n, and 0 when there are too few. */
+export function segmentCountFor(count: number, closed: boolean): number {
+  if (closed) return count >= 3 ? count : 0;
+  return count >= 4 ? count - 3 : 0;
+}
+
+function quote(text: string, max = 24): string {
+  const short = text.length > max ? `${text.slice(0, max)}…` : text;
+  return JSON.stringify(short);
+}
+
+function describe(value: unknown): string {
+  if (value === null) return "null";
+  if (Array.isArray(value)) return "an array";
+  if (typeof value === "string") return `the text ${quote(value, 12)}`;
+  if (typeof value === "number") return String(value);
+  if (value === undefined) return "undefined";
+  return typeof value === "object" ? "an object" : `a ${typeof value}`;
+}
+
+function coordinate(value: unknown, where: string): number {
+  if (typeof value !== "number")
+    throw new TypeError(`${where} is ${describe(value)}, expected a number`);
+  if (!Number.isFinite(value) || Math.abs(value) > MAX_ABS_COORDINATE) {
+    throw new TypeError(`${where} is ${value}, expected a finite number`);
+  }
+  return value;
+}
+
+/**
+ * Checks a points value given from script (`el.points = …`): an array of `[x, y]` pairs or of
+ * `{x, y}` objects. Returns a fresh array of pairs.
+ * @throws TypeError naming the point, e.g. `P2 y is the text "a", expected a number`.
+ */
+export function normalizePoints(value: unknown): PointPair[] {
+  if (!Array.isArray(value)) {
+    throw new TypeError(`expected an array of [x, y] pairs, got ${describe(value)}`);
+  }
+  return value.map((p: unknown, i): PointPair => {
+    if (Array.isArray(p)) {
+      if (p.length !== 2) {
+        throw new TypeError(
+          `P${i} has ${p.length} ${p.length === 1 ? "value" : "values"}, expected an [x, y] pair`,
+        );
+      }
+      return [coordinate(p[0], `P${i} x`), coordinate(p[1], `P${i} y`)];
+    }
+    if (typeof p === "object" && p !== null && "x" in p && "y" in p) {
+      const o = p as { x: unknown; y: unknown };
+      return [coordinate(o.x, `P${i} x`), coordinate(o.y, `P${i} y`)];
+    }
+    throw new TypeError(`P${i} is ${describe(p)}, expected an [x, y] pair`);
+  });
+}
+
+/** Short form of a JSON.parse message: engines quote the whole input, which may be long. */
+function shortJsonError(error: unknown): string {
+  const text = error instanceof Error ? error.message : String(error);
+  return text.length > 80 ? `${text.slice(0, 79)}…` : text;
+}
+
+/**
+ * Parses the `points` attribute: JSON, an array of `[x, y]` pairs.
+ * @returns the points, or an error message that starts with `points:`.
+ */
+export function parsePoints(text: string): { points: PointPair[] } | { error: string } {
+  let data: unknown;
+  try {
+    data = JSON.parse(text);
+  } catch (error) {
+    return { error: `points: expected a JSON array of [x, y] pairs (${shortJsonError(error)})` };
+  }
+  try {
+    return { points: normalizePoints(data) };
+  } catch (error) {
+    return { error: `points: ${(error as Error).message}` };
+  }
+}
+
+/**
+ * A boolean attribute: absent → `fallback`; present → true, except the values "false", "0", "no"
+ * and "off" (a lecturer who writes `closed="false"` means false).
+ */
+export function parseBoolean(text: string | null, fallback = false): boolean {
+  if (text === null) return fallback;
+  return !/^\s*(false|0|no|off)\s*$/i.test(text);
+}
+
+/** A number attribute within [min, max]; null text → the fallback without an error. */
+export function parseNumber(
+  name: AttributeName,
+  text: string | null,
+  fallback: number,
+  { min, max, unit }: { min: number; max: number; unit: string },
+): { value: number; error?: string } {
+  if (text === null) return { value: fallback };
+  const trimmed = text.trim().replace(/px$/i, "");
+  const value = trimmed === "" ? Number.NaN : Number(trimmed);
+  if (!Number.isFinite(value)) {
+    return { value: fallback, error: `${name}: expected a number of ${unit}, got ${quote(text)}` };
+  }
+  if (value < min || value > max) {
+    return { value: fallback, error: `${name}: ${value} is outside ${min}…${max} ${unit}` };
+  }
+  return { value };
+}
+
+/**
+ * Parses the `layers` attribute onto `base`. Names are separated by spaces or commas. Either every
+ * name is plain (the complete list of layers to show: `layers="polygon curve comb"`), or every name
+ * has a sign (changes to the default or lesson layers: `layers="+comb -labels"`); `none` shows
+ * nothing but the points.
+ */
+export function parseLayers(
+  text: string,
+  base: Readonly<Layers>,
+): { layers: Layers; error?: string } {
+  const tokens = text.split(/[\s,]+/).filter(Boolean);
+  if (tokens.length === 1 && tokens[0] === "none") return { layers: { ...NO_LAYERS } };
+  const signed = tokens.filter((t) => t.startsWith("+") || t.startsWith("-"));
+  if (signed.length !== 0 && signed.length !== tokens.length) {
+    return {
+      layers: { ...base },
+      error: `layers: use either a list of names or only +name/-name changes, not both (${quote(text)})`,
+    };
+  }
+  const layers: Layers = signed.length ? { ...base } : { ...NO_LAYERS };
+  const unknown: string[] = [];
+  for (const token of tokens) {
+    const on = token[0] !== "-";
+    const name = token.replace(/^[+-]/, "").toLowerCase();
+    const key = LAYER_NAMES[name];
+    if (key === undefined) unknown.push(token);
+    else layers[key] = on;
+  }
+  if (unknown.length) {
+    return {
+      layers,
+      error: `layers: unknown ${unknown.length === 1 ? "name" : "names"} ${unknown.map((u) => quote(u, 20)).join(", ")} (known: ${Object.keys(LAYER_NAMES).join(" ")})`,
+    };
+  }
+  return { layers };
+}
+
+/** Reads every attribute (a `getAttribute`-like function) into a configuration and its errors. */
+export function resolveConfig(get: (name: AttributeName) => string | null): {
+  config: ElementConfig;
+  errors: AttributeError[];
+} {
+  const errors: AttributeError[] = [];
+  const fail = (attribute: AttributeName, message: string, tooFew?: true) =>
+    errors.push(tooFew ? { attribute, message, tooFew } : { attribute, message });
+
+  let lesson: Readonly<Lesson> | undefined;
+  const lessonName = get("lesson")?.trim() ?? "";
+  if (lessonName) {
+    lesson = Object.hasOwn(LESSONS, lessonName) ? LESSONS[lessonName] : undefined;
+    if (!lesson) {
+      fail(
+        "lesson",
+        `lesson: unknown lesson ${quote(lessonName)} (known: ${Object.keys(LESSONS).join(", ")})`,
+      );
+    }
+  }
+
+  let points: PointPair[] = lesson ? lesson.points.map(([x, y]): PointPair => [x, y]) : [];
+  const pointsText = get("points");
+  if (pointsText !== null) {
+    const parsed = parsePoints(pointsText);
+    if ("error" in parsed) {
+      fail("points", parsed.error);
+      points = [];
+    } else {
+      points = parsed.points;
+    }
+  }
+  const closed = parseBoolean(get("closed"), lesson?.closed ?? false);
+  const pointsOk = !errors.some((e) => e.attribute === "points");
+  if (pointsOk && (pointsText !== null || lesson)) {
+    const few = tooFewPointsMessage(points.length, closed);
+    if (few) fail("points", few, true);
+  }
+
+  let layers: Layers = { ...BASE_LAYERS };
+  if (lesson) layers = parseLayers(lesson.layers, BASE_LAYERS).layers;
+  const layersText = get("layers");
+  if (layersText !== null && layersText.trim() !== "") {
+    const parsed = parseLayers(layersText, layers);
+    layers = parsed.layers;
+    if (parsed.error) fail("layers", parsed.error);
+  }
+
+  const number = (
+    name: AttributeName,
+    fallback: number,
+    range: Parameters<typeof parseNumber>[3],
+  ) => {
+    const parsed = parseNumber(name, get(name), fallback, range);
+    if (parsed.error) fail(name, parsed.error);
+    return parsed.value;
+  };
+  const width = number("width", DEFAULT_WIDTH, { min: MIN_SIZE, max: MAX_SIZE, unit: "pixels" });
+  const height = number("height", DEFAULT_HEIGHT, { min: MIN_SIZE, max: MAX_SIZE, unit: "pixels" });
+  const speed = number("speed", DEFAULT_SPEED, {
+    min: 0,
+    max: MAX_SPEED,
+    unit: "segments per second",
+  });
+
+  return {
+    config: {
+      points,
+      closed,
+      layers,
+      blending: parseBoolean(get("blending"), lesson?.blending ?? false),
+      controls: parseBoolean(get("controls")),
+      autoplay: parseBoolean(get("autoplay")),
+      speed,
+      readOnly: parseBoolean(get("readonly")),
+      width,
+      height,
+      caption: get("caption") ?? lesson?.caption ?? "",
+      sampleMethod: lesson?.sampleMethod ?? "direct",
+      sampleStep: lesson?.sampleStep ?? 0.05,
+      lesson: lesson ? lessonName : "",
+    },
+    errors,
+  };
+}
+
+/**
+ * The query of `embed.html` as attributes: `?points=[[40,200],…]&closed&layers=polygon,curve`.
+ * Only known attribute names are kept (others are reported); a name without a value (`&closed`)
+ * is an empty string, i.e. a boolean that is on. Note that in a query `+` means a space: write
+ * `%2Bcomb` for the layer change `+comb`.
+ */
+export function attributesFromQuery(search: string): {
+  attributes: Partial<Record<AttributeName, string>>;
+  ignored: string[];
+} {
+  const params = new URLSearchParams(search);
+  const attributes: Partial<Record<AttributeName, string>> = {};
+  const ignored: string[] = [];
+  for (const [key, value] of params) {
+    const name = key.toLowerCase();
+    if ((ATTRIBUTES as readonly string[]).includes(name)) attributes[name as AttributeName] = value;
+    else ignored.push(key);
+  }
+  return { attributes, ignored };
+}

@@ -1,0 +1,206 @@
+/**
+ * The small blending-function panel of `<bspline-demo blending>`: the four uniform cubic blending
+ * functions B_{i−3}(t) … B_i(t) on t ∈ [0, 1], a cursor at the current t, and the weight each of
+ * the segment's four control points gets there. (The demo has its own, bigger panel.)
+ * @module
+ */
+import { blendingFunctions } from "./curve.js";
+import { pointLabel } from "./figure/labels.js";
+
+const SAMPLES = 64;
+let table: Float64Array[] | undefined;
+
+/** B_j(t_s) for j = 0…3 and t_s = s / SAMPLES, computed once per page (they never change). */
+function blendingTable(): Float64Array[] {
+  if (table) return table;
+  const rows = [0, 1, 2, 3].map(() => new Float64Array(SAMPLES + 1));
+  for (let s = 0; s <= SAMPLES; s++) {
+    const w = blendingFunctions(s / SAMPLES);
+    for (let j = 0; j < 4; j++) rows[j][s] = w[j];
+  }
+  table = rows;
+  return rows;
+}
+
+/** Colours and font the panel draws with. */
+export interface PanelTheme {
+  text: string;
+  axis: string;
+  font: string;
+  /** One colour per blending function, B_{i−3} first. */
+  colours: [string, string, string, string];
+}
+
+/** Where the cursor is: local t and the indices of the four control points it weights. */
+export interface PanelState {
+  t: number;
+  indices: [number, number, number, number] | null;
+}
+
+/** Draws the panel onto a canvas, scaled for devicePixelRatio. */
+export class BlendingPanel {
+  readonly canvas: HTMLCanvasElement;
+  #state: PanelState = { t: 0, indices: null };
+  #theme: PanelTheme;
+  #frame = 0;
+  #resize: ResizeObserver | undefined;
+
+  constructor(canvas: HTMLCanvasElement, theme: PanelTheme) {
+    this.canvas = canvas;
+    this.#theme = theme;
+    canvas.setAttribute("role", "img");
+    if (typeof ResizeObserver !== "undefined") {
+      this.#resize = new ResizeObserver(() => this.requestDraw());
+      this.#resize.observe(canvas);
+    }
+    this.requestDraw();
+  }
+
+  set theme(theme: PanelTheme) {
+    this.#theme = theme;
+    this.requestDraw();
+  }
+
+  /** Moves the cursor. */
+  update(state: PanelState): void {
+    this.#state = { t: Math.min(1, Math.max(0, state.t)), indices: state.indices };
+    this.requestDraw();
+  }
+
+  /** Schedules one draw in the next animation frame. */
+  requestDraw(): void {
+    if (this.#frame) return;
+    this.#frame = requestAnimationFrame(() => {
+      this.#frame = 0;
+      this.draw();
+    });
+  }
+
+  /** Draws now. */
+  draw(): void {
+    const { canvas } = this;
+    const cssWidth = canvas.clientWidth;
+    const cssHeight = canvas.clientHeight;
+    if (cssWidth === 0 || cssHeight === 0) return;
+    const dpr = globalThis.devicePixelRatio || 1;
+    const w = Math.round(cssWidth * dpr);
+    const h = Math.round(cssHeight * dpr);
+    if (canvas.width !== w) canvas.width = w;
+    if (canvas.height !== h) canvas.height = h;
+    const ctx = canvas.getContext("2d");
+    if (!ctx) return;
+    const theme = this.#theme;
+    const rows = blendingTable();
+    const { t, indices } = this.#state;
+    const weights = blendingFunctions(t);
+
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, cssWidth, cssHeight); // transparent: the page shows through
+    ctx.font = theme.font;
+
+    const legendWidth = Math.min(120, cssWidth * 0.35);
+    const left = 30;
+    const right = cssWidth - legendWidth - 8;
+    const top = 10;
+    const bottom = cssHeight - 18;
+    const yMax = 0.72;
+    const px = (tt: number) => left + tt * (right - left);
+    const py = (b: number) => bottom - (b / yMax) * (bottom - top);
+
+    // Axes, with ticks at 1/6 and 2/3 (the values of the notes' "pulls 4 times as hard").
+    ctx.strokeStyle = theme.axis;
+    ctx.fillStyle = theme.text;
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    ctx.moveTo(left, top);
+    ctx.lineTo(left, bottom);
+    ctx.lineTo(right, bottom);
+    ctx.stroke();
+    ctx.textBaseline = "middle";
+    ctx.textAlign = "right";
+    for (const [value, label] of [
+      [0, "0"],
+      [1 / 6, "⅙"],
+      [2 / 3, "⅔"],
+    ] as const) {
+      ctx.fillText(label, left - 5, py(value));
+      if (value > 0) {
+        ctx.globalAlpha = 0.25;
+        ctx.beginPath();
+        ctx.moveTo(left, py(value));
+        ctx.lineTo(right, py(value));
+        ctx.stroke();
+        ctx.globalAlpha = 1;
+      }
+    }
+    ctx.textAlign = "center";
+    ctx.textBaseline = "top";
+    ctx.fillText("0", px(0), bottom + 3);
+    ctx.fillText("1", px(1), bottom + 3);
+    ctx.fillText("t", (px(0) + px(1)) / 2, bottom + 3);
+
+    // The four functions.
+    ctx.lineWidth = 2;
+    for (let j = 0; j < 4; j++) {
+      ctx.strokeStyle = theme.colours[j];
+      ctx.beginPath();
+      for (let s = 0; s <= SAMPLES; s++) {
+        const x = px(s / SAMPLES);
+        const y = py(rows[j][s]);
+        if (s === 0) ctx.moveTo(x, y);
+        else ctx.lineTo(x, y);
+      }
+      ctx.stroke();
+    }
+
+    // The cursor and the four weights at t.
+    ctx.strokeStyle = theme.text;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([3, 3]);
+    ctx.beginPath();
+    ctx.moveTo(px(t), top);
+    ctx.lineTo(px(t), bottom);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    for (let j = 0; j < 4; j++) {
+      ctx.fillStyle = theme.colours[j];
+      ctx.beginPath();
+      ctx.arc(px(t), py(weights[j]), 3.5, 0, Math.PI * 2);
+      ctx.fill();
+    }
+
+    // Legend: which control point each function weights, and by how much.
+    ctx.textAlign = "left";
+    ctx.textBaseline = "middle";
+    const names = ["i−3", "i−2", "i−1", "i"];
+    const lineHeight = (bottom - top) / 4;
+    for (let j = 0; j < 4; j++) {
+      const y = top + lineHeight * (j + 0.5);
+      const x = right + 14;
+      ctx.fillStyle = theme.colours[j];
+      ctx.fillRect(x, y - 1.5, 12, 3);
+      ctx.fillStyle = theme.text;
+      const who = indices ? pointLabel(indices[j]) : `P${names[j]}`;
+      ctx.fillText(`${who}  ${weights[j].toFixed(2)}`, x + 17, y);
+    }
+
+    canvas.setAttribute("aria-label", describeWeights(t, indices, weights));
+  }
+
+  /** Stops observing the canvas. */
+  destroy(): void {
+    this.#resize?.disconnect();
+    if (this.#frame) cancelAnimationFrame(this.#frame);
+    this.#frame = 0;
+  }
+}
+
+/** The panel's accessible name: "Blending functions at t = 0.25: P1 0.42, P2 0.56, …". */
+export function describeWeights(
+  t: number,
+  indices: readonly number[] | null,
+  weights: readonly number[],
+): string {
+  const parts = weights.map((w, j) => `${indices ? `P${indices[j]}` : `B${j}`} ${w.toFixed(2)}`);
+  return `Blending functions at t = ${t.toFixed(2)}: ${parts.join(", ")}`;
+}

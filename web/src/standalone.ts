@@ -1,0 +1,23 @@
+/**
+ * `bspline-lab/standalone`: the whole library in one file with the WebAssembly core inlined,
+ * bundled by esbuild into `dist/standalone.js`. A plain HTML page needs only
+ *
+ * ```html
+ * <script type="module" src="standalone.js"></script>
+ * <bspline-demo lesson="local-control"></bspline-demo>
+ * ```
+ *
+ * and makes no other request. It defines `<bspline-demo>` (guarded: a second copy is harmless) and
+ * exports the library, with an `init()` that uses the inlined bytes.
+ * @module
+ */
+// Explicit calls rather than bare side-effect imports: package.json's `sideEffects` would let a
+// bundler drop `import "./element.js"`.
+import { BSplineDemoElement, defineBSplineDemo } from "./element.js";
+import { init, useInlinedCore } from "./standalone-core.js";
+
+useInlinedCore();
+defineBSplineDemo();
+
+export * from "./api.js";
+export { BSplineDemoElement, init };

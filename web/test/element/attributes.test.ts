@@ -1,0 +1,288 @@
+// Attribute parsing of <bspline-demo> (web/src/element-attributes.ts): pure, no DOM, no wasm.
+import { describe, expect, it } from "vitest";
+import {
+  ATTRIBUTES,
+  type AttributeName,
+  attributesFromQuery,
+  BASE_LAYERS,
+  LAYER_NAMES,
+  LESSONS,
+  normalizePoints,
+  parseBoolean,
+  parseLayers,
+  parseNumber,
+  parsePoints,
+  resolveConfig,
+  segmentCountFor,
+  tooFewPointsMessage,
+} from "../../src/element-attributes.js";
+import { DEFAULT_LAYERS } from "../../src/figure/types.js";
+
+const attrs =
+  (values: Partial<Record<AttributeName, string>>) =>
+  (name: AttributeName): string | null =>
+    values[name] ?? null;
+
+describe("parsePoints", () => {
+  it("reads a JSON array of [x, y] pairs", () => {
+    expect(parsePoints("[[40, 200], [120.5, -3], [0, 0]]")).toEqual({
+      points: [
+        [40, 200],
+        [120.5, -3],
+        [0, 0],
+      ],
+    });
+    expect(parsePoints("[]")).toEqual({ points: [] });
+  });
+
+  it("names the attribute and quotes the JSON error for malformed JSON", () => {
+    const result = parsePoints("<img src=x onerror=alert(1)>");
+    expect("error" in result && result.error).toMatch(
+      /^points: expected a JSON array of \[x, y\] pairs \(.+\)$/,
+    );
+  });
+
+  it("keeps the message short for long input", () => {
+    const result = parsePoints(`[[1,2],${"x".repeat(5000)}]`);
+    expect("error" in result && result.error.length).toBeLessThan(160);
+  });
+
+  it("names the point for text where a number belongs", () => {
+    expect(parsePoints('[[1, 2], [3, "a"]]')).toEqual({
+      error: 'points: P1 y is the text "a", expected a number',
+    });
+    expect(parsePoints("[[1, 2], [3]]")).toEqual({
+      error: "points: P1 has 1 value, expected an [x, y] pair",
+    });
+    expect(parsePoints('{"x": 1}')).toEqual({
+      error: "points: expected an array of [x, y] pairs, got an object",
+    });
+    expect(parsePoints("[[1, 2], 5]")).toEqual({
+      error: "points: P1 is 5, expected an [x, y] pair",
+    });
+    expect(parsePoints("[[1e999, 2]]")).toEqual({
+      error: "points: P0 x is Infinity, expected a finite number",
+    });
+  });
+});
+
+describe("normalizePoints", () => {
+  it("accepts pairs and {x, y} objects and copies them", () => {
+    const input: [number, number][] = [[1, 2]];
+    const out = normalizePoints([...input, { x: 3, y: 4 }]);
+    expect(out).toEqual([
+      [1, 2],
+      [3, 4],
+    ]);
+    expect(out[0]).not.toBe(input[0]);
+  });
+  it("throws a TypeError naming the point", () => {
+    expect(() => normalizePoints([[1, Number.NaN]])).toThrow(/P0 y is NaN/);
+    expect(() => normalizePoints("[[1,2]]")).toThrow(TypeError);
+  });
+});
+
+describe("parseBoolean", () => {
+  it("follows HTML (present = on) but reads false, 0, no, off as off", () => {
+    expect(parseBoolean(null)).toBe(false);
+    expect(parseBoolean(null, true)).toBe(true);
+    expect(parseBoolean("")).toBe(true);
+    expect(parseBoolean("closed")).toBe(true);
+    for (const off of ["false", "FALSE", " 0 ", "no", "off"]) expect(parseBoolean(off)).toBe(false);
+  });
+});
+
+describe("parseNumber", () => {
+  const range = { min: 40, max: 4000, unit: "pixels" };
+  it("reads numbers, with an optional px", () => {
+    expect(parseNumber("height", "300", 360, range)).toEqual({ value: 300 });
+    expect(parseNumber("height", " 250px ", 360, range)).toEqual({ value: 250 });
+    expect(parseNumber("height", null, 360, range)).toEqual({ value: 360 });
+  });
+  it("falls back with a message for text or out-of-range values", () => {
+    expect(parseNumber("height", "tall", 360, range)).toEqual({
+      value: 360,
+      error: 'height: expected a number of pixels, got "tall"',
+    });
+    expect(parseNumber("height", "", 360, range).error).toMatch(/^height:/);
+    expect(parseNumber("width", "10", 640, range)).toEqual({
+      value: 640,
+      error: "width: 10 is outside 40…4000 pixels",
+    });
+  });
+});
+
+describe("parseLayers", () => {
+  it("keeps the defaults equal to the figure's", () => {
+    expect(BASE_LAYERS).toEqual(DEFAULT_LAYERS);
+    expect(new Set(Object.values(LAYER_NAMES))).toEqual(new Set(Object.keys(DEFAULT_LAYERS)));
+  });
+  it("reads a complete list (spaces or commas)", () => {
+    const { layers, error } = parseLayers("polygon, curve comb bezier-curve", BASE_LAYERS);
+    expect(error).toBeUndefined();
+    expect(
+      Object.entries(layers)
+        .filter(([, on]) => on)
+        .map(([k]) => k),
+    ).toEqual(["polygon", "curve", "comb", "bezierCurve"]);
+  });
+  it("reads +name/-name as changes to the base", () => {
+    const { layers } = parseLayers("+comb -labels", BASE_LAYERS);
+    expect(layers).toEqual({ ...BASE_LAYERS, comb: true, labels: false });
+  });
+  it("reads none", () => {
+    expect(Object.values(parseLayers("none", BASE_LAYERS).layers).some(Boolean)).toBe(false);
+  });
+  it("reports unknown names and mixed forms", () => {
+    const unknown = parseLayers("polygon kurve", BASE_LAYERS);
+    expect(unknown.error).toMatch(/^layers: unknown name "kurve" \(known: polygon curve/);
+    expect(unknown.layers.polygon).toBe(true);
+    expect(parseLayers("polygon +comb", BASE_LAYERS).error).toMatch(/^layers: use either/);
+  });
+});
+
+describe("segmentCountFor and tooFewPointsMessage", () => {
+  it("counts n − 3 open, n closed, 0 with too few", () => {
+    expect([0, 1, 3, 4, 7].map((n) => segmentCountFor(n, false))).toEqual([0, 0, 0, 1, 4]);
+    expect([0, 2, 3, 4].map((n) => segmentCountFor(n, true))).toEqual([0, 0, 3, 4]);
+  });
+  it("phrases the hint with the attribute name", () => {
+    expect(tooFewPointsMessage(2, false)).toBe(
+      "points: 2 points make no segment; an open curve needs at least 4",
+    );
+    expect(tooFewPointsMessage(1, true)).toBe(
+      "points: 1 point makes no segment; a closed curve needs at least 3",
+    );
+    expect(tooFewPointsMessage(4, false)).toBe("");
+  });
+});
+
+describe("resolveConfig", () => {
+  it("has defaults for an element without attributes", () => {
+    const { config, errors } = resolveConfig(attrs({}));
+    expect(errors).toEqual([]);
+    expect(config).toMatchObject({
+      points: [],
+      closed: false,
+      layers: BASE_LAYERS,
+      width: 640,
+      height: 360,
+      blending: false,
+      autoplay: false,
+      readOnly: false,
+      caption: "",
+    });
+  });
+
+  it("reads every attribute", () => {
+    const { config, errors } = resolveConfig(
+      attrs({
+        points: "[[0,0],[10,0],[10,10]]",
+        closed: "",
+        layers: "curve",
+        blending: "",
+        controls: "",
+        autoplay: "",
+        speed: "2",
+        readonly: "",
+        width: "320",
+        height: "200",
+        caption: "A <b>caption</b>",
+      }),
+    );
+    expect(errors).toEqual([]);
+    expect(config).toMatchObject({
+      closed: true,
+      blending: true,
+      controls: true,
+      autoplay: true,
+      speed: 2,
+      readOnly: true,
+      width: 320,
+      height: 200,
+      caption: "A <b>caption</b>",
+    });
+    expect(config.layers.curve && !config.layers.polygon).toBe(true);
+  });
+
+  it("reports too few points but keeps them", () => {
+    const { config, errors } = resolveConfig(attrs({ points: "[[0,0],[1,1]]" }));
+    expect(config.points).toHaveLength(2);
+    expect(errors).toEqual([
+      { attribute: "points", message: tooFewPointsMessage(2, false), tooFew: true },
+    ]);
+    expect(resolveConfig(attrs({ points: "[[0,0],[1,1],[2,0]]", closed: "" })).errors).toEqual([]);
+  });
+
+  it("reports malformed points once, with no points", () => {
+    const { config, errors } = resolveConfig(attrs({ points: "[[1,2],[3,4" }));
+    expect(config.points).toEqual([]);
+    expect(errors).toHaveLength(1);
+    expect(errors[0].attribute).toBe("points");
+  });
+
+  it("starts from a lesson; attributes override it", () => {
+    const lesson = LESSONS["closed-m6"];
+    const plain = resolveConfig(attrs({ lesson: "closed-m6" })).config;
+    expect(plain.points).toEqual(lesson.points);
+    expect(plain.caption).toBe(lesson.caption);
+    expect(plain.lesson).toBe("closed-m6");
+    const changed = resolveConfig(
+      attrs({
+        lesson: "closed-m6",
+        caption: "Mine",
+        layers: "+comb",
+        points: "[[0,0],[1,0],[1,1],[0,1]]",
+      }),
+    ).config;
+    expect(changed.caption).toBe("Mine");
+    expect(changed.points).toHaveLength(4);
+    expect(changed.layers.comb).toBe(true);
+    expect(changed.layers.polygon).toBe(true);
+  });
+
+  it("reports an unknown lesson and does not take lesson names from the prototype", () => {
+    for (const name of ["locl-control", "constructor", "__proto__"]) {
+      const { config, errors } = resolveConfig(attrs({ lesson: name }));
+      expect(errors[0].message).toMatch(/^lesson: unknown lesson/);
+      expect(config.points).toEqual([]);
+    }
+  });
+
+  it("has lessons whose points make curves and whose layers parse", () => {
+    for (const [name, lesson] of Object.entries(LESSONS)) {
+      const { errors } = resolveConfig(attrs({ lesson: name }));
+      expect(errors, name).toEqual([]);
+      expect(
+        lesson.points.every(([x, y]) => x >= 0 && x <= 640 && y >= 0 && y <= 360),
+        name,
+      ).toBe(true);
+    }
+  });
+
+  it("the closed-m6 lesson is the notes' construction: P4 = P0, P5 = P1, P6 = P2", () => {
+    const p = LESSONS["closed-m6"].points;
+    expect(p).toHaveLength(7);
+    expect([p[4], p[5], p[6]]).toEqual([p[0], p[1], p[2]]);
+  });
+});
+
+describe("attributesFromQuery", () => {
+  it("maps the embed query onto attributes", () => {
+    const points = JSON.stringify([
+      [40, 200],
+      [100, 50],
+    ]);
+    const { attributes, ignored } = attributesFromQuery(
+      `?points=${encodeURIComponent(points)}&closed&layers=polygon+curve&caption=Hi%20there&foo=1`,
+    );
+    expect(attributes).toEqual({
+      points,
+      closed: "",
+      layers: "polygon curve",
+      caption: "Hi there",
+    });
+    expect(ignored).toEqual(["foo"]);
+    expect(ATTRIBUTES).toContain("lesson");
+  });
+});
