@@ -41,7 +41,8 @@ function readPoint(value: unknown, i: number): DemoPoint | string {
   } else {
     return `point ${i} must be [x, y] or {"x": …, "y": …}`;
   }
-  if (typeof x !== "number" || typeof y !== "number") return `point ${i} has a non-number coordinate`;
+  if (typeof x !== "number" || typeof y !== "number")
+    return `point ${i} has a non-number coordinate`;
   if (!Number.isFinite(x) || !Number.isFinite(y)) return `point ${i} has a non-finite coordinate`;
   if (Math.abs(x) > MAX_COORDINATE || Math.abs(y) > MAX_COORDINATE) {
     return `point ${i} is out of range (|coordinate| ≤ ${MAX_COORDINATE})`;
@@ -65,14 +66,16 @@ export function parsePointsJSON(text: string): ParseResult {
     const obj = data as Record<string, unknown>;
     list = obj.points;
     if (obj.closed !== undefined) {
-      if (typeof obj.closed !== "boolean") return { ok: false, error: `"closed" must be true or false` };
+      if (typeof obj.closed !== "boolean")
+        return { ok: false, error: `"closed" must be true or false` };
       closed = obj.closed;
     }
   } else {
     return { ok: false, error: `expected an array of points or an object with "points"` };
   }
   if (!Array.isArray(list)) return { ok: false, error: `"points" must be an array` };
-  if (list.length > MAX_POINTS) return { ok: false, error: `too many points (at most ${MAX_POINTS})` };
+  if (list.length > MAX_POINTS)
+    return { ok: false, error: `too many points (at most ${MAX_POINTS})` };
   const points: DemoPoint[] = [];
   for (let i = 0; i < list.length; i++) {
     const p = readPoint(list[i], i);

@@ -15,7 +15,6 @@ export interface PlotContext {
   textBaseline: CanvasTextBaseline;
   save(): void;
   restore(): void;
-  clearRect(x: number, y: number, w: number, h: number): void;
   fillRect(x: number, y: number, w: number, h: number): void;
   beginPath(): void;
   moveTo(x: number, y: number): void;
@@ -38,6 +37,8 @@ export interface PlotSeries {
   label?: string;
   /** Value at the cursor (a dot is drawn there when given). */
   cursorValue?: number;
+  /** Text drawn above the series' highest value (e.g. "P₃" on its basis function). */
+  peakLabel?: string;
 }
 
 export interface PlotTheme {
@@ -63,23 +64,27 @@ export interface PlotOptions {
   legend?: boolean;
 }
 
-export const PLOT_MARGIN = { left: 34, right: 10, top: 12, bottom: 24 } as const;
+export const PLOT_MARGIN = { left: 40, right: 10, top: 12, bottom: 24 } as const;
+/** Extra room above the plot for the legend row. */
+export const LEGEND_HEIGHT = 18;
 
 /** Maps plot coordinates to context coordinates. */
-export function plotScales(o: Pick<PlotOptions, "width" | "height" | "xMin" | "xMax" | "yMax">) {
+export function plotScales(
+  o: Pick<PlotOptions, "width" | "height" | "xMin" | "xMax" | "yMax" | "legend">,
+) {
+  const top = PLOT_MARGIN.top + (o.legend ? LEGEND_HEIGHT : 0);
   const w = o.width - PLOT_MARGIN.left - PLOT_MARGIN.right;
-  const h = o.height - PLOT_MARGIN.top - PLOT_MARGIN.bottom;
+  const h = o.height - top - PLOT_MARGIN.bottom;
   const span = o.xMax - o.xMin || 1;
   return {
     x: (v: number) => PLOT_MARGIN.left + ((v - o.xMin) / span) * w,
-    y: (v: number) => PLOT_MARGIN.top + h - (v / (o.yMax || 1)) * h,
+    y: (v: number) => top + h - (v / (o.yMax || 1)) * h,
   };
 }
 
 export function drawPlot(ctx: PlotContext, o: PlotOptions): void {
   const { x, y } = plotScales(o);
   ctx.save();
-  ctx.clearRect(0, 0, o.width, o.height);
   ctx.fillStyle = o.theme.background;
   ctx.fillRect(0, 0, o.width, o.height);
   ctx.font = "11px system-ui, sans-serif";
@@ -130,6 +135,19 @@ export function drawPlot(ctx: PlotContext, o: PlotOptions): void {
   }
   ctx.setLineDash([]);
 
+  // Peak labels.
+  ctx.textAlign = "center";
+  ctx.textBaseline = "bottom";
+  for (const s of o.series) {
+    const n = s.values.length;
+    if (!s.peakLabel || n === 0) continue;
+    let best = 0;
+    for (let j = 1; j < n; j++) if (s.values[j] > s.values[best]) best = j;
+    const xv = n === 1 ? s.x0 : s.x0 + ((s.x1 - s.x0) * best) / (n - 1);
+    ctx.fillStyle = s.color;
+    ctx.fillText(s.peakLabel, x(xv), y(s.values[best]) - 3);
+  }
+
   // Cursor with a dot on every series that has a value there.
   if (o.cursor !== undefined) {
     ctx.strokeStyle = o.theme.cursor;
@@ -157,12 +175,12 @@ export function drawPlot(ctx: PlotContext, o: PlotOptions): void {
       ctx.lineWidth = s.width ?? 2;
       ctx.setLineDash(s.dash ?? []);
       ctx.beginPath();
-      ctx.moveTo(lx, PLOT_MARGIN.top + 6);
-      ctx.lineTo(lx + 16, PLOT_MARGIN.top + 6);
+      ctx.moveTo(lx, 6 + LEGEND_HEIGHT / 2);
+      ctx.lineTo(lx + 16, 6 + LEGEND_HEIGHT / 2);
       ctx.stroke();
       ctx.setLineDash([]);
       ctx.fillStyle = o.theme.text;
-      ctx.fillText(s.label, lx + 20, PLOT_MARGIN.top + 6);
+      ctx.fillText(s.label, lx + 20, 6 + LEGEND_HEIGHT / 2);
       lx += 20 + s.label.length * 6.5 + 12;
     }
   }

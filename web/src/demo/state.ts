@@ -55,7 +55,7 @@ export const DEFAULT_LAYERS: LayerState = {
   segmentColors: true,
   labels: true,
   knots: true,
-  hulls: true,
+  hulls: false,
   samples: false,
   derivatives: false,
   comb: false,
@@ -192,7 +192,8 @@ export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): Demo
         break;
       case "s": {
         const v = Number(value);
-        if (value !== "" && Number.isFinite(v)) s.speed = clamp(v, SPEED_RANGE.min, SPEED_RANGE.max);
+        if (value !== "" && Number.isFinite(v))
+          s.speed = clamp(v, SPEED_RANGE.min, SPEED_RANGE.max);
         break;
       }
       case "u": {

@@ -1,0 +1,168 @@
+/**
+ * The blending-function panel: B_{i−3}…B_i over t ∈ [0, 1] (values from `blendingFunctions`) and every
+ * control point's basis function over the whole curve (`curve.basisFunction`), with a cursor at the
+ * current parameter. Drawing goes through {@link drawPlot}.
+ * @module
+ */
+import { type BSplineCurve, blendingFunctions } from "../index.js";
+import { sub } from "./dom.js";
+import { drawPlot, type PlotSeries, type PlotTheme } from "./plot.js";
+
+/** Colour-blind-safe colours (Okabe–Ito) and dash patterns of B_{i−3}, B_{i−2}, B_{i−1}, B_i. */
+export const BLEND_STYLES = [
+  { light: "#0072B2", dark: "#56B4E9", dash: [] as number[] },
+  { light: "#D55E00", dark: "#E69F00", dash: [6, 3] },
+  { light: "#009E73", dark: "#009E73", dash: [2, 3] },
+  { light: "#CC79A7", dark: "#CC79A7", dash: [8, 3, 2, 3] },
+] as const;
+
+export const LOCAL_SAMPLES = 100;
+export const BASIS_SAMPLES_PER_SEGMENT = 24;
+
+/** The four blending functions sampled at t = j / samples (cached: they never change). */
+let localCache: Float64Array[] | undefined;
+export function localBlendingValues(samples = LOCAL_SAMPLES): Float64Array[] {
+  if (localCache && localCache[0].length === samples + 1) return localCache;
+  const out = [0, 1, 2, 3].map(() => new Float64Array(samples + 1));
+  for (let j = 0; j <= samples; j++) {
+    const w = blendingFunctions(j / samples);
+    for (let r = 0; r < 4; r++) out[r][j] = w[r];
+  }
+  localCache = out;
+  return out;
+}
+
+export interface BlendingView {
+  /** Current global parameter u. */
+  u: number;
+  /** Segment, local t, point indices and weights at u (from curve.weightsAt). */
+  at?: { segment: number; t: number; indices: number[]; weights: number[] };
+}
+
+export class BlendingPanel {
+  readonly #local: HTMLCanvasElement;
+  readonly #global: HTMLCanvasElement;
+  #basisKey = "";
+  #basis: Float64Array[] = [];
+
+  constructor(local: HTMLCanvasElement, global: HTMLCanvasElement) {
+    this.#local = local;
+    this.#global = global;
+  }
+
+  static theme(dark: boolean): PlotTheme {
+    return dark
+      ? {
+          background: "#1b1e24",
+          axis: "#9aa4af",
+          grid: "#2f343c",
+          text: "#e6edf3",
+          cursor: "#f0f0f0",
+        }
+      : {
+          background: "#ffffff",
+          axis: "#57606a",
+          grid: "#e4e7eb",
+          text: "#1f2328",
+          cursor: "#1f2328",
+        };
+  }
+
+  #prepare(
+    canvas: HTMLCanvasElement,
+  ): { ctx: CanvasRenderingContext2D; w: number; h: number } | undefined {
+    const w = Math.max(200, Math.round(canvas.clientWidth || 320));
+    const hgt = Math.round(canvas.clientHeight || 160);
+    const dpr = globalThis.devicePixelRatio || 1;
+    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(hgt * dpr)) {
+      canvas.width = Math.round(w * dpr);
+      canvas.height = Math.round(hgt * dpr);
+    }
+    const ctx = canvas.getContext("2d");
+    if (!ctx) return undefined;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    return { ctx, w, h: hgt };
+  }
+
+  draw(curve: BSplineCurve | undefined, view: BlendingView, dark: boolean): void {
+    const theme = BlendingPanel.theme(dark);
+    const colour = (r: number) => (dark ? BLEND_STYLES[r].dark : BLEND_STYLES[r].light);
+
+    // Local plot.
+    const local = this.#prepare(this.#local);
+    if (local) {
+      const values = localBlendingValues();
+      const names = ["Bᵢ₋₃", "Bᵢ₋₂", "Bᵢ₋₁", "Bᵢ"];
+      const series: PlotSeries[] = values.map((v, r) => ({
+        values: v,
+        x0: 0,
+        x1: 1,
+        color: colour(r),
+        dash: [...BLEND_STYLES[r].dash],
+        width: 2.5,
+        label: names[r],
+        cursorValue: view.at ? view.at.weights[r] : undefined,
+      }));
+      drawPlot(local.ctx, {
+        width: local.w,
+        height: local.h,
+        xMin: 0,
+        xMax: 1,
+        yMax: 1,
+        yTicks: [0, 1 / 6, 2 / 3, 1].map((v) => Math.round(v * 1000) / 1000),
+        xTicks: [0, 0.25, 0.5, 0.75, 1].map((v) => ({ value: v, label: String(v) })),
+        series,
+        cursor: view.at?.t,
+        theme,
+        legend: true,
+      });
+    }
+
+    // Whole-curve plot: one bump per control point.
+    const global = this.#prepare(this.#global);
+    if (!global) return;
+    const segs = curve?.segmentCount ?? 0;
+    const series: PlotSeries[] = [];
+    if (curve && segs > 0) {
+      const key = `${curve.pointCount}/${curve.closed}`;
+      if (key !== this.#basisKey) {
+        this.#basis = [];
+        for (let i = 0; i < curve.pointCount; i++) {
+          this.#basis.push(curve.basisFunction(i, BASIS_SAMPLES_PER_SEGMENT));
+        }
+        this.#basisKey = key;
+      }
+      const active = view.at?.indices ?? [];
+      this.#basis.forEach((values, i) => {
+        const r = active.indexOf(i);
+        series.push({
+          values,
+          x0: 0,
+          x1: segs,
+          color: r >= 0 ? colour(r) : theme.axis,
+          dash: r >= 0 ? [...BLEND_STYLES[r].dash] : [],
+          width: r >= 0 ? 2.5 : 1,
+          cursorValue: r >= 0 ? view.at?.weights[r] : undefined,
+          peakLabel: r >= 0 ? `P${sub(i)}` : undefined,
+        });
+      });
+      // Draw the active ones last (on top).
+      series.sort((a, b) => (a.width ?? 0) - (b.width ?? 0));
+    }
+    const ticks = [];
+    const every = segs > 12 ? Math.ceil(segs / 12) : 1;
+    for (let k = 0; k <= segs; k += every) ticks.push({ value: k, label: `t${sub(k + 3)}` });
+    drawPlot(global.ctx, {
+      width: global.w,
+      height: global.h,
+      xMin: 0,
+      xMax: Math.max(1, segs),
+      yMax: 0.85,
+      yTicks: [0, 2 / 3].map((v) => Math.round(v * 1000) / 1000),
+      xTicks: ticks,
+      series,
+      cursor: segs > 0 ? view.u : undefined,
+      theme,
+    });
+  }
+}

@@ -1,0 +1,107 @@
+import { beforeAll, describe, expect, it } from "vitest";
+import { GLOSSARY } from "../../src/demo/glossary.js";
+import { LESSONS, lessonLayers } from "../../src/demo/lessons.js";
+import { expectedSegmentCount, LAYER_KEYS } from "../../src/demo/state.js";
+import { BSplineCurve, init } from "../../src/node.js";
+
+beforeAll(() => init());
+
+describe("lessons", () => {
+  it("walk the notes' sections in order", () => {
+    expect(LESSONS.map((l) => l.id)).toEqual([
+      "draftsman",
+      "segments",
+      "matrix",
+      "blending",
+      "plotting",
+      "closed",
+      "interpolation",
+      "properties",
+      "bezier",
+    ]);
+  });
+
+  it.each(LESSONS.map((l) => [l.id, l] as const))("%s has a valid configuration", (_id, lesson) => {
+    const c = lesson.config;
+    expect(lesson.title.length).toBeGreaterThan(5);
+    expect(lesson.html).toMatch(/<p>|<ol/);
+    expect(lesson.html).not.toMatch(/<script|on\w+=/i);
+    for (const p of c.points) {
+      expect(p.x).toBeGreaterThanOrEqual(0);
+      expect(p.x).toBeLessThanOrEqual(640);
+      expect(p.y).toBeGreaterThanOrEqual(0);
+      expect(p.y).toBeLessThanOrEqual(360);
+    }
+    const layers = lessonLayers(lesson);
+    expect(Object.keys(layers).sort()).toEqual([...LAYER_KEYS].sort());
+    for (const k of Object.keys(c.layers)) expect(LAYER_KEYS).toContain(k);
+    const curve = new BSplineCurve(
+      c.points.map((p) => [p.x, p.y] as [number, number]),
+      { closed: c.closed },
+    );
+    try {
+      expect(curve.segmentCount).toBe(expectedSegmentCount(c.points.length, c.closed));
+      if (c.selection?.kind === "point") expect(c.selection.index).toBeLessThan(c.points.length);
+      if (c.selection?.kind === "segment")
+        expect(c.selection.index).toBeLessThan(curve.segmentCount);
+      if (c.parameter !== undefined) expect(c.parameter).toBeLessThanOrEqual(curve.segmentCount);
+    } finally {
+      curve.free();
+    }
+  });
+
+  it("the closed-curve lesson is the notes' m = 6 example: P4..P6 repeat P0..P2 and the loop closes", () => {
+    const lesson = LESSONS.find((l) => l.id === "closed");
+    const pts = lesson?.config.points ?? [];
+    expect(pts.length).toBe(7);
+    for (let j = 0; j < 3; j++) expect(pts[4 + j]).toEqual(pts[j]);
+    const curve = new BSplineCurve(pts.map((p) => [p.x, p.y] as [number, number]));
+    const a = curve.pointAt(0);
+    const b = curve.pointAt(curve.segmentCount);
+    expect(a[0]).toBeCloseTo(b[0], 9);
+    expect(a[1]).toBeCloseTo(b[1], 9);
+    // The variant (4 points, closed) is the same loop.
+    const v = lesson?.variant?.config;
+    expect(v?.closed).toBe(true);
+    const loop = new BSplineCurve(
+      (v?.points ?? []).map((p) => [p.x, p.y] as [number, number]),
+      { closed: true },
+    );
+    expect(loop.segmentCount).toBe(curve.segmentCount);
+    for (const u of [0, 0.5, 1.25, 2, 3.75]) {
+      const p = curve.pointAt(u);
+      const q = loop.pointAt(u);
+      expect(p[0]).toBeCloseTo(q[0], 9);
+      expect(p[1]).toBeCloseTo(q[1], 9);
+    }
+    loop.free();
+    curve.free();
+  });
+
+  it("the interpolation lesson's curve passes through the triplicated point", () => {
+    const lesson = LESSONS.find((l) => l.id === "interpolation");
+    const pts = lesson?.config.points ?? [];
+    const curve = new BSplineCurve(pts.map((p) => [p.x, p.y] as [number, number]));
+    // P3 = P4 = P5: the knot at the start of the segment P3..P6 (k = 3) is that point.
+    const q = curve.pointAt(3);
+    expect(q[0]).toBeCloseTo(pts[3].x, 9);
+    expect(q[1]).toBeCloseTo(pts[3].y, 9);
+    curve.free();
+  });
+
+  it("point out the notes' typos where they show the formulas", () => {
+    const matrix = LESSONS.find((l) => l.id === "matrix")?.html ?? "";
+    expect(matrix).toMatch(/\[1 4 1 0\]/);
+    expect(matrix).toMatch(/−1 4 1 0/);
+    const blending = LESSONS.find((l) => l.id === "blending")?.html ?? "";
+    expect(blending).toMatch(/\(−3t³ \+ 3t² \+ 3t \+ 1\)\/6/);
+    expect(blending).toMatch(/Typo/);
+  });
+
+  it("the glossary covers the terms that differ between sources", () => {
+    const terms = GLOSSARY.map((g) => g.term).join(" | ");
+    for (const t of ["Open", "clamped", "closed", "Knot", "Segment", "de Boor", "Uniform"]) {
+      expect(terms).toContain(t);
+    }
+  });
+});
