@@ -80,7 +80,9 @@ console.log(
 );
 const base = rows.find((r) => r[0] === "sample direct (plain JS)")[1];
 for (const [name, ms] of rows) {
-  console.log(`${name.padEnd(44)} ${ms.toFixed(3).padStart(9)} ms   ×${(ms / base).toFixed(2)} of plain-JS sampling`);
+  console.log(
+    `${name.padEnd(44)} ${ms.toFixed(3).padStart(9)} ms   ×${(ms / base).toFixed(2)} of plain-JS sampling`,
+  );
 }
 const bez = rows.find((r) => r[0] === "toBezier (wasm)")[1];
 const d3 = rows.find((r) => r[0] === "d3-shape curveBasis path")[1];

@@ -25,9 +25,12 @@ createServer((req, res) => {
   let file = normalize(join(site, path));
   if (!file.startsWith(site)) return res.writeHead(403).end();
   if (existsSync(file) && statSync(file).isDirectory()) file = join(file, "index.html");
-  if (!existsSync(file)) return res.writeHead(404, { "content-type": "text/plain" }).end("not found");
+  if (!existsSync(file))
+    return res.writeHead(404, { "content-type": "text/plain" }).end("not found");
   res.writeHead(200, { "content-type": types[extname(file)] ?? "application/octet-stream" });
   createReadStream(file).pipe(res);
 }).listen(port, () => {
-  step(`Serving the demo: http://localhost:${port}/  (course page: /examples/course.html, Ctrl+C stops)`);
+  step(
+    `Serving the demo: http://localhost:${port}/  (course page: /examples/course.html, Ctrl+C stops)`,
+  );
 });

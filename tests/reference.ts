@@ -83,7 +83,10 @@ export function mulberry32(seed: number): () => number {
 }
 
 /** Random curves including awkward ones: huge offsets, tiny scales, repeated points. */
-export function randomCurve(random: () => number, kind: "plain" | "huge" | "tiny" | "repeated"): P[] {
+export function randomCurve(
+  random: () => number,
+  kind: "plain" | "huge" | "tiny" | "repeated",
+): P[] {
   const n = 4 + Math.floor(random() * 9);
   const offset = kind === "huge" ? 1e9 * (random() < 0.5 ? -1 : 1) : 0;
   const scale = kind === "tiny" ? 1e-9 : kind === "huge" ? 1e3 : 100;

@@ -29,7 +29,15 @@ beforeAll(async () => {
   );
   // The same pinned versions as the root's lock file (d3-shape is the reference, vite the host).
   npm(
-    ["install", "--no-audit", "--no-fund", "--prefer-offline", tarball, "d3-shape@3.2.1", "vite@8.4.2"],
+    [
+      "install",
+      "--no-audit",
+      "--no-fund",
+      "--prefer-offline",
+      tarball,
+      "d3-shape@3.2.1",
+      "vite@8.4.2",
+    ],
     CONSUMER,
   );
   browser = await launchBrowser();
@@ -68,7 +76,10 @@ describe("Node ESM, no configuration", () => {
     const curves = [
       ...Array.from({ length: 6 }, () => ({ points: randomCurve(random, "plain"), closed: false })),
       ...Array.from({ length: 3 }, () => ({ points: randomCurve(random, "huge"), closed: false })),
-      ...Array.from({ length: 3 }, () => ({ points: randomCurve(random, "repeated"), closed: true })),
+      ...Array.from({ length: 3 }, () => ({
+        points: randomCurve(random, "repeated"),
+        closed: true,
+      })),
     ];
     const out = execFileSync("node", ["node-check.mjs", JSON.stringify(curves)], {
       cwd: CONSUMER,

@@ -1,13 +1,7 @@
 // The TypeScript API of issue #2 against independent references: Cox–de Boor (tests/reference.ts),
 // d3-shape's curveBasisOpen / curveBasisClosed, closed forms, and every documented error.
 import { beforeAll, describe, expect, it } from "vitest";
-import {
-  close,
-  d3BasisBezier,
-  deBoor,
-  mulberry32,
-  randomCurve,
-} from "../../tests/reference.js";
+import { close, d3BasisBezier, deBoor, mulberry32, randomCurve } from "../../tests/reference.js";
 import {
   BASIS_MATRIX,
   BSplineCurve,
@@ -114,7 +108,8 @@ describe("BSplineCurve against independent references on random curves", () => {
             const got = curve.pointAt(u);
             const want = deBoor(points, closed, u);
             const ok = close(got[0], want[0], m, 1e-13) && close(got[1], want[1], m, 1e-13);
-            if (!ok) throw new Error(`u=${u} got ${got} want ${want} for ${JSON.stringify(points)}`);
+            if (!ok)
+              throw new Error(`u=${u} got ${got} want ${want} for ${JSON.stringify(points)}`);
           }
           curve.free();
         }
@@ -147,7 +142,10 @@ describe("BSplineCurve against independent references on random curves", () => {
               const ok =
                 close(p[0], bez[index], magnitude(points), 1e-12) &&
                 close(p[1], bez[index + 1], magnitude(points), 1e-12);
-              if (!ok) throw new Error(`segment ${k} point ${j}: d3 ${p} ours ${bez[index]},${bez[index + 1]}`);
+              if (!ok)
+                throw new Error(
+                  `segment ${k} point ${j}: d3 ${p} ours ${bez[index]},${bez[index + 1]}`,
+                );
             });
           });
           curve.free();
@@ -197,7 +195,10 @@ describe("BSplineCurve against independent references on random curves", () => {
     const c = curve.segmentCoefficients(1);
     const xs = SQUARE.slice(1, 5).map((p) => p[0]);
     BASIS_MATRIX.forEach((row, r) => {
-      expect(c[r]).toBeCloseTo(row.reduce((s, m, j) => s + m * xs[j], 0), 14);
+      expect(c[r]).toBeCloseTo(
+        row.reduce((s, m, j) => s + m * xs[j], 0),
+        14,
+      );
     });
   });
 
@@ -254,15 +255,29 @@ describe("bad input gets a clear error and the curve stays usable", () => {
 
   it("too few points name the count and the minimum", () => {
     expectError(() => new BSplineCurve(SQUARE.slice(0, 3)), RangeError, /4.*3|3.*4/);
-    expectError(() => new BSplineCurve(SQUARE.slice(0, 2), { closed: true }), RangeError, /3.*2|2.*3/);
+    expectError(
+      () => new BSplineCurve(SQUARE.slice(0, 2), { closed: true }),
+      RangeError,
+      /3.*2|2.*3/,
+    );
     expectError(() => new BSplineCurve([]), RangeError, /0/);
   });
 
   it("malformed points name the index", () => {
     expectError(() => new BSplineCurve([0, 0, 1, 1, 2, 2, 3]), TypeError, /odd/);
-    expectError(() => new BSplineCurve([0, 0, 1, 1, 2, Number.NaN, 3, 3]), TypeError, /points\[5\]/);
     expectError(
-      () => new BSplineCurve([[0, 0], [1, 1], [2, Number.POSITIVE_INFINITY], [3, 3]] as P[]),
+      () => new BSplineCurve([0, 0, 1, 1, 2, Number.NaN, 3, 3]),
+      TypeError,
+      /points\[5\]/,
+    );
+    expectError(
+      () =>
+        new BSplineCurve([
+          [0, 0],
+          [1, 1],
+          [2, Number.POSITIVE_INFINITY],
+          [3, 3],
+        ] as P[]),
       TypeError,
       /points\[2\]\[1\]/,
     );
@@ -272,18 +287,34 @@ describe("bad input gets a clear error and the curve stays usable", () => {
       /points\[1\]/,
     );
     expectError(
-      () => new BSplineCurve([[0, 0], [1, "1"], [2, 2], [3, 3]] as never),
+      () =>
+        new BSplineCurve([
+          [0, 0],
+          [1, "1"],
+          [2, 2],
+          [3, 3],
+        ] as never),
       TypeError,
       /points\[1\]\[1\]/,
     );
-    expectError(() => new BSplineCurve([[0, 0], [1], [2, 2], [3, 3]] as never), TypeError, /points\[1\]/);
+    expectError(
+      () => new BSplineCurve([[0, 0], [1], [2, 2], [3, 3]] as never),
+      TypeError,
+      /points\[1\]/,
+    );
     expectError(() => new BSplineCurve("nope" as never), TypeError, /points/);
     expectError(() => new BSplineCurve(SQUARE, { closed: "yes" as never }), TypeError, /closed/);
   });
 
   it("coordinates that would overflow are refused; the largest accepted give finite results", () => {
     expectError(
-      () => new BSplineCurve([[0, 0], [1, 1], [1e308, 2], [3, 3]]),
+      () =>
+        new BSplineCurve([
+          [0, 0],
+          [1, 1],
+          [1e308, 2],
+          [3, 3],
+        ]),
       TypeError,
       /points\[2\]\[0\]/,
     );

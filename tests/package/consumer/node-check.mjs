@@ -23,10 +23,27 @@ const results = curves.map(({ points, closed }) => {
 
 const errors = [];
 for (const attempt of [
-  () => new BSplineCurve([[0, 0], [1, 1], [2, 2]]),
+  () =>
+    new BSplineCurve([
+      [0, 0],
+      [1, 1],
+      [2, 2],
+    ]),
   () => new BSplineCurve([0, 0, 1, 1, 2, 2, 3]),
-  () => new BSplineCurve([[0, 0], [1, 1], [2, Number.NaN], [3, 3]]),
-  () => new BSplineCurve([[0, 0], [1, 1], [2, 2], [3, 3]]).pointAt(9),
+  () =>
+    new BSplineCurve([
+      [0, 0],
+      [1, 1],
+      [2, Number.NaN],
+      [3, 3],
+    ]),
+  () =>
+    new BSplineCurve([
+      [0, 0],
+      [1, 1],
+      [2, 2],
+      [3, 3],
+    ]).pointAt(9),
 ]) {
   try {
     attempt();
