@@ -105,3 +105,8 @@ export function randomCurve(
 export function close(a: number, b: number, magnitude: number, rel = 1e-12): boolean {
   return Math.abs(a - b) <= rel * Math.max(1e-300, magnitude);
 }
+
+/** `max(1, max |coordinate|)`: the scale that turns a relative tolerance into an absolute one. */
+export function magnitude(points: readonly P[]): number {
+  return Math.max(1, ...points.flatMap((p) => [Math.abs(p[0]), Math.abs(p[1])]));
+}

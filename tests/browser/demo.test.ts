@@ -413,6 +413,33 @@ describe("demo page", () => {
     await close();
   });
 
+  it("a shared link without a lesson shows 'Your figure'; loading a lesson is one undo step", async () => {
+    const { page, errors, close } = await open();
+    await expect(page.locator("#lesson-title").textContent()).resolves.toBe("Your figure");
+    await expect(page.locator("#lesson-select").inputValue()).resolves.toBe("");
+    await expect(page.getByRole("button", { name: "← Previous" }).isDisabled()).resolves.toBe(true);
+    await page.getByRole("button", { name: "Next →" }).click();
+    await expect(page.locator("#lesson-counter").textContent()).resolves.toBe("Lesson 1 of 9");
+    await expect(handles(page).count()).resolves.toBe(9);
+    await page.getByRole("button", { name: "Undo" }).click();
+    await expect(handles(page).count()).resolves.toBe(7);
+    expect(await coords(page, 1)).toEqual([120, 90]);
+    expect(errors).toEqual([]);
+    await close();
+  });
+
+  it("shows Q′, Q″ on both sides of the knot at the selected segment's start, and the Q‴ jump", async () => {
+    const { page, errors, close } = await open();
+    await expect(page.locator("#join-body").isHidden()).resolves.toBe(true);
+    await page.getByRole("combobox", { name: "Segment" }).selectOption({ label: "Q₄" });
+    const text = (await page.locator("#join-body").textContent()) ?? "";
+    expect(text).toMatch(/^At knot t₄ \(u = 1, where Q₃ meets Q₄\): Q′ left = \(.+\), right = /);
+    expect(text).toContain("Q‴ jumps by");
+    expect(text).toContain("P₀ − 4P₁ + 6P₂ − 4P₃ + P₄");
+    expect(errors).toEqual([]);
+    await close();
+  });
+
   it("walks the lessons with Previous/Next, each with its own figure", async () => {
     const { page, errors, close } = await open();
     await page.getByRole("combobox", { name: "Go to lesson" }).selectOption("5");

@@ -168,9 +168,12 @@ describe("<bspline-demo> from standalone.js under a strict CSP", () => {
       const out: Record<string, unknown> = {};
       for (const el of document.querySelectorAll("bspline-demo")) {
         const root = el.shadowRoot as ShadowRoot;
-        const message = root.querySelector(".message") as HTMLElement;
+        // Before the figure exists the element shows errors itself; afterwards the figure's
+        // message area does (sticky). Either way it is the text a reader sees.
+        const own = root.querySelector(".message") as HTMLElement;
+        const figure = root.querySelector(".bspline-figure__message") as HTMLElement | null;
         out[el.id] = {
-          message: message.hidden ? "" : message.textContent,
+          message: !own.hidden && own.textContent ? own.textContent : (figure?.textContent ?? ""),
           canvas: root.querySelectorAll("canvas[part=canvas]").length,
           segmentCount: (el as unknown as { segmentCount: number }).segmentCount,
           caption: root.querySelector("[part=caption]")?.textContent,
@@ -341,12 +344,12 @@ describe("<bspline-demo> from standalone.js under a strict CSP", () => {
         points: number[][];
       };
       await el.ready;
-      const message = el.shadowRoot?.querySelector(".message") as HTMLElement;
-      const before = message.hidden ? "" : message.textContent;
+      const message = el.shadowRoot?.querySelector(".bspline-figure__message") as HTMLElement;
+      const before = message.textContent;
       el.points = [...el.points, [90, 10], [130, 50]];
       el.setAttribute("layers", "+comb");
       await new Promise((r) => setTimeout(r, 50));
-      return { before, after: message.hidden ? "" : message.textContent };
+      return { before, after: message.textContent };
     });
     expect(result).toEqual({
       before: "points: 2 points make no segment; an open curve needs at least 4",
@@ -570,9 +573,12 @@ describe("the course page (examples/course.html)", () => {
     await page.evaluate(() => window.scrollTo(0, 0));
     await page.waitForTimeout(200);
     const messages = await page.evaluate(() =>
-      [...document.querySelectorAll("bspline-demo")].map(
-        (el) => ((el.shadowRoot as ShadowRoot).querySelector(".message") as HTMLElement).hidden,
-      ),
+      [...document.querySelectorAll("bspline-demo")].map((el) => {
+        const root = el.shadowRoot as ShadowRoot;
+        const own = root.querySelector(".message") as HTMLElement;
+        const figure = root.querySelector(".bspline-figure__message");
+        return own.hidden && !figure?.textContent;
+      }),
     );
     expect(messages.every(Boolean)).toBe(true);
     mkdirSync(join(ROOT, "screenshots"), { recursive: true });

@@ -6,6 +6,8 @@
 
 export type {
   CurveOptions,
+  JoinDerivatives,
+  JoinSide,
   SampleMethod,
   SampleOptions,
   Vec2,

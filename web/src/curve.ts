@@ -49,6 +49,29 @@ export interface WeightsAtParameter {
   weights: [number, number, number, number];
 }
 
+/** One side of a join: the point and its first three derivatives with respect to u. */
+export interface JoinSide {
+  /** The segment (0-based; the notes' Q_{segment+3}). */
+  segment: number;
+  point: Vec2;
+  /** Q′, Q″, Q‴. */
+  d1: Vec2;
+  d2: Vec2;
+  d3: Vec2;
+}
+
+/** Both sides of a join of two segments, from {@link BSplineCurve.joinDerivatives}. */
+export interface JoinDerivatives {
+  /** The join index j = the parameter u of the knot (the notes' knot t_{j+3}). */
+  join: number;
+  /** The segment that ends at the join, at its t = 1 (segment j − 1; n − 1 for a closed curve's join 0). */
+  left: JoinSide;
+  /** The segment that starts at the join, at its t = 0 (segment j). */
+  right: JoinSide;
+  /** Q‴ right − Q‴ left: P_{j−1} − 4P_j + 6P_{j+1} − 4P_{j+2} + P_{j+3} (indices mod n when closed). */
+  thirdDerivativeJump: Vec2;
+}
+
 /**
  * M_BS, the uniform cubic B-spline basis matrix, rows of `[a, b, c, d]ᵀ = M_BS · [P_{i−3}, P_{i−2},
  * P_{i−1}, P_i]ᵀ` with the 1/6 factor included:
@@ -232,6 +255,37 @@ export class BSplineCurve {
     checkNumber(order, "order");
     const p = this.#live.derivativeAt(u, order);
     return [p[0], p[1]];
+  }
+
+  /**
+   * Q, Q′, Q″ and Q‴ on both sides of join j, the knot at u = j where segment j − 1 ends and
+   * segment j begins (the notes' knot t_{j+3}, between Q_{j+2} and Q_{j+3}); for a closed curve,
+   * join 0 is where the last segment meets the first. Q, Q′ and Q″ agree on both sides (C², up to
+   * rounding); Q‴ jumps by {@link JoinDerivatives.thirdDerivativeJump}.
+   * @throws RangeError unless j is an integer in `[1, segmentCount)` (open) or
+   *   `[0, segmentCount)` (closed).
+   */
+  joinDerivatives(j: number): JoinDerivatives {
+    checkNumber(j, "j");
+    const v = this.#live.joinDerivatives(j);
+    const n = this.segmentCount;
+    // Layout (see crates/bspline-wasm): for order r = 0…3, [left x, left y, right x, right y] at 4r.
+    const at = (r: number, side: 0 | 1): Vec2 => [v[4 * r + 2 * side], v[4 * r + 2 * side + 1]];
+    const side = (s: 0 | 1, segment: number): JoinSide => ({
+      segment,
+      point: at(0, s),
+      d1: at(1, s),
+      d2: at(2, s),
+      d3: at(3, s),
+    });
+    const left = side(0, (j + n - 1) % n);
+    const right = side(1, j);
+    return {
+      join: j,
+      left,
+      right,
+      thirdDerivativeJump: [right.d3[0] - left.d3[0], right.d3[1] - left.d3[1]],
+    };
   }
 
   /** Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes). */

@@ -8,7 +8,8 @@
  * costs one figure one option, not the page.
  * @module
  */
-import type { Layers } from "./figure/types.js";
+import { DEFAULT_LAYERS, type Layers } from "./figure/index.js";
+import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "./lessons.js";
 import { MAX_ABS_COORDINATE } from "./points.js";
 
 /** A control point as the element exposes it: `[x, y]` in the figure's design pixels, y down. */
@@ -91,162 +92,9 @@ export const LAYER_NAMES: Readonly<Record<string, keyof Layers>> = Object.freeze
   weights: "weights",
 });
 
-/** The figure's defaults (kept equal to figure/types.ts DEFAULT_LAYERS; a unit test checks it). */
-export const BASE_LAYERS: Readonly<Layers> = Object.freeze({
-  polygon: true,
-  curve: true,
-  segmentColors: true,
-  labels: true,
-  knots: true,
-  hulls: false,
-  samples: false,
-  derivatives: false,
-  comb: false,
-  bezierPoints: false,
-  bezierCurve: false,
-  weights: false,
-});
-
 const NO_LAYERS: Readonly<Layers> = Object.freeze(
-  Object.fromEntries(Object.keys(BASE_LAYERS).map((k) => [k, false])) as unknown as Layers,
+  Object.fromEntries(Object.keys(DEFAULT_LAYERS).map((k) => [k, false])) as unknown as Layers,
 );
-
-/** A preset: the figure that illustrates one claim of the lecture notes. */
-export interface Lesson {
-  points: PointPair[];
-  closed: boolean;
-  /** Layer names as in the `layers` attribute. */
-  layers: string;
-  caption: string;
-  blending?: boolean;
-  sampleMethod?: "direct" | "forward-differences";
-  sampleStep?: number;
-  /** A control point selected at the start (its segments' hulls are highlighted). */
-  select?: number;
-}
-
-const A: PointPair = [190, 80];
-const B: PointPair = [470, 70];
-const C: PointPair = [540, 280];
-const D: PointPair = [130, 290];
-
-/** The lessons, by name. Points are in the default 640 × 360 design size. */
-export const LESSONS: Readonly<Record<string, Readonly<Lesson>>> = Object.freeze({
-  "local-control": {
-    points: [
-      [40, 250],
-      [100, 110],
-      [180, 70],
-      [250, 230],
-      [320, 300],
-      [390, 120],
-      [460, 80],
-      [540, 240],
-      [600, 130],
-    ],
-    closed: false,
-    layers: "polygon curve segment-colors labels knots hulls",
-    select: 4,
-    caption:
-      "Local control: P₄ shapes only Q₄…Q₇, the four segments it belongs to. Select or drag it: Q₃ and Q₈ do not move.",
-  },
-  "convex-hull": {
-    points: [
-      [60, 280],
-      [150, 70],
-      [300, 60],
-      [330, 290],
-      [470, 300],
-      [520, 90],
-      [600, 200],
-    ],
-    closed: false,
-    layers: "polygon curve segment-colors labels hulls",
-    caption: "Each segment lies inside the convex hull of its four control points.",
-  },
-  "closed-m6": {
-    points: [A, B, C, D, A, B, C],
-    closed: false,
-    layers: "polygon curve segment-colors labels knots",
-    caption:
-      "Closed curve, m = 6: P₄ = P₀, P₅ = P₁, P₆ = P₂, so the segments Q₃…Q₆ join into a loop. Drag P₄ off P₀ to open it.",
-  },
-  triplicate: {
-    points: [
-      [50, 280],
-      [120, 80],
-      [250, 70],
-      [320, 250],
-      [320, 250],
-      [320, 250],
-      [400, 80],
-      [530, 80],
-      [600, 280],
-    ],
-    closed: false,
-    layers: "polygon curve segment-colors labels knots",
-    caption: "P₃ = P₄ = P₅: a control point repeated three times is interpolated.",
-  },
-  "bezier-vs-bspline": {
-    points: [
-      [50, 290],
-      [110, 70],
-      [230, 60],
-      [320, 280],
-      [420, 290],
-      [510, 70],
-      [600, 200],
-    ],
-    closed: false,
-    layers: "polygon curve bezier-curve labels",
-    caption:
-      "The same seven points as a uniform cubic B-spline (four segments, local) and as one Bézier curve of degree 6 (dashed, global).",
-  },
-  "forward-differences": {
-    points: [
-      [60, 270],
-      [150, 80],
-      [300, 70],
-      [360, 280],
-      [500, 290],
-      [590, 100],
-    ],
-    closed: false,
-    layers: "polygon curve samples knots labels",
-    sampleMethod: "forward-differences",
-    sampleStep: 0.05,
-    caption: "Samples at δ = 0.05 computed by forward differences: three additions per point.",
-  },
-  smoothness: {
-    points: [
-      [50, 260],
-      [130, 80],
-      [260, 90],
-      [320, 270],
-      [440, 280],
-      [500, 90],
-      [600, 150],
-    ],
-    closed: false,
-    layers: "polygon curve segment-colors knots comb",
-    caption:
-      "Level-2 continuity: the curvature comb changes smoothly across every knot, even when you drag a point.",
-  },
-  blending: {
-    points: [
-      [80, 270],
-      [170, 80],
-      [330, 70],
-      [420, 280],
-      [560, 200],
-    ],
-    closed: false,
-    layers: "polygon curve segment-colors labels weights",
-    blending: true,
-    caption:
-      "Q(t) = Σ B(t)·P: the four blending functions weight the four control points of a segment.",
-  },
-});
 
 /** The message shown for too few points, or "" when there are enough. */
 export function tooFewPointsMessage(count: number, closed: boolean): string {
@@ -409,14 +257,14 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
   const fail = (attribute: AttributeName, message: string, tooFew?: true) =>
     errors.push(tooFew ? { attribute, message, tooFew } : { attribute, message });
 
-  let lesson: Readonly<Lesson> | undefined;
+  let lesson: LessonPreset | undefined;
   const lessonName = get("lesson")?.trim() ?? "";
   if (lessonName) {
-    lesson = Object.hasOwn(LESSONS, lessonName) ? LESSONS[lessonName] : undefined;
+    lesson = lessonPreset(lessonName);
     if (!lesson) {
       fail(
         "lesson",
-        `lesson: unknown lesson ${quote(lessonName)} (known: ${Object.keys(LESSONS).join(", ")})`,
+        `lesson: unknown lesson ${quote(lessonName)} (known: ${Object.keys(LESSON_PRESETS).join(", ")})`,
       );
     }
   }
@@ -439,8 +287,7 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
     if (few) fail("points", few, true);
   }
 
-  let layers: Layers = { ...BASE_LAYERS };
-  if (lesson) layers = parseLayers(lesson.layers, BASE_LAYERS).layers;
+  let layers: Layers = { ...(lesson?.layers ?? DEFAULT_LAYERS) };
   const layersText = get("layers");
   if (layersText !== null && layersText.trim() !== "") {
     const parsed = parseLayers(layersText, layers);

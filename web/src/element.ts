@@ -24,7 +24,6 @@ import {
   type AttributeError,
   type AttributeName,
   type ElementConfig,
-  LESSONS,
   normalizePoints,
   type PointPair,
   resolveConfig,
@@ -35,6 +34,7 @@ import { BlendingPanel, type PanelTheme } from "./element-blending.js";
 import { adoptFigureStyles, Figure } from "./figure/index.js";
 import { readTheme } from "./figure/theme.js";
 import type { EditDetail, WorldPoint } from "./figure/types.js";
+import { lessonPreset } from "./lessons.js";
 
 /** The tag name. */
 export const TAG_NAME = "bspline-demo";
@@ -501,6 +501,14 @@ export class BSplineDemoElement extends Base {
   #renderMessage(extra?: string): void {
     const lines = this.#errors.map((e) => e.message);
     if (extra) lines.push(extra);
+    if (this.#figure) {
+      // Once there is a figure, through its own message area (sticky until the errors go), so
+      // that two overlays never cover each other; the element's own is for before (load errors).
+      this.#figure.showMessage(lines.join("\n"), "error", { sticky: true });
+      this.#message.textContent = "";
+      this.#message.hidden = true;
+      return;
+    }
     this.#message.textContent = lines.join("\n");
     this.#message.hidden = lines.length === 0;
   }
@@ -604,11 +612,16 @@ export class BSplineDemoElement extends Base {
       }
     });
     this.#figure = figure;
-    const lesson = config.lesson ? LESSONS[config.lesson] : undefined;
-    if (lesson?.select !== undefined && !this.hasAttribute("points")) {
-      figure.select({ kind: "point", index: lesson.select });
+    // The lesson's selection and cursor belong to its points: not when `points` replaces them.
+    const lesson = config.lesson ? lessonPreset(config.lesson) : undefined;
+    if (lesson && !this.hasAttribute("points")) {
+      if (lesson.selection) figure.select(lesson.selection);
+      if (lesson.parameter !== undefined && this.#parameter === 0) {
+        this.#parameter = Math.min(lesson.parameter, this.segmentCount);
+      }
     }
     if (this.#parameter > 0) figure.setParameter(this.#parameter);
+    this.#renderMessage(); // what was said before the figure existed moves into it
   }
 
   /** The design size changed: a new Figure with the current points. */

@@ -1080,6 +1080,7 @@ describe("use after free", () => {
       ["domain", () => curve.domain],
       ["pointAt", () => curve.pointAt(0)],
       ["derivativeAt", () => curve.derivativeAt(0, 2)],
+      ["joinDerivatives", () => curve.joinDerivatives(0)],
       ["segmentCoefficients", () => curve.segmentCoefficients(0)],
       ["sample", () => curve.sample(2)],
       ["sample fd", () => curve.sample(2, { method: "forward-differences" })],

@@ -1,7 +1,14 @@
 // The TypeScript API of issue #2 against independent references: Cox–de Boor (tests/reference.ts),
 // d3-shape's curveBasisOpen / curveBasisClosed, closed forms, and every documented error.
 import { beforeAll, describe, expect, it } from "vitest";
-import { close, d3BasisBezier, deBoor, mulberry32, randomCurve } from "../../tests/reference.js";
+import {
+  close,
+  d3BasisBezier,
+  deBoor,
+  magnitude,
+  mulberry32,
+  randomCurve,
+} from "../../tests/reference.js";
 import {
   BASIS_MATRIX,
   BSplineCurve,
@@ -24,10 +31,6 @@ const SQUARE: P[] = [
 beforeAll(async () => {
   await init();
 });
-
-function magnitude(points: readonly P[]): number {
-  return Math.max(1, ...points.flatMap((p) => [Math.abs(p[0]), Math.abs(p[1])]));
-}
 
 describe("init", () => {
   it("is idempotent and reports readiness", async () => {

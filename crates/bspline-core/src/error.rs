@@ -106,6 +106,16 @@ pub enum CurveError {
         /// The rejected order.
         order: u32,
     },
+    /// A join (knot) index that is not a join of two segments: an open curve's interior joins
+    /// are `1 … segments − 1`, a closed curve's joins `0 … segments − 1`.
+    JoinOutOfRange {
+        /// The rejected join index `j`.
+        index: usize,
+        /// The number of segments of the curve.
+        segments: usize,
+        /// Whether the curve is closed.
+        closed: bool,
+    },
 }
 
 impl CurveError {
@@ -120,7 +130,8 @@ impl CurveError {
             | CurveError::ParameterOutOfDomain { .. }
             | CurveError::IndexOutOfRange { .. }
             | CurveError::InvalidSampleCount { .. }
-            | CurveError::InvalidDerivativeOrder { .. } => ErrorKind::Range,
+            | CurveError::InvalidDerivativeOrder { .. }
+            | CurveError::JoinOutOfRange { .. } => ErrorKind::Range,
         }
     }
 }
@@ -214,6 +225,29 @@ impl fmt::Display for CurveError {
             CurveError::InvalidDerivativeOrder { order } => {
                 write!(f, "order must be 1, 2 or 3, got {order}")
             }
+            CurveError::JoinOutOfRange {
+                index,
+                segments,
+                closed,
+            } => {
+                write!(f, "join index j = {index} is out of range ")?;
+                match (closed, segments) {
+                    (true, _) => write!(
+                        f,
+                        "(a closed curve with {segments} segments has the joins 0…{})",
+                        segments.saturating_sub(1)
+                    ),
+                    (false, 0 | 1) => write!(
+                        f,
+                        "(an open curve with {segments} segment has no interior join)"
+                    ),
+                    (false, _) => write!(
+                        f,
+                        "(the interior joins of this open curve are 1…{})",
+                        segments - 1
+                    ),
+                }
+            }
         }
     }
 }
@@ -295,6 +329,30 @@ mod tests {
                 "order must be 1, 2 or 3, got 4",
             ),
             (
+                CurveError::JoinOutOfRange {
+                    index: 0,
+                    segments: 4,
+                    closed: false,
+                },
+                "join index j = 0 is out of range (the interior joins of this open curve are 1…3)",
+            ),
+            (
+                CurveError::JoinOutOfRange {
+                    index: 1,
+                    segments: 1,
+                    closed: false,
+                },
+                "join index j = 1 is out of range (an open curve with 1 segment has no interior join)",
+            ),
+            (
+                CurveError::JoinOutOfRange {
+                    index: 5,
+                    segments: 5,
+                    closed: true,
+                },
+                "join index j = 5 is out of range (a closed curve with 5 segments has the joins 0…4)",
+            ),
+            (
                 CurveError::OddCoordinateCount { len: 7 },
                 "points must be a flat array [x0, y0, x1, y1, ...] of even length, got length 7",
             ),
@@ -332,6 +390,11 @@ mod tests {
             assert_eq!(e.kind(), ErrorKind::Type, "{e:?}");
         }
         let range_errors = [
+            CurveError::JoinOutOfRange {
+                index: 0,
+                segments: 1,
+                closed: false,
+            },
             CurveError::TooFewPoints {
                 count: 0,
                 minimum: 4,

@@ -43,8 +43,8 @@ mod test_util;
 pub use crate::basis::{blending_derivatives, blending_functions, BASIS_MATRIX};
 pub use crate::bezier::{bezier_of_polygon, CubicBez};
 pub use crate::curve::{
-    SampleMethod, SegmentWeights, UniformCubicBSpline, CURVATURE_SPEED_TOLERANCE_REL,
-    MAX_ABS_COORDINATE, MAX_SAMPLE_POINTS,
+    JoinDerivatives, SampleMethod, SegmentWeights, UniformCubicBSpline,
+    CURVATURE_SPEED_TOLERANCE_REL, MAX_ABS_COORDINATE, MAX_SAMPLE_POINTS,
 };
 pub use crate::de_boor::de_boor;
 pub use crate::error::{Axis, CurveError, ErrorKind};

@@ -114,6 +114,27 @@ impl WasmCurve {
         Ok(vec![p.x, p.y])
     }
 
+    /// Both sides of join j (the knot at u = j, the notes' t_{j+3}: segment j − 1 ends, segment j
+    /// starts; for a closed curve join 0 is the wrap from segment n − 1), as 16 numbers:
+    ///
+    /// ```text
+    /// [ 0.. 4) Q    left x, y,  right x, y
+    /// [ 4.. 8) Q′   left x, y,  right x, y
+    /// [ 8..12) Q″   left x, y,  right x, y
+    /// [12..16) Q‴   left x, y,  right x, y
+    /// ```
+    ///
+    /// "left" is the segment before at t = 1, "right" the segment after at t = 0. RangeError
+    /// unless j is a join: 1 … segmentCount − 1 (open) or 0 … segmentCount − 1 (closed).
+    #[wasm_bindgen(js_name = joinDerivatives)]
+    pub fn join_derivatives(&self, j: f64) -> Result<Vec<f64>, JsValue> {
+        let j = to_index("j", j)?;
+        let d = self.inner.join_derivatives(j).map_err(to_js_error)?;
+        Ok((0..4)
+            .flat_map(|r| [d.left[r].x, d.left[r].y, d.right[r].x, d.right[r].y])
+            .collect())
+    }
+
     /// Signed curvature at u.
     #[wasm_bindgen(js_name = curvatureAt)]
     pub fn curvature_at(&self, u: f64) -> Result<f64, JsValue> {

@@ -1,25 +1,38 @@
 /**
  * The guided lessons: one per section of the lecture notes, in the notes' order. Each has a short
- * text (static markup written for this demo, never user data) and a canvas configuration.
+ * text (static markup written for this demo, never user data) and a canvas: a preset of
+ * web/src/lessons.ts (the same figures `<bspline-demo lesson="…">` shows), with the lesson's own
+ * changes on top.
  * @module
  */
-import type { DemoPoint, LayerState } from "./state.js";
+import type { Layers } from "../figure/index.js";
+import { LESSON_PRESETS, type LessonName, type LessonPreset } from "../lessons.js";
+import type { DemoPoint, LayerState, SampleMethod } from "./state.js";
 
 export type LessonSelection =
   | { kind: "point"; index: number }
   | { kind: "segment"; index: number }
   | null;
 
+/** The canvas a lesson sets up (a preset with the lesson's changes applied). */
 export interface LessonConfig {
+  /** The preset it starts from. */
+  preset: LessonName;
   points: DemoPoint[];
   closed: boolean;
-  /** Layers to switch on or off (others are left as the lesson's base: polygon, curve, colours, labels, knots). */
-  layers: Partial<LayerState>;
+  /** Every layer. */
+  layers: LayerState;
   selection: LessonSelection;
   /** Global parameter u to put the cursor at. */
   parameter?: number;
   sampleStep?: number;
+  sampleMethod?: SampleMethod;
 }
+
+/** What a lesson changes on a preset; `layers` are merged over the preset's. */
+export type PresetChanges = Partial<Omit<LessonPreset, "layers" | "caption" | "blending">> & {
+  layers?: Partial<Layers>;
+};
 
 export interface Lesson {
   id: string;
@@ -33,70 +46,24 @@ export interface Lesson {
   variant?: { label: string; config: LessonConfig };
 }
 
-/** Every lesson starts from these layers, then applies its own `layers`. */
-export const LESSON_BASE_LAYERS: LayerState = {
-  polygon: true,
-  curve: true,
-  segmentColors: true,
-  labels: true,
-  knots: true,
-  hulls: false,
-  samples: false,
-  derivatives: false,
-  comb: false,
-  bezierPoints: false,
-  bezierCurve: false,
-  weights: true,
-};
+/** Every lesson in the demo shows Q(t) as the weighted sum of its points (the player moves it). */
+const DEMO_LAYERS: Partial<Layers> = { weights: true };
 
-const P = (pairs: [number, number][]): DemoPoint[] => pairs.map(([x, y]) => ({ x, y }));
-
-/** Nine points P₀…P₈: six segments, so that one point visibly leaves some segments alone. */
-const WAVE = P([
-  [40, 250],
-  [90, 90],
-  [170, 70],
-  [230, 260],
-  [320, 300],
-  [390, 110],
-  [470, 80],
-  [540, 270],
-  [610, 200],
-]);
-
-const SEVEN = P([
-  [60, 280],
-  [120, 90],
-  [230, 70],
-  [300, 250],
-  [420, 290],
-  [500, 100],
-  [590, 170],
-]);
-
-/** The notes' closed example, m = 6: P₄ = P₀, P₅ = P₁, P₆ = P₂ (four distinct points). */
-const CLOSED_M6 = P([
-  [200, 90],
-  [460, 80],
-  [480, 280],
-  [170, 290],
-  [200, 90],
-  [460, 80],
-  [480, 280],
-]);
-
-/** P₃ repeated three times (P₃ = P₄ = P₅): the curve passes through it. */
-const TRIPLE = P([
-  [50, 270],
-  [110, 80],
-  [220, 90],
-  [320, 250],
-  [320, 250],
-  [320, 250],
-  [430, 80],
-  [530, 110],
-  [600, 280],
-]);
+/** The canvas of preset `name` with `changes`: fresh copies, safe to hand to the figure. */
+export function fromPreset(name: LessonName, changes: PresetChanges = {}): LessonConfig {
+  const preset: LessonPreset = LESSON_PRESETS[name];
+  const c = { ...preset, ...changes };
+  return {
+    preset: name,
+    points: c.points.map(([x, y]) => ({ x, y })),
+    closed: c.closed,
+    layers: { ...preset.layers, ...DEMO_LAYERS, ...changes.layers },
+    selection: c.selection ?? null,
+    parameter: c.parameter,
+    sampleStep: c.sampleStep,
+    sampleMethod: c.sampleMethod,
+  };
+}
 
 export const LESSONS: readonly Lesson[] = [
   {
@@ -110,7 +77,7 @@ gently, it settles into a curve whose slope <em>and</em> curvature change withou
 cannot give: <strong>local control</strong>. <strong>P₄</strong> is selected: the highlighted segments are
 the only ones it can change. Drag it (or press the arrow keys on it) and watch the rest of the curve stay
 still.</p>`,
-    config: { points: WAVE, closed: false, layers: {}, selection: { kind: "point", index: 4 } },
+    config: fromPreset("local-control", { layers: { hulls: false } }),
   },
   {
     id: "segments",
@@ -124,7 +91,7 @@ t<sub>i+1</sub>.</p>
 curve). The first segment Q₃ is selected; its four control points and their convex hull are shown, and the
 matrix panel gives its coefficients. Each point affects at most four segments; each segment is affected by
 only four points.</p>`,
-    config: { points: SEVEN, closed: false, layers: {}, selection: { kind: "segment", index: 0 } },
+    config: fromPreset("segments"),
   },
   {
     id: "matrix",
@@ -150,13 +117,7 @@ P<sub>i</sub>”) and the order of the difference; the equations given here (and
 “Condition 3/4” lines) are the right ones.</p>
 <p>The matrix panel shows [a b c d]ᵀ = M<sub>BS</sub> · [P<sub>i−3</sub> … P<sub>i</sub>]ᵀ for the selected
 segment with the actual numbers; drag a point and watch them change.</p>`,
-    config: {
-      points: SEVEN,
-      closed: false,
-      layers: { derivatives: true },
-      selection: { kind: "segment", index: 1 },
-      parameter: 1,
-    },
+    config: fromPreset("continuity"),
   },
   {
     id: "blending",
@@ -176,13 +137,7 @@ the four would not add up to 1).</p>
 <p>The weights are never negative and always sum to 1. Press <strong>Play</strong>: the point Q(t) moves
 along the curve and the panel shows the four weights; in the lower plot every control point's weight over
 the whole curve is a bump four segments wide.</p>`,
-    config: {
-      points: SEVEN,
-      closed: false,
-      layers: { weights: true, hulls: false },
-      selection: null,
-      parameter: 1.5,
-    },
+    config: fromPreset("blending", { layers: { knots: true }, parameter: 1.5 }),
   },
   {
     id: "plotting",
@@ -195,13 +150,11 @@ the whole curve is a bump four segments wide.</p>`,
 after computing f(0) and its first three differences once per segment, each step does f += Δf,
 Δf += Δ²f, Δ²f += Δ³f. Switch the method in the Layers panel: the largest distance between the two
 sets of points is printed (only rounding error).</p>`,
-    config: {
-      points: SEVEN,
-      closed: false,
-      layers: { samples: true, hulls: false },
-      selection: null,
+    config: fromPreset("forward-differences", {
+      layers: { segmentColors: true },
       sampleStep: 0.1,
-    },
+      sampleMethod: undefined,
+    }),
   },
   {
     id: "closed",
@@ -213,15 +166,13 @@ seven points P₀…P₆ of which P₄, P₅, P₆ lie on P₀, P₁, P₂, so t
 <p>The <strong>Closed curve</strong> checkbox does the same thing without the copies: the point indices
 wrap around (mod n), so n points give n segments. The button below shows it on the four distinct points:
 the same loop, now as four segments Q₃…Q₆ of a closed curve.</p>`,
-    config: { points: CLOSED_M6, closed: false, layers: { hulls: false }, selection: null },
+    config: fromPreset("closed-m6"),
     variant: {
       label: "Show the same loop: 4 points with Closed curve",
-      config: {
-        points: CLOSED_M6.slice(0, 4),
+      config: fromPreset("closed-m6", {
+        points: LESSON_PRESETS["closed-m6"].points.slice(0, 4),
         closed: true,
-        layers: { hulls: false },
-        selection: null,
-      },
+      }),
     },
   },
   {
@@ -235,12 +186,7 @@ straight lines, and the tangent vanishes there, so the curve may turn a corner.<
 <p>Select any point and press <strong>Triplicate point</strong> to try it (one undoable step);
 <strong>Clamp the ends</strong> triplicates the first and the last point so the curve starts at P₀ and ends
 at P<sub>m</sub>.</p>`,
-    config: {
-      points: TRIPLE,
-      closed: false,
-      layers: { hulls: false },
-      selection: { kind: "point", index: 4 },
-    },
+    config: fromPreset("triplicate", { selection: { kind: "point", index: 4 } }),
   },
   {
     id: "properties",
@@ -258,12 +204,10 @@ where the maximum deviation stays at rounding level.</li>
 <li><strong>More computation</strong> than the “equivalent” Bézier curve: every segment needs its own
 matrix product, and each point is used by four segments.</li>
 </ol>`,
-    config: {
-      points: WAVE,
-      closed: false,
-      layers: { comb: true, derivatives: false },
+    config: fromPreset("smoothness", {
+      layers: { labels: true },
       selection: { kind: "segment", index: 2 },
-    },
+    }),
   },
   {
     id: "bezier",
@@ -275,17 +219,8 @@ of points. The B-spline stays cubic and local.</p>
 <p>Each B-spline segment <em>is</em> a cubic Bézier curve: its Bézier control points are shown (join
 points at the knots, inner ones on the thirds of the polygon edges). Drag a point and compare how much of
 each curve moves.</p>`,
-    config: {
-      points: SEVEN,
-      closed: false,
-      layers: { bezierCurve: true, bezierPoints: true, hulls: false },
-      selection: null,
-    },
+    config: fromPreset("bezier-vs-bspline", {
+      layers: { segmentColors: true, knots: true, bezierPoints: true },
+    }),
   },
 ];
-
-/** The full layer set for a lesson. */
-export function lessonLayers(lesson: Lesson | LessonConfig): LayerState {
-  const config = "config" in lesson ? lesson.config : lesson;
-  return { ...LESSON_BASE_LAYERS, ...config.layers };
-}

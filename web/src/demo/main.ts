@@ -13,7 +13,8 @@ import { BLEND_STYLES, BlendingPanel } from "./blending-panel.js";
 import { byId, fmt, fmtSmall, h, sub } from "./dom.js";
 import { GLOSSARY } from "./glossary.js";
 import { download, parsePointsJSON, pointsToJSON } from "./io.js";
-import { LESSONS, lessonLayers } from "./lessons.js";
+import { renderJoinPanel } from "./join-panel.js";
+import { LESSONS } from "./lessons.js";
 import { renderSelectionPanel } from "./matrix-panel.js";
 import { browserScheduler, Player } from "./player.js";
 import {
@@ -104,6 +105,7 @@ async function main(): Promise<void> {
   const readout = byId("parameter-readout");
   const weightsBody = byId("weights-body");
   const selectionBody = byId("selection-body");
+  const joinBody = byId("join-body");
   const segmentSelect = byId<HTMLSelectElement>("segment-select");
   const layerList = byId("layer-list");
   const deltaInput = byId<HTMLInputElement>("delta-input");
@@ -167,6 +169,7 @@ async function main(): Promise<void> {
     const curve = figure.curve;
     const u = player.u;
     parameterInput.value = String(u);
+    renderJoin();
     if (!curve || curve.segmentCount === 0) {
       readout.textContent = "No curve yet: add control points.";
       weightsBody.replaceChildren(h("p", { text: "—" }));
@@ -261,6 +264,14 @@ async function main(): Promise<void> {
     const sel = figure.selection;
     renderSelectionPanel(selectionBody, figure.curve, figure.points, sel);
     segmentSelect.value = sel?.kind === "segment" ? String(sel.index) : "";
+    renderJoin();
+  }
+
+  /** Q, Q′, Q″, Q‴ on both sides of the knot at the cursor or at the selected segment's start. */
+  function renderJoin(): void {
+    const curve = figure.curve;
+    const u = curve ? Math.min(player.u, curve.segmentCount) : 0;
+    renderJoinPanel(joinBody, curve, u, figure.selection);
   }
 
   function renderDifference(): void {
@@ -343,22 +354,45 @@ async function main(): Promise<void> {
   // ---------- lessons ----------
   const lessonSelect = byId<HTMLSelectElement>("lesson-select");
   lessonSelect.replaceChildren(
+    h("option", { value: "", text: "Your figure (no lesson)", disabled: true }),
     ...LESSONS.map((l, i) => h("option", { value: String(i), text: `${i + 1}. ${l.title}` })),
   );
+  /** The lesson panel: the open lesson, or "Your figure" (a shared link, a saved or imported figure). */
   function renderLesson(): void {
-    const i = lessonIndex ?? 0;
+    const i = lessonIndex;
+    const body = byId("lesson-body");
+    const reload = byId<HTMLButtonElement>("lesson-reload");
+    if (i === undefined) {
+      byId("lesson-counter").textContent = `${LESSONS.length} lessons`;
+      byId("lesson-title").textContent = "Your figure";
+      byId("lesson-section").textContent = "";
+      body.replaceChildren(
+        h("p", {
+          text: "This figure is not one of the lessons: it comes from a shared link, a saved session or an import.",
+        }),
+        h("p", {
+          text: "Choose a lesson in the list or press Next to start with lesson 1. Loading a lesson replaces these points; Undo brings them back.",
+        }),
+      );
+      lessonSelect.value = "";
+      reload.disabled = true;
+      byId<HTMLButtonElement>("lesson-prev").disabled = true;
+      byId<HTMLButtonElement>("lesson-next").disabled = false;
+      return;
+    }
     const lesson = LESSONS[i];
     byId("lesson-counter").textContent = `Lesson ${i + 1} of ${LESSONS.length}`;
     byId("lesson-title").textContent = lesson.title;
     byId("lesson-section").textContent = `Notes: ${lesson.notesSection}`;
     // Static, trusted markup written for the demo (see lessons.ts).
-    byId("lesson-body").innerHTML = lesson.html;
+    body.innerHTML = lesson.html;
     if (lesson.variant) {
       const button = h("button", { type: "button", class: "variant", text: lesson.variant.label });
       button.addEventListener("click", () => applyLesson(i, true));
-      byId("lesson-body").append(button);
+      body.append(button);
     }
     lessonSelect.value = String(i);
+    reload.disabled = false;
     byId<HTMLButtonElement>("lesson-prev").disabled = i === 0;
     byId<HTMLButtonElement>("lesson-next").disabled = i === LESSONS.length - 1;
   }
@@ -366,13 +400,14 @@ async function main(): Promise<void> {
     lessonIndex = Math.max(0, Math.min(LESSONS.length - 1, i));
     const lesson = LESSONS[lessonIndex];
     const c = variant && lesson.variant ? lesson.variant.config : lesson.config;
-    figure.setPoints(
-      c.points.map((p) => ({ ...p })),
-      { record: true },
-    );
-    if (figure.closed !== c.closed) figure.setClosed(c.closed, { record: true });
-    figure.setLayers(lessonLayers(c));
+    // Points and closed as one undo step: Undo brings back the whole previous figure.
+    figure.batch("lesson", () => {
+      figure.setPoints(c.points, { record: true });
+      if (figure.closed !== c.closed) figure.setClosed(c.closed, { record: true });
+    });
+    figure.setLayers(c.layers);
     if (c.sampleStep !== undefined) setSampleStep(c.sampleStep);
+    if (c.sampleMethod !== undefined) setSampleMethod(c.sampleMethod);
     figure.select(c.selection);
     player.setDomain(figure.segmentCount);
     player.set(c.parameter ?? 0);
@@ -525,7 +560,9 @@ async function main(): Promise<void> {
 
   // ---------- lessons ----------
   byId("lesson-prev").addEventListener("click", () => applyLesson((lessonIndex ?? 0) - 1));
-  byId("lesson-next").addEventListener("click", () => applyLesson((lessonIndex ?? 0) + 1));
+  byId("lesson-next").addEventListener("click", () =>
+    applyLesson(lessonIndex === undefined ? 0 : lessonIndex + 1),
+  );
   byId("lesson-reload").addEventListener("click", () => applyLesson(lessonIndex ?? 0));
   lessonSelect.addEventListener("change", () => applyLesson(Number(lessonSelect.value)));
 
@@ -563,9 +600,14 @@ async function main(): Promise<void> {
       return;
     }
     const { points, closed } = result.value;
-    figure.setPoints(points, { record: true });
-    if (closed !== undefined && closed !== figure.closed)
-      figure.setClosed(closed, { record: true });
+    figure.batch("import", () => {
+      figure.setPoints(points, { record: true });
+      if (closed !== undefined && closed !== figure.closed)
+        figure.setClosed(closed, { record: true });
+    });
+    lessonIndex = undefined; // the imported points are the reader's figure, not a lesson's
+    renderLesson();
+    save();
     ioMessage.dataset.kind = "ok";
     ioMessage.textContent = `Imported ${points.length} points from ${source}. Undo brings back the previous ones.`;
   };

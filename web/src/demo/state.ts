@@ -8,6 +8,8 @@
  * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3`.
  * @module
  */
+import { DEFAULT_LAYERS as FIGURE_LAYERS, type Layers } from "../figure/index.js";
+import { SEVEN_POINTS } from "../lessons.js";
 
 /** World coordinates of the figure (design pixels, y down). */
 export interface DemoPoint {
@@ -15,7 +17,7 @@ export interface DemoPoint {
   y: number;
 }
 
-/** The figure's layer switches (mirrors the Figure contract). */
+/** The figure's layer switches, in the order the hash lists them. */
 export const LAYER_KEYS = [
   "polygon",
   "curve",
@@ -29,9 +31,9 @@ export const LAYER_KEYS = [
   "bezierPoints",
   "bezierCurve",
   "weights",
-] as const;
-export type LayerKey = (typeof LAYER_KEYS)[number];
-export type LayerState = Record<LayerKey, boolean>;
+] as const satisfies readonly (keyof Layers)[];
+export type LayerKey = keyof Layers;
+export type LayerState = Layers;
 
 export type SampleMethod = "direct" | "forward-differences";
 
@@ -48,32 +50,11 @@ export interface DemoState {
   lesson?: number;
 }
 
-/** Layers shown on first visit. */
-export const DEFAULT_LAYERS: LayerState = {
-  polygon: true,
-  curve: true,
-  segmentColors: true,
-  labels: true,
-  knots: true,
-  hulls: false,
-  samples: false,
-  derivatives: false,
-  comb: false,
-  bezierPoints: false,
-  bezierCurve: false,
-  weights: true,
-};
+/** Layers shown on first visit: the figure's defaults, with Q(t) as a weighted sum. */
+export const DEFAULT_LAYERS: LayerState = { ...FIGURE_LAYERS, weights: true };
 
 /** Seven points P₀…P₆ (m = 6): four segments Q₃…Q₆ in the default 640 × 360 figure. */
-export const DEFAULT_POINTS: DemoPoint[] = [
-  { x: 60, y: 280 },
-  { x: 120, y: 90 },
-  { x: 230, y: 70 },
-  { x: 300, y: 250 },
-  { x: 420, y: 290 },
-  { x: 500, y: 100 },
-  { x: 590, y: 170 },
-];
+export const DEFAULT_POINTS: DemoPoint[] = SEVEN_POINTS.map(([x, y]) => ({ x, y }));
 
 export const DEFAULT_STATE: DemoState = {
   points: DEFAULT_POINTS,

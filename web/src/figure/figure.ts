@@ -9,7 +9,7 @@ import { toFlatCoordinates } from "../points.js";
 import { History, type Snapshot } from "./history.js";
 import { type Hit, hitRadiusFor, hitTest, nearestCurveSegment } from "./hit-test.js";
 import { handleName, minimumPoints, pointLabel, pointsNeededHint, segmentLabel } from "./labels.js";
-import { type Hover, type RenderState, renderFigure } from "./render.js";
+import { type Hover, overlayColor, type RenderState, renderFigure } from "./render.js";
 import { adoptFigureStyles } from "./styles.js";
 import { SvgContext } from "./svg-context.js";
 import { DARK_THEME, LIGHT_THEME, readTheme, type Theme } from "./theme.js";
@@ -19,6 +19,8 @@ import {
   type FigureOptions,
   type FigureSampleMethod,
   type Layers,
+  type MessageOptions,
+  type OverlayPath,
   type Selection,
   screenPoint,
   type WorldPoint,
@@ -69,6 +71,44 @@ function checkIndex(i: unknown, n: number, name: string): number {
   if (i < 0 || i >= n)
     throw new RangeError(`${name} = ${i} is out of range: there are ${n} control points`);
   return i;
+}
+
+/** Validates and copies the overlay paths of `setOverlay`. */
+function readOverlay(paths: unknown): OverlayPath[] | null {
+  if (paths === null || paths === undefined) return null;
+  if (!Array.isArray(paths)) throw new TypeError("overlay must be an array of paths or null");
+  return paths.map((path: unknown, i): OverlayPath => {
+    const name = `overlay[${i}]`;
+    if (!path || typeof path !== "object") throw new TypeError(`${name} must be an object`);
+    const p = path as Record<string, unknown>;
+    const pts = p.points;
+    if (!(pts instanceof Float64Array) && !Array.isArray(pts))
+      throw new TypeError(`${name}.points must be a Float64Array of interleaved x, y`);
+    const coords = Float64Array.from(pts as ArrayLike<number>);
+    if (coords.length % 2 !== 0)
+      throw new TypeError(
+        `${name}.points has an odd length (${coords.length}): expected x, y pairs`,
+      );
+    const bad = coords.findIndex((v) => !Number.isFinite(v));
+    if (bad >= 0) throw new TypeError(`${name}.points[${bad}] is not a finite number`);
+    const out: OverlayPath = { points: coords };
+    if (p.closed !== undefined) out.closed = Boolean(p.closed);
+    if (p.dash !== undefined) {
+      const dash = p.dash;
+      if (
+        !Array.isArray(dash) ||
+        !dash.every((v) => typeof v === "number" && Number.isFinite(v) && v >= 0)
+      )
+        throw new TypeError(`${name}.dash must be an array of non-negative numbers`);
+      out.dash = [...dash];
+    }
+    if (p.color !== undefined) {
+      if (typeof p.color !== "string") throw new TypeError(`${name}.color must be a string`);
+      out.color = p.color;
+    }
+    if (p.label !== undefined) out.label = String(p.label);
+    return out;
+  });
 }
 
 function errorText(e: unknown): string {
@@ -133,6 +173,13 @@ export class Figure extends EventTarget {
   #hitSamples: Float64Array | undefined;
   #resizeObserver: ResizeObserver | undefined;
   #messageTimer: ReturnType<typeof setTimeout> | undefined;
+  /** The sticky message, shown whenever no transient one is. */
+  #sticky: { text: string; kind: "info" | "error" } | undefined;
+  /** The open batch (see `batch`): its label and nesting depth. */
+  #batch: { label: string; depth: number } | undefined;
+  /** The host's overlay, as given (validated copies), and with colours resolved for drawing. */
+  #overlay: OverlayPath[] | null = null;
+  #overlayDrawn: OverlayPath[] | null = null;
   #darkQuery: MediaQueryList | undefined;
   #dprQuery: MediaQueryList | undefined;
   #destroyed = false;
@@ -485,6 +532,62 @@ export class Figure extends EventTarget {
     this.#edit(next, this.#closed, "transform");
   }
 
+  /**
+   * Runs several edits (setPoints, setClosed, movePoint, …) as ONE undo step and ONE "edit" event
+   * `{ kind: label }` (none if they changed nothing). Batches nest: inner ones join the outer one.
+   * If `fn` throws, the figure goes back to the state before the batch and the error is rethrown.
+   * Inside a batch, undo()/redo() do nothing and return false; `record: false` loads still reset
+   * the history (the batch's step then starts from the loaded state).
+   */
+  batch(label: string, fn: () => void): void {
+    if (typeof fn !== "function") throw new TypeError("batch(label, fn): fn must be a function");
+    if (this.#batch) {
+      this.#batch.depth += 1;
+      try {
+        fn();
+      } finally {
+        this.#batch.depth -= 1;
+      }
+      return;
+    }
+    this.#batch = { label: String(label), depth: 1 };
+    try {
+      fn();
+    } catch (e) {
+      this.#batch = undefined;
+      // Back to the state the history holds (the one before the batch, or a load inside it).
+      this.#applyState(copyPoints(this.#history.present.points), this.#history.present.closed);
+      throw e;
+    }
+    const kind = this.#batch.label;
+    this.#batch = undefined;
+    if (this.#history.commit({ points: this.#points, closed: this.#closed })) {
+      this.#emit("historychange", undefined);
+      this.#emitEdit("edit", kind);
+    }
+  }
+
+  /** Whether a `batch` is running. */
+  get inBatch(): boolean {
+    return this.#batch !== undefined;
+  }
+
+  /**
+   * Extra paths drawn above the curve by the figure's own renderer (also in toSVG / toPNGBlob),
+   * e.g. a dashed ghost of a transformed curve; `null` removes them. Points are copied.
+   * @throws TypeError for malformed paths (naming the index).
+   */
+  setOverlay(paths: OverlayPath[] | null): void {
+    this.#overlay = readOverlay(paths);
+    this.#resolveOverlay();
+    this.requestRedraw();
+  }
+
+  /** A copy of the overlay paths, or null. */
+  get overlay(): OverlayPath[] | null {
+    return this.#overlay ? readOverlay(this.#overlay) : null;
+  }
+
   /** Undoes the last edit; false if there was nothing to undo. */
   undo(): boolean {
     return this.#travel(this.#history.undo(), "undo", () => this.#history.redo());
@@ -544,20 +647,66 @@ export class Figure extends EventTarget {
     );
   }
 
-  /** Shows a message in the live region (info messages fade after 5 s, errors after 10 s). */
-  showMessage(text: string, kind: "info" | "error" = "info"): void {
+  /**
+   * Shows a message in the figure's message area (a live region). Transient messages (the
+   * default) fade after 5 s (errors after 10 s) and then give way to the sticky message, if any.
+   * `{ sticky: true }`: stays until `clearMessage()` or the next sticky message; an empty sticky
+   * text removes the sticky message only (a transient one showing stays). An empty transient text
+   * ends the transient message (the sticky one shows again).
+   */
+  showMessage(text: string, kind: "info" | "error" = "info", options: MessageOptions = {}): void {
+    if (this.#destroyed) return;
+    const value = String(text ?? "");
+    const k = kind === "error" ? "error" : "info";
+    if (options?.sticky) {
+      this.#sticky = value ? { text: value, kind: k } : undefined;
+      // A new sticky message shows at once; clearing it leaves a transient message showing.
+      if (!value && this.#messageTimer !== undefined) return;
+      clearTimeout(this.#messageTimer);
+      this.#messageTimer = undefined;
+      this.#showMessageText(value, k);
+      return;
+    }
+    clearTimeout(this.#messageTimer);
+    this.#messageTimer = undefined;
+    if (!value) {
+      this.#showMessageText(this.#sticky?.text ?? "", this.#sticky?.kind ?? "info");
+      return;
+    }
+    this.#showMessageText(value, k);
+    this.#messageTimer = setTimeout(
+      () => {
+        this.#messageTimer = undefined;
+        this.#showMessageText(this.#sticky?.text ?? "", this.#sticky?.kind ?? "info");
+      },
+      k === "error" ? 2 * MESSAGE_MS : MESSAGE_MS,
+    );
+  }
+
+  /** Clears the message area: the sticky message and any transient one. */
+  clearMessage(): void {
     if (this.#destroyed) return;
     clearTimeout(this.#messageTimer);
-    this.#message.textContent = String(text);
+    this.#messageTimer = undefined;
+    this.#sticky = undefined;
+    this.#showMessageText("", "info");
+  }
+
+  /** What the message area shows now (`sticky`: it is the sticky message), or null. */
+  get message(): { text: string; kind: "info" | "error"; sticky: boolean } | null {
+    const text = this.#message.textContent ?? "";
+    if (!text) return null;
+    const kind = this.#message.dataset.kind === "error" ? "error" : "info";
+    const sticky =
+      this.#messageTimer === undefined && this.#sticky !== undefined && this.#sticky.text === text;
+    return { text, kind, sticky };
+  }
+
+  #showMessageText(text: string, kind: "info" | "error"): void {
+    // Same text and kind: leave the live region alone (no repeated announcement).
+    if (this.#message.textContent === text && this.#message.dataset.kind === kind) return;
+    this.#message.textContent = text;
     this.#message.dataset.kind = kind;
-    if (text) {
-      this.#messageTimer = setTimeout(
-        () => {
-          this.#message.textContent = "";
-        },
-        kind === "error" ? 2 * MESSAGE_MS : MESSAGE_MS,
-      );
-    }
   }
 
   /** Schedules one redraw on the next animation frame (calls within a frame coalesce). */
@@ -569,7 +718,7 @@ export class Figure extends EventTarget {
     this.#frame = raf(() => this.#draw()) as number;
   }
 
-  /** Re-reads the theme from CSS (call after changing `--bspline-*` properties). */
+  /** Re-reads the theme from CSS (call after changing `--bspline-*` properties or overlay colours). */
   refreshTheme(): void {
     this.#readThemeNow();
     this.requestRedraw();
@@ -651,6 +800,7 @@ export class Figure extends EventTarget {
       const j = opts.remap(before.index);
       this.#setSelection(j === undefined ? null : { kind: "point", index: j });
     }
+    if (this.#batch) return true; // recorded and announced once, when the batch ends
     if (this.#history.commit({ points: this.#points, closed: this.#closed }, opts.coalesce)) {
       this.#emit("historychange", undefined);
     }
@@ -659,7 +809,7 @@ export class Figure extends EventTarget {
   }
 
   #travel(snapshot: Snapshot | undefined, kind: string, revert: () => void): boolean {
-    if (!snapshot || this.#drag) {
+    if (!snapshot || this.#drag || this.#batch) {
       if (snapshot) revert();
       return false;
     }
@@ -785,6 +935,30 @@ export class Figure extends EventTarget {
     else this.root.focus({ preventScroll: true });
   }
 
+  /** Resolves the overlay's custom-property colours that are not theme names from the computed style. */
+  #resolveOverlay(): void {
+    const overlay = this.#overlay;
+    if (!overlay) {
+      this.#overlayDrawn = null;
+      return;
+    }
+    const view = this.root.ownerDocument.defaultView;
+    let style: Pick<CSSStyleDeclaration, "getPropertyValue"> | undefined;
+    this.#overlayDrawn = overlay.map((path) => {
+      const c = path.color?.trim();
+      if (!c?.startsWith("--") || /^--bspline-(?:fig-)?[a-z0-9]+$/i.test(c)) {
+        return { ...path, color: overlayColor(c, this.#theme) };
+      }
+      try {
+        style ??= view?.getComputedStyle(this.root);
+      } catch {
+        style = undefined;
+      }
+      const value = style?.getPropertyValue(c).trim();
+      return { ...path, color: value || this.#theme.accent };
+    });
+  }
+
   #readThemeNow(): void {
     const view = this.root.ownerDocument.defaultView;
     const dark = view?.matchMedia?.("(prefers-color-scheme: dark)").matches ?? false;
@@ -797,6 +971,7 @@ export class Figure extends EventTarget {
     } catch {
       this.#theme = dark ? DARK_THEME : LIGHT_THEME;
     }
+    this.#resolveOverlay();
   }
 
   #layout(): void {
@@ -830,6 +1005,7 @@ export class Figure extends EventTarget {
       samplesPerSegment: this.samplesPerSegment,
       sampleMethod: this.#sampleMethod,
       hover: forExport ? null : this.#hover,
+      overlay: this.#overlayDrawn,
       hint: forExport
         ? pointsNeededHint(this.#points.length, this.#closed) || undefined
         : undefined,

@@ -30,10 +30,25 @@ export {
   segmentLabel,
   subscript,
 } from "./labels.js";
+export {
+  boxAt,
+  type Candidate,
+  candidatesAround,
+  fontSizeOf,
+  LABEL_WEIGHT,
+  LabelPlacer,
+  overlapArea,
+  type PlacedLabel,
+  type Rect,
+  textHeight,
+  textWidth,
+} from "./placement.js";
 export { type RecordedCall, RecordingContext } from "./recording-context.js";
 export {
   coincidentGroups,
   type Hover,
+  labelFontSize,
+  overlayColor,
   RENDER_SIZES,
   type RenderState,
   renderFigure,
@@ -55,6 +70,8 @@ export {
   type FigureOptions,
   type FigureSampleMethod,
   type Layers,
+  type MessageOptions,
+  type OverlayPath,
   type ScreenPoint,
   type Selection,
   screenPoint,

@@ -16,6 +16,8 @@ export interface RecordedCall {
     globalAlpha: number;
     dash: number[];
     font: string;
+    textAlign: CanvasTextAlign;
+    textBaseline: CanvasTextBaseline;
   };
 }
 
@@ -45,6 +47,8 @@ export class RecordingContext implements DrawingContext {
         globalAlpha: this.globalAlpha,
         dash: [...this.#dash],
         font: this.font,
+        textAlign: this.textAlign,
+        textBaseline: this.textBaseline,
       },
     };
     this.calls.push(call);

@@ -6,9 +6,18 @@
  */
 import { type BSplineCurve, sampleBezierOfPolygon } from "../curve.js";
 import type { DrawingContext } from "./context.js";
-import { knotLabel, pointLabel, segmentLabel, subscript } from "./labels.js";
+import { knotLabel, pointLabel, pointsNeededHint, segmentLabel, subscript } from "./labels.js";
+import {
+  type Candidate,
+  candidatesAround,
+  fontSizeOf,
+  LabelPlacer,
+  type PlacedLabel,
+  textHeight,
+  textWidth,
+} from "./placement.js";
 import type { Theme } from "./theme.js";
-import type { FigureSampleMethod, Layers, Selection, WorldPoint } from "./types.js";
+import type { FigureSampleMethod, Layers, OverlayPath, Selection, WorldPoint } from "./types.js";
 import type { Viewport } from "./viewport.js";
 
 /** Transient pointer feedback. */
@@ -36,6 +45,8 @@ export interface RenderState {
   hover?: Hover;
   /** Text drawn at the top left (the too-few-points hint in exports). */
   hint?: string;
+  /** The host's extra paths (world coordinates), drawn above the curve; colours as given or theme names. */
+  overlay?: readonly OverlayPath[] | null;
 }
 
 /** Sizes in CSS px. */
@@ -50,6 +61,13 @@ export const RENDER_SIZES = Object.freeze({
   bezierDash: [8, 5] as readonly number[],
   bezierPointSize: 6,
   labelOffset: 14,
+  /** Gap between a label's box and what it labels (segment labels). */
+  labelGap: 5,
+  /** Curve samples per segment that labels keep clear of. */
+  labelCurveSamples: 12,
+  /** Figures narrower than this (CSS px) use a smaller label font (×0.85, at least 10 px). */
+  compactWidth: 480,
+  overlayWidth: 2,
   /** Derivative arrows are drawn at this fraction of Q′, Q″ (world units per unit u). */
   derivativeScale: 1 / 3,
   /** Curvature-comb teeth: the 90th percentile of |κ| gets this length (world units). */
@@ -87,7 +105,8 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
   ctx.lineJoin = "round";
   ctx.fillStyle = theme.background;
   ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
-  ctx.font = theme.font;
+  const fontSize = labelFontSize(theme.font, vp.cssWidth);
+  ctx.font = theme.font.replace(/(\d+(?:\.\d+)?)px/, `${fontSize}px`);
 
   // Which segments are emphasised / dimmed by the selection.
   let emphasised: Set<number> | undefined;
@@ -209,24 +228,18 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     }
   }
 
-  // Knots (segment joins) and their labels t₃…
-  if (curve && bezier && layers.knots) {
-    const knots = state.closed ? segmentCount : segmentCount + 1;
-    for (let k = 0; k < knots; k++) {
-      const p = S(flatPoint(bezier, 3 * k));
-      ctx.beginPath();
-      ctx.arc(p.x, p.y, RENDER_SIZES.knotRadius, 0, 2 * Math.PI);
-      ctx.fillStyle = theme.text;
-      ctx.fill();
-      if (layers.labels) {
-        ctx.fillStyle = theme.text;
-        ctx.globalAlpha = 0.8;
-        ctx.textAlign = "left";
-        ctx.textBaseline = "top";
-        ctx.fillText(knotLabel(k), p.x + 4, p.y + 4);
-        ctx.globalAlpha = 1;
-      }
-    }
+  // The host's overlay paths (e.g. a dashed ghost of a transformed curve), above the curve.
+  if (state.overlay) drawOverlay(ctx, state.overlay, vp, theme);
+
+  // Knots (segment joins); their labels t₃… are placed with the others below.
+  const knotCount =
+    curve && bezier && layers.knots ? (state.closed ? segmentCount : segmentCount + 1) : 0;
+  for (let k = 0; k < knotCount; k++) {
+    const p = S(flatPoint(bezier as Float64Array, 3 * k));
+    ctx.beginPath();
+    ctx.arc(p.x, p.y, RENDER_SIZES.knotRadius, 0, 2 * Math.PI);
+    ctx.fillStyle = theme.text;
+    ctx.fill();
   }
 
   // Bézier control points of each segment, with handle lines.
@@ -253,88 +266,52 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     }
   }
 
-  // Segment labels Q₃… near each segment's midpoint, offset along the normal.
-  if (curve && layers.curve && layers.labels && segmentCount > 0) {
-    const mids = curve.sample(2); // u = 0, ½, 1, 1½, …
-    ctx.textAlign = "center";
-    ctx.textBaseline = "middle";
-    for (let k = 0; k < segmentCount; k++) {
-      const a = S(flatPoint(mids, 2 * k));
-      const m = S(flatPoint(mids, 2 * k + 1));
-      const b = S(flatPoint(mids, 2 * k + 2));
-      let nx = -(b.y - a.y);
-      let ny = b.x - a.x;
-      const len = Math.hypot(nx, ny) || 1;
-      nx /= len;
-      ny /= len;
-      ctx.globalAlpha = emphasised && !emphasised.has(k) ? 0.5 : 1;
-      ctx.fillStyle = segmentColor(theme, layers, k);
-      const o = RENDER_SIZES.labelOffset;
-      ctx.fillText(segmentLabel(k), m.x + nx * o, m.y + ny * o);
-    }
-    ctx.globalAlpha = 1;
-  }
-
-  // The current point as a weighted sum of its four control points.
+  // The current point Q(u) and what hangs on it (weights, derivatives).
   const u = curve ? Math.min(Math.max(state.parameter, 0), segmentCount) : 0;
-  if (curve && layers.weights && segmentCount > 0) {
-    const w = curve.weightsAt(u);
-    const q = S(pointFromPair(curve.pointAt(u)));
-    let sum = 0;
-    ctx.textAlign = "center";
-    ctx.textBaseline = "middle";
-    w.indices.forEach((index, j) => {
-      const weight = w.weights[j];
-      sum += weight;
+  const showCurrent = Boolean(curve && (layers.weights || layers.derivatives) && segmentCount > 0);
+  const q = curve && showCurrent ? S(pointFromPair(curve.pointAt(u))) : undefined;
+  const weights = curve && q && layers.weights ? curve.weightsAt(u) : undefined;
+  const weightLines: { p: XY; weight: number; width: number }[] = [];
+  if (weights && q) {
+    weights.indices.forEach((index, j) => {
+      const weight = weights.weights[j];
       const p = S(points[index]);
+      const width = 0.5 + 10 * weight;
       ctx.beginPath();
       ctx.moveTo(p.x, p.y);
       ctx.lineTo(q.x, q.y);
       ctx.strokeStyle = theme.point;
       ctx.globalAlpha = 0.35 + 0.65 * weight;
-      ctx.lineWidth = 0.5 + 10 * weight;
+      ctx.lineWidth = width;
       ctx.stroke();
       ctx.globalAlpha = 1;
-      ctx.fillStyle = theme.text;
-      ctx.fillText(weight.toFixed(3), q.x + 0.6 * (p.x - q.x), q.y + 0.6 * (p.y - q.y) - 8);
+      weightLines.push({ p, weight, width });
     });
-    // Top right: the top left holds the too-few-points hint, the bottom the message area.
-    ctx.textAlign = "right";
-    ctx.textBaseline = "top";
-    ctx.fillStyle = theme.text;
-    const x = vp.cssWidth - 10;
-    ctx.fillText(
-      `Q(u) = Σ wᵢ Pᵢ, u = ${u.toFixed(2)} (${segmentLabel(w.segment)}, t = ${w.t.toFixed(2)})`,
-      x,
-      10,
-    );
-    ctx.fillText(`Σ wᵢ = ${sum.toFixed(3)}`, x, 28);
   }
 
   // Tangent Q′(u) and second derivative Q″(u), scaled.
-  if (curve && layers.derivatives && segmentCount > 0) {
-    const q = pointFromPair(curve.pointAt(u));
+  const arrows: { tip: XY; label: string; colour: string }[] = [];
+  if (curve && q && layers.derivatives) {
+    const wq = pointFromPair(curve.pointAt(u));
     const f = RENDER_SIZES.derivativeScale;
     const d1 = curve.derivativeAt(u, 1);
     const d2 = curve.derivativeAt(u, 2);
-    drawArrow(
-      ctx,
-      S(q),
-      S({ x: q.x + f * d1[0], y: q.y + f * d1[1] }),
-      theme.derivative1,
-      "Q′(u) × ⅓",
+    arrows.push(
+      {
+        tip: S({ x: wq.x + f * d1[0], y: wq.y + f * d1[1] }),
+        label: "Q′(u) × ⅓",
+        colour: theme.derivative1,
+      },
+      {
+        tip: S({ x: wq.x + f * d2[0], y: wq.y + f * d2[1] }),
+        label: "Q″(u) × ⅓",
+        colour: theme.derivative2,
+      },
     );
-    drawArrow(
-      ctx,
-      S(q),
-      S({ x: q.x + f * d2[0], y: q.y + f * d2[1] }),
-      theme.derivative2,
-      "Q″(u) × ⅓",
-    );
+    for (const a of arrows) drawArrow(ctx, S(wq), a.tip, a.colour);
   }
 
-  if (curve && (layers.weights || layers.derivatives) && segmentCount > 0) {
-    const q = S(pointFromPair(curve.pointAt(u)));
+  if (q) {
     ctx.beginPath();
     ctx.arc(q.x, q.y, 6, 0, 2 * Math.PI);
     ctx.fillStyle = theme.accent;
@@ -342,10 +319,6 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     ctx.strokeStyle = theme.background;
     ctx.lineWidth = 2;
     ctx.stroke();
-    ctx.fillStyle = theme.text;
-    ctx.textAlign = "left";
-    ctx.textBaseline = "bottom";
-    ctx.fillText("Q(u)", q.x + 8, q.y - 6);
   }
 
   // Insertion ghost "+".
@@ -366,11 +339,11 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     ctx.stroke();
   }
 
-  // Control points and their labels (coincident points share one label: "P₂ = P₃ = P₄").
+  // Control points.
   const selectedPoint = selection?.kind === "point" ? selection.index : -1;
   const hoveredPoint = state.hover?.kind === "point" ? state.hover.index : -1;
-  points.forEach((q, i) => {
-    const p = S(q);
+  const screenPoints = points.map(S);
+  screenPoints.forEach((p, i) => {
     if (i === selectedPoint || selectedSegmentPoints.includes(i) || i === hoveredPoint) {
       ctx.beginPath();
       ctx.arc(p.x, p.y, RENDER_SIZES.selectedRing, 0, 2 * Math.PI);
@@ -383,15 +356,197 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     ctx.fillStyle = i === selectedPoint ? theme.accent : theme.point;
     ctx.fill();
   });
+
+  // ---- Text: every label is placed here, in priority order, avoiding what is already there.
+  const placer = new LabelPlacer(fontSize, { x: 0, y: 0, w: vp.cssWidth, h: vp.cssHeight });
+  const gap = RENDER_SIZES.labelGap;
+  screenPoints.forEach((p) => {
+    placer.blockDisc(p.x, p.y, RENDER_SIZES.pointRadius + 2);
+  });
+  for (let k = 0; k < knotCount; k++) {
+    const p = S(flatPoint(bezier as Float64Array, 3 * k));
+    placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 1);
+  }
+  // The curve itself, as a chain of small squares, so labels sit beside it, not on it.
+  const curveScreen: XY[] = [];
+  if (curve && layers.curve && segmentCount > 0) {
+    const spp = RENDER_SIZES.labelCurveSamples;
+    const samples = curve.sample(spp);
+    for (let j = 0; j < samples.length / 2; j++) curveScreen.push(S(flatPoint(samples, j)));
+    blockPolyline(placer, curveScreen, RENDER_SIZES.curveWidth + 1);
+  }
+  for (const line of weightLines) if (q) blockPolyline(placer, [line.p, q], line.width);
+  for (const a of arrows) if (q) blockPolyline(placer, [q, a.tip], 3);
+  if (q) placer.blockDisc(q.x, q.y, 8);
+  // The too-few-points hint at the top left (the figure's own element on screen, text in exports).
+  const hintText = state.hint ?? (curve ? "" : pointsNeededHint(points.length, state.closed));
+  if (hintText) {
+    const room = Math.max(1, vp.cssWidth - 30);
+    const width = textWidth(hintText, fontSize) + 12;
+    const rows = Math.ceil(width / room);
+    placer.block({ x: 12, y: 10, w: Math.min(width, room), h: rows * textHeight(fontSize) + 4 });
+  }
+
+  const labels: { placed: PlacedLabel; colour: string; alpha: number }[] = [];
+  const put = (
+    text: string,
+    candidates: Candidate[],
+    colour: string,
+    alpha = 1,
+    force = false,
+  ): void => {
+    const placed = placer.place(text, candidates, force);
+    if (placed) labels.push({ placed, colour, alpha });
+  };
+  const lineHeight = textHeight(fontSize);
+  /** Candidates around an anchor at gap, then further out (for labels that must be drawn). */
+  const rings = (anchor: XY, d: XY, text: string, gap0: number): Candidate[] => {
+    const w = textWidth(text, fontSize);
+    return [0, 10, 22].flatMap((extra) =>
+      candidatesAround(anchor, d.x, d.y, w, lineHeight, gap0 + extra),
+    );
+  };
+
+  // 1. The weights caption, in the corner where it covers least.
+  if (weights) {
+    let sum = 0;
+    for (const w of weights.weights) sum += w;
+    const where = `u = ${u.toFixed(2)} (${segmentLabel(weights.segment)}, t = ${weights.t.toFixed(2)})`;
+    const oneLine = `Q(u) = Σ wᵢ Pᵢ, ${where}`;
+    const lines =
+      textWidth(oneLine, fontSize) <= 0.45 * vp.cssWidth
+        ? [oneLine, `Σ wᵢ = ${sum.toFixed(3)}`]
+        : ["Q(u) = Σ wᵢ Pᵢ", where, `Σ wᵢ = ${sum.toFixed(3)}`];
+    drawCaption(ctx, placer, lines, lineHeight, vp, theme);
+  }
+
+  // 2. Point labels (coincident points share one label: "P₂ = P₃ = P₄"), away from the curve.
   if (layers.labels) {
-    ctx.fillStyle = theme.text;
-    ctx.textAlign = "left";
-    ctx.textBaseline = "bottom";
+    const centroid = { x: 0, y: 0 };
+    for (const p of screenPoints) {
+      centroid.x += p.x / screenPoints.length;
+      centroid.y += p.y / screenPoints.length;
+    }
     for (const group of coincidentGroups(points)) {
-      const p = S(points[group[0]]);
-      ctx.fillText(group.map(pointLabel).join(" = "), p.x + 8, p.y - 6);
+      const p = screenPoints[group[0]];
+      const text = group.map(pointLabel).join(" = ");
+      const d = curveScreen.length ? awayFromPolyline(p, curveScreen) : sub(p, centroid);
+      put(text, rings(p, d, text, RENDER_SIZES.pointRadius + 3), theme.text, 1, true);
     }
   }
+
+  // 3. Q(u) and the derivative labels, beyond each arrow's tip.
+  if (q && curve) {
+    const t = curve.derivativeAt(u, 1);
+    const n = upward({ x: t[1], y: -t[0] });
+    put("Q(u)", rings(q, n, "Q(u)", 9), theme.text, 1, true);
+    for (const a of arrows)
+      put(a.label, rings(a.tip, sub(a.tip, q), a.label, 4), a.colour, 1, true);
+  }
+
+  // 4. The weights, by the middle of their lines, on either side.
+  if (q) {
+    for (const line of weightLines) {
+      const text = line.weight.toFixed(3);
+      const d = sub(line.p, q);
+      const len = Math.hypot(d.x, d.y);
+      if (len < 1e-9) continue;
+      const n = { x: -d.y / len, y: d.x / len };
+      const w = textWidth(text, fontSize);
+      const off = line.width / 2 + 3 + Math.abs(n.x) * (w / 2) + Math.abs(n.y) * (lineHeight / 2);
+      const candidates: Candidate[] = [];
+      for (const f of [0.5, 0.38, 0.62, 0.27, 0.73]) {
+        const m = { x: q.x + f * d.x, y: q.y + f * d.y };
+        for (const s of [1, -1])
+          candidates.push({ x: m.x + s * n.x * off, y: m.y + s * n.y * off });
+      }
+      // A short line has no room beside it: try beyond its control point, away from Q(u).
+      candidates.push(
+        ...candidatesAround(line.p, d.x, d.y, w, lineHeight, RENDER_SIZES.pointRadius + 4),
+      );
+      put(text, candidates, theme.text);
+    }
+  }
+
+  // 5. Overlay labels, next to their path.
+  if (state.overlay) {
+    for (const path of state.overlay) {
+      if (!path.label) continue;
+      const count = path.points.length / 2;
+      if (count === 0) continue;
+      const w = textWidth(path.label, fontSize);
+      const candidates: Candidate[] = [];
+      for (const f of [0.5, 0.3, 0.7, 0.1, 0.9]) {
+        const j = Math.min(count - 1, Math.round(f * (count - 1)));
+        const p = S(flatPoint(path.points, j));
+        const a = S(flatPoint(path.points, Math.max(0, j - 1)));
+        const b = S(flatPoint(path.points, Math.min(count - 1, j + 1)));
+        const n = upward({ x: b.y - a.y, y: a.x - b.x });
+        candidates.push(...candidatesAround(p, n.x, n.y, w, lineHeight, 4));
+      }
+      // The host asked for it: drawn even where it collides (where it collides least).
+      put(path.label, candidates, overlayColor(path.color, theme), 1, true);
+    }
+  }
+
+  // 6. Segment labels Q₃… by each segment's middle, on the outside of its bend.
+  if (curve && layers.curve && layers.labels && segmentCount > 0) {
+    const quarters = curve.sample(4); // u = 0, ¼, ½, …
+    for (let k = 0; k < segmentCount; k++) {
+      const text = segmentLabel(k);
+      const w = textWidth(text, fontSize);
+      const inner = centroidOf(curve.segmentPointIndices(k).map((i) => screenPoints[i]));
+      const candidates: Candidate[] = [];
+      for (const j of [2, 1, 3]) {
+        const a = S(flatPoint(quarters, 4 * k + j - 1));
+        const m = S(flatPoint(quarters, 4 * k + j));
+        const b = S(flatPoint(quarters, 4 * k + j + 1));
+        let n = unit({ x: -(b.y - a.y), y: b.x - a.x });
+        if ((m.x - inner.x) * n.x + (m.y - inner.y) * n.y < 0) n = { x: -n.x, y: -n.y };
+        const off = gap + Math.abs(n.x) * (w / 2) + Math.abs(n.y) * (lineHeight / 2);
+        candidates.push({ x: m.x + n.x * off, y: m.y + n.y * off });
+        candidates.push({ x: m.x - n.x * off, y: m.y - n.y * off });
+      }
+      put(
+        text,
+        candidates,
+        segmentColor(theme, layers, k),
+        emphasised && !emphasised.has(k) ? 0.5 : 1,
+      );
+    }
+  }
+
+  // 7. Knot labels t₃…, away from the nearest control point.
+  if (layers.labels && knotCount > 0 && bezier) {
+    for (let k = 0; k < knotCount; k++) {
+      const p = S(flatPoint(bezier, 3 * k));
+      const text = knotLabel(k);
+      const near = nearestOf(p, screenPoints);
+      const d = near ? sub(p, near) : { x: 1, y: 1 };
+      put(
+        text,
+        candidatesAround(
+          p,
+          d.x,
+          d.y,
+          textWidth(text, fontSize),
+          lineHeight,
+          RENDER_SIZES.knotRadius + 3,
+        ),
+        theme.text,
+        0.8,
+      );
+    }
+  }
+
+  ctx.textAlign = "center";
+  ctx.textBaseline = "middle";
+  for (const { placed, colour, alpha } of labels) {
+    ctx.globalAlpha = alpha;
+    ctx.fillStyle = colour;
+    ctx.fillText(placed.text, placed.x, placed.y);
+  }
+  ctx.globalAlpha = 1;
 
   if (state.hint) {
     ctx.fillStyle = theme.text;
@@ -400,6 +555,163 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     ctx.fillText(state.hint, 12, 12);
   }
   ctx.restore();
+}
+
+function sub(a: XY, b: XY): XY {
+  return { x: a.x - b.x, y: a.y - b.y };
+}
+
+function unit(v: XY): XY {
+  const len = Math.hypot(v.x, v.y);
+  return len > 1e-9 ? { x: v.x / len, y: v.y / len } : { x: 0, y: -1 };
+}
+
+/** v or −v, whichever points up (screen y < 0); a zero vector becomes "up". */
+function upward(v: XY): XY {
+  const u = unit(v);
+  return u.y > 0 || (u.y === 0 && u.x < 0) ? { x: -u.x, y: -u.y } : u;
+}
+
+function centroidOf(ps: readonly XY[]): XY {
+  const c = { x: 0, y: 0 };
+  for (const p of ps) {
+    c.x += p.x / ps.length;
+    c.y += p.y / ps.length;
+  }
+  return c;
+}
+
+function nearestOf(p: XY, ps: readonly XY[]): XY | undefined {
+  let best: XY | undefined;
+  let bestD = Number.POSITIVE_INFINITY;
+  for (const q of ps) {
+    const d = Math.hypot(q.x - p.x, q.y - p.y);
+    if (d < bestD) {
+      bestD = d;
+      best = q;
+    }
+  }
+  return best;
+}
+
+/**
+ * The direction from the polyline to p: from its nearest vertex, or, when p lies on the polyline,
+ * its local normal (pointing up).
+ */
+function awayFromPolyline(p: XY, line: readonly XY[]): XY {
+  let best = 0;
+  let bestD = Number.POSITIVE_INFINITY;
+  line.forEach((q, j) => {
+    const d = Math.hypot(q.x - p.x, q.y - p.y);
+    if (d < bestD) {
+      bestD = d;
+      best = j;
+    }
+  });
+  if (bestD > 2) return sub(p, line[best]);
+  const a = line[Math.max(0, best - 1)];
+  const b = line[Math.min(line.length - 1, best + 1)];
+  return upward({ x: b.y - a.y, y: a.x - b.x });
+}
+
+/** Blocks a polyline for labels: small squares every few px along it. */
+function blockPolyline(placer: LabelPlacer, line: readonly XY[], width: number): void {
+  const r = Math.max(2, width / 2);
+  for (let j = 0; j < line.length; j++) {
+    const a = line[j];
+    placer.blockDisc(a.x, a.y, r);
+    const b = line[j + 1];
+    if (!b) break;
+    const steps = Math.floor(Math.hypot(b.x - a.x, b.y - a.y) / (1.5 * r));
+    for (let s = 1; s <= steps; s++) {
+      const f = s / (steps + 1);
+      placer.blockDisc(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), r);
+    }
+  }
+}
+
+/**
+ * Draws the weights caption on a translucent background in the corner where it covers the fewest
+ * points and curve (top right, top left, bottom right, bottom left on ties) and blocks it.
+ */
+function drawCaption(
+  ctx: DrawingContext,
+  placer: LabelPlacer,
+  lines: string[],
+  lineHeight: number,
+  vp: Viewport,
+  theme: Theme,
+): void {
+  const pad = 4;
+  const margin = 6;
+  const w = Math.max(...lines.map((l) => textWidth(l, placer.fontSize))) + 2 * pad;
+  const h = lines.length * lineHeight + 2 * pad;
+  const corners = [
+    { x: vp.cssWidth - margin - w, y: margin, right: true, penalty: 0 },
+    { x: margin, y: margin, right: false, penalty: 1 },
+    { x: vp.cssWidth - margin - w, y: vp.cssHeight - margin - h, right: true, penalty: 2 },
+    { x: margin, y: vp.cssHeight - margin - h, right: false, penalty: 3 },
+  ];
+  let best = corners[0];
+  let bestCost = Number.POSITIVE_INFINITY;
+  for (const c of corners) {
+    // Covering anything costs far more than the preference order.
+    const cost = placer.cost({ x: c.x, y: c.y, w, h }) * 100 + c.penalty;
+    if (cost < bestCost) {
+      bestCost = cost;
+      best = c;
+    }
+  }
+  const box = { x: best.x, y: best.y, w, h };
+  placer.block(box);
+  ctx.globalAlpha = 0.85;
+  ctx.fillStyle = theme.background;
+  ctx.fillRect(box.x, box.y, box.w, box.h);
+  ctx.globalAlpha = 1;
+  ctx.fillStyle = theme.text;
+  ctx.textAlign = best.right ? "right" : "left";
+  ctx.textBaseline = "top";
+  const x = best.right ? box.x + w - pad : box.x + pad;
+  lines.forEach((line, i) => {
+    ctx.fillText(line, x, box.y + pad + i * lineHeight);
+  });
+}
+
+/** Resolves an overlay colour: a colour as is; `--bspline-<key>` / `--bspline-fig-<key>` from the theme; else the accent. */
+export function overlayColor(color: string | undefined, theme: Theme): string {
+  const c = color?.trim();
+  if (!c) return theme.accent;
+  if (!c.startsWith("--")) return c;
+  const m = /^--bspline-(?:fig-)?([a-z0-9]+)$/i.exec(c);
+  const key = m?.[1] as keyof Theme | undefined;
+  const value = key && key !== "font" && key !== "palette" ? theme[key] : undefined;
+  return typeof value === "string" ? value : theme.accent;
+}
+
+function drawOverlay(
+  ctx: DrawingContext,
+  overlay: readonly OverlayPath[],
+  vp: Viewport,
+  theme: Theme,
+): void {
+  for (const path of overlay) {
+    const count = path.points.length / 2;
+    if (count < 2) continue;
+    ctx.beginPath();
+    for (let j = 0; j < count; j++) {
+      const p = vp.toScreen(flatPoint(path.points, j));
+      if (j === 0) ctx.moveTo(p.x, p.y);
+      else ctx.lineTo(p.x, p.y);
+    }
+    if (path.closed) ctx.closePath();
+    ctx.setLineDash(path.dash ? [...path.dash] : []);
+    ctx.strokeStyle = overlayColor(path.color, theme);
+    ctx.lineWidth = RENDER_SIZES.overlayWidth;
+    ctx.globalAlpha = 0.9;
+    ctx.stroke();
+  }
+  ctx.globalAlpha = 1;
+  ctx.setLineDash([]);
 }
 
 function pointFromPair(p: readonly [number, number]): WorldPoint {
@@ -424,7 +736,13 @@ export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
   return groups;
 }
 
-function drawArrow(ctx: DrawingContext, from: XY, to: XY, colour: string, label: string): void {
+/** The label font size: the theme's, or ×0.85 (at least 10 px) on figures narrower than compactWidth. */
+export function labelFontSize(font: string, cssWidth: number): number {
+  const size = fontSizeOf(font);
+  return cssWidth < RENDER_SIZES.compactWidth ? Math.max(10, Math.round(size * 0.85)) : size;
+}
+
+function drawArrow(ctx: DrawingContext, from: XY, to: XY, colour: string): void {
   const dx = to.x - from.x;
   const dy = to.y - from.y;
   const len = Math.hypot(dx, dy);
@@ -446,9 +764,6 @@ function drawArrow(ctx: DrawingContext, from: XY, to: XY, colour: string, label:
     ctx.closePath();
     ctx.fill();
   }
-  ctx.textAlign = "left";
-  ctx.textBaseline = "middle";
-  ctx.fillText(label, to.x + 6, to.y);
 }
 
 /** Teeth from each curve sample along the normal (length ∝ κ) and the envelope through their tips. */

@@ -116,6 +116,8 @@ export const FIGURE_CSS = `
   background: var(--bspline-fig-background);
   color: var(--bspline-fig-text);
   border: 1px solid var(--bspline-fig-polygon);
+  white-space: pre-line;
+  overflow-wrap: anywhere;
   pointer-events: none;
 }
 .bspline-figure__message:empty { display: none; }

@@ -110,6 +110,33 @@ export interface FigureOptions {
 export interface EditDetail {
   points: WorldPoint[];
   closed: boolean;
-  /** "append" | "insert" | "move" | "delete" | "triplicate" | "clamp" | "transform" | "set" | "closed" | "undo" | "redo" */
+  /** "append" | "insert" | "move" | "delete" | "triplicate" | "clamp" | "transform" | "set" | "closed" | "undo" | "redo", or the label of a `Figure.batch` */
   kind: string;
+}
+
+/**
+ * One extra path drawn by the figure's renderer above the curve (so SVG/PNG exports include it),
+ * set with `Figure.setOverlay`, e.g. a dashed ghost of the transformed original curve.
+ */
+export interface OverlayPath {
+  /** Interleaved world coordinates x₀, y₀, x₁, y₁, … (at least 2 points to draw a line). */
+  points: Float64Array;
+  /** Join the last point to the first. */
+  closed?: boolean;
+  /** Dash pattern in CSS px (canvas `setLineDash`); solid if absent. */
+  dash?: number[];
+  /**
+   * A CSS colour ("#c00", "rgb(…)") or a custom property name ("--bspline-accent",
+   * "--my-ghost"): theme names map to the figure's theme, others are read from the figure's
+   * computed style. Default: the accent colour.
+   */
+  color?: string;
+  /** Text placed next to the path (skipped where it would collide with other labels). */
+  label?: string;
+}
+
+/** Options of `Figure.showMessage`. */
+export interface MessageOptions {
+  /** Stays until `clearMessage()` (or another sticky message); transient messages show over it and then give way to it again. */
+  sticky?: boolean;
 }

@@ -1,8 +1,10 @@
 import { beforeAll, describe, expect, it } from "vitest";
 import { GLOSSARY } from "../../src/demo/glossary.js";
-import { LESSONS, lessonLayers } from "../../src/demo/lessons.js";
+import { fromPreset, LESSONS } from "../../src/demo/lessons.js";
 import { expectedSegmentCount, LAYER_KEYS } from "../../src/demo/state.js";
+import { LESSON_PRESETS } from "../../src/lessons.js";
 import { BSplineCurve, init } from "../../src/node.js";
+import { expectValidCanvas } from "../lesson-canvas.js";
 
 beforeAll(() => init());
 
@@ -26,28 +28,33 @@ describe("lessons", () => {
     expect(lesson.title.length).toBeGreaterThan(5);
     expect(lesson.html).toMatch(/<p>|<ol/);
     expect(lesson.html).not.toMatch(/<script|on\w+=/i);
-    for (const p of c.points) {
-      expect(p.x).toBeGreaterThanOrEqual(0);
-      expect(p.x).toBeLessThanOrEqual(640);
-      expect(p.y).toBeGreaterThanOrEqual(0);
-      expect(p.y).toBeLessThanOrEqual(360);
-    }
-    const layers = lessonLayers(lesson);
-    expect(Object.keys(layers).sort()).toEqual([...LAYER_KEYS].sort());
-    for (const k of Object.keys(c.layers)) expect(LAYER_KEYS).toContain(k);
-    const curve = new BSplineCurve(
-      c.points.map((p) => [p.x, p.y] as [number, number]),
-      { closed: c.closed },
-    );
-    try {
-      expect(curve.segmentCount).toBe(expectedSegmentCount(c.points.length, c.closed));
-      if (c.selection?.kind === "point") expect(c.selection.index).toBeLessThan(c.points.length);
-      if (c.selection?.kind === "segment")
-        expect(c.selection.index).toBeLessThan(curve.segmentCount);
-      if (c.parameter !== undefined) expect(c.parameter).toBeLessThanOrEqual(curve.segmentCount);
-    } finally {
-      curve.free();
-    }
+    expect(Object.keys(c.layers).sort()).toEqual([...LAYER_KEYS].sort());
+    expect(c.layers.weights).toBe(true);
+    expect(Object.keys(LESSON_PRESETS)).toContain(c.preset);
+    const points = c.points.map((p): [number, number] => [p.x, p.y]);
+    const segments = expectValidCanvas({ ...c, points }, lesson.id);
+    expect(segments).toBe(expectedSegmentCount(c.points.length, c.closed));
+  });
+
+  it("take their figures from the shared presets, with the lesson's own changes", () => {
+    const byId = (id: string) => LESSONS.find((l) => l.id === id)?.config;
+    const local = LESSON_PRESETS["local-control"];
+    const draftsman = byId("draftsman");
+    expect(draftsman?.points).toEqual(local.points.map(([x, y]) => ({ x, y })));
+    expect(draftsman?.selection).toEqual(local.selection);
+    expect(draftsman?.layers).toEqual({ ...local.layers, hulls: false, weights: true });
+    // A lesson's figure is a copy: editing it leaves the preset alone.
+    const copy = fromPreset("local-control");
+    copy.points[0].x = -1;
+    copy.points.splice(1, 1);
+    expect(LESSON_PRESETS["local-control"].points[0]).toEqual([40, 250]);
+    expect(LESSON_PRESETS["local-control"].points).toHaveLength(9);
+    // The plotting lesson keeps the reader's sampling method, with its own δ.
+    expect(byId("plotting")).toMatchObject({ sampleStep: 0.1, sampleMethod: undefined });
+    expect(byId("matrix")).toMatchObject({
+      selection: { kind: "segment", index: 1 },
+      parameter: 1,
+    });
   });
 
   it("the closed-curve lesson is the notes' m = 6 example: P4..P6 repeat P0..P2 and the loop closes", () => {

@@ -4,9 +4,7 @@ import {
   ATTRIBUTES,
   type AttributeName,
   attributesFromQuery,
-  BASE_LAYERS,
   LAYER_NAMES,
-  LESSONS,
   normalizePoints,
   parseBoolean,
   parseLayers,
@@ -16,7 +14,8 @@ import {
   segmentCountFor,
   tooFewPointsMessage,
 } from "../../src/element-attributes.js";
-import { DEFAULT_LAYERS } from "../../src/figure/types.js";
+import { DEFAULT_LAYERS } from "../../src/figure/index.js";
+import { LESSON_PRESETS as LESSONS } from "../../src/lessons.js";
 
 const attrs =
   (values: Partial<Record<AttributeName, string>>) =>
@@ -113,12 +112,11 @@ describe("parseNumber", () => {
 });
 
 describe("parseLayers", () => {
-  it("keeps the defaults equal to the figure's", () => {
-    expect(BASE_LAYERS).toEqual(DEFAULT_LAYERS);
+  it("names every layer of the figure", () => {
     expect(new Set(Object.values(LAYER_NAMES))).toEqual(new Set(Object.keys(DEFAULT_LAYERS)));
   });
   it("reads a complete list (spaces or commas)", () => {
-    const { layers, error } = parseLayers("polygon, curve comb bezier-curve", BASE_LAYERS);
+    const { layers, error } = parseLayers("polygon, curve comb bezier-curve", DEFAULT_LAYERS);
     expect(error).toBeUndefined();
     expect(
       Object.entries(layers)
@@ -127,17 +125,17 @@ describe("parseLayers", () => {
     ).toEqual(["polygon", "curve", "comb", "bezierCurve"]);
   });
   it("reads +name/-name as changes to the base", () => {
-    const { layers } = parseLayers("+comb -labels", BASE_LAYERS);
-    expect(layers).toEqual({ ...BASE_LAYERS, comb: true, labels: false });
+    const { layers } = parseLayers("+comb -labels", DEFAULT_LAYERS);
+    expect(layers).toEqual({ ...DEFAULT_LAYERS, comb: true, labels: false });
   });
   it("reads none", () => {
-    expect(Object.values(parseLayers("none", BASE_LAYERS).layers).some(Boolean)).toBe(false);
+    expect(Object.values(parseLayers("none", DEFAULT_LAYERS).layers).some(Boolean)).toBe(false);
   });
   it("reports unknown names and mixed forms", () => {
-    const unknown = parseLayers("polygon kurve", BASE_LAYERS);
+    const unknown = parseLayers("polygon kurve", DEFAULT_LAYERS);
     expect(unknown.error).toMatch(/^layers: unknown name "kurve" \(known: polygon curve/);
     expect(unknown.layers.polygon).toBe(true);
-    expect(parseLayers("polygon +comb", BASE_LAYERS).error).toMatch(/^layers: use either/);
+    expect(parseLayers("polygon +comb", DEFAULT_LAYERS).error).toMatch(/^layers: use either/);
   });
 });
 
@@ -164,7 +162,7 @@ describe("resolveConfig", () => {
     expect(config).toMatchObject({
       points: [],
       closed: false,
-      layers: BASE_LAYERS,
+      layers: DEFAULT_LAYERS,
       width: 640,
       height: 360,
       blending: false,
@@ -258,6 +256,25 @@ describe("resolveConfig", () => {
         name,
       ).toBe(true);
     }
+  });
+
+  it("keeps each lesson's layers (as they were written in the layers syntax)", () => {
+    const written: Record<string, string> = {
+      "local-control": "polygon curve segment-colors labels knots hulls",
+      "convex-hull": "polygon curve segment-colors labels hulls",
+      "closed-m6": "polygon curve segment-colors labels knots",
+      triplicate: "polygon curve segment-colors labels knots",
+      "bezier-vs-bspline": "polygon curve bezier-curve labels",
+      "forward-differences": "polygon curve samples knots labels",
+      smoothness: "polygon curve segment-colors knots comb",
+      blending: "polygon curve segment-colors labels weights",
+    };
+    for (const [name, text] of Object.entries(written)) {
+      const { config } = resolveConfig(attrs({ lesson: name }));
+      expect(config.layers, name).toEqual(parseLayers(text, DEFAULT_LAYERS).layers);
+    }
+    const triplicate = resolveConfig(attrs({ lesson: "triplicate", layers: "+comb -labels" }));
+    expect(triplicate.config.layers).toMatchObject({ comb: true, labels: false, knots: true });
   });
 
   it("the closed-m6 lesson is the notes' construction: P4 = P0, P5 = P1, P6 = P2", () => {

@@ -1,6 +1,13 @@
 import { afterEach, beforeAll, describe, expect, it } from "vitest";
+import { fontSizeOf, overlapArea, textHeight, textWidth } from "../../src/figure/placement.js";
 import { RecordingContext } from "../../src/figure/recording-context.js";
-import { coincidentGroups, type RenderState, renderFigure } from "../../src/figure/render.js";
+import {
+  coincidentGroups,
+  labelFontSize,
+  overlayColor,
+  type RenderState,
+  renderFigure,
+} from "../../src/figure/render.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/figure/types.js";
 import { Viewport } from "../../src/figure/viewport.js";
@@ -250,5 +257,248 @@ describe("renderFigure", () => {
       state(six, { layers: { weights: true, derivatives: true, comb: true, hulls: true } }),
     );
     expect(ctx.ops("save").length).toBe(ctx.ops("restore").length);
+  });
+});
+
+// ---------------------------------------------------------------- label layout
+
+const NINE: WorldPoint[] = [
+  [40, 250],
+  [100, 110],
+  [180, 70],
+  [250, 230],
+  [320, 300],
+  [390, 120],
+  [460, 80],
+  [540, 240],
+  [600, 130],
+].map(([x, y]) => ({ x, y }));
+const SEVEN: WorldPoint[] = [
+  [60, 280],
+  [120, 90],
+  [230, 70],
+  [300, 250],
+  [420, 290],
+  [500, 100],
+  [590, 170],
+].map(([x, y]) => ({ x, y }));
+
+interface TextBox {
+  text: string;
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+/** The estimated box of every text drawn, from its alignment and font (as the placer estimates it). */
+function textBoxes(ctx: RecordingContext): TextBox[] {
+  return ctx.ops("fillText").map((c) => {
+    const text = String(c.args[0]);
+    const size = fontSizeOf(c.style.font);
+    const w = textWidth(text, size);
+    const h = textHeight(size);
+    const ax = c.args[1] as number;
+    const ay = c.args[2] as number;
+    const align = c.style.textAlign;
+    const x = align === "center" ? ax - w / 2 : align === "right" || align === "end" ? ax - w : ax;
+    const base = c.style.textBaseline;
+    const y = base === "middle" ? ay - h / 2 : base === "bottom" ? ay - h : ay;
+    return { text, x, y, w, h };
+  });
+}
+
+function overlaps(a: TextBox, b: TextBox): boolean {
+  return overlapArea(a, b) > 0.5;
+}
+
+function collisions(boxes: TextBox[], a: (t: string) => boolean, b: (t: string) => boolean) {
+  const out: string[] = [];
+  boxes.forEach((p, i) => {
+    boxes.forEach((q, j) => {
+      if (i < j && ((a(p.text) && b(q.text)) || (b(p.text) && a(q.text))) && overlaps(p, q))
+        out.push(`${p.text} × ${q.text}`);
+    });
+  });
+  return out;
+}
+
+const isPoint = (t: string) => /^P[₀-₉]/.test(t);
+const isKnotOrSegment = (t: string) => /^[tQ][₀-₉]/.test(t);
+const any = () => true;
+
+describe("label layout", () => {
+  const desktop = new Viewport({ worldWidth: 640, worldHeight: 360 });
+  const phone = Viewport.fit(640, 360, 370);
+
+  it("Q′ and Q″ labels never overlap each other or Q(u), for u across the curve", () => {
+    for (const vp of [desktop, phone]) {
+      for (let u = 0; u <= 4; u += 0.2) {
+        const ctx = draw(
+          state(SEVEN, {
+            viewport: vp,
+            parameter: u,
+            layers: { derivatives: true, weights: true },
+          }),
+        );
+        const boxes = textBoxes(ctx).filter(
+          (b) => b.text.startsWith("Q′") || b.text.startsWith("Q″") || b.text === "Q(u)",
+        );
+        expect(boxes).toHaveLength(3);
+        expect(collisions(boxes, any, any), `u = ${u.toFixed(1)}`).toEqual([]);
+      }
+    }
+  });
+
+  it("the weights caption covers no point label, also on a phone-sized figure", () => {
+    for (const [points, vp] of [
+      [NINE, phone],
+      [NINE, desktop],
+      [SEVEN, phone],
+    ] as const) {
+      for (const u of [0, 0.5, 1.4, 3]) {
+        const ctx = draw(state(points, { viewport: vp, parameter: u, layers: { weights: true } }));
+        const boxes = textBoxes(ctx);
+        const caption = (t: string) =>
+          t.startsWith("Q(u) = ") || t.startsWith("Σ") || t.startsWith("u = ");
+        expect(boxes.some((b) => caption(b.text))).toBe(true);
+        expect(collisions(boxes, caption, isPoint)).toEqual([]);
+        // And it stays inside the figure.
+        for (const b of boxes.filter((x) => caption(x.text))) {
+          expect(b.x).toBeGreaterThanOrEqual(0);
+          expect(b.x + b.w).toBeLessThanOrEqual(vp.cssWidth + 0.5);
+        }
+      }
+    }
+  });
+
+  it("on a narrow figure the caption splits into short lines and the font shrinks", () => {
+    const ctx = draw(state(NINE, { viewport: phone, parameter: 0.5, layers: { weights: true } }));
+    expect(ctx.texts()).toEqual(expect.arrayContaining(["Q(u) = Σ wᵢ Pᵢ", "Σ wᵢ = 1.000"]));
+    expect(ctx.ops("fillText")[0].style.font).toMatch(/^11px/);
+    expect(labelFontSize("13px system-ui", 640)).toBe(13);
+  });
+
+  it("weight labels sit beside the middle of their own line and overlap no other label", () => {
+    const u = 1.25;
+    const s = state(six, { parameter: u, layers: { weights: true } });
+    const ctx = draw(s);
+    const w = curveOf(s).weightsAt(u);
+    const q = curveOf(s).pointAt(u);
+    const boxes = textBoxes(ctx);
+    const isWeight = (t: string) => /^\d\.\d{3}$/.test(t);
+    expect(collisions(boxes, isWeight, any)).toEqual([]);
+    const weightBoxes = boxes.filter((b) => isWeight(b.text));
+    expect(weightBoxes.length).toBeGreaterThan(0);
+    for (const b of weightBoxes) {
+      // The label belongs to the line of the point with that weight: its centre is closer to
+      // that line's middle than to the point itself or to Q(u).
+      const j = w.weights.findIndex((x) => x.toFixed(3) === b.text);
+      const p = six[w.indices[j]];
+      const mid = { x: (p.x + q[0]) / 2, y: (p.y + q[1]) / 2 };
+      const c = { x: b.x + b.w / 2, y: b.y + b.h / 2 };
+      const len = Math.hypot(p.x - q[0], p.y - q[1]);
+      expect(Math.hypot(c.x - mid.x, c.y - mid.y)).toBeLessThan(len / 2);
+    }
+  });
+
+  it("a weight label with no free place is skipped, not drawn over another", () => {
+    // Q(u) at u = 0 sits right next to P₁ (short line): whatever is drawn must not overlap.
+    const ctx = draw(state(NINE, { viewport: phone, parameter: 0, layers: { weights: true } }));
+    const boxes = textBoxes(ctx);
+    const isWeight = (t: string) => /^\d\.\d{3}$/.test(t);
+    expect(collisions(boxes, isWeight, any)).toEqual([]);
+  });
+
+  it("point labels never collide with knot or segment labels (skipped instead)", () => {
+    for (const points of [six, NINE, SEVEN]) {
+      for (const vp of [desktop, phone]) {
+        for (const closed of [false, true]) {
+          const ctx = draw(state(points, { viewport: vp, closed }));
+          const boxes = textBoxes(ctx);
+          // Every point still has its label.
+          expect(boxes.filter((b) => isPoint(b.text))).toHaveLength(points.length);
+          expect(collisions(boxes, isPoint, isKnotOrSegment)).toEqual([]);
+          expect(collisions(boxes, isKnotOrSegment, isKnotOrSegment)).toEqual([]);
+        }
+      }
+    }
+  });
+
+  it("with too few points, point labels keep clear of the hint at the top left", () => {
+    const pts = [
+      { x: 60, y: 20 },
+      { x: 200, y: 24 },
+    ];
+    const ctx = draw(state(pts, { hint: "Add 2 more points to see the first segment Q₃" }));
+    const boxes = textBoxes(ctx);
+    expect(collisions(boxes, isPoint, (t) => t.startsWith("Add "))).toEqual([]);
+  });
+
+  it("point labels sit on the side away from the curve", () => {
+    const s = state(NINE);
+    const ctx = draw(s);
+    const samples = curveOf(s).sample(24);
+    for (const b of textBoxes(ctx).filter((x) => isPoint(x.text))) {
+      const i = Number(b.text.slice(1).replace(/[₀-₉]/g, (d) => String(d.charCodeAt(0) - 0x2080)));
+      const p = NINE[i];
+      let best = { x: 0, y: 0, d: Number.POSITIVE_INFINITY };
+      for (let j = 0; j < samples.length; j += 2) {
+        const d = Math.hypot(samples[j] - p.x, samples[j + 1] - p.y);
+        if (d < best.d) best = { x: samples[j], y: samples[j + 1], d };
+      }
+      const c = { x: b.x + b.w / 2, y: b.y + b.h / 2 };
+      // The label centre is no closer to the nearest curve point than the control point is.
+      expect(Math.hypot(c.x - best.x, c.y - best.y), b.text).toBeGreaterThan(best.d);
+    }
+  });
+});
+
+describe("overlay paths", () => {
+  const ghost = { points: new Float64Array([100, 100, 300, 200, 500, 100]) };
+
+  it("are drawn after the curve, dashed, in a theme colour or a given colour, with a label", () => {
+    const ctx = draw(
+      state(six, {
+        overlay: [
+          { ...ghost, dash: [6, 4], color: "--bspline-curve", label: "transformed original" },
+          { points: new Float64Array([10, 10, 20, 20, 30, 10]), closed: true, color: "#123456" },
+        ],
+      }),
+    );
+    const lastCurve = ctx.calls.map((c) => c.op).lastIndexOf("bezierCurveTo");
+    const strokes = ctx.calls
+      .map((c, i) => ({ c, i }))
+      .filter(
+        ({ c }) =>
+          c.op === "stroke" &&
+          (c.style.strokeStyle === LIGHT_THEME.curve || c.style.strokeStyle === "#123456"),
+      )
+      .filter(({ i }) => i > lastCurve);
+    expect(strokes).toHaveLength(2);
+    expect(strokes[0].c.style.dash).toEqual([6, 4]);
+    expect(strokes[1].c.style.dash).toEqual([]);
+    const ghostStart = ctx.calls.findIndex(
+      (c) => c.op === "moveTo" && c.args[0] === 100 && c.args[1] === 100,
+    );
+    expect(ghostStart).toBeGreaterThan(lastCurve);
+    expect(ctx.ops("closePath").length).toBeGreaterThan(0);
+    const label = ctx.ops("fillText").find((c) => c.args[0] === "transformed original");
+    expect(label?.style.fillStyle).toBe(LIGHT_THEME.curve);
+    expect(ctx.ops("save").length).toBe(ctx.ops("restore").length);
+  });
+
+  it("map through the viewport and resolve unknown custom properties to the accent", () => {
+    const s = state(six, { overlay: [{ ...ghost, color: "--no-such-thing" }] });
+    s.viewport = Viewport.fit(640, 360, 320);
+    const ctx = draw(s);
+    expect(ctx.calls.some((c) => c.op === "moveTo" && c.args[0] === 50 && c.args[1] === 50)).toBe(
+      true,
+    );
+    expect(overlayColor("--no-such-thing", LIGHT_THEME)).toBe(LIGHT_THEME.accent);
+    expect(overlayColor("--bspline-fig-hull", LIGHT_THEME)).toBe(LIGHT_THEME.hull);
+    expect(overlayColor("--bspline-font", LIGHT_THEME)).toBe(LIGHT_THEME.accent);
+    expect(overlayColor(undefined, LIGHT_THEME)).toBe(LIGHT_THEME.accent);
+    expect(overlayColor(" rgb(1, 2, 3) ", LIGHT_THEME)).toBe("rgb(1, 2, 3)");
   });
 });
