@@ -115,7 +115,7 @@ export function ensureChromium() {
   }
   step("Installing Chromium from Debian (apt-get install chromium)");
   run("apt-get", ["update"]);
-  run("apt-get", ["install", "-y", "--no-install-recommends", "chromium"], {
+  run("apt-get", ["install", "-y", "chromium"], {
     env: { ...process.env, DEBIAN_FRONTEND: "noninteractive" },
   });
 }

@@ -551,7 +551,7 @@ describe("the iframe route (embed.html)", () => {
 });
 
 describe("the course page (examples/course.html)", () => {
-  it("loads every figure under its CSP, without errors; screenshot in screenshots/course.png", async () => {
+  it("loads every figure under its CSP, without errors; screenshot in tests/.tmp/screenshots/course.png", async () => {
     const { context, page, errors, requests, warnings } = await open(
       "/examples/course.html",
       site,
@@ -581,8 +581,13 @@ describe("the course page (examples/course.html)", () => {
       }),
     );
     expect(messages.every(Boolean)).toBe(true);
-    mkdirSync(join(ROOT, "screenshots"), { recursive: true });
-    await page.screenshot({ path: join(ROOT, "screenshots", "course.png"), fullPage: true });
+    // For a person to look at (tests/.tmp is gitignored; `npm run screenshots` refreshes the
+    // committed pictures in screenshots/).
+    mkdirSync(join(ROOT, "tests", ".tmp", "screenshots"), { recursive: true });
+    await page.screenshot({
+      path: join(ROOT, "tests", ".tmp", "screenshots", "course.png"),
+      fullPage: true,
+    });
     expect(requests.filter((p) => p !== "/favicon.ico").sort()).toEqual(
       ["/examples/course.css", "/examples/course.html", "/standalone.js"].sort(),
     );
