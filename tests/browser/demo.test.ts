@@ -43,6 +43,7 @@ async function open(
   return { page, errors, close: () => context.close() };
 }
 
+// Counts are polled (expect.poll), because some edits (a file import) finish asynchronously.
 const handles = (page: Page) => page.getByRole("button", { name: /^Control point P\d+/ });
 const handle = (page: Page, i: number) =>
   page.getByRole("button", { name: new RegExp(`^Control point P${i} `) });
@@ -65,7 +66,7 @@ async function screenOf(page: Page, x: number, y: number): Promise<{ x: number; 
 describe("demo page", () => {
   it("loads with the figure, the closed checkbox, Play and the Parameter t slider, without errors", async () => {
     const { page, errors, close } = await open();
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     await expect(page.getByRole("checkbox", { name: /Closed/ }).count()).resolves.toBe(1);
     await expect(page.getByRole("button", { name: /^(Play|Pause)/ }).count()).resolves.toBe(1);
     const slider = page.getByRole("slider", { name: "Parameter t", exact: true });
@@ -80,7 +81,7 @@ describe("demo page", () => {
     const { page, errors, close } = await open();
     const spot = await screenOf(page, 600, 40);
     await page.mouse.click(spot.x, spot.y);
-    await expect(handles(page).count()).resolves.toBe(8);
+    await expect.poll(() => handles(page).count()).toBe(8);
     const [ax, ay] = await coords(page, 7);
     expect(Math.abs(ax - 600)).toBeLessThanOrEqual(2);
     expect(Math.abs(ay - 40)).toBeLessThanOrEqual(2);
@@ -115,7 +116,7 @@ describe("demo page", () => {
     // Midpoint of the edge P0P1: (90, 185).
     const mid = await screenOf(page, 90, 185);
     await page.mouse.click(mid.x, mid.y);
-    await expect(handles(page).count()).resolves.toBe(8);
+    await expect.poll(() => handles(page).count()).toBe(8);
     const [ix, iy] = await coords(page, 1);
     expect(Math.abs(ix - 90)).toBeLessThanOrEqual(3);
     expect(Math.abs(iy - 185)).toBeLessThanOrEqual(3);
@@ -123,7 +124,7 @@ describe("demo page", () => {
     // Delete key on the focused handle.
     await handle(page, 1).focus();
     await page.keyboard.press("Delete");
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     expect(await coords(page, 1)).toEqual([120, 90]);
 
     // The visible control: select P6 (Enter), then "Delete point".
@@ -132,18 +133,18 @@ describe("demo page", () => {
     const del = page.getByRole("button", { name: "Delete point" });
     await expect(del.isEnabled()).resolves.toBe(true);
     await del.click();
-    await expect(handles(page).count()).resolves.toBe(6);
+    await expect.poll(() => handles(page).count()).toBe(6);
 
     await page.getByRole("button", { name: "Undo" }).click();
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     await page.getByRole("button", { name: "Undo" }).click();
-    await expect(handles(page).count()).resolves.toBe(8);
+    await expect.poll(() => handles(page).count()).toBe(8);
     await page.getByRole("button", { name: "Redo" }).click();
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     // Ctrl+Z from the page (focus outside text fields) undoes too.
     await page.locator("#counts").click();
     await page.keyboard.press("Control+z");
-    await expect(handles(page).count()).resolves.toBe(8);
+    await expect.poll(() => handles(page).count()).toBe(8);
     expect(errors).toEqual([]);
     await close();
   });
@@ -157,7 +158,7 @@ describe("demo page", () => {
     const [x, y] = await coords(page, 5);
     expect(Math.abs(x - 560)).toBeLessThanOrEqual(2);
     expect(Math.abs(y - 320)).toBeLessThanOrEqual(2);
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     expect(errors).toEqual([]);
     await close();
   });
@@ -184,11 +185,11 @@ describe("demo page", () => {
     // Change the figure, then import the exported file: the points come back.
     await handle(page, 0).focus();
     await page.keyboard.press("Delete");
-    await expect(handles(page).count()).resolves.toBe(6);
+    await expect.poll(() => handles(page).count()).toBe(6);
     await page
       .locator("#import-file")
       .setInputFiles({ name: "p.json", mimeType: "application/json", buffer: json.bytes });
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     expect(await coords(page, 0)).toEqual([60, 280]);
     expect(errors).toEqual([]);
     await close();
@@ -243,7 +244,7 @@ describe("demo page", () => {
       "Triplicate point",
     );
     await page.keyboard.press("Enter");
-    await expect(handles(page).count()).resolves.toBe(9);
+    await expect.poll(() => handles(page).count()).toBe(9);
     // The segment list selects a segment without a pointer.
     await page.getByRole("combobox", { name: "Segment" }).focus();
     await page.keyboard.press("ArrowDown");
@@ -271,7 +272,7 @@ describe("demo page", () => {
     await handle(page, 3).focus();
     await page.keyboard.press("Enter");
     await page.getByRole("button", { name: "Triplicate point" }).click();
-    await expect(handles(page).count()).resolves.toBe(9);
+    await expect.poll(() => handles(page).count()).toBe(9);
     expect(await segments(page)).toBe(6);
     const distance = await page.evaluate(() => {
       const { figure } = (globalThis as unknown as { bsplineDemo: { figure: Figure } }).bsplineDemo;
@@ -287,7 +288,7 @@ describe("demo page", () => {
     });
     expect(distance).toBeLessThan(1e-9);
     await page.getByRole("button", { name: "Undo" }).click();
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     expect(errors).toEqual([]);
     await close();
   });
@@ -379,14 +380,14 @@ describe("demo page", () => {
     await expect(page.locator("#io-message").textContent()).resolves.toMatch(
       /Could not import.*unchanged/,
     );
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     await page
       .getByLabel("…or paste JSON")
       .fill("[[100, 100], [200, 300], [300, 100], [400, 300], [500, 100]]");
     await page.getByRole("button", { name: "Import pasted JSON" }).click();
-    await expect(handles(page).count()).resolves.toBe(5);
+    await expect.poll(() => handles(page).count()).toBe(5);
     await page.getByRole("button", { name: "Undo" }).click();
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     expect(errors).toEqual([]);
     await close();
   });
@@ -395,7 +396,7 @@ describe("demo page", () => {
     const { page, errors, close } = await open({ reducedMotion: "no-preference" });
     await page.getByLabel("…or paste JSON").fill("[[100, 100], [200, 200]]");
     await page.getByRole("button", { name: "Import pasted JSON" }).click();
-    await expect(handles(page).count()).resolves.toBe(2);
+    await expect.poll(() => handles(page).count()).toBe(2);
     expect(await segments(page)).toBe(0);
     await expect(page.locator("#parameter-readout").textContent()).resolves.toContain(
       "No curve yet",
@@ -407,7 +408,7 @@ describe("demo page", () => {
     expect(await segments(page)).toBe(3);
     await page.getByLabel("…or paste JSON").fill("[]");
     await page.getByRole("button", { name: "Import pasted JSON" }).click();
-    await expect(handles(page).count()).resolves.toBe(0);
+    await expect.poll(() => handles(page).count()).toBe(0);
     await page.waitForTimeout(300);
     expect(errors).toEqual([]);
     await close();
@@ -420,9 +421,9 @@ describe("demo page", () => {
     await expect(page.getByRole("button", { name: "← Previous" }).isDisabled()).resolves.toBe(true);
     await page.getByRole("button", { name: "Next →" }).click();
     await expect(page.locator("#lesson-counter").textContent()).resolves.toBe("Lesson 1 of 9");
-    await expect(handles(page).count()).resolves.toBe(9);
+    await expect.poll(() => handles(page).count()).toBe(9);
     await page.getByRole("button", { name: "Undo" }).click();
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     expect(await coords(page, 1)).toEqual([120, 90]);
     expect(errors).toEqual([]);
     await close();
@@ -444,17 +445,17 @@ describe("demo page", () => {
     const { page, errors, close } = await open();
     await page.getByRole("combobox", { name: "Go to lesson" }).selectOption("5");
     await expect(page.locator("#lesson-title").textContent()).resolves.toBe("Closed curves");
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     expect(await segments(page)).toBe(4);
     await page.getByRole("button", { name: /4 points with Closed curve/ }).click();
-    await expect(handles(page).count()).resolves.toBe(4);
+    await expect.poll(() => handles(page).count()).toBe(4);
     expect(await segments(page)).toBe(4);
     await expect(page.getByRole("checkbox", { name: /Closed/ }).isChecked()).resolves.toBe(true);
     await page.getByRole("button", { name: "Next →" }).click();
     await expect(page.locator("#lesson-title").textContent()).resolves.toBe(
       "Forcing interpolation",
     );
-    await expect(handles(page).count()).resolves.toBe(9);
+    await expect.poll(() => handles(page).count()).toBe(9);
     await page.getByRole("button", { name: "← Previous" }).click();
     await expect(page.locator("#lesson-counter").textContent()).resolves.toBe("Lesson 6 of 9");
     expect(errors).toEqual([]);
@@ -488,7 +489,7 @@ describe("demo page", () => {
       () => document.documentElement.scrollWidth - window.innerWidth,
     );
     expect(overflow).toBeLessThanOrEqual(0);
-    await expect(handles(page).count()).resolves.toBe(7);
+    await expect.poll(() => handles(page).count()).toBe(7);
     expect(errors).toEqual([]);
     await close();
   });
