@@ -159,6 +159,42 @@ describe("browsers, no configuration", () => {
     }
   });
 
+  it("the installed standalone module on a course page under the strict CSP", async () => {
+    const csp = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
+    const server = await serveStatic(CONSUMER, {
+      headers: () => ({ "content-security-policy": csp }),
+    });
+    try {
+      const page = await browser.newPage();
+      const requests: string[] = [];
+      const warnings: string[] = [];
+      page.on("request", (r) => requests.push(new URL(r.url()).pathname));
+      page.on("console", (m) => m.type() === "warning" && warnings.push(m.text()));
+      await page.goto(`${server.url}/course.html`);
+      await page.waitForFunction(
+        () => document.getElementById("result")?.textContent !== "loading",
+      );
+      const result = JSON.parse((await page.textContent("#result")) ?? "{}");
+      await page.close();
+      expect(result.segmentCount).toBe(3);
+      expect(result.points[0]).toEqual([40, 300]);
+      expect(result.closed).toBe(false);
+      expect(result.canvas).toBe(1);
+      expect(result.handles).toHaveLength(6);
+      expect(result.handles[1]).toMatch(/^Control point P1\b/);
+      expect(result.badText).toBe(true);
+      expect(result.violations).toEqual([]);
+      expect(warnings).toHaveLength(1);
+      expect(requests.filter((p) => p !== "/favicon.ico").sort()).toEqual([
+        "/course-check.js",
+        "/course.html",
+        "/node_modules/bspline-lab/dist/standalone.js",
+      ]);
+    } finally {
+      await server.close();
+    }
+  });
+
   it("a Vite app's production build", async () => {
     execFileSync("npx", ["vite", "build", "--logLevel", "error"], { cwd: CONSUMER, stdio: "pipe" });
     const assets = readdirSync(join(CONSUMER, "dist", "assets"));
