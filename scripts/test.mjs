@@ -36,6 +36,10 @@ if (!skipRust) {
   ]);
   step("Rust: cargo test (unit, property and doc tests)");
   run("cargo", ["test", "--workspace"]);
+  step("Rust: cargo doc (broken doc links fail)");
+  run("cargo", ["doc", "--no-deps", "--workspace"], {
+    env: { ...process.env, RUSTDOCFLAGS: "-D warnings" },
+  });
 }
 
 step("Build (wasm-pack, tsc, esbuild, vite)");
