@@ -1,5 +1,5 @@
 // Refreshes the committed pictures in screenshots/ from the built site (run `npm run build` first):
-// the demo on a desktop (light and dark), on a phone, a lesson, the course page and the iframe route.
+// the demo on a desktop (light and dark), on a phone, a lesson, the affine preview, the course page.
 //   npm run screenshots
 import { createReadStream, existsSync, mkdirSync, statSync } from "node:fs";
 import { createServer } from "node:http";
@@ -18,6 +18,7 @@ const types = {
   ".js": "text/javascript",
   ".css": "text/css",
   ".wasm": "application/wasm",
+  ".svg": "image/svg+xml",
 };
 const server = createServer((req, res) => {
   let file = normalize(join(site, decodeURIComponent(new URL(req.url, "http://x").pathname)));
@@ -82,11 +83,34 @@ const shots = [
     },
   },
   {
+    // The affine-invariance preview on the figure itself, on a 1280 × 800 laptop screen.
+    name: "demo-affine-preview",
+    url: `/index.html#${SEVEN}`,
+    viewport: { width: 1280, height: 800 },
+    colorScheme: "light",
+    prepare: async (page) => {
+      await page.getByLabel("Rotate (°)").fill("20");
+      await page.getByLabel("Scale x").fill("0.8");
+      await page.getByLabel("Shear").fill("0.3");
+      await page.locator("#affine-heading").scrollIntoViewIfNeeded();
+    },
+  },
+  {
     name: "course",
     url: "/examples/course.html",
     viewport: { width: 1000, height: 1000 },
     colorScheme: "light",
     fullPage: true,
+    // The figures load lazily, near the viewport: bring each one in and wait until it is drawn.
+    prepare: async (page) => {
+      const figures = page.locator("bspline-demo");
+      for (let i = 0; i < (await figures.count()); i++)
+        await figures.nth(i).scrollIntoViewIfNeeded();
+      await page.evaluate(() =>
+        Promise.all([...document.querySelectorAll("bspline-demo")].map((el) => el.ready)),
+      );
+      await page.evaluate(() => window.scrollTo(0, 0));
+    },
   },
 ];
 

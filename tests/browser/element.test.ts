@@ -588,8 +588,14 @@ describe("the course page (examples/course.html)", () => {
       path: join(ROOT, "tests", ".tmp", "screenshots", "course.png"),
       fullPage: true,
     });
-    expect(requests.filter((p) => p !== "/favicon.ico").sort()).toEqual(
-      ["/examples/course.css", "/examples/course.html", "/standalone.js"].sort(),
+    // The page's own files and its same-origin icon: no /favicon.ico 404, nothing else.
+    expect([...new Set(requests)].sort()).toEqual(
+      [
+        "/examples/course.css",
+        "/examples/course.html",
+        "/examples/favicon.svg",
+        "/standalone.js",
+      ].sort(),
     );
     expect(warnings).toEqual([]);
     expect(errors).toEqual([]);

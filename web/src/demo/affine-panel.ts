@@ -1,9 +1,12 @@
 /**
  * Affine invariance: transform the control points, build the curve of the transformed points (wasm)
  * and compare it with the transformed samples of the original curve (a dashed ghost). The maximum
- * deviation is rounding noise. "Apply" hands the map to the figure (one undoable edit).
+ * deviation is rounding noise. While the map is not the identity the demo previews both on the main
+ * figure ({@link affineOverlay}); "Apply" hands the map to the figure (one undoable edit).
  * @module
  */
+
+import type { OverlayPath } from "../figure/index.js";
 import { BSplineCurve } from "../index.js";
 import {
   type Affine,
@@ -69,64 +72,22 @@ export function compareAffine(
   }
 }
 
-export interface PreviewColours {
-  background: string;
-  original: string;
-  polygon: string;
-  curve: string;
-  ghost: string;
-}
-
-/** Draws the comparison into a canvas showing the world box [0, width] × [0, height]. */
-export function drawAffinePreview(
-  canvas: HTMLCanvasElement,
-  cmp: AffineComparison | undefined,
-  world: { width: number; height: number },
-  colours: PreviewColours,
-): void {
-  const cssW = Math.max(160, Math.round(canvas.clientWidth || 320));
-  const cssH = Math.round((cssW * world.height) / world.width);
-  const dpr = globalThis.devicePixelRatio || 1;
-  canvas.width = Math.round(cssW * dpr);
-  canvas.height = Math.round(cssH * dpr);
-  const ctx = canvas.getContext("2d");
-  if (!ctx) return;
-  const s = cssW / world.width;
-  ctx.setTransform(dpr * s, 0, 0, dpr * s, 0, 0);
-  ctx.fillStyle = colours.background;
-  ctx.fillRect(0, 0, world.width, world.height);
-  if (!cmp) return;
-  const path = (flat: ArrayLike<number>) => {
-    ctx.beginPath();
-    for (let i = 0; i + 1 < flat.length; i += 2) {
-      if (i === 0) ctx.moveTo(flat[i], flat[i + 1]);
-      else ctx.lineTo(flat[i], flat[i + 1]);
-    }
-  };
-  const px = 1 / s;
-  ctx.lineWidth = 1.5 * px;
-  ctx.strokeStyle = colours.original;
-  ctx.setLineDash([]);
-  path(cmp.original);
-  ctx.stroke();
-  ctx.strokeStyle = colours.polygon;
-  ctx.lineWidth = 1 * px;
-  path(cmp.transformedPoints);
-  ctx.stroke();
-  ctx.fillStyle = colours.polygon;
-  for (let i = 0; i + 1 < cmp.transformedPoints.length; i += 2) {
-    ctx.beginPath();
-    ctx.arc(cmp.transformedPoints[i], cmp.transformedPoints[i + 1], 3 * px, 0, 2 * Math.PI);
-    ctx.fill();
-  }
-  ctx.strokeStyle = colours.curve;
-  ctx.lineWidth = 5 * px;
-  path(cmp.curveOfTransformed);
-  ctx.stroke();
-  ctx.strokeStyle = colours.ghost;
-  ctx.lineWidth = 2 * px;
-  ctx.setLineDash([6 * px, 5 * px]);
-  path(cmp.transformedCurve);
-  ctx.stroke();
-  ctx.setLineDash([]);
+/**
+ * The preview drawn on the main figure while the affine controls are not the identity (with
+ * `Figure.setOverlay`): the transformed control polygon (thin), the curve of the transformed points
+ * (wide, translucent-looking hull colour) and, dashed on top of it, the original curve's samples
+ * transformed. Where the two agree the dashes run along the middle of the wide line.
+ */
+export function affineOverlay(cmp: AffineComparison, closed: boolean): OverlayPath[] {
+  return [
+    { points: cmp.transformedPoints, closed, color: "--bspline-polygon", width: 1 },
+    { points: cmp.curveOfTransformed, color: "--bspline-hull", width: 6 },
+    {
+      points: cmp.transformedCurve,
+      color: "--bspline-accent",
+      width: 2,
+      dash: [6, 5],
+      label: "moved curve = curve of the moved points",
+    },
+  ];
 }

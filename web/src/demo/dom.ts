@@ -54,3 +54,49 @@ export function sub(n: number): string {
   for (const c of String(n)) out += c === "-" ? "₋" : (SUB[c.charCodeAt(0) - 48] ?? c);
   return out;
 }
+
+const TEXT_INPUTS = new Set(["text", "search", "url", "email", "tel", "password", "number"]);
+
+/** Whether `target` edits text (and so has its own Ctrl+Z): a textarea, a text-like input, contenteditable. */
+export function isTextField(target: EventTarget | null): boolean {
+  const el = target as HTMLElement | null;
+  if (!el || typeof el.closest !== "function") return false;
+  if (el.closest("textarea, [contenteditable]:not([contenteditable='false'])")) return true;
+  return el instanceof HTMLInputElement && TEXT_INPUTS.has(el.type);
+}
+
+const FOCUSABLE =
+  "a[href], button:not(:disabled), input:not(:disabled), select:not(:disabled), textarea:not(:disabled), summary, [tabindex]:not([tabindex='-1'])";
+
+/**
+ * Enables or disables a control without losing the keyboard focus: a focused control that becomes
+ * disabled hands the focus to the next enabled control in its group (fieldset, row or panel),
+ * else the previous one, instead of dropping it to the page.
+ */
+export function setDisabled(el: HTMLButtonElement | HTMLInputElement, disabled: boolean): void {
+  if (el.disabled === disabled) return;
+  const hadFocus = disabled && document.activeElement === el;
+  el.disabled = disabled;
+  // After the caller's other updates (e.g. Undo disabled, then Redo enabled), so that the focus
+  // can go to a control that is enabled in the same render.
+  if (hadFocus) queueMicrotask(() => handFocusOn(el));
+}
+
+function handFocusOn(el: HTMLElement): void {
+  const active = document.activeElement;
+  if (active && active !== el && active !== document.body) return; // moved elsewhere meanwhile
+  const group = el.closest("fieldset, .row, .lesson-nav, section") ?? document.body;
+  const all = [...group.querySelectorAll<HTMLElement>(FOCUSABLE)];
+  const after = all.filter(
+    (c) => el.compareDocumentPosition(c) & Node.DOCUMENT_POSITION_FOLLOWING && isShown(c),
+  );
+  const before = all.filter(
+    (c) => el.compareDocumentPosition(c) & Node.DOCUMENT_POSITION_PRECEDING && isShown(c),
+  );
+  const next = after[0] ?? before[before.length - 1];
+  next?.focus();
+}
+
+function isShown(el: HTMLElement): boolean {
+  return el.getClientRects().length > 0;
+}

@@ -8,9 +8,9 @@ import "./demo.css";
 import { adoptFigureStyles, Figure } from "../figure/index.js";
 import { init } from "../index.js";
 import { type AffineControls, isIdentity, NEUTRAL_CONTROLS } from "./affine.js";
-import { compareAffine, drawAffinePreview } from "./affine-panel.js";
+import { affineOverlay, compareAffine } from "./affine-panel.js";
 import { BLEND_STYLES, BlendingPanel } from "./blending-panel.js";
-import { byId, fmt, fmtSmall, h, sub } from "./dom.js";
+import { byId, fmt, fmtSmall, h, isTextField, setDisabled, sub } from "./dom.js";
 import { GLOSSARY } from "./glossary.js";
 import { download, parsePointsJSON, pointsToJSON } from "./io.js";
 import { renderJoinPanel } from "./join-panel.js";
@@ -249,14 +249,14 @@ async function main(): Promise<void> {
   }
 
   function renderToolbar(): void {
-    undoButton.disabled = !figure.canUndo;
-    redoButton.disabled = !figure.canRedo;
+    setDisabled(undoButton, !figure.canUndo);
+    setDisabled(redoButton, !figure.canRedo);
     const sel = figure.selection;
     const point = sel?.kind === "point";
-    deleteButton.disabled = !point;
-    moveButton.disabled = !point;
-    triplicateButton.disabled = !point;
-    clampButton.disabled = figure.points.length < 2 || figure.closed;
+    setDisabled(deleteButton, !point);
+    setDisabled(moveButton, !point);
+    setDisabled(triplicateButton, !point);
+    setDisabled(clampButton, figure.points.length < 2 || figure.closed);
     closedBox.checked = figure.closed;
   }
 
@@ -296,9 +296,10 @@ async function main(): Promise<void> {
     scaleY: byId("affine-sy-out"),
     shear: byId("affine-shear-out"),
   };
-  const affineCanvas = byId<HTMLCanvasElement>("affine-plot");
   const affineDeviation = byId("affine-deviation");
+  const affinePanel = byId("affine-heading").closest("section") as HTMLElement;
   const affineApply = byId<HTMLButtonElement>("affine-apply");
+  const affineReset = byId<HTMLButtonElement>("affine-reset");
   const affineControls = (): AffineControls => ({
     rotate: Number(affineInputs.rotate.value),
     scaleX: Number(affineInputs.scaleX.value),
@@ -310,19 +311,18 @@ async function main(): Promise<void> {
     for (const k of Object.keys(affineInputs) as (keyof AffineControls)[]) {
       affineOutputs[k].textContent = String(c[k]);
     }
+    const identity = isIdentity(c);
     const cmp = compareAffine(figure.points, figure.closed, c);
-    const dark = isDark();
-    drawAffinePreview(affineCanvas, cmp, WORLD, {
-      background: dark ? "#1b1e24" : "#ffffff",
-      original: dark ? "#4b525c" : "#c9ced4",
-      polygon: dark ? "#7d8590" : "#8c959f",
-      curve: dark ? "#56B4E9" : "#0072B2",
-      ghost: dark ? "#E69F00" : "#D55E00",
-    });
-    affineDeviation.textContent = cmp
-      ? `Grey: the original curve. Blue: the curve of the transformed points. Dashed: the original curve's samples, transformed. Largest deviation: ${fmtSmall(cmp.deviation)} px (rounding only).`
-      : "Add points to get a curve.";
-    affineApply.disabled = !cmp || isIdentity(c);
+    // Preview on the figure itself while the map is not the identity.
+    figure.setOverlay(cmp && !identity ? affineOverlay(cmp, figure.closed) : null);
+    affinePanel.classList.toggle("previewing", Boolean(cmp && !identity));
+    affineDeviation.textContent = !cmp
+      ? "Add points to get a curve."
+      : identity
+        ? "Move a slider: the figure previews the map until you apply or reset it."
+        : `Previewed on the figure. Wide line: the curve of the transformed points. Dashed: the original curve's samples, transformed. Largest deviation: ${fmtSmall(cmp.deviation)} px (rounding only).`;
+    setDisabled(affineApply, !cmp || identity);
+    setDisabled(affineReset, identity);
   }
 
   // ---------- layers ----------
@@ -375,9 +375,9 @@ async function main(): Promise<void> {
         }),
       );
       lessonSelect.value = "";
-      reload.disabled = true;
-      byId<HTMLButtonElement>("lesson-prev").disabled = true;
-      byId<HTMLButtonElement>("lesson-next").disabled = false;
+      setDisabled(reload, true);
+      setDisabled(byId<HTMLButtonElement>("lesson-prev"), true);
+      setDisabled(byId<HTMLButtonElement>("lesson-next"), false);
       return;
     }
     const lesson = LESSONS[i];
@@ -392,9 +392,9 @@ async function main(): Promise<void> {
       body.append(button);
     }
     lessonSelect.value = String(i);
-    reload.disabled = false;
-    byId<HTMLButtonElement>("lesson-prev").disabled = i === 0;
-    byId<HTMLButtonElement>("lesson-next").disabled = i === LESSONS.length - 1;
+    setDisabled(reload, false);
+    setDisabled(byId<HTMLButtonElement>("lesson-prev"), i === 0);
+    setDisabled(byId<HTMLButtonElement>("lesson-next"), i === LESSONS.length - 1);
   }
   function applyLesson(i: number, variant = false): void {
     lessonIndex = Math.max(0, Math.min(LESSONS.length - 1, i));
@@ -482,8 +482,9 @@ async function main(): Promise<void> {
 
   document.addEventListener("keydown", (e) => {
     if (e.defaultPrevented) return;
-    const target = e.target as HTMLElement | null;
-    if (target?.closest("input, textarea, select, [contenteditable]")) return;
+    // Text fields keep their own undo; from anywhere else (buttons, sliders, selects, check
+    // boxes, the figure) Ctrl+Z undoes the last edit of the figure.
+    if (isTextField(e.target)) return;
     const mod = e.ctrlKey || e.metaKey;
     if (!mod) return;
     const key = e.key.toLowerCase();
@@ -516,6 +517,24 @@ async function main(): Promise<void> {
   stepSelect.addEventListener("change", () => {
     player.step = Number(stepSelect.value);
   });
+  // Arrow keys move u by the chosen Step (the slider's own step, 0.001, is for dragging);
+  // Page Up / Page Down by a whole segment; Home / End work natively.
+  parameterInput.addEventListener("keydown", (e) => {
+    const delta: Record<string, number> = {
+      ArrowRight: player.step,
+      ArrowUp: player.step,
+      ArrowLeft: -player.step,
+      ArrowDown: -player.step,
+      PageUp: 1,
+      PageDown: -1,
+    };
+    const d = delta[e.key];
+    if (d === undefined || e.altKey || e.ctrlKey || e.metaKey) return;
+    e.preventDefault();
+    player.pause();
+    player.set(Math.round((player.u + d) / 1e-9) * 1e-9);
+    save();
+  });
   parameterInput.addEventListener("input", () => {
     player.pause();
     player.set(Number(parameterInput.value));
@@ -544,18 +563,32 @@ async function main(): Promise<void> {
 
   // ---------- affine ----------
   for (const input of Object.values(affineInputs)) input.addEventListener("input", renderAffine);
-  byId("affine-reset").addEventListener("click", () => {
+  const resetAffine = () => {
     affineInputs.rotate.value = String(NEUTRAL_CONTROLS.rotate);
     affineInputs.scaleX.value = String(NEUTRAL_CONTROLS.scaleX);
     affineInputs.scaleY.value = String(NEUTRAL_CONTROLS.scaleY);
     affineInputs.shear.value = String(NEUTRAL_CONTROLS.shear);
     renderAffine();
+  };
+  affineReset.addEventListener("click", () => {
+    // Keep the keyboard in the panel: the button disables itself.
+    resetAffine();
+    affineInputs.rotate.focus();
   });
   affineApply.addEventListener("click", () => {
     const cmp = compareAffine(figure.points, figure.closed, affineControls());
     if (!cmp) return;
-    figure.transformPoints(cmp.matrix);
-    byId("affine-reset").click();
+    // Neutral controls first, so that the edit's refresh draws no stale preview.
+    resetAffine();
+    figure.transformPoints(cmp.matrix); // one edit: one undo step
+    affineInputs.rotate.focus();
+  });
+  // Escape in the panel cancels the preview.
+  affinePanel.addEventListener("keydown", (e) => {
+    if (e.key === "Escape" && !isIdentity(affineControls())) {
+      e.preventDefault();
+      resetAffine();
+    }
   });
 
   // ---------- lessons ----------
@@ -661,18 +694,35 @@ async function main(): Promise<void> {
     .addEventListener("change", redrawForTheme);
   new ResizeObserver(() => {
     showParameter();
-    renderAffine();
   }).observe(byId("blending-heading").parentElement as HTMLElement);
 
   // ---------- sticky stage ----------
   // On wide screens the stage stays in view while the panels scroll. When it is taller than the
-  // window it sticks by its bottom edge instead, so that no part of it is ever out of reach.
+  // window it sticks further up, by its bottom edge, but never so far that the figure's top leaves
+  // the window: the figure (where the affine preview shows) stays whole, the toolbar comes back
+  // at the top of the page and the end of the weights list at its end.
   const stage = byId("figure-host").closest(".stage") as HTMLElement;
-  const placeStage = () => {
-    stage.style.top = `${Math.min(8, window.innerHeight - stage.offsetHeight - 8)}px`;
+  // A focused control of the stage (the toolbar, say) is kept in the window too: the keyboard
+  // focus never hides above it.
+  const placeStage = (focused: Element | null = stageFocus()) => {
+    const stageTop = stage.getBoundingClientRect().top;
+    const figureTop = host.getBoundingClientRect().top - stageTop;
+    const byBottom = Math.min(8, window.innerHeight - stage.offsetHeight - 8);
+    let top = Math.max(byBottom, 8 - figureTop);
+    if (focused) top = Math.max(top, 8 - (focused.getBoundingClientRect().top - stageTop));
+    stage.style.top = `${Math.min(8, top)}px`;
   };
-  new ResizeObserver(placeStage).observe(stage);
-  window.addEventListener("resize", placeStage);
+  const stageFocus = (): Element | null => {
+    const a = document.activeElement;
+    return a && a !== document.body && stage.contains(a) ? a : null;
+  };
+  new ResizeObserver(() => placeStage()).observe(stage);
+  window.addEventListener("resize", () => placeStage());
+  stage.addEventListener("focusin", (e) => placeStage(e.target as Element));
+  stage.addEventListener("focusout", (e) => {
+    const next = e.relatedTarget as Element | null;
+    if (!next || !stage.contains(next)) placeStage(null);
+  });
 
   // ---------- start ----------
   syncLayerBoxes();

@@ -102,6 +102,11 @@ function readOverlay(paths: unknown): OverlayPath[] | null {
         throw new TypeError(`${name}.dash must be an array of non-negative numbers`);
       out.dash = [...dash];
     }
+    if (p.width !== undefined) {
+      if (typeof p.width !== "number" || !Number.isFinite(p.width) || p.width <= 0)
+        throw new TypeError(`${name}.width must be a positive number of CSS px`);
+      out.width = p.width;
+    }
     if (p.color !== undefined) {
       if (typeof p.color !== "string") throw new TypeError(`${name}.color must be a string`);
       out.color = p.color;

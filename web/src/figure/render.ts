@@ -13,6 +13,7 @@ import {
   fontSizeOf,
   LabelPlacer,
   type PlacedLabel,
+  type Rect,
   textHeight,
   textWidth,
 } from "./placement.js";
@@ -68,6 +69,8 @@ export const RENDER_SIZES = Object.freeze({
   /** Figures narrower than this (CSS px) use a smaller label font (×0.85, at least 10 px). */
   compactWidth: 480,
   overlayWidth: 2,
+  /** The weights caption keeps this far (CSS px) from every point: half a point's 24 px handle. */
+  captionClearance: 12,
   /** Derivative arrows are drawn at this fraction of Q′, Q″ (world units per unit u). */
   derivativeScale: 1 / 3,
   /** Curvature-comb teeth: the 90th percentile of |κ| gets this length (world units). */
@@ -375,6 +378,14 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     for (let j = 0; j < samples.length / 2; j++) curveScreen.push(S(flatPoint(samples, j)));
     blockPolyline(placer, curveScreen, RENDER_SIZES.curveWidth + 1);
   }
+  // The host's overlay paths too (labels sit beside them, not on them).
+  for (const path of state.overlay ?? []) {
+    const line: XY[] = [];
+    for (let j = 0; j < path.points.length / 2; j++) line.push(S(flatPoint(path.points, j)));
+    if (line.length > 1) {
+      blockPolyline(placer, line, Math.max(2, (path.width ?? RENDER_SIZES.overlayWidth) / 2 + 1.5));
+    }
+  }
   for (const line of weightLines) if (q) blockPolyline(placer, [line.p, q], line.width);
   for (const a of arrows) if (q) blockPolyline(placer, [q, a.tip], 3);
   if (q) placer.blockDisc(q.x, q.y, 8);
@@ -413,11 +424,15 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     for (const w of weights.weights) sum += w;
     const where = `u = ${u.toFixed(2)} (${segmentLabel(weights.segment)}, t = ${weights.t.toFixed(2)})`;
     const oneLine = `Q(u) = Σ wᵢ Pᵢ, ${where}`;
-    const lines =
-      textWidth(oneLine, fontSize) <= 0.45 * vp.cssWidth
-        ? [oneLine, `Σ wᵢ = ${sum.toFixed(3)}`]
-        : ["Q(u) = Σ wᵢ Pᵢ", where, `Σ wᵢ = ${sum.toFixed(3)}`];
-    drawCaption(ctx, placer, lines, lineHeight, vp, theme);
+    const total = `Σ wᵢ = ${sum.toFixed(3)}`;
+    // Two layouts, wide (two lines) where the figure has room for it, and tall (three short lines).
+    const layouts = [
+      ...(textWidth(oneLine, fontSize) <= 0.45 * vp.cssWidth ? [[oneLine, total]] : []),
+      ["Q(u) = Σ wᵢ Pᵢ", where, total],
+    ];
+    // Never over a control point's handle or the draggable Q(u) marker.
+    const keepClear = q ? [...screenPoints, q] : screenPoints;
+    drawCaption(ctx, placer, layouts, lineHeight, vp, theme, keepClear);
   }
 
   // 2. Point labels (coincident points share one label: "P₂ = P₃ = P₄"), away from the curve.
@@ -631,50 +646,78 @@ function blockPolyline(placer: LabelPlacer, line: readonly XY[], width: number):
 }
 
 /**
- * Draws the weights caption on a translucent background in the corner where it covers the fewest
- * points and curve (top right, top left, bottom right, bottom left on ties) and blocks it.
+ * Draws the weights caption on a translucent background and blocks it: in a corner (else along the
+ * top or bottom edge, else at the middle of a side) whose box keeps {@link RENDER_SIZES.captionClearance} px clear of every
+ * point in `keepClear` (the control points' handles, Q(u)), preferring what covers the least curve
+ * and labels, then top right, top left, bottom right, bottom left. With no such place (a crowded or
+ * narrow figure) the caption is left out: it is never drawn over a handle. Returns whether it was drawn.
  */
 function drawCaption(
   ctx: DrawingContext,
   placer: LabelPlacer,
-  lines: string[],
+  layouts: readonly string[][],
   lineHeight: number,
   vp: Viewport,
   theme: Theme,
-): void {
+  keepClear: readonly XY[],
+): boolean {
   const pad = 4;
   const margin = 6;
-  const w = Math.max(...lines.map((l) => textWidth(l, placer.fontSize))) + 2 * pad;
-  const h = lines.length * lineHeight + 2 * pad;
-  const corners = [
-    { x: vp.cssWidth - margin - w, y: margin, right: true, penalty: 0 },
-    { x: margin, y: margin, right: false, penalty: 1 },
-    { x: vp.cssWidth - margin - w, y: vp.cssHeight - margin - h, right: true, penalty: 2 },
-    { x: margin, y: vp.cssHeight - margin - h, right: false, penalty: 3 },
-  ];
-  let best = corners[0];
+  const r = RENDER_SIZES.captionClearance;
+  const W = vp.cssWidth;
+  const H = vp.cssHeight;
+  let best: { box: Rect; right: boolean; lines: readonly string[] } | undefined;
   let bestCost = Number.POSITIVE_INFINITY;
-  for (const c of corners) {
-    // Covering anything costs far more than the preference order.
-    const cost = placer.cost({ x: c.x, y: c.y, w, h }) * 100 + c.penalty;
-    if (cost < bestCost) {
-      bestCost = cost;
-      best = c;
+  layouts.forEach((lines, layout) => {
+    const w = Math.max(...lines.map((l) => textWidth(l, placer.fontSize))) + 2 * pad;
+    const h = lines.length * lineHeight + 2 * pad;
+    if (w > W - 2 * margin || h > H - 2 * margin) return;
+    const top = margin;
+    const bottom = H - margin - h;
+    const places = [
+      { x: W - margin - w, y: top, right: true },
+      { x: margin, y: top, right: false },
+      { x: W - margin - w, y: bottom, right: true },
+      { x: margin, y: bottom, right: false },
+    ];
+    // Then along the top and bottom edges, and at the middle of the sides.
+    for (let j = 1; j < 6; j++) {
+      const x = margin + ((W - 2 * margin - w) * j) / 6;
+      places.push({ x, y: top, right: false }, { x, y: bottom, right: false });
     }
-  }
-  const box = { x: best.x, y: best.y, w, h };
+    places.push(
+      { x: W - margin - w, y: (H - h) / 2, right: true },
+      { x: margin, y: (H - h) / 2, right: false },
+    );
+    places.forEach((c, order) => {
+      const box = { x: c.x, y: c.y, w, h };
+      const clear = keepClear.every(
+        (p) => p.x < box.x - r || p.x > box.x + w + r || p.y < box.y - r || p.y > box.y + h + r,
+      );
+      if (!clear) return;
+      // Covering the curve or a label costs far more than the preference order.
+      const cost = placer.cost(box) * 100 + order + layout * 0.5;
+      if (cost < bestCost) {
+        bestCost = cost;
+        best = { box, right: c.right, lines };
+      }
+    });
+  });
+  if (!best) return false;
+  const { box, right, lines } = best;
   placer.block(box);
   ctx.globalAlpha = 0.85;
   ctx.fillStyle = theme.background;
   ctx.fillRect(box.x, box.y, box.w, box.h);
   ctx.globalAlpha = 1;
   ctx.fillStyle = theme.text;
-  ctx.textAlign = best.right ? "right" : "left";
+  ctx.textAlign = right ? "right" : "left";
   ctx.textBaseline = "top";
-  const x = best.right ? box.x + w - pad : box.x + pad;
+  const x = right ? box.x + box.w - pad : box.x + pad;
   lines.forEach((line, i) => {
     ctx.fillText(line, x, box.y + pad + i * lineHeight);
   });
+  return true;
 }
 
 /** Resolves an overlay colour: a colour as is; `--bspline-<key>` / `--bspline-fig-<key>` from the theme; else the accent. */
@@ -706,7 +749,7 @@ function drawOverlay(
     if (path.closed) ctx.closePath();
     ctx.setLineDash(path.dash ? [...path.dash] : []);
     ctx.strokeStyle = overlayColor(path.color, theme);
-    ctx.lineWidth = RENDER_SIZES.overlayWidth;
+    ctx.lineWidth = path.width ?? RENDER_SIZES.overlayWidth;
     ctx.globalAlpha = 0.9;
     ctx.stroke();
   }

@@ -70,6 +70,8 @@ export const FIGURE_CSS = `
   box-sizing: border-box;
   width: 24px;
   height: 24px;
+  min-width: 0;
+  min-height: 0;
   margin: 0;
   padding: 0;
   border: 0;

@@ -125,6 +125,8 @@ export interface OverlayPath {
   closed?: boolean;
   /** Dash pattern in CSS px (canvas `setLineDash`); solid if absent. */
   dash?: number[];
+  /** Line width in CSS px (default 2). */
+  width?: number;
   /**
    * A CSS colour ("#c00", "rgb(…)") or a custom property name ("--bspline-accent",
    * "--my-ghost"): theme names map to the figure's theme, others are read from the figure's

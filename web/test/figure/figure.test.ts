@@ -257,6 +257,8 @@ describe("Figure.setOverlay", () => {
       fig.setOverlay([{ points: ghost }, { points: new Float64Array([1, Number.NaN]) }]),
     ).toThrow(/overlay\[1\]\.points\[1\]/);
     expect(() => fig.setOverlay([{ points: ghost, dash: [-1] }])).toThrow(/dash/);
+    expect(() => fig.setOverlay([{ points: ghost, width: 0 }])).toThrow(/overlay\[0\]\.width/);
+    expect(() => fig.setOverlay([{ points: ghost, width: "3" as never }])).toThrow(/width/);
     expect(() => fig.setOverlay("x" as never)).toThrow(TypeError);
   });
 });

@@ -350,26 +350,54 @@ describe("label layout", () => {
     }
   });
 
-  it("the weights caption covers no point label, also on a phone-sized figure", () => {
+  it("the weights caption covers no point label and no point's handle, also on a phone", () => {
+    const isCaption = (t: string) =>
+      t.startsWith("Q(u) = ") || t.startsWith("Σ") || t.startsWith("u = ");
+    let drawn = 0;
+    let runs = 0;
     for (const [points, vp] of [
       [NINE, phone],
       [NINE, desktop],
       [SEVEN, phone],
+      [SEVEN, desktop],
+      [six, phone],
+      [six, desktop],
     ] as const) {
       for (const u of [0, 0.5, 1.4, 3]) {
-        const ctx = draw(state(points, { viewport: vp, parameter: u, layers: { weights: true } }));
+        runs++;
+        const s = state(points, { viewport: vp, parameter: u, layers: { weights: true } });
+        const ctx = draw(s);
         const boxes = textBoxes(ctx);
-        const caption = (t: string) =>
-          t.startsWith("Q(u) = ") || t.startsWith("Σ") || t.startsWith("u = ");
-        expect(boxes.some((b) => caption(b.text))).toBe(true);
-        expect(collisions(boxes, caption, isPoint)).toEqual([]);
-        // And it stays inside the figure.
-        for (const b of boxes.filter((x) => caption(x.text))) {
-          expect(b.x).toBeGreaterThanOrEqual(0);
-          expect(b.x + b.w).toBeLessThanOrEqual(vp.cssWidth + 0.5);
+        const rects = ctx.ops("fillRect").filter((c) => c.style.globalAlpha === 0.85);
+        const where = `${points.length} points, ${vp.cssWidth} px, u = ${u}`;
+        if (!boxes.some((b) => isCaption(b.text))) {
+          expect(rects, where).toHaveLength(0);
+          continue;
         }
+        drawn++;
+        expect(rects, where).toHaveLength(1);
+        const [x, y, w, h] = rects[0].args as number[];
+        // Inside the figure, …
+        expect(x).toBeGreaterThanOrEqual(0);
+        expect(y).toBeGreaterThanOrEqual(0);
+        expect(x + w).toBeLessThanOrEqual(vp.cssWidth + 0.5);
+        expect(y + h).toBeLessThanOrEqual(vp.cssHeight + 0.5);
+        // … clear of every point's 24 px handle and of Q(u), …
+        const q = curveOf(s).pointAt(u);
+        for (const p of [...points, { x: q[0], y: q[1] }].map((p) => vp.toScreen(p))) {
+          const inside = p.x > x - 12 && p.x < x + w + 12 && p.y > y - 12 && p.y < y + h + 12;
+          expect(inside, `${where}: (${p.x.toFixed(0)}, ${p.y.toFixed(0)})`).toBe(false);
+        }
+        // … and of the point labels.
+        expect(collisions(boxes, isCaption, isPoint)).toEqual([]);
       }
     }
+    // Most figures have such a place; crowded phone figures leave the caption out.
+    expect(drawn).toBeGreaterThan(runs / 2);
+    const desktopNine = draw(
+      state(NINE, { viewport: desktop, parameter: 0.5, layers: { weights: true } }),
+    );
+    expect(desktopNine.texts()).toContain("Σ wᵢ = 1.000");
   });
 
   it("on a narrow figure the caption splits into short lines and the font shrinks", () => {
@@ -462,7 +490,12 @@ describe("overlay paths", () => {
       state(six, {
         overlay: [
           { ...ghost, dash: [6, 4], color: "--bspline-curve", label: "transformed original" },
-          { points: new Float64Array([10, 10, 20, 20, 30, 10]), closed: true, color: "#123456" },
+          {
+            points: new Float64Array([10, 10, 20, 20, 30, 10]),
+            closed: true,
+            color: "#123456",
+            width: 5,
+          },
         ],
       }),
     );
@@ -478,6 +511,8 @@ describe("overlay paths", () => {
     expect(strokes).toHaveLength(2);
     expect(strokes[0].c.style.dash).toEqual([6, 4]);
     expect(strokes[1].c.style.dash).toEqual([]);
+    expect(strokes[0].c.style.lineWidth).toBe(2); // the default
+    expect(strokes[1].c.style.lineWidth).toBe(5);
     const ghostStart = ctx.calls.findIndex(
       (c) => c.op === "moveTo" && c.args[0] === 100 && c.args[1] === 100,
     );
