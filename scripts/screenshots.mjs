@@ -5,6 +5,7 @@ import { createReadStream, existsSync, mkdirSync, statSync } from "node:fs";
 import { createServer } from "node:http";
 import { extname, join, normalize } from "node:path";
 import { chromium } from "playwright-core";
+import CHROMIUM_FLAGS from "./chromium-flags.json" with { type: "json" };
 import { CHROMIUM, fail, root } from "./toolchain.mjs";
 
 const site = join(root, "dist", "site");
@@ -32,16 +33,7 @@ const base = `http://127.0.0.1:${server.address().port}`;
 
 const browser = await chromium.launch({
   executablePath: CHROMIUM,
-  args: [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-  ],
+  args: CHROMIUM_FLAGS,
 });
 
 const SEVEN = "p=60,280;120,90;230,70;300,250;420,290;500,100;590,170";

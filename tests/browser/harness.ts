@@ -7,6 +7,8 @@ import { createServer, type Server } from "node:http";
 import type { AddressInfo } from "node:net";
 import { extname, join, normalize, resolve } from "node:path";
 import { type Browser, type BrowserContext, chromium, type Page } from "playwright-core";
+// The launch flags that work on these machines (shared with scripts/screenshots.mjs).
+import CHROMIUM_FLAGS from "../../scripts/chromium-flags.json" with { type: "json" };
 
 export const ROOT = resolve(import.meta.dirname, "../..");
 export const SITE = join(ROOT, "dist", "site");
@@ -76,16 +78,7 @@ export async function serveStatic(
 export function launchBrowser(): Promise<Browser> {
   return chromium.launch({
     executablePath: CHROMIUM,
-    args: [
-      "--headless",
-      "--no-sandbox",
-      "--disable-gpu",
-      "--disable-quic",
-      "--no-first-run",
-      "--disable-background-networking",
-      "--disable-component-update",
-      "--disable-sync",
-    ],
+    args: CHROMIUM_FLAGS,
   });
 }
 

@@ -11,6 +11,7 @@ import {
 import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/figure/types.js";
 import { Viewport } from "../../src/figure/viewport.js";
+import { LESSON_PRESETS, SEVEN_POINTS } from "../../src/lessons.js";
 import { BSplineCurve, init } from "../../src/node.js";
 
 beforeAll(async () => {
@@ -262,26 +263,9 @@ describe("renderFigure", () => {
 
 // ---------------------------------------------------------------- label layout
 
-const NINE: WorldPoint[] = [
-  [40, 250],
-  [100, 110],
-  [180, 70],
-  [250, 230],
-  [320, 300],
-  [390, 120],
-  [460, 80],
-  [540, 240],
-  [600, 130],
-].map(([x, y]) => ({ x, y }));
-const SEVEN: WorldPoint[] = [
-  [60, 280],
-  [120, 90],
-  [230, 70],
-  [300, 250],
-  [420, 290],
-  [500, 100],
-  [590, 170],
-].map(([x, y]) => ({ x, y }));
+// The figures the lessons show (the local-control lesson's nine points, the shared seven).
+const NINE: WorldPoint[] = LESSON_PRESETS["local-control"].points.map(([x, y]) => ({ x, y }));
+const SEVEN: WorldPoint[] = SEVEN_POINTS.map(([x, y]) => ({ x, y }));
 
 interface TextBox {
   text: string;
