@@ -80,7 +80,8 @@ export function ensureRustToolchain() {
   const wasmPack = output("wasm-pack", ["--version"]);
   if (!wasmPack?.includes(WASM_PACK_VERSION)) {
     step(`Installing wasm-pack ${WASM_PACK_VERSION} from crates.io (about 2 minutes, once)`);
-    run("cargo", ["install", "wasm-pack", "--version", WASM_PACK_VERSION]);
+    // --force: cargo may remember an install whose binary is gone; we only get here when it is.
+    run("cargo", ["install", "--force", "wasm-pack", "--version", WASM_PACK_VERSION]);
   }
   const bindgenVersion = cargoLockVersion("wasm-bindgen");
   const bindgen = output("wasm-bindgen", ["--version"]);
@@ -88,7 +89,7 @@ export function ensureRustToolchain() {
     step(
       `Installing wasm-bindgen-cli ${bindgenVersion} to match Cargo.lock (about 3 minutes, once)`,
     );
-    run("cargo", ["install", "wasm-bindgen-cli", "--version", bindgenVersion]);
+    run("cargo", ["install", "--force", "wasm-bindgen-cli", "--version", bindgenVersion]);
   }
 }
 

@@ -77,6 +77,51 @@ describe("demo page", () => {
     await close();
   });
 
+  it("works with touch on a phone: a tap appends a point, a finger drag moves one", async () => {
+    const { page, errors, close } = await open({
+      viewport: { width: 390, height: 844 },
+      hasTouch: true,
+      isMobile: true,
+      deviceScaleFactor: 2,
+    });
+    const spot = await screenOf(page, 600, 40);
+    await page.touchscreen.tap(spot.x, spot.y);
+    await expect.poll(() => handles(page).count()).toBe(8);
+    const [ax, ay] = await coords(page, 7);
+    expect(Math.abs(ax - 600)).toBeLessThanOrEqual(3);
+    expect(Math.abs(ay - 40)).toBeLessThanOrEqual(3);
+
+    // A finger drag on P2 (raw touch events through the DevTools protocol, which Chromium turns
+    // into pointer events with pointerType "touch").
+    const before = await coords(page, 2);
+    const from = await screenOf(page, before[0], before[1]);
+    const to = await screenOf(page, before[0] + 60, before[1] + 40);
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type: string, x: number, y: number) =>
+      cdp.send("Input.dispatchTouchEvent", {
+        type,
+        touchPoints: type === "touchEnd" ? [] : [{ x, y, id: 1, radiusX: 8, radiusY: 8 }],
+      });
+    await touch("touchStart", from.x, from.y);
+    for (let s = 1; s <= 6; s++) {
+      await touch(
+        "touchMove",
+        from.x + ((to.x - from.x) * s) / 6,
+        from.y + ((to.y - from.y) * s) / 6,
+      );
+    }
+    await touch("touchEnd", to.x, to.y);
+    await expect
+      .poll(async () => {
+        const [x, y] = await coords(page, 2);
+        return Math.abs(x - (before[0] + 60)) <= 3 && Math.abs(y - (before[1] + 40)) <= 3;
+      })
+      .toBe(true);
+    expect(await handles(page).count()).toBe(8);
+    expect(errors).toEqual([]);
+    await close();
+  });
+
   it("adds a point by clicking an empty spot, drags, and moves with the keyboard", async () => {
     const { page, errors, close } = await open();
     const spot = await screenOf(page, 600, 40);
