@@ -77,6 +77,15 @@ describe("demo page", () => {
     await close();
   });
 
+  it("a first visit opens lesson 1 with nothing to undo", async () => {
+    const { page, errors, close } = await open({}, "");
+    await expect(page.locator("#lesson-title").textContent()).resolves.toMatch(/draftsman/i);
+    await expect.poll(() => handles(page).count()).toBeGreaterThanOrEqual(4);
+    await expect(page.getByRole("button", { name: "Undo" }).isDisabled()).resolves.toBe(true);
+    expect(errors).toEqual([]);
+    await close();
+  });
+
   it("works with touch on a phone: a tap appends a point, a finger drag moves one", async () => {
     const { page, errors, close } = await open({
       viewport: { width: 390, height: 844 },

@@ -396,15 +396,21 @@ async function main(): Promise<void> {
     setDisabled(byId<HTMLButtonElement>("lesson-prev"), i === 0);
     setDisabled(byId<HTMLButtonElement>("lesson-next"), i === LESSONS.length - 1);
   }
-  function applyLesson(i: number, variant = false): void {
+  /** `record: false` loads the lesson as the starting document (first visit: nothing to undo). */
+  function applyLesson(i: number, variant = false, record = true): void {
     lessonIndex = Math.max(0, Math.min(LESSONS.length - 1, i));
     const lesson = LESSONS[lessonIndex];
     const c = variant && lesson.variant ? lesson.variant.config : lesson.config;
-    // Points and closed as one undo step: Undo brings back the whole previous figure.
-    figure.batch("lesson", () => {
-      figure.setPoints(c.points, { record: true });
-      if (figure.closed !== c.closed) figure.setClosed(c.closed, { record: true });
-    });
+    if (record) {
+      // Points and closed as one undo step: Undo brings back the whole previous figure.
+      figure.batch("lesson", () => {
+        figure.setPoints(c.points, { record: true });
+        if (figure.closed !== c.closed) figure.setClosed(c.closed, { record: true });
+      });
+    } else {
+      figure.setClosed(c.closed, { record: false });
+      figure.setPoints(c.points, { record: false });
+    }
     figure.setLayers(c.layers);
     if (c.sampleStep !== undefined) setSampleStep(c.sampleStep);
     if (c.sampleMethod !== undefined) setSampleMethod(c.sampleMethod);
@@ -728,7 +734,7 @@ async function main(): Promise<void> {
   syncLayerBoxes();
   syncSampling();
   if (fresh) {
-    applyLesson(0);
+    applyLesson(0, false, false);
   } else {
     renderLesson();
     refreshAll();
