@@ -7,7 +7,7 @@
  * <bspline-demo points="[[40,280],[120,80],[320,60],[400,290],[600,120]]" caption="…"></bspline-demo>
  * ```
  *
- * - Attributes (see docs/embedding.md): points, closed, lesson, layers, blending, controls, autoplay,
+ * - Attributes (see README.md, "Embed in a course page"): points, closed, lesson, layers, blending, controls, autoplay,
  *   speed, readonly, width, height, caption. Bad values show a message naming the attribute, warn
  *   once on the console and fall back to the default.
  * - Properties: `points` (a copy as `[x, y][]`; setting re-renders), `closed`, `segmentCount`
