@@ -106,7 +106,7 @@ describe("demo page", () => {
     const from = await screenOf(page, before[0], before[1]);
     const to = await screenOf(page, before[0] + 60, before[1] + 40);
     const cdp = await page.context().newCDPSession(page);
-    const touch = (type: string, x: number, y: number) =>
+    const touch = (type: "touchStart" | "touchMove" | "touchEnd", x: number, y: number) =>
       cdp.send("Input.dispatchTouchEvent", {
         type,
         touchPoints: type === "touchEnd" ? [] : [{ x, y, id: 1, radiusX: 8, radiusY: 8 }],
