@@ -18,6 +18,7 @@ import {
   init,
   isReady,
   MAX_ABS_COORDINATE,
+  sampleBezierOfPolygon,
 } from "../src/node.js";
 import initGlue from "../src/wasm/bspline_wasm.js";
 
@@ -1134,4 +1135,27 @@ describe("memory", () => {
     for (let r = 0; r < 4; r++) round();
     expect(bytes()).toBe(settled);
   }, 30_000);
+});
+
+describe("extras outside the contract are bounded too", () => {
+  it("curvatureComb never returns an infinite tooth, even for an enormous scale", () => {
+    const curve = new BSplineCurve([
+      [0, 0],
+      [100, 0],
+      [100, 100],
+      [0, 100],
+    ]);
+    const comb = curve.curvatureComb(16, 1e308);
+    expect(comb.length).toBe(4 * (16 + 1));
+    expect(Array.from(comb).every(Number.isFinite)).toBe(true);
+    curve.free();
+  });
+
+  it("sampleBezierOfPolygon refuses work that would freeze the page, quickly", () => {
+    const huge = Array.from({ length: 40_000 }, (_, i) => [i, i % 7] as [number, number]);
+    // Doing the work would take hours (and time the test out): it must be refused up front.
+    expect(() => sampleBezierOfPolygon(huge, 1000)).toThrow(RangeError);
+    expect(() => sampleBezierOfPolygon(huge, 1000)).toThrow(/O\(n²\)/);
+    expect(sampleBezierOfPolygon(huge.slice(0, 50), 100).length).toBe(2 * 101);
+  });
 });

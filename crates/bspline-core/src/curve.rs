@@ -414,6 +414,46 @@ impl UniformCubicBSpline {
         Ok(if kappa.is_finite() { kappa } else { 0.0 })
     }
 
+    /// The teeth of a curvature comb: for each `u = j / per_segment`, `j = 0 … segment_count ·
+    /// per_segment`, the curve point `Q(u)` and the tip `Q(u) + scale · κ(u) · N(u)`, where `N` is
+    /// the unit normal (`Q′` turned a quarter turn counter-clockwise in a y-up frame) and `κ` is
+    /// [`curvature_at`](Self::curvature_at). A comb that changes smoothly across the knots shows
+    /// C² continuity (κ depends on Q′ and Q″). Where `Q′` vanishes, or where the tip would not be a
+    /// finite number (an enormous `scale`), the tip is the curve point itself (no tooth).
+    ///
+    /// # Errors
+    /// As [`sample`](Self::sample) for `per_segment`.
+    pub fn curvature_comb(
+        &self,
+        per_segment: usize,
+        scale: f64,
+    ) -> Result<Vec<(Point, Point)>, CurveError> {
+        let segments = self.segment_count();
+        let total = segments
+            .checked_mul(per_segment)
+            .and_then(|v| v.checked_add(1))
+            .filter(|&total| per_segment > 0 && total <= MAX_SAMPLE_POINTS)
+            .ok_or(CurveError::InvalidSampleCount {
+                value: per_segment,
+                max: MAX_SAMPLE_POINTS,
+            })?;
+        (0..total)
+            .map(|j| {
+                let u = (j as f64 / per_segment as f64).min(segments as f64);
+                let p = self.point_at(u)?;
+                let d = self.derivative_at(u, 1)?;
+                let kappa = self.curvature_at(u)?;
+                let speed = d.x.hypot(d.y);
+                if !(speed > 0.0 && speed.is_finite()) {
+                    return Ok((p, p));
+                }
+                let length = kappa * scale;
+                let tip = Point::new(p.x - d.y / speed * length, p.y + d.x / speed * length);
+                Ok((p, if tip.is_finite() { tip } else { p }))
+            })
+            .collect()
+    }
+
     /// `segment_count · per_segment + 1` curve points at `u = j / per_segment`,
     /// `j = 0 … segment_count · per_segment`.
     ///
@@ -571,6 +611,39 @@ impl UniformCubicBSpline {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn curvature_comb_teeth_follow_the_normal_and_stay_finite() {
+        // A circle-like closed curve: every tooth points the same way round (inwards, for a
+        // counter-clockwise square of points in a y-up frame, κ > 0 and the normal points left).
+        let square = vec![
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(0.0, 1.0),
+        ];
+        let curve = UniformCubicBSpline::new(square, true).expect("valid curve");
+        let comb = curve.curvature_comb(8, 0.1).expect("valid sample count");
+        assert_eq!(comb.len(), 4 * 8 + 1);
+        for (j, (base, tip)) in comb.iter().enumerate() {
+            let u = (j as f64 / 8.0).min(4.0);
+            let kappa = curve.curvature_at(u).expect("in domain");
+            assert!(kappa > 0.0, "u = {u}: kappa = {kappa}");
+            let centre = Point::new(0.5, 0.5);
+            assert!(
+                tip.distance(centre) < base.distance(centre),
+                "u = {u}: the tooth {base:?} -> {tip:?} should point inwards"
+            );
+            assert!((tip.distance(*base) - 0.1 * kappa).abs() < 1e-12);
+        }
+        // An enormous scale gives no tooth rather than an infinite one.
+        let huge = curve.curvature_comb(4, 1e308).expect("valid sample count");
+        assert!(huge.iter().all(|(b, t)| b.is_finite() && t.is_finite()));
+        assert!(matches!(
+            curve.curvature_comb(0, 1.0),
+            Err(CurveError::InvalidSampleCount { .. })
+        ));
+    }
     use crate::test_util::{assert_close, max_diff, point, points, scale_of, EVAL_REL};
     use crate::{de_boor, hull_contains};
     use proptest::prelude::*;

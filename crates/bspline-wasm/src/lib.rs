@@ -16,6 +16,9 @@ use bspline_core::{
 };
 use wasm_bindgen::prelude::*;
 
+/// Largest `points² × (samples + 1)` that [`sample_bezier_of_polygon`] accepts (about a second).
+const MAX_BEZIER_POLYGON_WORK: f64 = 1e9;
+
 /// Turns a core error into the JavaScript error class its kind calls for.
 fn to_js_error(error: CurveError) -> JsValue {
     let message = error.to_string();
@@ -190,23 +193,14 @@ impl WasmCurve {
         if !scale.is_finite() {
             return Err(range_error("scale must be a finite number"));
         }
-        let segments = self.inner.segment_count();
-        let total = sample_total(segments, per_segment)?;
-        let mut out = Vec::with_capacity(total * 4);
-        for j in 0..total {
-            let u = (j as f64 / per_segment as f64).min(segments as f64);
-            let p = self.inner.point_at(u).map_err(to_js_error)?;
-            let d = self.inner.derivative_at(u, 1).map_err(to_js_error)?;
-            let kappa = self.inner.curvature_at(u).map_err(to_js_error)?;
-            let speed = d.x.hypot(d.y);
-            let (nx, ny) = if speed > 0.0 {
-                (-d.y / speed, d.x / speed)
-            } else {
-                (0.0, 0.0)
-            };
-            out.extend_from_slice(&[p.x, p.y, p.x + nx * kappa * scale, p.y + ny * kappa * scale]);
-        }
-        Ok(out)
+        let comb = self
+            .inner
+            .curvature_comb(per_segment, scale)
+            .map_err(to_js_error)?;
+        Ok(comb
+            .iter()
+            .flat_map(|(base, tip)| [base.x, base.y, tip.x, tip.y])
+            .collect())
     }
 
     /// Interleaved Bézier control points, 3 × segmentCount + 1 of them.
@@ -344,6 +338,16 @@ pub fn sample_bezier_of_polygon(coords: &[f64], samples: f64) -> Result<Vec<f64>
         .chunks_exact(2)
         .map(|c| Point::new(c[0], c[1]))
         .collect();
+    // de Casteljau costs O(n²) per sample: bound the work so that a huge polygon is refused
+    // rather than freezing the page (a Bézier of very high degree is useless anyway).
+    let work = (points.len() as f64).powi(2) * (samples as f64 + 1.0);
+    if work > MAX_BEZIER_POLYGON_WORK {
+        return Err(range_error(&format!(
+            "sampleBezierOfPolygon: points² × (samples + 1) = {} exceeds {} (de Casteljau is O(n²) per sample)",
+            js_number(work),
+            js_number(MAX_BEZIER_POLYGON_WORK)
+        )));
+    }
     let mut out = Vec::with_capacity((samples + 1) * 2);
     for j in 0..=samples {
         let p = bezier_of_polygon(&points, j as f64 / samples as f64).map_err(to_js_error)?;
