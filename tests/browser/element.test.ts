@@ -412,8 +412,18 @@ describe("<bspline-demo> from standalone.js under a strict CSP", () => {
       canvases: [...document.querySelectorAll("bspline-demo")].map(
         (el) => el.shadowRoot?.querySelectorAll("canvas[part=canvas]").length,
       ),
+      handles: [...document.querySelectorAll("bspline-demo")].map(
+        (el) => el.shadowRoot?.querySelectorAll("[part~=handle]").length,
+      ),
     }));
-    expect(before).toEqual({ wasm: 0, states: ["waiting", "waiting"], canvases: [0, 0] });
+    // The shadow DOM is complete at once (canvas, polygon, one handle per point: no WebAssembly
+    // needed); only the curve waits for the core.
+    expect(before).toEqual({
+      wasm: 0,
+      states: ["waiting", "waiting"],
+      canvases: [1, 1],
+      handles: [6, 9],
+    });
     expect(await page.evaluate(() => document.querySelectorAll(":state(ready)").length)).toBe(0);
     // Before the core is there, the points are kept in the element.
     expect(

@@ -282,6 +282,9 @@ export class BSplineDemoElement extends Base {
   connectedCallback(): void {
     this.#queueReport();
     if (this.#state === "idle") this.#setState("waiting");
+    // The canvas, the polygon and the point handles exist at once (they need no WebAssembly);
+    // the curve comes when the core is loaded, which waits until the figure is near the viewport.
+    if (!this.#figure) this.#build();
     observe(this, (visible) => this.#onVisible(visible));
   }
 
@@ -349,8 +352,8 @@ export class BSplineDemoElement extends Base {
 
   /** Number of segments: open n − 3, closed n, 0 with too few points. Read-only. */
   get segmentCount(): number {
-    if (this.#figure) return this.#figure.segmentCount;
-    return segmentCountFor(this.#points.length, this.#closed);
+    // A count, not maths: right before the core has loaded too.
+    return segmentCountFor(this.points.length, this.closed);
   }
 
   /** Resolves when the figure is drawn (after it first scrolled near the viewport). */
@@ -585,7 +588,8 @@ export class BSplineDemoElement extends Base {
       this.#setState("idle"); // removed while loading: build when connected again
       return;
     }
-    this.#build();
+    if (this.#figure) this.#figure.attachCore();
+    else this.#build();
     this.#setState("ready");
     this.#updateChrome();
     this.#resolveReady();

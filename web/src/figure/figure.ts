@@ -5,6 +5,7 @@
  * @module
  */
 import { BSplineCurve } from "../curve.js";
+import { isReady } from "../loader.js";
 import { toFlatCoordinates } from "../points.js";
 import { History, type Snapshot } from "./history.js";
 import { type Hit, hitRadiusFor, hitTest, nearestCurveSegment } from "./hit-test.js";
@@ -754,6 +755,16 @@ export class Figure extends EventTarget {
   }
 
   /**
+   * Builds the curve once the WebAssembly core has loaded, for a figure created before it (the
+   * lazy custom element shows its points, polygon and handles at once and compiles the core only
+   * when it scrolls near the viewport). Does nothing if there is a curve already.
+   */
+  attachCore(): void {
+    if (this.#destroyed || this.#curve || !isReady()) return;
+    this.#applyState(this.#points, this.#closed);
+  }
+
+  /**
    * Makes (points, closed) the figure state: updates the curve (setPoint for a single moved point,
    * otherwise a new BSplineCurve). On a library error shows it and changes nothing.
    */
@@ -767,9 +778,11 @@ export class Figure extends EventTarget {
         next.length === this.#points.length
       ) {
         curve.setPoint(moved, next[moved].x, next[moved].y);
-      } else if (next.length >= minimumPoints(closed)) {
+      } else if (next.length >= minimumPoints(closed) && isReady()) {
         curve = new BSplineCurve(next, { closed });
       } else {
+        // Too few points, or the WebAssembly core is not loaded yet (a lazy <bspline-demo>):
+        // points, polygon and handles work without it; attachCore() adds the curve later.
         curve = undefined;
       }
     } catch (e) {

@@ -5,6 +5,7 @@
  * @module
  */
 import { type BSplineCurve, sampleBezierOfPolygon } from "../curve.js";
+import { isReady } from "../loader.js";
 import type { DrawingContext } from "./context.js";
 import { knotLabel, pointLabel, pointsNeededHint, segmentLabel, subscript } from "./labels.js";
 import {
@@ -152,7 +153,8 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
   }
 
   // The single Bézier curve of the whole polygon.
-  if (layers.bezierCurve && points.length >= 2) {
+  // (Needs the WebAssembly core, which a lazy figure may not have loaded yet.)
+  if (layers.bezierCurve && points.length >= 2 && isReady()) {
     const samples = sampleBezierOfPolygon(points as WorldPoint[], RENDER_SIZES.bezierCurveSamples);
     ctx.beginPath();
     for (let j = 0; j < samples.length / 2; j++) {
