@@ -66,6 +66,8 @@ describe("the packed tarball", () => {
       expect(files).toContain(needed);
     }
     expect(files.some((f: string) => f.startsWith("dist/site/"))).toBe(false);
+    // The inlined core lives only inside the standalone bundle, not twice.
+    expect(files.some((f: string) => f.startsWith("dist/generated/"))).toBe(false);
     expect(files.some((f: string) => f.startsWith("web/") || f.startsWith("crates/"))).toBe(false);
   });
 });
