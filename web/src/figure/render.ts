@@ -822,20 +822,22 @@ function drawComb(ctx: DrawingContext, curve: BSplineCurve, vp: Viewport, theme:
   kappas.sort((a, b) => a - b);
   const typical = kappas[Math.floor(0.9 * (kappas.length - 1))] ?? 0;
   if (!(typical > 1e-12)) return; // straight: no teeth
-  const comb = curve.curvatureComb(spp, RENDER_SIZES.combTooth / typical);
+  // One comb call per frame: each drawn tooth is the unit tooth (length |κ|) scaled to the typical
+  // length, capped at combMaxTooth (computed on the unit length, so nothing overflows).
+  const scale = RENDER_SIZES.combTooth / typical;
   const tips: XY[] = [];
   ctx.strokeStyle = theme.comb;
   ctx.lineWidth = 1;
   ctx.globalAlpha = 0.7;
   ctx.beginPath();
-  for (let j = 0; j < comb.length; j += 4) {
-    const base = { x: comb[j], y: comb[j + 1] };
-    let tip = { x: comb[j + 2], y: comb[j + 3] };
-    const len = Math.hypot(tip.x - base.x, tip.y - base.y);
-    if (len > RENDER_SIZES.combMaxTooth) {
-      const f = RENDER_SIZES.combMaxTooth / len;
-      tip = { x: base.x + f * (tip.x - base.x), y: base.y + f * (tip.y - base.y) };
-    }
+  for (let j = 0; j < unit.length; j += 4) {
+    const base = { x: unit[j], y: unit[j + 1] };
+    const dx = unit[j + 2] - base.x;
+    const dy = unit[j + 3] - base.y;
+    const unitLength = Math.hypot(dx, dy);
+    const f =
+      unitLength > 0 ? Math.min(scale * unitLength, RENDER_SIZES.combMaxTooth) / unitLength : 0;
+    const tip = { x: base.x + f * dx, y: base.y + f * dy };
     const a = vp.toScreen(base);
     const b = vp.toScreen(tip);
     ctx.moveTo(a.x, a.y);
