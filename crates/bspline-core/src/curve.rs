@@ -414,6 +414,49 @@ impl UniformCubicBSpline {
         Ok(if kappa.is_finite() { kappa } else { 0.0 })
     }
 
+    /// `segment_count · per_segment + 1`, the number of points of every sampling at
+    /// `u = j / per_segment` (sample, comb, basis functions).
+    ///
+    /// # Errors
+    /// [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the count exceeds
+    /// [`MAX_SAMPLE_POINTS`].
+    fn sample_total(&self, per_segment: usize) -> Result<usize, CurveError> {
+        self.segment_count()
+            .checked_mul(per_segment)
+            .and_then(|v| v.checked_add(1))
+            .filter(|&total| per_segment > 0 && total <= MAX_SAMPLE_POINTS)
+            .ok_or(CurveError::InvalidSampleCount {
+                value: per_segment,
+                max: MAX_SAMPLE_POINTS,
+            })
+    }
+
+    /// The parameters `u = j / per_segment`, `j = 0 … segment_count · per_segment` (the last one
+    /// exactly `segment_count`).
+    ///
+    /// # Errors
+    /// As [`sample`](Self::sample) for `per_segment`.
+    pub fn sample_parameters(
+        &self,
+        per_segment: usize,
+    ) -> Result<impl Iterator<Item = f64>, CurveError> {
+        let total = self.sample_total(per_segment)?;
+        let segments = self.segment_count() as f64;
+        Ok((0..total).map(move |j| (j as f64 / per_segment as f64).min(segments)))
+    }
+
+    /// The basis function `N_i` of control point `i` (its weight [`basis_weight`](Self::basis_weight))
+    /// at every `u` of [`sample_parameters`](Self::sample_parameters): a bump over the (at most
+    /// four) segments that `P_i` affects, zero elsewhere.
+    ///
+    /// # Errors
+    /// [`CurveError::IndexOutOfRange`] for `i`; as [`sample`](Self::sample) for `per_segment`.
+    pub fn basis_function(&self, i: usize, per_segment: usize) -> Result<Vec<f64>, CurveError> {
+        self.sample_parameters(per_segment)?
+            .map(|u| self.basis_weight(i, u))
+            .collect()
+    }
+
     /// The teeth of a curvature comb: for each `u = j / per_segment`, `j = 0 … segment_count ·
     /// per_segment`, the curve point `Q(u)` and the tip `Q(u) + scale · κ(u) · N(u)`, where `N` is
     /// the unit normal (`Q′` turned a quarter turn counter-clockwise in a y-up frame) and `κ` is
@@ -428,18 +471,8 @@ impl UniformCubicBSpline {
         per_segment: usize,
         scale: f64,
     ) -> Result<Vec<(Point, Point)>, CurveError> {
-        let segments = self.segment_count();
-        let total = segments
-            .checked_mul(per_segment)
-            .and_then(|v| v.checked_add(1))
-            .filter(|&total| per_segment > 0 && total <= MAX_SAMPLE_POINTS)
-            .ok_or(CurveError::InvalidSampleCount {
-                value: per_segment,
-                max: MAX_SAMPLE_POINTS,
-            })?;
-        (0..total)
-            .map(|j| {
-                let u = (j as f64 / per_segment as f64).min(segments as f64);
+        self.sample_parameters(per_segment)?
+            .map(|u| {
                 let p = self.point_at(u)?;
                 let d = self.derivative_at(u, 1)?;
                 let kappa = self.curvature_at(u)?;
@@ -470,19 +503,7 @@ impl UniformCubicBSpline {
         per_segment: usize,
         method: SampleMethod,
     ) -> Result<Vec<Point>, CurveError> {
-        let total = self
-            .segment_count()
-            .checked_mul(per_segment)
-            .and_then(|v| v.checked_add(1));
-        let total = match total {
-            Some(total) if per_segment > 0 && total <= MAX_SAMPLE_POINTS => total,
-            _ => {
-                return Err(CurveError::InvalidSampleCount {
-                    value: per_segment,
-                    max: MAX_SAMPLE_POINTS,
-                })
-            }
-        };
+        let total = self.sample_total(per_segment)?;
         let mut out = Vec::with_capacity(total);
         let step = per_segment as f64;
         for segment in &self.segments {
@@ -611,6 +632,38 @@ impl UniformCubicBSpline {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn basis_functions_sum_to_one_and_span_at_most_four_segments() {
+        for closed in [false, true] {
+            let points: Vec<Point> = (0..7)
+                .map(|i| Point::new(i as f64, (i * i % 5) as f64))
+                .collect();
+            let curve = UniformCubicBSpline::new(points, closed).expect("valid curve");
+            let per = 8;
+            let bases: Vec<Vec<f64>> = (0..curve.point_count())
+                .map(|i| curve.basis_function(i, per).expect("valid index and count"))
+                .collect();
+            let total = curve.segment_count() * per + 1;
+            for j in 0..total {
+                let sum: f64 = bases.iter().map(|b| b[j]).sum();
+                assert!(
+                    (sum - 1.0).abs() < 1e-12,
+                    "closed {closed}, j {j}: sum {sum}"
+                );
+            }
+            for (i, b) in bases.iter().enumerate() {
+                let nonzero = b.iter().filter(|&&w| w > 0.0).count();
+                assert!(nonzero <= 4 * per + 1, "closed {closed}: N_{i} is too wide");
+                assert!(b.iter().all(|&w| w >= 0.0));
+            }
+        }
+        let curve = UniformCubicBSpline::new(vec![Point::ZERO; 4], false).expect("valid curve");
+        assert!(matches!(
+            curve.basis_function(4, 8),
+            Err(CurveError::IndexOutOfRange { .. })
+        ));
+    }
 
     #[test]
     fn curvature_comb_teeth_follow_the_normal_and_stay_finite() {

@@ -239,14 +239,9 @@ impl WasmCurve {
     pub fn basis_function(&self, i: f64, per_segment: f64) -> Result<Vec<f64>, JsValue> {
         let i = to_index("i", i)?;
         let per_segment = sample_count(per_segment)?;
-        let segments = self.inner.segment_count();
-        let total = sample_total(segments, per_segment)?;
-        (0..total)
-            .map(|j| {
-                let u = (j as f64 / per_segment as f64).min(segments as f64);
-                self.inner.basis_weight(i, u).map_err(to_js_error)
-            })
-            .collect()
+        self.inner
+            .basis_function(i, per_segment)
+            .map_err(to_js_error)
     }
 
     /// `[segment, t, i0, i1, i2, i3, w0, w1, w2, w3]`: the four points that make Q(u) and their weights.
@@ -277,19 +272,6 @@ fn sample_count(value: f64) -> Result<usize, JsValue> {
 
 /// `segments · per_segment + 1`, the number of points of a sampling, refused (like
 /// [`UniformCubicBSpline::sample`]) beyond [`MAX_SAMPLE_POINTS`] so that no allocation can fail.
-fn sample_total(segments: usize, per_segment: usize) -> Result<usize, JsValue> {
-    segments
-        .checked_mul(per_segment)
-        .and_then(|v| v.checked_add(1))
-        .filter(|&total| total <= MAX_SAMPLE_POINTS)
-        .ok_or_else(|| {
-            to_js_error(CurveError::InvalidSampleCount {
-                value: per_segment,
-                max: MAX_SAMPLE_POINTS,
-            })
-        })
-}
-
 /// `[B_{i−3}(t), B_{i−2}(t), B_{i−1}(t), B_i(t)]`.
 #[wasm_bindgen(js_name = blendingFunctions)]
 pub fn blending_functions_js(t: f64) -> Result<Vec<f64>, JsValue> {
