@@ -116,6 +116,143 @@ pub enum CurveError {
         /// Whether the curve is closed.
         closed: bool,
     },
+    // General B-splines (knot vectors, any degree, weights) and interpolation.
+    /// A degree of 0, above [`MAX_DEGREE`](crate::MAX_DEGREE), or not less than the number of
+    /// control points (a curve of degree `p` needs at least `p + 1` of them).
+    InvalidDegree {
+        /// The rejected degree.
+        degree: usize,
+        /// The number of control points `n`.
+        point_count: usize,
+    },
+    /// A requested number of control points above [`MAX_CONTROL_POINTS`](crate::MAX_CONTROL_POINTS)
+    /// (for the helpers that allocate a knot vector from a count).
+    TooManyPoints {
+        /// The requested count.
+        count: usize,
+        /// The largest accepted count.
+        max: usize,
+    },
+    /// A knot vector whose length is not `n + degree + 1`.
+    KnotCount {
+        /// The number of knots given.
+        len: usize,
+        /// The number of control points `n`.
+        point_count: usize,
+        /// The degree `p`.
+        degree: usize,
+    },
+    /// A knot vector given without control points that is too short for its degree: it needs
+    /// at least `2·degree + 2` knots (`n ≥ degree + 1` control points).
+    TooFewKnots {
+        /// The number of knots given.
+        len: usize,
+        /// The degree `p`.
+        degree: usize,
+    },
+    /// A knot that is NaN, infinite, or larger than
+    /// [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE) in magnitude.
+    InvalidKnot {
+        /// The index of the knot.
+        index: usize,
+        /// The rejected value.
+        value: f64,
+    },
+    /// `knots[index] < knots[index − 1]`.
+    DecreasingKnots {
+        /// The index of the first knot that is smaller than its predecessor.
+        index: usize,
+        /// `knots[index]`.
+        value: f64,
+        /// `knots[index − 1]`.
+        previous: f64,
+    },
+    /// A knot value repeated more than `degree + 1` times (a basis function would vanish
+    /// identically).
+    KnotMultiplicityTooHigh {
+        /// The index of the first repetition beyond `degree + 1`.
+        index: usize,
+        /// The repeated value.
+        value: f64,
+        /// The degree `p`.
+        degree: usize,
+    },
+    /// `knots[degree] == knots[n]`: the domain `[knots[degree], knots[n]]` is a single point.
+    EmptyDomain {
+        /// The degree `p`.
+        degree: usize,
+        /// The number of control points `n`.
+        point_count: usize,
+        /// The common value of `knots[degree]` and `knots[n]`.
+        value: f64,
+    },
+    /// A weight array whose length is not the number of control points.
+    WeightCount {
+        /// The number of weights given.
+        len: usize,
+        /// The number of control points `n`.
+        point_count: usize,
+    },
+    /// A weight that is NaN, infinite, not positive, or outside
+    /// `[MIN_WEIGHT, MAX_WEIGHT]` ([`MIN_WEIGHT`](crate::MIN_WEIGHT),
+    /// [`MAX_WEIGHT`](crate::MAX_WEIGHT)).
+    InvalidWeight {
+        /// The index of the weight (= of its control point).
+        index: usize,
+        /// The rejected value.
+        value: f64,
+    },
+    /// A derivative order above the degree of a general B-spline curve.
+    DerivativeOrderAboveDegree {
+        /// The rejected order.
+        order: u32,
+        /// The degree `p` of the curve.
+        degree: usize,
+    },
+    /// A derivative whose value does not fit in an `f64` (knot spans so short, or weights so
+    /// uneven, that the true derivative exceeds about `1.8e308`).
+    DerivativeOverflow {
+        /// The derivative order.
+        order: u32,
+        /// The parameter.
+        u: f64,
+    },
+    /// Inserting the knot `u` would raise its multiplicity above the degree.
+    InsertionMultiplicity {
+        /// The knot to insert.
+        u: f64,
+        /// Its multiplicity before the insertion.
+        multiplicity: usize,
+        /// The degree `p`.
+        degree: usize,
+    },
+    /// An output or scratch slice of the wrong length.
+    BufferLength {
+        /// The name of the slice argument.
+        name: &'static str,
+        /// Its length.
+        len: usize,
+        /// The required length.
+        expected: usize,
+    },
+    /// Fewer data points than an interpolating curve needs (2 open, 3 closed).
+    TooFewDataPoints {
+        /// How many data points were given.
+        count: usize,
+        /// How many are needed at least.
+        minimum: usize,
+    },
+    /// A control point of an interpolating curve would exceed
+    /// [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE) (possible only for data coordinates
+    /// above [`MAX_ABS_INTERPOLATION_DATA`](crate::MAX_ABS_INTERPOLATION_DATA)).
+    InterpolatedPointTooLarge {
+        /// The index of the control point.
+        index: usize,
+        /// Which coordinate.
+        axis: Axis,
+        /// Its value.
+        value: f64,
+    },
 }
 
 impl CurveError {
@@ -132,6 +269,22 @@ impl CurveError {
             | CurveError::InvalidSampleCount { .. }
             | CurveError::InvalidDerivativeOrder { .. }
             | CurveError::JoinOutOfRange { .. } => ErrorKind::Range,
+            CurveError::InvalidDegree { .. }
+            | CurveError::TooManyPoints { .. }
+            | CurveError::KnotCount { .. }
+            | CurveError::TooFewKnots { .. }
+            | CurveError::InvalidKnot { .. }
+            | CurveError::DecreasingKnots { .. }
+            | CurveError::KnotMultiplicityTooHigh { .. }
+            | CurveError::EmptyDomain { .. }
+            | CurveError::WeightCount { .. }
+            | CurveError::InvalidWeight { .. }
+            | CurveError::DerivativeOrderAboveDegree { .. }
+            | CurveError::DerivativeOverflow { .. }
+            | CurveError::InsertionMultiplicity { .. }
+            | CurveError::BufferLength { .. }
+            | CurveError::TooFewDataPoints { .. }
+            | CurveError::InterpolatedPointTooLarge { .. } => ErrorKind::Range,
         }
     }
 }
@@ -248,6 +401,147 @@ impl fmt::Display for CurveError {
                     ),
                 }
             }
+            CurveError::InvalidDegree {
+                degree,
+                point_count,
+            } => {
+                if degree == 0 {
+                    write!(f, "degree must be at least 1, got 0")
+                } else if degree > crate::MAX_DEGREE {
+                    write!(
+                        f,
+                        "degree = {degree} exceeds the largest supported degree {}",
+                        crate::MAX_DEGREE
+                    )
+                } else {
+                    write!(
+                        f,
+                        "a curve of degree {degree} needs at least {} control points, got {point_count}",
+                        degree + 1
+                    )
+                }
+            }
+            CurveError::TooManyPoints { count, max } => write!(
+                f,
+                "n = {count} control points exceeds the largest supported number {max}"
+            ),
+            CurveError::KnotCount {
+                len,
+                point_count,
+                degree,
+            } => write!(
+                f,
+                "knots must have n + degree + 1 = {} entries (n = {point_count} control points, \
+                 degree {degree}), got {len}",
+                point_count.saturating_add(degree).saturating_add(1)
+            ),
+            CurveError::TooFewKnots { len, degree } => write!(
+                f,
+                "a knot vector of degree {degree} needs at least 2 * degree + 2 = {} knots, got {len}",
+                degree.saturating_mul(2).saturating_add(2)
+            ),
+            CurveError::InvalidKnot { index, value } => {
+                if value.is_finite() {
+                    write!(
+                        f,
+                        "knots[{index}] = {} exceeds the largest accepted magnitude {}",
+                        JsNumber(value),
+                        JsNumber(crate::MAX_ABS_COORDINATE)
+                    )
+                } else {
+                    write!(f, "knots[{index}] = {} is not a finite number", JsNumber(value))
+                }
+            }
+            CurveError::DecreasingKnots {
+                index,
+                value,
+                previous,
+            } => write!(
+                f,
+                "knots[{index}] = {} is less than knots[{}] = {}: knots must be non-decreasing",
+                JsNumber(value),
+                index.saturating_sub(1),
+                JsNumber(previous)
+            ),
+            CurveError::KnotMultiplicityTooHigh {
+                index,
+                value,
+                degree,
+            } => write!(
+                f,
+                "knots[{index}] = {} repeats the value more than degree + 1 = {} times",
+                JsNumber(value),
+                degree.saturating_add(1)
+            ),
+            CurveError::EmptyDomain {
+                degree,
+                point_count,
+                value,
+            } => write!(
+                f,
+                "knots[{degree}] = knots[{point_count}] = {}: the domain [knots[degree], knots[n]] \
+                 is empty (it needs knots[{degree}] < knots[{point_count}])",
+                JsNumber(value)
+            ),
+            CurveError::WeightCount { len, point_count } => write!(
+                f,
+                "weights must have one entry per control point ({point_count}), got {len}"
+            ),
+            CurveError::InvalidWeight { index, value } => {
+                if !value.is_finite() {
+                    write!(f, "weights[{index}] = {} is not a finite number", JsNumber(value))
+                } else if value <= 0.0 {
+                    write!(f, "weights[{index}] = {} must be positive", JsNumber(value))
+                } else {
+                    write!(
+                        f,
+                        "weights[{index}] = {} is outside the accepted range [{}, {}]",
+                        JsNumber(value),
+                        JsNumber(crate::MIN_WEIGHT),
+                        JsNumber(crate::MAX_WEIGHT)
+                    )
+                }
+            }
+            CurveError::DerivativeOrderAboveDegree { order, degree } => write!(
+                f,
+                "order must be between 0 and the degree {degree}, got {order}"
+            ),
+            CurveError::DerivativeOverflow { order, u } => write!(
+                f,
+                "the derivative of order {order} at u = {} is too large to represent",
+                JsNumber(u)
+            ),
+            CurveError::InsertionMultiplicity {
+                u,
+                multiplicity,
+                degree,
+            } => write!(
+                f,
+                "cannot insert u = {}: the knot already has multiplicity {multiplicity} and may \
+                 have at most the degree {degree}",
+                JsNumber(u)
+            ),
+            CurveError::BufferLength {
+                name,
+                len,
+                expected,
+            } => write!(f, "{name} has length {len}, expected {expected}"),
+            CurveError::TooFewDataPoints { count, minimum } => {
+                let what = if minimum == 3 {
+                    "a closed interpolating curve needs"
+                } else {
+                    "an interpolating curve needs"
+                };
+                write!(f, "{what} at least {minimum} data points, got {count}")
+            }
+            CurveError::InterpolatedPointTooLarge { index, axis, value } => write!(
+                f,
+                "the interpolating curve's control point {index} would have {axis} = {}, beyond \
+                 the largest accepted magnitude {} (data coordinates up to {} always fit)",
+                JsNumber(value),
+                JsNumber(crate::MAX_ABS_COORDINATE),
+                JsNumber(crate::MAX_ABS_INTERPOLATION_DATA)
+            ),
         }
     }
 }
@@ -423,5 +717,77 @@ mod tests {
         let e: Box<dyn std::error::Error> =
             Box::new(CurveError::InvalidDerivativeOrder { order: 9 });
         assert_eq!(e.to_string(), "order must be 1, 2 or 3, got 9");
+    }
+
+    #[test]
+    fn general_bspline_messages_and_kinds() {
+        let cases: Vec<(CurveError, &str)> = vec![
+            (
+                CurveError::InvalidDegree {
+                    degree: 0,
+                    point_count: 5,
+                },
+                "degree must be at least 1, got 0",
+            ),
+            (
+                CurveError::InvalidDegree {
+                    degree: 4,
+                    point_count: 4,
+                },
+                "a curve of degree 4 needs at least 5 control points, got 4",
+            ),
+            (
+                CurveError::TooManyPoints {
+                    count: 2_000_000,
+                    max: 1_000_000,
+                },
+                "n = 2000000 control points exceeds the largest supported number 1000000",
+            ),
+            (
+                CurveError::DecreasingKnots {
+                    index: 5,
+                    value: 2.0,
+                    previous: 3.0,
+                },
+                "knots[5] = 2 is less than knots[4] = 3: knots must be non-decreasing",
+            ),
+            (
+                CurveError::WeightCount {
+                    len: 2,
+                    point_count: 3,
+                },
+                "weights must have one entry per control point (3), got 2",
+            ),
+            (
+                CurveError::InvalidWeight {
+                    index: 1,
+                    value: -0.5,
+                },
+                "weights[1] = -0.5 must be positive",
+            ),
+            (
+                CurveError::DerivativeOrderAboveDegree {
+                    order: 4,
+                    degree: 3,
+                },
+                "order must be between 0 and the degree 3, got 4",
+            ),
+            (
+                CurveError::DerivativeOverflow { order: 2, u: 0.5 },
+                "the derivative of order 2 at u = 0.5 is too large to represent",
+            ),
+            (
+                CurveError::BufferLength {
+                    name: "out",
+                    len: 3,
+                    expected: 4,
+                },
+                "out has length 3, expected 4",
+            ),
+        ];
+        for (error, expected) in cases {
+            assert_eq!(error.to_string(), expected, "for {error:?}");
+            assert_eq!(error.kind(), ErrorKind::Range, "for {error:?}");
+        }
     }
 }

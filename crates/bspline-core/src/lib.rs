@@ -29,14 +29,21 @@
 
 mod basis;
 mod bezier;
+mod bspline;
+mod bspline_basis;
 mod curve;
 mod de_boor;
 mod error;
 mod forward_diff;
 mod hull;
+mod interpolate;
+mod knot_insertion;
+mod knots;
 mod point;
 mod segment;
 
+#[cfg(test)]
+mod test_splines;
 #[cfg(test)]
 mod test_util;
 
@@ -52,3 +59,23 @@ pub use crate::forward_diff::ForwardDifferences;
 pub use crate::hull::{convex_hull, hull_contains};
 pub use crate::point::Point;
 pub use crate::segment::CubicSegment;
+
+// General B-splines: any degree, knot vectors, weights (NURBS), knot insertion, Bézier
+// segments, interpolation.
+pub use crate::bspline::{
+    bspline_de_boor_triangle, bspline_derivative_at, bspline_derivative_limit, bspline_point_at,
+    bspline_sample_into, de_boor_triangle_len, validate_bspline, BSpline, MAX_WEIGHT, MIN_WEIGHT,
+};
+pub use crate::bspline_basis::{basis_function_value, nonzero_basis, nonzero_basis_derivatives};
+pub use crate::interpolate::{
+    interpolate_uniform_cubic, interpolate_uniform_cubic_into, interpolation_point_count,
+    interpolation_scratch_len, MAX_ABS_INTERPOLATION_DATA,
+};
+pub use crate::knot_insertion::{
+    bezier_segment_count, bspline_bezier_segments_into, bspline_insert_knot_into, BezierSegment,
+};
+pub use crate::knots::{
+    clamped_knots, closed_control_points, distinct_knots, find_span, find_span_on_side,
+    knot_multiplicity, periodic_knots, uniform_knots, validate_knots, Side, MAX_CONTROL_POINTS,
+    MAX_DEGREE,
+};
