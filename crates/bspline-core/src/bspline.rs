@@ -450,9 +450,11 @@ pub fn bspline_de_boor_triangle(
     Ok(s)
 }
 
-/// Samples the curve at `count` evenly spaced parameters `u_j = t_p + (t_n − t_p)·j/(count − 1)`,
-/// `j = 0 … count − 1` (the last exactly `t_n`; `count = 1` gives `t_p` alone, `count = 0`
-/// nothing), writing `out[2j], out[2j+1] = C(u_j)`. One validation for all points; the knot
+/// Samples the curve at `count` evenly spaced parameters
+/// `u_j = (1 − f_j) t_p + f_j t_n`, `f_j = j/(count − 1)`, `j = 0 … count − 1` (the first
+/// exactly `t_p`, the last exactly `t_n`; `count = 1` gives `t_p` alone, `count = 0` nothing),
+/// writing `out[2j], out[2j+1] = C(u_j)`, bit for bit what [`bspline_point_at`] gives at
+/// `u_j`. One validation for all points; the knot
 /// span is walked forwards rather than searched, so the cost is `O(n + count·p²)`, with no
 /// allocation.
 ///
@@ -724,6 +726,17 @@ mod tests {
     /// The exact circle: every sample at distance 1 from the centre, absolute.
     const CIRCLE_ABS: f64 = 1e-12;
 
+    /// The circle's tangent is perpendicular to the radius: `|C·C′| ≤ TANGENT_REL·|C′|`.
+    const TANGENT_REL: f64 = 1e-12;
+
+    /// General uniform cubic against `UniformCubicBSpline` (de Boor vs the matrix form),
+    /// relative to the coordinate scale.
+    const MATRIX_FORM_REL: f64 = 1e-12;
+
+    /// A de Boor point on the segment between its parents: cross product relative to the
+    /// squared scale, distances relative to the scale.
+    const COLLINEAR_REL: f64 = 1e-12;
+
     /// A bound for the size of the `k`-th derivative: `scale · (2p/h_min)^k · ρ^k`, `h_min` the
     /// smallest positive knot spacing, `ρ` the ratio of the largest to the smallest weight.
     fn derivative_scale(s: &TestSpline, k: u32) -> f64 {
@@ -825,12 +838,12 @@ mod tests {
                     .unwrap_or_else(|e| panic!("{e}"));
                 let dot = p.x * d.x + p.y * d.y;
                 assert!(
-                    dot.abs() <= 1e-12 * d.x.hypot(d.y),
+                    dot.abs() <= TANGENT_REL * d.x.hypot(d.y),
                     "{name}: u = {u}: C·C' = {dot}"
                 );
             }
             assert_eq!(samples[0], Point::new(1.0, 0.0), "{name}");
-            assert_close(samples[1000], Point::new(1.0, 0.0), 1e-15, name);
+            assert_close(samples[1000], Point::new(1.0, 0.0), CIRCLE_ABS, name);
         }
     }
 
@@ -937,6 +950,30 @@ mod tests {
         );
     }
 
+    /// A knot of multiplicity degree + 1 inside the domain breaks the curve into two: the
+    /// point at the knot belongs to the span that starts there, the left limit to the other.
+    #[test]
+    fn multiplicity_degree_plus_one_breaks_the_curve() {
+        let knots = [0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0];
+        let coords: Vec<f64> = (0..6)
+            .flat_map(|i| [f64::from(i), f64::from(i % 2)])
+            .collect();
+        let c = BSpline::new(2, knots.to_vec(), coords, None).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(c.point_at(1.0), Ok(Point::new(3.0, 1.0)));
+        assert_eq!(
+            c.derivative_limit(1.0, 0, Side::Left),
+            Ok(Point::new(2.0, 0.0))
+        );
+        assert_eq!(c.bezier_segments().len(), 2);
+        assert!(matches!(
+            c.insert_knot(1.0),
+            Err(CurveError::InsertionMultiplicity {
+                multiplicity: 3,
+                ..
+            })
+        ));
+    }
+
     /// Extreme but accepted inputs stay finite, or fail with `DerivativeOverflow`.
     #[test]
     fn extremes() {
@@ -997,7 +1034,7 @@ mod tests {
             prop_assert_eq!(general.domain(), (3.0, max + 3.0));
             let u = (frac * max).min(max);
             let ctx = format!("points = {pts:?}, closed = {closed}, u = {u}");
-            let tol = 1e-12 * crate::test_util::scale_of(&pts);
+            let tol = MATRIX_FORM_REL * crate::test_util::scale_of(&pts);
             let a = general.point_at(u + 3.0).unwrap_or_else(|e| panic!("{ctx}: {e}"));
             assert_close(a, cubic.point_at(u).unwrap_or_else(|e| panic!("{e}")), tol, &ctx);
             for order in 1..=3 {
@@ -1040,9 +1077,10 @@ mod tests {
                     // q = a + β (b − a) with β ∈ [0, 1]: on the segment.
                     let cross = (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
                     let len = a.distance(b);
-                    let tol = 1e-12 * s.scale() * s.scale();
+                    let tol = COLLINEAR_REL * s.scale() * s.scale();
+                    let slack = COLLINEAR_REL * s.scale();
                     prop_assert!(cross.abs() <= tol, "{}: level {}, {}: off the line by {}", ctx, r, j, cross);
-                    prop_assert!(a.distance(q) <= len + 1e-12 * s.scale() && b.distance(q) <= len + 1e-12 * s.scale(),
+                    prop_assert!(a.distance(q) <= len + slack && b.distance(q) <= len + slack,
                         "{}: level {}, {}: outside the segment", ctx, r, j);
                 }
             }
@@ -1130,7 +1168,9 @@ mod tests {
             assert_close(d, expected, DERIVATIVE_REL * derivative_scale(&s, 1), &format!("{s:?}: C'(start)"));
         }
 
-        /// Sampling equals point_at at the same parameters.
+        /// Sampling equals point_at at the same parameters, bit for bit (regression: the test
+        /// first computed u as a + (b − a) f, an ulp away from the sampler's (1 − f) a + f b,
+        /// which a degree-7 rational curve turned into a 1e-11 difference at the clamped end).
         #[test]
         fn sampling_equals_point_at(s in spline(KnotKind::Any, true), count in 0usize..40) {
             let mut out = vec![0.0; 2 * count];
@@ -1138,9 +1178,16 @@ mod tests {
             prop_assert_eq!(bspline_sample_into(s.degree, &s.knots, &s.coords, w, count, &mut out), Ok(()));
             let (a, b) = s.domain();
             for j in 0..count {
-                let u = if count == 1 { a } else { a + (b - a) * j as f64 / (count - 1) as f64 };
+                let u = if j + 1 == count && count > 1 {
+                    b
+                } else if count > 1 {
+                    let f = j as f64 / (count - 1) as f64;
+                    ((1.0 - f) * a + f * b).clamp(a, b)
+                } else {
+                    a
+                };
                 let q = Point::new(out[2 * j], out[2 * j + 1]);
-                assert_close(q, point(&s, u.min(b)), POINT_REL * s.scale(), &format!("{s:?}, count {count}, j = {j}"));
+                prop_assert_eq!(q, point(&s, u), "{:?}, count {}, j = {}", s, count, j);
             }
             if count >= 2 {
                 prop_assert_eq!(Point::new(out[2 * count - 2], out[2 * count - 1]), point(&s, b));

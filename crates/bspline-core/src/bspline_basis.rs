@@ -226,6 +226,16 @@ mod tests {
     /// Relative tolerance for basis derivatives against central differences of the values.
     const FD_REL: f64 = 1e-6;
 
+    /// The central-difference step, relative to the length of the domain.
+    const FD_STEP_REL: f64 = 1e-6;
+
+    /// Derivatives of order ≥ 1 sum to zero, relative to their largest magnitude.
+    const DERIVATIVE_SUM_REL: f64 = 1e-12;
+
+    /// Uniform basis functions are translates of each other (the knots themselves are rounded
+    /// sums `c + h j`), absolute.
+    const TRANSLATE_ABS: f64 = 1e-12;
+
     #[test]
     fn bernstein_and_uniform_cubic() {
         // Clamped knots of degree p with p + 1 points: the Bernstein polynomials.
@@ -386,7 +396,7 @@ mod tests {
             let b = basis_function_value(degree, &knots, 0, knots[0] + x);
             prop_assert!(a.is_ok() && b.is_ok(), "{:?} {:?}", a, b);
             let (a, b) = (a.unwrap_or_default(), b.unwrap_or_default());
-            prop_assert!((a - b).abs() <= 1e-9, "degree {}, knots = {:?}, i = {}, x = {}: {} vs {}", degree, knots, i, x, a, b);
+            prop_assert!((a - b).abs() <= TRANSLATE_ABS, "degree {}, knots = {:?}, i = {}, x = {}: {} vs {}", degree, knots, i, x, a, b);
         }
 
         /// Derivatives against central differences of the values (away from knots, where the
@@ -400,7 +410,7 @@ mod tests {
             let n = knots.len() - degree - 1;
             let (a, b) = (knots[degree], knots[n]);
             let u = a + frac * (b - a);
-            let h = 1e-6 * (b - a);
+            let h = FD_STEP_REL * (b - a);
             // Keep [u − h, u + h] inside one knot span.
             prop_assume!(knots.iter().all(|&t| (t - u).abs() > 2.0 * h));
             let order = 1 + ((order_frac * degree as f64) as u32).min(degree as u32 - 1);
@@ -418,7 +428,7 @@ mod tests {
                 prop_assert!((fd - d[j]).abs() <= FD_REL * scale, "{}: j = {}: {} vs {}", ctx, j, d[j], fd);
             }
             let sum: f64 = d.iter().sum();
-            prop_assert!(sum.abs() <= 1e-9 * scale, "{}: sum {}", ctx, sum);
+            prop_assert!(sum.abs() <= DERIVATIVE_SUM_REL * scale, "{}: sum {}", ctx, sum);
         }
     }
 }

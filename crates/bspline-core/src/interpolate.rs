@@ -314,6 +314,9 @@ mod tests {
     /// dozen roundings in a well-conditioned (`‖A⁻¹‖∞ ≤ 1/2`) O(n) solve.
     const SOLVE_REL: f64 = 1e-13;
 
+    /// Two data points: the curve is the segment between them, absolute (coordinates ≤ 7).
+    const LINE_ABS: f64 = 1e-14;
+
     fn ok<T>(r: Result<T, CurveError>, ctx: &str) -> T {
         r.unwrap_or_else(|e| panic!("{ctx}: {e}"))
     }
@@ -338,7 +341,7 @@ mod tests {
         for j in 0..=8 {
             let u = f64::from(j) / 8.0;
             let q = ok(c.point_at(u), "point");
-            assert_close(q, data[0].lerp(data[1], u), 1e-14, &format!("u = {u}"));
+            assert_close(q, data[0].lerp(data[1], u), LINE_ABS, &format!("u = {u}"));
         }
     }
 

@@ -332,6 +332,13 @@ mod tests {
     /// computed through different control polygons (a few dozen convex combinations).
     const SHAPE_REL: f64 = 1e-12;
 
+    /// How many ulps of the knot magnitude a parameter computed as `lo + τ (hi − lo)` may be
+    /// off by.
+    const PARAMETER_ULPS: f64 = 4.0;
+
+    /// Weights of the same homogeneous points computed two ways, relative.
+    const WEIGHT_REL: f64 = 1e-12;
+
     fn build(s: &TestSpline) -> BSpline {
         BSpline::new(
             s.degree,
@@ -519,7 +526,10 @@ mod tests {
                 // Evaluate on the segment's own span (at its end, from the left).
                 let side = if tau == 1.0 { crate::Side::Left } else { crate::Side::Right };
                 let expected = ok(c.derivative_limit(u, 0, side), "curve");
-                assert_close(q, expected, tol, &format!("{s:?}, segment {k}, tau = {tau}"));
+                // u = lo + τ (hi − lo) is rounded: allow |C′| times a few ulps of the knots.
+                let speed = ok(c.derivative_limit(u, 1, side), "speed").max_abs();
+                let param_tol = PARAMETER_ULPS * f64::EPSILON * (lo.abs() + hi.abs()) * speed;
+                assert_close(q, expected, tol + param_tol, &format!("{s:?}, segment {k}, tau = {tau}"));
             }
             // The flat form holds the same points and weights.
             let len = segments.len() * (p + 1);
@@ -553,7 +563,7 @@ mod tests {
                 for (j, q) in seg.points().iter().enumerate() {
                     assert_close(*q, pts[i - p + j], tol, &format!("{s:?}: refined span {i}, point {j}"));
                     if let (Some(ws), Some(rw)) = (seg.weights(), refined.weights()) {
-                        prop_assert!((ws[j] - rw[i - p + j]).abs() <= 1e-12 * rw[i - p + j], "{:?}: weight {} vs {}", s, ws[j], rw[i - p + j]);
+                        prop_assert!((ws[j] - rw[i - p + j]).abs() <= WEIGHT_REL * rw[i - p + j], "{:?}: weight {} vs {}", s, ws[j], rw[i - p + j]);
                     }
                 }
             }
