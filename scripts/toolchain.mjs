@@ -1,16 +1,17 @@
 // Finds or installs every tool the build and the tests need, so that a fresh machine needs only
 // cargo (rustup) and node. Plain Node built-ins only: this runs before `npm ci`.
 import { execFileSync, spawnSync } from "node:child_process";
-import { existsSync, readFileSync, statSync } from "node:fs";
+import { existsSync, statSync } from "node:fs";
 import { delimiter, dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
 export const root = join(dirname(fileURLToPath(import.meta.url)), "..");
-export const WASM_PACK_VERSION = "0.15.1";
+/** The core's file name in web/src/wasm/ and dist/wasm/ (the package's `./wasm` export). */
+export const WASM_FILE_NAME = "bspline_wasm_bg.wasm";
 export const CHROMIUM = process.env.CHROMIUM_PATH || "/usr/bin/chromium";
 
 // npm scripts put node_modules/.bin on PATH; make sure direct `node scripts/x.mjs` runs do too
-// (wasm-pack finds binaryen's wasm-opt there) and that cargo-installed tools are found.
+// (binaryen's wasm-opt is there) and that cargo-installed tools are found.
 const home = process.env.HOME || "/root";
 process.env.PATH = [
   join(root, "node_modules", ".bin"),
@@ -52,14 +53,7 @@ function checkNode() {
   }
 }
 
-function cargoLockVersion(name) {
-  const lock = readFileSync(join(root, "Cargo.lock"), "utf8");
-  const match = lock.match(new RegExp(`name = "${name}"\\nversion = "([^"]+)"`));
-  if (!match) fail(`Cargo.lock has no ${name} entry`);
-  return match[1];
-}
-
-/** Rust, the wasm32 target, wasm-pack and the wasm-bindgen CLI that matches Cargo.lock. */
+/** Rust and its wasm32 target (wasm-opt comes from the npm package binaryen). */
 export function ensureRustToolchain() {
   checkNode();
   if (!output("cargo", ["--version"])) {
@@ -76,20 +70,6 @@ export function ensureRustToolchain() {
   if (!targets.split("\n").includes("wasm32-unknown-unknown")) {
     step("Installing the Rust target wasm32-unknown-unknown");
     run("rustup", ["target", "add", "wasm32-unknown-unknown"]);
-  }
-  const wasmPack = output("wasm-pack", ["--version"]);
-  if (!wasmPack?.includes(WASM_PACK_VERSION)) {
-    step(`Installing wasm-pack ${WASM_PACK_VERSION} from crates.io (about 2 minutes, once)`);
-    // --force: cargo may remember an install whose binary is gone; we only get here when it is.
-    run("cargo", ["install", "--force", "wasm-pack", "--version", WASM_PACK_VERSION]);
-  }
-  const bindgenVersion = cargoLockVersion("wasm-bindgen");
-  const bindgen = output("wasm-bindgen", ["--version"]);
-  if (!bindgen?.includes(bindgenVersion)) {
-    step(
-      `Installing wasm-bindgen-cli ${bindgenVersion} to match Cargo.lock (about 3 minutes, once)`,
-    );
-    run("cargo", ["install", "--force", "wasm-bindgen-cli", "--version", bindgenVersion]);
   }
 }
 

@@ -59,7 +59,6 @@ describe("the packed tarball", () => {
       "dist/element.js",
       "dist/standalone.js",
       "dist/wasm/bspline_wasm_bg.wasm",
-      "dist/wasm/bspline_wasm.js",
       "package.json",
       "README.md",
     ]) {

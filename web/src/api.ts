@@ -20,6 +20,7 @@ export {
   blendingFunctions,
   sampleBezierOfPolygon,
 } from "./curve.js";
+export { MAX_POINT_COUNT } from "./limits.js";
 export { isReady, type WasmInput } from "./loader.js";
 export {
   MAX_ABS_COORDINATE,

@@ -1,6 +1,5 @@
 /**
- * The public TypeScript API over the WebAssembly core: {@link BSplineCurve},
- * {@link blendingFunctions} and {@link BASIS_MATRIX}.
+ * {@link BSplineCurve}: a uniform cubic B-spline whose maths runs in WebAssembly.
  *
  * Notation follows the lecture notes: control points P₀…P_m (n = m + 1 of them), segments
  * Q₃…Q_m. Here segments are numbered from 0: segment k is the notes' Q_{k+3} and is determined by
@@ -8,14 +7,18 @@
  * runs over [0, segmentCount]; in segment k the local parameter is t = u − k ∈ [0, 1].
  * @module
  */
-import { assertReady } from "./loader.js";
+import { checkNumber, checkOptions, describeType } from "./arguments.js";
+import type { Core } from "./core/raw.js";
+import { bind, type CurveRecord, changedInCore, newCurveId, release } from "./core/residency.js";
+import { isFloat64Array, streamCounted, streamInto, typedLength } from "./core/stream.js";
 import { type PointsInput, toFlatCoordinates } from "./points.js";
-import {
-  WasmCurve,
-  blendingDerivatives as wasmBlendingDerivatives,
-  blendingFunctions as wasmBlendingFunctions,
-  sampleBezierOfPolygon as wasmSampleBezierOfPolygon,
-} from "./wasm/bspline_wasm.js";
+
+export {
+  BASIS_MATRIX,
+  blendingDerivatives,
+  blendingFunctions,
+  sampleBezierOfPolygon,
+} from "./functions.js";
 
 /** A point in the plane as returned by the API. */
 export type Vec2 = [x: number, y: number];
@@ -29,7 +32,7 @@ export interface CurveOptions {
 /** How {@link BSplineCurve.sample} evaluates. */
 export type SampleMethod = "direct" | "forward-differences";
 
-/** Options of {@link BSplineCurve.sample}. */
+/** Options of {@link BSplineCurve.sample} and {@link BSplineCurve.sampleInto}. */
 export interface SampleOptions {
   /** `"direct"` (Horner's rule at each t, the notes' brute force) or `"forward-differences"`
    * (3 additions per coordinate per step after a setup per segment, summed relative to the
@@ -72,155 +75,97 @@ export interface JoinDerivatives {
   thirdDerivativeJump: Vec2;
 }
 
-/**
- * M_BS, the uniform cubic B-spline basis matrix, rows of `[a, b, c, d]ᵀ = M_BS · [P_{i−3}, P_{i−2},
- * P_{i−1}, P_i]ᵀ` with the 1/6 factor included:
- * ```
- *        ⎡ −1   3  −3   1 ⎤
- *  1/6 · ⎢  3  −6   3   0 ⎥
- *        ⎢ −3   0   3   0 ⎥
- *        ⎣  1   4   1   0 ⎦
- * ```
- * (The notes print the last row as −1 4 1 0; the sign is a typo: d = (P_{i−3} + 4P_{i−2} + P_{i−1})/6.)
- * A frozen array of frozen rows; a unit test checks it against the Rust core's matrix.
- */
-export const BASIS_MATRIX: readonly (readonly [number, number, number, number])[] = Object.freeze([
-  Object.freeze([-1 / 6, 3 / 6, -3 / 6, 1 / 6] as const),
-  Object.freeze([3 / 6, -6 / 6, 3 / 6, 0] as const),
-  Object.freeze([-3 / 6, 0, 3 / 6, 0] as const),
-  Object.freeze([1 / 6, 4 / 6, 1 / 6, 0] as const),
-]);
+const METHOD_CODES: Readonly<Record<SampleMethod, number>> = {
+  direct: 0,
+  "forward-differences": 1,
+};
 
-function checkNumber(value: unknown, name: string): number {
-  if (typeof value !== "number") {
-    throw new TypeError(`${name} must be a number, got ${value === null ? "null" : typeof value}`);
+function methodCode(options: unknown): number {
+  const method =
+    checkOptions<{ method?: unknown }>(options, '{ method: "forward-differences" }').method ??
+    "direct";
+  if (method !== "direct" && method !== "forward-differences") {
+    throw new RangeError(
+      `options.method must be "direct" or "forward-differences", got ${typeof method === "string" ? JSON.stringify(method.slice(0, 40)) : describeType(method)}`,
+    );
   }
-  return value;
+  return METHOD_CODES[method];
 }
 
-function checkUnitParameter(t: unknown): number {
-  checkNumber(t, "t");
-  if (!((t as number) >= 0 && (t as number) <= 1)) {
-    throw new RangeError(`t = ${t} is outside [0, 1]`);
-  }
-  return t as number;
+function pointAt(r: Float64Array, at: number): Vec2 {
+  return [r[at], r[at + 1]];
 }
-
-/**
- * The four uniform cubic blending functions at t ∈ [0, 1]:
- * - B_{i−3}(t) = (1 − t)³ / 6
- * - B_{i−2}(t) = (3t³ − 6t² + 4) / 6
- * - B_{i−1}(t) = (−3t³ + 3t² + 3t + 1) / 6   (the notes print −3t in place of +3t: a typo)
- * - B_i(t) = t³ / 6
- *
- * They are non-negative on [0, 1] and sum to 1 (partition of unity).
- * @throws TypeError if t is not a number; RangeError if t is outside [0, 1] or not finite.
- */
-export function blendingFunctions(t: number): [number, number, number, number] {
-  checkUnitParameter(t);
-  assertReady();
-  const w = wasmBlendingFunctions(t);
-  return [w[0], w[1], w[2], w[3]];
-}
-
-/**
- * Derivatives d^order/dt^order of the four blending functions at t ∈ [0, 1], order 0 to 3.
- * @throws RangeError for t outside [0, 1] or an order other than 0, 1, 2, 3.
- */
-export function blendingDerivatives(t: number, order: number): [number, number, number, number] {
-  checkUnitParameter(t);
-  checkNumber(order, "order");
-  assertReady();
-  const w = wasmBlendingDerivatives(t, order);
-  return [w[0], w[1], w[2], w[3]];
-}
-
-/**
- * Samples the single Bézier curve of degree n − 1 whose control polygon is `points`
- * (the notes' closing comparison "Bézier vs B-spline"), at t = j / samples, j = 0…samples.
- * @returns interleaved `[x0, y0, …]`, samples + 1 points.
- */
-export function sampleBezierOfPolygon(points: PointsInput, samples: number): Float64Array {
-  const coords = toFlatCoordinates(points);
-  checkNumber(samples, "samples");
-  assertReady();
-  return wasmSampleBezierOfPolygon(coords, samples);
-}
-
-const registry =
-  typeof FinalizationRegistry === "undefined"
-    ? undefined
-    : new FinalizationRegistry<WasmCurve>((handle) => {
-        // An exception thrown here would surface as an uncaught error (and end a Node process)
-        // at an arbitrary moment: the safety net must never throw.
-        try {
-          handle.free();
-        } catch {
-          // Nothing useful to do: the handle is unusable either way.
-        }
-      });
 
 /**
  * A uniform cubic B-spline curve (open or closed) whose maths runs in WebAssembly.
  *
- * Memory: the curve owns a handle to wasm memory. Call {@link BSplineCurve.free} when done; if you
- * forget, a `FinalizationRegistry` frees it after the object is garbage-collected. Using a curve
- * after `free()` throws an `Error`.
+ * Memory: the curve keeps its points in a JavaScript `Float64Array`; the WebAssembly core works
+ * on a cached copy of the few curves in use. Nothing per curve lives in wasm memory, so a curve
+ * that is simply dropped costs nothing: {@link BSplineCurve.free} (or `using`, through
+ * `Symbol.dispose`) is optional and only releases the cached copy early. Using a curve after
+ * `free()` throws an `Error`.
  *
  * @example
  * ```ts
  * await init();
  * const curve = new BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]]);
- * curve.pointAt(0); // [(P0 + 4P1 + P2) / 6] = [0.8333…, 1.6666…]
- * curve.free();
+ * curve.pointAt(0); // (P0 + 4P1 + P2) / 6 = [0.8333…, 1.6666…]
  * ```
  */
 export class BSplineCurve {
-  #handle: WasmCurve | undefined;
-  readonly #closed: boolean;
+  #record: CurveRecord | undefined;
+  readonly #segmentCount: number;
 
   /**
    * @param points control points P₀…P_m: `number[]`/`Float64Array` interleaved `[x0, y0, …]`,
-   *   `Array<[x, y]>` or `Array<{x, y}>`.
+   *   `Array<[x, y]>` or `Array<{x, y}>`. The curve keeps a copy.
    * @param options `{ closed }`, default open.
    * @throws TypeError for a malformed point, a non-number, non-finite or too large coordinate
    *   (|c| > 1e300), or an odd-length flat list, naming the index.
-   * @throws RangeError for fewer than 4 points (open) or 3 points (closed).
+   * @throws RangeError for fewer than 4 points (open) or 3 points (closed), or more than
+   *   1 000 000.
    */
   constructor(points: PointsInput, options: CurveOptions = {}) {
-    if (typeof options !== "object" || options === null) {
-      throw new TypeError("options must be an object such as { closed: true }");
-    }
-    const closed = options.closed ?? false;
+    const closed = checkOptions<CurveOptions>(options, "{ closed: true }").closed ?? false;
     if (typeof closed !== "boolean") {
-      throw new TypeError(`options.closed must be a boolean, got ${typeof closed}`);
+      throw new TypeError(`options.closed must be a boolean, got ${describeType(closed)}`);
     }
-    const coords = toFlatCoordinates(points);
-    assertReady();
-    this.#closed = closed;
-    this.#handle = new WasmCurve(coords, closed);
-    registry?.register(this, this.#handle, this);
+    const record: CurveRecord = {
+      id: newCurveId(),
+      version: 0,
+      coords: toFlatCoordinates(points),
+      closed,
+    };
+    const c = bind(record); // the core validates the points here
+    c.check(c.raw.bs_segment_count());
+    this.#segmentCount = c.result[0];
+    this.#record = record;
   }
 
-  get #live(): WasmCurve {
-    if (!this.#handle) throw new Error("this BSplineCurve was freed; create a new one");
-    return this.#handle;
+  get #live(): CurveRecord {
+    if (!this.#record) throw new Error("this BSplineCurve was freed; create a new one");
+    return this.#record;
+  }
+
+  /** Binds this curve in the core and returns the core. */
+  #core(): Core {
+    return bind(this.#live);
   }
 
   /** n, the number of control points. */
   get pointCount(): number {
-    return this.#live.pointCount();
+    return this.#live.coords.length / 2;
   }
 
   /** Open: n − 3 segments (the notes' Q₃…Q_m); closed: n. */
   get segmentCount(): number {
-    return this.#live.segmentCount();
+    this.#live;
+    return this.#segmentCount;
   }
 
   /** Whether the curve wraps around (segment k uses indices mod n). */
   get closed(): boolean {
-    this.#live; // like every other member, refuse use after free()
-    return this.#closed;
+    return this.#live.closed;
   }
 
   /** The parameter range `[0, segmentCount]`. */
@@ -230,18 +175,24 @@ export class BSplineCurve {
 
   /** A copy of the control points, interleaved `[x0, y0, x1, y1, …]`. */
   getPoints(): Float64Array {
-    return this.#live.points();
+    return this.#live.coords.slice();
   }
 
   /**
    * Q(u): segment k = min(⌊u⌋, segmentCount − 1), t = u − k, evaluated by Horner's rule on
    * Q_k(t) = a t³ + b t² + c t + d.
-   * @throws RangeError if u is not finite or outside `[0, segmentCount]`.
+   * @throws TypeError if u is not a number; RangeError if u is not finite or outside
+   *   `[0, segmentCount]`.
+   * @example
+   * ```ts
+   * new BSplineCurve([[0, 0], [6, 0], [6, 6], [0, 6]]).pointAt(1); // [5, 5]
+   * ```
    */
   pointAt(u: number): Vec2 {
     checkNumber(u, "u");
-    const p = this.#live.pointAt(u);
-    return [p[0], p[1]];
+    const c = this.#core();
+    c.check(c.raw.bs_point_at(u));
+    return pointAt(c.result, 0);
   }
 
   /**
@@ -253,8 +204,9 @@ export class BSplineCurve {
   derivativeAt(u: number, order = 1): Vec2 {
     checkNumber(u, "u");
     checkNumber(order, "order");
-    const p = this.#live.derivativeAt(u, order);
-    return [p[0], p[1]];
+    const c = this.#core();
+    c.check(c.raw.bs_derivative_at(u, order));
+    return pointAt(c.result, 0);
   }
 
   /**
@@ -267,19 +219,19 @@ export class BSplineCurve {
    */
   joinDerivatives(j: number): JoinDerivatives {
     checkNumber(j, "j");
-    const v = this.#live.joinDerivatives(j);
-    const n = this.segmentCount;
-    // Layout (see crates/bspline-wasm): for order r = 0…3, [left x, left y, right x, right y] at 4r.
-    const at = (r: number, side: 0 | 1): Vec2 => [v[4 * r + 2 * side], v[4 * r + 2 * side + 1]];
-    const side = (s: 0 | 1, segment: number): JoinSide => ({
+    const c = this.#core();
+    c.check(c.raw.bs_join(j));
+    // The record's fields: [left segment, right segment, left Q Q′ Q″ Q‴, right Q Q′ Q″ Q‴].
+    const r = c.result;
+    const side = (segment: number, at: number): JoinSide => ({
       segment,
-      point: at(0, s),
-      d1: at(1, s),
-      d2: at(2, s),
-      d3: at(3, s),
+      point: pointAt(r, at),
+      d1: pointAt(r, at + 2),
+      d2: pointAt(r, at + 4),
+      d3: pointAt(r, at + 6),
     });
-    const left = side(0, (j + n - 1) % n);
-    const right = side(1, j);
+    const left = side(r[0], 2);
+    const right = side(r[1], 10);
     return {
       join: j,
       left,
@@ -291,7 +243,9 @@ export class BSplineCurve {
   /** Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes). */
   curvatureAt(u: number): number {
     checkNumber(u, "u");
-    return this.#live.curvatureAt(u);
+    const c = this.#core();
+    c.check(c.raw.bs_curvature_at(u));
+    return c.result[0];
   }
 
   /**
@@ -301,19 +255,26 @@ export class BSplineCurve {
    */
   segmentCoefficients(k: number): Float64Array {
     checkNumber(k, "k");
-    return this.#live.segmentCoefficients(k);
+    const c = this.#core();
+    c.check(c.raw.bs_segment_coefficients(k));
+    return c.result.slice(0, 8);
   }
 
   /** The coefficients of every segment, 8 numbers per segment as in {@link segmentCoefficients}. */
   allCoefficients(): Float64Array {
-    return this.#live.allCoefficients();
+    const c = this.#core();
+    const out = new Float64Array(8 * this.#segmentCount);
+    streamInto(c, out, 8, (first) => c.raw.bs_coefficients(first));
+    return out;
   }
 
   /** The indices of the four control points of segment k (mod n when closed). */
   segmentPointIndices(k: number): [number, number, number, number] {
     checkNumber(k, "k");
-    const i = this.#live.segmentPointIndices(k);
-    return [i[0], i[1], i[2], i[3]];
+    const c = this.#core();
+    c.check(c.raw.bs_segment_indices(k));
+    const r = c.result;
+    return [r[0], r[1], r[2], r[3]];
   }
 
   /**
@@ -322,22 +283,56 @@ export class BSplineCurve {
    * so errors do not accumulate along the curve. For a closed curve the last point equals the first.
    * @throws RangeError if samplesPerSegment is not a positive integer (or the output would exceed
    *   4 000 000 points); also for an unknown method. TypeError if `options` is not an object.
+   * @example
+   * ```ts
+   * curve.sample(20, { method: "forward-differences" }); // 2 × (20 × segmentCount + 1) numbers
+   * ```
    */
-  sample(samplesPerSegment: number, options: SampleOptions = { method: "direct" }): Float64Array {
+  sample(samplesPerSegment: number, options: SampleOptions = {}): Float64Array {
     checkNumber(samplesPerSegment, "samplesPerSegment");
-    if (typeof options !== "object" || options === null) {
-      // e.g. `sample(8, "forward-differences")`, which would otherwise silently sample directly.
-      throw new TypeError(
-        `options must be an object such as { method: "forward-differences" }, got ${options === null ? "null" : typeof options}`,
-      );
+    const method = methodCode(options);
+    const c = this.#core();
+    c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
+    const out = new Float64Array(2 * c.result[0]);
+    streamInto(c, out, 2, () => c.raw.bs_sample_next());
+    return out;
+  }
+
+  /**
+   * Writes the points of {@link sample} into the first `2 × (segmentCount × samplesPerSegment + 1)`
+   * entries of `out` and returns `out`: what an animation loop uses, with no allocation per frame.
+   * @throws TypeError if `out` is not a `Float64Array`; RangeError if it is too short (then
+   *   nothing is written), and as {@link sample}.
+   * @example
+   * ```ts
+   * const out = new Float64Array(2 * (curve.segmentCount * 32 + 1));
+   * function frame() {
+   *   curve.sampleInto(out, 32); // same points as curve.sample(32), no new array
+   *   requestAnimationFrame(frame);
+   * }
+   * ```
+   */
+  sampleInto(
+    out: Float64Array,
+    samplesPerSegment: number,
+    options: SampleOptions = {},
+  ): Float64Array {
+    if (!isFloat64Array(out)) {
+      throw new TypeError(`out must be a Float64Array, got ${describeType(out)}`);
     }
-    const method = options.method ?? "direct";
-    if (method !== "direct" && method !== "forward-differences") {
+    checkNumber(samplesPerSegment, "samplesPerSegment");
+    const method = methodCode(options);
+    const c = this.#core();
+    c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
+    const needed = 2 * c.result[0];
+    const length = typedLength(out);
+    if (length < needed) {
       throw new RangeError(
-        `options.method must be "direct" or "forward-differences", got ${JSON.stringify(method)}`,
+        `out has ${length} entries; ${needed} are needed (2 × (segmentCount × samplesPerSegment + 1))`,
       );
     }
-    return this.#live.sample(samplesPerSegment, method === "forward-differences");
+    streamInto(c, out, 2, () => c.raw.bs_sample_next());
+    return out;
   }
 
   /**
@@ -346,43 +341,62 @@ export class BSplineCurve {
    * B₃ = (P₁ + 4P₂ + P₃)/6, the conversion d3-shape's curveBasis uses.
    */
   toBezier(): Float64Array {
-    return this.#live.toBezier();
+    const c = this.#core();
+    const out = new Float64Array(2 * (3 * this.#segmentCount + 1));
+    streamInto(c, out, 2, (first) => c.raw.bs_bezier(first));
+    return out;
   }
 
   /** The segments (0-based, ascending) that control point i influences: at most 4 (local control). */
   segmentsAffectedBy(i: number): number[] {
     checkNumber(i, "i");
-    return Array.from(this.#live.segmentsAffectedBy(i));
+    const c = this.#core();
+    c.check(c.raw.bs_segments_affected_by(i));
+    const r = c.result;
+    return Array.from(r.subarray(1, 1 + r[0]));
   }
 
   /**
-   * Moves control point i to (x, y), recomputing only the segments it affects.
+   * Moves control point i to (x, y), recomputing only the segments it affects (O(1)).
    * On error nothing changes.
+   * @throws TypeError for a coordinate that is not a finite number within ±1e300; RangeError for
+   *   an index that is not a point's.
    */
   setPoint(i: number, x: number, y: number): void {
     checkNumber(i, "i");
     checkNumber(x, "x");
     checkNumber(y, "y");
-    this.#live.setPoint(i, x, y);
+    const record = this.#live;
+    const c = bind(record);
+    c.check(c.raw.bs_set_point(i, x, y));
+    record.coords[2 * i] = x;
+    record.coords[2 * i + 1] = y;
+    changedInCore(record);
   }
 
   /** The convex hull of segment k's four control points, interleaved, counter-clockwise (y up). */
   segmentHull(k: number): Float64Array {
     checkNumber(k, "k");
-    return this.#live.segmentHull(k);
+    const c = this.#core();
+    c.check(c.raw.bs_segment_hull(k));
+    const r = c.result;
+    return r.slice(1, 1 + 2 * r[0]);
   }
 
   /** The basis function N_i(u) of control point i at u = j / samplesPerSegment over the domain. */
   basisFunction(i: number, samplesPerSegment: number): Float64Array {
     checkNumber(i, "i");
     checkNumber(samplesPerSegment, "samplesPerSegment");
-    return this.#live.basisFunction(i, samplesPerSegment);
+    const c = this.#core();
+    return streamCounted(c, 1, (first) => c.raw.bs_basis(i, samplesPerSegment, first));
   }
 
   /** Which four points make Q(u) and with what weights. */
   weightsAt(u: number): WeightsAtParameter {
     checkNumber(u, "u");
-    const w = this.#live.weightsAt(u);
+    const c = this.#core();
+    c.check(c.raw.bs_weights_at(u));
+    const w = c.result;
     return {
       segment: w[0],
       t: w[1],
@@ -398,14 +412,22 @@ export class BSplineCurve {
   curvatureComb(samplesPerSegment: number, scale: number): Float64Array {
     checkNumber(samplesPerSegment, "samplesPerSegment");
     checkNumber(scale, "scale");
-    return this.#live.curvatureComb(samplesPerSegment, scale);
+    const c = this.#core();
+    return streamCounted(c, 4, (first) => c.raw.bs_comb(samplesPerSegment, scale, first));
   }
 
-  /** Releases the wasm memory. Idempotent; the curve is unusable afterwards. */
+  /**
+   * Releases the core's cached copy of this curve at once (optional: a dropped curve holds no
+   * wasm memory). Idempotent; the curve is unusable afterwards.
+   */
   free(): void {
-    if (!this.#handle) return;
-    registry?.unregister(this);
-    this.#handle.free();
-    this.#handle = undefined;
+    if (!this.#record) return;
+    release(this.#record);
+    this.#record = undefined;
+  }
+
+  /** `using curve = new BSplineCurve(…)` frees it at the end of the block. */
+  [Symbol.dispose](): void {
+    this.free();
   }
 }

@@ -3,9 +3,12 @@
  *
  * Each entry point (browser, Node, standalone) supplies how to find the `.wasm` by default;
  * everything else (idempotence, accepted input kinds, retry after a failure) lives here.
+ * Loading is transactional: the core is installed only after it compiled, instantiated and
+ * proved to be the bspline-lab core, so a failed `init()` leaves nothing behind and a later
+ * `init()` starts afresh.
  * @module
  */
-import initGlue, { type InitInput } from "./wasm/bspline_wasm.js";
+import { hasCore, installCore, instantiateCore } from "./core/raw.js";
 
 /** Anything `init()` accepts to locate or provide the compiled core. */
 export type WasmInput =
@@ -17,20 +20,10 @@ export type WasmInput =
   | WebAssembly.Module;
 
 let loading: Promise<void> | undefined;
-let ready = false;
 
 /** True once the WebAssembly core is instantiated. */
 export function isReady(): boolean {
-  return ready;
-}
-
-/** Throws a clear error when a curve is used before `init()` resolved. */
-export function assertReady(): void {
-  if (!ready) {
-    throw new Error(
-      "bspline-lab: the WebAssembly core is not loaded yet; call `await init()` before creating curves",
-    );
-  }
+  return hasCore();
 }
 
 /**
@@ -43,21 +36,11 @@ export function initWith(
 ): Promise<void> {
   if (loading) return loading;
   loading = (async () => {
-    let source = input ?? (await defaultInput());
-    checkInput(source);
-    source = await source; // a PromiseLike<Response> settles here
-    checkInput(source);
-    if (ArrayBuffer.isView(source) && !(source instanceof Uint8Array)) {
-      // Every BufferSource is accepted, but WebAssembly.instantiate refuses a DataView.
-      source = new Uint8Array(source.buffer, source.byteOffset, source.byteLength);
-    }
-    if (isNonWasmResponse(source)) {
-      // A Response built from bytes (or served without the application/wasm MIME type) cannot be
-      // streamed; reading it here spares the user the glue's failed attempt and console warning.
-      source = await source.arrayBuffer();
-    }
-    await initGlue({ module_or_path: source as InitInput | Promise<InitInput> });
-    ready = true;
+    const given = input ?? (await defaultInput());
+    checkInput(given, true);
+    const source = await given;
+    checkInput(source, false);
+    installCore(await instantiateCore(await compile(source)));
   })();
   loading.catch(() => {
     loading = undefined;
@@ -65,16 +48,36 @@ export function initWith(
   return loading;
 }
 
-function isNonWasmResponse(source: unknown): source is Response {
-  return (
-    typeof Response !== "undefined" &&
-    source instanceof Response &&
-    source.ok &&
-    !/^application\/wasm\b/i.test(source.headers.get("Content-Type") ?? "")
-  );
+async function compile(
+  source: Exclude<WasmInput, PromiseLike<Response>>,
+): Promise<WebAssembly.Module> {
+  if (source instanceof WebAssembly.Module) return source;
+  if (source instanceof ArrayBuffer || ArrayBuffer.isView(source)) {
+    // Every BufferSource is accepted, but WebAssembly.compile refuses a DataView.
+    const bytes = ArrayBuffer.isView(source)
+      ? new Uint8Array(source.buffer, source.byteOffset, source.byteLength)
+      : source;
+    return WebAssembly.compile(bytes as BufferSource);
+  }
+  const response = source instanceof Response ? source : await fetch(source);
+  if (!response.ok) {
+    throw new Error(
+      `init(): loading the WebAssembly core failed with HTTP status ${response.status}${response.url ? ` (${response.url})` : ""}`,
+    );
+  }
+  const streamable = /^application\/wasm\b/i.test(response.headers.get("Content-Type") ?? "");
+  if (streamable && typeof WebAssembly.compileStreaming === "function") {
+    return WebAssembly.compileStreaming(response);
+  }
+  // A Response built from bytes, or served without the application/wasm MIME type, cannot be
+  // streamed: compile its bytes.
+  return WebAssembly.compile(await response.arrayBuffer());
 }
 
-function checkInput(source: unknown): void {
+function checkInput(
+  source: unknown,
+  promiseAllowed: boolean,
+): asserts source is Exclude<WasmInput, PromiseLike<Response>> {
   const ok =
     typeof source === "string" ||
     source instanceof URL ||
@@ -82,7 +85,8 @@ function checkInput(source: unknown): void {
     source instanceof ArrayBuffer ||
     ArrayBuffer.isView(source) ||
     source instanceof WebAssembly.Module ||
-    (typeof source === "object" &&
+    (promiseAllowed &&
+      typeof source === "object" &&
       source !== null &&
       typeof (source as PromiseLike<unknown>).then === "function");
   if (!ok) {

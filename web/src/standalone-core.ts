@@ -1,14 +1,15 @@
 /**
  * Part of the standalone bundle: makes the core load from the bytes inlined in the script
- * (`web/src/generated/wasm-inline.ts`, written by scripts/build.mjs) instead of fetching a `.wasm`
- * file.
+ * (`web/src/generated/wasm-inline.ts`, written by scripts/build.mjs: gzip, then base64) instead
+ * of fetching a `.wasm` file. The platform's `DecompressionStream` inflates them, so the script
+ * makes no request (a `data:` URL fetch would be one, and CSP may forbid it).
  * @module
  */
 import { setCoreLoader } from "./core-source.js";
-import { WASM_BASE64 } from "./generated/wasm-inline.js";
+import { WASM_GZIP_BASE64 } from "./generated/wasm-inline.js";
 import { initWith, type WasmInput } from "./loader.js";
 
-/** Decodes base64 without `fetch` (a `data:` URL fetch would be a request, and CSP may forbid it). */
+/** Decodes base64 without `fetch`. */
 export function decodeBase64(text: string): Uint8Array {
   const binary = atob(text);
   const bytes = new Uint8Array(binary.length);
@@ -16,11 +17,12 @@ export function decodeBase64(text: string): Uint8Array {
   return bytes;
 }
 
-let bytes: Uint8Array | undefined;
-const inlineBytes = (): Uint8Array => {
-  bytes ??= decodeBase64(WASM_BASE64);
-  return bytes;
-};
+/** The inlined core, inflated. */
+async function inlineBytes(): Promise<ArrayBuffer> {
+  const gzipped = new Blob([decodeBase64(WASM_GZIP_BASE64) as BlobPart]);
+  const inflated = gzipped.stream().pipeThrough(new DecompressionStream("gzip"));
+  return new Response(inflated).arrayBuffer();
+}
 
 /** Loads the core: from `input` if given, else from the inlined bytes. Idempotent. */
 export function init(input?: WasmInput): Promise<void> {

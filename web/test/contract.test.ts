@@ -11,6 +11,7 @@ import { fileURLToPath } from "node:url";
 import { build } from "esbuild";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { deBoor, mulberry32 } from "../../tests/reference.js";
+import { core } from "../src/core/raw.js";
 import {
   BASIS_MATRIX,
   BSplineCurve,
@@ -20,7 +21,6 @@ import {
   MAX_ABS_COORDINATE,
   sampleBezierOfPolygon,
 } from "../src/node.js";
-import initGlue from "../src/wasm/bspline_wasm.js";
 
 type P = [number, number];
 const SQUARE: P[] = [
@@ -32,7 +32,7 @@ const SQUARE: P[] = [
 ];
 /** What must never reach a user: wasm traps, Rust panics, glue internals, Rust number syntax. */
 const LEAK =
-  /unreachable|RuntimeError|panick|\brust\b|null pointer|borrowed|wasm-bindgen|-?\binf\b/i;
+  /unreachable|RuntimeError|panick|\brust\b|null pointer|borrowed|wasm-bindgen|internal error|-?\binf\b/i;
 const ULP = 2 ** -52;
 
 beforeAll(async () => {
@@ -1107,8 +1107,7 @@ describe("use after free", () => {
 
 describe("memory", () => {
   it("creating, using, failing and freeing many curves does not grow wasm memory", async () => {
-    const wasm = (await initGlue()) as unknown as { memory: WebAssembly.Memory };
-    const bytes = () => wasm.memory.buffer.byteLength;
+    const bytes = () => core().memoryBytes();
     const pts = Array.from({ length: 500 }, (_, i): P => [i, (i * 7919) % 13]);
     const round = () => {
       for (let i = 0; i < 300; i++) {

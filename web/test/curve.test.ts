@@ -9,6 +9,7 @@ import {
   mulberry32,
   randomCurve,
 } from "../../tests/reference.js";
+import { core } from "../src/core/raw.js";
 import {
   BASIS_MATRIX,
   BSplineCurve,
@@ -17,7 +18,6 @@ import {
   isReady,
   sampleBezierOfPolygon,
 } from "../src/node.js";
-import { basisMatrix } from "../src/wasm/bspline_wasm.js";
 
 type P = [number, number];
 const SQUARE: P[] = [
@@ -45,7 +45,9 @@ describe("BASIS_MATRIX and blendingFunctions", () => {
   it("BASIS_MATRIX is frozen and equals the Rust core's matrix", () => {
     expect(Object.isFrozen(BASIS_MATRIX)).toBe(true);
     expect(BASIS_MATRIX.every((row) => Object.isFrozen(row))).toBe(true);
-    expect(BASIS_MATRIX.flat()).toEqual(Array.from(basisMatrix()));
+    const c = core();
+    c.raw.bs_basis_matrix();
+    expect(BASIS_MATRIX.flat()).toEqual(Array.from(c.result.subarray(0, 16)));
     expect(BASIS_MATRIX[3]).toEqual([1 / 6, 4 / 6, 1 / 6, 0]); // the notes print −1 here: a typo
   });
 

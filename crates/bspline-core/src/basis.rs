@@ -1,5 +1,7 @@
 //! The uniform cubic B-spline basis: the matrix `M_BS` and the four blending functions.
 
+use crate::CurveError;
+
 /// The uniform cubic B-spline basis matrix `M_BS`, with the factor `1/6` included:
 ///
 /// ```text
@@ -85,6 +87,26 @@ pub fn blending_derivatives(t: f64, order: u32) -> [f64; 4] {
         2 => [s, 3.0 * t - 2.0, 3.0 * s - 2.0, t],
         3 => [-1.0, 3.0, -3.0, 1.0],
         _ => [0.0; 4],
+    }
+}
+
+/// [`blending_derivatives`] for the meaningful arguments only: `t ∈ [0, 1]` and `order ≤ 3`.
+///
+/// # Errors
+/// [`CurveError::ParameterOutOfDomain`] (`name: "t"`) for `t` outside `[0, 1]` or not finite;
+/// [`CurveError::InvalidBlendingOrder`] for `order > 3`.
+pub fn checked_blending_derivatives(t: f64, order: usize) -> Result<[f64; 4], CurveError> {
+    if !(0.0..=1.0).contains(&t) {
+        return Err(CurveError::ParameterOutOfDomain {
+            name: "t",
+            value: t,
+            min: 0.0,
+            max: 1.0,
+        });
+    }
+    match u32::try_from(order) {
+        Ok(order) if order <= 3 => Ok(blending_derivatives(t, order)),
+        _ => Err(CurveError::InvalidBlendingOrder { order }),
     }
 }
 

@@ -96,6 +96,79 @@ pub fn bezier_of_polygon(points: &[Point], t: f64) -> Result<Point, CurveError> 
     Ok(work[0])
 }
 
+/// The largest `points² × (samples + 1)` that [`bezier_of_polygon_into`] accepts (de Casteljau
+/// costs `O(points²)` per sample; this is about a second of work).
+pub const MAX_BEZIER_POLYGON_WORK: f64 = 1e9;
+
+/// Samples `first, first + 1, …` of the single Bézier curve of degree `n − 1` whose control
+/// polygon is `coords` (interleaved), at `t = j / samples`, `j = 0 … samples`, written into `out`
+/// as `[x, y, …]`, as many as fit and remain; returns how many. `scratch` must hold at least
+/// `coords.len()` numbers (de Casteljau works in place there).
+///
+/// # Errors
+/// - [`CurveError::OddCoordinateCount`], then as [`bezier_of_polygon`] for the points;
+/// - [`CurveError::InvalidPolygonSampleCount`] if `samples == 0` or `samples + 1` exceeds
+///   [`MAX_SAMPLE_POINTS`](crate::MAX_SAMPLE_POINTS);
+/// - [`CurveError::PolygonTooLarge`] if `points² × (samples + 1)` exceeds
+///   [`MAX_BEZIER_POLYGON_WORK`];
+/// - [`CurveError::OutOfMemory`] if `scratch` is too short.
+pub fn bezier_of_polygon_into(
+    coords: &[f64],
+    samples: usize,
+    first: usize,
+    out: &mut [f64],
+    scratch: &mut [f64],
+) -> Result<usize, CurveError> {
+    if coords.len() % 2 != 0 {
+        return Err(CurveError::OddCoordinateCount { len: coords.len() });
+    }
+    let n = coords.len() / 2;
+    if n < 2 {
+        return Err(CurveError::TooFewPoints {
+            count: n,
+            minimum: 2,
+        });
+    }
+    for (index, c) in coords.chunks_exact(2).enumerate() {
+        crate::curve::validate_point(index, Point::new(c[0], c[1]))?;
+    }
+    if samples == 0 || samples >= crate::MAX_SAMPLE_POINTS {
+        return Err(CurveError::InvalidPolygonSampleCount {
+            value: samples,
+            max: crate::MAX_SAMPLE_POINTS - 1,
+        });
+    }
+    let work = (n as f64) * (n as f64) * (samples as f64 + 1.0);
+    if work > MAX_BEZIER_POLYGON_WORK {
+        return Err(CurveError::PolygonTooLarge {
+            work,
+            max: MAX_BEZIER_POLYGON_WORK,
+        });
+    }
+    let Some(work_area) = scratch.get_mut(..coords.len()) else {
+        return Err(CurveError::OutOfMemory {
+            bytes: coords.len() * 8,
+        });
+    };
+    let count = (out.len() / 2).min((samples + 1).saturating_sub(first));
+    for (pair, j) in out.chunks_exact_mut(2).zip(first..first + count) {
+        let t = j as f64 / samples as f64;
+        let s = 1.0 - t;
+        work_area.copy_from_slice(coords);
+        for len in (1..n).rev() {
+            for k in 0..len {
+                let (a, b) = (2 * k, 2 * k + 2);
+                // The same operations as Point::lerp, so both routes round alike.
+                work_area[a] = s * work_area[a] + t * work_area[b];
+                work_area[a + 1] = s * work_area[a + 1] + t * work_area[b + 1];
+            }
+        }
+        pair[0] = work_area[0];
+        pair[1] = work_area[1];
+    }
+    Ok(count)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

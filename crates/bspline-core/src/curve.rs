@@ -1,10 +1,8 @@
 //! The uniform cubic B-spline curve: validated control points and cached segment coefficients.
 
 use crate::basis::blending_functions;
-use crate::bezier::CubicBez;
 use crate::error::{Axis, CurveError};
-use crate::forward_diff::ForwardDifferences;
-use crate::hull::convex_hull;
+use crate::hull::convex_hull_of_four;
 use crate::point::Point;
 use crate::segment::CubicSegment;
 
@@ -25,22 +23,13 @@ use crate::segment::CubicSegment;
 /// points or differences of neighbouring samples).
 pub const MAX_ABS_COORDINATE: f64 = 1e300;
 
-/// The largest number of points [`UniformCubicBSpline::sample`] returns (a `RangeError` on the
-/// JavaScript side beyond it): 4 000 000 points = 64 MB of `f64` coordinates.
-pub const MAX_SAMPLE_POINTS: usize = 4_000_000;
+/// The largest accepted number of control points, 1 000 000: every operation on a curve of this
+/// size fits in a few hundred MB of (wasm) memory, so no accepted input can exhaust it.
+pub const MAX_POINT_COUNT: usize = 1_000_000;
 
 /// Relative tolerance for a stationary point in [`UniformCubicBSpline::curvature_at`]: the
 /// speed `|Q'|` counts as zero when `|Q'| ≤ CURVATURE_SPEED_TOLERANCE_REL · max(|Q'|∞, |Q''|∞)`.
 pub const CURVATURE_SPEED_TOLERANCE_REL: f64 = 1e-12;
-
-/// How [`UniformCubicBSpline::sample`] evaluates each segment.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SampleMethod {
-    /// Horner's rule at every parameter.
-    Direct,
-    /// [`ForwardDifferences`], restarted at every segment.
-    ForwardDifferences,
-}
 
 /// The control points and blending weights that make up the curve point at one parameter:
 /// `Q(u) = Σ_j weights[j] · P_{indices[j]}`.
@@ -100,11 +89,27 @@ pub struct UniformCubicBSpline {
     segments: Vec<CubicSegment>,
 }
 
-/// `TooFewPoints` unless `count ≥ 4` (open) or `count ≥ 3` (closed).
+/// The fewest control points a curve needs: 4 open (one segment), 3 closed.
+pub const fn minimum_points(closed: bool) -> usize {
+    if closed {
+        3
+    } else {
+        4
+    }
+}
+
+/// `TooFewPoints` unless `count ≥ minimum_points(closed)`; `TooManyPoints` beyond
+/// [`MAX_POINT_COUNT`].
 pub(crate) fn validate_count(count: usize, closed: bool) -> Result<(), CurveError> {
-    let minimum = if closed { 3 } else { 4 };
+    let minimum = minimum_points(closed);
     if count < minimum {
         return Err(CurveError::TooFewPoints { count, minimum });
+    }
+    if count > MAX_POINT_COUNT {
+        return Err(CurveError::TooManyPoints {
+            count,
+            max: MAX_POINT_COUNT,
+        });
     }
     Ok(())
 }
@@ -179,6 +184,32 @@ impl UniformCubicBSpline {
         Self::new(points, closed)
     }
 
+    /// Replaces the whole curve by the one [`from_flat`](Self::from_flat) would build, reusing
+    /// the allocations (a long-lived curve that is reloaded with other points grows its memory to
+    /// the largest curve and no further).
+    ///
+    /// # Errors
+    /// As [`from_flat`](Self::from_flat); on error the curve is unchanged.
+    pub fn reload(&mut self, coords: &[f64], closed: bool) -> Result<(), CurveError> {
+        if coords.len() % 2 != 0 {
+            return Err(CurveError::OddCoordinateCount { len: coords.len() });
+        }
+        validate_count(coords.len() / 2, closed)?;
+        for (index, c) in coords.chunks_exact(2).enumerate() {
+            validate_point(index, Point::new(c[0], c[1]))?;
+        }
+        self.points.clear();
+        self.points
+            .extend(coords.chunks_exact(2).map(|c| Point::new(c[0], c[1])));
+        self.closed = closed;
+        self.segments.clear();
+        for k in 0..self.segment_count() {
+            let segment = CubicSegment::from_control_points(self.control_points(k));
+            self.segments.push(segment);
+        }
+        Ok(())
+    }
+
     /// The control points `P_0 … P_{n−1}`.
     pub fn points(&self) -> &[Point] {
         &self.points
@@ -237,7 +268,7 @@ impl UniformCubicBSpline {
     }
 
     /// Control points of segment `k`, which must be valid.
-    fn control_points(&self, k: usize) -> [Point; 4] {
+    pub(crate) fn control_points(&self, k: usize) -> [Point; 4] {
         self.indices(k).map(|i| self.points[i])
     }
 
@@ -414,139 +445,16 @@ impl UniformCubicBSpline {
         Ok(if kappa.is_finite() { kappa } else { 0.0 })
     }
 
-    /// `segment_count · per_segment + 1`, the number of points of every sampling at
-    /// `u = j / per_segment` (sample, comb, basis functions).
-    ///
-    /// # Errors
-    /// [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the count exceeds
-    /// [`MAX_SAMPLE_POINTS`].
-    fn sample_total(&self, per_segment: usize) -> Result<usize, CurveError> {
-        self.segment_count()
-            .checked_mul(per_segment)
-            .and_then(|v| v.checked_add(1))
-            .filter(|&total| per_segment > 0 && total <= MAX_SAMPLE_POINTS)
-            .ok_or(CurveError::InvalidSampleCount {
-                value: per_segment,
-                max: MAX_SAMPLE_POINTS,
-            })
-    }
-
-    /// The parameters `u = j / per_segment`, `j = 0 … segment_count · per_segment` (the last one
-    /// exactly `segment_count`).
-    ///
-    /// # Errors
-    /// As [`sample`](Self::sample) for `per_segment`.
-    pub fn sample_parameters(
-        &self,
-        per_segment: usize,
-    ) -> Result<impl Iterator<Item = f64>, CurveError> {
-        let total = self.sample_total(per_segment)?;
-        let segments = self.segment_count() as f64;
-        Ok((0..total).map(move |j| (j as f64 / per_segment as f64).min(segments)))
-    }
-
-    /// The basis function `N_i` of control point `i` (its weight [`basis_weight`](Self::basis_weight))
-    /// at every `u` of [`sample_parameters`](Self::sample_parameters): a bump over the (at most
-    /// four) segments that `P_i` affects, zero elsewhere.
-    ///
-    /// # Errors
-    /// [`CurveError::IndexOutOfRange`] for `i`; as [`sample`](Self::sample) for `per_segment`.
-    pub fn basis_function(&self, i: usize, per_segment: usize) -> Result<Vec<f64>, CurveError> {
-        self.sample_parameters(per_segment)?
-            .map(|u| self.basis_weight(i, u))
-            .collect()
-    }
-
-    /// The teeth of a curvature comb: for each `u = j / per_segment`, `j = 0 … segment_count ·
-    /// per_segment`, the curve point `Q(u)` and the tip `Q(u) + scale · κ(u) · N(u)`, where `N` is
-    /// the unit normal (`Q′` turned a quarter turn counter-clockwise in a y-up frame) and `κ` is
-    /// [`curvature_at`](Self::curvature_at). A comb that changes smoothly across the knots shows
-    /// C² continuity (κ depends on Q′ and Q″). Where `Q′` vanishes, or where the tip would not be a
-    /// finite number (an enormous `scale`), the tip is the curve point itself (no tooth).
-    ///
-    /// # Errors
-    /// As [`sample`](Self::sample) for `per_segment`.
-    pub fn curvature_comb(
-        &self,
-        per_segment: usize,
-        scale: f64,
-    ) -> Result<Vec<(Point, Point)>, CurveError> {
-        self.sample_parameters(per_segment)?
-            .map(|u| {
-                let p = self.point_at(u)?;
-                let d = self.derivative_at(u, 1)?;
-                let kappa = self.curvature_at(u)?;
-                let speed = d.x.hypot(d.y);
-                if !(speed > 0.0 && speed.is_finite()) {
-                    return Ok((p, p));
-                }
-                let length = kappa * scale;
-                let tip = Point::new(p.x - d.y / speed * length, p.y + d.x / speed * length);
-                Ok((p, if tip.is_finite() { tip } else { p }))
-            })
-            .collect()
-    }
-
-    /// `segment_count · per_segment + 1` curve points at `u = j / per_segment`,
-    /// `j = 0 … segment_count · per_segment`.
-    ///
-    /// Each segment is evaluated from its own coefficients at `t = i / per_segment`,
-    /// `i = 0 … per_segment − 1`, by Horner's rule ([`SampleMethod::Direct`]) or by
-    /// [`ForwardDifferences`] restarted at every segment; the final point is `Q_last(1)` by
-    /// Horner's rule, and for a closed curve it is set exactly equal to the first point.
-    ///
-    /// # Errors
-    /// [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the output would have more
-    /// than [`MAX_SAMPLE_POINTS`] points.
-    pub fn sample(
-        &self,
-        per_segment: usize,
-        method: SampleMethod,
-    ) -> Result<Vec<Point>, CurveError> {
-        let total = self.sample_total(per_segment)?;
-        let mut out = Vec::with_capacity(total);
-        let step = per_segment as f64;
-        for segment in &self.segments {
-            match method {
-                SampleMethod::Direct => {
-                    out.extend((0..per_segment).map(|i| segment.eval(i as f64 / step)));
-                }
-                SampleMethod::ForwardDifferences => {
-                    out.extend(ForwardDifferences::new(segment, per_segment).take(per_segment));
-                }
-            }
-        }
-        let last = match (self.closed, out.first(), self.segments.last()) {
-            (true, Some(&first), _) => first,
-            (_, _, Some(segment)) => segment.eval(1.0),
-            _ => Point::ZERO, // unreachable: a curve has at least one segment
-        };
-        out.push(last);
-        Ok(out)
-    }
-
     /// The piecewise Bézier form: `3 · segment_count + 1` control points
     /// `b0, b1, b2, b3 = b0', b1', b2', b3' = b0'', …`, each segment converted by
-    /// [`CubicBez::from_bspline`] and neighbours sharing their join point. For a closed curve
+    /// [`CubicBez::from_bspline`](crate::CubicBez::from_bspline) and neighbours sharing their join point. For a closed curve
     /// the last point is exactly equal to the first.
     pub fn to_bezier(&self) -> Vec<Point> {
-        let mut out = Vec::with_capacity(3 * self.segment_count() + 1);
-        for k in 0..self.segment_count() {
-            let b = CubicBez::from_bspline(self.control_points(k));
-            if k == 0 {
-                out.push(b.p0);
-            }
-            out.extend([b.p1, b.p2, b.p3]);
-        }
-        if self.closed {
-            if let (Some(&first), Some(last)) = (out.first(), out.last()) {
-                if first != *last {
-                    let len = out.len();
-                    out[len - 1] = first;
-                }
-            }
-        }
-        out
+        let mut flat = vec![0.0; 2 * (3 * self.segment_count() + 1)];
+        self.to_bezier_into(0, &mut flat);
+        flat.chunks_exact(2)
+            .map(|c| Point::new(c[0], c[1]))
+            .collect()
     }
 
     /// The segments whose four control points include `P_i`, ascending and without
@@ -561,7 +469,7 @@ impl UniformCubicBSpline {
         let n = self.points.len();
         if self.closed {
             let mut ks: Vec<usize> = (0..4).map(|j| (i + 4 * n - j) % n).collect();
-            ks.sort_unstable();
+            crate::small_sort::sort_small_by(&mut ks, |a, b| a.cmp(b));
             ks.dedup();
             Ok(ks)
         } else {
@@ -593,7 +501,7 @@ impl UniformCubicBSpline {
     /// [`CurveError::IndexOutOfRange`] (`name: "k"`) if `k ≥ segment_count()`.
     pub fn segment_hull(&self, k: usize) -> Result<Vec<Point>, CurveError> {
         self.check_segment_index(k)?;
-        Ok(convex_hull(&self.control_points(k)))
+        Ok(convex_hull_of_four(&self.control_points(k)))
     }
 
     /// The weight `N_i(u)` of `P_i` in `Q(u)`: the sum of the blending weights of the slots of
@@ -632,6 +540,7 @@ impl UniformCubicBSpline {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sampling::{SampleMethod, MAX_SAMPLE_POINTS};
 
     #[test]
     fn basis_functions_sum_to_one_and_span_at_most_four_segments() {

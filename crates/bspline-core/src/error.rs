@@ -116,6 +116,46 @@ pub enum CurveError {
         /// Whether the curve is closed.
         closed: bool,
     },
+    /// More control points than [`MAX_POINT_COUNT`](crate::MAX_POINT_COUNT).
+    TooManyPoints {
+        /// How many points were given.
+        count: usize,
+        /// The largest accepted count.
+        max: usize,
+    },
+    /// A number that should be an index or a count is negative, fractional, NaN or too large
+    /// to be one (what the bindings receive from JavaScript, where every number is an `f64`).
+    NotAnIndex {
+        /// The name of the argument.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+    },
+    /// A blending-function derivative order other than 0, 1, 2 or 3.
+    InvalidBlendingOrder {
+        /// The rejected order.
+        order: usize,
+    },
+    /// A sample count of the single Bézier curve of a polygon that is zero or too large.
+    InvalidPolygonSampleCount {
+        /// The rejected count.
+        value: usize,
+        /// The largest accepted count.
+        max: usize,
+    },
+    /// De Casteljau on the whole polygon would cost more than `max` point operations
+    /// (`points² × (samples + 1)`): refused rather than freezing the caller.
+    PolygonTooLarge {
+        /// `points² × (samples + 1)`.
+        work: f64,
+        /// The largest accepted work.
+        max: f64,
+    },
+    /// The memory an operation needs could not be allocated.
+    OutOfMemory {
+        /// The number of bytes requested.
+        bytes: usize,
+    },
 }
 
 impl CurveError {
@@ -131,7 +171,13 @@ impl CurveError {
             | CurveError::IndexOutOfRange { .. }
             | CurveError::InvalidSampleCount { .. }
             | CurveError::InvalidDerivativeOrder { .. }
-            | CurveError::JoinOutOfRange { .. } => ErrorKind::Range,
+            | CurveError::JoinOutOfRange { .. }
+            | CurveError::TooManyPoints { .. }
+            | CurveError::NotAnIndex { .. }
+            | CurveError::InvalidBlendingOrder { .. }
+            | CurveError::InvalidPolygonSampleCount { .. }
+            | CurveError::PolygonTooLarge { .. }
+            | CurveError::OutOfMemory { .. } => ErrorKind::Range,
         }
     }
 }
@@ -247,6 +293,30 @@ impl fmt::Display for CurveError {
                         segments - 1
                     ),
                 }
+            }
+            CurveError::TooManyPoints { count, max } => {
+                write!(f, "a curve accepts at most {max} control points, got {count}")
+            }
+            CurveError::NotAnIndex { name, value } => write!(
+                f,
+                "{name} must be a non-negative integer, got {}",
+                JsNumber(value)
+            ),
+            CurveError::InvalidBlendingOrder { order } => {
+                write!(f, "order must be 0, 1, 2 or 3, got {order}")
+            }
+            CurveError::InvalidPolygonSampleCount { value, max } => write!(
+                f,
+                "samples must be a positive integer of at most {max}, got {value}"
+            ),
+            CurveError::PolygonTooLarge { work, max } => write!(
+                f,
+                "sampleBezierOfPolygon: points² × (samples + 1) = {} exceeds {} (de Casteljau is O(n²) per sample)",
+                JsNumber(work),
+                JsNumber(max)
+            ),
+            CurveError::OutOfMemory { bytes } => {
+                write!(f, "not enough memory for {bytes} bytes")
             }
         }
     }

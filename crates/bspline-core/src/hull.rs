@@ -44,6 +44,27 @@ fn normalised(p: Point, scale: f64) -> Point {
 /// assert_eq!(hull, [Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(1.0, 1.0), Point::new(0.0, 1.0)]);
 /// ```
 pub fn convex_hull(points: &[Point]) -> Vec<Point> {
+    hull_with_sort(points, |pts, compare| pts.sort_by(compare))
+}
+
+/// [`convex_hull`] of a segment's four control points, sorted by insertion (a generic sort
+/// would add kilobytes to the wasm module for four elements).
+pub(crate) fn convex_hull_of_four(points: &[Point; 4]) -> Vec<Point> {
+    hull_with_sort(points, |pts, compare| {
+        crate::small_sort::sort_small_by(pts, compare);
+    })
+}
+
+type Pair = (Point, Point);
+
+fn by_original(a: &Pair, b: &Pair) -> core::cmp::Ordering {
+    a.1.x.total_cmp(&b.1.x).then(a.1.y.total_cmp(&b.1.y))
+}
+
+fn hull_with_sort(
+    points: &[Point],
+    sort: impl FnOnce(&mut [Pair], fn(&Pair, &Pair) -> core::cmp::Ordering),
+) -> Vec<Point> {
     let finite: Vec<Point> = points.iter().copied().filter(|p| p.is_finite()).collect();
     let scale = max_magnitude(finite.iter().copied());
     // (normalised, original)
@@ -51,7 +72,7 @@ pub fn convex_hull(points: &[Point]) -> Vec<Point> {
         .iter()
         .map(|&p| (normalised(p, scale), Point::new(p.x + 0.0, p.y + 0.0)))
         .collect();
-    pts.sort_by(|a, b| a.1.x.total_cmp(&b.1.x).then(a.1.y.total_cmp(&b.1.y)));
+    sort(&mut pts, by_original);
     pts.dedup_by(|a, b| a.1 == b.1);
     if pts.len() <= 2 {
         return pts.into_iter().map(|(_, p)| p).collect();

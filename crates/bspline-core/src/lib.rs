@@ -34,21 +34,30 @@ mod de_boor;
 mod error;
 mod forward_diff;
 mod hull;
+mod index;
 mod point;
+mod sampling;
 mod segment;
+mod small_sort;
 
 #[cfg(test)]
 mod test_util;
 
-pub use crate::basis::{blending_derivatives, blending_functions, BASIS_MATRIX};
-pub use crate::bezier::{bezier_of_polygon, CubicBez};
+pub use crate::basis::{
+    blending_derivatives, blending_functions, checked_blending_derivatives, BASIS_MATRIX,
+};
+pub use crate::bezier::{
+    bezier_of_polygon, bezier_of_polygon_into, CubicBez, MAX_BEZIER_POLYGON_WORK,
+};
 pub use crate::curve::{
-    JoinDerivatives, SampleMethod, SegmentWeights, UniformCubicBSpline,
-    CURVATURE_SPEED_TOLERANCE_REL, MAX_ABS_COORDINATE, MAX_SAMPLE_POINTS,
+    minimum_points, JoinDerivatives, SegmentWeights, UniformCubicBSpline,
+    CURVATURE_SPEED_TOLERANCE_REL, MAX_ABS_COORDINATE, MAX_POINT_COUNT,
 };
 pub use crate::de_boor::de_boor;
 pub use crate::error::{Axis, CurveError, ErrorKind};
 pub use crate::forward_diff::ForwardDifferences;
 pub use crate::hull::{convex_hull, hull_contains};
+pub use crate::index::{index_from_f64, MAX_INDEX};
 pub use crate::point::Point;
+pub use crate::sampling::{SampleCursor, SampleMethod, MAX_SAMPLE_POINTS};
 pub use crate::segment::CubicSegment;

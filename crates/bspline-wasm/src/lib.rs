@@ -1,339 +1,576 @@
-//! wasm-bindgen bindings of [`bspline_core`] for the `bspline-lab` npm package.
+//! The raw WebAssembly exports of [`bspline_core`] for the `bspline-lab` npm package.
 //!
-//! This layer is internal: npm users work with the TypeScript classes in `web/src/`, which own a
-//! [`WasmCurve`] handle, validate arguments with messages that name them, and free the handle.
-//! The rules of this boundary:
-//! - bulk data crosses once per call as a flat `Float64Array` (`[x0, y0, x1, y1, …]`), copied out
-//!   of wasm memory by the generated glue, so no view into wasm memory outlives a call;
-//! - every error is a real JavaScript `TypeError` or `RangeError` (chosen by
-//!   [`CurveError::kind`]), never a panic: all inputs are validated before use;
-//! - indices arrive as `f64` and are checked to be non-negative integers here, because
-//!   wasm-bindgen would silently wrap or truncate a JavaScript number passed as `usize`.
+//! This layer converts and holds no rules: every check and limit is the core's. It has no
+//! imports and needs no JavaScript glue; `web/src/core/raw.ts` is its only caller.
+//!
+//! ## Memory: who owns what
+//! - Every curve's data belongs to JavaScript (a `Float64Array` per curve), so dropping a curve
+//!   leaves nothing behind here and `free()` is optional.
+//! - The core computes on *resident* copies: [`SLOTS`] curve slots, each a
+//!   [`UniformCubicBSpline`] with cached coefficients. JavaScript tracks which curve (and which
+//!   version of it) a slot holds and reloads a slot when needed: an LRU cache, bounded by
+//!   `SLOTS × MAX_POINT_COUNT` points, not a per-curve allocation.
+//! - Three fixed areas cross the boundary, their addresses exported: `input` (coordinates that
+//!   JavaScript writes before [`bs_load`], grown on request by [`bs_input`]), `staging`
+//!   ([`STAGING_LEN`] numbers: bulk outputs stream through it window by window and JavaScript
+//!   copies each window out with one `set()`), and `result` (small records, and the error record).
+//!   A view of wasm memory is invalid after the memory grows, which only [`bs_input`] and
+//!   [`bs_load`] can cause: JavaScript re-creates its views after them.
+//!
+//! ## Calls
+//! Fallible exports return a status: 0 for success, otherwise an error code (see
+//! `error_record`), with the details in `result`. Numbers that are indices or counts arrive as
+//! `f64` and are converted by the core's [`index_from_f64`], which names the argument.
+//!
+//! The crate allows `unsafe_code` only because `#[no_mangle]` (exporting a symbol) is flagged by
+//! that lint; it contains no `unsafe` block.
+#![allow(unsafe_code)]
 
 use bspline_core::{
-    bezier_of_polygon, blending_derivatives, blending_functions, CurveError, ErrorKind, Point,
-    SampleMethod, UniformCubicBSpline, BASIS_MATRIX, MAX_SAMPLE_POINTS,
+    bezier_of_polygon_into, checked_blending_derivatives, index_from_f64, Axis, CurveError,
+    ErrorKind, SampleCursor, SampleMethod, UniformCubicBSpline, BASIS_MATRIX, MAX_POINT_COUNT,
 };
-use wasm_bindgen::prelude::*;
+use std::cell::RefCell;
 
-/// Largest `points² × (samples + 1)` that [`sample_bezier_of_polygon`] accepts (about a second).
-const MAX_BEZIER_POLYGON_WORK: f64 = 1e9;
+/// The number of resident curve slots.
+pub const SLOTS: usize = 4;
+/// The size of the staging area in numbers (64 KiB: stays in the L2 cache while it is copied).
+pub const STAGING_LEN: usize = 8192;
+/// The size of the result area in numbers.
+pub const RESULT_LEN: usize = 32;
+/// The version of this interface; `raw.ts` refuses a module of another version.
+pub const ABI_VERSION: u32 = 1;
 
-/// Turns a core error into the JavaScript error class its kind calls for.
-fn to_js_error(error: CurveError) -> JsValue {
-    let message = error.to_string();
-    match error.kind() {
-        ErrorKind::Type => js_sys::TypeError::new(&message).into(),
-        ErrorKind::Range => js_sys::RangeError::new(&message).into(),
+struct Session {
+    slots: [Option<UniformCubicBSpline>; SLOTS],
+    /// The slot that curve operations apply to (set by [`bs_select`] and [`bs_load`]).
+    current: usize,
+    input: Vec<f64>,
+    staging: Vec<f64>,
+    result: [f64; RESULT_LEN],
+    cursor: Option<SampleCursor>,
+    scratch: Vec<f64>,
+}
+
+thread_local! {
+    static SESSION: RefCell<Session> = RefCell::new(Session {
+        slots: [None, None, None, None],
+        current: 0,
+        input: Vec::new(),
+        staging: vec![0.0; STAGING_LEN],
+        result: [0.0; RESULT_LEN],
+        cursor: None,
+        scratch: Vec::new(),
+    });
+}
+
+fn with_session<R>(f: impl FnOnce(&mut Session) -> R) -> R {
+    SESSION.with(|s| f(&mut s.borrow_mut()))
+}
+
+/// The name codes of the arguments that errors name (`raw.ts` has the same table).
+const NAMES: [&str; 10] = [
+    "u",
+    "t",
+    "k",
+    "i",
+    "j",
+    "order",
+    "samplesPerSegment",
+    "samples",
+    "scale",
+    "x",
+];
+
+fn name_code(name: &str) -> f64 {
+    NAMES.iter().position(|&n| n == name).unwrap_or(NAMES.len()) as f64
+}
+
+fn axis_code(axis: Axis) -> f64 {
+    match axis {
+        Axis::X => 0.0,
+        Axis::Y => 1.0,
     }
 }
 
-/// A number as JavaScript would print it in the common cases (`NaN`, `Infinity`, `-Infinity`,
-/// exponent notation for very large or very small magnitudes), for error messages.
-fn js_number(v: f64) -> String {
-    if v.is_nan() {
-        "NaN".to_string()
-    } else if v.is_infinite() {
-        if v > 0.0 { "Infinity" } else { "-Infinity" }.to_string()
-    } else if v != 0.0 && (v.abs() >= 1e21 || v.abs() < 1e-6) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
-
-fn range_error(message: &str) -> JsValue {
-    js_sys::RangeError::new(message).into()
-}
-
-/// Checks that a JavaScript number is a non-negative integer that fits `usize`.
-fn to_index(name: &str, value: f64) -> Result<usize, JsValue> {
-    if value.is_finite() && value >= 0.0 && value.fract() == 0.0 && value <= u32::MAX as f64 {
-        Ok(value as usize)
-    } else {
-        Err(range_error(&format!(
-            "{name} must be a non-negative integer, got {}",
-            js_number(value)
-        )))
-    }
-}
-
-fn flatten(points: &[Point]) -> Vec<f64> {
-    points.iter().flat_map(|p| [p.x, p.y]).collect()
-}
-
-/// One uniform cubic B-spline curve living in wasm memory.
-#[wasm_bindgen]
-pub struct WasmCurve {
-    inner: UniformCubicBSpline,
-}
-
-#[wasm_bindgen]
-impl WasmCurve {
-    /// Builds a curve from interleaved coordinates `[x0, y0, x1, y1, …]`.
-    #[wasm_bindgen(constructor)]
-    pub fn new(coords: &[f64], closed: bool) -> Result<WasmCurve, JsValue> {
-        UniformCubicBSpline::from_flat(coords, closed)
-            .map(|inner| WasmCurve { inner })
-            .map_err(to_js_error)
-    }
-
-    /// Number of control points n.
-    #[wasm_bindgen(js_name = pointCount)]
-    pub fn point_count(&self) -> usize {
-        self.inner.point_count()
-    }
-
-    /// Number of segments: n − 3 when open, n when closed.
-    #[wasm_bindgen(js_name = segmentCount)]
-    pub fn segment_count(&self) -> usize {
-        self.inner.segment_count()
-    }
-
-    /// Whether the curve wraps around.
-    #[wasm_bindgen(js_name = isClosed)]
-    pub fn is_closed(&self) -> bool {
-        self.inner.is_closed()
-    }
-
-    /// The control points, interleaved.
-    pub fn points(&self) -> Vec<f64> {
-        flatten(self.inner.points())
-    }
-
-    /// `[x, y]` of Q(u).
-    #[wasm_bindgen(js_name = pointAt)]
-    pub fn point_at(&self, u: f64) -> Result<Vec<f64>, JsValue> {
-        let p = self.inner.point_at(u).map_err(to_js_error)?;
-        Ok(vec![p.x, p.y])
-    }
-
-    /// `[x, y]` of the derivative of the given order (1, 2 or 3) at u.
-    #[wasm_bindgen(js_name = derivativeAt)]
-    pub fn derivative_at(&self, u: f64, order: f64) -> Result<Vec<f64>, JsValue> {
-        let order = to_index("order", order)?;
-        let order = u32::try_from(order).map_err(|_| range_error("order must be 1, 2 or 3"))?;
-        let p = self.inner.derivative_at(u, order).map_err(to_js_error)?;
-        Ok(vec![p.x, p.y])
-    }
-
-    /// Both sides of join j (the knot at u = j, the notes' t_{j+3}: segment j − 1 ends, segment j
-    /// starts; for a closed curve join 0 is the wrap from segment n − 1), as 16 numbers:
-    ///
-    /// ```text
-    /// [ 0.. 4) Q    left x, y,  right x, y
-    /// [ 4.. 8) Q′   left x, y,  right x, y
-    /// [ 8..12) Q″   left x, y,  right x, y
-    /// [12..16) Q‴   left x, y,  right x, y
-    /// ```
-    ///
-    /// "left" is the segment before at t = 1, "right" the segment after at t = 0. RangeError
-    /// unless j is a join: 1 … segmentCount − 1 (open) or 0 … segmentCount − 1 (closed).
-    #[wasm_bindgen(js_name = joinDerivatives)]
-    pub fn join_derivatives(&self, j: f64) -> Result<Vec<f64>, JsValue> {
-        let j = to_index("j", j)?;
-        let d = self.inner.join_derivatives(j).map_err(to_js_error)?;
-        Ok((0..4)
-            .flat_map(|r| [d.left[r].x, d.left[r].y, d.right[r].x, d.right[r].y])
-            .collect())
-    }
-
-    /// Signed curvature at u.
-    #[wasm_bindgen(js_name = curvatureAt)]
-    pub fn curvature_at(&self, u: f64) -> Result<f64, JsValue> {
-        self.inner.curvature_at(u).map_err(to_js_error)
-    }
-
-    /// `[ax, bx, cx, dx, ay, by, cy, dy]` of segment k.
-    #[wasm_bindgen(js_name = segmentCoefficients)]
-    pub fn segment_coefficients(&self, k: f64) -> Result<Vec<f64>, JsValue> {
-        let k = to_index("k", k)?;
-        let s = self.inner.segment(k).map_err(to_js_error)?;
-        Ok(s.x.iter().chain(s.y.iter()).copied().collect())
-    }
-
-    /// The coefficients of every segment, 8 numbers each, in segment order (one call per frame).
-    #[wasm_bindgen(js_name = allCoefficients)]
-    pub fn all_coefficients(&self) -> Vec<f64> {
-        self.inner
-            .segments()
-            .iter()
-            .flat_map(|s| s.x.iter().chain(s.y.iter()).copied())
-            .collect()
-    }
-
-    /// The four control point indices of segment k.
-    #[wasm_bindgen(js_name = segmentPointIndices)]
-    pub fn segment_point_indices(&self, k: f64) -> Result<Vec<u32>, JsValue> {
-        let k = to_index("k", k)?;
-        let indices = self.inner.segment_point_indices(k).map_err(to_js_error)?;
-        Ok(indices.iter().map(|&i| i as u32).collect())
-    }
-
-    /// Interleaved samples at u = j / samplesPerSegment.
-    pub fn sample(&self, per_segment: f64, forward_differences: bool) -> Result<Vec<f64>, JsValue> {
-        let per_segment = sample_count(per_segment)?;
-        let method = if forward_differences {
-            SampleMethod::ForwardDifferences
-        } else {
-            SampleMethod::Direct
-        };
-        let points = self
-            .inner
-            .sample(per_segment, method)
-            .map_err(to_js_error)?;
-        Ok(flatten(&points))
-    }
-
-    /// Curvature comb: for each sample, `[x, y, tipX, tipY]` where the tip is the point moved
-    /// along the normal by `scale × curvature`.
-    #[wasm_bindgen(js_name = curvatureComb)]
-    pub fn curvature_comb(&self, per_segment: f64, scale: f64) -> Result<Vec<f64>, JsValue> {
-        let per_segment = sample_count(per_segment)?;
-        if !scale.is_finite() {
-            return Err(range_error("scale must be a finite number"));
+/// Encodes an error as `[code, …numbers]` (and `result[5]` = its kind: 0 type, 1 range) and
+/// returns the code. Codes: 1 TooFewPoints [count,
+/// minimum], 2 OddCoordinateCount [len], 3 NonFiniteCoordinate [index, axis], 4
+/// CoordinateTooLarge [index, axis, value], 5 ParameterOutOfDomain [name, value, min, max], 6
+/// IndexOutOfRange [name, index, len], 7 InvalidSampleCount [value, max], 8
+/// InvalidDerivativeOrder [order], 9 JoinOutOfRange [index, segments, closed], 10 TooManyPoints
+/// [count, max], 11 NotAnIndex [name, value], 12 InvalidBlendingOrder [order], 13
+/// InvalidPolygonSampleCount [value, max], 14 PolygonTooLarge [work, max], 15 OutOfMemory
+/// [bytes], 16 no curve loaded in the slot (a bug of the caller).
+fn error_record(error: &CurveError) -> (i32, [f64; 4]) {
+    use CurveError as E;
+    let u = |v: usize| v as f64;
+    match *error {
+        E::TooFewPoints { count, minimum } => (1, [u(count), u(minimum), 0.0, 0.0]),
+        E::OddCoordinateCount { len } => (2, [u(len), 0.0, 0.0, 0.0]),
+        E::NonFiniteCoordinate { index, axis } => (3, [u(index), axis_code(axis), 0.0, 0.0]),
+        E::CoordinateTooLarge { index, axis, value } => {
+            (4, [u(index), axis_code(axis), value, 0.0])
         }
-        let comb = self
-            .inner
-            .curvature_comb(per_segment, scale)
-            .map_err(to_js_error)?;
-        Ok(comb
-            .iter()
-            .flat_map(|(base, tip)| [base.x, base.y, tip.x, tip.y])
-            .collect())
-    }
-
-    /// Interleaved Bézier control points, 3 × segmentCount + 1 of them.
-    #[wasm_bindgen(js_name = toBezier)]
-    pub fn to_bezier(&self) -> Vec<f64> {
-        flatten(&self.inner.to_bezier())
-    }
-
-    /// Segments (0-based, ascending) influenced by control point i.
-    #[wasm_bindgen(js_name = segmentsAffectedBy)]
-    pub fn segments_affected_by(&self, i: f64) -> Result<Vec<u32>, JsValue> {
-        let i = to_index("i", i)?;
-        let segments = self.inner.segments_affected_by(i).map_err(to_js_error)?;
-        Ok(segments.iter().map(|&k| k as u32).collect())
-    }
-
-    /// Moves control point i; only the affected segments are recomputed.
-    #[wasm_bindgen(js_name = setPoint)]
-    pub fn set_point(&mut self, i: f64, x: f64, y: f64) -> Result<(), JsValue> {
-        let i = to_index("i", i)?;
-        self.inner
-            .set_point(i, Point::new(x, y))
-            .map_err(to_js_error)
-    }
-
-    /// Interleaved convex hull of segment k's four control points.
-    #[wasm_bindgen(js_name = segmentHull)]
-    pub fn segment_hull(&self, k: f64) -> Result<Vec<f64>, JsValue> {
-        let k = to_index("k", k)?;
-        let hull = self.inner.segment_hull(k).map_err(to_js_error)?;
-        Ok(flatten(&hull))
-    }
-
-    /// N_i at u = j / samplesPerSegment over the whole domain.
-    #[wasm_bindgen(js_name = basisFunction)]
-    pub fn basis_function(&self, i: f64, per_segment: f64) -> Result<Vec<f64>, JsValue> {
-        let i = to_index("i", i)?;
-        let per_segment = sample_count(per_segment)?;
-        self.inner
-            .basis_function(i, per_segment)
-            .map_err(to_js_error)
-    }
-
-    /// `[segment, t, i0, i1, i2, i3, w0, w1, w2, w3]`: the four points that make Q(u) and their weights.
-    #[wasm_bindgen(js_name = weightsAt)]
-    pub fn weights_at(&self, u: f64) -> Result<Vec<f64>, JsValue> {
-        let w = self.inner.weights_at(u).map_err(to_js_error)?;
-        let mut out = vec![w.segment as f64, w.t];
-        out.extend(w.indices.iter().map(|&i| i as f64));
-        out.extend_from_slice(&w.weights);
-        Ok(out)
+        E::ParameterOutOfDomain {
+            name,
+            value,
+            min,
+            max,
+        } => (5, [name_code(name), value, min, max]),
+        E::IndexOutOfRange { name, index, len } => (6, [name_code(name), u(index), u(len), 0.0]),
+        E::InvalidSampleCount { value, max } => (7, [u(value), u(max), 0.0, 0.0]),
+        E::InvalidDerivativeOrder { order } => (8, [order as f64, 0.0, 0.0, 0.0]),
+        E::JoinOutOfRange {
+            index,
+            segments,
+            closed,
+        } => (9, [u(index), u(segments), f64::from(u8::from(closed)), 0.0]),
+        E::TooManyPoints { count, max } => (10, [u(count), u(max), 0.0, 0.0]),
+        E::NotAnIndex { name, value } => (11, [name_code(name), value, 0.0, 0.0]),
+        E::InvalidBlendingOrder { order } => (12, [u(order), 0.0, 0.0, 0.0]),
+        E::InvalidPolygonSampleCount { value, max } => (13, [u(value), u(max), 0.0, 0.0]),
+        E::PolygonTooLarge { work, max } => (14, [work, max, 0.0, 0.0]),
+        E::OutOfMemory { bytes } => (15, [u(bytes), 0.0, 0.0, 0.0]),
     }
 }
 
-fn sample_count(value: f64) -> Result<usize, JsValue> {
-    if value.is_finite()
-        && value >= 1.0
-        && value.fract() == 0.0
-        && value <= MAX_SAMPLE_POINTS as f64
-    {
-        Ok(value as usize)
-    } else {
-        Err(range_error(&format!(
-            "samplesPerSegment must be a positive integer (at most {MAX_SAMPLE_POINTS}), got {}",
-            js_number(value)
-        )))
+/// The status of a call on an empty slot: a bug of the caller, not of its data.
+const NO_CURVE: i32 = 16;
+
+/// Why a call failed: the core refused its arguments, or the slot holds no curve.
+enum Failure {
+    Curve(CurveError),
+    NoCurve,
+}
+
+impl From<CurveError> for Failure {
+    fn from(error: CurveError) -> Self {
+        Failure::Curve(error)
     }
 }
 
-/// `segments · per_segment + 1`, the number of points of a sampling, refused (like
-/// [`UniformCubicBSpline::sample`]) beyond [`MAX_SAMPLE_POINTS`] so that no allocation can fail.
-/// `[B_{i−3}(t), B_{i−2}(t), B_{i−1}(t), B_i(t)]`.
-#[wasm_bindgen(js_name = blendingFunctions)]
-pub fn blending_functions_js(t: f64) -> Result<Vec<f64>, JsValue> {
-    check_unit_parameter(t)?;
-    Ok(blending_functions(t).to_vec())
-}
-
-/// Derivatives of the given order (0 to 3) of the four blending functions at t.
-#[wasm_bindgen(js_name = blendingDerivatives)]
-pub fn blending_derivatives_js(t: f64, order: f64) -> Result<Vec<f64>, JsValue> {
-    check_unit_parameter(t)?;
-    let order = to_index("order", order)?;
-    if order > 3 {
-        return Err(range_error(&format!(
-            "order must be 0, 1, 2 or 3, got {order}"
-        )));
+/// Runs `f`, writing its error (if any) into the result area; returns the status.
+fn status(session: &mut Session, f: impl FnOnce(&mut Session) -> Result<(), Failure>) -> i32 {
+    match f(session) {
+        Ok(()) => 0,
+        Err(Failure::NoCurve) => NO_CURVE,
+        Err(Failure::Curve(error)) => {
+            let (code, numbers) = error_record(&error);
+            session.result[0] = f64::from(code);
+            session.result[1..5].copy_from_slice(&numbers);
+            session.result[5] = match error.kind() {
+                ErrorKind::Type => 0.0,
+                ErrorKind::Range => 1.0,
+            };
+            code
+        }
     }
-    Ok(blending_derivatives(t, order as u32).to_vec())
 }
 
-fn check_unit_parameter(t: f64) -> Result<(), JsValue> {
-    if (0.0..=1.0).contains(&t) {
+/// Runs `f` on the current slot's curve, writing its outputs into `result`.
+fn on_curve(
+    f: impl FnOnce(&UniformCubicBSpline, &mut [f64; RESULT_LEN]) -> Result<(), CurveError>,
+) -> i32 {
+    with_session(|s| {
+        status(s, |s| {
+            let curve = s.slots[s.current].as_ref().ok_or(Failure::NoCurve)?;
+            Ok(f(curve, &mut s.result)?)
+        })
+    })
+}
+
+fn write_point(result: &mut [f64], at: usize, p: bspline_core::Point) {
+    result[at] = p.x;
+    result[at + 1] = p.y;
+}
+
+/// The interface version, [`ABI_VERSION`].
+#[no_mangle]
+pub extern "C" fn bs_abi_version() -> u32 {
+    ABI_VERSION
+}
+
+/// The address of the result area ([`RESULT_LEN`] numbers).
+#[no_mangle]
+pub extern "C" fn bs_result() -> usize {
+    with_session(|s| s.result.as_ptr() as usize)
+}
+
+/// The address of the staging area ([`STAGING_LEN`] numbers).
+#[no_mangle]
+pub extern "C" fn bs_staging() -> usize {
+    with_session(|s| s.staging.as_ptr() as usize)
+}
+
+/// The size of the staging area, [`STAGING_LEN`].
+#[no_mangle]
+pub extern "C" fn bs_staging_len() -> usize {
+    STAGING_LEN
+}
+
+/// Makes the input area hold `len` numbers and returns its address, or 0 if `len` exceeds what
+/// any curve accepts or the memory cannot grow (with the error record in `result`). The area
+/// shrinks again when a much smaller input follows, so a huge curve leaves no lasting cost.
+#[no_mangle]
+pub extern "C" fn bs_input(len: usize) -> usize {
+    with_session(|s| {
+        let code = status(s, |s| {
+            if len > 2 * (MAX_POINT_COUNT + 1) {
+                return Err(CurveError::TooManyPoints {
+                    count: len / 2,
+                    max: MAX_POINT_COUNT,
+                }
+                .into());
+            }
+            if s.input.capacity() > 4 * len.max(1024) {
+                s.input = Vec::new();
+            }
+            s.input.clear();
+            s.input
+                .try_reserve_exact(len)
+                .map_err(|_| CurveError::OutOfMemory { bytes: len * 8 })?;
+            s.input.resize(len, 0.0);
+            Ok(())
+        });
+        if code == 0 {
+            s.input.as_ptr() as usize
+        } else {
+            0
+        }
+    })
+}
+
+/// Loads the curve of the first `len` input numbers (interleaved coordinates) into `slot` and
+/// makes it current. On error the slot is emptied.
+#[no_mangle]
+pub extern "C" fn bs_load(slot: usize, len: usize, closed: u32) -> i32 {
+    with_session(|s| {
+        let slot = slot.min(SLOTS - 1);
+        s.current = slot;
+        s.cursor = None;
+        status(s, |s| {
+            let coords = s.input.get(..len).unwrap_or(&[]);
+            let outcome = match &mut s.slots[slot] {
+                Some(curve) => curve.reload(coords, closed != 0),
+                None => UniformCubicBSpline::from_flat(coords, closed != 0).map(|curve| {
+                    s.slots[slot] = Some(curve);
+                }),
+            };
+            if outcome.is_err() {
+                s.slots[slot] = None;
+            }
+            Ok(outcome?)
+        })
+    })
+}
+
+/// Makes `slot` current; 0 if it holds a curve, 16 (no curve) otherwise.
+#[no_mangle]
+pub extern "C" fn bs_select(slot: usize) -> i32 {
+    with_session(|s| {
+        s.current = slot.min(SLOTS - 1);
+        s.cursor = None;
+        if s.slots[s.current].is_some() {
+            0
+        } else {
+            NO_CURVE
+        }
+    })
+}
+
+/// Empties `slot` (its memory is released).
+#[no_mangle]
+pub extern "C" fn bs_release(slot: usize) {
+    with_session(|s| {
+        if let Some(entry) = s.slots.get_mut(slot) {
+            *entry = None;
+        }
+    });
+}
+
+/// `result[0]` = the number of segments of the current curve.
+#[no_mangle]
+pub extern "C" fn bs_segment_count() -> i32 {
+    on_curve(|c, r| {
+        r[0] = c.segment_count() as f64;
         Ok(())
-    } else {
-        Err(range_error(&format!("t = {t} is outside [0, 1]")))
-    }
+    })
 }
 
-/// M_BS as 16 numbers, row by row, the 1/6 factor included.
-#[wasm_bindgen(js_name = basisMatrix)]
-pub fn basis_matrix() -> Vec<f64> {
-    BASIS_MATRIX.iter().flatten().copied().collect()
+/// `result[0..2]` = Q(u).
+#[no_mangle]
+pub extern "C" fn bs_point_at(u: f64) -> i32 {
+    on_curve(|c, r| {
+        write_point(r, 0, c.point_at(u)?);
+        Ok(())
+    })
 }
 
-/// Samples of the single Bézier curve (degree n − 1) of the whole control polygon, at t = j / samples.
-#[wasm_bindgen(js_name = sampleBezierOfPolygon)]
-pub fn sample_bezier_of_polygon(coords: &[f64], samples: f64) -> Result<Vec<f64>, JsValue> {
-    let samples = sample_count(samples)?;
-    if coords.len() % 2 != 0 {
-        return Err(to_js_error(CurveError::OddCoordinateCount {
-            len: coords.len(),
-        }));
-    }
-    // bezier_of_polygon validates the count and every coordinate (finite, bounded).
-    let points: Vec<Point> = coords
-        .chunks_exact(2)
-        .map(|c| Point::new(c[0], c[1]))
-        .collect();
-    // de Casteljau costs O(n²) per sample: bound the work so that a huge polygon is refused
-    // rather than freezing the page (a Bézier of very high degree is useless anyway).
-    let work = (points.len() as f64).powi(2) * (samples as f64 + 1.0);
-    if work > MAX_BEZIER_POLYGON_WORK {
-        return Err(range_error(&format!(
-            "sampleBezierOfPolygon: points² × (samples + 1) = {} exceeds {} (de Casteljau is O(n²) per sample)",
-            js_number(work),
-            js_number(MAX_BEZIER_POLYGON_WORK)
-        )));
-    }
-    let mut out = Vec::with_capacity((samples + 1) * 2);
-    for j in 0..=samples {
-        let p = bezier_of_polygon(&points, j as f64 / samples as f64).map_err(to_js_error)?;
-        out.extend_from_slice(&[p.x, p.y]);
-    }
-    Ok(out)
+/// `result[0..2]` = the derivative of the given order at u.
+#[no_mangle]
+pub extern "C" fn bs_derivative_at(u: f64, order: f64) -> i32 {
+    on_curve(|c, r| {
+        let order = index_from_f64("order", order)?;
+        let order = u32::try_from(order).unwrap_or(u32::MAX);
+        write_point(r, 0, c.derivative_at(u, order)?);
+        Ok(())
+    })
+}
+
+/// Join j: `result` = `[left segment, right segment, left Q, Q′, Q″, Q‴ (x, y each), right Q,
+/// Q′, Q″, Q‴]` (18 numbers).
+#[no_mangle]
+pub extern "C" fn bs_join(j: f64) -> i32 {
+    on_curve(|c, r| {
+        let d = c.join_derivatives(index_from_f64("j", j)?)?;
+        r[0] = d.left_segment as f64;
+        r[1] = d.right_segment as f64;
+        for order in 0..4 {
+            write_point(r, 2 + 2 * order, d.left[order]);
+            write_point(r, 10 + 2 * order, d.right[order]);
+        }
+        Ok(())
+    })
+}
+
+/// `result[0]` = the signed curvature at u.
+#[no_mangle]
+pub extern "C" fn bs_curvature_at(u: f64) -> i32 {
+    on_curve(|c, r| {
+        r[0] = c.curvature_at(u)?;
+        Ok(())
+    })
+}
+
+/// `result[0..8]` = `[ax, bx, cx, dx, ay, by, cy, dy]` of segment k.
+#[no_mangle]
+pub extern "C" fn bs_segment_coefficients(k: f64) -> i32 {
+    on_curve(|c, r| {
+        let s = c.segment(index_from_f64("k", k)?)?;
+        r[..4].copy_from_slice(&s.x);
+        r[4..8].copy_from_slice(&s.y);
+        Ok(())
+    })
+}
+
+/// `result[0..4]` = the control-point indices of segment k.
+#[no_mangle]
+pub extern "C" fn bs_segment_indices(k: f64) -> i32 {
+    on_curve(|c, r| {
+        let indices = c.segment_point_indices(index_from_f64("k", k)?)?;
+        for (slot, i) in r.iter_mut().zip(indices) {
+            *slot = i as f64;
+        }
+        Ok(())
+    })
+}
+
+/// `result[0]` = count, `result[1..]` = the segments that control point i affects.
+#[no_mangle]
+pub extern "C" fn bs_segments_affected_by(i: f64) -> i32 {
+    on_curve(|c, r| {
+        let segments = c.segments_affected_by(index_from_f64("i", i)?)?;
+        r[0] = segments.len() as f64;
+        for (slot, k) in r[1..].iter_mut().zip(&segments) {
+            *slot = *k as f64;
+        }
+        Ok(())
+    })
+}
+
+/// `result[0]` = count, `result[1..]` = the hull of segment k, interleaved.
+#[no_mangle]
+pub extern "C" fn bs_segment_hull(k: f64) -> i32 {
+    on_curve(|c, r| {
+        let hull = c.segment_hull(index_from_f64("k", k)?)?;
+        r[0] = hull.len() as f64;
+        for (at, p) in hull.iter().enumerate() {
+            write_point(r, 1 + 2 * at, *p);
+        }
+        Ok(())
+    })
+}
+
+/// `result` = `[segment, t, i0, i1, i2, i3, w0, w1, w2, w3]` at u.
+#[no_mangle]
+pub extern "C" fn bs_weights_at(u: f64) -> i32 {
+    on_curve(|c, r| {
+        let w = c.weights_at(u)?;
+        r[0] = w.segment as f64;
+        r[1] = w.t;
+        for j in 0..4 {
+            r[2 + j] = w.indices[j] as f64;
+            r[6 + j] = w.weights[j];
+        }
+        Ok(())
+    })
+}
+
+/// Moves control point i of the current curve to (x, y).
+#[no_mangle]
+pub extern "C" fn bs_set_point(i: f64, x: f64, y: f64) -> i32 {
+    with_session(|s| {
+        let current = s.current;
+        s.cursor = None;
+        status(s, |s| match &mut s.slots[current] {
+            Some(curve) => {
+                let i = index_from_f64("i", i)?;
+                Ok(curve.set_point(i, bspline_core::Point::new(x, y))?)
+            }
+            None => Err(Failure::NoCurve),
+        })
+    })
+}
+
+/// Starts sampling the current curve (`method` 0 direct, 1 forward differences);
+/// `result[0]` = the number of points.
+#[no_mangle]
+pub extern "C" fn bs_sample_begin(per_segment: f64, method: u32) -> i32 {
+    with_session(|s| {
+        let current = s.current;
+        status(s, |s| {
+            let Some(curve) = &s.slots[current] else {
+                return Err(Failure::NoCurve);
+            };
+            let method = if method == 1 {
+                SampleMethod::ForwardDifferences
+            } else {
+                SampleMethod::Direct
+            };
+            let cursor =
+                curve.sample_cursor(index_from_f64("samplesPerSegment", per_segment)?, method)?;
+            s.result[0] = cursor.total() as f64;
+            s.cursor = Some(cursor);
+            Ok(())
+        })
+    })
+}
+
+/// Writes the next points of the sampling into staging; returns how many (0 when done).
+#[no_mangle]
+pub extern "C" fn bs_sample_next() -> usize {
+    with_session(|s| {
+        let Session {
+            slots,
+            current,
+            staging,
+            cursor,
+            ..
+        } = s;
+        match (&slots[*current], cursor) {
+            (Some(curve), Some(cursor)) => curve.sample_next(cursor, staging),
+            _ => 0,
+        }
+    })
+}
+
+/// Writes the coefficients of segments `first…` into staging (8 numbers each); returns how many.
+#[no_mangle]
+pub extern "C" fn bs_coefficients(first: usize) -> usize {
+    with_session(|s| match &s.slots[s.current] {
+        Some(curve) => curve.coefficients_into(first, &mut s.staging),
+        None => 0,
+    })
+}
+
+/// Writes Bézier points `first…` into staging; returns how many.
+#[no_mangle]
+pub extern "C" fn bs_bezier(first: usize) -> usize {
+    with_session(|s| match &s.slots[s.current] {
+        Some(curve) => curve.to_bezier_into(first, &mut s.staging),
+        None => 0,
+    })
+}
+
+/// Writes comb teeth `first…` (4 numbers each) into staging; `result[0]` = how many,
+/// `result[1]` = the total.
+#[no_mangle]
+pub extern "C" fn bs_comb(per_segment: f64, scale: f64, first: usize) -> i32 {
+    with_session(|s| {
+        let current = s.current;
+        status(s, |s| {
+            let Some(curve) = &s.slots[current] else {
+                return Err(Failure::NoCurve);
+            };
+            let per = index_from_f64("samplesPerSegment", per_segment)?;
+            let count = curve.curvature_comb_into(per, scale, first, &mut s.staging)?;
+            s.result[0] = count as f64;
+            s.result[1] = curve.sample_total(per)? as f64;
+            Ok(())
+        })
+    })
+}
+
+/// Writes basis-function values `first…` of point i into staging; `result[0]` = how many,
+/// `result[1]` = the total.
+#[no_mangle]
+pub extern "C" fn bs_basis(i: f64, per_segment: f64, first: usize) -> i32 {
+    with_session(|s| {
+        let current = s.current;
+        status(s, |s| {
+            let Some(curve) = &s.slots[current] else {
+                return Err(Failure::NoCurve);
+            };
+            let i = index_from_f64("i", i)?;
+            let per = index_from_f64("samplesPerSegment", per_segment)?;
+            let count = curve.basis_function_into(i, per, first, &mut s.staging)?;
+            s.result[0] = count as f64;
+            s.result[1] = curve.sample_total(per)? as f64;
+            Ok(())
+        })
+    })
+}
+
+/// `result[0..4]` = the blending functions' derivatives of the given order (0–3) at t.
+#[no_mangle]
+pub extern "C" fn bs_blending(t: f64, order: f64) -> i32 {
+    with_session(|s| {
+        status(s, |s| {
+            let w = checked_blending_derivatives(t, index_from_f64("order", order)?)?;
+            s.result[..4].copy_from_slice(&w);
+            Ok(())
+        })
+    })
+}
+
+/// Samples `first…` of the single Bézier curve of the polygon in the first `len` input numbers
+/// into staging; `result[0]` = how many, `result[1]` = the total (`samples + 1`).
+#[no_mangle]
+pub extern "C" fn bs_polygon_bezier(len: usize, samples: f64, first: usize) -> i32 {
+    with_session(|s| {
+        status(s, |s| {
+            let Session {
+                input,
+                staging,
+                scratch,
+                result,
+                ..
+            } = s;
+            let coords = input.get(..len).unwrap_or(&[]);
+            if scratch.len() < coords.len() {
+                scratch
+                    .try_reserve_exact(coords.len() - scratch.len())
+                    .map_err(|_| CurveError::OutOfMemory {
+                        bytes: coords.len() * 8,
+                    })?;
+                scratch.resize(coords.len(), 0.0);
+            }
+            let samples = index_from_f64("samples", samples)?;
+            let count = bezier_of_polygon_into(coords, samples, first, staging, scratch)?;
+            result[0] = count as f64;
+            result[1] = samples as f64 + 1.0;
+            Ok(())
+        })
+    })
+}
+
+/// `result[0..16]` = M_BS row by row, the 1/6 factor included.
+#[no_mangle]
+pub extern "C" fn bs_basis_matrix() {
+    with_session(|s| {
+        for (slot, v) in s.result.iter_mut().zip(BASIS_MATRIX.iter().flatten()) {
+            *slot = *v;
+        }
+    });
 }

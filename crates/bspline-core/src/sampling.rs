@@ -1,0 +1,422 @@
+//! Evaluating a curve at the evenly spaced parameters `u = j / per_segment`: points (by
+//! Horner's rule or forward differences), curvature-comb teeth and basis functions.
+//!
+//! Every sampling has `segment_count · per_segment + 1` entries. Besides the `Vec`-returning
+//! methods there are `…_into` methods that write any window of entries into a caller's slice, so
+//! that a caller (the wasm bindings) can stream a large output through a small buffer that stays
+//! in cache; [`SampleCursor`] does the same for curve points, keeping the state of the forward
+//! differences between windows so that the result does not depend on the window size.
+
+use crate::bezier::CubicBez;
+use crate::error::CurveError;
+use crate::forward_diff::ForwardDifferences;
+use crate::point::Point;
+use crate::segment::CubicSegment;
+use crate::UniformCubicBSpline;
+
+/// The largest number of entries of one sampling (`segment_count · per_segment + 1`), for
+/// points, comb teeth and basis functions alike: 4 000 000 points = 64 MB of `f64` coordinates.
+pub const MAX_SAMPLE_POINTS: usize = 4_000_000;
+
+/// How [`UniformCubicBSpline::sample`] evaluates each segment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SampleMethod {
+    /// Horner's rule at every parameter.
+    Direct,
+    /// [`ForwardDifferences`], restarted at every segment.
+    ForwardDifferences,
+}
+
+/// Where a sampling of curve points stands: created by [`UniformCubicBSpline::sample_cursor`],
+/// advanced by [`UniformCubicBSpline::sample_next`].
+///
+/// A cursor belongs to the curve that created it, in the state it had then: after
+/// [`set_point`](UniformCubicBSpline::set_point) start a new one.
+#[derive(Clone, Debug)]
+pub struct SampleCursor {
+    per_segment: usize,
+    method: SampleMethod,
+    total: usize,
+    next: usize,
+    /// For [`SampleMethod::ForwardDifferences`]: the differences of the segment that contains
+    /// `next`, positioned at `next` (`None` at a segment start).
+    differences: Option<ForwardDifferences>,
+}
+
+impl SampleCursor {
+    /// The number of points of the whole sampling, `segment_count · per_segment + 1`.
+    pub fn total(&self) -> usize {
+        self.total
+    }
+
+    /// The index of the next point [`UniformCubicBSpline::sample_next`] writes.
+    pub fn position(&self) -> usize {
+        self.next
+    }
+
+    /// `true` once every point was written.
+    pub fn is_done(&self) -> bool {
+        self.next >= self.total
+    }
+}
+
+/// Writes `Q(j / per)` for `j = first, first + 1, …` into `out` (interleaved), by Horner's rule
+/// with the same operations (and so the same rounding) as [`CubicSegment::eval`].
+fn horner_run(segment: &CubicSegment, first: usize, per: usize, out: &mut [f64]) {
+    let [ax, bx, cx, dx] = segment.x;
+    let [ay, by, cy, dy] = segment.y;
+    let step = per as f64;
+    for (i, pair) in out.chunks_exact_mut(2).enumerate() {
+        let t = (first + i) as f64 / step;
+        pair[0] = ((ax * t + bx) * t + cx) * t + dx;
+        pair[1] = ((ay * t + by) * t + cy) * t + dy;
+    }
+}
+
+fn differences_run(differences: &mut ForwardDifferences, out: &mut [f64]) {
+    for pair in out.chunks_exact_mut(2) {
+        let p = differences.next().unwrap_or(Point::ZERO);
+        pair[0] = p.x;
+        pair[1] = p.y;
+    }
+}
+
+impl UniformCubicBSpline {
+    /// `segment_count · per_segment + 1`, the number of entries of every sampling at
+    /// `u = j / per_segment` (points, comb, basis functions).
+    ///
+    /// # Errors
+    /// [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the count exceeds
+    /// [`MAX_SAMPLE_POINTS`].
+    pub fn sample_total(&self, per_segment: usize) -> Result<usize, CurveError> {
+        self.segment_count()
+            .checked_mul(per_segment)
+            .and_then(|v| v.checked_add(1))
+            .filter(|&total| per_segment > 0 && total <= MAX_SAMPLE_POINTS)
+            .ok_or(CurveError::InvalidSampleCount {
+                value: per_segment,
+                max: MAX_SAMPLE_POINTS,
+            })
+    }
+
+    /// The parameter `u_j = j / per_segment` (the last one, `j = segment_count · per_segment`,
+    /// exactly `segment_count`).
+    fn sample_parameter(&self, j: usize, per_segment: usize) -> f64 {
+        (j as f64 / per_segment as f64).min(self.segment_count() as f64)
+    }
+
+    /// The parameters `u = j / per_segment`, `j = 0 … segment_count · per_segment` (the last one
+    /// exactly `segment_count`).
+    ///
+    /// # Errors
+    /// As [`sample`](Self::sample) for `per_segment`.
+    pub fn sample_parameters(
+        &self,
+        per_segment: usize,
+    ) -> Result<impl Iterator<Item = f64> + '_, CurveError> {
+        let total = self.sample_total(per_segment)?;
+        Ok((0..total).map(move |j| self.sample_parameter(j, per_segment)))
+    }
+
+    /// Starts a sampling of `segment_count · per_segment + 1` curve points at
+    /// `u = j / per_segment` (see [`sample`](Self::sample) for the method and the end point).
+    ///
+    /// # Errors
+    /// [`CurveError::InvalidSampleCount`] as for [`sample`](Self::sample).
+    pub fn sample_cursor(
+        &self,
+        per_segment: usize,
+        method: SampleMethod,
+    ) -> Result<SampleCursor, CurveError> {
+        Ok(SampleCursor {
+            per_segment,
+            method,
+            total: self.sample_total(per_segment)?,
+            next: 0,
+            differences: None,
+        })
+    }
+
+    /// Writes the next points of `cursor`'s sampling into `out` (interleaved `[x, y, …]`, as many
+    /// as fit in `out.len() / 2` and remain) and returns how many it wrote. The points do not
+    /// depend on how the sampling is split into calls.
+    pub fn sample_next(&self, cursor: &mut SampleCursor, out: &mut [f64]) -> usize {
+        let segments = self.segments();
+        let per = cursor.per_segment;
+        let capacity = out.len() / 2;
+        let mut written = 0;
+        while written < capacity && cursor.next < cursor.total {
+            let index = cursor.next;
+            if index == cursor.total - 1 {
+                // The end point: Q_last(1), or for a closed curve exactly the first point.
+                let dst = &mut out[2 * written..2 * written + 2];
+                match (self.is_closed(), cursor.method) {
+                    (true, SampleMethod::Direct) => horner_run(&segments[0], 0, per, dst),
+                    (true, SampleMethod::ForwardDifferences) => {
+                        differences_run(&mut ForwardDifferences::new(&segments[0], per), dst);
+                    }
+                    (false, _) => {
+                        let last = segments[segments.len() - 1].eval(1.0);
+                        dst.copy_from_slice(&[last.x, last.y]);
+                    }
+                }
+                written += 1;
+                cursor.next += 1;
+                continue;
+            }
+            let (k, j) = (index / per, index % per);
+            let count = (per - j).min(capacity - written);
+            let dst = &mut out[2 * written..2 * (written + count)];
+            match cursor.method {
+                SampleMethod::Direct => horner_run(&segments[k], j, per, dst),
+                SampleMethod::ForwardDifferences => {
+                    let differences = cursor.differences.get_or_insert_with(|| {
+                        let mut d = ForwardDifferences::new(&segments[k], per);
+                        // Only a cursor resumed mid-segment without its state gets here with j > 0.
+                        for _ in 0..j {
+                            d.next();
+                        }
+                        d
+                    });
+                    differences_run(differences, dst);
+                    if j + count == per {
+                        cursor.differences = None;
+                    }
+                }
+            }
+            written += count;
+            cursor.next += count;
+        }
+        written
+    }
+
+    /// `segment_count · per_segment + 1` curve points at `u = j / per_segment`,
+    /// `j = 0 … segment_count · per_segment`.
+    ///
+    /// Each segment is evaluated from its own coefficients at `t = i / per_segment`,
+    /// `i = 0 … per_segment − 1`, by Horner's rule ([`SampleMethod::Direct`]) or by
+    /// [`ForwardDifferences`] restarted at every segment; the final point is `Q_last(1)` by
+    /// Horner's rule, and for a closed curve it is set exactly equal to the first point.
+    ///
+    /// # Errors
+    /// [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the output would have more
+    /// than [`MAX_SAMPLE_POINTS`] points.
+    pub fn sample(
+        &self,
+        per_segment: usize,
+        method: SampleMethod,
+    ) -> Result<Vec<Point>, CurveError> {
+        let mut cursor = self.sample_cursor(per_segment, method)?;
+        let mut flat = vec![0.0; 2 * cursor.total()];
+        self.sample_next(&mut cursor, &mut flat);
+        Ok(flat
+            .chunks_exact(2)
+            .map(|c| Point::new(c[0], c[1]))
+            .collect())
+    }
+
+    /// The basis function `N_i` of control point `i` (its weight [`basis_weight`](Self::basis_weight))
+    /// at every `u` of [`sample_parameters`](Self::sample_parameters): a bump over the (at most
+    /// four) segments that `P_i` affects, zero elsewhere.
+    ///
+    /// # Errors
+    /// [`CurveError::IndexOutOfRange`] for `i`; as [`sample`](Self::sample) for `per_segment`.
+    pub fn basis_function(&self, i: usize, per_segment: usize) -> Result<Vec<f64>, CurveError> {
+        let mut out = vec![0.0; self.sample_total(per_segment)?];
+        self.basis_function_into(i, per_segment, 0, &mut out)?;
+        Ok(out)
+    }
+
+    /// Entries `first, first + 1, …` of [`basis_function`](Self::basis_function) into `out`, as
+    /// many as fit and remain; returns how many.
+    ///
+    /// # Errors
+    /// As [`basis_function`](Self::basis_function).
+    pub fn basis_function_into(
+        &self,
+        i: usize,
+        per_segment: usize,
+        first: usize,
+        out: &mut [f64],
+    ) -> Result<usize, CurveError> {
+        let total = self.sample_total(per_segment)?;
+        let count = out.len().min(total.saturating_sub(first));
+        for (slot, j) in out.iter_mut().zip(first..first + count) {
+            *slot = self.basis_weight(i, self.sample_parameter(j, per_segment))?;
+        }
+        Ok(count)
+    }
+
+    /// The teeth of a curvature comb: for each `u = j / per_segment`, `j = 0 … segment_count ·
+    /// per_segment`, the curve point `Q(u)` and the tip `Q(u) + scale · κ(u) · N(u)`, where `N` is
+    /// the unit normal (`Q′` turned a quarter turn counter-clockwise in a y-up frame) and `κ` is
+    /// [`curvature_at`](Self::curvature_at). A comb that changes smoothly across the knots shows
+    /// C² continuity (κ depends on Q′ and Q″). Where `Q′` vanishes, or where the tip would not be a
+    /// finite number (an enormous `scale`), the tip is the curve point itself (no tooth).
+    ///
+    /// # Errors
+    /// As [`sample`](Self::sample) for `per_segment`.
+    pub fn curvature_comb(
+        &self,
+        per_segment: usize,
+        scale: f64,
+    ) -> Result<Vec<(Point, Point)>, CurveError> {
+        let mut flat = vec![0.0; 4 * self.sample_total(per_segment)?];
+        self.curvature_comb_into(per_segment, scale, 0, &mut flat)?;
+        Ok(flat
+            .chunks_exact(4)
+            .map(|c| (Point::new(c[0], c[1]), Point::new(c[2], c[3])))
+            .collect())
+    }
+
+    /// Teeth `first, first + 1, …` of [`curvature_comb`](Self::curvature_comb) into `out` as
+    /// `[x, y, tipX, tipY, …]`, as many as fit in `out.len() / 4` and remain; returns how many.
+    ///
+    /// # Errors
+    /// As [`curvature_comb`](Self::curvature_comb); [`CurveError::ParameterOutOfDomain`]
+    /// (`name: "scale"`) for a scale that is not finite.
+    pub fn curvature_comb_into(
+        &self,
+        per_segment: usize,
+        scale: f64,
+        first: usize,
+        out: &mut [f64],
+    ) -> Result<usize, CurveError> {
+        let total = self.sample_total(per_segment)?;
+        if !scale.is_finite() {
+            return Err(CurveError::ParameterOutOfDomain {
+                name: "scale",
+                value: scale,
+                min: -f64::MAX,
+                max: f64::MAX,
+            });
+        }
+        let count = (out.len() / 4).min(total.saturating_sub(first));
+        for (tooth, j) in out.chunks_exact_mut(4).zip(first..first + count) {
+            let u = self.sample_parameter(j, per_segment);
+            let (p, tip) = self.comb_tooth(u, scale)?;
+            tooth.copy_from_slice(&[p.x, p.y, tip.x, tip.y]);
+        }
+        Ok(count)
+    }
+
+    /// Points `first, first + 1, …` of [`to_bezier`](Self::to_bezier) into `out` (interleaved),
+    /// as many as fit in `out.len() / 2` and remain; returns how many.
+    pub fn to_bezier_into(&self, first: usize, out: &mut [f64]) -> usize {
+        let total = 3 * self.segment_count() + 1;
+        let count = (out.len() / 2).min(total.saturating_sub(first));
+        let mut cached: Option<(usize, CubicBez)> = None;
+        for (pair, p) in out.chunks_exact_mut(2).zip(first..first + count) {
+            let point = if self.is_closed() && p == total - 1 {
+                CubicBez::from_bspline(self.control_points(0)).p0
+            } else {
+                let (k, r) = if p == 0 {
+                    (0, 0)
+                } else {
+                    ((p - 1) / 3, (p - 1) % 3 + 1)
+                };
+                let bez = match cached {
+                    Some((ck, bez)) if ck == k => bez,
+                    _ => CubicBez::from_bspline(self.control_points(k)),
+                };
+                cached = Some((k, bez));
+                [bez.p0, bez.p1, bez.p2, bez.p3][r]
+            };
+            pair.copy_from_slice(&[point.x, point.y]);
+        }
+        count
+    }
+
+    /// The coefficients of segments `first, first + 1, …` into `out`, 8 numbers each
+    /// (`[ax, bx, cx, dx, ay, by, cy, dy]`, see [`CubicSegment`]), as many as fit and remain;
+    /// returns how many segments.
+    pub fn coefficients_into(&self, first: usize, out: &mut [f64]) -> usize {
+        let segments = self.segments();
+        let count = (out.len() / 8).min(segments.len().saturating_sub(first));
+        for (slot, segment) in out.chunks_exact_mut(8).zip(&segments[first..first + count]) {
+            slot[..4].copy_from_slice(&segment.x);
+            slot[4..].copy_from_slice(&segment.y);
+        }
+        count
+    }
+
+    fn comb_tooth(&self, u: f64, scale: f64) -> Result<(Point, Point), CurveError> {
+        let p = self.point_at(u)?;
+        let d = self.derivative_at(u, 1)?;
+        let kappa = self.curvature_at(u)?;
+        let speed = d.x.hypot(d.y);
+        if !(speed > 0.0 && speed.is_finite()) {
+            return Ok((p, p));
+        }
+        let length = kappa * scale;
+        let tip = Point::new(p.x - d.y / speed * length, p.y + d.x / speed * length);
+        Ok((p, if tip.is_finite() { tip } else { p }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wavy(n: usize, closed: bool) -> UniformCubicBSpline {
+        let points = (0..n)
+            .map(|i| Point::new(i as f64 * 10.0, ((i * 7) % 5) as f64 * 3.0 - 1e-3))
+            .collect();
+        UniformCubicBSpline::new(points, closed).expect("valid curve")
+    }
+
+    /// Streaming through windows of any size gives exactly the points of one big window.
+    #[test]
+    fn sample_next_does_not_depend_on_the_window_size() {
+        for closed in [false, true] {
+            let curve = wavy(9, closed);
+            for method in [SampleMethod::Direct, SampleMethod::ForwardDifferences] {
+                for per in [1, 3, 7, 16] {
+                    let whole = curve.sample(per, method).expect("valid count");
+                    for window in [1, 2, 5, 16, 1000] {
+                        let mut cursor = curve.sample_cursor(per, method).expect("valid");
+                        let mut got = Vec::new();
+                        let mut buffer = vec![f64::NAN; 2 * window];
+                        while !cursor.is_done() {
+                            let n = curve.sample_next(&mut cursor, &mut buffer);
+                            assert!(n > 0, "no progress");
+                            got.extend_from_slice(&buffer[..2 * n]);
+                        }
+                        let flat: Vec<f64> = whole.iter().flat_map(|p| [p.x, p.y]).collect();
+                        assert_eq!(got.len(), flat.len());
+                        for (a, b) in got.iter().zip(&flat) {
+                            assert_eq!(
+                                a.to_bits(),
+                                b.to_bits(),
+                                "closed {closed} {method:?} per {per} window {window}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn windows_of_comb_and_basis_match_the_whole() {
+        let curve = wavy(8, false);
+        let comb = curve.curvature_comb(5, 2.0).expect("valid");
+        let mut window = [0.0; 12];
+        let n = curve
+            .curvature_comb_into(5, 2.0, 4, &mut window)
+            .expect("valid");
+        assert_eq!(n, 3);
+        assert_eq!(window[0], comb[4].0.x);
+        assert_eq!(window[11], comb[6].1.y);
+        let basis = curve.basis_function(3, 5).expect("valid");
+        let mut tail = [0.0; 8];
+        let n = curve
+            .basis_function_into(3, 5, basis.len() - 2, &mut tail)
+            .expect("valid");
+        assert_eq!(n, 2);
+        assert_eq!(&tail[..2], &basis[basis.len() - 2..]);
+        assert!(curve
+            .curvature_comb_into(5, f64::NAN, 0, &mut window)
+            .is_err());
+    }
+}

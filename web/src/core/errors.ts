@@ -1,0 +1,80 @@
+/**
+ * JavaScript errors from the core's error records: `[code, …numbers, kind]` in the result area
+ * (see `error_record` in `crates/bspline-wasm`). The core decides what is wrong and whether it is
+ * a type or a range problem; this module only words it, with JavaScript's own number formatting
+ * (so the `.wasm` carries no float-to-string code).
+ * @module
+ */
+
+/** The argument names of the core's name codes, in the order of `NAMES` in the crate. */
+const NAMES = ["u", "t", "k", "i", "j", "order", "samplesPerSegment", "samples", "scale", "x"];
+
+const AXES = ["x", "y"];
+
+type Words = (n: Float64Array) => string;
+
+function tooFew(count: number, minimum: number): string {
+  const what =
+    minimum === 4
+      ? "an open curve needs"
+      : minimum === 3
+        ? "a closed curve needs"
+        : minimum === 2
+          ? "a Bézier control polygon needs"
+          : "this operation needs";
+  return `${what} at least ${minimum} control points, got ${count}`;
+}
+
+function outOfDomain(name: string, value: number, min: number, max: number): string {
+  if (name === "scale") return `scale must be a finite number, got ${value}`;
+  return Number.isFinite(value)
+    ? `${name} = ${value} is outside the domain [${min}, ${max}]`
+    : `${name} = ${value} is not a finite number (the domain is [${min}, ${max}])`;
+}
+
+function joinOutOfRange(index: number, segments: number, closed: boolean): string {
+  const where = closed
+    ? `(a closed curve with ${segments} segments has the joins 0…${Math.max(0, segments - 1)})`
+    : segments <= 1
+      ? `(an open curve with ${segments} segment has no interior join)`
+      : `(the interior joins of this open curve are 1…${segments - 1})`;
+  return `join index j = ${index} is out of range ${where}`;
+}
+
+/** The message of each error code; `n` holds the record's numbers (`n[0]` is the first). */
+const MESSAGES: Readonly<Record<number, Words>> = {
+  1: (n) => tooFew(n[0], n[1]),
+  2: (n) => `points must be a flat array [x0, y0, x1, y1, ...] of even length, got length ${n[0]}`,
+  3: (n) => `points[${n[0]}].${AXES[n[1]]} is not a finite number`,
+  4: (n) =>
+    `points[${n[0]}].${AXES[n[1]]} = ${n[2]} exceeds the largest accepted magnitude ${1e300}`,
+  5: (n) => outOfDomain(NAMES[n[0]] ?? "?", n[1], n[2], n[3]),
+  6: (n) =>
+    NAMES[n[0]] === "k"
+      ? `segment index k = ${n[1]} is out of range (the curve has ${n[2]} segments)`
+      : `point index ${NAMES[n[0]]} = ${n[1]} is out of range (the curve has ${n[2]} control points)`,
+  7: (n) =>
+    `samplesPerSegment must be a positive integer such that segmentCount * samplesPerSegment + 1 <= ${n[1]}, got ${n[0]}`,
+  8: (n) => `order must be 1, 2 or 3, got ${n[0]}`,
+  9: (n) => joinOutOfRange(n[0], n[1], n[2] === 1),
+  10: (n) => `a curve accepts at most ${n[1]} control points, got ${n[0]}`,
+  11: (n) => `${NAMES[n[0]] ?? "?"} must be a non-negative integer, got ${n[1]}`,
+  12: (n) => `order must be 0, 1, 2 or 3, got ${n[0]}`,
+  13: (n) => `samples must be a positive integer of at most ${n[1]}, got ${n[0]}`,
+  14: (n) =>
+    `sampleBezierOfPolygon: points² × (samples + 1) = ${n[0]} exceeds ${n[1]} (de Casteljau is O(n²) per sample)`,
+  15: (n) => `not enough memory for ${n[0]} bytes`,
+};
+
+/** Kind codes of the record (`ErrorKind` in the core). */
+const TYPE_KIND = 0;
+
+/** The error for a non-zero status; `record` is the result area after the failed call. */
+export function coreError(code: number, record: Float64Array): Error {
+  const words = MESSAGES[code];
+  if (!words) {
+    return new Error(`bspline-lab: internal error ${code} (the core was called out of order)`);
+  }
+  const message = words(record.subarray(1, 5));
+  return record[5] === TYPE_KIND ? new TypeError(message) : new RangeError(message);
+}
