@@ -58,6 +58,64 @@ impl ForwardDifferences {
     }
 }
 
+impl ForwardDifferences {
+    /// Writes the next points into `out` (interleaved `[x, y, …]`, as many as fit in
+    /// `out.len() / 2` and remain) and returns how many: the same points, bit for bit, as that
+    /// many calls of [`next`](Iterator::next), in a loop that keeps x and y in one SIMD register
+    /// where the target has them.
+    pub fn fill(&mut self, out: &mut [f64]) -> usize {
+        let count = (out.len() / 2).min(self.remaining);
+        if count == 0 {
+            return 0;
+        }
+        // All but the last point advance the differences; the last one advances them only if
+        // more points remain after it (exactly as `next` does).
+        let advancing = if count < self.remaining {
+            count
+        } else {
+            count - 1
+        };
+        let (head, tail) = out[..2 * count].split_at_mut(2 * advancing);
+        self.fill_advancing(head);
+        if !tail.is_empty() {
+            let p = self.origin + self.offset;
+            tail.copy_from_slice(&[p.x, p.y]);
+        }
+        self.remaining -= count;
+        count
+    }
+
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    fn fill_advancing(&mut self, out: &mut [f64]) {
+        use core::arch::wasm32::{f64x2, f64x2_add, f64x2_extract_lane as lane};
+        let v = |p: Point| f64x2(p.x, p.y);
+        let (origin, d3) = (v(self.origin), v(self.d3));
+        let (mut offset, mut d1, mut d2) = (v(self.offset), v(self.d1), v(self.d2));
+        for pair in out.chunks_exact_mut(2) {
+            let p = f64x2_add(origin, offset);
+            pair[0] = lane::<0>(p);
+            pair[1] = lane::<1>(p);
+            offset = f64x2_add(offset, d1);
+            d1 = f64x2_add(d1, d2);
+            d2 = f64x2_add(d2, d3);
+        }
+        let p = |v| Point::new(lane::<0>(v), lane::<1>(v));
+        (self.offset, self.d1, self.d2) = (p(offset), p(d1), p(d2));
+    }
+
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    fn fill_advancing(&mut self, out: &mut [f64]) {
+        for pair in out.chunks_exact_mut(2) {
+            let p = self.origin + self.offset;
+            pair[0] = p.x;
+            pair[1] = p.y;
+            self.offset += self.d1;
+            self.d1 += self.d2;
+            self.d2 += self.d3;
+        }
+    }
+}
+
 impl Iterator for ForwardDifferences {
     type Item = Point;
 

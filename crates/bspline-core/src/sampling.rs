@@ -41,6 +41,8 @@ pub struct SampleCursor {
     /// For [`SampleMethod::ForwardDifferences`]: the differences of the segment that contains
     /// `next`, positioned at `next` (`None` at a segment start).
     differences: Option<ForwardDifferences>,
+    /// `t = j / per_segment` for `j = 0 … per_segment − 1` (empty for a large `per_segment`).
+    parameters: Vec<f64>,
 }
 
 impl SampleCursor {
@@ -60,25 +62,55 @@ impl SampleCursor {
     }
 }
 
-/// Writes `Q(j / per)` for `j = first, first + 1, …` into `out` (interleaved), by Horner's rule
-/// with the same operations (and so the same rounding) as [`CubicSegment::eval`].
-fn horner_run(segment: &CubicSegment, first: usize, per: usize, out: &mut [f64]) {
+/// The largest `per_segment` whose parameters `t = j / per_segment` a cursor tabulates (32 KiB);
+/// beyond it each `t` is divided out where it is used.
+const PARAMETER_TABLE_MAX: usize = 4096;
+
+/// Writes `Q(t)` for each `t` of `ts` into `out` (interleaved), by Horner's rule with the same
+/// operations (and so the same rounding) as [`CubicSegment::eval`], x and y in one SIMD
+/// register where the target has them.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+fn horner_run(segment: &CubicSegment, ts: impl Iterator<Item = f64>, out: &mut [f64]) {
+    use core::arch::wasm32::{
+        f64x2, f64x2_add, f64x2_extract_lane as lane, f64x2_mul, f64x2_splat,
+    };
     let [ax, bx, cx, dx] = segment.x;
     let [ay, by, cy, dy] = segment.y;
-    let step = per as f64;
-    for (i, pair) in out.chunks_exact_mut(2).enumerate() {
-        let t = (first + i) as f64 / step;
+    let (a, b, c, d) = (f64x2(ax, ay), f64x2(bx, by), f64x2(cx, cy), f64x2(dx, dy));
+    for (pair, t) in out.chunks_exact_mut(2).zip(ts) {
+        let t = f64x2_splat(t);
+        let p = f64x2_add(
+            f64x2_mul(f64x2_add(f64x2_mul(f64x2_add(f64x2_mul(a, t), b), t), c), t),
+            d,
+        );
+        pair[0] = lane::<0>(p);
+        pair[1] = lane::<1>(p);
+    }
+}
+
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+fn horner_run(segment: &CubicSegment, ts: impl Iterator<Item = f64>, out: &mut [f64]) {
+    let [ax, bx, cx, dx] = segment.x;
+    let [ay, by, cy, dy] = segment.y;
+    for (pair, t) in out.chunks_exact_mut(2).zip(ts) {
         pair[0] = ((ax * t + bx) * t + cx) * t + dx;
         pair[1] = ((ay * t + by) * t + cy) * t + dy;
     }
 }
 
-fn differences_run(differences: &mut ForwardDifferences, out: &mut [f64]) {
-    for pair in out.chunks_exact_mut(2) {
-        let p = differences.next().unwrap_or(Point::ZERO);
-        pair[0] = p.x;
-        pair[1] = p.y;
+/// `Q(j / per)` for `j = first, first + 1, …` into `out`, the parameters from `table` when it
+/// holds them.
+fn horner_at(segment: &CubicSegment, table: &[f64], first: usize, per: usize, out: &mut [f64]) {
+    if table.len() == per {
+        horner_run(segment, table[first..].iter().copied(), out);
+    } else {
+        let step = per as f64;
+        horner_run(segment, (first..).map(|j| j as f64 / step), out);
     }
+}
+
+fn differences_run(differences: &mut ForwardDifferences, out: &mut [f64]) {
+    differences.fill(out);
 }
 
 impl UniformCubicBSpline {
@@ -128,12 +160,21 @@ impl UniformCubicBSpline {
         per_segment: usize,
         method: SampleMethod,
     ) -> Result<SampleCursor, CurveError> {
+        let total = self.sample_total(per_segment)?;
+        let parameters = if method == SampleMethod::Direct && per_segment <= PARAMETER_TABLE_MAX {
+            (0..per_segment)
+                .map(|j| j as f64 / per_segment as f64)
+                .collect()
+        } else {
+            Vec::new()
+        };
         Ok(SampleCursor {
             per_segment,
             method,
-            total: self.sample_total(per_segment)?,
+            total,
             next: 0,
             differences: None,
+            parameters,
         })
     }
 
@@ -151,7 +192,7 @@ impl UniformCubicBSpline {
                 // The end point: Q_last(1), or for a closed curve exactly the first point.
                 let dst = &mut out[2 * written..2 * written + 2];
                 match (self.is_closed(), cursor.method) {
-                    (true, SampleMethod::Direct) => horner_run(&segments[0], 0, per, dst),
+                    (true, SampleMethod::Direct) => horner_at(&segments[0], &[], 0, per, dst),
                     (true, SampleMethod::ForwardDifferences) => {
                         differences_run(&mut ForwardDifferences::new(&segments[0], per), dst);
                     }
@@ -168,7 +209,9 @@ impl UniformCubicBSpline {
             let count = (per - j).min(capacity - written);
             let dst = &mut out[2 * written..2 * (written + count)];
             match cursor.method {
-                SampleMethod::Direct => horner_run(&segments[k], j, per, dst),
+                SampleMethod::Direct => {
+                    horner_at(&segments[k], &cursor.parameters, j, per, dst);
+                }
                 SampleMethod::ForwardDifferences => {
                     let differences = cursor.differences.get_or_insert_with(|| {
                         let mut d = ForwardDifferences::new(&segments[k], per);

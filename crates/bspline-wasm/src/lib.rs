@@ -34,8 +34,8 @@ use std::cell::RefCell;
 
 /// The number of resident curve slots.
 pub const SLOTS: usize = 4;
-/// The size of the staging area in numbers (64 KiB: stays in the L2 cache while it is copied).
-pub const STAGING_LEN: usize = 8192;
+/// The size of the staging area in numbers (32 KiB: stays in the L1 cache while it is copied).
+pub const STAGING_LEN: usize = 4096;
 /// The size of the result area in numbers.
 pub const RESULT_LEN: usize = 32;
 /// The version of this interface; `raw.ts` refuses a module of another version.
