@@ -74,6 +74,21 @@ impl JoinDerivatives {
     }
 }
 
+/// At most four segment indices, ascending and distinct: the segments one control point
+/// affects (see [`UniformCubicBSpline::affected_segments`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SegmentSet {
+    items: [usize; 4],
+    len: usize,
+}
+
+impl SegmentSet {
+    /// The segment indices.
+    pub fn as_slice(&self) -> &[usize] {
+        &self.items[..self.len]
+    }
+}
+
 /// A uniform cubic B-spline curve in the plane, open or closed.
 ///
 /// With `n` control points, an open curve has `n − 3` segments (the notes' `Q_3 … Q_{n−1}`,
@@ -465,16 +480,36 @@ impl UniformCubicBSpline {
     /// # Errors
     /// [`CurveError::IndexOutOfRange`] (`name: "i"`) if `i ≥ point_count()`.
     pub fn segments_affected_by(&self, i: usize) -> Result<Vec<usize>, CurveError> {
+        Ok(self.affected_segments(i)?.as_slice().to_vec())
+    }
+
+    /// [`segments_affected_by`](Self::segments_affected_by) without allocating.
+    ///
+    /// # Errors
+    /// As [`segments_affected_by`](Self::segments_affected_by).
+    pub fn affected_segments(&self, i: usize) -> Result<SegmentSet, CurveError> {
         self.check_point_index(i)?;
         let n = self.points.len();
+        let mut set = SegmentSet {
+            items: [0; 4],
+            len: 0,
+        };
         if self.closed {
-            let mut ks: Vec<usize> = (0..4).map(|j| (i + 4 * n - j) % n).collect();
+            let mut ks = [0, 1, 2, 3].map(|j| (i + 4 * n - j) % n);
             crate::small_sort::sort_small_by(&mut ks, |a, b| a.cmp(b));
-            ks.dedup();
-            Ok(ks)
+            for k in ks {
+                if set.len == 0 || set.items[set.len - 1] != k {
+                    set.items[set.len] = k;
+                    set.len += 1;
+                }
+            }
         } else {
-            Ok((i.saturating_sub(3)..=i.min(self.segment_count() - 1)).collect())
+            for k in i.saturating_sub(3)..=i.min(self.segment_count() - 1) {
+                set.items[set.len] = k;
+                set.len += 1;
+            }
         }
+        Ok(set)
     }
 
     /// Moves `P_i` to `p` and recomputes the coefficients of the affected segments only (see
@@ -486,9 +521,9 @@ impl UniformCubicBSpline {
     pub fn set_point(&mut self, i: usize, p: Point) -> Result<(), CurveError> {
         self.check_point_index(i)?;
         validate_point(i, p)?;
-        let affected = self.segments_affected_by(i)?;
+        let affected = self.affected_segments(i)?;
         self.points[i] = p;
-        for k in affected {
+        for &k in affected.as_slice() {
             self.segments[k] = CubicSegment::from_control_points(self.control_points(k));
         }
         Ok(())

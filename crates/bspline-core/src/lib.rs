@@ -50,7 +50,7 @@ pub use crate::bezier::{
     bezier_of_polygon, bezier_of_polygon_into, CubicBez, MAX_BEZIER_POLYGON_WORK,
 };
 pub use crate::curve::{
-    minimum_points, JoinDerivatives, SegmentWeights, UniformCubicBSpline,
+    minimum_points, JoinDerivatives, SegmentSet, SegmentWeights, UniformCubicBSpline,
     CURVATURE_SPEED_TOLERANCE_REL, MAX_ABS_COORDINATE, MAX_POINT_COUNT,
 };
 pub use crate::de_boor::de_boor;

@@ -22,8 +22,8 @@
 //! `error_record`), with the details in `result`. Numbers that are indices or counts arrive as
 //! `f64` and are converted by the core's [`index_from_f64`], which names the argument.
 //!
-//! The crate allows `unsafe_code` only because `#[no_mangle]` (exporting a symbol) is flagged by
-//! that lint; it contains no `unsafe` block.
+//! The crate allows `unsafe_code` because `#[no_mangle]` (exporting a symbol) is flagged by that
+//! lint, and for one `unsafe` block: declaring the single-threaded global allocator.
 #![allow(unsafe_code)]
 
 use bspline_core::{
@@ -31,6 +31,15 @@ use bspline_core::{
     ErrorKind, SampleCursor, SampleMethod, UniformCubicBSpline, BASIS_MATRIX, MAX_POINT_COUNT,
 };
 use std::cell::RefCell;
+
+// A small free-list allocator instead of the standard dlmalloc (about 6 KB less code). The core
+// allocates little and rarely: the slots and areas grow to their working size once.
+#[cfg(target_arch = "wasm32")]
+#[global_allocator]
+// SAFETY: this module is built without threads (no `atomics` target feature), so the allocator
+// is never used from two threads at once.
+static ALLOCATOR: lol_alloc::AssumeSingleThreaded<lol_alloc::FreeListAllocator> =
+    unsafe { lol_alloc::AssumeSingleThreaded::new(lol_alloc::FreeListAllocator::new()) };
 
 /// The number of resident curve slots.
 pub const SLOTS: usize = 4;
@@ -53,19 +62,34 @@ struct Session {
 }
 
 thread_local! {
-    static SESSION: RefCell<Session> = RefCell::new(Session {
-        slots: [None, None, None, None],
-        current: 0,
-        input: Vec::new(),
-        staging: vec![0.0; STAGING_LEN],
-        result: [0.0; RESULT_LEN],
-        cursor: None,
-        scratch: Vec::new(),
-    });
+    // A constant initialiser: no lazy-initialisation code, and `staging` is allocated on first use.
+    static SESSION: RefCell<Session> = const {
+        RefCell::new(Session {
+            slots: [None, None, None, None],
+            current: 0,
+            input: Vec::new(),
+            staging: Vec::new(),
+            result: [0.0; RESULT_LEN],
+            cursor: None,
+            scratch: Vec::new(),
+        })
+    };
 }
 
-fn with_session<R>(f: impl FnOnce(&mut Session) -> R) -> R {
-    SESSION.with(|s| f(&mut s.borrow_mut()))
+/// The status of a call made while another one is running (impossible from JavaScript, which
+/// cannot re-enter the module; answered with an error rather than a panic).
+const BUSY: i32 = 17;
+
+/// Runs `f` on the session; `busy` is what a re-entrant call returns instead.
+fn with_session_or<R>(busy: R, f: impl FnOnce(&mut Session) -> R) -> R {
+    SESSION.with(|s| match s.try_borrow_mut() {
+        Ok(mut session) => f(&mut session),
+        Err(_) => busy,
+    })
+}
+
+fn with_session(f: impl FnOnce(&mut Session) -> i32) -> i32 {
+    with_session_or(BUSY, f)
 }
 
 /// The name codes of the arguments that errors name (`raw.ts` has the same table).
@@ -191,16 +215,30 @@ pub extern "C" fn bs_abi_version() -> u32 {
     ABI_VERSION
 }
 
-/// The address of the result area ([`RESULT_LEN`] numbers).
+/// Allocates the staging area on first use (a constant initialiser cannot).
+fn ensure_staging(session: &mut Session) {
+    if session.staging.len() != STAGING_LEN {
+        session.staging.resize(STAGING_LEN, 0.0);
+    }
+}
+
+/// The address of the result area ([`RESULT_LEN`] numbers). The first call of this or
+/// [`bs_staging`] allocates the staging area: JavaScript calls both before any other.
 #[no_mangle]
 pub extern "C" fn bs_result() -> usize {
-    with_session(|s| s.result.as_ptr() as usize)
+    with_session_or(0, |s| {
+        ensure_staging(s);
+        s.result.as_ptr() as usize
+    })
 }
 
 /// The address of the staging area ([`STAGING_LEN`] numbers).
 #[no_mangle]
 pub extern "C" fn bs_staging() -> usize {
-    with_session(|s| s.staging.as_ptr() as usize)
+    with_session_or(0, |s| {
+        ensure_staging(s);
+        s.staging.as_ptr() as usize
+    })
 }
 
 /// The size of the staging area, [`STAGING_LEN`].
@@ -214,7 +252,7 @@ pub extern "C" fn bs_staging_len() -> usize {
 /// shrinks again when a much smaller input follows, so a huge curve leaves no lasting cost.
 #[no_mangle]
 pub extern "C" fn bs_input(len: usize) -> usize {
-    with_session(|s| {
+    with_session_or(0, |s| {
         let code = status(s, |s| {
             if len > 2 * (MAX_POINT_COUNT + 1) {
                 return Err(CurveError::TooManyPoints {
@@ -282,7 +320,7 @@ pub extern "C" fn bs_select(slot: usize) -> i32 {
 /// Empties `slot` (its memory is released).
 #[no_mangle]
 pub extern "C" fn bs_release(slot: usize) {
-    with_session(|s| {
+    with_session_or((), |s| {
         if let Some(entry) = s.slots.get_mut(slot) {
             *entry = None;
         }
@@ -370,9 +408,10 @@ pub extern "C" fn bs_segment_indices(k: f64) -> i32 {
 #[no_mangle]
 pub extern "C" fn bs_segments_affected_by(i: f64) -> i32 {
     on_curve(|c, r| {
-        let segments = c.segments_affected_by(index_from_f64("i", i)?)?;
+        let set = c.affected_segments(index_from_f64("i", i)?)?;
+        let segments = set.as_slice();
         r[0] = segments.len() as f64;
-        for (slot, k) in r[1..].iter_mut().zip(&segments) {
+        for (slot, k) in r[1..].iter_mut().zip(segments) {
             *slot = *k as f64;
         }
         Ok(())
@@ -450,7 +489,7 @@ pub extern "C" fn bs_sample_begin(per_segment: f64, method: u32) -> i32 {
 /// Writes the next points of the sampling into staging; returns how many (0 when done).
 #[no_mangle]
 pub extern "C" fn bs_sample_next() -> usize {
-    with_session(|s| {
+    with_session_or(0, |s| {
         let Session {
             slots,
             current,
@@ -468,7 +507,7 @@ pub extern "C" fn bs_sample_next() -> usize {
 /// Writes the coefficients of segments `first…` into staging (8 numbers each); returns how many.
 #[no_mangle]
 pub extern "C" fn bs_coefficients(first: usize) -> usize {
-    with_session(|s| match &s.slots[s.current] {
+    with_session_or(0, |s| match &s.slots[s.current] {
         Some(curve) => curve.coefficients_into(first, &mut s.staging),
         None => 0,
     })
@@ -477,7 +516,7 @@ pub extern "C" fn bs_coefficients(first: usize) -> usize {
 /// Writes Bézier points `first…` into staging; returns how many.
 #[no_mangle]
 pub extern "C" fn bs_bezier(first: usize) -> usize {
-    with_session(|s| match &s.slots[s.current] {
+    with_session_or(0, |s| match &s.slots[s.current] {
         Some(curve) => curve.to_bezier_into(first, &mut s.staging),
         None => 0,
     })
@@ -568,7 +607,7 @@ pub extern "C" fn bs_polygon_bezier(len: usize, samples: f64, first: usize) -> i
 /// `result[0..16]` = M_BS row by row, the 1/6 factor included.
 #[no_mangle]
 pub extern "C" fn bs_basis_matrix() {
-    with_session(|s| {
+    with_session_or((), |s| {
         for (slot, v) in s.result.iter_mut().zip(BASIS_MATRIX.iter().flatten()) {
             *slot = *v;
         }

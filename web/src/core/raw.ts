@@ -89,14 +89,19 @@ export class Core {
   constructor(raw: RawExports) {
     this.raw = raw;
     this.stagingLength = raw.bs_staging_len();
+    this.#refresh(); // allocates the core's staging area before any other call
   }
 
   #refresh(): void {
+    if (this.raw.memory.buffer === this.#buffer) return;
+    // Ask for the addresses first: the first call allocates the staging area, which may grow
+    // the memory (and detach a buffer read before it).
+    const result = this.raw.bs_result();
+    const staging = this.raw.bs_staging();
     const buffer = this.raw.memory.buffer;
-    if (buffer === this.#buffer) return;
     this.#buffer = buffer;
-    this.#result = new Float64Array(buffer, this.raw.bs_result(), 32);
-    this.#staging = new Float64Array(buffer, this.raw.bs_staging(), this.stagingLength);
+    this.#result = new Float64Array(buffer, result, 32);
+    this.#staging = new Float64Array(buffer, staging, this.stagingLength);
   }
 
   /** The result area (small records, the error record), valid until the next core call. */
