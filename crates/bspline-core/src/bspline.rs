@@ -32,7 +32,7 @@ use crate::knots::{
     check_degree, check_parameter, closed_control_points, domain_of, periodic_knots, span_of,
     validate_knots, Side, MAX_DEGREE,
 };
-use crate::{clamped_knots, uniform_knots, CurveError, Point};
+use crate::{clamped_knots, uniform_knots, CurveError, Point, MAX_POINT_COUNT};
 
 /// The smallest accepted weight, `1e-100`.
 ///
@@ -83,6 +83,12 @@ impl<'a> Spline<'a> {
             return Err(CurveError::OddCoordinateCount { len: coords.len() });
         }
         let n = coords.len() / 2;
+        if n > MAX_POINT_COUNT {
+            return Err(CurveError::TooManyPoints {
+                count: n,
+                max: MAX_POINT_COUNT,
+            });
+        }
         for (i, c) in coords.chunks_exact(2).enumerate() {
             validate_point(i, Point::new(c[0], c[1]))?;
         }
@@ -274,7 +280,8 @@ impl<'a> Spline<'a> {
 /// `coords = [x0, y0, x1, y1, …]` (`n = coords.len() / 2`), knots `knots` and optional weights.
 ///
 /// The checks, in order (the first failure is reported):
-/// 1. [`CurveError::OddCoordinateCount`] for an odd `coords.len()`;
+/// 1. [`CurveError::OddCoordinateCount`] for an odd `coords.len()`, and
+///    [`CurveError::TooManyPoints`] for more than [`MAX_POINT_COUNT`] points;
 /// 2. [`CurveError::NonFiniteCoordinate`] / [`CurveError::CoordinateTooLarge`] for the first
 ///    coordinate that is not finite or exceeds [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE)
 ///    (the checks of [`UniformCubicBSpline::new`](crate::UniformCubicBSpline::new));
@@ -858,6 +865,14 @@ mod tests {
         assert_eq!(
             v(2, &knots, &coords[..5], None),
             Err(CurveError::OddCoordinateCount { len: 5 })
+        );
+        let huge = vec![0.0; 2 * (MAX_POINT_COUNT + 1)];
+        assert_eq!(
+            v(3, &[], &huge, None),
+            Err(CurveError::TooManyPoints {
+                count: MAX_POINT_COUNT + 1,
+                max: MAX_POINT_COUNT
+            })
         );
         let mut bad = coords;
         bad[3] = f64::NAN;

@@ -42,7 +42,7 @@
 //! `4 − 1/γ = 4.25`; then `X = y − (v·y)/(1 + v·z) z` with `T y = 6D` and `T z = u`.
 
 use crate::curve::validate_point;
-use crate::{CurveError, Point, UniformCubicBSpline, MAX_ABS_COORDINATE};
+use crate::{CurveError, Point, UniformCubicBSpline, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
 
 /// The largest data coordinate magnitude for which interpolation never fails for size,
 /// `MAX_ABS_COORDINATE / 8 = 1.25e299`.
@@ -208,6 +208,8 @@ fn solve_closed(data: &[f64], out: &mut [f64], scratch: &mut [f64]) {
 /// - [`CurveError::TooFewDataPoints`] for fewer than 2 data points (3 when closed);
 /// - [`CurveError::NonFiniteCoordinate`] / [`CurveError::CoordinateTooLarge`] for a data
 ///   coordinate that is not finite or exceeds [`MAX_ABS_COORDINATE`] (index = data point);
+/// - [`CurveError::TooManyPoints`] if the curve would have more than
+///   [`MAX_POINT_COUNT`] control points;
 /// - [`CurveError::BufferLength`] unless `out.len() == 2 · interpolation_point_count(n, closed)`
 ///   and `scratch.len() == interpolation_scratch_len(n, closed)`;
 /// - [`CurveError::InterpolatedPointTooLarge`] if a control point would exceed
@@ -246,6 +248,12 @@ pub fn interpolate_uniform_cubic_into(
         validate_point(j, d(j))?;
     }
     let points = interpolation_point_count(n, closed);
+    if points > MAX_POINT_COUNT {
+        return Err(CurveError::TooManyPoints {
+            count: points,
+            max: MAX_POINT_COUNT,
+        });
+    }
     if out.len() != 2 * points {
         return Err(CurveError::BufferLength {
             name: "out",

@@ -13,19 +13,13 @@
 //! the `p + 1` non-zero functions `N_{s−p,p} … N_{s,p}`, so a point of the curve depends on
 //! `P_{s−p} … P_s` only. A knot of multiplicity `m` makes the curve `C^{p−m}` there.
 
-use crate::{CurveError, MAX_ABS_COORDINATE};
+use crate::{CurveError, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
 
 /// The largest supported degree, `32`.
 ///
 /// Evaluation keeps its working arrays (`degree + 1` entries) on the stack, so no call
 /// allocates; 32 is far above what a drawing needs (the demo offers 1 to 7).
 pub const MAX_DEGREE: usize = 32;
-
-/// The largest number of control points accepted by the helpers that allocate a knot vector
-/// from a count ([`uniform_knots`], [`clamped_knots`], [`periodic_knots`],
-/// [`closed_control_points`]): `1 000 000`. Functions that take the caller's slices need no
-/// such limit.
-pub const MAX_CONTROL_POINTS: usize = 1_000_000;
 
 /// Which one-sided limit to take at a knot, where a curve of degree `p` with a knot of
 /// multiplicity `m` has only `p − m` continuous derivatives.
@@ -142,12 +136,12 @@ pub(crate) fn validate_knot_vector(degree: usize, knots: &[f64]) -> Result<usize
     Ok(n)
 }
 
-/// `TooManyPoints` above [`MAX_CONTROL_POINTS`], then `InvalidDegree` as in [`validate_knots`].
+/// `TooManyPoints` above [`MAX_POINT_COUNT`], then `InvalidDegree` as in [`validate_knots`].
 fn check_count(n: usize, degree: usize) -> Result<(), CurveError> {
-    if n > MAX_CONTROL_POINTS {
+    if n > MAX_POINT_COUNT {
         return Err(CurveError::TooManyPoints {
             count: n,
-            max: MAX_CONTROL_POINTS,
+            max: MAX_POINT_COUNT,
         });
     }
     check_degree(degree, n)
@@ -164,7 +158,7 @@ fn check_count(n: usize, degree: usize) -> Result<(), CurveError> {
 /// shape).
 ///
 /// # Errors
-/// [`CurveError::TooManyPoints`] for `n > MAX_CONTROL_POINTS`; [`CurveError::InvalidDegree`]
+/// [`CurveError::TooManyPoints`] for `n > MAX_POINT_COUNT`; [`CurveError::InvalidDegree`]
 /// unless `1 ≤ degree ≤ MAX_DEGREE` and `degree < n`.
 ///
 /// ```
@@ -221,7 +215,7 @@ pub fn clamped_knots(n: usize, degree: usize) -> Result<Vec<f64>, CurveError> {
 ///
 /// # Errors
 /// [`CurveError::TooFewPoints`] (`minimum: 3`) for `n < 3`; [`CurveError::TooManyPoints`] for
-/// `n > MAX_CONTROL_POINTS`; [`CurveError::InvalidDegree`] for `degree = 0` or
+/// `n > MAX_POINT_COUNT`; [`CurveError::InvalidDegree`] for `degree = 0` or
 /// `degree > MAX_DEGREE` (a degree above `n` is fine: the points wrap more than once).
 ///
 /// ```
@@ -241,10 +235,10 @@ fn check_closed_count(n: usize, degree: usize) -> Result<(), CurveError> {
             minimum: 3,
         });
     }
-    if n > MAX_CONTROL_POINTS {
+    if n > MAX_POINT_COUNT {
         return Err(CurveError::TooManyPoints {
             count: n,
-            max: MAX_CONTROL_POINTS,
+            max: MAX_POINT_COUNT,
         });
     }
     if degree == 0 || degree > MAX_DEGREE {
@@ -413,10 +407,10 @@ mod tests {
             })
         );
         assert_eq!(
-            clamped_knots(MAX_CONTROL_POINTS + 1, 3),
+            clamped_knots(MAX_POINT_COUNT + 1, 3),
             Err(CurveError::TooManyPoints {
-                count: MAX_CONTROL_POINTS + 1,
-                max: MAX_CONTROL_POINTS
+                count: MAX_POINT_COUNT + 1,
+                max: MAX_POINT_COUNT
             })
         );
         assert_eq!(
