@@ -34,6 +34,18 @@ if (!skipRust) {
     "-D",
     "warnings",
   ]);
+  step("Rust: cargo clippy (wasm32, the standalone element's uniform cubic module)");
+  run("cargo", [
+    "clippy",
+    "--package",
+    "bspline-wasm",
+    "--no-default-features",
+    "--target",
+    "wasm32-unknown-unknown",
+    "--",
+    "-D",
+    "warnings",
+  ]);
   step("Rust: cargo test (unit, property and doc tests)");
   run("cargo", ["test", "--workspace"]);
   step("Rust: cargo doc (broken doc links fail)");

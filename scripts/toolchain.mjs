@@ -8,6 +8,9 @@ import { fileURLToPath } from "node:url";
 export const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 /** The core's file name in web/src/wasm/ and dist/wasm/ (the package's `./wasm` export). */
 export const WASM_FILE_NAME = "bspline_wasm_bg.wasm";
+/** The uniform cubic module (no general curves) that the standalone element inlines; not shipped
+ * as a file. */
+export const CUBIC_WASM_FILE_NAME = "bspline_cubic.wasm";
 export const CHROMIUM = process.env.CHROMIUM_PATH || "/usr/bin/chromium";
 
 // npm scripts put node_modules/.bin on PATH; make sure direct `node scripts/x.mjs` runs do too

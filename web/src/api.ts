@@ -5,6 +5,7 @@
  */
 
 export type {
+  BezierSegments,
   CurveOptions,
   JoinDerivatives,
   JoinSide,
@@ -20,6 +21,7 @@ export {
   blendingFunctions,
   sampleBezierOfPolygon,
 } from "./curve.js";
+export { clampedKnots, periodicKnots, uniformKnots } from "./knots.js";
 export { MAX_POINT_COUNT } from "./limits.js";
 export { isReady, type WasmInput } from "./loader.js";
 export {

@@ -26,3 +26,22 @@ export function checkOptions<T extends object>(options: unknown, example: string
   }
   return options as T;
 }
+
+/**
+ * A list of numbers (an array or a typed array) as a `Float64Array`; `name` labels errors, which
+ * name the index. Whether the numbers are acceptable (finite, ordered, positive) is the core's
+ * judgement.
+ */
+export function toNumberList(value: unknown, name: string): Float64Array {
+  if (ArrayBuffer.isView(value) && !(value instanceof DataView)) {
+    return Float64Array.from(value as unknown as ArrayLike<number>);
+  }
+  if (!Array.isArray(value)) {
+    throw new TypeError(`${name} must be an array of numbers, got ${describeType(value)}`);
+  }
+  const out = new Float64Array(value.length);
+  for (let i = 0; i < value.length; i++) {
+    out[i] = checkNumber(value[i], `${name}[${i}]`);
+  }
+  return out;
+}

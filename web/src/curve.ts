@@ -9,10 +9,37 @@
  */
 import { checkNumber, checkOptions, describeType } from "./arguments.js";
 import type { Core } from "./core/raw.js";
+import { core } from "./core/raw.js";
 import { bind, type CurveRecord, changedInCore, newCurveId, release } from "./core/residency.js";
 import { isFloat64Array, streamCounted, streamInto, typedLength } from "./core/stream.js";
+import {
+  bezierSegments,
+  deBoorTriangle,
+  insertKnot,
+  interpolatingPoints,
+  readCurveOptions,
+} from "./curve-general.js";
+import type {
+  BezierSegments,
+  CurveOptions,
+  JoinDerivatives,
+  JoinSide,
+  SampleOptions,
+  Vec2,
+  WeightsAtParameter,
+} from "./curve-types.js";
 import { type PointsInput, toFlatCoordinates } from "./points.js";
 
+export type {
+  BezierSegments,
+  CurveOptions,
+  JoinDerivatives,
+  JoinSide,
+  SampleMethod,
+  SampleOptions,
+  Vec2,
+  WeightsAtParameter,
+} from "./curve-types.js";
 export {
   BASIS_MATRIX,
   blendingDerivatives,
@@ -20,62 +47,7 @@ export {
   sampleBezierOfPolygon,
 } from "./functions.js";
 
-/** A point in the plane as returned by the API. */
-export type Vec2 = [x: number, y: number];
-
-/** Options of the {@link BSplineCurve} constructor. */
-export interface CurveOptions {
-  /** Closed curves wrap around: n points give n segments (default `false`: n − 3 segments). */
-  closed?: boolean;
-}
-
-/** How {@link BSplineCurve.sample} evaluates. */
-export type SampleMethod = "direct" | "forward-differences";
-
-/** Options of {@link BSplineCurve.sample} and {@link BSplineCurve.sampleInto}. */
-export interface SampleOptions {
-  /** `"direct"` (Horner's rule at each t, the notes' brute force) or `"forward-differences"`
-   * (3 additions per coordinate per step after a setup per segment, summed relative to the
-   * segment's start point so that small steps survive large offsets). Both are exact to rounding. */
-  method?: SampleMethod;
-}
-
-/** Which four control points make Q(u), and their weights (the blending functions at t). */
-export interface WeightsAtParameter {
-  /** 0-based segment index k (the notes' Q_{k+3}). */
-  segment: number;
-  /** Local parameter t ∈ [0, 1] within the segment. */
-  t: number;
-  /** Indices of P_{i−3}, P_{i−2}, P_{i−1}, P_i. */
-  indices: [number, number, number, number];
-  /** B_{i−3}(t), B_{i−2}(t), B_{i−1}(t), B_i(t); they sum to 1. */
-  weights: [number, number, number, number];
-}
-
-/** One side of a join: the point and its first three derivatives with respect to u. */
-export interface JoinSide {
-  /** The segment (0-based; the notes' Q_{segment+3}). */
-  segment: number;
-  point: Vec2;
-  /** Q′, Q″, Q‴. */
-  d1: Vec2;
-  d2: Vec2;
-  d3: Vec2;
-}
-
-/** Both sides of a join of two segments, from {@link BSplineCurve.joinDerivatives}. */
-export interface JoinDerivatives {
-  /** The join index j = the parameter u of the knot (the notes' knot t_{j+3}). */
-  join: number;
-  /** The segment that ends at the join, at its t = 1 (segment j − 1; n − 1 for a closed curve's join 0). */
-  left: JoinSide;
-  /** The segment that starts at the join, at its t = 0 (segment j). */
-  right: JoinSide;
-  /** Q‴ right − Q‴ left: P_{j−1} − 4P_j + 6P_{j+1} − 4P_{j+2} + P_{j+3} (indices mod n when closed). */
-  thirdDerivativeJump: Vec2;
-}
-
-const METHOD_CODES: Readonly<Record<SampleMethod, number>> = {
+const METHOD_CODES: Readonly<Record<"direct" | "forward-differences", number>> = {
   direct: 0,
   "forward-differences": 1,
 };
@@ -115,6 +87,7 @@ function pointAt(r: Float64Array, at: number): Vec2 {
 export class BSplineCurve {
   #record: CurveRecord | undefined;
   readonly #segmentCount: number;
+  readonly #domain: [number, number];
 
   /**
    * @param points control points P₀…P_m: `number[]`/`Float64Array` interleaved `[x0, y0, …]`,
@@ -126,20 +99,43 @@ export class BSplineCurve {
    *   1 000 000.
    */
   constructor(points: PointsInput, options: CurveOptions = {}) {
-    const closed = checkOptions<CurveOptions>(options, "{ closed: true }").closed ?? false;
-    if (typeof closed !== "boolean") {
-      throw new TypeError(`options.closed must be a boolean, got ${describeType(closed)}`);
-    }
+    const { closed, general } = readCurveOptions(options);
     const record: CurveRecord = {
       id: newCurveId(),
       version: 0,
       coords: toFlatCoordinates(points),
       closed,
+      general,
     };
-    const c = bind(record); // the core validates the points here
-    c.check(c.raw.bs_segment_count());
-    this.#segmentCount = c.result[0];
+    const c = bind(record); // the core validates the points, degree, knots and weights here
+    c.check(c.raw.bs_info());
+    const r = c.result;
+    this.#segmentCount = r[1];
+    this.#domain = [r[2], r[3]];
     this.#record = record;
+  }
+
+  /**
+   * The uniform cubic curve through every data point D₀ … D_{n−1} (the notes' "forcing
+   * interpolation" done properly): open, n + 2 control points and Q(j) = D_j for u = j ∈
+   * [0, n − 1], with natural ends (Q″ = 0 at both ends), so it is the natural cubic spline at
+   * uniform parameters (d3-shape's curveNatural); closed, n control points and Q(j) = D_j for
+   * j = 0 … n − 1. Solved in O(n) from (P_j + 4P_{j+1} + P_{j+2})/6 = D_j (cyclic when closed).
+   * @throws TypeError for malformed data (as the constructor's points); RangeError for fewer
+   *   than 2 data points (3 when closed).
+   * @example
+   * ```ts
+   * const curve = BSplineCurve.interpolate([[0, 0], [1, 2], [3, 2], [4, 0]]);
+   * curve.pointAt(1); // [1, 2]
+   * ```
+   */
+  static interpolate(data: PointsInput, options: { closed?: boolean } = {}): BSplineCurve {
+    const closed = checkOptions<{ closed?: unknown }>(options, "{ closed: true }").closed ?? false;
+    if (typeof closed !== "boolean") {
+      throw new TypeError(`options.closed must be a boolean, got ${describeType(closed)}`);
+    }
+    const coords = interpolatingPoints(core(), toFlatCoordinates(data, "data"), closed);
+    return new BSplineCurve(coords, { closed });
   }
 
   get #live(): CurveRecord {
@@ -150,6 +146,17 @@ export class BSplineCurve {
   /** Binds this curve in the core and returns the core. */
   #core(): Core {
     return bind(this.#live);
+  }
+
+  /** Binds this curve, which must be the notes' uniform cubic curve, for `member`. */
+  #uniform(member: string): Core {
+    const record = this.#live;
+    if (record.general) {
+      throw new RangeError(
+        `${member} is defined for the uniform cubic curve (degree 3, default knots, no weights); this curve has degree ${record.general.degree}${record.general.knots ? " and knots" : ""}${record.general.weights ? " and weights" : ""}`,
+      );
+    }
+    return bind(record);
   }
 
   /** n, the number of control points. */
@@ -168,9 +175,62 @@ export class BSplineCurve {
     return this.#live.closed;
   }
 
-  /** The parameter range `[0, segmentCount]`. */
+  /** The parameter range: `[0, segmentCount]` by default, `[knots[degree], knots[n]]` when
+   * knots are given. */
   get domain(): [number, number] {
-    return [0, this.segmentCount];
+    this.#live;
+    return [this.#domain[0], this.#domain[1]];
+  }
+
+  /** The degree p (3 for the notes' curve). */
+  get degree(): number {
+    return this.#live.general?.degree ?? 3;
+  }
+
+  /** A copy of the knots given to the constructor, or null for the default uniform knots. */
+  get knots(): Float64Array | null {
+    return this.#live.general?.knots?.slice() ?? null;
+  }
+
+  /** A copy of the weights, or null for a non-rational curve. */
+  get weights(): Float64Array | null {
+    return this.#live.general?.weights?.slice() ?? null;
+  }
+
+  /**
+   * The de Boor triangle at u: `degree + 1` levels; level 0 holds the `degree + 1` control
+   * points that make the curve at u, level r holds `degree + 1 − r` points, each a blend
+   * (1 − α) d_{i−1} + α d_i of two points of the level before with α = (u − t_i)/(t_{i+p+1−r} − t_i),
+   * and the last level's single point is `pointAt(u)`. For a rational curve the points are the
+   * projections of the homogeneous construction.
+   * @throws RangeError for u outside the domain.
+   * @example
+   * ```ts
+   * const levels = curve.deBoorPoints(0.5);
+   * levels.at(-1)?.[0]; // equals curve.pointAt(0.5)
+   * ```
+   */
+  deBoorPoints(u: number): Vec2[][] {
+    checkNumber(u, "u");
+    return deBoorTriangle(this.#core(), u);
+  }
+
+  /**
+   * A new curve with the knot u inserted once (Boehm's algorithm): n + 1 control points, one
+   * more knot, exactly the same shape. For a closed curve the result is the open curve of its
+   * wrapped points (n + degree + 1 of them) with periodic knots.
+   * @throws RangeError for u outside the domain or a knot that already has multiplicity
+   *   `degree`.
+   */
+  withKnotInserted(u: number): BSplineCurve {
+    checkNumber(u, "u");
+    const { coords, options } = insertKnot(this.#core(), u);
+    return new BSplineCurve(coords, options);
+  }
+
+  /** Every curve as Bézier segments (by knot insertion): one per non-empty knot span. */
+  toBezierSegments(): BezierSegments {
+    return bezierSegments(this.#core());
   }
 
   /** A copy of the control points, interleaved `[x0, y0, x1, y1, …]`. */
@@ -219,7 +279,7 @@ export class BSplineCurve {
    */
   joinDerivatives(j: number): JoinDerivatives {
     checkNumber(j, "j");
-    const c = this.#core();
+    const c = this.#uniform("joinDerivatives");
     c.check(c.raw.bs_join(j));
     // The record's fields: [left segment, right segment, left Q Q′ Q″ Q‴, right Q Q′ Q″ Q‴].
     const r = c.result;
@@ -255,14 +315,14 @@ export class BSplineCurve {
    */
   segmentCoefficients(k: number): Float64Array {
     checkNumber(k, "k");
-    const c = this.#core();
+    const c = this.#uniform("segmentCoefficients");
     c.check(c.raw.bs_segment_coefficients(k));
     return c.result.slice(0, 8);
   }
 
   /** The coefficients of every segment, 8 numbers per segment as in {@link segmentCoefficients}. */
   allCoefficients(): Float64Array {
-    const c = this.#core();
+    const c = this.#uniform("allCoefficients");
     const out = new Float64Array(8 * this.#segmentCount);
     streamInto(c, out, 8, (first) => c.raw.bs_coefficients(first));
     return out;
@@ -271,7 +331,7 @@ export class BSplineCurve {
   /** The indices of the four control points of segment k (mod n when closed). */
   segmentPointIndices(k: number): [number, number, number, number] {
     checkNumber(k, "k");
-    const c = this.#core();
+    const c = this.#uniform("segmentPointIndices");
     c.check(c.raw.bs_segment_indices(k));
     const r = c.result;
     return [r[0], r[1], r[2], r[3]];
@@ -341,7 +401,7 @@ export class BSplineCurve {
    * B₃ = (P₁ + 4P₂ + P₃)/6, the conversion d3-shape's curveBasis uses.
    */
   toBezier(): Float64Array {
-    const c = this.#core();
+    const c = this.#uniform("toBezier");
     const out = new Float64Array(2 * (3 * this.#segmentCount + 1));
     streamInto(c, out, 2, (first) => c.raw.bs_bezier(first));
     return out;
@@ -350,7 +410,7 @@ export class BSplineCurve {
   /** The segments (0-based, ascending) that control point i influences: at most 4 (local control). */
   segmentsAffectedBy(i: number): number[] {
     checkNumber(i, "i");
-    const c = this.#core();
+    const c = this.#uniform("segmentsAffectedBy");
     c.check(c.raw.bs_segments_affected_by(i));
     const r = c.result;
     return Array.from(r.subarray(1, 1 + r[0]));
@@ -368,6 +428,15 @@ export class BSplineCurve {
     checkNumber(y, "y");
     const record = this.#live;
     const c = bind(record);
+    if (record.general) {
+      // The core reloads a general curve on its next use; here it only checks the move.
+      const raw = c.requireGeneral("setPoint");
+      c.check(raw.bs_check_point(i, x, y, record.coords.length / 2));
+      record.coords[2 * i] = x;
+      record.coords[2 * i + 1] = y;
+      record.version++;
+      return;
+    }
     c.check(c.raw.bs_set_point(i, x, y));
     record.coords[2 * i] = x;
     record.coords[2 * i + 1] = y;
@@ -377,7 +446,7 @@ export class BSplineCurve {
   /** The convex hull of segment k's four control points, interleaved, counter-clockwise (y up). */
   segmentHull(k: number): Float64Array {
     checkNumber(k, "k");
-    const c = this.#core();
+    const c = this.#uniform("segmentHull");
     c.check(c.raw.bs_segment_hull(k));
     const r = c.result;
     return r.slice(1, 1 + 2 * r[0]);
@@ -387,14 +456,14 @@ export class BSplineCurve {
   basisFunction(i: number, samplesPerSegment: number): Float64Array {
     checkNumber(i, "i");
     checkNumber(samplesPerSegment, "samplesPerSegment");
-    const c = this.#core();
+    const c = this.#uniform("basisFunction");
     return streamCounted(c, 1, (first) => c.raw.bs_basis(i, samplesPerSegment, first));
   }
 
   /** Which four points make Q(u) and with what weights. */
   weightsAt(u: number): WeightsAtParameter {
     checkNumber(u, "u");
-    const c = this.#core();
+    const c = this.#uniform("weightsAt");
     c.check(c.raw.bs_weights_at(u));
     const w = c.result;
     return {
@@ -412,7 +481,7 @@ export class BSplineCurve {
   curvatureComb(samplesPerSegment: number, scale: number): Float64Array {
     checkNumber(samplesPerSegment, "samplesPerSegment");
     checkNumber(scale, "scale");
-    const c = this.#core();
+    const c = this.#uniform("curvatureComb");
     return streamCounted(c, 4, (first) => c.raw.bs_comb(samplesPerSegment, scale, first));
   }
 

@@ -67,7 +67,7 @@ pub(crate) fn combine(a: Weighted, b: Weighted, alpha: f64, rational: bool) -> W
         return (a.0.lerp(b.0, alpha), 1.0);
     }
     let w = (1.0 - alpha) * a.1 + alpha * b.1;
-    let beta = (alpha * b.1 / w).clamp(0.0, 1.0);
+    let beta = crate::point::clamp(alpha * b.1 / w, 0.0, 1.0);
     (a.0.lerp(b.0, beta), w)
 }
 
@@ -165,7 +165,7 @@ impl<'a> Spline<'a> {
                 let i = s - p + j;
                 let (lo, hi) = (self.knots[i], self.knots[i + p + 1 - r]);
                 // lo ≤ t_s ≤ u ≤ t_{s+1} ≤ hi and lo < hi: α ∈ [0, 1].
-                let alpha = ((u - lo) / (hi - lo)).clamp(0.0, 1.0);
+                let alpha = crate::point::clamp((u - lo) / (hi - lo), 0.0, 1.0);
                 d[j] = combine(d[j - 1], d[j], alpha, rational);
             }
             visit(r, &d[r..=p]);
@@ -262,7 +262,7 @@ impl<'a> Spline<'a> {
                 b
             } else if count > 1 {
                 let f = j as f64 / (count - 1) as f64;
-                ((1.0 - f) * a + f * b).clamp(a, b)
+                crate::point::clamp((1.0 - f) * a + f * b, a, b)
             } else {
                 a
             };

@@ -142,6 +142,23 @@ pub(crate) fn validate_point(index: usize, p: Point) -> Result<(), CurveError> {
     Ok(())
 }
 
+/// The checks of [`UniformCubicBSpline::set_point`] for moving control point `i` of a curve of
+/// `n` points to `p`, for callers that keep the points themselves.
+///
+/// # Errors
+/// [`CurveError::IndexOutOfRange`] (`name: "i"`) if `i ≥ n`, then
+/// [`CurveError::NonFiniteCoordinate`] / [`CurveError::CoordinateTooLarge`] (with `index: i`).
+pub fn check_point(i: usize, n: usize, p: Point) -> Result<(), CurveError> {
+    if i >= n {
+        return Err(CurveError::IndexOutOfRange {
+            name: "i",
+            index: i,
+            len: n,
+        });
+    }
+    validate_point(i, p)
+}
+
 /// [`validate_point`] for every point, in order.
 pub(crate) fn validate_coordinates(points: &[Point]) -> Result<(), CurveError> {
     points

@@ -111,7 +111,7 @@ fn distance_to_segment(p: Point, a: Point, b: Point) -> f64 {
     if len2 == 0.0 {
         return p.distance(a);
     }
-    let t = (((p.x - a.x) * d.x + (p.y - a.y) * d.y) / len2).clamp(0.0, 1.0);
+    let t = crate::point::clamp(((p.x - a.x) * d.x + (p.y - a.y) * d.y) / len2, 0.0, 1.0);
     p.distance(a + d * t)
 }
 

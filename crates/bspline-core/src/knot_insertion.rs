@@ -38,7 +38,7 @@ fn insert(
         } else if i <= s {
             let (lo, hi) = (spline.knots[i], spline.knots[i + p]);
             // lo ≤ t_s ≤ u ≤ t_{s+1} ≤ hi and lo < hi (the span is not empty).
-            let alpha = ((u - lo) / (hi - lo)).clamp(0.0, 1.0);
+            let alpha = crate::point::clamp((u - lo) / (hi - lo), 0.0, 1.0);
             combine(spline.weighted(i - 1), spline.weighted(i), alpha, rational)
         } else {
             spline.weighted(i - 1)

@@ -198,7 +198,7 @@ pub fn clamped_knots(n: usize, degree: usize) -> Result<Vec<f64>, CurveError> {
     check_count(n, degree)?;
     let end = (n - degree) as f64;
     Ok((0..n + degree + 1)
-        .map(|j| (j as f64 - degree as f64).clamp(0.0, end))
+        .map(|j| crate::point::clamp(j as f64 - degree as f64, 0.0, end))
         .collect())
 }
 

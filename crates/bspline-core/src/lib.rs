@@ -31,6 +31,7 @@ mod basis;
 mod bezier;
 mod bspline;
 mod bspline_basis;
+mod bspline_curve;
 mod curve;
 mod de_boor;
 mod error;
@@ -57,7 +58,7 @@ pub use crate::bezier::{
     bezier_of_polygon, bezier_of_polygon_into, CubicBez, MAX_BEZIER_POLYGON_WORK,
 };
 pub use crate::curve::{
-    minimum_points, JoinDerivatives, SegmentSet, SegmentWeights, UniformCubicBSpline,
+    check_point, minimum_points, JoinDerivatives, SegmentSet, SegmentWeights, UniformCubicBSpline,
     CURVATURE_SPEED_TOLERANCE_REL, MAX_ABS_COORDINATE, MAX_POINT_COUNT,
 };
 pub use crate::de_boor::de_boor;
@@ -76,6 +77,7 @@ pub use crate::bspline::{
     bspline_sample_into, de_boor_triangle_len, validate_bspline, BSpline, MAX_WEIGHT, MIN_WEIGHT,
 };
 pub use crate::bspline_basis::{basis_function_value, nonzero_basis, nonzero_basis_derivatives};
+pub use crate::bspline_curve::uniform_knots_from_zero;
 pub use crate::interpolate::{
     interpolate_uniform_cubic, interpolate_uniform_cubic_into, interpolation_point_count,
     interpolation_scratch_len, MAX_ABS_INTERPOLATION_DATA,

@@ -88,6 +88,18 @@ impl Neg for Point {
     }
 }
 
+/// `v` limited to `[lo, hi]` (NaN stays NaN), like `f64::clamp` but without its panic for
+/// `lo > hi`, whose message would pull float formatting into the wasm module.
+pub(crate) fn clamp(v: f64, lo: f64, hi: f64) -> f64 {
+    if v < lo {
+        lo
+    } else if v > hi {
+        hi
+    } else {
+        v
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

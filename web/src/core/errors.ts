@@ -7,7 +7,25 @@
  */
 
 /** The argument names of the core's name codes, in the order of `NAMES` in the crate. */
-const NAMES = ["u", "t", "k", "i", "j", "order", "samplesPerSegment", "samples", "scale", "x"];
+const NAMES = [
+  "u",
+  "t",
+  "k",
+  "i",
+  "j",
+  "order",
+  "samplesPerSegment",
+  "samples",
+  "scale",
+  "x",
+  "knots",
+  "out",
+  "degree",
+  "input",
+  "n",
+];
+
+const MAX_DEGREE = 32;
 
 const AXES = ["x", "y"];
 
@@ -64,6 +82,41 @@ const MESSAGES: Readonly<Record<number, Words>> = {
   14: (n) =>
     `sampleBezierOfPolygon: points² × (samples + 1) = ${n[0]} exceeds ${n[1]} (de Casteljau is O(n²) per sample)`,
   15: (n) => `not enough memory for ${n[0]} bytes`,
+  17: (n) =>
+    n[0] === 0
+      ? "degree must be at least 1, got 0"
+      : n[0] > MAX_DEGREE
+        ? `degree = ${n[0]} exceeds the largest supported degree ${MAX_DEGREE}`
+        : `a curve of degree ${n[0]} needs at least ${n[0] + 1} control points, got ${n[1]}`,
+  18: (n) =>
+    `knots must have n + degree + 1 = ${n[1] + n[2] + 1} entries (n = ${n[1]} control points, degree ${n[2]}), got ${n[0]}`,
+  19: (n) =>
+    `a knot vector of degree ${n[1]} needs at least 2 * degree + 2 = ${2 * n[1] + 2} knots, got ${n[0]}`,
+  20: (n) =>
+    Number.isFinite(n[1])
+      ? `knots[${n[0]}] = ${n[1]} exceeds the largest accepted magnitude ${1e300}`
+      : `knots[${n[0]}] = ${n[1]} is not a finite number`,
+  21: (n) =>
+    `knots[${n[0]}] = ${n[1]} is less than knots[${n[0] - 1}] = ${n[2]}: knots must be non-decreasing`,
+  22: (n) => `knots[${n[0]}] = ${n[1]} repeats the value more than degree + 1 = ${n[2] + 1} times`,
+  23: (n) =>
+    `knots[${n[0]}] = knots[${n[1]}] = ${n[2]}: the domain [knots[degree], knots[n]] is empty (it needs knots[${n[0]}] < knots[${n[1]}])`,
+  24: (n) => `weights must have one entry per control point (${n[1]}), got ${n[0]}`,
+  25: (n) =>
+    !Number.isFinite(n[1])
+      ? `weights[${n[0]}] = ${n[1]} is not a finite number`
+      : n[1] <= 0
+        ? `weights[${n[0]}] = ${n[1]} must be positive`
+        : `weights[${n[0]}] = ${n[1]} is outside the accepted range [${1e-100}, ${1e100}]`,
+  26: (n) => `order must be between 0 and the degree ${n[1]}, got ${n[0]}`,
+  27: (n) => `the derivative of order ${n[0]} at u = ${n[1]} is too large to represent`,
+  28: (n) =>
+    `cannot insert u = ${n[0]}: the knot already has multiplicity ${n[1]} and may have at most the degree ${n[2]}`,
+  29: (n) => `${NAMES[n[0]] ?? "?"} has length ${n[1]}, expected ${n[2]}`,
+  30: (n) =>
+    `${n[1] === 3 ? "a closed interpolating curve needs" : "an interpolating curve needs"} at least ${n[1]} data points, got ${n[0]}`,
+  31: (n) =>
+    `the interpolating curve's control point ${n[0]} would have ${AXES[n[1]]} = ${n[2]}, beyond the largest accepted magnitude ${1e300} (data coordinates up to ${1.25e299} always fit)`,
 };
 
 /** Kind codes of the record (`ErrorKind` in the core). */

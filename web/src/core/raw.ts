@@ -41,7 +41,38 @@ export interface RawExports {
   bs_blending(t: number, order: number): number;
   bs_polygon_bezier(len: number, samples: number, first: number): number;
   bs_basis_matrix(): void;
+  bs_info(): number;
 }
+
+/** The exports of general curves (any degree, knots, weights): in the package's module, not in
+ * the standalone element's. */
+export interface RawGeneralExports {
+  bs_load_general(
+    slot: number,
+    coordsLength: number,
+    degree: number,
+    knotsLength: number,
+    weighted: number,
+    weightsLength: number,
+    closed: number,
+  ): number;
+  bs_de_boor(u: number): number;
+  bs_insert_knot(u: number): number;
+  bs_bezier_segments(): number;
+  bs_interpolate(length: number, closed: number): number;
+  bs_knot_vector(kind: number, n: number, degree: number): number;
+  bs_check_point(i: number, x: number, y: number, n: number): number;
+}
+
+const GENERAL: readonly (keyof RawGeneralExports)[] = [
+  "bs_load_general",
+  "bs_de_boor",
+  "bs_insert_knot",
+  "bs_bezier_segments",
+  "bs_interpolate",
+  "bs_knot_vector",
+  "bs_check_point",
+];
 
 /** The interface version this module speaks (`ABI_VERSION` in the crate). */
 export const ABI_VERSION = 1;
@@ -76,11 +107,14 @@ const REQUIRED: readonly (keyof RawExports)[] = [
   "bs_blending",
   "bs_polygon_bezier",
   "bs_basis_matrix",
+  "bs_info",
 ];
 
 /** The instantiated core with fresh views of its areas. */
 export class Core {
   readonly raw: RawExports;
+  /** The general-curve exports, or undefined in a module built without them. */
+  readonly general: RawGeneralExports | undefined;
   readonly stagingLength: number;
   #buffer: ArrayBuffer | undefined;
   #result = new Float64Array(0);
@@ -88,6 +122,10 @@ export class Core {
 
   constructor(raw: RawExports) {
     this.raw = raw;
+    const all = raw as unknown as Partial<RawGeneralExports>;
+    this.general = GENERAL.every((name) => typeof all[name] === "function")
+      ? (raw as unknown as RawGeneralExports)
+      : undefined;
     this.stagingLength = raw.bs_staging_len();
     this.#refresh(); // allocates the core's staging area before any other call
   }
@@ -126,6 +164,21 @@ export class Core {
     const address = this.raw.bs_input(coords.length);
     if (address === 0) throw coreError(this.result[0], this.result);
     new Float64Array(this.raw.memory.buffer, address, coords.length).set(coords);
+  }
+
+  /** The general-curve exports; throws if this module was built without them. */
+  requireGeneral(what: string): RawGeneralExports {
+    if (!this.general) {
+      throw new Error(
+        `bspline-lab: ${what} needs the package's full core; this build (the standalone element) carries only the uniform cubic curve`,
+      );
+    }
+    return this.general;
+  }
+
+  /** A copy of `length` numbers of wasm memory at `address` (a result of the output area). */
+  copyOut(address: number, length: number): Float64Array {
+    return new Float64Array(this.raw.memory.buffer, address, length).slice();
   }
 
   /** The size of wasm memory in bytes (for tests and the benchmark). */

@@ -19,6 +19,43 @@ export interface CurveRecord {
   /** Interleaved coordinates, owned by the curve. */
   readonly coords: Float64Array;
   readonly closed: boolean;
+  /** For a general curve: its degree, and its knots and weights when given. */
+  readonly general?: GeneralData;
+}
+
+/** What a general curve adds to its points. */
+export interface GeneralData {
+  readonly degree: number;
+  readonly knots: Float64Array | undefined;
+  readonly weights: Float64Array | undefined;
+}
+
+function load(c: Core, slot: number, record: CurveRecord): void {
+  const { coords, closed, general } = record;
+  if (!general) {
+    c.writeInput(coords);
+    c.check(c.raw.bs_load(slot, coords.length, closed ? 1 : 0));
+    return;
+  }
+  const raw = c.requireGeneral("a curve of another degree, with knots or with weights");
+  const knots = general.knots ?? new Float64Array(0);
+  const weights = general.weights ?? new Float64Array(0);
+  const input = new Float64Array(coords.length + knots.length + weights.length);
+  input.set(coords);
+  input.set(knots, coords.length);
+  input.set(weights, coords.length + knots.length);
+  c.writeInput(input);
+  c.check(
+    raw.bs_load_general(
+      slot,
+      coords.length,
+      general.degree,
+      knots.length,
+      general.weights ? 1 : 0,
+      weights.length,
+      closed ? 1 : 0,
+    ),
+  );
 }
 
 const SLOT_COUNT = 4;
@@ -71,8 +108,7 @@ export function bind(record: CurveRecord): Core {
     if (s < 0) s = leastRecentlyUsed();
     slots[s] = undefined;
     selected = s;
-    c.writeInput(record.coords);
-    c.check(c.raw.bs_load(s, record.coords.length, record.closed ? 1 : 0));
+    load(c, s, record);
     slots[s] = { id: record.id, version: record.version, lastUse: 0 };
   }
   const bound = slots[s];

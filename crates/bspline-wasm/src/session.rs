@@ -1,0 +1,272 @@
+//! The state the core keeps between calls, and how a call reports its outcome.
+
+use crate::{RESULT_LEN, SLOTS, STAGING_LEN};
+#[cfg(feature = "general")]
+use bspline_core::BSpline;
+use bspline_core::{Axis, CurveError, ErrorKind, SampleCursor, UniformCubicBSpline};
+use std::cell::RefCell;
+
+/// A curve the core holds: the notes' uniform cubic curve (with cached coefficients), or a
+/// general one (any degree, knots, weights).
+pub(crate) enum Resident {
+    Uniform(UniformCubicBSpline),
+    #[cfg(feature = "general")]
+    General(BSpline),
+}
+
+/// Where a sampling stands.
+pub(crate) enum Cursor {
+    Uniform(SampleCursor),
+    #[cfg(feature = "general")]
+    General {
+        per_segment: usize,
+        next: usize,
+    },
+}
+
+pub(crate) struct Session {
+    pub(crate) slots: [Option<Resident>; SLOTS],
+    /// The slot that curve operations apply to (set by [`bs_select`] and [`bs_load`]).
+    pub(crate) current: usize,
+    pub(crate) input: Vec<f64>,
+    pub(crate) staging: Vec<f64>,
+    pub(crate) result: [f64; RESULT_LEN],
+    pub(crate) cursor: Option<Cursor>,
+    /// Results whose size depends on the curve (knot insertion, Bézier segments, interpolation):
+    /// JavaScript copies them out at once, through a view that does not outlive the call.
+    #[cfg(feature = "general")]
+    pub(crate) output: Vec<f64>,
+    pub(crate) scratch: Vec<f64>,
+}
+
+thread_local! {
+    // A constant initialiser: no lazy-initialisation code, and `staging` is allocated on first use.
+    static SESSION: RefCell<Session> = const {
+        RefCell::new(Session {
+            slots: [None, None, None, None],
+            current: 0,
+            input: Vec::new(),
+            staging: Vec::new(),
+            result: [0.0; RESULT_LEN],
+            cursor: None,
+            scratch: Vec::new(),
+            #[cfg(feature = "general")]
+            output: Vec::new(),
+        })
+    };
+}
+
+/// The status of a call made while another one is running (impossible from JavaScript, which
+/// cannot re-enter the module; answered with an error rather than a panic).
+pub(crate) const BUSY: i32 = 255;
+
+/// Runs `f` on the session; `busy` is what a re-entrant call returns instead.
+pub(crate) fn with_session_or<R>(busy: R, f: impl FnOnce(&mut Session) -> R) -> R {
+    SESSION.with(|s| match s.try_borrow_mut() {
+        Ok(mut session) => f(&mut session),
+        Err(_) => busy,
+    })
+}
+
+pub(crate) fn with_session(f: impl FnOnce(&mut Session) -> i32) -> i32 {
+    with_session_or(BUSY, f)
+}
+
+/// The name codes of the arguments that errors name (`raw.ts` has the same table).
+const NAMES: [&str; 15] = [
+    "u",
+    "t",
+    "k",
+    "i",
+    "j",
+    "order",
+    "samplesPerSegment",
+    "samples",
+    "scale",
+    "x",
+    "knots",
+    "out",
+    "degree",
+    "input",
+    "n",
+];
+
+fn name_code(name: &str) -> f64 {
+    NAMES.iter().position(|&n| n == name).unwrap_or(NAMES.len()) as f64
+}
+
+fn axis_code(axis: Axis) -> f64 {
+    match axis {
+        Axis::X => 0.0,
+        Axis::Y => 1.0,
+    }
+}
+
+/// Encodes an error as `[code, …numbers]` (and `result[5]` = its kind: 0 type, 1 range) and
+/// returns the code. Codes: 1 TooFewPoints [count,
+/// minimum], 2 OddCoordinateCount [len], 3 NonFiniteCoordinate [index, axis], 4
+/// CoordinateTooLarge [index, axis, value], 5 ParameterOutOfDomain [name, value, min, max], 6
+/// IndexOutOfRange [name, index, len], 7 InvalidSampleCount [value, max], 8
+/// InvalidDerivativeOrder [order], 9 JoinOutOfRange [index, segments, closed], 10 TooManyPoints
+/// [count, max], 11 NotAnIndex [name, value], 12 InvalidBlendingOrder [order], 13
+/// InvalidPolygonSampleCount [value, max], 14 PolygonTooLarge [work, max], 15 OutOfMemory
+/// [bytes], 16 no curve loaded in the slot (a bug of the caller), 17–31 the general-curve
+/// errors in the order of `CurveError` (see `web/src/core/errors.ts`), 254 an operation of the
+/// uniform cubic curve on a general one, 255 a re-entrant call.
+fn error_record(error: &CurveError) -> (i32, [f64; 4]) {
+    use CurveError as E;
+    let u = |v: usize| v as f64;
+    match *error {
+        E::TooFewPoints { count, minimum } => (1, [u(count), u(minimum), 0.0, 0.0]),
+        E::OddCoordinateCount { len } => (2, [u(len), 0.0, 0.0, 0.0]),
+        E::NonFiniteCoordinate { index, axis } => (3, [u(index), axis_code(axis), 0.0, 0.0]),
+        E::CoordinateTooLarge { index, axis, value } => {
+            (4, [u(index), axis_code(axis), value, 0.0])
+        }
+        E::ParameterOutOfDomain {
+            name,
+            value,
+            min,
+            max,
+        } => (5, [name_code(name), value, min, max]),
+        E::IndexOutOfRange { name, index, len } => (6, [name_code(name), u(index), u(len), 0.0]),
+        E::InvalidSampleCount { value, max } => (7, [u(value), u(max), 0.0, 0.0]),
+        E::InvalidDerivativeOrder { order } => (8, [order as f64, 0.0, 0.0, 0.0]),
+        E::JoinOutOfRange {
+            index,
+            segments,
+            closed,
+        } => (9, [u(index), u(segments), f64::from(u8::from(closed)), 0.0]),
+        E::TooManyPoints { count, max } => (10, [u(count), u(max), 0.0, 0.0]),
+        E::NotAnIndex { name, value } => (11, [name_code(name), value, 0.0, 0.0]),
+        E::InvalidBlendingOrder { order } => (12, [u(order), 0.0, 0.0, 0.0]),
+        E::InvalidPolygonSampleCount { value, max } => (13, [u(value), u(max), 0.0, 0.0]),
+        E::PolygonTooLarge { work, max } => (14, [work, max, 0.0, 0.0]),
+        E::OutOfMemory { bytes } => (15, [u(bytes), 0.0, 0.0, 0.0]),
+        E::InvalidDegree {
+            degree,
+            point_count,
+        } => (17, [u(degree), u(point_count), 0.0, 0.0]),
+        E::KnotCount {
+            len,
+            point_count,
+            degree,
+        } => (18, [u(len), u(point_count), u(degree), 0.0]),
+        E::TooFewKnots { len, degree } => (19, [u(len), u(degree), 0.0, 0.0]),
+        E::InvalidKnot { index, value } => (20, [u(index), value, 0.0, 0.0]),
+        E::DecreasingKnots {
+            index,
+            value,
+            previous,
+        } => (21, [u(index), value, previous, 0.0]),
+        E::KnotMultiplicityTooHigh {
+            index,
+            value,
+            degree,
+        } => (22, [u(index), value, u(degree), 0.0]),
+        E::EmptyDomain {
+            degree,
+            point_count,
+            value,
+        } => (23, [u(degree), u(point_count), value, 0.0]),
+        E::WeightCount { len, point_count } => (24, [u(len), u(point_count), 0.0, 0.0]),
+        E::InvalidWeight { index, value } => (25, [u(index), value, 0.0, 0.0]),
+        E::DerivativeOrderAboveDegree { order, degree } => {
+            (26, [f64::from(order), u(degree), 0.0, 0.0])
+        }
+        E::DerivativeOverflow { order, u: at } => (27, [f64::from(order), at, 0.0, 0.0]),
+        E::InsertionMultiplicity {
+            u: at,
+            multiplicity,
+            degree,
+        } => (28, [at, u(multiplicity), u(degree), 0.0]),
+        E::BufferLength {
+            name,
+            len,
+            expected,
+        } => (29, [name_code(name), u(len), u(expected), 0.0]),
+        E::TooFewDataPoints { count, minimum } => (30, [u(count), u(minimum), 0.0, 0.0]),
+        E::InterpolatedPointTooLarge { index, axis, value } => {
+            (31, [u(index), axis_code(axis), value, 0.0])
+        }
+    }
+}
+
+/// The status of a call on an empty slot: a bug of the caller, not of its data.
+pub(crate) const NO_CURVE: i32 = 16;
+
+/// The status of an operation of the uniform cubic curve called on a general one.
+#[cfg(feature = "general")]
+pub(crate) const NOT_UNIFORM: i32 = 254;
+
+/// Why a call failed: the core refused its arguments, or the slot holds no curve.
+pub(crate) enum Failure {
+    Curve(CurveError),
+    NoCurve,
+    #[cfg(feature = "general")]
+    NotUniform,
+}
+
+impl From<CurveError> for Failure {
+    fn from(error: CurveError) -> Self {
+        Failure::Curve(error)
+    }
+}
+
+/// Runs `f`, writing its error (if any) into the result area; returns the status.
+pub(crate) fn status(
+    session: &mut Session,
+    f: impl FnOnce(&mut Session) -> Result<(), Failure>,
+) -> i32 {
+    match f(session) {
+        Ok(()) => 0,
+        Err(Failure::NoCurve) => NO_CURVE,
+        #[cfg(feature = "general")]
+        Err(Failure::NotUniform) => NOT_UNIFORM,
+        Err(Failure::Curve(error)) => {
+            let (code, numbers) = error_record(&error);
+            session.result[0] = f64::from(code);
+            session.result[1..5].copy_from_slice(&numbers);
+            session.result[5] = match error.kind() {
+                ErrorKind::Type => 0.0,
+                ErrorKind::Range => 1.0,
+            };
+            code
+        }
+    }
+}
+
+/// Runs `f` on the current slot's uniform cubic curve, writing its outputs into `result`.
+pub(crate) fn on_curve(
+    f: impl FnOnce(&UniformCubicBSpline, &mut [f64; RESULT_LEN]) -> Result<(), CurveError>,
+) -> i32 {
+    on_resident(|resident, result| match resident {
+        Resident::Uniform(curve) => Ok(f(curve, result)?),
+        #[cfg(feature = "general")]
+        Resident::General(_) => Err(Failure::NotUniform),
+    })
+}
+
+/// Runs `f` on the current slot's curve, whatever its kind.
+pub(crate) fn on_resident(
+    f: impl FnOnce(&Resident, &mut [f64; RESULT_LEN]) -> Result<(), Failure>,
+) -> i32 {
+    with_session(|s| {
+        status(s, |s| {
+            let resident = s.slots[s.current].as_ref().ok_or(Failure::NoCurve)?;
+            f(resident, &mut s.result)
+        })
+    })
+}
+
+pub(crate) fn write_point(result: &mut [f64], at: usize, p: bspline_core::Point) {
+    result[at] = p.x;
+    result[at + 1] = p.y;
+}
+
+/// Allocates the staging area on first use (a constant initialiser cannot).
+pub(crate) fn ensure_staging(session: &mut Session) {
+    if session.staging.len() != STAGING_LEN {
+        session.staging.resize(STAGING_LEN, 0.0);
+    }
+}
