@@ -8,12 +8,21 @@
  * costs one figure one option, not the page.
  * @module
  */
-import { DEFAULT_LAYERS, type Layers } from "./figure/index.js";
 import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "./lessons.js";
+import {
+  DEFAULT_LAYERS,
+  DEFAULT_SAMPLE_STEP,
+  DESIGN_HEIGHT,
+  DESIGN_WIDTH,
+  LAYERS,
+  type LayerKey,
+  type Layers,
+  minimumPoints,
+  NO_LAYERS,
+  type SampleMethod,
+  type Vec2,
+} from "./model.js";
 import { MAX_ABS_COORDINATE } from "./points.js";
-
-/** A control point as the element exposes it: `[x, y]` in the figure's design pixels, y down. */
-export type PointPair = [x: number, y: number];
 
 /** Every attribute the element observes, in the order they are documented. */
 export const ATTRIBUTES = [
@@ -45,7 +54,7 @@ export interface AttributeError {
 
 /** What the attributes ask for, with every default filled in. */
 export interface ElementConfig {
-  points: PointPair[];
+  points: Vec2[];
   closed: boolean;
   /** Layers to show (always complete: defaults, then the lesson, then the `layers` attribute). */
   layers: Layers;
@@ -60,15 +69,13 @@ export interface ElementConfig {
   height: number;
   caption: string;
   /** From the lesson, if any. */
-  sampleMethod: "direct" | "forward-differences";
+  sampleMethod: SampleMethod;
   sampleStep: number;
   /** The lesson name if it was valid, else "". */
   lesson: string;
 }
 
-/** Default design size and animation speed. */
-export const DEFAULT_WIDTH = 640;
-export const DEFAULT_HEIGHT = 360;
+/** Default animation speed, in segments per second. */
 export const DEFAULT_SPEED = 0.5;
 /** Bounds on the design size, in pixels. */
 export const MIN_SIZE = 40;
@@ -77,37 +84,16 @@ export const MAX_SIZE = 4000;
 export const MAX_SPEED = 20;
 
 /** The layers as a lecturer writes them in `layers="…"`, and the figure's names for them. */
-export const LAYER_NAMES: Readonly<Record<string, keyof Layers>> = Object.freeze({
-  polygon: "polygon",
-  curve: "curve",
-  "segment-colors": "segmentColors",
-  labels: "labels",
-  knots: "knots",
-  hulls: "hulls",
-  samples: "samples",
-  derivatives: "derivatives",
-  comb: "comb",
-  "bezier-points": "bezierPoints",
-  "bezier-curve": "bezierCurve",
-  weights: "weights",
-});
-
-const NO_LAYERS: Readonly<Layers> = Object.freeze(
-  Object.fromEntries(Object.keys(DEFAULT_LAYERS).map((k) => [k, false])) as unknown as Layers,
+export const LAYER_NAMES: Readonly<Record<string, LayerKey>> = Object.freeze(
+  Object.fromEntries(LAYERS.map((l) => [l.attribute, l.key])),
 );
 
 /** The message shown for too few points, or "" when there are enough. */
 export function tooFewPointsMessage(count: number, closed: boolean): string {
-  const need = closed ? 3 : 4;
+  const need = minimumPoints(closed);
   if (count >= need) return "";
   const kind = closed ? "a closed curve" : "an open curve";
   return `points: ${count} ${count === 1 ? "point makes" : "points make"} no segment; ${kind} needs at least ${need}`;
-}
-
-/** Segments of a curve with `count` points: open n − 3, closed n, and 0 when there are too few. */
-export function segmentCountFor(count: number, closed: boolean): number {
-  if (closed) return count >= 3 ? count : 0;
-  return count >= 4 ? count - 3 : 0;
 }
 
 function quote(text: string, max = 24): string {
@@ -138,11 +124,11 @@ function coordinate(value: unknown, where: string): number {
  * `{x, y}` objects. Returns a fresh array of pairs.
  * @throws TypeError naming the point, e.g. `P2 y is the text "a", expected a number`.
  */
-export function normalizePoints(value: unknown): PointPair[] {
+export function normalizePoints(value: unknown): Vec2[] {
   if (!Array.isArray(value)) {
     throw new TypeError(`expected an array of [x, y] pairs, got ${describe(value)}`);
   }
-  return value.map((p: unknown, i): PointPair => {
+  return value.map((p: unknown, i): Vec2 => {
     if (Array.isArray(p)) {
       if (p.length !== 2) {
         throw new TypeError(
@@ -169,7 +155,7 @@ function shortJsonError(error: unknown): string {
  * Parses the `points` attribute: JSON, an array of `[x, y]` pairs.
  * @returns the points, or an error message that starts with `points:`.
  */
-export function parsePoints(text: string): { points: PointPair[] } | { error: string } {
+export function parsePoints(text: string): { points: Vec2[] } | { error: string } {
   let data: unknown;
   try {
     data = JSON.parse(text);
@@ -269,7 +255,7 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
     }
   }
 
-  let points: PointPair[] = lesson ? lesson.points.map(([x, y]): PointPair => [x, y]) : [];
+  let points: Vec2[] = lesson ? lesson.points.map(([x, y]): Vec2 => [x, y]) : [];
   const pointsText = get("points");
   if (pointsText !== null) {
     const parsed = parsePoints(pointsText);
@@ -304,8 +290,8 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
     if (parsed.error) fail(name, parsed.error);
     return parsed.value;
   };
-  const width = number("width", DEFAULT_WIDTH, { min: MIN_SIZE, max: MAX_SIZE, unit: "pixels" });
-  const height = number("height", DEFAULT_HEIGHT, { min: MIN_SIZE, max: MAX_SIZE, unit: "pixels" });
+  const width = number("width", DESIGN_WIDTH, { min: MIN_SIZE, max: MAX_SIZE, unit: "pixels" });
+  const height = number("height", DESIGN_HEIGHT, { min: MIN_SIZE, max: MAX_SIZE, unit: "pixels" });
   const speed = number("speed", DEFAULT_SPEED, {
     min: 0,
     max: MAX_SPEED,
@@ -326,7 +312,7 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
       height,
       caption: get("caption") ?? lesson?.caption ?? "",
       sampleMethod: lesson?.sampleMethod ?? "direct",
-      sampleStep: lesson?.sampleStep ?? 0.05,
+      sampleStep: lesson?.sampleStep ?? DEFAULT_SAMPLE_STEP,
       lesson: lesson ? lessonName : "",
     },
     errors,

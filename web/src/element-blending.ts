@@ -4,23 +4,12 @@
  * the segment's four control points gets there. (The demo has its own, bigger panel.)
  * @module
  */
+import { blendingTable } from "./blending-table.js";
 import { blendingFunctions } from "./curve.js";
 import { pointLabel } from "./figure/labels.js";
+import { BLENDING_FUNCTIONS } from "./model.js";
 
 const SAMPLES = 64;
-let table: Float64Array[] | undefined;
-
-/** B_j(t_s) for j = 0…3 and t_s = s / SAMPLES, computed once per page (they never change). */
-function blendingTable(): Float64Array[] {
-  if (table) return table;
-  const rows = [0, 1, 2, 3].map(() => new Float64Array(SAMPLES + 1));
-  for (let s = 0; s <= SAMPLES; s++) {
-    const w = blendingFunctions(s / SAMPLES);
-    for (let j = 0; j < 4; j++) rows[j][s] = w[j];
-  }
-  table = rows;
-  return rows;
-}
 
 /** Colours and font the panel draws with. */
 export interface PanelTheme {
@@ -90,7 +79,7 @@ export class BlendingPanel {
     const ctx = canvas.getContext("2d");
     if (!ctx) return;
     const theme = this.#theme;
-    const rows = blendingTable();
+    const rows = blendingTable(SAMPLES);
     const { t, indices } = this.#state;
     const weights = blendingFunctions(t);
 
@@ -172,7 +161,6 @@ export class BlendingPanel {
     // Legend: which control point each function weights, and by how much.
     ctx.textAlign = "left";
     ctx.textBaseline = "middle";
-    const names = ["i−3", "i−2", "i−1", "i"];
     const lineHeight = (bottom - top) / 4;
     for (let j = 0; j < 4; j++) {
       const y = top + lineHeight * (j + 0.5);
@@ -180,7 +168,7 @@ export class BlendingPanel {
       ctx.fillStyle = theme.colours[j];
       ctx.fillRect(x, y - 1.5, 12, 3);
       ctx.fillStyle = theme.text;
-      const who = indices ? pointLabel(indices[j]) : `P${names[j]}`;
+      const who = indices ? pointLabel(indices[j]) : `P${BLENDING_FUNCTIONS[j].point}`;
       ctx.fillText(`${who}  ${weights[j].toFixed(2)}`, x + 17, y);
     }
 

@@ -25,23 +25,22 @@ import {
   type AttributeName,
   type ElementConfig,
   normalizePoints,
-  type PointPair,
   resolveConfig,
-  segmentCountFor,
   tooFewPointsMessage,
 } from "./element-attributes.js";
 import { BlendingPanel, type PanelTheme } from "./element-blending.js";
 import { adoptFigureStyles, Figure } from "./figure/index.js";
 import { readTheme } from "./figure/theme.js";
-import type { EditDetail, WorldPoint } from "./figure/types.js";
+import type { EditDetail } from "./figure/types.js";
 import { lessonPreset } from "./lessons.js";
+import { segmentCountFor, subscript, type Vec2, type WorldPoint } from "./model.js";
 
 /** The tag name. */
 export const TAG_NAME = "bspline-demo";
 
 /** `detail` of the `change` event. */
 export interface BSplineDemoChangeDetail {
-  points: PointPair[];
+  points: Vec2[];
   closed: boolean;
 }
 
@@ -158,8 +157,8 @@ function unobserve(el: Element): void {
 const reducedMotion = (): boolean =>
   typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
 
-const toWorld = (points: readonly PointPair[]): WorldPoint[] => points.map(([x, y]) => ({ x, y }));
-const toPairs = (points: readonly WorldPoint[]): PointPair[] => points.map((p) => [p.x, p.y]);
+const toWorld = (points: readonly Vec2[]): WorldPoint[] => points.map(([x, y]) => ({ x, y }));
+const toPairs = (points: readonly WorldPoint[]): Vec2[] => points.map((p) => [p.x, p.y]);
 
 function element<K extends keyof HTMLElementTagNameMap>(
   tag: K,
@@ -198,7 +197,7 @@ export class BSplineDemoElement extends Base {
   #config: ElementConfig;
   #errors: AttributeError[] = [];
   readonly #warned = new Set<string>();
-  #points: PointPair[] = [];
+  #points: Vec2[] = [];
   #closed = false;
   #figure: Figure | undefined;
   #panel: BlendingPanel | undefined;
@@ -322,12 +321,12 @@ export class BSplineDemoElement extends Base {
   // ─── properties ─────────────────────────────────────────────────────────────
 
   /** The control points as `[x, y]` pairs in design pixels (a copy). Setting re-renders. */
-  get points(): PointPair[] {
+  get points(): Vec2[] {
     if (this.#figure) return toPairs(this.#figure.points);
-    return this.#points.map(([x, y]): PointPair => [x, y]);
+    return this.#points.map(([x, y]): Vec2 => [x, y]);
   }
   set points(value: readonly (readonly [number, number] | { x: number; y: number })[]) {
-    let points: PointPair[];
+    let points: Vec2[];
     try {
       points = normalizePoints(value);
     } catch (error) {
@@ -462,7 +461,7 @@ export class BSplineDemoElement extends Base {
     }
 
     if (all || changed === "points" || changed === "lesson") {
-      this.#points = config.points.map(([x, y]): PointPair => [x, y]);
+      this.#points = config.points.map(([x, y]): Vec2 => [x, y]);
       this.#closed = config.closed;
       if (this.#figure) {
         this.#figure.setClosed(config.closed, { record: false });
@@ -678,7 +677,7 @@ export class BSplineDemoElement extends Base {
     }
     const k = Math.min(Math.floor(u), segments - 1);
     const t = u - k;
-    this.#readout.textContent = `u = ${u.toFixed(2)} · Q${subscriptDigits(k + 3)}, t = ${t.toFixed(2)}`;
+    this.#readout.textContent = `u = ${u.toFixed(2)} · Q${subscript(k + 3)}, t = ${t.toFixed(2)}`;
     if (this.#panel && !this.#blendingCanvas.hidden) {
       const w = this.#figure.curve?.weightsAt(u);
       this.#panel.update({ t: w ? w.t : t, indices: w ? w.indices : null });
@@ -739,10 +738,6 @@ export class BSplineDemoElement extends Base {
     if (this.#frame) cancelAnimationFrame(this.#frame);
     this.#frame = 0;
   }
-}
-
-function subscriptDigits(n: number): string {
-  return String(n).replace(/\d/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[Number(d)]);
 }
 
 declare global {

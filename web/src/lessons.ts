@@ -8,20 +8,13 @@
  * (world coordinates: x right, y down).
  * @module
  */
-import {
-  DEFAULT_LAYERS,
-  type FigureSampleMethod,
-  type Layers,
-  type Selection,
-} from "./figure/index.js";
-
-/** A control point `[x, y]` of a preset. */
-export type PresetPoint = readonly [x: number, y: number];
+import type { Selection } from "./figure/types.js";
+import { DEFAULT_LAYERS, type Layers, type PointTuple, type SampleMethod } from "./model.js";
 
 /** A preset: the canvas of one lesson. */
 export interface LessonPreset {
   /** P₀…P_m. */
-  readonly points: readonly PresetPoint[];
+  readonly points: readonly PointTuple[];
   readonly closed: boolean;
   /** Every layer, on or off (the figure's {@link DEFAULT_LAYERS} with the lesson's changes). */
   readonly layers: Readonly<Layers>;
@@ -33,7 +26,7 @@ export interface LessonPreset {
   readonly parameter?: number;
   /** Show the blending-function plot (the element's `blending` option). */
   readonly blending?: boolean;
-  readonly sampleMethod?: FigureSampleMethod;
+  readonly sampleMethod?: SampleMethod;
   /** δ of the samples layer. */
   readonly sampleStep?: number;
 }
@@ -44,7 +37,7 @@ function layers(changes: Partial<Layers>): Readonly<Layers> {
 }
 
 /** Seven points P₀…P₆ (m = 6): four segments Q₃…Q₆, the demo's first figure. */
-export const SEVEN_POINTS: readonly PresetPoint[] = [
+export const SEVEN_POINTS: readonly PointTuple[] = [
   [60, 280],
   [120, 90],
   [230, 70],
@@ -54,10 +47,10 @@ export const SEVEN_POINTS: readonly PresetPoint[] = [
   [590, 170],
 ];
 
-const A: PresetPoint = [190, 80];
-const B: PresetPoint = [470, 70];
-const C: PresetPoint = [540, 280];
-const D: PresetPoint = [130, 290];
+const A: PointTuple = [190, 80];
+const B: PointTuple = [470, 70];
+const C: PointTuple = [540, 280];
+const D: PointTuple = [130, 290];
 
 const definePresets = <T extends Record<string, LessonPreset>>(presets: T) =>
   Object.freeze(presets) as Readonly<T>;

@@ -1,7 +1,7 @@
 // The shared lesson presets (web/src/lessons.ts): used by <bspline-demo lesson> and the demo's lessons.
 import { beforeAll, describe, expect, it } from "vitest";
-import { DEFAULT_LAYERS } from "../src/figure/index.js";
 import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "../src/lessons.js";
+import { DEFAULT_LAYERS } from "../src/model.js";
 import { init } from "../src/node.js";
 import { expectValidCanvas } from "./lesson-canvas.js";
 

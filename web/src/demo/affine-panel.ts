@@ -8,6 +8,7 @@
 
 import type { OverlayPath } from "../figure/index.js";
 import { BSplineCurve } from "../index.js";
+import type { WorldPoint } from "../model.js";
 import {
   type Affine,
   type AffineControls,
@@ -15,7 +16,6 @@ import {
   composeAffine,
   maxDeviation,
 } from "./affine.js";
-import type { DemoPoint } from "./state.js";
 
 export const AFFINE_SAMPLES_PER_SEGMENT = 16;
 
@@ -31,7 +31,7 @@ export interface AffineComparison {
   deviation: number;
 }
 
-export function centroid(points: readonly DemoPoint[]): DemoPoint {
+export function centroid(points: readonly WorldPoint[]): WorldPoint {
   if (points.length === 0) return { x: 0, y: 0 };
   let x = 0;
   let y = 0;
@@ -44,7 +44,7 @@ export function centroid(points: readonly DemoPoint[]): DemoPoint {
 
 /** Needs the wasm core. Returns undefined when there are too few points for a curve. */
 export function compareAffine(
-  points: readonly DemoPoint[],
+  points: readonly WorldPoint[],
   closed: boolean,
   controls: AffineControls,
 ): AffineComparison | undefined {

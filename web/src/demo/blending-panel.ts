@@ -4,33 +4,14 @@
  * current parameter. Drawing goes through {@link drawPlot}.
  * @module
  */
-import { type BSplineCurve, blendingFunctions } from "../index.js";
-import { sub } from "./dom.js";
-import { drawPlot, type PlotSeries, type PlotTheme } from "./plot.js";
 
-/** Colour-blind-safe colours (Okabe–Ito) and dash patterns of B_{i−3}, B_{i−2}, B_{i−1}, B_i. */
-export const BLEND_STYLES = [
-  { light: "#0072B2", dark: "#56B4E9", dash: [] as number[] },
-  { light: "#D55E00", dark: "#E69F00", dash: [6, 3] },
-  { light: "#009E73", dark: "#009E73", dash: [2, 3] },
-  { light: "#CC79A7", dark: "#CC79A7", dash: [8, 3, 2, 3] },
-] as const;
+import { blendingTable } from "../blending-table.js";
+import type { BSplineCurve } from "../index.js";
+import { BLENDING_FUNCTIONS, subscript } from "../model.js";
+import { drawPlot, type PlotSeries, type PlotTheme } from "./plot.js";
 
 export const LOCAL_SAMPLES = 100;
 export const BASIS_SAMPLES_PER_SEGMENT = 24;
-
-/** The four blending functions sampled at t = j / samples (cached: they never change). */
-let localCache: Float64Array[] | undefined;
-export function localBlendingValues(samples = LOCAL_SAMPLES): Float64Array[] {
-  if (localCache && localCache[0].length === samples + 1) return localCache;
-  const out = [0, 1, 2, 3].map(() => new Float64Array(samples + 1));
-  for (let j = 0; j <= samples; j++) {
-    const w = blendingFunctions(j / samples);
-    for (let r = 0; r < 4; r++) out[r][j] = w[r];
-  }
-  localCache = out;
-  return out;
-}
 
 export interface BlendingView {
   /** Current global parameter u. */
@@ -86,21 +67,20 @@ export class BlendingPanel {
 
   draw(curve: BSplineCurve | undefined, view: BlendingView, dark: boolean): void {
     const theme = BlendingPanel.theme(dark);
-    const colour = (r: number) => (dark ? BLEND_STYLES[r].dark : BLEND_STYLES[r].light);
+    const colour = (r: number) => (dark ? BLENDING_FUNCTIONS[r].dark : BLENDING_FUNCTIONS[r].light);
 
     // Local plot.
     const local = this.#prepare(this.#local);
     if (local) {
-      const values = localBlendingValues();
-      const names = ["Bᵢ₋₃", "Bᵢ₋₂", "Bᵢ₋₁", "Bᵢ"];
+      const values = blendingTable(LOCAL_SAMPLES);
       const series: PlotSeries[] = values.map((v, r) => ({
         values: v,
         x0: 0,
         x1: 1,
         color: colour(r),
-        dash: [...BLEND_STYLES[r].dash],
+        dash: [...BLENDING_FUNCTIONS[r].dash],
         width: 2.5,
-        label: names[r],
+        label: BLENDING_FUNCTIONS[r].name,
         cursorValue: view.at ? view.at.weights[r] : undefined,
       }));
       drawPlot(local.ctx, {
@@ -140,10 +120,10 @@ export class BlendingPanel {
           x0: 0,
           x1: segs,
           color: r >= 0 ? colour(r) : theme.axis,
-          dash: r >= 0 ? [...BLEND_STYLES[r].dash] : [],
+          dash: r >= 0 ? [...BLENDING_FUNCTIONS[r].dash] : [],
           width: r >= 0 ? 2.5 : 1,
           cursorValue: r >= 0 ? view.at?.weights[r] : undefined,
-          peakLabel: r >= 0 ? `P${sub(i)}` : undefined,
+          peakLabel: r >= 0 ? `P${subscript(i)}` : undefined,
         });
       });
       // Draw the active ones last (on top).
@@ -151,7 +131,7 @@ export class BlendingPanel {
     }
     const ticks = [];
     const every = segs > 12 ? Math.ceil(segs / 12) : 1;
-    for (let k = 0; k <= segs; k += every) ticks.push({ value: k, label: `t${sub(k + 3)}` });
+    for (let k = 0; k <= segs; k += every) ticks.push({ value: k, label: `t${subscript(k + 3)}` });
     drawPlot(global.ctx, {
       width: global.w,
       height: global.h,

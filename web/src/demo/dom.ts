@@ -48,13 +48,6 @@ export function fmtSmall(v: number): string {
   return fmt(v, 4);
 }
 
-const SUB = "₀₁₂₃₄₅₆₇₈₉";
-export function sub(n: number): string {
-  let out = "";
-  for (const c of String(n)) out += c === "-" ? "₋" : (SUB[c.charCodeAt(0) - 48] ?? c);
-  return out;
-}
-
 const TEXT_INPUTS = new Set(["text", "search", "url", "email", "tel", "password", "number"]);
 
 /** Whether `target` edits text (and so has its own Ctrl+Z): a textarea, a text-like input, contenteditable. */

@@ -4,15 +4,16 @@
  * import also accepts a bare array of `[x, y]` or `{x, y}`.
  * @module
  */
-import { type DemoPoint, MAX_COORDINATE, MAX_POINTS } from "./state.js";
+import type { WorldPoint } from "../model.js";
+import { MAX_COORDINATE, MAX_POINTS } from "./state.js";
 
 export interface PointsFile {
-  points: DemoPoint[];
+  points: WorldPoint[];
   closed?: boolean;
 }
 
 /** The JSON text for export (coordinates rounded to 0.01). */
-export function pointsToJSON(points: readonly DemoPoint[], closed: boolean): string {
+export function pointsToJSON(points: readonly WorldPoint[], closed: boolean): string {
   const r = (v: number) => Math.round(v * 100) / 100;
   return JSON.stringify(
     {
@@ -29,7 +30,7 @@ export function pointsToJSON(points: readonly DemoPoint[], closed: boolean): str
 /** Result of parsing: either the points or a message for the reader (naming the bad index). */
 export type ParseResult = { ok: true; value: PointsFile } | { ok: false; error: string };
 
-function readPoint(value: unknown, i: number): DemoPoint | string {
+function readPoint(value: unknown, i: number): WorldPoint | string {
   let x: unknown;
   let y: unknown;
   if (Array.isArray(value)) {
@@ -76,7 +77,7 @@ export function parsePointsJSON(text: string): ParseResult {
   if (!Array.isArray(list)) return { ok: false, error: `"points" must be an array` };
   if (list.length > MAX_POINTS)
     return { ok: false, error: `too many points (at most ${MAX_POINTS})` };
-  const points: DemoPoint[] = [];
+  const points: WorldPoint[] = [];
   for (let i = 0; i < list.length; i++) {
     const p = readPoint(list[i], i);
     if (typeof p === "string") return { ok: false, error: p };

@@ -5,9 +5,11 @@
  * segment j − 1 (Q_{j+2}) meets segment j (Q_{j+3}), is the knot t_{j+3}.
  * @module
  */
+
 import { knotLabel, segmentLabel } from "../figure/index.js";
 import type { BSplineCurve, JoinDerivatives, Vec2 } from "../index.js";
-import { fmt, fmtSmall, h, sub } from "./dom.js";
+import { subscript } from "../model.js";
+import { fmt, fmtSmall, h } from "./dom.js";
 
 /** How close u must be to an integer to count as "at the knot". */
 const KNOT_EPSILON = 1e-9;
@@ -49,7 +51,7 @@ export function describeJoin(
     `Q′ left = ${pair(left.d1)}, right = ${pair(right.d1)}; ` +
     `Q″ left = ${pair(left.d2)}, right = ${pair(right.d2)}; ` +
     `Q‴ jumps by ${pair(d.thirdDerivativeJump)} (left ${pair(left.d3)}, right ${pair(right.d3)}).`;
-  const p = (i: number) => `P${sub((((d.join + i) % pointCount) + pointCount) % pointCount)}`;
+  const p = (i: number) => `P${subscript((((d.join + i) % pointCount) + pointCount) % pointCount)}`;
   const difference = Math.max(
     maxDiff(left.point, right.point),
     maxDiff(left.d1, right.d1),

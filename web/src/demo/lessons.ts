@@ -5,24 +5,19 @@
  * changes on top.
  * @module
  */
-import type { Layers } from "../figure/index.js";
+import type { Selection } from "../figure/index.js";
 import { LESSON_PRESETS, type LessonName, type LessonPreset } from "../lessons.js";
-import type { DemoPoint, LayerState, SampleMethod } from "./state.js";
-
-export type LessonSelection =
-  | { kind: "point"; index: number }
-  | { kind: "segment"; index: number }
-  | null;
+import type { Layers, SampleMethod, WorldPoint } from "../model.js";
 
 /** The canvas a lesson sets up (a preset with the lesson's changes applied). */
 export interface LessonConfig {
   /** The preset it starts from. */
   preset: LessonName;
-  points: DemoPoint[];
+  points: WorldPoint[];
   closed: boolean;
   /** Every layer. */
-  layers: LayerState;
-  selection: LessonSelection;
+  layers: Layers;
+  selection: Selection;
   /** Global parameter u to put the cursor at. */
   parameter?: number;
   sampleStep?: number;

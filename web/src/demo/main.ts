@@ -7,44 +7,29 @@
 import "./demo.css";
 import { adoptFigureStyles, Figure } from "../figure/index.js";
 import { init } from "../index.js";
+import {
+  BLENDING_FUNCTIONS,
+  DESIGN_HEIGHT,
+  DESIGN_WIDTH,
+  LAYERS,
+  type LayerKey,
+  type SampleMethod,
+  subscript,
+} from "../model.js";
 import { type AffineControls, isIdentity, NEUTRAL_CONTROLS } from "./affine.js";
 import { affineOverlay, compareAffine } from "./affine-panel.js";
-import { BLEND_STYLES, BlendingPanel } from "./blending-panel.js";
-import { byId, fmt, fmtSmall, h, isTextField, setDisabled, sub } from "./dom.js";
+import { BlendingPanel } from "./blending-panel.js";
+import { byId, fmt, fmtSmall, h, isTextField, setDisabled } from "./dom.js";
 import { GLOSSARY } from "./glossary.js";
 import { download, parsePointsJSON, pointsToJSON } from "./io.js";
 import { renderJoinPanel } from "./join-panel.js";
 import { LESSONS } from "./lessons.js";
 import { renderSelectionPanel } from "./matrix-panel.js";
 import { browserScheduler, Player } from "./player.js";
-import {
-  type DemoState,
-  decodeState,
-  defaultState,
-  encodeState,
-  LAYER_KEYS,
-  type LayerKey,
-  type SampleMethod,
-} from "./state.js";
+import { type DemoState, decodeState, defaultState, encodeState } from "./state.js";
 import { applyTheme, isDark, readThemeChoice, THEME_KEY, type ThemeChoice } from "./theme.js";
 
 const STORAGE_KEY = "bspline-lab:demo";
-const WORLD = { width: 640, height: 360 };
-
-const LAYER_LABELS: Record<LayerKey, string> = {
-  polygon: "Control polygon",
-  curve: "Curve",
-  segmentColors: "Segment colours",
-  labels: "Labels (Pᵢ, Qᵢ, knots)",
-  knots: "Knots",
-  hulls: "Convex hulls",
-  samples: "Sample points at step δ",
-  derivatives: "Tangent Q′ and second derivative Q″",
-  comb: "Curvature comb",
-  bezierPoints: "Bézier control points of each segment",
-  bezierCurve: "Bézier curve of the same polygon",
-  weights: "Q(t) as weighted sum (on the canvas)",
-};
 
 function storage(): Storage | undefined {
   try {
@@ -77,8 +62,8 @@ async function main(): Promise<void> {
   const host = byId("figure-host");
   byId("figure-fallback").remove();
   const figure = new Figure(host, {
-    width: WORLD.width,
-    height: WORLD.height,
+    width: DESIGN_WIDTH,
+    height: DESIGN_HEIGHT,
     points: state.points,
     closed: state.closed,
     layers: state.layers,
@@ -122,9 +107,9 @@ async function main(): Promise<void> {
   const currentState = (): DemoState => ({
     points: figure.points.map((p) => ({ x: p.x, y: p.y })),
     closed: figure.closed,
-    layers: { ...(figure.layers as DemoState["layers"]) },
+    layers: figure.layers,
     sampleStep: figure.sampleStep,
-    sampleMethod: figure.sampleMethod as SampleMethod,
+    sampleMethod: figure.sampleMethod,
     speed: player.speed,
     parameter: player.playing ? undefined : player.u,
     lesson: lessonIndex,
@@ -178,7 +163,7 @@ async function main(): Promise<void> {
     }
     const w = curve.weightsAt(Math.min(u, curve.segmentCount));
     const [x, y] = curve.pointAt(Math.min(u, curve.segmentCount));
-    readout.textContent = `u = ${fmt(u, 3)} · segment Q${sub(w.segment + 3)} · local t = ${fmt(w.t, 3)} · Q = (${fmt(x, 1)}, ${fmt(y, 1)})`;
+    readout.textContent = `u = ${fmt(u, 3)} · segment Q${subscript(w.segment + 3)} · local t = ${fmt(w.t, 3)} · Q = (${fmt(x, 1)}, ${fmt(y, 1)})`;
     parameterInput.setAttribute(
       "aria-valuetext",
       `u = ${fmt(u, 2)}, segment Q${w.segment + 3}, t = ${fmt(w.t, 2)}`,
@@ -201,18 +186,20 @@ async function main(): Promise<void> {
     q: [number, number],
   ): void {
     const dark = isDark();
-    const names = ["Bᵢ₋₃", "Bᵢ₋₂", "Bᵢ₋₁", "Bᵢ"];
     const rows = w.indices.map((idx, r) => {
       const weight = w.weights[r];
       const bar = h("span", { class: "bar", "aria-hidden": "true" });
       bar.style.width = `${Math.max(0, weight) * 100}%`;
       bar.style.height = `${2 + weight * 14}px`;
-      bar.style.background = dark ? BLEND_STYLES[r].dark : BLEND_STYLES[r].light;
+      bar.style.background = dark ? BLENDING_FUNCTIONS[r].dark : BLENDING_FUNCTIONS[r].light;
       return h(
         "li",
         {},
-        h("span", { class: "w-name", text: `${names[r]}(t) = ${fmt(weight, 3)}` }),
-        h("span", { class: "w-times", text: `× P${sub(idx)}` }),
+        h("span", {
+          class: "w-name",
+          text: `${BLENDING_FUNCTIONS[r].name}(t) = ${fmt(weight, 3)}`,
+        }),
+        h("span", { class: "w-times", text: `× P${subscript(idx)}` }),
         h("span", { class: "bar-track" }, bar),
       );
     });
@@ -233,7 +220,7 @@ async function main(): Promise<void> {
   function renderCounts(): void {
     const n = figure.points.length;
     const segs = figure.segmentCount;
-    const range = segs > 0 ? ` (Q${sub(3)}…Q${sub(segs + 2)})` : "";
+    const range = segs > 0 ? ` (Q${subscript(3)}…Q${subscript(segs + 2)})` : "";
     counts.textContent = `${n} control point${n === 1 ? "" : "s"}${n > 0 ? ` (m = ${n - 1})` : ""} · ${segs} segment${segs === 1 ? "" : "s"}${range}${figure.closed ? " · closed" : ""}`;
     counts.dataset.segments = String(segs);
   }
@@ -243,7 +230,7 @@ async function main(): Promise<void> {
     const sel = figure.selection;
     const options = [h("option", { value: "", text: "none" })];
     for (let k = 0; k < segs; k++)
-      options.push(h("option", { value: String(k), text: `Q${sub(k + 3)}` }));
+      options.push(h("option", { value: String(k), text: `Q${subscript(k + 3)}` }));
     segmentSelect.replaceChildren(...options);
     segmentSelect.value = sel?.kind === "segment" ? String(sel.index) : "";
   }
@@ -327,7 +314,7 @@ async function main(): Promise<void> {
 
   // ---------- layers ----------
   const layerBoxes = new Map<LayerKey, HTMLInputElement>();
-  for (const key of LAYER_KEYS) {
+  for (const { key, label } of LAYERS) {
     const box = h("input", { type: "checkbox", id: `layer-${key}` });
     box.addEventListener("change", () => {
       figure.setLayers({ [key]: box.checked });
@@ -335,13 +322,11 @@ async function main(): Promise<void> {
       renderDifference();
     });
     layerBoxes.set(key, box);
-    layerList.append(
-      h("label", { class: "check", for: `layer-${key}` }, box, ` ${LAYER_LABELS[key]}`),
-    );
+    layerList.append(h("label", { class: "check", for: `layer-${key}` }, box, ` ${label}`));
   }
   function syncLayerBoxes(): void {
-    const layers = figure.layers as Record<LayerKey, boolean>;
-    for (const [key, box] of layerBoxes) box.checked = Boolean(layers[key]);
+    const layers = figure.layers;
+    for (const [key, box] of layerBoxes) box.checked = layers[key];
   }
   function syncSampling(): void {
     deltaInput.value = String(figure.sampleStep);

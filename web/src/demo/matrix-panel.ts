@@ -4,9 +4,11 @@
  * point, the segments it affects. Numbers come from the curve (wasm) and BASIS_MATRIX.
  * @module
  */
+
 import { BASIS_MATRIX, type BSplineCurve } from "../index.js";
-import { fmt, h, sub } from "./dom.js";
-import type { DemoPoint } from "./state.js";
+import type { WorldPoint } from "../model.js";
+import { subscript } from "../model.js";
+import { fmt, h } from "./dom.js";
 
 /** M_BS × 6, as integers for display (the 1/6 is written in front). */
 export function basisMatrixTimesSix(): number[][] {
@@ -24,7 +26,7 @@ export interface AxisEquation {
 
 export function segmentEquations(
   coefficients: ArrayLike<number>,
-  points: readonly DemoPoint[],
+  points: readonly WorldPoint[],
   indices: readonly number[],
 ): AxisEquation[] {
   const c = coefficients;
@@ -88,7 +90,7 @@ function polynomial(eq: AxisEquation, label: string): string {
 export function renderSelectionPanel(
   host: HTMLElement,
   curve: BSplineCurve | undefined,
-  points: readonly DemoPoint[],
+  points: readonly WorldPoint[],
   selection: { kind: "point" | "segment"; index: number } | null,
 ): void {
   host.replaceChildren();
@@ -114,12 +116,12 @@ export function renderSelectionPanel(
     if (!p) return;
     const segs = curve.segmentsAffectedBy(i);
     host.append(
-      h("p", {}, h("strong", { text: `P${sub(i)} = (${fmt(p.x, 1)}, ${fmt(p.y, 1)})` })),
+      h("p", {}, h("strong", { text: `P${subscript(i)} = (${fmt(p.x, 1)}, ${fmt(p.y, 1)})` })),
       h("p", {
         text:
           segs.length === 0
             ? "This point affects no segment yet."
-            : `Local control: it affects only ${segs.length} segment${segs.length === 1 ? "" : "s"}: ${segs.map((k) => `Q${sub(k + 3)}`).join(", ")} (highlighted). A point affects at most 4 segments.`,
+            : `Local control: it affects only ${segs.length} segment${segs.length === 1 ? "" : "s"}: ${segs.map((k) => `Q${subscript(k + 3)}`).join(", ")} (highlighted). A point affects at most 4 segments.`,
       }),
     );
     return;
@@ -127,8 +129,8 @@ export function renderSelectionPanel(
   const k = selection.index;
   if (k < 0 || k >= curve.segmentCount) return;
   const indices = curve.segmentPointIndices(k);
-  const label = `Q${sub(k + 3)}`;
-  const names = ["i−3", "i−2", "i−1", "i"].map((_, j) => `P${sub(indices[j])}`);
+  const label = `Q${subscript(k + 3)}`;
+  const names = ["i−3", "i−2", "i−1", "i"].map((_, j) => `P${subscript(indices[j])}`);
   const eqs = segmentEquations(curve.segmentCoefficients(k), points, indices);
   host.append(
     h(

@@ -8,39 +8,20 @@
  * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3`.
  * @module
  */
-import { DEFAULT_LAYERS as FIGURE_LAYERS, type Layers } from "../figure/index.js";
 import { SEVEN_POINTS } from "../lessons.js";
-
-/** World coordinates of the figure (design pixels, y down). */
-export interface DemoPoint {
-  x: number;
-  y: number;
-}
-
-/** The figure's layer switches, in the order the hash lists them. */
-export const LAYER_KEYS = [
-  "polygon",
-  "curve",
-  "segmentColors",
-  "labels",
-  "knots",
-  "hulls",
-  "samples",
-  "derivatives",
-  "comb",
-  "bezierPoints",
-  "bezierCurve",
-  "weights",
-] as const satisfies readonly (keyof Layers)[];
-export type LayerKey = keyof Layers;
-export type LayerState = Layers;
-
-export type SampleMethod = "direct" | "forward-differences";
+import {
+  DEFAULT_LAYERS,
+  DEFAULT_SAMPLE_STEP,
+  LAYER_KEYS,
+  type Layers,
+  type SampleMethod,
+  type WorldPoint,
+} from "../model.js";
 
 export interface DemoState {
-  points: DemoPoint[];
+  points: WorldPoint[];
   closed: boolean;
-  layers: LayerState;
+  layers: Layers;
   sampleStep: number;
   sampleMethod: SampleMethod;
   speed: number;
@@ -50,17 +31,20 @@ export interface DemoState {
   lesson?: number;
 }
 
-/** Layers shown on first visit: the figure's defaults, with Q(t) as a weighted sum. */
-export const DEFAULT_LAYERS: LayerState = { ...FIGURE_LAYERS, weights: true };
+/** Layers shown on a first visit: a figure's defaults, with Q(t) as a weighted sum. */
+export const FIRST_VISIT_LAYERS: Readonly<Layers> = Object.freeze({
+  ...DEFAULT_LAYERS,
+  weights: true,
+});
 
 /** Seven points P₀…P₆ (m = 6): four segments Q₃…Q₆ in the default 640 × 360 figure. */
-export const DEFAULT_POINTS: DemoPoint[] = SEVEN_POINTS.map(([x, y]) => ({ x, y }));
+export const DEFAULT_POINTS: WorldPoint[] = SEVEN_POINTS.map(([x, y]) => ({ x, y }));
 
 export const DEFAULT_STATE: DemoState = {
   points: DEFAULT_POINTS,
   closed: false,
-  layers: DEFAULT_LAYERS,
-  sampleStep: 0.05,
+  layers: { ...FIRST_VISIT_LAYERS },
+  sampleStep: DEFAULT_SAMPLE_STEP,
   sampleMethod: "direct",
   speed: 0.5,
 };
@@ -108,11 +92,11 @@ function clamp(v: number, lo: number, hi: number): number {
   return Math.min(hi, Math.max(lo, v));
 }
 
-function parsePoints(text: string): DemoPoint[] | undefined {
+function parsePoints(text: string): WorldPoint[] | undefined {
   if (text === "") return [];
   const pairs = text.split(";");
   if (pairs.length > MAX_POINTS) return undefined;
-  const out: DemoPoint[] = [];
+  const out: WorldPoint[] = [];
   for (const pair of pairs) {
     const xy = pair.split(",");
     if (xy.length !== 2) return undefined;
@@ -190,19 +174,4 @@ export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): Demo
     }
   }
   return s;
-}
-
-/** Number of segments for n points: open n − 3 (none below 4 points), closed n (none below 3). */
-export function expectedSegmentCount(n: number, closed: boolean): number {
-  if (closed) return n >= 3 ? n : 0;
-  return n >= 4 ? n - 3 : 0;
-}
-
-/** Subscript digits for labels such as Q₃, P₁₂. */
-export function subscript(n: number): string {
-  const digits = "₀₁₂₃₄₅₆₇₈₉";
-  return String(n)
-    .split("")
-    .map((ch) => (ch === "-" ? "₋" : (digits[Number(ch)] ?? ch)))
-    .join("");
 }

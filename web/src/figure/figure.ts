@@ -6,33 +6,29 @@
  */
 import { BSplineCurve } from "../curve.js";
 import { isReady } from "../loader.js";
+import {
+  DEFAULT_LAYERS,
+  DEFAULT_SAMPLE_STEP,
+  DESIGN_HEIGHT,
+  DESIGN_WIDTH,
+  isSampleMethod,
+  type Layers,
+  minimumPoints,
+  type SampleMethod,
+  screenPoint,
+  type WorldPoint,
+} from "../model.js";
 import { toFlatCoordinates } from "../points.js";
 import { History, type Snapshot } from "./history.js";
 import { type Hit, hitRadiusFor, hitTest, nearestCurveSegment } from "./hit-test.js";
-import { handleName, minimumPoints, pointLabel, pointsNeededHint, segmentLabel } from "./labels.js";
+import { handleName, pointLabel, pointsNeededHint, segmentLabel } from "./labels.js";
 import { type Hover, overlayColor, type RenderState, renderFigure } from "./render.js";
 import { adoptFigureStyles } from "./styles.js";
 import { SvgContext } from "./svg-context.js";
 import { DARK_THEME, LIGHT_THEME, readTheme, type Theme } from "./theme.js";
-import {
-  DEFAULT_LAYERS,
-  type EditDetail,
-  type FigureOptions,
-  type FigureSampleMethod,
-  type Layers,
-  type MessageOptions,
-  type OverlayPath,
-  type Selection,
-  screenPoint,
-  type WorldPoint,
-} from "./types.js";
+import type { EditDetail, FigureOptions, MessageOptions, OverlayPath, Selection } from "./types.js";
 import { Viewport } from "./viewport.js";
 
-/** Default design size (world units). */
-export const DEFAULT_WIDTH = 640;
-export const DEFAULT_HEIGHT = 360;
-/** Default δ of the samples layer (the notes' 0.05). */
-export const DEFAULT_SAMPLE_STEP = 0.05;
 /** Curve samples per segment used for hit testing the curve. */
 const HIT_SAMPLES_PER_SEGMENT = 24;
 /** A press that moves less than this (CSS px) is a click, not a drag. */
@@ -165,7 +161,7 @@ export class Figure extends EventTarget {
   #selection: Selection = null;
   #parameter = 0;
   #sampleStep = DEFAULT_SAMPLE_STEP;
-  #sampleMethod: FigureSampleMethod = "direct";
+  #sampleMethod: SampleMethod = "direct";
   #readOnly = false;
   #history: History;
   #viewport: Viewport;
@@ -201,8 +197,8 @@ export class Figure extends EventTarget {
       }
       return v;
     };
-    this.#width = positive(options.width, DEFAULT_WIDTH, "width");
-    this.#height = positive(options.height, DEFAULT_HEIGHT, "height");
+    this.#width = positive(options.width, DESIGN_WIDTH, "width");
+    this.#height = positive(options.height, DESIGN_HEIGHT, "height");
     this.#host = host;
     this.#label = options.label ?? "B-spline figure";
     this.#layers = { ...DEFAULT_LAYERS };
@@ -335,11 +331,11 @@ export class Figure extends EventTarget {
   get samplesPerSegment(): number {
     return Math.max(1, Math.round(1 / this.#sampleStep));
   }
-  get sampleMethod(): FigureSampleMethod {
+  get sampleMethod(): SampleMethod {
     return this.#sampleMethod;
   }
-  set sampleMethod(method: FigureSampleMethod) {
-    if (method !== "direct" && method !== "forward-differences") {
+  set sampleMethod(method: SampleMethod) {
+    if (!isSampleMethod(method)) {
       throw new RangeError(
         `sampleMethod must be "direct" or "forward-differences", got ${JSON.stringify(method)}`,
       );

@@ -7,7 +7,7 @@
  * present entry instead of adding one, until {@link History.breakCoalescing} or another commit.
  * @module
  */
-import type { WorldPoint } from "./types.js";
+import type { WorldPoint } from "../model.js";
 
 /** One undoable state. */
 export interface Snapshot {

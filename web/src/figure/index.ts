@@ -8,7 +8,7 @@
  * @module
  */
 export type { DrawingContext } from "./context.js";
-export { DEFAULT_HEIGHT, DEFAULT_SAMPLE_STEP, DEFAULT_WIDTH, Figure } from "./figure.js";
+export { Figure } from "./figure.js";
 export { History, type Snapshot, sameSnapshot } from "./history.js";
 export {
   distanceToLineSegment,
@@ -24,7 +24,6 @@ export {
 export {
   handleName,
   knotLabel,
-  minimumPoints,
   pointLabel,
   pointsNeededHint,
   segmentLabel,
@@ -64,17 +63,11 @@ export {
   THEME_PROPERTIES,
   type Theme,
 } from "./theme.js";
-export {
-  DEFAULT_LAYERS,
-  type EditDetail,
-  type FigureOptions,
-  type FigureSampleMethod,
-  type Layers,
-  type MessageOptions,
-  type OverlayPath,
-  type ScreenPoint,
-  type Selection,
-  screenPoint,
-  type WorldPoint,
+export type {
+  EditDetail,
+  FigureOptions,
+  MessageOptions,
+  OverlayPath,
+  Selection,
 } from "./types.js";
 export { Viewport, type ViewportInit } from "./viewport.js";

@@ -4,15 +4,9 @@
  * @module
  */
 
-const SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉";
+import { minimumPoints, subscript } from "../model.js";
 
-/** An integer in Unicode subscript digits: 12 → "₁₂", −1 → "₋₁". */
-export function subscript(n: number): string {
-  const text = String(Math.trunc(n));
-  let out = "";
-  for (const c of text) out += c === "-" ? "₋" : SUBSCRIPT_DIGITS[c.charCodeAt(0) - 48];
-  return out;
-}
+export { subscript };
 
 /** "P₀" for index 0. */
 export function pointLabel(i: number): string {
@@ -25,11 +19,6 @@ export function segmentLabel(k: number): string {
 /** "t₃" for the knot at u = 0. */
 export function knotLabel(k: number): string {
   return `t${subscript(k + 3)}`;
-}
-
-/** Fewest points that make a curve: 4 open, 3 closed. */
-export function minimumPoints(closed: boolean): number {
-  return closed ? 3 : 4;
 }
 
 /** The accessible name of a point handle, e.g. "Control point P0 at (120, 45)" (ASCII digits). */

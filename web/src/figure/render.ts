@@ -6,6 +6,7 @@
  */
 import { type BSplineCurve, sampleBezierOfPolygon } from "../curve.js";
 import { isReady } from "../loader.js";
+import type { Layers, SampleMethod, WorldPoint } from "../model.js";
 import type { DrawingContext } from "./context.js";
 import { knotLabel, pointLabel, pointsNeededHint, segmentLabel, subscript } from "./labels.js";
 import {
@@ -19,7 +20,7 @@ import {
   textWidth,
 } from "./placement.js";
 import type { Theme } from "./theme.js";
-import type { FigureSampleMethod, Layers, OverlayPath, Selection, WorldPoint } from "./types.js";
+import type { OverlayPath, Selection } from "./types.js";
 import type { Viewport } from "./viewport.js";
 
 /** Transient pointer feedback. */
@@ -43,7 +44,7 @@ export interface RenderState {
   /** Current parameter u ∈ [0, segmentCount] (derivatives and weights layers). */
   parameter: number;
   samplesPerSegment: number;
-  sampleMethod: FigureSampleMethod;
+  sampleMethod: SampleMethod;
   hover?: Hover;
   /** Text drawn at the top left (the too-few-points hint in exports). */
   hint?: string;

@@ -5,7 +5,7 @@
  * container's width.
  * @module
  */
-import { type ScreenPoint, screenPoint, type WorldPoint } from "./types.js";
+import { type ScreenPoint, screenPoint, type WorldPoint } from "../model.js";
 
 /** Parameters of a {@link Viewport}. */
 export interface ViewportInit {

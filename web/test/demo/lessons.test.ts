@@ -1,8 +1,8 @@
 import { beforeAll, describe, expect, it } from "vitest";
 import { GLOSSARY } from "../../src/demo/glossary.js";
 import { fromPreset, LESSONS } from "../../src/demo/lessons.js";
-import { expectedSegmentCount, LAYER_KEYS } from "../../src/demo/state.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
+import { LAYER_KEYS, segmentCountFor } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
 import { expectValidCanvas } from "../lesson-canvas.js";
 
@@ -33,7 +33,7 @@ describe("lessons", () => {
     expect(Object.keys(LESSON_PRESETS)).toContain(c.preset);
     const points = c.points.map((p): [number, number] => [p.x, p.y]);
     const segments = expectValidCanvas({ ...c, points }, lesson.id);
-    expect(segments).toBe(expectedSegmentCount(c.points.length, c.closed));
+    expect(segments).toBe(segmentCountFor(c.points.length, c.closed));
   });
 
   it("take their figures from the shared presets, with the lesson's own changes", () => {

@@ -1,5 +1,5 @@
 import { beforeAll, describe, expect, it } from "vitest";
-import { localBlendingValues } from "../../src/demo/blending-panel.js";
+import { blendingTable } from "../../src/blending-table.js";
 import { basisMatrixTimesSix, segmentEquations } from "../../src/demo/matrix-panel.js";
 import { drawPlot, PLOT_MARGIN, plotScales } from "../../src/demo/plot.js";
 import { RecordingContext } from "../../src/figure/recording-context.js";
@@ -10,19 +10,9 @@ beforeAll(() => init());
 const theme = { background: "#fff", axis: "#333", grid: "#eee", text: "#111", cursor: "#000" };
 
 describe("blending plot", () => {
-  it("the sampled blending functions are a partition of unity with the corrected B_{i−1}", () => {
-    const v = localBlendingValues(10);
-    expect(v).toHaveLength(4);
-    for (let j = 0; j <= 10; j++) {
-      expect(v[0][j] + v[1][j] + v[2][j] + v[3][j]).toBeCloseTo(1, 12);
-      const t = j / 10;
-      expect(v[2][j]).toBeCloseTo((-3 * t ** 3 + 3 * t ** 2 + 3 * t + 1) / 6, 12);
-    }
-  });
-
   it("draws each series as one polyline through its values, plus a cursor with dots", () => {
     const ctx = new RecordingContext();
-    const values = localBlendingValues(4);
+    const values = blendingTable(4);
     const opts = {
       width: 300,
       height: 150,

@@ -1,12 +1,6 @@
 import { describe, expect, it } from "vitest";
-import {
-  DEFAULT_STATE,
-  decodeState,
-  defaultState,
-  encodeState,
-  expectedSegmentCount,
-  LAYER_KEYS,
-} from "../../src/demo/state.js";
+import { DEFAULT_STATE, decodeState, defaultState, encodeState } from "../../src/demo/state.js";
+import { LAYER_KEYS } from "../../src/model.js";
 
 describe("URL state", () => {
   it("round-trips points and every setting", () => {
@@ -75,15 +69,9 @@ describe("URL state", () => {
     expect(DEFAULT_STATE.points[0].x).not.toBe(999);
     expect(DEFAULT_STATE.layers.curve).toBe(true);
   });
-
-  it("counts segments like the notes: n − 3 open, n closed", () => {
-    expect(expectedSegmentCount(7, false)).toBe(4);
-    expect(expectedSegmentCount(7, true)).toBe(7);
-    expect(expectedSegmentCount(3, false)).toBe(0);
-  });
 });
 
-import { fmt, fmtSmall, sub } from "../../src/demo/dom.js";
+import { fmt, fmtSmall } from "../../src/demo/dom.js";
 
 describe("number formatting", () => {
   it("uses a real minus sign, no −0, and powers of ten for rounding noise", () => {
@@ -92,6 +80,5 @@ describe("number formatting", () => {
     expect(fmtSmall(0)).toBe("0");
     expect(fmtSmall(2.84e-13)).toBe("2.8 × 10⁻¹³");
     expect(fmtSmall(0.5)).toBe("0.5000");
-    expect(sub(12)).toBe("₁₂");
   });
 });

@@ -11,11 +11,10 @@ import {
   parseNumber,
   parsePoints,
   resolveConfig,
-  segmentCountFor,
   tooFewPointsMessage,
 } from "../../src/element-attributes.js";
-import { DEFAULT_LAYERS } from "../../src/figure/index.js";
 import { LESSON_PRESETS as LESSONS } from "../../src/lessons.js";
+import { DEFAULT_LAYERS } from "../../src/model.js";
 
 const attrs =
   (values: Partial<Record<AttributeName, string>>) =>
@@ -139,11 +138,7 @@ describe("parseLayers", () => {
   });
 });
 
-describe("segmentCountFor and tooFewPointsMessage", () => {
-  it("counts n − 3 open, n closed, 0 with too few", () => {
-    expect([0, 1, 3, 4, 7].map((n) => segmentCountFor(n, false))).toEqual([0, 0, 0, 1, 4]);
-    expect([0, 2, 3, 4].map((n) => segmentCountFor(n, true))).toEqual([0, 0, 3, 4]);
-  });
+describe("tooFewPointsMessage", () => {
   it("phrases the hint with the attribute name", () => {
     expect(tooFewPointsMessage(2, false)).toBe(
       "points: 2 points make no segment; an open curve needs at least 4",

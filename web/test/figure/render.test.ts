@@ -9,9 +9,9 @@ import {
   renderFigure,
 } from "../../src/figure/render.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
-import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/figure/types.js";
 import { Viewport } from "../../src/figure/viewport.js";
 import { LESSON_PRESETS, SEVEN_POINTS } from "../../src/lessons.js";
+import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
 
 beforeAll(async () => {

@@ -2,8 +2,8 @@ import { beforeAll, describe, expect, it } from "vitest";
 import { renderFigure } from "../../src/figure/render.js";
 import { escapeXml, SvgContext } from "../../src/figure/svg-context.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
-import { DEFAULT_LAYERS } from "../../src/figure/types.js";
 import { Viewport } from "../../src/figure/viewport.js";
+import { DEFAULT_LAYERS } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
 
 beforeAll(async () => {
