@@ -43,16 +43,7 @@ export {
   textWidth,
 } from "./placement.js";
 export { type RecordedCall, RecordingContext } from "./recording-context.js";
-export {
-  coincidentGroups,
-  type Hover,
-  labelFontSize,
-  overlayColor,
-  RENDER_SIZES,
-  type RenderState,
-  renderFigure,
-  segmentColor,
-} from "./render.js";
+export { type Hover, type RenderState, renderFigure } from "./render.js";
 export { adoptFigureStyles, FIGURE_CSS, FIGURE_STYLES } from "./styles.js";
 export { escapeXml, SvgContext } from "./svg-context.js";
 export {

@@ -1,13 +1,10 @@
 import { afterEach, beforeAll, describe, expect, it } from "vitest";
+import { labelFontSize } from "../../src/figure/layers/frame.js";
+import { coincidentGroups } from "../../src/figure/layers/labels.js";
+import { overlayColor } from "../../src/figure/layers/overlay.js";
 import { fontSizeOf, overlapArea, textHeight, textWidth } from "../../src/figure/placement.js";
 import { RecordingContext } from "../../src/figure/recording-context.js";
-import {
-  coincidentGroups,
-  labelFontSize,
-  overlayColor,
-  type RenderState,
-  renderFigure,
-} from "../../src/figure/render.js";
+import { type RenderState, renderFigure } from "../../src/figure/render.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { Viewport } from "../../src/figure/viewport.js";
 import { LESSON_PRESETS, SEVEN_POINTS } from "../../src/lessons.js";

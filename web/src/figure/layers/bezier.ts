@@ -1,0 +1,55 @@
+/**
+ * The Bézier layers: the single Bézier curve of the whole control polygon (dashed, under the
+ * B-spline), and each segment's own Bézier control points with their handle lines.
+ * @module
+ */
+import { sampleBezierOfPolygon } from "../../curve.js";
+import { isReady } from "../../loader.js";
+import type { WorldPoint } from "../../model.js";
+import type { Layer } from "./frame.js";
+import { strokePolyline } from "./path.js";
+import { RENDER_SIZES } from "./sizes.js";
+
+export const bezierCurveLayer: Layer = {
+  name: "bezier-curve",
+  draw(f) {
+    const { points } = f.state;
+    // Needs the WebAssembly core, which a lazy figure may not have loaded yet.
+    if (!f.layers.bezierCurve || points.length < 2 || !isReady()) return;
+    const samples = sampleBezierOfPolygon(points as WorldPoint[], RENDER_SIZES.bezierCurveSamples);
+    strokePolyline(f.ctx, f.vp, samples, {
+      color: f.theme.bezier,
+      width: 2,
+      dash: RENDER_SIZES.bezierDash,
+    });
+  },
+};
+
+export const bezierPointsLayer: Layer = {
+  name: "bezier-points",
+  draw(f) {
+    const { bezier } = f;
+    if (!f.state.curve || !bezier || !f.layers.bezierPoints) return;
+    const { ctx, theme } = f;
+    ctx.strokeStyle = theme.bezier;
+    ctx.lineWidth = 1;
+    for (let k = 0; k < f.segmentCount; k++) {
+      const [b0, b1, b2, b3] = [0, 1, 2, 3].map((j) => f.flatToScreen(bezier, 3 * k + j));
+      ctx.beginPath();
+      ctx.moveTo(b0.x, b0.y);
+      ctx.lineTo(b1.x, b1.y);
+      ctx.moveTo(b2.x, b2.y);
+      ctx.lineTo(b3.x, b3.y);
+      ctx.stroke();
+    }
+    const h = RENDER_SIZES.bezierPointSize / 2;
+    for (let j = 0; j < bezier.length / 2; j++) {
+      const p = f.flatToScreen(bezier, j);
+      ctx.beginPath();
+      ctx.rect(p.x - h, p.y - h, 2 * h, 2 * h);
+      ctx.fillStyle = j % 3 === 0 ? theme.bezier : theme.background;
+      ctx.fill();
+      ctx.stroke();
+    }
+  },
+};

@@ -1,0 +1,47 @@
+/**
+ * The curvature comb: a tooth from each curve sample along the normal, length ∝ κ, and the
+ * envelope through the tips. One `curvatureComb` call per frame: with scale 1 each tooth's length
+ * is |κ|, and each drawn tooth is that unit tooth scaled so that the 90th percentile of |κ| is
+ * `combTooth` long, capped at `combMaxTooth` (computed on the unit length, so nothing overflows).
+ * @module
+ */
+import type { Layer } from "./frame.js";
+import { strokePath, tracePolyline } from "./path.js";
+import { RENDER_SIZES } from "./sizes.js";
+
+/** |κ| at the 90th percentile of the unit teeth `[x, y, tipX, tipY, …]`. */
+function typicalCurvature(unit: Float64Array): number {
+  const kappas: number[] = [];
+  for (let j = 0; j < unit.length; j += 4)
+    kappas.push(Math.hypot(unit[j + 2] - unit[j], unit[j + 3] - unit[j + 1]));
+  kappas.sort((a, b) => a - b);
+  return kappas[Math.floor(0.9 * (kappas.length - 1))] ?? 0;
+}
+
+export const combLayer: Layer = {
+  name: "comb",
+  draw(f) {
+    const { curve } = f.state;
+    if (!curve || !f.layers.comb || f.segmentCount === 0) return;
+    const { ctx, vp, theme } = f;
+    const unit = curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, 1);
+    const typical = typicalCurvature(unit);
+    if (!(typical > 1e-12)) return; // straight: no teeth
+    const scale = RENDER_SIZES.combTooth / typical;
+    const tips = new Float64Array(unit.length / 2);
+    ctx.beginPath();
+    for (let j = 0; j < unit.length; j += 4) {
+      const dx = unit[j + 2] - unit[j];
+      const dy = unit[j + 3] - unit[j + 1];
+      const length = Math.hypot(dx, dy);
+      const s = length > 0 ? Math.min(scale * length, RENDER_SIZES.combMaxTooth) / length : 0;
+      tips[j / 2] = unit[j] + s * dx;
+      tips[j / 2 + 1] = unit[j + 1] + s * dy;
+      tracePolyline(ctx, vp, [unit[j], unit[j + 1], tips[j / 2], tips[j / 2 + 1]]);
+    }
+    strokePath(ctx, { color: theme.comb, width: 1, alpha: 0.7 });
+    ctx.beginPath();
+    tracePolyline(ctx, vp, tips);
+    strokePath(ctx, { color: theme.comb, width: 1.5 });
+  },
+};

@@ -1,0 +1,60 @@
+/**
+ * The current point Q(u) and what hangs on it: the weight lines to its four control points
+ * (width ∝ weight), the scaled derivative arrows Q′(u) and Q″(u), and the draggable marker.
+ * @module
+ */
+import type { ScreenPoint } from "../../model.js";
+import type { DrawingContext } from "../context.js";
+import type { Layer } from "./frame.js";
+import { circle } from "./path.js";
+
+function drawArrow(ctx: DrawingContext, from: ScreenPoint, to: ScreenPoint, colour: string): void {
+  const dx = to.x - from.x;
+  const dy = to.y - from.y;
+  const len = Math.hypot(dx, dy);
+  ctx.strokeStyle = colour;
+  ctx.fillStyle = colour;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(from.x, from.y);
+  ctx.lineTo(to.x, to.y);
+  ctx.stroke();
+  if (len > 1e-9) {
+    const ux = dx / len;
+    const uy = dy / len;
+    const h = Math.min(10, len / 2);
+    ctx.beginPath();
+    ctx.moveTo(to.x, to.y);
+    ctx.lineTo(to.x - h * ux + 0.5 * h * uy, to.y - h * uy - 0.5 * h * ux);
+    ctx.lineTo(to.x - h * ux - 0.5 * h * uy, to.y - h * uy + 0.5 * h * ux);
+    ctx.closePath();
+    ctx.fill();
+  }
+}
+
+export const currentPointLayer: Layer = {
+  name: "current-point",
+  draw(f) {
+    const current = f.current;
+    if (!current) return;
+    const { ctx, theme } = f;
+    const { q } = current;
+    for (const line of current.weightLines) {
+      ctx.beginPath();
+      ctx.moveTo(line.p.x, line.p.y);
+      ctx.lineTo(q.x, q.y);
+      ctx.strokeStyle = theme.point;
+      ctx.globalAlpha = 0.35 + 0.65 * line.weight;
+      ctx.lineWidth = line.width;
+      ctx.stroke();
+      ctx.globalAlpha = 1;
+    }
+    for (const a of current.arrows) drawArrow(ctx, q, a.tip, a.colour);
+    circle(ctx, q.x, q.y, 6);
+    ctx.fillStyle = theme.accent;
+    ctx.fill();
+    ctx.strokeStyle = theme.background;
+    ctx.lineWidth = 2;
+    ctx.stroke();
+  },
+};

@@ -1,0 +1,188 @@
+/**
+ * What one draw of the figure knows: the render state plus everything derived from it that more
+ * than one layer needs (the selection's emphasis, the Bézier form, the current point Q(u), the
+ * points on screen), each computed at most once per frame.
+ * @module
+ */
+import type { Layers, ScreenPoint, WorldPoint } from "../../model.js";
+import type { DrawingContext } from "../context.js";
+import { fontSizeOf } from "../placement.js";
+import type { RenderState } from "../render.js";
+import type { Theme } from "../theme.js";
+import type { Viewport } from "../viewport.js";
+import { RENDER_SIZES } from "./sizes.js";
+
+/** One weight line of the weights layer: from a control point to Q(u), width ∝ its weight. */
+export interface WeightLine {
+  p: ScreenPoint;
+  weight: number;
+  width: number;
+}
+
+/** One derivative arrow from Q(u). */
+export interface Arrow {
+  tip: ScreenPoint;
+  label: string;
+  colour: string;
+}
+
+/** The current point Q(u) and what hangs on it (weights and derivatives layers). */
+export interface CurrentPoint {
+  /** u clamped to [0, segmentCount]. */
+  u: number;
+  q: ScreenPoint;
+  weights?: { segment: number; t: number; indices: number[]; weights: number[] };
+  weightLines: WeightLine[];
+  arrows: Arrow[];
+}
+
+/** The label font size: the theme's, or ×0.85 (at least 10 px) on figures narrower than compactWidth. */
+export function labelFontSize(font: string, cssWidth: number): number {
+  const size = fontSizeOf(font);
+  return cssWidth < RENDER_SIZES.compactWidth ? Math.max(10, Math.round(size * 0.85)) : size;
+}
+
+/** Segment colour k: cycles the palette, or the curve colour when segment colours are off. */
+export function segmentColor(theme: Theme, layers: Layers, k: number): string {
+  if (!layers.segmentColors || theme.palette.length === 0) return theme.curve;
+  return theme.palette[k % theme.palette.length];
+}
+
+/** One layer of the figure: draws its part of a frame (layers are drawn in a fixed order). */
+export interface Layer {
+  readonly name: string;
+  draw(frame: Frame): void;
+}
+
+/** The render state of one draw and what is derived from it. */
+export class Frame {
+  readonly ctx: DrawingContext;
+  readonly state: RenderState;
+  readonly theme: Theme;
+  readonly vp: Viewport;
+  readonly layers: Layers;
+  readonly segmentCount: number;
+  readonly fontSize: number;
+  /** Segments the selection emphasises (the others are dimmed); undefined: none selected. */
+  readonly emphasised: ReadonlySet<number> | undefined;
+  /** The control points of a selected segment (ringed). */
+  readonly selectedSegmentPoints: readonly number[];
+  #bezier: Float64Array | undefined | null = null;
+  #current: CurrentPoint | undefined | null = null;
+  #screenPoints: ScreenPoint[] | undefined;
+  #flatPoints: Float64Array | undefined;
+
+  constructor(ctx: DrawingContext, state: RenderState, theme: Theme) {
+    this.ctx = ctx;
+    this.state = state;
+    this.theme = theme;
+    this.vp = state.viewport;
+    this.layers = state.layers;
+    const { curve, selection, points } = state;
+    this.segmentCount = curve ? curve.segmentCount : 0;
+    this.fontSize = labelFontSize(theme.font, this.vp.cssWidth);
+    let emphasised: Set<number> | undefined;
+    let selectedSegmentPoints: number[] = [];
+    if (curve && selection?.kind === "point" && selection.index < points.length) {
+      emphasised = new Set(curve.segmentsAffectedBy(selection.index));
+    } else if (curve && selection?.kind === "segment" && selection.index < this.segmentCount) {
+      emphasised = new Set([selection.index]);
+      selectedSegmentPoints = curve.segmentPointIndices(selection.index);
+    }
+    this.emphasised = emphasised;
+    this.selectedSegmentPoints = selectedSegmentPoints;
+  }
+
+  /** World → screen. */
+  toScreen(p: WorldPoint): ScreenPoint {
+    return this.vp.toScreen(p);
+  }
+
+  /** Point j of interleaved world coordinates, on screen. */
+  flatToScreen(flat: ArrayLike<number>, j: number): ScreenPoint {
+    return this.vp.toScreen({ x: flat[2 * j], y: flat[2 * j + 1] });
+  }
+
+  /** The Bézier form of every segment (`curve.toBezier()`), when a layer that needs it is on. */
+  get bezier(): Float64Array | undefined {
+    if (this.#bezier === null) {
+      const { curve } = this.state;
+      const { layers } = this;
+      this.#bezier =
+        curve && (layers.curve || layers.bezierPoints || layers.knots)
+          ? curve.toBezier()
+          : undefined;
+    }
+    return this.#bezier;
+  }
+
+  /** Knots drawn (segment joins): segmentCount open + 1, closed segmentCount; 0 with the layer off. */
+  get knotCount(): number {
+    if (!this.state.curve || !this.bezier || !this.layers.knots) return 0;
+    return this.state.closed ? this.segmentCount : this.segmentCount + 1;
+  }
+
+  /** The control points on screen. */
+  get screenPoints(): readonly ScreenPoint[] {
+    this.#screenPoints ??= this.state.points.map((p) => this.vp.toScreen(p));
+    return this.#screenPoints;
+  }
+
+  /** The control points as interleaved world coordinates. */
+  get flatPoints(): Float64Array {
+    if (!this.#flatPoints) {
+      const { points } = this.state;
+      const flat = new Float64Array(2 * points.length);
+      points.forEach((p, i) => {
+        flat[2 * i] = p.x;
+        flat[2 * i + 1] = p.y;
+      });
+      this.#flatPoints = flat;
+    }
+    return this.#flatPoints;
+  }
+
+  /** Q(u) with its weights and derivative arrows, while the weights or derivatives layer is on. */
+  get current(): CurrentPoint | undefined {
+    if (this.#current === null) this.#current = this.#computeCurrent();
+    return this.#current;
+  }
+
+  #computeCurrent(): CurrentPoint | undefined {
+    const { curve, points } = this.state;
+    const { layers, theme } = this;
+    if (!curve || !(layers.weights || layers.derivatives) || this.segmentCount === 0) {
+      return undefined;
+    }
+    const u = Math.min(Math.max(this.state.parameter, 0), this.segmentCount);
+    const [wx, wy] = curve.pointAt(u);
+    const q = this.toScreen({ x: wx, y: wy });
+    const weights = layers.weights ? curve.weightsAt(u) : undefined;
+    const weightLines: WeightLine[] = [];
+    if (weights) {
+      weights.indices.forEach((index, j) => {
+        const weight = weights.weights[j];
+        weightLines.push({ p: this.toScreen(points[index]), weight, width: 0.5 + 10 * weight });
+      });
+    }
+    const arrows: Arrow[] = [];
+    if (layers.derivatives) {
+      const f = RENDER_SIZES.derivativeScale;
+      const d1 = curve.derivativeAt(u, 1);
+      const d2 = curve.derivativeAt(u, 2);
+      arrows.push(
+        {
+          tip: this.toScreen({ x: wx + f * d1[0], y: wy + f * d1[1] }),
+          label: "Q′(u) × ⅓",
+          colour: theme.derivative1,
+        },
+        {
+          tip: this.toScreen({ x: wx + f * d2[0], y: wy + f * d2[1] }),
+          label: "Q″(u) × ⅓",
+          colour: theme.derivative2,
+        },
+      );
+    }
+    return { u, q, weights, weightLines, arrows };
+  }
+}

@@ -1,0 +1,289 @@
+/**
+ * Every text of the figure, placed last and in priority order, each avoiding what is already
+ * there: the weights caption, point labels P₀… (coincident points share one), Q(u) and the
+ * derivative labels, the weights, overlay labels, segment labels Q₃…, knot labels t₃…; then the
+ * too-few-points hint (in exports).
+ * @module
+ */
+import type { ScreenPoint, WorldPoint } from "../../model.js";
+import { knotLabel, pointLabel, pointsNeededHint, segmentLabel } from "../labels.js";
+import {
+  type Candidate,
+  candidatesAround,
+  LabelPlacer,
+  type PlacedLabel,
+  textHeight,
+  textWidth,
+} from "../placement.js";
+import { drawCaption } from "./caption.js";
+import { type Frame, type Layer, segmentColor } from "./frame.js";
+import {
+  awayFromPolyline,
+  blockPolyline,
+  centroidOf,
+  nearestIndex,
+  screenPolyline,
+  sub,
+  unit,
+  upward,
+  type Vector,
+} from "./label-geometry.js";
+import { overlayColor } from "./overlay.js";
+import { RENDER_SIZES } from "./sizes.js";
+
+/** Groups indices of points that coincide (within 0.5 world units), in index order. */
+export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
+  const groups: number[][] = [];
+  const used = new Array<boolean>(points.length).fill(false);
+  for (let i = 0; i < points.length; i++) {
+    if (used[i]) continue;
+    const group = [i];
+    for (let j = i + 1; j < points.length; j++) {
+      if (!used[j] && Math.hypot(points[i].x - points[j].x, points[i].y - points[j].y) < 0.5) {
+        group.push(j);
+        used[j] = true;
+      }
+    }
+    groups.push(group);
+  }
+  return groups;
+}
+
+/** The placer of one frame and the labels placed so far. */
+class LabelLayout {
+  readonly frame: Frame;
+  readonly placer: LabelPlacer;
+  readonly lineHeight: number;
+  readonly labels: { placed: PlacedLabel; colour: string; alpha: number }[] = [];
+  /** The curve on screen (what point labels turn away from); empty without the curve layer. */
+  curveScreen: ScreenPoint[] = [];
+
+  constructor(frame: Frame) {
+    this.frame = frame;
+    const { vp } = frame;
+    this.placer = new LabelPlacer(frame.fontSize, { x: 0, y: 0, w: vp.cssWidth, h: vp.cssHeight });
+    this.lineHeight = textHeight(frame.fontSize);
+  }
+
+  width(text: string): number {
+    return textWidth(text, this.frame.fontSize);
+  }
+
+  put(text: string, candidates: Candidate[], colour: string, alpha = 1, force = false): void {
+    const placed = this.placer.place(text, candidates, force);
+    if (placed) this.labels.push({ placed, colour, alpha });
+  }
+
+  /** Candidates around an anchor at gap, then further out (for labels that must be drawn). */
+  rings(anchor: Vector, d: Vector, text: string, gap: number): Candidate[] {
+    const w = this.width(text);
+    return [0, 10, 22].flatMap((extra) =>
+      candidatesAround(anchor, d.x, d.y, w, this.lineHeight, gap + extra),
+    );
+  }
+}
+
+/** Reserves what labels must not cover: points, knots, the curve, overlays, Q(u), the hint. */
+function blockScene(l: LabelLayout): void {
+  const f = l.frame;
+  const { placer } = l;
+  const { curve, overlay } = f.state;
+  for (const p of f.screenPoints) placer.blockDisc(p.x, p.y, RENDER_SIZES.pointRadius + 2);
+  const { bezier } = f;
+  for (let k = 0; bezier && k < f.knotCount; k++) {
+    const p = f.flatToScreen(bezier, 3 * k);
+    placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 1);
+  }
+  if (curve && f.layers.curve && f.segmentCount > 0) {
+    const samples = curve.sample(RENDER_SIZES.labelCurveSamples);
+    l.curveScreen = screenPolyline(samples, (p) => f.toScreen(p));
+    blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1);
+  }
+  for (const path of overlay ?? []) {
+    const line = screenPolyline(path.points, (p) => f.toScreen(p));
+    const width = path.width ?? RENDER_SIZES.overlayWidth;
+    if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5));
+  }
+  const current = f.current;
+  if (current) {
+    for (const line of current.weightLines) blockPolyline(placer, [line.p, current.q], line.width);
+    for (const a of current.arrows) blockPolyline(placer, [current.q, a.tip], 3);
+    placer.blockDisc(current.q.x, current.q.y, 8);
+  }
+  const { points, closed, hint } = f.state;
+  const hintText = hint ?? (curve ? "" : pointsNeededHint(points.length, closed));
+  if (hintText) {
+    const room = Math.max(1, f.vp.cssWidth - 30);
+    const width = l.width(hintText) + 12;
+    const rows = Math.ceil(width / room);
+    placer.block({ x: 12, y: 10, w: Math.min(width, room), h: rows * l.lineHeight + 4 });
+  }
+}
+
+/** The weights caption, in the corner where it covers least, never over a handle or Q(u). */
+function placeCaption(l: LabelLayout): void {
+  const f = l.frame;
+  const weights = f.current?.weights;
+  if (!f.current || !weights) return;
+  const { u, q } = f.current;
+  let sum = 0;
+  for (const w of weights.weights) sum += w;
+  const where = `u = ${u.toFixed(2)} (${segmentLabel(weights.segment)}, t = ${weights.t.toFixed(2)})`;
+  const oneLine = `Q(u) = Σ wᵢ Pᵢ, ${where}`;
+  const total = `Σ wᵢ = ${sum.toFixed(3)}`;
+  // Two layouts, wide (two lines) where the figure has room for it, and tall (three short lines).
+  const layouts = [
+    ...(l.width(oneLine) <= 0.45 * f.vp.cssWidth ? [[oneLine, total]] : []),
+    ["Q(u) = Σ wᵢ Pᵢ", where, total],
+  ];
+  const keepClear = [...f.screenPoints, q];
+  drawCaption(f.ctx, l.placer, layouts, l.lineHeight, f.vp, f.theme, keepClear);
+}
+
+/** Point labels ("P₂ = P₃ = P₄" for coincident points), away from the curve; always drawn. */
+function placePointLabels(l: LabelLayout): void {
+  const f = l.frame;
+  if (!f.layers.labels) return;
+  const screen = f.screenPoints;
+  const centroid = centroidOf(screen);
+  for (const group of coincidentGroups(f.state.points)) {
+    const p = screen[group[0]];
+    const text = group.map(pointLabel).join(" = ");
+    const d = l.curveScreen.length ? awayFromPolyline(p, l.curveScreen) : sub(p, centroid);
+    l.put(text, l.rings(p, d, text, RENDER_SIZES.pointRadius + 3), f.theme.text, 1, true);
+  }
+}
+
+/** Q(u) beside the curve's normal, and the derivative labels beyond each arrow's tip. */
+function placeCurrentLabels(l: LabelLayout): void {
+  const f = l.frame;
+  const { curve } = f.state;
+  const current = f.current;
+  if (!current || !curve) return;
+  const { q } = current;
+  const t = curve.derivativeAt(current.u, 1);
+  const n = upward({ x: t[1], y: -t[0] });
+  l.put("Q(u)", l.rings(q, n, "Q(u)", 9), f.theme.text, 1, true);
+  for (const a of current.arrows)
+    l.put(a.label, l.rings(a.tip, sub(a.tip, q), a.label, 4), a.colour, 1, true);
+}
+
+/** The weights, by the middle of their lines, on either side (skipped where there is no room). */
+function placeWeightLabels(l: LabelLayout): void {
+  const f = l.frame;
+  const current = f.current;
+  if (!current) return;
+  const { q } = current;
+  for (const line of current.weightLines) {
+    const text = line.weight.toFixed(3);
+    const d = sub(line.p, q);
+    const len = Math.hypot(d.x, d.y);
+    if (len < 1e-9) continue;
+    const n = { x: -d.y / len, y: d.x / len };
+    const w = l.width(text);
+    const off = line.width / 2 + 3 + Math.abs(n.x) * (w / 2) + Math.abs(n.y) * (l.lineHeight / 2);
+    const candidates: Candidate[] = [];
+    for (const s of [0.5, 0.38, 0.62, 0.27, 0.73]) {
+      const m = { x: q.x + s * d.x, y: q.y + s * d.y };
+      for (const side of [1, -1])
+        candidates.push({ x: m.x + side * n.x * off, y: m.y + side * n.y * off });
+    }
+    // A short line has no room beside it: try beyond its control point, away from Q(u).
+    candidates.push(
+      ...candidatesAround(line.p, d.x, d.y, w, l.lineHeight, RENDER_SIZES.pointRadius + 4),
+    );
+    l.put(text, candidates, f.theme.text);
+  }
+}
+
+/** Overlay labels next to their path: the host asked for them, so drawn where they collide least. */
+function placeOverlayLabels(l: LabelLayout): void {
+  const f = l.frame;
+  for (const path of f.state.overlay ?? []) {
+    const count = path.points.length / 2;
+    if (!path.label || count === 0) continue;
+    const w = l.width(path.label);
+    const candidates: Candidate[] = [];
+    for (const s of [0.5, 0.3, 0.7, 0.1, 0.9]) {
+      const j = Math.min(count - 1, Math.round(s * (count - 1)));
+      const p = f.flatToScreen(path.points, j);
+      const a = f.flatToScreen(path.points, Math.max(0, j - 1));
+      const b = f.flatToScreen(path.points, Math.min(count - 1, j + 1));
+      const n = upward({ x: b.y - a.y, y: a.x - b.x });
+      candidates.push(...candidatesAround(p, n.x, n.y, w, l.lineHeight, 4));
+    }
+    l.put(path.label, candidates, overlayColor(path.color, f.theme), 1, true);
+  }
+}
+
+/** Segment labels Q₃… by each segment's middle, on the outside of its bend. */
+function placeSegmentLabels(l: LabelLayout): void {
+  const f = l.frame;
+  const { curve } = f.state;
+  if (!curve || !f.layers.curve || !f.layers.labels || f.segmentCount === 0) return;
+  const quarters = curve.sample(4); // u = 0, ¼, ½, …
+  const gap = RENDER_SIZES.labelGap;
+  for (let k = 0; k < f.segmentCount; k++) {
+    const text = segmentLabel(k);
+    const w = l.width(text);
+    const inner = centroidOf(curve.segmentPointIndices(k).map((i) => f.screenPoints[i]));
+    const candidates: Candidate[] = [];
+    for (const j of [2, 1, 3]) {
+      const a = f.flatToScreen(quarters, 4 * k + j - 1);
+      const m = f.flatToScreen(quarters, 4 * k + j);
+      const b = f.flatToScreen(quarters, 4 * k + j + 1);
+      let n = unit({ x: -(b.y - a.y), y: b.x - a.x });
+      if ((m.x - inner.x) * n.x + (m.y - inner.y) * n.y < 0) n = { x: -n.x, y: -n.y };
+      const off = gap + Math.abs(n.x) * (w / 2) + Math.abs(n.y) * (l.lineHeight / 2);
+      candidates.push({ x: m.x + n.x * off, y: m.y + n.y * off });
+      candidates.push({ x: m.x - n.x * off, y: m.y - n.y * off });
+    }
+    const dimmed = f.emphasised && !f.emphasised.has(k);
+    l.put(text, candidates, segmentColor(f.theme, f.layers, k), dimmed ? 0.5 : 1);
+  }
+}
+
+/** Knot labels t₃…, away from the nearest control point. */
+function placeKnotLabels(l: LabelLayout): void {
+  const f = l.frame;
+  const { bezier } = f;
+  if (!f.layers.labels || f.knotCount === 0 || !bezier) return;
+  for (let k = 0; k < f.knotCount; k++) {
+    const p = f.flatToScreen(bezier, 3 * k);
+    const text = knotLabel(k);
+    const near = nearestIndex(p, f.screenPoints);
+    const d = near >= 0 ? sub(p, f.screenPoints[near]) : { x: 1, y: 1 };
+    const gap = RENDER_SIZES.knotRadius + 3;
+    l.put(text, candidatesAround(p, d.x, d.y, l.width(text), l.lineHeight, gap), f.theme.text, 0.8);
+  }
+}
+
+export const labelsLayer: Layer = {
+  name: "labels",
+  draw(f) {
+    const l = new LabelLayout(f);
+    blockScene(l);
+    placeCaption(l);
+    placePointLabels(l);
+    placeCurrentLabels(l);
+    placeWeightLabels(l);
+    placeOverlayLabels(l);
+    placeSegmentLabels(l);
+    placeKnotLabels(l);
+    const { ctx } = f;
+    ctx.textAlign = "center";
+    ctx.textBaseline = "middle";
+    for (const { placed, colour, alpha } of l.labels) {
+      ctx.globalAlpha = alpha;
+      ctx.fillStyle = colour;
+      ctx.fillText(placed.text, placed.x, placed.y);
+    }
+    ctx.globalAlpha = 1;
+    if (f.state.hint) {
+      ctx.fillStyle = f.theme.text;
+      ctx.textAlign = "left";
+      ctx.textBaseline = "top";
+      ctx.fillText(f.state.hint, 12, 12);
+    }
+  },
+};

@@ -1,0 +1,19 @@
+/** The control polygon P₀P₁…P_m, dashed. @module */
+import type { Layer } from "./frame.js";
+import { strokePolyline } from "./path.js";
+import { RENDER_SIZES } from "./sizes.js";
+
+export const polygonLayer: Layer = {
+  name: "polygon",
+  draw(f) {
+    const { points, closed } = f.state;
+    if (!f.layers.polygon || points.length < 2) return;
+    strokePolyline(
+      f.ctx,
+      f.vp,
+      f.flatPoints,
+      { color: f.theme.polygon, width: 1.25, dash: RENDER_SIZES.polygonDash },
+      closed && points.length >= 3,
+    );
+  },
+};
