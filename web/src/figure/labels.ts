@@ -4,6 +4,7 @@
  * @module
  */
 
+import type { BSplineCurve } from "../curve.js";
 import { minimumPoints, subscript } from "../model.js";
 
 export { subscript };
@@ -39,4 +40,27 @@ export function pointsNeededHint(count: number, closed: boolean): string {
   if (missing <= 0) return "";
   const what = missing === 1 ? "1 more point" : `${missing} more points`;
   return closed ? `Add ${what} to see the closed curve` : `Add ${what} to see the first segment Q₃`;
+}
+
+/** The canvas' accessible name: "Open uniform cubic B-spline: 7 control points, 4 segments (Q₃…Q₆)". */
+export function figureDescription(points: number, segments: number, closed: boolean): string {
+  const range = segments > 0 ? ` (${segmentLabel(0)}…${segmentLabel(segments - 1)})` : "";
+  return `${closed ? "Closed" : "Open"} uniform cubic B-spline: ${points} control point${points === 1 ? "" : "s"}, ${segments} segment${segments === 1 ? "" : "s"}${range}`;
+}
+
+/** What a selection shows, for the live region: "P₄ selected: it shapes Q₄, Q₅, Q₆, Q₇." */
+export function selectionMessage(
+  selection: { kind: "point" | "segment"; index: number },
+  curve: Pick<BSplineCurve, "segmentsAffectedBy" | "segmentPointIndices"> | undefined,
+): string {
+  const { kind, index } = selection;
+  if (kind === "point") {
+    const segs = curve ? curve.segmentsAffectedBy(index) : [];
+    return segs.length
+      ? `${pointLabel(index)} selected: it shapes ${segs.map(segmentLabel).join(", ")}.`
+      : `${pointLabel(index)} selected.`;
+  }
+  if (!curve) return "";
+  const pts = curve.segmentPointIndices(index).map(pointLabel).join(", ");
+  return `${segmentLabel(index)} selected: made by ${pts}, inside their convex hull.`;
 }

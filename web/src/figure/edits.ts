@@ -1,0 +1,88 @@
+/**
+ * The edits of a control-point list as pure functions: each returns the new list and how the
+ * indices moved (to keep a selection on the same point), or why nothing was done.
+ * @module
+ */
+import type { WorldPoint } from "../model.js";
+import type { Remap } from "./document.js";
+
+/** An edit's outcome: the points after it and how old indices map to new ones. */
+export interface EditResult {
+  next: WorldPoint[];
+  remap?: Remap;
+}
+
+/** Inserts p before `index` (0 … n; n appends). */
+export function insertPoint(
+  points: readonly WorldPoint[],
+  index: number,
+  p: WorldPoint,
+): EditResult {
+  const next = [...points];
+  next.splice(index, 0, p);
+  return { next, remap: (i) => (i >= index ? i + 1 : i) };
+}
+
+/** P_i at p. */
+export function movePoint(points: readonly WorldPoint[], i: number, p: WorldPoint): EditResult {
+  const next = [...points];
+  next[i] = p;
+  return { next };
+}
+
+/** Without P_i. */
+export function deletePoint(points: readonly WorldPoint[], i: number): EditResult {
+  const next = [...points];
+  next.splice(i, 1);
+  return { next, remap: (j) => (j === i ? undefined : j > i ? j - 1 : j) };
+}
+
+/** P_i three times (two copies inserted after it), so that the curve passes through it. */
+export function triplicatePoint(points: readonly WorldPoint[], i: number): EditResult {
+  const next = [...points];
+  const p = points[i];
+  next.splice(i + 1, 0, { ...p }, { ...p });
+  return { next, remap: (j) => (j > i ? j + 2 : j) };
+}
+
+const same = (a: WorldPoint, b: WorldPoint) => a.x === b.x && a.y === b.y;
+
+/**
+ * The first and last points triplicated (an open curve then starts at P₀ and ends at P_m), counting
+ * copies already there; or the reason there is nothing to do.
+ */
+export function clampEnds(points: readonly WorldPoint[], closed: boolean): EditResult | string {
+  if (closed) return "Clamping the ends applies to open curves only.";
+  if (points.length < 2) return "Add at least 2 points before clamping the ends.";
+  const n = points.length;
+  let lead = 1;
+  while (lead < 3 && lead < n && same(points[lead], points[0])) lead++;
+  let trail = 1;
+  while (trail < 3 && trail < n && same(points[n - 1 - trail], points[n - 1])) trail++;
+  const first = points[0];
+  const last = points[n - 1];
+  const addFront = 3 - lead;
+  const next = [
+    ...Array.from({ length: addFront }, () => ({ ...first })),
+    ...points,
+    ...Array.from({ length: 3 - trail }, () => ({ ...last })),
+  ];
+  if (next.length === n) return "The ends are already clamped.";
+  return { next, remap: (j) => j + addFront };
+}
+
+/** An affine map `[a, b, c, d, e, f]`: x′ = a x + c y + e, y′ = b x + d y + f. */
+export type AffineMatrix = [a: number, b: number, c: number, d: number, e: number, f: number];
+
+/** Every point mapped by `m` (about the world origin). */
+export function transformPoints(points: readonly WorldPoint[], m: AffineMatrix): EditResult {
+  const [a, b, c, d, e, f] = m;
+  return { next: points.map((p) => ({ x: a * p.x + c * p.y + e, y: b * p.x + d * p.y + f })) };
+}
+
+/** The handle that gets the focus after P_`deleted` is deleted, from the one that had it (`count` points left). */
+export function focusAfterDelete(focused: number, deleted: number, count: number): number {
+  if (focused > deleted) return focused - 1;
+  if (focused === deleted) return Math.min(deleted, count - 1);
+  return focused;
+}

@@ -1,0 +1,222 @@
+/**
+ * The parts of one figure and how they are connected: the elements, the point document, the
+ * display state, the handles, the message area, the view and the interaction. The `Figure` is the
+ * public face of these; here each part's report turns into the other parts' updates and into the
+ * figure's events:
+ *
+ *   input → document edit → `applied` → selection/u re-checked, handles and text synced, redraw
+ *                          → `remapped` → selection follows its point
+ *                          → history and edit events
+ * @module
+ */
+import type { Layers, SampleMethod, WorldPoint } from "../model.js";
+import { DisplayState } from "./display.js";
+import { copyPoints, PointDocument } from "./document.js";
+import { buildFigureElements } from "./dom.js";
+import type { ExportSource } from "./export.js";
+import type { Figure } from "./figure.js";
+import { PointHandles } from "./handles.js";
+import { Interaction } from "./interaction.js";
+import { figureDescription, pointsNeededHint, selectionMessage } from "./labels.js";
+import { MessageArea } from "./messages.js";
+import type { RenderState } from "./render.js";
+import { adoptFigureStyles } from "./styles.js";
+import type { EditDetail, Selection } from "./types.js";
+import { FigureView } from "./view.js";
+import type { Viewport } from "./viewport.js";
+
+/** A figure's options, checked (see `FigureOptions`). */
+export interface FigureConfig {
+  width: number;
+  height: number;
+  label: string;
+  readOnly: boolean;
+  points: WorldPoint[];
+  closed: boolean;
+  layers?: Partial<Layers>;
+  sampleStep?: number;
+  sampleMethod?: SampleMethod;
+}
+
+export class FigureParts {
+  readonly figure: Figure;
+  readonly host: HTMLElement;
+  readonly root: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  readonly handleLayer: HTMLElement;
+  readonly hint: HTMLElement;
+  readonly messages: MessageArea;
+  readonly handles: PointHandles;
+  readonly display: DisplayState;
+  readonly view: FigureView;
+  readonly doc: PointDocument;
+  readonly input: Interaction;
+  readonly width: number;
+  readonly height: number;
+  readonly #abort = new AbortController();
+  #destroyed = false;
+
+  /** Checks the display options (which may throw) before it touches the host. */
+  constructor(figure: Figure, host: HTMLElement, config: FigureConfig) {
+    this.figure = figure;
+    this.host = host;
+    this.width = config.width;
+    this.height = config.height;
+    this.display = new DisplayState(
+      () => ({ points: this.doc.points.length, segments: this.doc.segmentCount }),
+      {
+        // The display is configured before the view exists: nothing to redraw yet.
+        redraw: () => this.view?.requestRedraw(),
+        selectionChanged: (sel) => {
+          this.handles.press(sel);
+          this.view.requestRedraw();
+          this.emit("selectionchange", sel ? { ...sel } : null);
+        },
+        parameterChanged: (u) => this.emit("parameterchange", { u }),
+      },
+    );
+    if (config.layers) this.display.setLayers(config.layers);
+    if (config.sampleStep !== undefined) this.display.sampleStep = config.sampleStep;
+    if (config.sampleMethod !== undefined) this.display.sampleMethod = config.sampleMethod;
+
+    const el = buildFigureElements(host, config.label, config.readOnly);
+    this.root = el.root;
+    this.canvas = el.canvas;
+    this.handleLayer = el.handleLayer;
+    this.hint = el.hint;
+    this.messages = new MessageArea(el.message);
+    this.handles = new PointHandles(el.handleLayer, el.descriptionId);
+    this.adoptStyles();
+    this.view = new FigureView(
+      this.root,
+      this.canvas,
+      { width: this.width, height: this.height },
+      (vp) => this.renderState(vp, false),
+      (e) => this.reportError(e),
+    );
+    this.doc = new PointDocument(config.closed, {
+      applied: () => this.#onApplied(),
+      remapped: (remap) => this.display.remap(remap),
+      historyChanged: () => this.emit("historychange", undefined),
+      edited: (type, kind) => this.#emitEdit(type, kind),
+      failed: (e) => this.reportError(e),
+    });
+    this.input = new Interaction(this);
+    this.doc.reset(config.points, config.closed);
+    this.#listen();
+    this.view.readTheme();
+    this.layout();
+  }
+
+  get destroyed(): boolean {
+    return this.#destroyed;
+  }
+
+  emit(type: string, detail: unknown): void {
+    if (!this.#destroyed) this.figure.dispatchEvent(new CustomEvent(type, { detail }));
+  }
+
+  /** See `Figure.showMessage`. */
+  showMessage(text: string, kind: "info" | "error" = "info", sticky = false): void {
+    if (!this.#destroyed) this.messages.show(text, kind, sticky);
+  }
+
+  reportError(e: unknown): void {
+    this.showMessage(e instanceof Error ? e.message : String(e), "error");
+  }
+
+  /** Selects because of user input and says what the selection shows in the live region. */
+  userSelect(sel: Selection): void {
+    const before = this.display.selection;
+    this.display.select(sel);
+    const now = this.display.selection;
+    if (!now || (before && before.kind === now.kind && before.index === now.index)) return;
+    const text = selectionMessage(now, this.doc.curve);
+    if (text) this.showMessage(text);
+  }
+
+  adoptStyles(): void {
+    const rootNode = this.host.getRootNode();
+    if ("adoptedStyleSheets" in rootNode) adoptFigureStyles(rootNode as Document | ShadowRoot);
+  }
+
+  /** Fits the canvas to the host (moving the handles if the scale changed) and draws. */
+  layout(): void {
+    if (this.#destroyed) return;
+    if (this.view.layout()) this.handles.position(this.doc.points, this.view.viewport);
+  }
+
+  /** Everything the renderer draws, for the figure's viewport or an export's. */
+  renderState(viewport: Viewport, forExport: boolean): RenderState {
+    const { doc, display } = this;
+    const { points, closed } = doc;
+    return {
+      viewport,
+      points,
+      closed,
+      curve: doc.curve,
+      layers: display.layers,
+      selection: display.selection,
+      parameter: display.parameter,
+      samplesPerSegment: display.samplesPerSegment,
+      sampleMethod: display.sampleMethod,
+      hover: forExport ? null : this.input.hover,
+      overlay: this.view.overlay,
+      hint: forExport ? pointsNeededHint(points.length, closed) || undefined : undefined,
+    };
+  }
+
+  exportSource(title: string): ExportSource {
+    return {
+      width: this.width,
+      height: this.height,
+      theme: this.view.theme,
+      state: (vp) => this.renderState(vp, true),
+      title,
+    };
+  }
+
+  destroy(): void {
+    if (this.#destroyed) return;
+    this.#destroyed = true;
+    this.view.destroy();
+    this.messages.destroy();
+    this.#abort.abort();
+    this.root.remove();
+    this.doc.destroy();
+  }
+
+  /** After every change of the document: keep selection and u valid, update handles and text. */
+  #onApplied(): void {
+    this.input.invalidate();
+    this.display.revalidate();
+    const { points, closed, segmentCount } = this.doc;
+    this.handles.sync(points, this.display.selection, this.view.viewport, this.root);
+    this.hint.textContent = pointsNeededHint(points.length, closed);
+    this.canvas.setAttribute("aria-label", figureDescription(points.length, segmentCount, closed));
+    this.view.requestRedraw();
+  }
+
+  #emitEdit(type: "edit" | "input", kind: string): void {
+    const detail: EditDetail = {
+      points: copyPoints(this.doc.points),
+      closed: this.doc.closed,
+      kind,
+    };
+    this.emit(type, detail);
+  }
+
+  #listen(): void {
+    const signal = this.#abort.signal;
+    this.input.listen(signal);
+    this.view.observe(this.host, signal, {
+      resize: () => {
+        this.adoptStyles();
+        this.view.readTheme();
+        this.layout();
+      },
+      scheme: () => this.figure.refreshTheme(),
+      dpr: () => this.layout(),
+    });
+  }
+}

@@ -1,0 +1,206 @@
+/**
+ * The drawing side of a figure: the canvas sized to its host and `devicePixelRatio`, the theme
+ * read from CSS, the overlay's colours resolved, and redraws coalesced to one per animation frame.
+ * @module
+ */
+import { overlayColor } from "./layers/overlay.js";
+import { type RenderState, renderFigure } from "./render.js";
+import { DARK_THEME, LIGHT_THEME, readTheme, type Theme } from "./theme.js";
+import type { OverlayPath } from "./types.js";
+import { Viewport } from "./viewport.js";
+
+/** Resolves the overlay's custom-property colours: theme names from the theme, others from `style`. */
+export function resolveOverlay(
+  overlay: readonly OverlayPath[],
+  theme: Theme,
+  style: () => Pick<CSSStyleDeclaration, "getPropertyValue"> | undefined,
+): OverlayPath[] {
+  let computed: Pick<CSSStyleDeclaration, "getPropertyValue"> | undefined;
+  return overlay.map((path) => {
+    const c = path.color?.trim();
+    if (!c?.startsWith("--") || /^--bspline-(?:fig-)?[a-z0-9]+$/i.test(c)) {
+      return { ...path, color: overlayColor(c, theme) };
+    }
+    try {
+      computed ??= style();
+    } catch {
+      computed = undefined;
+    }
+    const value = computed?.getPropertyValue(c).trim();
+    return { ...path, color: value || theme.accent };
+  });
+}
+
+export class FigureView {
+  readonly #root: HTMLElement;
+  readonly #canvas: HTMLCanvasElement;
+  readonly #width: number;
+  readonly #height: number;
+  readonly #state: (viewport: Viewport) => RenderState;
+  readonly #onError: (e: unknown) => void;
+  #viewport: Viewport;
+  #theme: Theme = LIGHT_THEME;
+  #overlay: readonly OverlayPath[] | null = null;
+  #overlayDrawn: OverlayPath[] | null = null;
+  #frame = 0;
+  #destroyed = false;
+
+  /**
+   * @param state the render state for a viewport (asked for at each draw)
+   * @param onError a drawing error (the figure shows it)
+   */
+  constructor(
+    root: HTMLElement,
+    canvas: HTMLCanvasElement,
+    size: { width: number; height: number },
+    state: (viewport: Viewport) => RenderState,
+    onError: (e: unknown) => void,
+  ) {
+    this.#root = root;
+    this.#canvas = canvas;
+    this.#width = size.width;
+    this.#height = size.height;
+    this.#state = state;
+    this.#onError = onError;
+    this.#viewport = new Viewport({ worldWidth: size.width, worldHeight: size.height });
+  }
+
+  get viewport(): Viewport {
+    return this.#viewport;
+  }
+  get theme(): Theme {
+    return this.#theme;
+  }
+
+  /** The host's overlay with its colours resolved (for the renderer). */
+  get overlay(): OverlayPath[] | null {
+    return this.#overlayDrawn;
+  }
+  /** Sets the overlay to draw (validated paths) and resolves its colours. */
+  setOverlay(overlay: readonly OverlayPath[] | null): void {
+    this.#overlay = overlay;
+    this.#resolveOverlay();
+  }
+
+  /** Re-reads the theme from the computed style of the figure (light/dark defaults without one), and the overlay's colours. */
+  readTheme(): void {
+    this.#readThemeOnly();
+    this.#resolveOverlay();
+  }
+
+  #resolveOverlay(): void {
+    const overlay = this.#overlay;
+    this.#overlayDrawn = overlay
+      ? resolveOverlay(overlay, this.#theme, () => this.#computedStyle())
+      : null;
+  }
+
+  #readThemeOnly(): void {
+    const view = this.#root.ownerDocument.defaultView;
+    const dark = view?.matchMedia?.("(prefers-color-scheme: dark)").matches ?? false;
+    try {
+      this.#theme = view
+        ? readTheme(view.getComputedStyle(this.#root), dark)
+        : dark
+          ? DARK_THEME
+          : LIGHT_THEME;
+    } catch {
+      this.#theme = dark ? DARK_THEME : LIGHT_THEME;
+    }
+  }
+
+  /** The computed style of the figure, for colours that are not theme names. */
+  #computedStyle(): Pick<CSSStyleDeclaration, "getPropertyValue"> | undefined {
+    return this.#root.ownerDocument.defaultView?.getComputedStyle(this.#root);
+  }
+
+  /**
+   * Fits the canvas to the figure's width and the device pixel ratio and draws at once (resizing
+   * clears the canvas). Returns whether the scale changed (handles must move).
+   */
+  layout(): boolean {
+    if (this.#destroyed) return false;
+    const view = this.#root.ownerDocument.defaultView;
+    const dpr = view?.devicePixelRatio || 1;
+    const measured = this.#root.clientWidth;
+    const cssWidth = measured > 0 ? measured : this.#viewport.cssWidth || this.#width;
+    const vp = Viewport.fit(this.#width, this.#height, cssWidth, dpr);
+    const old = this.#viewport;
+    this.#viewport = vp;
+    const canvas = this.#canvas;
+    if (canvas.width !== vp.backingWidth || canvas.height !== vp.backingHeight) {
+      canvas.width = vp.backingWidth;
+      canvas.height = vp.backingHeight;
+    }
+    canvas.style.width = `${vp.cssWidth}px`;
+    canvas.style.height = `${vp.cssHeight}px`;
+    this.draw();
+    return old.scale !== vp.scale;
+  }
+
+  /** Schedules one draw on the next animation frame (calls within a frame coalesce). */
+  requestRedraw(): void {
+    if (this.#frame || this.#destroyed) return;
+    const raf =
+      globalThis.requestAnimationFrame ??
+      ((cb: FrameRequestCallback) => setTimeout(() => cb(0), 16));
+    this.#frame = raf(() => this.draw()) as number;
+  }
+
+  /** Draws now (and drops a scheduled draw). */
+  draw(): void {
+    this.#cancelFrame();
+    if (this.#destroyed) return;
+    const ctx = this.#canvas.getContext("2d");
+    if (!ctx) return;
+    ctx.setTransform(...this.#viewport.backingTransform());
+    try {
+      renderFigure(ctx, this.#state(this.#viewport), this.#theme);
+    } catch (e) {
+      this.#onError(e);
+    }
+  }
+
+  /**
+   * Watches the host's size, the colour scheme and the device pixel ratio (zoom, another screen)
+   * until `signal` aborts or the view is destroyed.
+   */
+  observe(
+    host: HTMLElement,
+    signal: AbortSignal,
+    on: { resize(): void; scheme(): void; dpr(): void },
+  ): void {
+    if (typeof ResizeObserver !== "undefined") {
+      const observer = new ResizeObserver(() => on.resize());
+      observer.observe(host);
+      signal.addEventListener("abort", () => observer.disconnect(), { once: true });
+    }
+    const view = this.#root.ownerDocument.defaultView;
+    if (!view?.matchMedia) return;
+    view.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", on.scheme, {
+      signal,
+    });
+    const watchDpr = () => {
+      if (this.#destroyed) return;
+      view.matchMedia(`(resolution: ${view.devicePixelRatio || 1}dppx)`).addEventListener(
+        "change",
+        () => {
+          on.dpr();
+          watchDpr();
+        },
+        { once: true, signal },
+      );
+    };
+    watchDpr();
+  }
+
+  destroy(): void {
+    this.#destroyed = true;
+    this.#cancelFrame();
+  }
+
+  #cancelFrame(): void {
+    if (this.#frame) (globalThis.cancelAnimationFrame ?? clearTimeout)(this.#frame);
+    this.#frame = 0;
+  }
+}
