@@ -8,6 +8,13 @@
  * costs one figure one option, not the page.
  * @module
  */
+import {
+  ATTRIBUTE_TABLE,
+  ATTRIBUTES,
+  type AttributeInfo,
+  type AttributeName,
+  DEFAULT_SPEED,
+} from "./element-attribute-table.js";
 import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "./lessons.js";
 import {
   DEFAULT_LAYERS,
@@ -23,25 +30,6 @@ import {
   type Vec2,
 } from "./model.js";
 import { MAX_ABS_COORDINATE } from "./points.js";
-
-/** Every attribute the element observes, in the order they are documented. */
-export const ATTRIBUTES = [
-  "points",
-  "closed",
-  "lesson",
-  "layers",
-  "blending",
-  "controls",
-  "autoplay",
-  "speed",
-  "readonly",
-  "width",
-  "height",
-  "caption",
-] as const;
-
-/** The name of an observed attribute. */
-export type AttributeName = (typeof ATTRIBUTES)[number];
 
 /** A problem with one attribute value, phrased for the page author. */
 export interface AttributeError {
@@ -74,14 +62,6 @@ export interface ElementConfig {
   /** The lesson name if it was valid, else "". */
   lesson: string;
 }
-
-/** Default animation speed, in segments per second. */
-export const DEFAULT_SPEED = 0.5;
-/** Bounds on the design size, in pixels. */
-export const MIN_SIZE = 40;
-export const MAX_SIZE = 4000;
-/** Bounds on the speed, in segments per second. */
-export const MAX_SPEED = 20;
 
 /** The layers as a lecturer writes them in `layers="…"`, and the figure's names for them. */
 export const LAYER_NAMES: Readonly<Record<string, LayerKey>> = Object.freeze(
@@ -178,12 +158,15 @@ export function parseBoolean(text: string | null, fallback = false): boolean {
   return !/^\s*(false|0|no|off)\s*$/i.test(text);
 }
 
+/** The bounds and unit of a number attribute. */
+export type NumberRange = NonNullable<AttributeInfo["range"]>;
+
 /** A number attribute within [min, max]; null text → the fallback without an error. */
 export function parseNumber(
   name: AttributeName,
   text: string | null,
   fallback: number,
-  { min, max, unit }: { min: number; max: number; unit: string },
+  { min, max, unit }: NumberRange,
 ): { value: number; error?: string } {
   if (text === null) return { value: fallback };
   const trimmed = text.trim().replace(/px$/i, "");
@@ -281,22 +264,15 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
     if (parsed.error) fail("layers", parsed.error);
   }
 
-  const number = (
-    name: AttributeName,
-    fallback: number,
-    range: Parameters<typeof parseNumber>[3],
-  ) => {
+  const number = (name: "width" | "height" | "speed", fallback: number) => {
+    const { range } = ATTRIBUTE_TABLE.find((a) => a.name === name) as { range: NumberRange };
     const parsed = parseNumber(name, get(name), fallback, range);
     if (parsed.error) fail(name, parsed.error);
     return parsed.value;
   };
-  const width = number("width", DESIGN_WIDTH, { min: MIN_SIZE, max: MAX_SIZE, unit: "pixels" });
-  const height = number("height", DESIGN_HEIGHT, { min: MIN_SIZE, max: MAX_SIZE, unit: "pixels" });
-  const speed = number("speed", DEFAULT_SPEED, {
-    min: 0,
-    max: MAX_SPEED,
-    unit: "segments per second",
-  });
+  const width = number("width", DESIGN_WIDTH);
+  const height = number("height", DESIGN_HEIGHT);
+  const speed = number("speed", DEFAULT_SPEED);
 
   return {
     config: {

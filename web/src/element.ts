@@ -20,20 +20,22 @@
  */
 import { ensureCore } from "./core-source.js";
 import {
+  ATTRIBUTE_TABLE,
   ATTRIBUTES,
-  type AttributeError,
+  type AttributeInfo,
   type AttributeName,
-  type ElementConfig,
-  normalizePoints,
-  resolveConfig,
-  tooFewPointsMessage,
-} from "./element-attributes.js";
-import { BlendingPanel, type PanelTheme } from "./element-blending.js";
+} from "./element-attribute-table.js";
+import { type ElementConfig, normalizePoints, resolveConfig } from "./element-attributes.js";
+import { ElementControls } from "./element-controls.js";
+import { AttributeReport } from "./element-report.js";
+import { ELEMENT_CSS } from "./element-styles.js";
+import { observeVisibility, unobserveVisibility } from "./element-visibility.js";
+import { element } from "./figure/dom.js";
 import { adoptFigureStyles, Figure } from "./figure/index.js";
-import { readTheme } from "./figure/theme.js";
+import { adoptSheet, constructedSheet } from "./figure/styles.js";
 import type { EditDetail } from "./figure/types.js";
 import { lessonPreset } from "./lessons.js";
-import { segmentCountFor, subscript, type Vec2, type WorldPoint } from "./model.js";
+import { segmentCountFor, type Vec2, type WorldPoint } from "./model.js";
 
 /** The tag name. */
 export const TAG_NAME = "bspline-demo";
@@ -44,132 +46,10 @@ export interface BSplineDemoChangeDetail {
   closed: boolean;
 }
 
-const ELEMENT_CSS = `
-:host {
-  display: block;
-  box-sizing: border-box;
-  width: 100%;
-  color-scheme: light dark;
-  font: var(--bspline-font, 14px system-ui, sans-serif);
-  color: var(--bspline-text, CanvasText);
-}
-:host([hidden]) { display: none; }
-[hidden] { display: none !important; }
-.outer { margin: 0; padding: 0; }
-.frame { position: relative; width: 100%; }
-.stage {
-  position: relative;
-  width: 100%;
-  background: var(--bspline-background, Canvas);
-}
-.stage[data-state="ready"] { background: none; }
-.message {
-  position: absolute;
-  z-index: 3;
-  left: 8px;
-  right: 8px;
-  bottom: 8px;
-  margin: 0;
-  padding: 4px 8px;
-  border-radius: 4px;
-  border: 1px solid var(--bspline-accent, #D55E00);
-  background: var(--bspline-background, Canvas);
-  color: var(--bspline-text, CanvasText);
-  font-size: 0.85em;
-  white-space: pre-line;
-  overflow-wrap: anywhere;
-  pointer-events: none;
-}
-.below {
-  display: flex;
-  flex-wrap: wrap;
-  align-items: center;
-  gap: 6px 16px;
-  margin-top: 6px;
-}
-.below:not(:has(> :not([hidden]))) { display: none; }
-.controls {
-  display: flex;
-  align-items: center;
-  gap: 8px;
-  flex: 1 1 240px;
-  min-width: 0;
-}
-.controls button {
-  font: inherit;
-  min-width: 5.5em;
-  min-height: 32px;
-  padding: 2px 10px;
-  border-radius: 4px;
-  border: 1px solid var(--bspline-polygon, GrayText);
-  background: var(--bspline-background, ButtonFace);
-  color: inherit;
-  cursor: pointer;
-}
-.controls button:focus-visible, .controls input:focus-visible {
-  outline: 2px solid var(--bspline-focus, Highlight);
-  outline-offset: 2px;
-}
-.controls input { flex: 1 1 auto; min-width: 80px; accent-color: var(--bspline-curve, #0072B2); }
-.controls output { font-variant-numeric: tabular-nums; white-space: nowrap; font-size: 0.9em; }
-.blending {
-  display: block;
-  flex: 0 1 340px;
-  width: 340px;
-  max-width: 100%;
-  height: 120px;
-}
-.caption { margin: 6px 0 0; font-size: 0.92em; line-height: 1.4; }
-`;
-
-let elementSheet: CSSStyleSheet | undefined;
-function sheet(): CSSStyleSheet {
-  if (!elementSheet) {
-    elementSheet = new CSSStyleSheet();
-    elementSheet.replaceSync(ELEMENT_CSS);
-  }
-  return elementSheet;
-}
-
-// One IntersectionObserver for every figure on the page: the core is loaded when the first
-// figure comes within 200px of the viewport; afterwards it pauses animations off screen.
-let observer: IntersectionObserver | undefined;
-const onVisibility = new WeakMap<Element, (visible: boolean) => void>();
-function observe(el: Element, callback: (visible: boolean) => void): void {
-  if (typeof IntersectionObserver === "undefined") {
-    callback(true);
-    return;
-  }
-  observer ??= new IntersectionObserver(
-    (entries) => {
-      for (const entry of entries) onVisibility.get(entry.target)?.(entry.isIntersecting);
-    },
-    { rootMargin: "200px" },
-  );
-  onVisibility.set(el, callback);
-  observer.observe(el);
-}
-function unobserve(el: Element): void {
-  observer?.unobserve(el);
-  onVisibility.delete(el);
-}
-
-const reducedMotion = (): boolean =>
-  typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
-
 const toWorld = (points: readonly Vec2[]): WorldPoint[] => points.map(([x, y]) => ({ x, y }));
 const toPairs = (points: readonly WorldPoint[]): Vec2[] => points.map((p) => [p.x, p.y]);
-
-function element<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  className: string,
-  part?: string,
-): HTMLElementTagNameMap[K] {
-  const el = document.createElement(tag);
-  el.className = className;
-  if (part) el.setAttribute("part", part);
-  return el;
-}
+const part = <K extends keyof HTMLElementTagNameMap>(tag: K, className: string, name?: string) =>
+  element(document, tag, className, name);
 
 // Where there is no DOM (Node, SSR), importing this module defines nothing and throws nothing.
 const Base: typeof HTMLElement =
@@ -177,42 +57,64 @@ const Base: typeof HTMLElement =
 
 type State = "idle" | "waiting" | "loading" | "ready" | "failed";
 
-/** The `<bspline-demo>` element. */
+/** The `<bspline-demo>` element. Reflecting properties: see {@link ATTRIBUTE_TABLE}. */
 export class BSplineDemoElement extends Base {
   static get observedAttributes(): readonly string[] {
     return ATTRIBUTES;
   }
 
+  // Defined on the prototype from ATTRIBUTE_TABLE (the static block below).
+  declare lesson: string;
+  declare layers: string;
+  declare caption: string;
+  declare blending: boolean;
+  declare controls: boolean;
+  declare autoplay: boolean;
+  declare readOnly: boolean;
+  /** Animation speed in segments per second. */
+  declare speed: number;
+  /** Design width and height (world units), default 640 × 360. */
+  declare width: number;
+  declare height: number;
+
+  /**
+   * One property per text, flag or number attribute: a text reads the attribute (""), a flag or
+   * number the resolved configuration (defaults for bad values); setting writes the attribute.
+   */
+  static {
+    for (const a of ATTRIBUTE_TABLE as readonly AttributeInfo[]) {
+      if (a.reflect === "own") continue;
+      const key = a.property as keyof ElementConfig;
+      Object.defineProperty(BSplineDemoElement.prototype, a.property, {
+        configurable: true,
+        get(this: BSplineDemoElement) {
+          return a.reflect === "text" ? (this.getAttribute(a.name) ?? "") : this.#config[key];
+        },
+        set(this: BSplineDemoElement, value: unknown) {
+          if (a.reflect === "flag") this.toggleAttribute(a.name, Boolean(value));
+          else if (a.reflect === "number") this.setAttribute(a.name, String(value));
+          else if (value === null || value === undefined || value === "")
+            this.removeAttribute(a.name);
+          else this.setAttribute(a.name, String(value));
+        },
+      });
+    }
+  }
+
   readonly #root: ShadowRoot;
   readonly #stage: HTMLDivElement;
-  readonly #message: HTMLParagraphElement;
-  readonly #below: HTMLDivElement;
-  readonly #controls: HTMLDivElement;
-  readonly #play: HTMLButtonElement;
-  readonly #slider: HTMLInputElement;
-  readonly #readout: HTMLOutputElement;
-  readonly #blendingCanvas: HTMLCanvasElement;
+  readonly #report: AttributeReport;
+  readonly #chrome: ElementControls;
   readonly #caption: HTMLElement;
 
   #config: ElementConfig;
-  #errors: AttributeError[] = [];
-  readonly #warned = new Set<string>();
   #points: Vec2[] = [];
   #closed = false;
   #figure: Figure | undefined;
-  #panel: BlendingPanel | undefined;
   #state: State = "idle";
   #visible = false;
-  #parameter = 0;
-  /** The reader's choice (play/pause button); `undefined` until they choose. */
-  #wantsPlay: boolean | undefined;
-  #frame = 0;
-  #lastTime = 0;
   #reflecting = false;
-  #reportQueued = false;
   readonly #internals: ElementInternals | undefined;
-  /** Listeners outside the element (media queries), removed on teardown. */
-  #listeners = new AbortController();
   #ready: Promise<void>;
   #resolveReady!: () => void;
   #rejectReady!: (error: unknown) => void;
@@ -229,47 +131,21 @@ export class BSplineDemoElement extends Base {
       typeof this.attachInternals === "function" ? this.attachInternals() : undefined;
     this.#root = this.attachShadow({ mode: "open" });
     adoptFigureStyles(this.#root);
-    this.#root.adoptedStyleSheets = [...this.#root.adoptedStyleSheets, sheet()];
+    adoptSheet(this.#root, constructedSheet(ELEMENT_CSS));
 
-    const outer = element("figure", "outer");
-    const frame = element("div", "frame");
-    this.#stage = element("div", "stage");
+    const outer = part("figure", "outer");
+    const frame = part("div", "frame");
+    this.#stage = part("div", "stage");
     this.#stage.dataset.state = "idle";
-    this.#message = element("p", "message", "message");
-    this.#message.setAttribute("role", "status");
-    this.#message.hidden = true;
-    frame.append(this.#stage, this.#message);
-
-    this.#below = element("div", "below");
-    this.#controls = element("div", "controls", "controls");
-    this.#controls.hidden = true;
-    this.#play = element("button", "play");
-    this.#play.type = "button";
-    this.#play.textContent = "Play";
-    this.#play.setAttribute("aria-pressed", "false");
-    this.#play.addEventListener("click", () => this.#togglePlay());
-    this.#slider = element("input", "parameter");
-    this.#slider.type = "range";
-    this.#slider.min = "0";
-    this.#slider.max = "1";
-    this.#slider.step = "0.01";
-    this.#slider.value = "0";
-    this.#slider.setAttribute("aria-label", "Parameter u");
-    this.#slider.addEventListener("input", () => {
-      this.#wantsPlay = false;
-      this.#stopLoop();
-      this.#setParameter(Number(this.#slider.value));
-    });
-    this.#readout = element("output", "readout");
-    this.#readout.setAttribute("aria-live", "off");
-    this.#controls.append(this.#play, this.#slider, this.#readout);
-    this.#blendingCanvas = element("canvas", "blending", "blending");
-    this.#blendingCanvas.hidden = true;
-    this.#below.append(this.#controls, this.#blendingCanvas);
-
-    this.#caption = element("figcaption", "caption", "caption");
+    const message = part("p", "message", "message");
+    message.setAttribute("role", "status");
+    message.hidden = true;
+    this.#report = new AttributeReport(message);
+    frame.append(this.#stage, message);
+    this.#chrome = new ElementControls({ figure: () => this.#figure, element: this.#stage });
+    this.#caption = part("figcaption", "caption", "caption");
     this.#caption.hidden = true;
-    outer.append(frame, this.#below, this.#caption);
+    outer.append(frame, this.#chrome.below, this.#caption);
     this.#root.append(outer);
 
     this.#config = resolveConfig((name) => this.getAttribute(name)).config;
@@ -284,15 +160,15 @@ export class BSplineDemoElement extends Base {
     // The canvas, the polygon and the point handles exist at once (they need no WebAssembly);
     // the curve comes when the core is loaded, which waits until the figure is near the viewport.
     if (!this.#figure) this.#build();
-    observe(this, (visible) => this.#onVisible(visible));
+    observeVisibility(this, (visible) => this.#onVisible(visible));
   }
 
   disconnectedCallback(): void {
-    this.#stopLoop();
+    this.#chrome.pause();
     // A move in the DOM (disconnect then connect in one task) keeps the figure.
     queueMicrotask(() => {
       if (this.isConnected) return;
-      unobserve(this);
+      unobserveVisibility(this);
       this.#visible = false;
       this.#teardown();
     });
@@ -305,10 +181,7 @@ export class BSplineDemoElement extends Base {
     this.#closed = this.closed;
     this.#figure.destroy();
     this.#figure = undefined;
-    this.#panel?.destroy();
-    this.#panel = undefined;
-    this.#listeners.abort();
-    this.#listeners = new AbortController();
+    this.#chrome.destroyPanel();
     this.#setState("idle");
     this.#updateChrome();
   }
@@ -360,75 +233,6 @@ export class BSplineDemoElement extends Base {
     return this.#ready;
   }
 
-  get lesson(): string {
-    return this.getAttribute("lesson") ?? "";
-  }
-  set lesson(value: string) {
-    this.#setText("lesson", value);
-  }
-  get layers(): string {
-    return this.getAttribute("layers") ?? "";
-  }
-  set layers(value: string) {
-    this.#setText("layers", value);
-  }
-  get caption(): string {
-    return this.getAttribute("caption") ?? "";
-  }
-  set caption(value: string) {
-    this.#setText("caption", value);
-  }
-  get blending(): boolean {
-    return this.#config.blending;
-  }
-  set blending(value: boolean) {
-    this.toggleAttribute("blending", Boolean(value));
-  }
-  get controls(): boolean {
-    return this.#config.controls;
-  }
-  set controls(value: boolean) {
-    this.toggleAttribute("controls", Boolean(value));
-  }
-  get autoplay(): boolean {
-    return this.#config.autoplay;
-  }
-  set autoplay(value: boolean) {
-    this.toggleAttribute("autoplay", Boolean(value));
-  }
-  get readOnly(): boolean {
-    return this.#config.readOnly;
-  }
-  set readOnly(value: boolean) {
-    this.toggleAttribute("readonly", Boolean(value));
-  }
-  /** Animation speed in segments per second. */
-  get speed(): number {
-    return this.#config.speed;
-  }
-  set speed(value: number) {
-    this.setAttribute("speed", String(value));
-  }
-  /** Design width (world units), default 640. */
-  get width(): number {
-    return this.#config.width;
-  }
-  set width(value: number) {
-    this.setAttribute("width", String(value));
-  }
-  /** Design height (world units), default 360. */
-  get height(): number {
-    return this.#config.height;
-  }
-  set height(value: number) {
-    this.setAttribute("height", String(value));
-  }
-
-  #setText(name: AttributeName, value: string | null | undefined): void {
-    if (value === null || value === undefined || value === "") this.removeAttribute(name);
-    else this.setAttribute(name, String(value));
-  }
-
   #reflect(change: () => void): void {
     this.#reflecting = true;
     try {
@@ -446,21 +250,14 @@ export class BSplineDemoElement extends Base {
     const { config, errors } = resolveConfig((name) => this.getAttribute(name));
     const all = changed === null;
     this.#config = config;
-    if (all || changed === "points" || changed === "lesson") {
-      this.#errors = errors;
-    } else {
-      // The points did not come from the attributes this time (they may have been edited since):
-      // keep what was said about them, dropping a too-few message that no longer holds.
-      const closed = changed === "closed" ? config.closed : this.closed;
-      const few = tooFewPointsMessage(this.points.length, closed);
-      const kept = this.#errors.filter((e) => e.attribute === "points" && !e.tooFew);
-      if (few && this.#errors.some((e) => e.tooFew)) {
-        kept.push({ attribute: "points", message: few, tooFew: true });
-      }
-      this.#errors = [...errors.filter((e) => e.attribute !== "points"), ...kept];
-    }
-
-    if (all || changed === "points" || changed === "lesson") {
+    const fromAttributes = all || changed === "points" || changed === "lesson";
+    if (fromAttributes) this.#report.errors = errors;
+    else
+      this.#report.keep(changed, config, errors, {
+        count: this.points.length,
+        closed: this.closed,
+      });
+    if (fromAttributes) {
       this.#points = config.points.map(([x, y]): Vec2 => [x, y]);
       this.#closed = config.closed;
       if (this.#figure) {
@@ -483,71 +280,24 @@ export class BSplineDemoElement extends Base {
     this.#queueReport();
   }
 
-  /** Shows the attribute errors (and the too-few-points hint) and warns once per distinct error. */
   #queueReport(): void {
-    if (this.#reportQueued) return;
-    this.#reportQueued = true;
-    queueMicrotask(() => {
-      this.#reportQueued = false;
-      if (!this.isConnected) return;
-      for (const error of this.#errors) {
-        const key = `${error.attribute}\n${error.message}`;
-        if (this.#warned.has(key)) continue;
-        this.#warned.add(key);
-        console.warn(`<bspline-demo> ${error.message}`, this);
-      }
-      this.#renderMessage();
-    });
-  }
-
-  #renderMessage(extra?: string): void {
-    const lines = this.#errors.map((e) => e.message);
-    if (extra) lines.push(extra);
-    if (this.#figure) {
-      // Once there is a figure, through its own message area (sticky until the errors go), so
-      // that two overlays never cover each other; the element's own is for before (load errors).
-      this.#figure.showMessage(lines.join("\n"), "error", { sticky: true });
-      this.#message.textContent = "";
-      this.#message.hidden = true;
-      return;
-    }
-    this.#message.textContent = lines.join("\n");
-    this.#message.hidden = lines.length === 0;
+    this.#report.queue(this, () => this.#figure);
   }
 
   #afterPointsChange(): void {
     // A programmatic or user change replaces what the points attribute said.
-    this.#errors = this.#errors.filter((e) => e.attribute !== "points");
-    this.#renderMessage();
+    this.#report.dropPoints();
+    this.#report.render(this.#figure);
     this.#updateChrome();
   }
 
-  /** Shows or hides the controls and the blending panel, and updates their ranges. */
+  /** Shows or hides the controls and the blending panel, updates their ranges, plays or not. */
   #updateChrome(): void {
-    const config = this.#config;
+    const { controls, autoplay, blending, speed } = this.#config;
     const ready = this.#state === "ready";
-    this.#controls.hidden = !(config.controls || config.autoplay || config.blending);
-    this.#blendingCanvas.hidden = !config.blending;
-    this.#play.disabled = !ready;
-    this.#slider.disabled = !ready;
+    const visible = this.#visible;
     const segments = this.segmentCount;
-    this.#slider.max = String(Math.max(segments, 0.01));
-    if (this.#parameter > segments) this.#parameter = segments;
-    if (ready && config.blending && !this.#panel) {
-      this.#panel = new BlendingPanel(this.#blendingCanvas, this.#panelTheme());
-      // Follow a switch between light and dark (the figure re-reads its own theme).
-      matchMedia("(prefers-color-scheme: dark)").addEventListener(
-        "change",
-        () => {
-          requestAnimationFrame(() => {
-            if (this.#panel) this.#panel.theme = this.#panelTheme();
-          });
-        },
-        { signal: this.#listeners.signal },
-      );
-    }
-    this.#showParameter();
-    this.#updatePlayback();
+    this.#chrome.update({ controls, autoplay, blending, speed, ready, visible, segments });
   }
 
   // ─── the figure ─────────────────────────────────────────────────────────────
@@ -568,7 +318,7 @@ export class BSplineDemoElement extends Base {
   #onVisible(visible: boolean): void {
     this.#visible = visible;
     if (visible && (this.#state === "waiting" || this.#state === "idle")) void this.#load();
-    this.#updatePlayback();
+    this.#updateChrome();
   }
 
   async #load(): Promise<void> {
@@ -579,7 +329,7 @@ export class BSplineDemoElement extends Base {
       this.#setState("failed");
       const message = `could not load the B-spline core (${(error as Error)?.message ?? error})`;
       console.warn(`<bspline-demo> ${message}`, this);
-      this.#renderMessage(message);
+      this.#report.render(this.#figure, message);
       this.#rejectReady(error);
       return;
     }
@@ -609,22 +359,19 @@ export class BSplineDemoElement extends Base {
     });
     figure.addEventListener("edit", (event) => this.#onEdit(event as CustomEvent<EditDetail>));
     figure.addEventListener("parameterchange", () => {
-      if (Math.abs(figure.parameter - this.#parameter) > 1e-9) {
-        this.#parameter = figure.parameter;
-        this.#showParameter();
-      }
+      if (Math.abs(figure.parameter - this.#chrome.u) > 1e-9) this.#chrome.setU(figure.parameter);
     });
     this.#figure = figure;
+    this.#updateChrome();
     // The lesson's selection and cursor belong to its points: not when `points` replaces them.
     const lesson = config.lesson ? lessonPreset(config.lesson) : undefined;
     if (lesson && !this.hasAttribute("points")) {
       if (lesson.selection) figure.select(lesson.selection);
-      if (lesson.parameter !== undefined && this.#parameter === 0) {
-        this.#parameter = Math.min(lesson.parameter, this.segmentCount);
-      }
+      if (lesson.parameter !== undefined && this.#chrome.u === 0)
+        this.#chrome.setU(lesson.parameter);
     }
-    if (this.#parameter > 0) figure.setParameter(this.#parameter);
-    this.#renderMessage(); // what was said before the figure existed moves into it
+    if (this.#chrome.u > 0) figure.setParameter(this.#chrome.u);
+    this.#report.render(figure); // what was said before the figure existed moves into it
   }
 
   /** The design size changed: a new Figure with the current points. */
@@ -656,87 +403,6 @@ export class BSplineDemoElement extends Base {
     this.#afterPointsChange();
     const detail: BSplineDemoChangeDetail = { points: toPairs(points), closed };
     this.dispatchEvent(new CustomEvent("change", { bubbles: true, composed: true, detail }));
-  }
-
-  // ─── parameter, animation, blending panel ───────────────────────────────────
-
-  #setParameter(u: number): void {
-    const segments = this.segmentCount;
-    this.#parameter = segments > 0 ? Math.min(Math.max(u, 0), segments) : 0;
-    this.#figure?.setParameter(this.#parameter);
-    this.#showParameter();
-  }
-
-  #showParameter(): void {
-    const u = this.#parameter;
-    const segments = this.segmentCount;
-    this.#slider.value = String(u);
-    if (segments === 0 || this.#state !== "ready" || !this.#figure) {
-      this.#readout.textContent = "";
-      return;
-    }
-    const k = Math.min(Math.floor(u), segments - 1);
-    const t = u - k;
-    this.#readout.textContent = `u = ${u.toFixed(2)} · Q${subscript(k + 3)}, t = ${t.toFixed(2)}`;
-    if (this.#panel && !this.#blendingCanvas.hidden) {
-      const w = this.#figure.curve?.weightsAt(u);
-      this.#panel.update({ t: w ? w.t : t, indices: w ? w.indices : null });
-    }
-  }
-
-  #panelTheme(): PanelTheme {
-    const source = this.#figure?.root ?? this.#stage;
-    const style = getComputedStyle(source);
-    const dark =
-      typeof matchMedia === "function" && matchMedia("(prefers-color-scheme: dark)").matches;
-    const theme = readTheme(style, dark);
-    const p = theme.palette;
-    return {
-      text: theme.text,
-      axis: theme.polygon,
-      font: theme.font,
-      colours: [p[0 % p.length], p[1 % p.length], p[2 % p.length], p[3 % p.length]],
-    };
-  }
-
-  #playing(): boolean {
-    const wants = this.#wantsPlay ?? (this.#config.autoplay && !reducedMotion());
-    return wants && this.#state === "ready" && this.#visible && this.segmentCount > 0;
-  }
-
-  #togglePlay(): void {
-    this.#wantsPlay = !(this.#wantsPlay ?? (this.#config.autoplay && !reducedMotion()));
-    this.#updatePlayback();
-  }
-
-  #updatePlayback(): void {
-    const wants = this.#wantsPlay ?? (this.#config.autoplay && !reducedMotion());
-    this.#play.textContent = wants ? "Pause" : "Play";
-    this.#play.setAttribute("aria-pressed", String(wants));
-    if (this.#playing()) this.#startLoop();
-    else this.#stopLoop();
-  }
-
-  #startLoop(): void {
-    if (this.#frame) return;
-    this.#lastTime = 0;
-    const tick = (now: number) => {
-      this.#frame = 0;
-      if (!this.#playing()) return;
-      const dt = this.#lastTime ? Math.min((now - this.#lastTime) / 1000, 0.1) : 0;
-      this.#lastTime = now;
-      const segments = this.segmentCount;
-      let u = this.#parameter + dt * this.#config.speed;
-      if (u > segments) u = 0;
-      this.#setParameter(u);
-      this.#frame = requestAnimationFrame(tick);
-    };
-    this.#frame = requestAnimationFrame(tick);
-  }
-
-  #stopLoop(): void {
-    if (this.#frame) cancelAnimationFrame(this.#frame);
-    this.#frame = 0;
   }
 }
 

@@ -11,6 +11,7 @@
  */
 import { defineBSplineDemo } from "./element.js";
 import { attributesFromQuery } from "./element-attributes.js";
+import { adoptSheet, constructedSheet } from "./figure/styles.js";
 
 const PAGE_CSS = `
 html, body { margin: 0; height: 100%; }
@@ -28,9 +29,7 @@ bspline-demo::part(caption), bspline-demo::part(controls) { padding: 0 8px; }
 // An explicit call, not a bare import: package.json's `sideEffects` lets the bundler drop those.
 defineBSplineDemo();
 
-const sheet = new CSSStyleSheet();
-sheet.replaceSync(PAGE_CSS);
-document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+adoptSheet(document, constructedSheet(PAGE_CSS));
 
 const { attributes, ignored } = attributesFromQuery(location.search);
 if (ignored.length > 0) {

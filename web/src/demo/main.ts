@@ -16,6 +16,7 @@ import {
   type SampleMethod,
   subscript,
 } from "../model.js";
+import { browserScheduler, Player } from "../player.js";
 import { type AffineControls, isIdentity, NEUTRAL_CONTROLS } from "./affine.js";
 import { affineOverlay, compareAffine } from "./affine-panel.js";
 import { BlendingPanel } from "./blending-panel.js";
@@ -25,7 +26,6 @@ import { download, parsePointsJSON, pointsToJSON } from "./io.js";
 import { renderJoinPanel } from "./join-panel.js";
 import { LESSONS } from "./lessons.js";
 import { renderSelectionPanel } from "./matrix-panel.js";
-import { browserScheduler, Player } from "./player.js";
 import { type DemoState, decodeState, defaultState, encodeState } from "./state.js";
 import { applyTheme, isDark, readThemeChoice, THEME_KEY, type ThemeChoice } from "./theme.js";
 

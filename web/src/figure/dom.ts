@@ -17,7 +17,8 @@ export interface FigureElements {
   descriptionId: string;
 }
 
-function element<K extends keyof HTMLElementTagNameMap>(
+/** A new element of `doc` with a class and, optionally, a `part` name (for `::part()`). */
+export function element<K extends keyof HTMLElementTagNameMap>(
   doc: Document,
   tag: K,
   className: string,

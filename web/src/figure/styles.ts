@@ -141,32 +141,40 @@ export const FIGURE_CSS = `
 }
 `;
 
-let sheet: CSSStyleSheet | undefined;
+const sheets = new Map<string, CSSStyleSheet>();
 
-/** The shared constructable sheet (created on first use; `undefined` where there is no DOM). */
-function figureSheet(): CSSStyleSheet | undefined {
-  if (sheet) return sheet;
+/**
+ * The constructable sheet of `css`, made once per text and shared (`undefined` where
+ * `CSSStyleSheet` cannot be constructed, e.g. Node).
+ */
+export function constructedSheet(css: string): CSSStyleSheet | undefined {
+  const cached = sheets.get(css);
+  if (cached) return cached;
   if (typeof CSSStyleSheet === "undefined") return undefined;
   try {
     const s = new CSSStyleSheet();
-    s.replaceSync(FIGURE_CSS);
-    sheet = s;
+    s.replaceSync(css);
+    sheets.set(css, s);
+    return s;
   } catch {
     return undefined;
   }
-  return sheet;
 }
 
 /**
  * The layer's CSS: the constructable `CSSStyleSheet` in a browser, the CSS text where
  * `CSSStyleSheet` cannot be constructed (e.g. Node).
  */
-export const FIGURE_STYLES: CSSStyleSheet | string = figureSheet() ?? FIGURE_CSS;
+export const FIGURE_STYLES: CSSStyleSheet | string = constructedSheet(FIGURE_CSS) ?? FIGURE_CSS;
+
+/** Adds `sheet` to `root.adoptedStyleSheets` unless it is there already. */
+export function adoptSheet(root: Document | ShadowRoot, sheet: CSSStyleSheet | undefined): void {
+  if (!sheet || !("adoptedStyleSheets" in root)) return;
+  if (!root.adoptedStyleSheets.includes(sheet))
+    root.adoptedStyleSheets = [...root.adoptedStyleSheets, sheet];
+}
 
 /** Adds the figure's sheet to `root.adoptedStyleSheets` (once per root). */
 export function adoptFigureStyles(root: Document | ShadowRoot): void {
-  const s = figureSheet();
-  if (!s || !("adoptedStyleSheets" in root)) return;
-  if (!root.adoptedStyleSheets.includes(s))
-    root.adoptedStyleSheets = [...root.adoptedStyleSheets, s];
+  adoptSheet(root, constructedSheet(FIGURE_CSS));
 }

@@ -1,8 +1,7 @@
 // Attribute parsing of <bspline-demo> (web/src/element-attributes.ts): pure, no DOM, no wasm.
 import { describe, expect, it } from "vitest";
+import { ATTRIBUTES, type AttributeName } from "../../src/element-attribute-table.js";
 import {
-  ATTRIBUTES,
-  type AttributeName,
   attributesFromQuery,
   LAYER_NAMES,
   normalizePoints,

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { Player, type Scheduler } from "../../src/demo/player.js";
+import { Player, type Scheduler } from "../src/player.js";
 
 function manualScheduler() {
   const pending = new Map<number, (t: number) => void>();
