@@ -6,7 +6,7 @@
  */
 import { blendingTable } from "./blending-table.js";
 import { blendingFunctions } from "./curve.js";
-import { pointLabel } from "./figure/labels.js";
+import { pointLabel } from "./figure/index.js";
 import { BLENDING_FUNCTIONS } from "./model.js";
 
 const SAMPLES = 64;

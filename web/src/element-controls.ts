@@ -5,10 +5,10 @@
  * figure is off screen, not ready, without segments or (for autoplay) under reduced motion.
  * @module
  */
+
+import { element } from "./dom.js";
 import { BlendingPanel, type PanelTheme } from "./element-blending.js";
-import { element } from "./figure/dom.js";
-import type { Figure } from "./figure/index.js";
-import { readTheme } from "./figure/theme.js";
+import { type Figure, readTheme } from "./figure/index.js";
 import { subscript } from "./model.js";
 import { browserScheduler, Player } from "./player.js";
 

@@ -19,6 +19,7 @@
  * @module
  */
 import { ensureCore } from "./core-source.js";
+import { adoptSheet, constructedSheet, element } from "./dom.js";
 import {
   ATTRIBUTE_TABLE,
   ATTRIBUTES,
@@ -30,10 +31,7 @@ import { ElementControls } from "./element-controls.js";
 import { AttributeReport } from "./element-report.js";
 import { ELEMENT_CSS } from "./element-styles.js";
 import { observeVisibility, unobserveVisibility } from "./element-visibility.js";
-import { element } from "./figure/dom.js";
-import { adoptFigureStyles, Figure } from "./figure/index.js";
-import { adoptSheet, constructedSheet } from "./figure/styles.js";
-import type { EditDetail } from "./figure/types.js";
+import { adoptFigureStyles, type EditDetail, Figure } from "./figure/index.js";
 import { lessonPreset } from "./lessons.js";
 import { segmentCountFor, type Vec2, type WorldPoint } from "./model.js";
 

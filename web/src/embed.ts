@@ -9,9 +9,10 @@
  * caption and controls) still fits the frame's height.
  * @module
  */
+
+import { adoptSheet, constructedSheet } from "./dom.js";
 import { defineBSplineDemo } from "./element.js";
 import { attributesFromQuery } from "./element-attributes.js";
-import { adoptSheet, constructedSheet } from "./figure/styles.js";
 
 const PAGE_CSS = `
 html, body { margin: 0; height: 100%; }

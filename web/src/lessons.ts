@@ -8,7 +8,7 @@
  * (world coordinates: x right, y down).
  * @module
  */
-import type { Selection } from "./figure/types.js";
+import type { Selection } from "./figure/index.js";
 import { DEFAULT_LAYERS, type Layers, type PointTuple, type SampleMethod } from "./model.js";
 
 /** A preset: the canvas of one lesson. */

@@ -6,16 +6,19 @@
  * @module
  */
 
-import type { OverlayPath } from "../figure/index.js";
+import type { Figure, OverlayPath } from "../figure/index.js";
 import { BSplineCurve } from "../index.js";
-import type { WorldPoint } from "../model.js";
+import { minimumPoints, type WorldPoint } from "../model.js";
 import {
   type Affine,
   type AffineControls,
   applyAffineFlat,
   composeAffine,
+  isIdentity,
   maxDeviation,
+  NEUTRAL_CONTROLS,
 } from "./affine.js";
+import { byId, fmtSmall, setDisabled } from "./dom.js";
 
 export const AFFINE_SAMPLES_PER_SEGMENT = 16;
 
@@ -48,7 +51,7 @@ export function compareAffine(
   closed: boolean,
   controls: AffineControls,
 ): AffineComparison | undefined {
-  if (points.length < (closed ? 3 : 4)) return undefined;
+  if (points.length < minimumPoints(closed)) return undefined;
   const matrix = composeAffine(controls, centroid(points));
   const flat = new Float64Array(points.flatMap((p) => [p.x, p.y]));
   const transformedPoints = applyAffineFlat(matrix, flat);
@@ -90,4 +93,76 @@ export function affineOverlay(cmp: AffineComparison, closed: boolean): OverlayPa
       label: "moved curve = curve of the moved points",
     },
   ];
+}
+
+const SLIDERS = {
+  rotate: "affine-rotate",
+  scaleX: "affine-sx",
+  scaleY: "affine-sy",
+  shear: "affine-shear",
+} as const satisfies Record<keyof AffineControls, string>;
+
+/**
+ * The affine panel: sliders for rotation, scale and shear about the centroid; while they are
+ * not the identity the figure previews the map; Apply hands it to the figure (one undo step);
+ * Reset or Escape cancels the preview.
+ */
+export function mountAffinePanel(figure: Figure): { refresh(): void } {
+  const keys = Object.keys(SLIDERS) as (keyof AffineControls)[];
+  const inputs = keys.map((k) => byId<HTMLInputElement>(SLIDERS[k]));
+  const outputs = keys.map((k) => byId(`${SLIDERS[k]}-out`));
+  const deviation = byId("affine-deviation");
+  const panel = byId("affine-heading").closest("section") as HTMLElement;
+  const apply = byId<HTMLButtonElement>("affine-apply");
+  const reset = byId<HTMLButtonElement>("affine-reset");
+  const controls = (): AffineControls =>
+    Object.fromEntries(
+      keys.map((k, j) => [k, Number(inputs[j].value)]),
+    ) as unknown as AffineControls;
+
+  const refresh = () => {
+    const c = controls();
+    keys.forEach((k, j) => {
+      outputs[j].textContent = String(c[k]);
+    });
+    const identity = isIdentity(c);
+    const cmp = compareAffine(figure.points, figure.closed, c);
+    // Preview on the figure itself while the map is not the identity.
+    figure.setOverlay(cmp && !identity ? affineOverlay(cmp, figure.closed) : null);
+    panel.classList.toggle("previewing", Boolean(cmp && !identity));
+    deviation.textContent = !cmp
+      ? "Add points to get a curve."
+      : identity
+        ? "Move a slider: the figure previews the map until you apply or reset it."
+        : `Previewed on the figure. Wide line: the curve of the transformed points. Dashed: the original curve's samples, transformed. Largest deviation: ${fmtSmall(cmp.deviation)} px (rounding only).`;
+    setDisabled(apply, !cmp || identity);
+    setDisabled(reset, identity);
+  };
+  const toNeutral = () => {
+    keys.forEach((k, j) => {
+      inputs[j].value = String(NEUTRAL_CONTROLS[k]);
+    });
+    refresh();
+  };
+  for (const input of inputs) input.addEventListener("input", refresh);
+  reset.addEventListener("click", () => {
+    // Keep the keyboard in the panel: the button disables itself.
+    toNeutral();
+    inputs[0].focus();
+  });
+  apply.addEventListener("click", () => {
+    const cmp = compareAffine(figure.points, figure.closed, controls());
+    if (!cmp) return;
+    // Neutral controls first, so that the edit's refresh draws no stale preview.
+    toNeutral();
+    figure.transformPoints(cmp.matrix); // one edit: one undo step
+    inputs[0].focus();
+  });
+  panel.addEventListener("keydown", (e) => {
+    if (e.key === "Escape" && !isIdentity(controls())) {
+      e.preventDefault();
+      toNeutral();
+    }
+  });
+  return { refresh };
 }

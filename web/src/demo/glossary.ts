@@ -2,6 +2,7 @@
  * Terms whose meaning differs between sources. Static markup written for this demo.
  * @module
  */
+import { h } from "./dom.js";
 
 export interface GlossaryEntry {
   term: string;
@@ -54,3 +55,14 @@ NURBS) allow any non-decreasing knot vector. Some books write “uniform periodi
 polynomials are of <em>degree</em> 3. “Cubic B-spline” and “B-spline of order 4” are the same thing.</p>`,
   },
 ];
+
+/** Fills `host` with one `<details>` per term. */
+export function mountGlossary(host: HTMLElement): void {
+  host.replaceChildren(
+    ...GLOSSARY.map((g) => {
+      const body = h("div", { class: "glossary-text" });
+      body.innerHTML = g.html; // static markup from this module
+      return h("details", {}, h("summary", { text: g.term }), body);
+    }),
+  );
+}

@@ -4,27 +4,7 @@
  * B-splines: the values come from `blendingFunctions` / `curve.basisFunction` (wasm).
  * @module
  */
-
-/** The part of CanvasRenderingContext2D the plotter uses. */
-export interface PlotContext {
-  strokeStyle: string | CanvasGradient | CanvasPattern;
-  fillStyle: string | CanvasGradient | CanvasPattern;
-  lineWidth: number;
-  font: string;
-  textAlign: CanvasTextAlign;
-  textBaseline: CanvasTextBaseline;
-  save(): void;
-  restore(): void;
-  fillRect(x: number, y: number, w: number, h: number): void;
-  beginPath(): void;
-  moveTo(x: number, y: number): void;
-  lineTo(x: number, y: number): void;
-  arc(x: number, y: number, r: number, a0: number, a1: number): void;
-  fill(): void;
-  stroke(): void;
-  setLineDash(segments: number[]): void;
-  fillText(text: string, x: number, y: number): void;
-}
+import type { DrawingContext } from "../figure/index.js";
 
 export interface PlotSeries {
   /** Values at x = x0 + j·(x1 − x0)/(values.length − 1). */
@@ -82,14 +62,15 @@ export function plotScales(
   };
 }
 
-export function drawPlot(ctx: PlotContext, o: PlotOptions): void {
-  const { x, y } = plotScales(o);
-  ctx.save();
-  ctx.fillStyle = o.theme.background;
-  ctx.fillRect(0, 0, o.width, o.height);
-  ctx.font = "11px system-ui, sans-serif";
+type Scales = ReturnType<typeof plotScales>;
 
-  // Grid and axes.
+/** The x of value j of a series. */
+function seriesX(s: PlotSeries, j: number): number {
+  const n = s.values.length;
+  return n === 1 ? s.x0 : s.x0 + ((s.x1 - s.x0) * j) / (n - 1);
+}
+
+function drawGrid(ctx: DrawingContext, o: PlotOptions, { x, y }: Scales): void {
   ctx.lineWidth = 1;
   ctx.setLineDash([]);
   ctx.strokeStyle = o.theme.grid;
@@ -117,8 +98,10 @@ export function drawPlot(ctx: PlotContext, o: PlotOptions): void {
   ctx.moveTo(x(o.xMin), y(0));
   ctx.lineTo(x(o.xMax), y(0));
   ctx.stroke();
+}
 
-  // Curves.
+/** Each series as one polyline, then the peak labels. */
+function drawSeries(ctx: DrawingContext, o: PlotOptions, { x, y }: Scales): void {
   for (const s of o.series) {
     const n = s.values.length;
     if (n === 0) continue;
@@ -127,15 +110,12 @@ export function drawPlot(ctx: PlotContext, o: PlotOptions): void {
     ctx.setLineDash(s.dash ?? []);
     ctx.beginPath();
     for (let j = 0; j < n; j++) {
-      const xv = n === 1 ? s.x0 : s.x0 + ((s.x1 - s.x0) * j) / (n - 1);
-      if (j === 0) ctx.moveTo(x(xv), y(s.values[j]));
-      else ctx.lineTo(x(xv), y(s.values[j]));
+      if (j === 0) ctx.moveTo(x(seriesX(s, j)), y(s.values[j]));
+      else ctx.lineTo(x(seriesX(s, j)), y(s.values[j]));
     }
     ctx.stroke();
   }
   ctx.setLineDash([]);
-
-  // Peak labels.
   ctx.textAlign = "center";
   ctx.textBaseline = "bottom";
   for (const s of o.series) {
@@ -143,46 +123,59 @@ export function drawPlot(ctx: PlotContext, o: PlotOptions): void {
     if (!s.peakLabel || n === 0) continue;
     let best = 0;
     for (let j = 1; j < n; j++) if (s.values[j] > s.values[best]) best = j;
-    const xv = n === 1 ? s.x0 : s.x0 + ((s.x1 - s.x0) * best) / (n - 1);
     ctx.fillStyle = s.color;
-    ctx.fillText(s.peakLabel, x(xv), y(s.values[best]) - 3);
+    ctx.fillText(s.peakLabel, x(seriesX(s, best)), y(s.values[best]) - 3);
   }
+}
 
-  // Cursor with a dot on every series that has a value there.
-  if (o.cursor !== undefined) {
-    ctx.strokeStyle = o.theme.cursor;
-    ctx.lineWidth = 1.5;
+/** The cursor with a dot on every series that has a value there. */
+function drawCursor(ctx: DrawingContext, o: PlotOptions, { x, y }: Scales, cursor: number): void {
+  ctx.strokeStyle = o.theme.cursor;
+  ctx.lineWidth = 1.5;
+  ctx.beginPath();
+  ctx.moveTo(x(cursor), y(0));
+  ctx.lineTo(x(cursor), y(o.yMax));
+  ctx.stroke();
+  for (const s of o.series) {
+    if (s.cursorValue === undefined) continue;
+    ctx.fillStyle = s.color;
     ctx.beginPath();
-    ctx.moveTo(x(o.cursor), y(0));
-    ctx.lineTo(x(o.cursor), y(o.yMax));
-    ctx.stroke();
-    for (const s of o.series) {
-      if (s.cursorValue === undefined) continue;
-      ctx.fillStyle = s.color;
-      ctx.beginPath();
-      ctx.arc(x(o.cursor), y(s.cursorValue), 4, 0, 2 * Math.PI);
-      ctx.fill();
-    }
+    ctx.arc(x(cursor), y(s.cursorValue), 4, 0, 2 * Math.PI);
+    ctx.fill();
   }
+}
 
-  if (o.legend) {
-    ctx.textAlign = "left";
-    ctx.textBaseline = "middle";
-    let lx = PLOT_MARGIN.left + 6;
-    for (const s of o.series) {
-      if (!s.label) continue;
-      ctx.strokeStyle = s.color;
-      ctx.lineWidth = s.width ?? 2;
-      ctx.setLineDash(s.dash ?? []);
-      ctx.beginPath();
-      ctx.moveTo(lx, 6 + LEGEND_HEIGHT / 2);
-      ctx.lineTo(lx + 16, 6 + LEGEND_HEIGHT / 2);
-      ctx.stroke();
-      ctx.setLineDash([]);
-      ctx.fillStyle = o.theme.text;
-      ctx.fillText(s.label, lx + 20, 6 + LEGEND_HEIGHT / 2);
-      lx += 20 + s.label.length * 6.5 + 12;
-    }
+function drawLegend(ctx: DrawingContext, o: PlotOptions): void {
+  ctx.textAlign = "left";
+  ctx.textBaseline = "middle";
+  let lx = PLOT_MARGIN.left + 6;
+  const ly = 6 + LEGEND_HEIGHT / 2;
+  for (const s of o.series) {
+    if (!s.label) continue;
+    ctx.strokeStyle = s.color;
+    ctx.lineWidth = s.width ?? 2;
+    ctx.setLineDash(s.dash ?? []);
+    ctx.beginPath();
+    ctx.moveTo(lx, ly);
+    ctx.lineTo(lx + 16, ly);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = o.theme.text;
+    ctx.fillText(s.label, lx + 20, ly);
+    lx += 20 + s.label.length * 6.5 + 12;
   }
+}
+
+/** Draws the plot: grid and axes, the series with their peak labels, the cursor, the legend. */
+export function drawPlot(ctx: DrawingContext, o: PlotOptions): void {
+  const scales = plotScales(o);
+  ctx.save();
+  ctx.fillStyle = o.theme.background;
+  ctx.fillRect(0, 0, o.width, o.height);
+  ctx.font = "11px system-ui, sans-serif";
+  drawGrid(ctx, o, scales);
+  drawSeries(ctx, o, scales);
+  if (o.cursor !== undefined) drawCursor(ctx, o, scales, o.cursor);
+  if (o.legend) drawLegend(ctx, o);
   ctx.restore();
 }

@@ -27,3 +27,25 @@ export function isDark(root: HTMLElement = document.documentElement): boolean {
   if (t === "light") return false;
   return globalThis.matchMedia?.("(prefers-color-scheme: dark)").matches ?? false;
 }
+
+/** The theme chooser: applies and remembers the choice; `redraw` repaints what reads colours. */
+export function mountThemeSelect(
+  select: HTMLSelectElement,
+  storage: Storage | undefined,
+  redraw: () => void,
+): void {
+  const choice = readThemeChoice(storage);
+  applyTheme(choice);
+  select.value = choice;
+  select.addEventListener("change", () => {
+    const next = select.value as ThemeChoice;
+    applyTheme(next);
+    try {
+      storage?.setItem(THEME_KEY, next);
+    } catch {
+      /* ignore */
+    }
+    redraw();
+  });
+  globalThis.matchMedia?.("(prefers-color-scheme: dark)").addEventListener("change", redraw);
+}

@@ -5,6 +5,8 @@
  * @module
  */
 
+import { element } from "../dom.js";
+
 let figureCount = 0;
 
 export interface FigureElements {
@@ -15,19 +17,6 @@ export interface FigureElements {
   message: HTMLElement;
   /** The id of the keyboard help (the handles' `aria-describedby`). */
   descriptionId: string;
-}
-
-/** A new element of `doc` with a class and, optionally, a `part` name (for `::part()`). */
-export function element<K extends keyof HTMLElementTagNameMap>(
-  doc: Document,
-  tag: K,
-  className: string,
-  part?: string,
-): HTMLElementTagNameMap[K] {
-  const el = doc.createElement(tag);
-  el.className = className;
-  if (part) el.setAttribute("part", part);
-  return el;
 }
 
 /** Creates a figure's elements and appends the wrapper to `host`. */

@@ -141,38 +141,13 @@ export const FIGURE_CSS = `
 }
 `;
 
-const sheets = new Map<string, CSSStyleSheet>();
-
-/**
- * The constructable sheet of `css`, made once per text and shared (`undefined` where
- * `CSSStyleSheet` cannot be constructed, e.g. Node).
- */
-export function constructedSheet(css: string): CSSStyleSheet | undefined {
-  const cached = sheets.get(css);
-  if (cached) return cached;
-  if (typeof CSSStyleSheet === "undefined") return undefined;
-  try {
-    const s = new CSSStyleSheet();
-    s.replaceSync(css);
-    sheets.set(css, s);
-    return s;
-  } catch {
-    return undefined;
-  }
-}
+import { adoptSheet, constructedSheet } from "../dom.js";
 
 /**
  * The layer's CSS: the constructable `CSSStyleSheet` in a browser, the CSS text where
  * `CSSStyleSheet` cannot be constructed (e.g. Node).
  */
 export const FIGURE_STYLES: CSSStyleSheet | string = constructedSheet(FIGURE_CSS) ?? FIGURE_CSS;
-
-/** Adds `sheet` to `root.adoptedStyleSheets` unless it is there already. */
-export function adoptSheet(root: Document | ShadowRoot, sheet: CSSStyleSheet | undefined): void {
-  if (!sheet || !("adoptedStyleSheets" in root)) return;
-  if (!root.adoptedStyleSheets.includes(sheet))
-    root.adoptedStyleSheets = [...root.adoptedStyleSheets, sheet];
-}
 
 /** Adds the figure's sheet to `root.adoptedStyleSheets` (once per root). */
 export function adoptFigureStyles(root: Document | ShadowRoot): void {

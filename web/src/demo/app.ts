@@ -1,0 +1,22 @@
+/**
+ * What the demo's panels share: the figure, the parameter player, the open lesson and the
+ * refreshes that every panel may trigger. Built by main.ts, handed to each panel's `mount`.
+ * @module
+ */
+import type { Figure } from "../figure/index.js";
+import type { Player } from "../player.js";
+
+export interface DemoApp {
+  readonly figure: Figure;
+  readonly player: Player;
+  /** The open lesson (an index into LESSONS), or undefined: "Your figure". */
+  lesson: number | undefined;
+  /** Saves points and settings to storage and the link (debounced). */
+  save(): void;
+  /** Redraws every panel that depends on the points (after an edit or a lesson). */
+  refreshAll(): void;
+  /** Redraws what depends on u (readout, weights, blending plots, join). */
+  showParameter(): void;
+  /** Sets the layer check boxes and the sampling controls from the figure. */
+  syncControls(): void;
+}
