@@ -26,6 +26,132 @@ export interface PanelState {
   indices: [number, number, number, number] | null;
 }
 
+/** Where the plot goes in a panel of cssWidth × cssHeight, and its scales. */
+interface PanelBox {
+  left: number;
+  right: number;
+  top: number;
+  bottom: number;
+  px(t: number): number;
+  py(b: number): number;
+}
+
+function panelBox(cssWidth: number, cssHeight: number): PanelBox {
+  const legendWidth = Math.min(120, cssWidth * 0.35);
+  const left = 30;
+  const right = cssWidth - legendWidth - 8;
+  const top = 10;
+  const bottom = cssHeight - 18;
+  const yMax = 0.72;
+  return {
+    left,
+    right,
+    top,
+    bottom,
+    px: (tt) => left + tt * (right - left),
+    py: (b) => bottom - (b / yMax) * (bottom - top),
+  };
+}
+
+/** Axes, with ticks at 1/6 and 2/3 (the values of the notes' "pulls 4 times as hard"). */
+function drawAxes(ctx: CanvasRenderingContext2D, box: PanelBox, theme: PanelTheme): void {
+  const { left, right, top, bottom, px, py } = box;
+  ctx.strokeStyle = theme.axis;
+  ctx.fillStyle = theme.text;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  ctx.moveTo(left, top);
+  ctx.lineTo(left, bottom);
+  ctx.lineTo(right, bottom);
+  ctx.stroke();
+  ctx.textBaseline = "middle";
+  ctx.textAlign = "right";
+  for (const [value, label] of [
+    [0, "0"],
+    [1 / 6, "⅙"],
+    [2 / 3, "⅔"],
+  ] as const) {
+    ctx.fillText(label, left - 5, py(value));
+    if (value > 0) {
+      ctx.globalAlpha = 0.25;
+      ctx.beginPath();
+      ctx.moveTo(left, py(value));
+      ctx.lineTo(right, py(value));
+      ctx.stroke();
+      ctx.globalAlpha = 1;
+    }
+  }
+  ctx.textAlign = "center";
+  ctx.textBaseline = "top";
+  ctx.fillText("0", px(0), bottom + 3);
+  ctx.fillText("1", px(1), bottom + 3);
+  ctx.fillText("t", (px(0) + px(1)) / 2, bottom + 3);
+}
+
+/** The four functions. */
+function drawFunctions(ctx: CanvasRenderingContext2D, box: PanelBox, theme: PanelTheme): void {
+  const rows = blendingTable(SAMPLES);
+  ctx.lineWidth = 2;
+  for (let j = 0; j < 4; j++) {
+    ctx.strokeStyle = theme.colours[j];
+    ctx.beginPath();
+    for (let s = 0; s <= SAMPLES; s++) {
+      const x = box.px(s / SAMPLES);
+      const y = box.py(rows[j][s]);
+      if (s === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    ctx.stroke();
+  }
+}
+
+/** The cursor at t and the four weights on it. */
+function drawCursor(
+  ctx: CanvasRenderingContext2D,
+  box: PanelBox,
+  theme: PanelTheme,
+  t: number,
+  weights: readonly number[],
+): void {
+  const { px, py } = box;
+  ctx.strokeStyle = theme.text;
+  ctx.lineWidth = 1;
+  ctx.setLineDash([3, 3]);
+  ctx.beginPath();
+  ctx.moveTo(px(t), box.top);
+  ctx.lineTo(px(t), box.bottom);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  for (let j = 0; j < 4; j++) {
+    ctx.fillStyle = theme.colours[j];
+    ctx.beginPath();
+    ctx.arc(px(t), py(weights[j]), 3.5, 0, Math.PI * 2);
+    ctx.fill();
+  }
+}
+
+/** Which control point each function weights, and by how much. */
+function drawLegend(
+  ctx: CanvasRenderingContext2D,
+  box: PanelBox,
+  theme: PanelTheme,
+  indices: PanelState["indices"],
+  weights: readonly number[],
+): void {
+  ctx.textAlign = "left";
+  ctx.textBaseline = "middle";
+  const lineHeight = (box.bottom - box.top) / 4;
+  for (let j = 0; j < 4; j++) {
+    const y = box.top + lineHeight * (j + 0.5);
+    const x = box.right + 14;
+    ctx.fillStyle = theme.colours[j];
+    ctx.fillRect(x, y - 1.5, 12, 3);
+    ctx.fillStyle = theme.text;
+    const who = indices ? pointLabel(indices[j]) : `P${BLENDING_FUNCTIONS[j].point}`;
+    ctx.fillText(`${who}  ${weights[j].toFixed(2)}`, x + 17, y);
+  }
+}
+
 /** Draws the panel onto a canvas, scaled for devicePixelRatio. */
 export class BlendingPanel {
   readonly canvas: HTMLCanvasElement;
@@ -78,100 +204,16 @@ export class BlendingPanel {
     if (canvas.height !== h) canvas.height = h;
     const ctx = canvas.getContext("2d");
     if (!ctx) return;
-    const theme = this.#theme;
-    const rows = blendingTable(SAMPLES);
     const { t, indices } = this.#state;
     const weights = blendingFunctions(t);
-
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, cssWidth, cssHeight); // transparent: the page shows through
-    ctx.font = theme.font;
-
-    const legendWidth = Math.min(120, cssWidth * 0.35);
-    const left = 30;
-    const right = cssWidth - legendWidth - 8;
-    const top = 10;
-    const bottom = cssHeight - 18;
-    const yMax = 0.72;
-    const px = (tt: number) => left + tt * (right - left);
-    const py = (b: number) => bottom - (b / yMax) * (bottom - top);
-
-    // Axes, with ticks at 1/6 and 2/3 (the values of the notes' "pulls 4 times as hard").
-    ctx.strokeStyle = theme.axis;
-    ctx.fillStyle = theme.text;
-    ctx.lineWidth = 1;
-    ctx.beginPath();
-    ctx.moveTo(left, top);
-    ctx.lineTo(left, bottom);
-    ctx.lineTo(right, bottom);
-    ctx.stroke();
-    ctx.textBaseline = "middle";
-    ctx.textAlign = "right";
-    for (const [value, label] of [
-      [0, "0"],
-      [1 / 6, "⅙"],
-      [2 / 3, "⅔"],
-    ] as const) {
-      ctx.fillText(label, left - 5, py(value));
-      if (value > 0) {
-        ctx.globalAlpha = 0.25;
-        ctx.beginPath();
-        ctx.moveTo(left, py(value));
-        ctx.lineTo(right, py(value));
-        ctx.stroke();
-        ctx.globalAlpha = 1;
-      }
-    }
-    ctx.textAlign = "center";
-    ctx.textBaseline = "top";
-    ctx.fillText("0", px(0), bottom + 3);
-    ctx.fillText("1", px(1), bottom + 3);
-    ctx.fillText("t", (px(0) + px(1)) / 2, bottom + 3);
-
-    // The four functions.
-    ctx.lineWidth = 2;
-    for (let j = 0; j < 4; j++) {
-      ctx.strokeStyle = theme.colours[j];
-      ctx.beginPath();
-      for (let s = 0; s <= SAMPLES; s++) {
-        const x = px(s / SAMPLES);
-        const y = py(rows[j][s]);
-        if (s === 0) ctx.moveTo(x, y);
-        else ctx.lineTo(x, y);
-      }
-      ctx.stroke();
-    }
-
-    // The cursor and the four weights at t.
-    ctx.strokeStyle = theme.text;
-    ctx.lineWidth = 1;
-    ctx.setLineDash([3, 3]);
-    ctx.beginPath();
-    ctx.moveTo(px(t), top);
-    ctx.lineTo(px(t), bottom);
-    ctx.stroke();
-    ctx.setLineDash([]);
-    for (let j = 0; j < 4; j++) {
-      ctx.fillStyle = theme.colours[j];
-      ctx.beginPath();
-      ctx.arc(px(t), py(weights[j]), 3.5, 0, Math.PI * 2);
-      ctx.fill();
-    }
-
-    // Legend: which control point each function weights, and by how much.
-    ctx.textAlign = "left";
-    ctx.textBaseline = "middle";
-    const lineHeight = (bottom - top) / 4;
-    for (let j = 0; j < 4; j++) {
-      const y = top + lineHeight * (j + 0.5);
-      const x = right + 14;
-      ctx.fillStyle = theme.colours[j];
-      ctx.fillRect(x, y - 1.5, 12, 3);
-      ctx.fillStyle = theme.text;
-      const who = indices ? pointLabel(indices[j]) : `P${BLENDING_FUNCTIONS[j].point}`;
-      ctx.fillText(`${who}  ${weights[j].toFixed(2)}`, x + 17, y);
-    }
-
+    ctx.font = this.#theme.font;
+    const box = panelBox(cssWidth, cssHeight);
+    drawAxes(ctx, box, this.#theme);
+    drawFunctions(ctx, box, this.#theme);
+    drawCursor(ctx, box, this.#theme, t, weights);
+    drawLegend(ctx, box, this.#theme, indices, weights);
     canvas.setAttribute("aria-label", describeWeights(t, indices, weights));
   }
 

@@ -29,6 +29,7 @@ import {
 import { type ElementConfig, normalizePoints, resolveConfig } from "./element-attributes.js";
 import { ElementControls } from "./element-controls.js";
 import { AttributeReport } from "./element-report.js";
+import { ElementState } from "./element-state.js";
 import { ELEMENT_CSS } from "./element-styles.js";
 import { observeVisibility, unobserveVisibility } from "./element-visibility.js";
 import { adoptFigureStyles, type EditDetail, Figure } from "./figure/index.js";
@@ -52,8 +53,6 @@ const part = <K extends keyof HTMLElementTagNameMap>(tag: K, className: string, 
 // Where there is no DOM (Node, SSR), importing this module defines nothing and throws nothing.
 const Base: typeof HTMLElement =
   typeof HTMLElement === "undefined" ? (class {} as unknown as typeof HTMLElement) : HTMLElement;
-
-type State = "idle" | "waiting" | "loading" | "ready" | "failed";
 
 /** The `<bspline-demo>` element. Reflecting properties: see {@link ATTRIBUTE_TABLE}. */
 export class BSplineDemoElement extends Base {
@@ -109,23 +108,13 @@ export class BSplineDemoElement extends Base {
   #points: Vec2[] = [];
   #closed = false;
   #figure: Figure | undefined;
-  #state: State = "idle";
   #visible = false;
   #reflecting = false;
-  readonly #internals: ElementInternals | undefined;
-  #ready: Promise<void>;
-  #resolveReady!: () => void;
-  #rejectReady!: (error: unknown) => void;
+  readonly #life: ElementState;
 
   constructor() {
     super();
-    this.#ready = new Promise<void>((resolve, reject) => {
-      this.#resolveReady = resolve;
-      this.#rejectReady = reject;
-    });
-    this.#ready.catch(() => {}); // reported on the figure; not an unhandled rejection
-
-    this.#internals =
+    const internals =
       typeof this.attachInternals === "function" ? this.attachInternals() : undefined;
     this.#root = this.attachShadow({ mode: "open" });
     adoptFigureStyles(this.#root);
@@ -134,7 +123,7 @@ export class BSplineDemoElement extends Base {
     const outer = part("figure", "outer");
     const frame = part("div", "frame");
     this.#stage = part("div", "stage");
-    this.#stage.dataset.state = "idle";
+    this.#life = new ElementState(internals, this.#stage);
     const message = part("p", "message", "message");
     message.setAttribute("role", "status");
     message.hidden = true;
@@ -154,7 +143,7 @@ export class BSplineDemoElement extends Base {
 
   connectedCallback(): void {
     this.#queueReport();
-    if (this.#state === "idle") this.#setState("waiting");
+    if (this.#life.phase === "idle") this.#life.phase = "waiting";
     // The canvas, the polygon and the point handles exist at once (they need no WebAssembly);
     // the curve comes when the core is loaded, which waits until the figure is near the viewport.
     if (!this.#figure) this.#build();
@@ -180,7 +169,7 @@ export class BSplineDemoElement extends Base {
     this.#figure.destroy();
     this.#figure = undefined;
     this.#chrome.destroyPanel();
-    this.#setState("idle");
+    this.#life.phase = "idle";
     this.#updateChrome();
   }
 
@@ -228,7 +217,7 @@ export class BSplineDemoElement extends Base {
 
   /** Resolves when the figure is drawn (after it first scrolled near the viewport). */
   get ready(): Promise<void> {
-    return this.#ready;
+    return this.#life.ready;
   }
 
   #reflect(change: () => void): void {
@@ -292,7 +281,7 @@ export class BSplineDemoElement extends Base {
   /** Shows or hides the controls and the blending panel, updates their ranges, plays or not. */
   #updateChrome(): void {
     const { controls, autoplay, blending, speed } = this.#config;
-    const ready = this.#state === "ready";
+    const ready = this.#life.phase === "ready";
     const visible = this.#visible;
     const segments = this.segmentCount;
     this.#chrome.update({ controls, autoplay, blending, speed, ready, visible, segments });
@@ -300,46 +289,32 @@ export class BSplineDemoElement extends Base {
 
   // ─── the figure ─────────────────────────────────────────────────────────────
 
-  /** Also exposed to page CSS as `bspline-demo:state(ready)` (and loading, failed). */
-  #setState(state: State): void {
-    const states = this.#internals?.states;
-    try {
-      states?.delete(this.#state);
-      states?.add(state);
-    } catch {
-      // Older engines without CustomStateSet: the data-state inside the shadow root still works.
-    }
-    this.#state = state;
-    this.#stage.dataset.state = state;
-  }
-
   #onVisible(visible: boolean): void {
     this.#visible = visible;
-    if (visible && (this.#state === "waiting" || this.#state === "idle")) void this.#load();
+    const phase = this.#life.phase;
+    if (visible && (phase === "waiting" || phase === "idle")) void this.#load();
     this.#updateChrome();
   }
 
   async #load(): Promise<void> {
-    this.#setState("loading");
+    this.#life.phase = "loading";
     try {
       await ensureCore();
     } catch (error) {
-      this.#setState("failed");
       const message = `could not load the B-spline core (${(error as Error)?.message ?? error})`;
       console.warn(`<bspline-demo> ${message}`, this);
+      this.#life.reject(error);
       this.#report.render(this.#figure, message);
-      this.#rejectReady(error);
       return;
     }
     if (!this.isConnected) {
-      this.#setState("idle"); // removed while loading: build when connected again
+      this.#life.phase = "idle"; // removed while loading: build when connected again
       return;
     }
     if (this.#figure) this.#figure.attachCore();
     else this.#build();
-    this.#setState("ready");
+    this.#life.resolve();
     this.#updateChrome();
-    this.#resolveReady();
   }
 
   #build(): void {

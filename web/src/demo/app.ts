@@ -13,6 +13,8 @@ export interface DemoApp {
   lesson: number | undefined;
   /** Saves points and settings to storage and the link (debounced). */
   save(): void;
+  /** Writes the share link now and returns it. */
+  shareLink(): string;
   /** Redraws every panel that depends on the points (after an edit or a lesson). */
   refreshAll(): void;
   /** Redraws what depends on u (readout, weights, blending plots, join). */

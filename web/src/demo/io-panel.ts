@@ -8,10 +8,7 @@ import type { DemoApp } from "./app.js";
 import { byId } from "./dom.js";
 import { download, parsePointsJSON, pointsToJSON } from "./io.js";
 
-export function mountIoPanel(
-  app: DemoApp,
-  options: { onImported(): void; shareLink(): string },
-): void {
+export function mountIoPanel(app: DemoApp, options: { onImported(): void }): void {
   const { figure } = app;
   const ioMessage = byId("io-message");
   const message = byId("message");
@@ -57,7 +54,7 @@ export function mountIoPanel(
     input.value = "";
   });
   byId("share-button").addEventListener("click", async () => {
-    const url = options.shareLink();
+    const url = app.shareLink();
     const field = byId<HTMLInputElement>("share-url");
     field.value = url;
     try {

@@ -6,7 +6,7 @@
  */
 import type { DemoApp } from "./app.js";
 import { byId, h, setDisabled } from "./dom.js";
-import { LESSONS } from "./lessons.js";
+import { LESSONS, type LessonConfig } from "./lessons.js";
 
 export interface LessonPanel {
   /** Shows the open lesson (or "Your figure"). */
@@ -18,8 +18,28 @@ export interface LessonPanel {
   apply(i: number, variant?: boolean, record?: boolean): void;
 }
 
-export function mountLessonPanel(app: DemoApp): LessonPanel {
+/** Puts a lesson's canvas on the figure: points and closed (one undo step if `record`), then the rest. */
+function loadConfig(app: DemoApp, c: LessonConfig, record: boolean): void {
   const { figure, player } = app;
+  if (record) {
+    // Points and closed as one undo step: Undo brings back the whole previous figure.
+    figure.batch("lesson", () => {
+      figure.setPoints(c.points, { record: true });
+      if (figure.closed !== c.closed) figure.setClosed(c.closed, { record: true });
+    });
+  } else {
+    figure.setClosed(c.closed, { record: false });
+    figure.setPoints(c.points, { record: false });
+  }
+  figure.setLayers(c.layers);
+  if (c.sampleStep !== undefined) figure.sampleStep = c.sampleStep;
+  if (c.sampleMethod !== undefined) figure.sampleMethod = c.sampleMethod;
+  figure.select(c.selection);
+  player.setDomain(figure.segmentCount);
+  player.set(c.parameter ?? 0);
+}
+
+export function mountLessonPanel(app: DemoApp): LessonPanel {
   const select = byId<HTMLSelectElement>("lesson-select");
   const body = byId("lesson-body");
   const reload = byId<HTMLButtonElement>("lesson-reload");
@@ -76,23 +96,7 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     const index = Math.max(0, Math.min(LESSONS.length - 1, i));
     app.lesson = index;
     const lesson = LESSONS[index];
-    const c = variant && lesson.variant ? lesson.variant.config : lesson.config;
-    if (record) {
-      // Points and closed as one undo step: Undo brings back the whole previous figure.
-      figure.batch("lesson", () => {
-        figure.setPoints(c.points, { record: true });
-        if (figure.closed !== c.closed) figure.setClosed(c.closed, { record: true });
-      });
-    } else {
-      figure.setClosed(c.closed, { record: false });
-      figure.setPoints(c.points, { record: false });
-    }
-    figure.setLayers(c.layers);
-    if (c.sampleStep !== undefined) figure.sampleStep = c.sampleStep;
-    if (c.sampleMethod !== undefined) figure.sampleMethod = c.sampleMethod;
-    figure.select(c.selection);
-    player.setDomain(figure.segmentCount);
-    player.set(c.parameter ?? 0);
+    loadConfig(app, variant && lesson.variant ? lesson.variant.config : lesson.config, record);
     app.syncControls();
     render();
     app.refreshAll();

@@ -15,30 +15,29 @@ import type { DemoApp } from "./app.js";
 import { byId, isTextField } from "./dom.js";
 import { mountGlossary } from "./glossary.js";
 import { mountIoPanel } from "./io-panel.js";
-import { mountLayersPanel } from "./layers-panel.js";
-import { mountLessonPanel } from "./lesson-panel.js";
-import { mountParameterPanel } from "./parameter-panel.js";
+import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
+import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
+import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
 import { initialState, Persistence, storage } from "./persistence.js";
-import { mountSelectionPanel } from "./selection-panel.js";
+import { mountSelectionPanel, type SelectionPanel } from "./selection-panel.js";
 import { mountStickyStage } from "./stage.js";
 import type { DemoState } from "./state.js";
 import { mountThemeSelect } from "./theme.js";
-import { mountToolbar } from "./toolbar.js";
+import { mountToolbar, type Toolbar } from "./toolbar.js";
 
-async function main(): Promise<void> {
-  let redrawForTheme = () => {};
-  mountThemeSelect(byId<HTMLSelectElement>("theme-select"), storage(), () => redrawForTheme());
+/** The panels, once mounted. */
+interface Panels {
+  toolbar: Toolbar;
+  parameter: ParameterPanel;
+  selection: SelectionPanel;
+  layers: LayersPanel;
+  affine: { refresh(): void };
+  lessons: LessonPanel;
+}
 
-  await init();
-  adoptFigureStyles(document);
-
-  const { state, fresh } = initialState();
-  const reducedMotion =
-    globalThis.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
-
-  const host = byId("figure-host");
+function createFigure(state: DemoState): Figure {
   byId("figure-fallback").remove();
-  const figure = new Figure(host, {
+  return new Figure(byId("figure-host"), {
     width: DESIGN_WIDTH,
     height: DESIGN_HEIGHT,
     points: state.points,
@@ -48,6 +47,10 @@ async function main(): Promise<void> {
     sampleMethod: state.sampleMethod,
     label: "B-spline curve editor",
   });
+}
+
+/** The app the panels share; its refreshes reach the panels through `panels()`. */
+function createApp(figure: Figure, state: DemoState, panels: () => Panels): DemoApp {
   const playButton = byId<HTMLButtonElement>("play-button");
   const player = new Player({
     scheduler: browserScheduler,
@@ -65,8 +68,35 @@ async function main(): Promise<void> {
     },
   });
   player.speed = state.speed;
+  const persistence = new Persistence(() => currentState(app));
+  const app: DemoApp = {
+    figure,
+    player,
+    lesson: state.lesson,
+    save: () => persistence.save(),
+    shareLink: () => persistence.linkNow(),
+    refreshAll: () => {
+      const p = panels();
+      player.setDomain(figure.segmentCount);
+      p.parameter.refresh();
+      p.toolbar.refresh();
+      p.selection.refresh();
+      p.layers.refreshDifference();
+      p.affine.refresh();
+      app.showParameter();
+    },
+    showParameter: () => {
+      panels().selection.refreshJoin();
+      panels().parameter.show();
+    },
+    syncControls: () => panels().layers.sync(),
+  };
+  return app;
+}
 
-  const currentState = (): DemoState => ({
+/** What the demo saves and shares. */
+function currentState({ figure, player, lesson }: DemoApp): DemoState {
+  return {
     points: figure.points,
     closed: figure.closed,
     layers: figure.layers,
@@ -74,48 +104,36 @@ async function main(): Promise<void> {
     sampleMethod: figure.sampleMethod,
     speed: player.speed,
     parameter: player.playing ? undefined : player.u,
-    lesson: app.lesson,
-  });
-  const persistence = new Persistence(currentState);
-
-  const app: DemoApp = {
-    figure,
-    player,
-    lesson: state.lesson,
-    save: () => persistence.save(),
-    refreshAll: () => {
-      player.setDomain(figure.segmentCount);
-      parameter.refresh();
-      toolbar.refresh();
-      selection.refresh();
-      layers.refreshDifference();
-      affine.refresh();
-      app.showParameter();
-    },
-    showParameter: () => {
-      selection.refreshJoin();
-      parameter.show();
-    },
-    syncControls: () => layers.sync(),
+    lesson,
   };
+}
 
-  const toolbar = mountToolbar(app);
-  const parameter = mountParameterPanel(app);
-  const selection = mountSelectionPanel(app);
-  const layers = mountLayersPanel(app);
-  const affine = mountAffinePanel(figure);
+function mountPanels(app: DemoApp): Panels {
   const lessons = mountLessonPanel(app);
+  const panels: Panels = {
+    toolbar: mountToolbar(app),
+    parameter: mountParameterPanel(app),
+    selection: mountSelectionPanel(app),
+    layers: mountLayersPanel(app),
+    affine: mountAffinePanel(app.figure),
+    lessons,
+  };
   mountIoPanel(app, {
     onImported: () => {
       app.lesson = undefined; // the imported points are the reader's figure, not a lesson's
       lessons.render();
       app.save();
     },
-    shareLink: () => persistence.linkNow(),
   });
   mountGlossary(byId("glossary-body"));
-  mountStickyStage(byId("figure-host").closest(".stage") as HTMLElement, host);
+  const host = byId("figure-host");
+  mountStickyStage(host.closest(".stage") as HTMLElement, host);
+  return panels;
+}
 
+/** The figure's events refresh the panels; the undo shortcut works from anywhere on the page. */
+function listen(app: DemoApp, { toolbar, selection }: Panels): void {
+  const { figure, player } = app;
   figure.addEventListener("edit", () => {
     byId("message").textContent = "";
     app.refreshAll();
@@ -141,6 +159,23 @@ async function main(): Promise<void> {
     if (shortcut === "undo") figure.undo();
     else figure.redo();
   });
+}
+
+async function main(): Promise<void> {
+  let redrawForTheme = () => {};
+  mountThemeSelect(byId<HTMLSelectElement>("theme-select"), storage(), () => redrawForTheme());
+  await init();
+  adoptFigureStyles(document);
+
+  const { state, fresh } = initialState();
+  const reducedMotion =
+    globalThis.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
+  const figure = createFigure(state);
+  let panels: Panels | undefined;
+  const app = createApp(figure, state, () => panels as Panels);
+  panels = mountPanels(app);
+  listen(app, panels);
+  const { affine, lessons } = panels;
   redrawForTheme = () => {
     figure.refreshTheme();
     app.showParameter();
@@ -153,12 +188,14 @@ async function main(): Promise<void> {
   } else {
     lessons.render();
     app.refreshAll();
-    if (state.parameter !== undefined) player.set(state.parameter);
+    if (state.parameter !== undefined) app.player.set(state.parameter);
   }
-  if (!reducedMotion && state.parameter === undefined) player.play();
+  if (!reducedMotion && state.parameter === undefined) app.player.play();
   else app.showParameter();
 
-  Object.assign(globalThis, { bsplineDemo: { figure, player, state: currentState } });
+  Object.assign(globalThis, {
+    bsplineDemo: { figure, player: app.player, state: () => currentState(app) },
+  });
   document.documentElement.dataset.ready = "true";
 }
 

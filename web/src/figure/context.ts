@@ -5,8 +5,8 @@
  * @module
  */
 
-/** The subset of `CanvasRenderingContext2D` used by `renderFigure`. A canvas context satisfies it. */
-export interface DrawingContext {
+/** The style properties of a {@link DrawingContext}. */
+export interface DrawingStyle {
   strokeStyle: string | CanvasGradient | CanvasPattern;
   fillStyle: string | CanvasGradient | CanvasPattern;
   lineWidth: number;
@@ -16,6 +16,10 @@ export interface DrawingContext {
   font: string;
   textAlign: CanvasTextAlign;
   textBaseline: CanvasTextBaseline;
+}
+
+/** The subset of `CanvasRenderingContext2D` used by `renderFigure`. A canvas context satisfies it. */
+export interface DrawingContext extends DrawingStyle {
   save(): void;
   restore(): void;
   beginPath(): void;

@@ -3,20 +3,14 @@
  * that draws the canvas. Only string colours are supported (the renderer uses nothing else).
  * @module
  */
-import type { DrawingContext } from "./context.js";
+import type { DrawingContext, DrawingStyle } from "./context.js";
 
-interface GraphicsState {
+/** The context's state: its style properties (colours as strings only) and the dash pattern. */
+type GraphicsState = Omit<DrawingStyle, "strokeStyle" | "fillStyle"> & {
   strokeStyle: string;
   fillStyle: string;
-  lineWidth: number;
-  lineCap: CanvasLineCap;
-  lineJoin: CanvasLineJoin;
-  globalAlpha: number;
-  font: string;
-  textAlign: CanvasTextAlign;
-  textBaseline: CanvasTextBaseline;
   dash: number[];
-}
+};
 
 /** Rounds to 2 decimals for compact markup. */
 function n(v: number): string {

@@ -10,19 +10,13 @@ import { Viewport } from "../../src/figure/viewport.js";
 import { LESSON_PRESETS, SEVEN_POINTS } from "../../src/lessons.js";
 import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
+import { SIX } from "./fixtures.js";
 
 beforeAll(async () => {
   await init();
 });
 
-const six: WorldPoint[] = [
-  { x: 40, y: 300 },
-  { x: 120, y: 60 },
-  { x: 240, y: 300 },
-  { x: 360, y: 60 },
-  { x: 480, y: 300 },
-  { x: 600, y: 60 },
-];
+const six: WorldPoint[] = [...SIX];
 
 const curves: BSplineCurve[] = [];
 afterEach(() => {

@@ -5,6 +5,7 @@ import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { Viewport } from "../../src/figure/viewport.js";
 import { DEFAULT_LAYERS } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
+import { SIX } from "./fixtures.js";
 
 beforeAll(async () => {
   await init();
@@ -59,14 +60,7 @@ describe("SvgContext", () => {
   });
 
   it("renders a whole figure as SVG: three cubic Béziers and the labels", () => {
-    const points = [
-      { x: 40, y: 300 },
-      { x: 120, y: 60 },
-      { x: 240, y: 300 },
-      { x: 360, y: 60 },
-      { x: 480, y: 300 },
-      { x: 600, y: 60 },
-    ];
+    const points = [...SIX];
     const curve = new BSplineCurve(points);
     const svg = new SvgContext(640, 360);
     renderFigure(

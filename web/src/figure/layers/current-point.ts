@@ -6,7 +6,7 @@
 import type { ScreenPoint } from "../../model.js";
 import type { DrawingContext } from "../context.js";
 import type { Layer } from "./frame.js";
-import { circle } from "./path.js";
+import { outlinedDisc } from "./path.js";
 
 function drawArrow(ctx: DrawingContext, from: ScreenPoint, to: ScreenPoint, colour: string): void {
   const dx = to.x - from.x;
@@ -50,11 +50,6 @@ export const currentPointLayer: Layer = {
       ctx.globalAlpha = 1;
     }
     for (const a of current.arrows) drawArrow(ctx, q, a.tip, a.colour);
-    circle(ctx, q.x, q.y, 6);
-    ctx.fillStyle = theme.accent;
-    ctx.fill();
-    ctx.strokeStyle = theme.background;
-    ctx.lineWidth = 2;
-    ctx.stroke();
+    outlinedDisc(ctx, q.x, q.y, 6, { fill: theme.accent, stroke: theme.background, width: 2 });
   },
 };

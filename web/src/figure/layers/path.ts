@@ -60,6 +60,22 @@ export function strokePolyline(
   strokePath(ctx, style);
 }
 
+/** A disc of radius r around (x, y), filled with `fill` and outlined in `stroke`. */
+export function outlinedDisc(
+  ctx: DrawingContext,
+  x: number,
+  y: number,
+  r: number,
+  style: { fill: string; stroke: string; width: number },
+): void {
+  circle(ctx, x, y, r);
+  ctx.fillStyle = style.fill;
+  ctx.fill();
+  ctx.strokeStyle = style.stroke;
+  ctx.lineWidth = style.width;
+  ctx.stroke();
+}
+
 /** A new path holding the circle of radius r around the screen point (x, y) (fill or stroke it). */
 export function circle(ctx: DrawingContext, x: number, y: number, r: number): void {
   ctx.beginPath();

@@ -4,7 +4,7 @@
  * @module
  */
 import type { Layer } from "./frame.js";
-import { circle } from "./path.js";
+import { circle, outlinedDisc } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";
 
 export const insertGhostLayer: Layer = {
@@ -14,12 +14,7 @@ export const insertGhostLayer: Layer = {
     if (hover?.kind !== "insert") return;
     const { ctx, theme } = f;
     const p = f.toScreen(hover.at);
-    circle(ctx, p.x, p.y, 7);
-    ctx.fillStyle = theme.background;
-    ctx.fill();
-    ctx.strokeStyle = theme.accent;
-    ctx.lineWidth = 1.5;
-    ctx.stroke();
+    outlinedDisc(ctx, p.x, p.y, 7, { fill: theme.background, stroke: theme.accent, width: 1.5 });
     ctx.beginPath();
     ctx.moveTo(p.x - 4, p.y);
     ctx.lineTo(p.x + 4, p.y);
