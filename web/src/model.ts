@@ -37,6 +37,12 @@ export function screenPoint(x: number, y: number): ScreenPoint {
   return { x, y } as ScreenPoint;
 }
 
+/**
+ * An affine map of the plane in the DOMMatrix / canvas convention `[a, b, c, d, e, f]`:
+ * x′ = a·x + c·y + e, y′ = b·x + d·y + f.
+ */
+export type Affine = [a: number, b: number, c: number, d: number, e: number, f: number];
+
 // ─── the figure ─────────────────────────────────────────────────────────────
 
 /** Default design size in world units: `points="[[40,200],…]"` are CSS pixels of a figure this wide. */

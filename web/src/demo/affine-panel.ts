@@ -8,9 +8,8 @@
 
 import type { Figure, OverlayPath } from "../figure/index.js";
 import { BSplineCurve } from "../index.js";
-import { minimumPoints, type WorldPoint } from "../model.js";
+import { type Affine, minimumPoints, type WorldPoint } from "../model.js";
 import {
-  type Affine,
   type AffineControls,
   applyAffineFlat,
   composeAffine,

@@ -5,7 +5,7 @@
  * @module
  */
 
-export type Affine = [a: number, b: number, c: number, d: number, e: number, f: number];
+import type { Affine } from "../model.js";
 
 export interface AffineControls {
   /** Rotation in degrees (y is down, so positive turns clockwise on screen). */

@@ -10,7 +10,7 @@
  */
 import { BSplineCurve } from "../curve.js";
 import { isReady } from "../loader.js";
-import { minimumPoints, type WorldPoint } from "../model.js";
+import { type Affine, minimumPoints, type WorldPoint } from "../model.js";
 import { toFlatCoordinates } from "../points.js";
 import * as edits from "./edits.js";
 import { History, type Snapshot } from "./history.js";
@@ -242,7 +242,7 @@ export class PointDocument {
     return "";
   }
 
-  transform(m: edits.AffineMatrix): boolean {
+  transform(m: Affine): boolean {
     if (
       !Array.isArray(m) ||
       m.length !== 6 ||

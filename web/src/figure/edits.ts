@@ -3,7 +3,7 @@
  * indices moved (to keep a selection on the same point), or why nothing was done.
  * @module
  */
-import type { WorldPoint } from "../model.js";
+import type { Affine, WorldPoint } from "../model.js";
 import type { Remap } from "./document.js";
 
 /** An edit's outcome: the points after it and how old indices map to new ones. */
@@ -71,11 +71,8 @@ export function clampEnds(points: readonly WorldPoint[], closed: boolean): EditR
   return { next, remap: (j) => j + addFront };
 }
 
-/** An affine map `[a, b, c, d, e, f]`: x′ = a x + c y + e, y′ = b x + d y + f. */
-export type AffineMatrix = [a: number, b: number, c: number, d: number, e: number, f: number];
-
 /** Every point mapped by `m` (about the world origin). */
-export function transformPoints(points: readonly WorldPoint[], m: AffineMatrix): EditResult {
+export function transformPoints(points: readonly WorldPoint[], m: Affine): EditResult {
   const [a, b, c, d, e, f] = m;
   return { next: points.map((p) => ({ x: a * p.x + c * p.y + e, y: b * p.x + d * p.y + f })) };
 }

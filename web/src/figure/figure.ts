@@ -7,6 +7,7 @@
  */
 import type { BSplineCurve } from "../curve.js";
 import {
+  type Affine,
   DESIGN_HEIGHT,
   DESIGN_WIDTH,
   type Layers,
@@ -231,7 +232,7 @@ export class Figure extends EventTarget {
   }
 
   /** Applies x' = a x + c y + e, y' = b x + d y + f to every point (about the world origin). */
-  transformPoints(m: [a: number, b: number, c: number, d: number, e: number, f: number]): void {
+  transformPoints(m: Affine): void {
     this.#p.doc.transform(m);
   }
 

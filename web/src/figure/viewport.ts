@@ -5,7 +5,13 @@
  * container's width.
  * @module
  */
-import { type ScreenPoint, screenPoint, type WorldPoint } from "../model.js";
+import {
+  DESIGN_HEIGHT,
+  DESIGN_WIDTH,
+  type ScreenPoint,
+  screenPoint,
+  type WorldPoint,
+} from "../model.js";
 
 /** Parameters of a {@link Viewport}. */
 export interface ViewportInit {
@@ -32,8 +38,8 @@ export class Viewport {
   readonly dpr: number;
 
   constructor(init: ViewportInit) {
-    this.worldWidth = positive(init.worldWidth, 640);
-    this.worldHeight = positive(init.worldHeight, 360);
+    this.worldWidth = positive(init.worldWidth, DESIGN_WIDTH);
+    this.worldHeight = positive(init.worldHeight, DESIGN_HEIGHT);
     const cssWidth = positive(init.cssWidth, this.worldWidth);
     this.scale = cssWidth / this.worldWidth;
     this.dpr = positive(init.dpr, 1);
