@@ -141,32 +141,15 @@ export const FIGURE_CSS = `
 }
 `;
 
-let sheet: CSSStyleSheet | undefined;
-
-/** The shared constructable sheet (created on first use; `undefined` where there is no DOM). */
-function figureSheet(): CSSStyleSheet | undefined {
-  if (sheet) return sheet;
-  if (typeof CSSStyleSheet === "undefined") return undefined;
-  try {
-    const s = new CSSStyleSheet();
-    s.replaceSync(FIGURE_CSS);
-    sheet = s;
-  } catch {
-    return undefined;
-  }
-  return sheet;
-}
+import { adoptSheet, constructedSheet } from "../dom.js";
 
 /**
  * The layer's CSS: the constructable `CSSStyleSheet` in a browser, the CSS text where
  * `CSSStyleSheet` cannot be constructed (e.g. Node).
  */
-export const FIGURE_STYLES: CSSStyleSheet | string = figureSheet() ?? FIGURE_CSS;
+export const FIGURE_STYLES: CSSStyleSheet | string = constructedSheet(FIGURE_CSS) ?? FIGURE_CSS;
 
 /** Adds the figure's sheet to `root.adoptedStyleSheets` (once per root). */
 export function adoptFigureStyles(root: Document | ShadowRoot): void {
-  const s = figureSheet();
-  if (!s || !("adoptedStyleSheets" in root)) return;
-  if (!root.adoptedStyleSheets.includes(s))
-    root.adoptedStyleSheets = [...root.adoptedStyleSheets, s];
+  adoptSheet(root, constructedSheet(FIGURE_CSS));
 }

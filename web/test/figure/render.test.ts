@@ -1,31 +1,22 @@
 import { afterEach, beforeAll, describe, expect, it } from "vitest";
+import { labelFontSize } from "../../src/figure/layers/frame.js";
+import { coincidentGroups } from "../../src/figure/layers/labels.js";
+import { overlayColor } from "../../src/figure/layers/overlay.js";
 import { fontSizeOf, overlapArea, textHeight, textWidth } from "../../src/figure/placement.js";
 import { RecordingContext } from "../../src/figure/recording-context.js";
-import {
-  coincidentGroups,
-  labelFontSize,
-  overlayColor,
-  type RenderState,
-  renderFigure,
-} from "../../src/figure/render.js";
+import { type RenderState, renderFigure } from "../../src/figure/render.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
-import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/figure/types.js";
 import { Viewport } from "../../src/figure/viewport.js";
 import { LESSON_PRESETS, SEVEN_POINTS } from "../../src/lessons.js";
+import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
+import { SIX } from "./fixtures.js";
 
 beforeAll(async () => {
   await init();
 });
 
-const six: WorldPoint[] = [
-  { x: 40, y: 300 },
-  { x: 120, y: 60 },
-  { x: 240, y: 300 },
-  { x: 360, y: 60 },
-  { x: 480, y: 300 },
-  { x: 600, y: 60 },
-];
+const six: WorldPoint[] = [...SIX];
 
 const curves: BSplineCurve[] = [];
 afterEach(() => {
