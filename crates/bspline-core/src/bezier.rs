@@ -79,14 +79,7 @@ pub fn bezier_of_polygon(points: &[Point], t: f64) -> Result<Point, CurveError> 
         });
     }
     validate_coordinates(points)?;
-    if !(0.0..=1.0).contains(&t) {
-        return Err(CurveError::ParameterOutOfDomain {
-            name: "t",
-            value: t,
-            min: 0.0,
-            max: 1.0,
-        });
-    }
+    crate::point::check_unit_parameter(t)?;
     let mut work = points.to_vec();
     for len in (1..work.len()).rev() {
         for k in 0..len {

@@ -1143,7 +1143,11 @@ mod tests {
             let u = s.param(frac);
             prop_assume!(s.knots.iter().all(|&t| (t - u).abs() > 2.0 * h));
             for order in 1..=s.degree as u32 {
-                let fd = (derivative(&s, u + h, order - 1, Side::Right) - derivative(&s, u - h, order - 1, Side::Right)) * (0.5 / h);
+                // Richardson's extrapolation of two central differences: truncation error O(h⁴),
+                // so that steep rational curves (large higher derivatives) do not need a looser
+                // tolerance (regression: a degree-5 rational span, seeds in the regression file).
+                let central = |h: f64| (derivative(&s, u + h, order - 1, Side::Right) - derivative(&s, u - h, order - 1, Side::Right)) * (0.5 / h);
+                let fd = central(h * 0.5) * (4.0 / 3.0) - central(h) * (1.0 / 3.0);
                 let d = derivative(&s, u, order, Side::Right);
                 assert_close(d, fd, FD_REL * derivative_scale(&s, order), &format!("{s:?}, u = {u}, order {order}"));
             }

@@ -4,8 +4,7 @@
 
 use crate::error::CurveError;
 use crate::knots::{closed_control_points, uniform_knots};
-use crate::point::Point;
-use crate::{BSpline, UniformCubicBSpline, CURVATURE_SPEED_TOLERANCE_REL, MAX_SAMPLE_POINTS};
+use crate::{BSpline, UniformCubicBSpline};
 
 /// The knots `t_j = j − degree`, `j = 0 … n + degree`: uniform, with the domain
 /// `[t_p, t_n] = [0, n − degree]`, so that a curve of any degree is parametrised like the
@@ -82,14 +81,7 @@ impl BSpline {
     /// [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the count exceeds
     /// [`MAX_SAMPLE_POINTS`].
     pub fn sample_total(&self, per_segment: usize) -> Result<usize, CurveError> {
-        self.segment_count()
-            .checked_mul(per_segment)
-            .and_then(|v| v.checked_add(1))
-            .filter(|&total| per_segment > 0 && total <= MAX_SAMPLE_POINTS)
-            .ok_or(CurveError::InvalidSampleCount {
-                value: per_segment,
-                max: MAX_SAMPLE_POINTS,
-            })
+        crate::sampling::sample_total(self.segment_count(), per_segment)
     }
 
     /// Points `first, first + 1, …` of the sampling with `per_segment` equal steps in every
@@ -140,20 +132,10 @@ impl BSpline {
             self.point_at(u)?;
             return Ok(0.0);
         }
-        let d1 = self.derivative_at(u, 1)?;
-        let d2 = self.derivative_at(u, 2)?;
-        let scale = d1.max_abs().max(d2.max_abs());
-        if scale == 0.0 || !scale.is_finite() {
-            return Ok(0.0);
-        }
-        let e1 = Point::new(d1.x / scale, d1.y / scale);
-        let e2 = Point::new(d2.x / scale, d2.y / scale);
-        let speed = e1.x.hypot(e1.y);
-        if speed <= CURVATURE_SPEED_TOLERANCE_REL {
-            return Ok(0.0);
-        }
-        let kappa = (e1.x * e2.y - e1.y * e2.x) / (speed * speed * speed) / scale;
-        Ok(if kappa.is_finite() { kappa } else { 0.0 })
+        Ok(crate::point::curvature_of(
+            self.derivative_at(u, 1)?,
+            self.derivative_at(u, 2)?,
+        ))
     }
 }
 
@@ -173,6 +155,7 @@ impl UniformCubicBSpline {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Point;
 
     fn coords(n: usize) -> Vec<f64> {
         (0..n)

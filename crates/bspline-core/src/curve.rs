@@ -460,21 +460,11 @@ impl UniformCubicBSpline {
     /// As [`locate`](Self::locate).
     pub fn curvature_at(&self, u: f64) -> Result<f64, CurveError> {
         let (k, t) = self.locate(u)?;
-        let d1 = self.segments[k].derivative(t, 1);
-        let d2 = self.segments[k].derivative(t, 2);
-        let scale = d1.max_abs().max(d2.max_abs());
-        if scale == 0.0 || !scale.is_finite() {
-            return Ok(0.0);
-        }
-        let e1 = Point::new(d1.x / scale, d1.y / scale);
-        let e2 = Point::new(d2.x / scale, d2.y / scale);
-        let speed = e1.x.hypot(e1.y);
-        if speed <= CURVATURE_SPEED_TOLERANCE_REL {
-            return Ok(0.0);
-        }
-        let cross = e1.x * e2.y - e1.y * e2.x;
-        let kappa = cross / (speed * speed * speed) / scale;
-        Ok(if kappa.is_finite() { kappa } else { 0.0 })
+        let segment = &self.segments[k];
+        Ok(crate::point::curvature_of(
+            segment.derivative(t, 1),
+            segment.derivative(t, 2),
+        ))
     }
 
     /// The piecewise Bézier form: `3 · segment_count + 1` control points

@@ -253,14 +253,7 @@ impl BezierSegment {
     /// # Errors
     /// [`CurveError::ParameterOutOfDomain`] (`name: "t"`) unless `τ ∈ [0, 1]`.
     pub fn eval(&self, t: f64) -> Result<Point, CurveError> {
-        if !(0.0..=1.0).contains(&t) {
-            return Err(CurveError::ParameterOutOfDomain {
-                name: "t",
-                value: t,
-                min: 0.0,
-                max: 1.0,
-            });
-        }
+        crate::point::check_unit_parameter(t)?;
         let rational = self.weights.is_some();
         let mut d = [(Point::ZERO, 1.0); MAX_DEGREE + 1];
         let p = self.degree();

@@ -88,6 +88,44 @@ impl Neg for Point {
     }
 }
 
+/// The signed curvature `κ = (x′y″ − y′x″) / |C′|³` from the first and second derivatives,
+/// computed on both divided by their largest coordinate so that no product overflows; 0 where
+/// the speed is (near) zero, `|C′| ≤ CURVATURE_SPEED_TOLERANCE_REL · max(|C′|∞, |C″|∞)` (the
+/// curvature is undefined there), and where the exact value is not a finite `f64`.
+pub(crate) fn curvature_of(d1: Point, d2: Point) -> f64 {
+    let scale = d1.max_abs().max(d2.max_abs());
+    if scale == 0.0 || !scale.is_finite() {
+        return 0.0;
+    }
+    let e1 = Point::new(d1.x / scale, d1.y / scale);
+    let e2 = Point::new(d2.x / scale, d2.y / scale);
+    let speed = e1.x.hypot(e1.y);
+    if speed <= crate::CURVATURE_SPEED_TOLERANCE_REL {
+        return 0.0;
+    }
+    let kappa = (e1.x * e2.y - e1.y * e2.x) / (speed * speed * speed) / scale;
+    if kappa.is_finite() {
+        kappa
+    } else {
+        0.0
+    }
+}
+
+/// `ParameterOutOfDomain` (`name: "t"`) unless `t ∈ [0, 1]` (the parameter of one segment or
+/// of a Bézier curve).
+pub(crate) fn check_unit_parameter(t: f64) -> Result<(), crate::CurveError> {
+    if (0.0..=1.0).contains(&t) {
+        Ok(())
+    } else {
+        Err(crate::CurveError::ParameterOutOfDomain {
+            name: "t",
+            value: t,
+            min: 0.0,
+            max: 1.0,
+        })
+    }
+}
+
 /// `v` limited to `[lo, hi]` (NaN stays NaN), like `f64::clamp` but without its panic for
 /// `lo > hi`, whose message would pull float formatting into the wasm module.
 pub(crate) fn clamp(v: f64, lo: f64, hi: f64) -> f64 {

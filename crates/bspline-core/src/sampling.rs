@@ -62,6 +62,20 @@ impl SampleCursor {
     }
 }
 
+/// `segments · per_segment + 1`, the number of entries of a sampling with `per_segment` steps
+/// per segment; [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the count exceeds
+/// [`MAX_SAMPLE_POINTS`].
+pub(crate) fn sample_total(segments: usize, per_segment: usize) -> Result<usize, CurveError> {
+    segments
+        .checked_mul(per_segment)
+        .and_then(|v| v.checked_add(1))
+        .filter(|&total| per_segment > 0 && total <= MAX_SAMPLE_POINTS)
+        .ok_or(CurveError::InvalidSampleCount {
+            value: per_segment,
+            max: MAX_SAMPLE_POINTS,
+        })
+}
+
 /// The largest `per_segment` whose parameters `t = j / per_segment` a cursor tabulates (32 KiB);
 /// beyond it each `t` is divided out where it is used.
 const PARAMETER_TABLE_MAX: usize = 4096;
@@ -121,14 +135,7 @@ impl UniformCubicBSpline {
     /// [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the count exceeds
     /// [`MAX_SAMPLE_POINTS`].
     pub fn sample_total(&self, per_segment: usize) -> Result<usize, CurveError> {
-        self.segment_count()
-            .checked_mul(per_segment)
-            .and_then(|v| v.checked_add(1))
-            .filter(|&total| per_segment > 0 && total <= MAX_SAMPLE_POINTS)
-            .ok_or(CurveError::InvalidSampleCount {
-                value: per_segment,
-                max: MAX_SAMPLE_POINTS,
-            })
+        sample_total(self.segment_count(), per_segment)
     }
 
     /// The parameter `u_j = j / per_segment` (the last one, `j = segment_count · per_segment`,

@@ -4,7 +4,8 @@ use crate::session::{
     on_curve, status, with_session, with_session_or, write_point, Failure, Resident, Session,
 };
 use bspline_core::{
-    bezier_of_polygon_into, checked_blending_derivatives, index_from_f64, CurveError, BASIS_MATRIX,
+    bezier_of_polygon_into, checked_blending_derivatives, index_from_f64, CurveError,
+    UniformCubicBSpline, BASIS_MATRIX,
 };
 
 /// Join j: `result` = `[left segment, right segment, left Q, Q′, Q″, Q‴ (x, y each), right Q,
@@ -126,10 +127,11 @@ pub extern "C" fn bs_bezier(first: usize) -> usize {
     })
 }
 
-/// Writes comb teeth `first…` (4 numbers each) into staging; `result[0]` = how many,
-/// `result[1]` = the total.
-#[no_mangle]
-pub extern "C" fn bs_comb(per_segment: f64, scale: f64, first: usize) -> i32 {
+/// Runs `f` on the current uniform cubic curve with the staging area for its window, then
+/// writes `result[0]` = the items written and `result[1]` = the total that `f` returns.
+fn window(
+    f: impl FnOnce(&UniformCubicBSpline, &mut [f64]) -> Result<(usize, usize), CurveError>,
+) -> i32 {
     with_session(|s| {
         let current = s.current;
         status(s, |s| {
@@ -139,12 +141,22 @@ pub extern "C" fn bs_comb(per_segment: f64, scale: f64, first: usize) -> i32 {
                 Some(Resident::General(_)) => return Err(Failure::NotUniform),
                 None => return Err(Failure::NoCurve),
             };
-            let per = index_from_f64("samplesPerSegment", per_segment)?;
-            let count = curve.curvature_comb_into(per, scale, first, &mut s.staging)?;
+            let (count, total) = f(curve, &mut s.staging)?;
             s.result[0] = count as f64;
-            s.result[1] = curve.sample_total(per)? as f64;
+            s.result[1] = total as f64;
             Ok(())
         })
+    })
+}
+
+/// Writes comb teeth `first…` (4 numbers each) into staging; `result[0]` = how many,
+/// `result[1]` = the total.
+#[no_mangle]
+pub extern "C" fn bs_comb(per_segment: f64, scale: f64, first: usize) -> i32 {
+    window(|curve, staging| {
+        let per = index_from_f64("samplesPerSegment", per_segment)?;
+        let count = curve.curvature_comb_into(per, scale, first, staging)?;
+        Ok((count, curve.sample_total(per)?))
     })
 }
 
@@ -152,22 +164,11 @@ pub extern "C" fn bs_comb(per_segment: f64, scale: f64, first: usize) -> i32 {
 /// `result[1]` = the total.
 #[no_mangle]
 pub extern "C" fn bs_basis(i: f64, per_segment: f64, first: usize) -> i32 {
-    with_session(|s| {
-        let current = s.current;
-        status(s, |s| {
-            let curve = match &s.slots[current] {
-                Some(Resident::Uniform(curve)) => curve,
-                #[cfg(feature = "general")]
-                Some(Resident::General(_)) => return Err(Failure::NotUniform),
-                None => return Err(Failure::NoCurve),
-            };
-            let i = index_from_f64("i", i)?;
-            let per = index_from_f64("samplesPerSegment", per_segment)?;
-            let count = curve.basis_function_into(i, per, first, &mut s.staging)?;
-            s.result[0] = count as f64;
-            s.result[1] = curve.sample_total(per)? as f64;
-            Ok(())
-        })
+    window(|curve, staging| {
+        let i = index_from_f64("i", i)?;
+        let per = index_from_f64("samplesPerSegment", per_segment)?;
+        let count = curve.basis_function_into(i, per, first, staging)?;
+        Ok((count, curve.sample_total(per)?))
     })
 }
 
