@@ -1,19 +1,19 @@
 /**
  * The selection panel: for a selected segment, the live matrix equation of the notes
  * [a b c d]ᵀ = M_BS · [P_{i−3} P_{i−2} P_{i−1} P_i]ᵀ with the actual numbers (x and y); for a selected
- * point, the segments it affects. Numbers come from the curve (wasm) and BASIS_MATRIX.
+ * point, the segments it affects. Numbers come from the curve (wasm) and BASIS_MATRIX; the
+ * equations are MathML (formulas.ts), so that screen readers read them as mathematics.
  * @module
  */
 
-import { BASIS_MATRIX, type BSplineCurve } from "../index.js";
+import type { BSplineCurve } from "../index.js";
 import type { WorldPoint } from "../model.js";
 import { subscript } from "../model.js";
 import { fmt, h } from "./dom.js";
+import { matrixEquation, matrixEquationWithNumbers } from "./formulas.js";
+import { fenced, math, mi, mn, mo, mrow, msub, msup, num, sum } from "./mathml.js";
 
-/** M_BS × 6, as integers for display (the 1/6 is written in front). */
-export function basisMatrixTimesSix(): number[][] {
-  return BASIS_MATRIX.map((row) => row.map((v) => Math.round(v * 6)));
-}
+export { basisMatrixTimesSix } from "./formulas.js";
 
 /** The data of one axis of the equation, ready for display. */
 export interface AxisEquation {
@@ -38,53 +38,24 @@ export function segmentEquations(
   ];
 }
 
-function bracketColumn(cells: string[], cls = ""): HTMLElement {
-  return h(
-    "span",
-    { class: `mat col ${cls}`.trim() },
-    ...cells.map((c) => h("span", { class: "cell", text: c })),
-  );
-}
-
-function matrix(rows: number[][]): HTMLElement {
-  const el = h("span", { class: "mat grid4" });
-  rows.forEach((row, r) => {
-    row.forEach((v, c) => {
-      const cell = h("span", { class: "cell", text: fmt(v, 0) });
-      if (r === 3 && c === 0) {
-        cell.classList.add("fixed");
-        cell.title = "The notes print −1 here; it is +1 (a typo)";
-      }
-      el.append(cell);
-    });
-  });
-  return el;
-}
-
-function equationFor(eq: AxisEquation, pointNames: string[]): HTMLElement {
-  const lhs = bracketColumn(
-    ["a", "b", "c", "d"].map((n, k) => `${n}${eq.axis} = ${fmt(eq.coefficients[k], 2)}`),
-  );
-  const rhs = bracketColumn(eq.inputs.map((v, k) => `${pointNames[k]}.${eq.axis} = ${fmt(v, 1)}`));
-  return h(
-    "div",
-    { class: "equation", role: "group", "aria-label": `Equation for ${eq.axis}` },
-    lhs,
-    h("span", { class: "op", text: "=" }),
-    h("span", { class: "op", text: "⅙ ·" }),
-    matrix(basisMatrixTimesSix()),
-    h("span", { class: "op", text: "·" }),
-    rhs,
-  );
-}
-
-function polynomial(eq: AxisEquation, label: string): string {
+/** Q_i.axis(t) = a t³ + b t² + c t + d with the numbers, as MathML. */
+function polynomial(eq: AxisEquation, segment: number): Element {
   const [a, b, c, d] = eq.coefficients;
-  const term = (v: number, s: string, first = false) => {
-    const sign = v < 0 ? " − " : first ? "" : " + ";
-    return `${first && v < 0 ? "−" : sign}${fmt(Math.abs(v), 2)}${s}`;
-  };
-  return `${label}.${eq.axis}(t) = ${term(a, "t³", true)}${term(b, "t²")}${term(c, "t")}${term(d, "")}`;
+  const power = (p: number) => (p === 1 ? mi("t") : msup(mi("t"), mn(String(p))));
+  const terms = [a, b, c, d].map((v, k) => ({
+    sign: (v < 0 ? -1 : 1) as 1 | -1,
+    term: k < 3 ? mrow(num(Math.abs(v), 2), power(3 - k)) : num(Math.abs(v), 2),
+  }));
+  const name = msub(mi("Q"), mrow(mn(String(segment + 3)), mo(","), mi(eq.axis)));
+  return math("block", mrow(name, fenced("(", mi("t"), ")"), mo("="), sum(terms)));
+}
+
+/** The matrix equation of one axis, with the corrected entry of the last row marked. */
+function equationFor(eq: AxisEquation, pointIndices: readonly number[]): Element {
+  const m = matrixEquationWithNumbers(eq.axis, eq.coefficients, eq.inputs, pointIndices);
+  const fixed = m.querySelectorAll("mtable")[1]?.querySelectorAll("mtr")[3]?.querySelector("mtd");
+  fixed?.classList.add("fixed");
+  return m;
 }
 
 export function renderSelectionPanel(
@@ -130,7 +101,7 @@ export function renderSelectionPanel(
   if (k < 0 || k >= curve.segmentCount) return;
   const indices = curve.segmentPointIndices(k);
   const label = `Q${subscript(k + 3)}`;
-  const names = ["i−3", "i−2", "i−1", "i"].map((_, j) => `P${subscript(indices[j])}`);
+  const names = indices.map((i) => `P${subscript(i)}`);
   const eqs = segmentEquations(curve.segmentCoefficients(k), points, indices);
   host.append(
     h(
@@ -139,15 +110,10 @@ export function renderSelectionPanel(
       h("strong", { text: `Segment ${label}` }),
       ` (i = ${k + 3}) is determined by Pᵢ₋₃…Pᵢ = ${names.join(", ")}${curve.closed ? " (indices mod n)" : ""}; it stays inside their convex hull (shaded).`,
     ),
-    h(
-      "p",
-      { class: "eq-caption" },
-      "[a b c d]ᵀ = M",
-      h("sub", { text: "BS" }),
-      " · [Pᵢ₋₃ Pᵢ₋₂ Pᵢ₋₁ Pᵢ]ᵀ, for x and for y:",
-    ),
-    ...eqs.map((eq) => equationFor(eq, names)),
-    ...eqs.map((eq) => h("p", { class: "poly", text: polynomial(eq, label) })),
+    h("p", { class: "eq-caption", text: "The matrix equation of the notes, for x and for y:" }),
+    h("div", { class: "equation" }, matrixEquation()),
+    ...eqs.map((eq) => h("div", { class: "equation" }, equationFor(eq, indices))),
+    ...eqs.map((eq) => h("div", { class: "poly" }, polynomial(eq, k))),
     h("p", {
       class: "typo",
       text: "The highlighted 1 in the last row: the notes print −1 there, a typo. d = (Pᵢ₋₃ + 4Pᵢ₋₂ + Pᵢ₋₁)/6.",
