@@ -99,6 +99,8 @@ export interface Layers {
   hulls: boolean;
   /** Dots at the sample step δ computed by the selected method. */
   samples: boolean;
+  /** The samples at step δ joined by straight lines (the notes' MoveTo/LineTo): the brute-force picture. */
+  polyline: boolean;
   /** Q′(u) and Q″(u) arrows at the current parameter u (scaled ×⅓). */
   derivatives: boolean;
   /** Curvature comb: teeth along the normal, length ∝ κ, and their envelope. */
@@ -135,6 +137,12 @@ export const LAYERS: readonly LayerInfo[] = Object.freeze([
   { key: "knots", attribute: "knots", label: "Knots", shown: true },
   { key: "hulls", attribute: "hulls", label: "Convex hulls", shown: false },
   { key: "samples", attribute: "samples", label: "Sample points at step δ", shown: false },
+  {
+    key: "polyline",
+    attribute: "sample-polyline",
+    label: "Samples joined by lines (MoveTo/LineTo)",
+    shown: false,
+  },
   {
     key: "derivatives",
     attribute: "derivatives",

@@ -106,7 +106,10 @@ const SLIDERS = {
  * not the identity the figure previews the map; Apply hands it to the figure (one undo step);
  * Reset or Escape cancels the preview.
  */
-export function mountAffinePanel(figure: Figure): { refresh(): void } {
+export function mountAffinePanel(
+  figure: Figure,
+  overlay: { set(paths: OverlayPath[] | null): void } = { set: (p) => figure.setOverlay(p) },
+): { refresh(): void } {
   const keys = Object.keys(SLIDERS) as (keyof AffineControls)[];
   const inputs = keys.map((k) => byId<HTMLInputElement>(SLIDERS[k]));
   const outputs = keys.map((k) => byId(`${SLIDERS[k]}-out`));
@@ -127,7 +130,7 @@ export function mountAffinePanel(figure: Figure): { refresh(): void } {
     const identity = isIdentity(c);
     const cmp = compareAffine(figure.points, figure.closed, c);
     // Preview on the figure itself while the map is not the identity.
-    figure.setOverlay(cmp && !identity ? affineOverlay(cmp, figure.closed) : null);
+    overlay.set(cmp && !identity ? affineOverlay(cmp, figure.closed) : null);
     panel.classList.toggle("previewing", Boolean(cmp && !identity));
     deviation.textContent = !cmp
       ? "Add points to get a curve."

@@ -21,4 +21,11 @@ export interface DemoApp {
   showParameter(): void;
   /** Sets the layer check boxes and the sampling controls from the figure. */
   syncControls(): void;
+  /** Redraws what depends on the sample step δ and the method (plotting panels). */
+  refreshSampling(): void;
+  /**
+   * Reports something the reader did outside the figure's edits (a panel's button, say
+   * "d-pinned"), for the exercises that check it.
+   */
+  activity(name: string): void;
 }

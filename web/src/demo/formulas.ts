@@ -59,10 +59,7 @@ const plus = (a: MathChild, b: MathChild) => mrow(a, mo("+"), b);
 
 /** Rows of equations aligned on their columns (a `<math display="block">` table). */
 function aligned(rows: MathChild[][]): Element {
-  return math(
-    "block",
-    mtable(rows, { columnalign: rows[0].map(() => "left").join(" "), columnspacing: "0.6em" }),
-  );
+  return math("block", mtable(rows, { class: "aligned" }));
 }
 
 /** Q_i(t) = a t³ + b t² + c t + d, 0 ≤ t ≤ 1; and its first two derivatives. */
@@ -95,18 +92,18 @@ export function segmentPolynomial(): Element {
  * changes of slope at the ends) and what each says about a, b, c. d appears in none of them.
  */
 export function continuityConditions(): Element {
-  const impl = mo("⇒");
+  const impl = () => mo("⇒");
   return aligned([
     [
       mn("1."),
       eq(Q("′", mn("0")), half(minus(P(1), P(3)))),
-      impl,
+      impl(),
       eq(mi("c"), half(minus(P(1), P(3)))),
     ],
     [
       mn("2."),
       eq(Q("′", mn("1")), half(minus(P(0), P(2)))),
-      impl,
+      impl(),
       eq(plus(plus(times(3, mi("a")), times(2, mi("b"))), mi("c")), half(minus(P(0), P(2)))),
     ],
     [
@@ -115,7 +112,7 @@ export function continuityConditions(): Element {
         Q("″", mn("0")),
         minus(fenced("(", minus(P(1), P(2)), ")"), fenced("(", minus(P(2), P(3)), ")")),
       ),
-      impl,
+      impl(),
       eq(
         times(2, mi("b")),
         sum([
@@ -131,7 +128,7 @@ export function continuityConditions(): Element {
         Q("″", mn("1")),
         minus(fenced("(", minus(P(0), P(1)), ")"), fenced("(", minus(P(1), P(2)), ")")),
       ),
-      impl,
+      impl(),
       eq(
         plus(times(6, mi("a")), times(2, mi("b"))),
         sum([
@@ -252,24 +249,33 @@ export function blendingFunctionFormulas(): Element {
   ]);
 }
 
+/** Δ, upright (a name, not an operator). */
+const delta_ = (_: 1): Element => mi("Δ", { mathvariant: "normal" });
+
 const D = (order: number, at: MathChild = mi("t")): Element => {
-  const symbol = order === 1 ? mo("Δ") : msup(mo("Δ"), mn(String(order)));
+  const symbol = order === 1 ? delta_(1) : msup(delta_(1), mn(String(order)));
   return mrow(symbol, mi("f"), fenced("(", at, ")"));
 };
 
-/** The forward differences of f(t) = a t³ + b t² + c t + d, derived, and their start values. */
+/** Δᵏf₀. */
+const start = (order: number): Element => {
+  const symbol = order === 1 ? delta_(1) : msup(delta_(1), mn(String(order)));
+  return mrow(symbol, msub(mi("f"), mn("0")));
+};
+
+/**
+ * The forward differences of f(t) = a t³ + b t² + c t + d, derived: each line is the definition,
+ * then (on the next line) what it comes to.
+ */
 export function differenceFormulas(): Element {
-  const start = (order: number) => {
-    const symbol = order === 1 ? mo("Δ") : msup(mo("Δ"), mn(String(order)));
-    return mrow(symbol, msub(mi("f"), mn("0")));
-  };
   const f = (arg: MathChild) => mrow(mi("f"), fenced("(", arg, ")"));
-  const tPlus = plus(mi("t"), mi("δ"));
+  const tPlus = () => plus(mi("t"), mi("δ"));
+  const is = (rhs: MathChild) => mrow(mo("="), rhs);
   return aligned([
+    [D(1), is(minus(f(tPlus()), f(mi("t"))))],
     [
-      eq(
-        D(1),
-        minus(f(tPlus), f(mi("t"))),
+      mtext(""),
+      is(
         sum([
           { sign: 1, term: mrow(mn("3"), mi("a"), mi("δ"), t(2)) },
           {
@@ -289,10 +295,10 @@ export function differenceFormulas(): Element {
         ]),
       ),
     ],
+    [D(2), is(minus(D(1, tPlus()), D(1)))],
     [
-      eq(
-        D(2),
-        minus(D(1, tPlus), D(1)),
+      mtext(""),
+      is(
         sum([
           { sign: 1, term: mrow(mn("6"), mi("a"), delta(2), mi("t")) },
           { sign: 1, term: mrow(mn("6"), mi("a"), delta(3)) },
@@ -300,7 +306,14 @@ export function differenceFormulas(): Element {
         ]),
       ),
     ],
-    [eq(D(3), minus(D(2, tPlus), D(2)), mrow(mn("6"), mi("a"), delta(3)), mtext(" (a constant)"))],
+    [D(3), is(minus(D(2, tPlus()), D(2)))],
+    [mtext(""), mrow(is(mrow(mn("6"), mi("a"), delta(3))), mtext("\u00a0(a constant)"))],
+  ]);
+}
+
+/** The start values at t = 0: f₀ = d, Δf₀ = aδ³ + bδ² + cδ, Δ²f₀ = 6aδ³ + 2bδ², Δ³f = 6aδ³. */
+export function differenceStartFormulas(): Element {
+  return aligned([
     [eq(msub(mi("f"), mn("0")), mi("d"))],
     [
       eq(
@@ -321,23 +334,18 @@ export function differenceFormulas(): Element {
         ]),
       ),
     ],
-    [eq(mrow(msup(mo("Δ"), mn("3")), mi("f")), mrow(mn("6"), mi("a"), delta(3)))],
+    [eq(mrow(msup(delta_(1), mn("3")), mi("f")), mrow(mn("6"), mi("a"), delta(3)))],
   ]);
 }
 
 /** One step of forward differences: three additions. */
 export function differenceStep(): Element {
-  const next = (s: MathChild) => mrow(s, mo("←"), s, mo("+"));
-  const d = (order: number) =>
+  const d = (order: number): Element =>
     order === 0
       ? mi("f")
-      : order === 1
-        ? mrow(mo("Δ"), mi("f"))
-        : mrow(msup(mo("Δ"), mn(String(order))), mi("f"));
-  return math(
-    "block",
-    mrow(next(d(0)), d(1), mo(","), next(d(1)), d(2), mo(","), next(d(2)), d(3)),
-  );
+      : mrow(order === 1 ? delta_(1) : msup(delta_(1), mn(String(order))), mi("f"));
+  const step = (order: number) => mrow(d(order), mo("←"), d(order), mo("+"), d(order + 1));
+  return math("block", mrow(step(0), mo(","), step(1), mo(","), step(2)));
 }
 
 /** The formulas a lesson can name in `data-formula`. */
@@ -349,6 +357,7 @@ export const FORMULAS: Readonly<Record<string, () => Element>> = Object.freeze({
   "matrix-equation": matrixEquation,
   blending: blendingFunctionFormulas,
   differences: differenceFormulas,
+  "difference-start": differenceStartFormulas,
   "difference-step": differenceStep,
 });
 

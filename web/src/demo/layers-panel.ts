@@ -36,7 +36,7 @@ export function mountLayersPanel(app: DemoApp): LayersPanel {
     box.addEventListener("change", () => {
       figure.setLayers({ [key]: box.checked });
       app.save();
-      refreshDifference();
+      app.refreshSampling();
     });
     boxes.set(key, box);
     list.append(h("label", { class: "check", for: `layer-${key}` }, box, ` ${label}`));
@@ -44,7 +44,7 @@ export function mountLayersPanel(app: DemoApp): LayersPanel {
   deltaInput.addEventListener("input", () => {
     figure.sampleStep = Number(deltaInput.value);
     deltaOutput.textContent = fmt(Number(deltaInput.value), 2);
-    refreshDifference();
+    app.refreshSampling();
     app.save();
   });
   for (const radio of radios()) {
@@ -55,7 +55,7 @@ export function mountLayersPanel(app: DemoApp): LayersPanel {
         figure.setLayers({ samples: true });
         app.syncControls();
       }
-      refreshDifference();
+      app.refreshSampling();
       app.save();
     });
   }

@@ -12,11 +12,14 @@ import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model.js";
 import { browserScheduler, Player } from "../player.js";
 import { mountAffinePanel } from "./affine-panel.js";
 import type { DemoApp } from "./app.js";
+import { type BruteForcePanel, mountBruteForcePanel } from "./brute-force-panel.js";
+import { type DifferencesPanel, mountDifferencesPanel } from "./differences-panel.js";
 import { byId, isTextField } from "./dom.js";
 import { mountGlossary } from "./glossary.js";
 import { mountIoPanel } from "./io-panel.js";
 import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
 import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
+import { Overlays } from "./overlays.js";
 import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
 import { initialState, Persistence, storage } from "./persistence.js";
 import { mountSelectionPanel, type SelectionPanel } from "./selection-panel.js";
@@ -33,6 +36,8 @@ interface Panels {
   layers: LayersPanel;
   affine: { refresh(): void };
   lessons: LessonPanel;
+  bruteForce: BruteForcePanel;
+  differences: DifferencesPanel;
 }
 
 function createFigure(state: DemoState): Figure {
@@ -48,6 +53,9 @@ function createFigure(state: DemoState): Figure {
     label: "B-spline curve editor",
   });
 }
+
+/** Where `app.activity(name)` is announced (the exercises listen). */
+const activities = new EventTarget();
 
 /** The app the panels share; its refreshes reach the panels through `panels()`. */
 function createApp(figure: Figure, state: DemoState, panels: () => Panels): DemoApp {
@@ -83,8 +91,17 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       p.selection.refresh();
       p.layers.refreshDifference();
       p.affine.refresh();
+      p.bruteForce.refresh();
+      p.differences.refresh();
       app.showParameter();
     },
+    refreshSampling: () => {
+      const p = panels();
+      p.layers.refreshDifference();
+      p.bruteForce.refresh();
+      p.differences.refresh();
+    },
+    activity: (name) => activities.dispatchEvent(new CustomEvent("activity", { detail: name })),
     showParameter: () => {
       panels().selection.refreshJoin();
       panels().parameter.show();
@@ -110,13 +127,16 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
 
 function mountPanels(app: DemoApp): Panels {
   const lessons = mountLessonPanel(app);
+  const overlays = new Overlays(app.figure);
   const panels: Panels = {
     toolbar: mountToolbar(app),
     parameter: mountParameterPanel(app),
     selection: mountSelectionPanel(app),
     layers: mountLayersPanel(app),
-    affine: mountAffinePanel(app.figure),
+    affine: mountAffinePanel(app.figure, overlays.channel("affine")),
     lessons,
+    bruteForce: mountBruteForcePanel(app, overlays.channel("notes-loop")),
+    differences: mountDifferencesPanel(app),
   };
   mountIoPanel(app, {
     onImported: () => {
@@ -132,7 +152,7 @@ function mountPanels(app: DemoApp): Panels {
 }
 
 /** The figure's events refresh the panels; the undo shortcut works from anywhere on the page. */
-function listen(app: DemoApp, { toolbar, selection }: Panels): void {
+function listen(app: DemoApp, { toolbar, selection, differences }: Panels): void {
   const { figure, player } = app;
   figure.addEventListener("edit", () => {
     byId("message").textContent = "";
@@ -143,6 +163,7 @@ function listen(app: DemoApp, { toolbar, selection }: Panels): void {
     toolbar.refreshButtons();
     selection.refresh();
     toolbar.refreshSelection();
+    differences.refresh();
   });
   figure.addEventListener("historychange", () => toolbar.refreshButtons());
   figure.addEventListener("parameterchange", (e) => {

@@ -113,16 +113,16 @@ export function mtable(rows: MathChild[][], attrs: Record<string, string> = {}):
   );
 }
 
-/** A matrix in square brackets. */
+/** A matrix in square brackets, its numbers aligned on the right (CSS class "matrix"). */
 export function matrix(rows: MathChild[][], attrs: Record<string, string> = {}): Element {
-  return fenced("[", mtable(rows, attrs), "]");
+  return fenced("[", mtable(rows, { class: "matrix", ...attrs }), "]");
 }
 
-/** A column vector in square brackets, its entries aligned on the left. */
+/** A column vector in square brackets, its entries aligned on the left (CSS class "column"). */
 export function column(cells: MathChild[]): Element {
   return matrix(
     cells.map((c) => [c]),
-    { columnalign: "left" },
+    { class: "column" },
   );
 }
 

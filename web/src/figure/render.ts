@@ -18,6 +18,7 @@ import { labelsLayer } from "./layers/labels.js";
 import { overlayLayer } from "./layers/overlay.js";
 import { insertGhostLayer, pointsLayer } from "./layers/points.js";
 import { polygonLayer } from "./layers/polygon.js";
+import { polylineLayer } from "./layers/polyline.js";
 import { samplesLayer } from "./layers/samples.js";
 import type { Theme } from "./theme.js";
 import type { OverlayPath, Selection } from "./types.js";
@@ -59,6 +60,7 @@ export const RENDER_LAYERS: readonly Layer[] = Object.freeze([
   polygonLayer,
   curveLayer,
   combLayer,
+  polylineLayer,
   samplesLayer,
   overlayLayer,
   knotsLayer,

@@ -7,6 +7,55 @@
  */
 export const en = {
   "language.name": "English",
+  // ── The student half of #11: plotting, forward differences, speed, derivation, exercises ──
+  "plotting.heading": "Plotting: brute force, as the notes draw it",
+  "plotting.intro":
+    "The notes plot each segment by evaluating x(t) and y(t) at t = 0, δ, 2δ, … and joining the points with MoveTo/LineTo. With a coarse step the facets of the polyline show over the exact curve.",
+  "plotting.polyline": "Join the samples with lines (MoveTo/LineTo)",
+  "plotting.method": "Evaluate by",
+  "plotting.method.direct": "Brute force (each point on its own)",
+  "plotting.method.fd": "Forward differences",
+  "plotting.steps": "Sample step δ",
+  "plotting.loop": "The loop over t",
+  "plotting.loop.robust": "The library's: t = j / n, exactly 1 at the end",
+  "plotting.loop.notes": "The notes': t += δ, in floating point",
+  "plotting.code.notes": "The notes' loop",
+  "plotting.code.robust": "The library's loop (sample)",
+  "plotting.facts.runs":
+    "With δ = {delta} the notes' loop runs {runs} times; its last values of t are {tail}, and it stops at t = {exit}.",
+  "plotting.facts.notWhole":
+    "1/δ is not a whole number, so no step lands on t = 1 and the end of every segment is missed; the library takes n = round(1/δ) = {n} steps of {step} instead.",
+  "plotting.facts.exact":
+    "δ is a binary fraction, exact in floating point: the loop runs {intended} times and ends exactly at t = 1.",
+  "plotting.facts.lost":
+    "In exact arithmetic it would run {intended} times: rounding makes t overshoot 1, so t = 1, the knot at the end of each segment, is never drawn (the rings on the figure). The next segment starts there with MoveTo, so the polyline has a gap before every knot.",
+  "plotting.facts.short":
+    "Its last t is {last}, a hair short of 1: the end point is drawn, but only by the luck of the rounding.",
+  "plotting.facts.robust":
+    "The library's loop runs {runs} times (n = {n}) and ends exactly at t = 1.",
+  "plotting.lost.label": "lost: t = 1",
+  "plotting.legend.notes":
+    "On the figure: the notes' loop, each segment's polyline from its MoveTo; rings mark the points it loses.",
+  "plotting.legend.robust":
+    "On the figure: the samples joined by lines (dark), over the exact curve.",
+  "differences.heading": "Forward differences, with numbers",
+  "differences.intro":
+    "Brute force multiplies at every sample. Forward differences get the next value from the last one by additions only. For f(t) = a t³ + b t² + c t + d (each coordinate of a segment) the differences at step δ are:",
+  "differences.atZero": "At t = 0 they are the start values:",
+  "differences.step": "Start from f₀, Δf₀, Δ²f₀ and Δ³f, then each step is three additions:",
+  "differences.none":
+    "Add points to get a curve: the numbers are computed for one of its segments.",
+  "differences.segment":
+    "{segment} at δ = 1/{n} = {delta}, with a = {a}, b = {b}, c = {c}, d = {d} (x, y). Select another segment to see its numbers.",
+  "differences.start.caption": "The start values, once per segment",
+  "differences.formula": "formula",
+  "differences.axis": "Coordinate",
+  "differences.steps.caption":
+    "Step by step for {axis} (Δ³f = {d3} throughout): each row is the row above plus its right-hand neighbour.",
+  "differences.library": "library (Horner)",
+  "differences.skipped": "… the same three additions for every row …",
+  "differences.check":
+    "Largest difference from the library's Horner values in this table: {worst} (rounding only).",
 } as const;
 
 /** The keys of the string tables. */

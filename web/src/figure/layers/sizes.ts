@@ -9,6 +9,8 @@ export const RENDER_SIZES = Object.freeze({
   selectedRing: 9,
   knotRadius: 3,
   sampleRadius: 2,
+  /** The samples joined by lines (the brute-force polyline). */
+  polylineWidth: 1.5,
   curveWidth: 2.5,
   highlightWidth: 4.5,
   polygonDash: [6, 4] as readonly number[],

@@ -1,0 +1,185 @@
+/**
+ * Forward differences with numbers: for the selected segment (the first one if none is) at the
+ * figure's step δ = 1/n, the derivation of Δf, Δ²f, Δ³f (MathML), the start values f₀, Δf₀,
+ * Δ²f₀, Δ³f with their values for x and y, and the first rows of the table a student can follow
+ * by hand (f += Δf, Δf += Δ²f, Δ²f += Δ³f), checked against the library's own samples. The
+ * numbers are computed from the segment's coefficients (`segmentCoefficients`) by plotting.ts.
+ * @module
+ */
+import { segmentLabel } from "../figure/index.js";
+import type { DemoApp } from "./app.js";
+import { byId, fmt, h } from "./dom.js";
+import { differenceFormulas, differenceStartFormulas, differenceStep } from "./formulas.js";
+import { axisCubics, type DifferenceRow, differenceStart, differenceTable } from "./plotting.js";
+import { say } from "./say.js";
+
+/** Rows of the table shown from the start (then the last one, t = 1). */
+export const FIRST_ROWS = 6;
+
+export interface DifferencesPanel {
+  refresh(): void;
+}
+
+/** Which segment the panel explains: the selected one, one the selected point shapes, or the first. */
+export function segmentToExplain(
+  selection: { kind: "point" | "segment"; index: number } | null,
+  affected: (point: number) => number[],
+  segmentCount: number,
+): number {
+  if (segmentCount === 0) return -1;
+  if (selection?.kind === "segment" && selection.index < segmentCount) return selection.index;
+  if (selection?.kind === "point") return affected(selection.index)[0] ?? 0;
+  return 0;
+}
+
+/** The rows to show for n steps: the first {@link FIRST_ROWS}, then (if n is larger) the last. */
+export function rowsToShow(all: DifferenceRow[]): { rows: DifferenceRow[]; skipped: boolean } {
+  if (all.length <= FIRST_ROWS + 1) return { rows: all, skipped: false };
+  return { rows: [...all.slice(0, FIRST_ROWS), all[all.length - 1]], skipped: true };
+}
+
+const cell = (v: number) => h("td", { text: fmt(v, 4) });
+
+export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
+  const { figure } = app;
+  const body = byId("differences-body");
+  const axis = h(
+    "select",
+    { id: "differences-axis" },
+    h("option", { value: "x", text: "x" }),
+    h("option", { value: "y", text: "y" }),
+  );
+  const heading = h("p", { class: "readout", id: "differences-segment" });
+  const starts = h("div", { class: "table-wrap" });
+  const steps = h("div", { class: "table-wrap" });
+  const check = h("p", { class: "readout", id: "differences-check", "aria-live": "polite" });
+  body.replaceChildren(
+    h("p", { text: say("differences.intro") }),
+    h("div", { class: "formula" }, differenceFormulas()),
+    h("p", { text: say("differences.atZero") }),
+    h("div", { class: "formula" }, differenceStartFormulas()),
+    h("p", { text: say("differences.step") }),
+    h("div", { class: "formula" }, differenceStep()),
+    heading,
+    starts,
+    h("div", { class: "row" }, h("label", { class: "inline" }, say("differences.axis"), axis)),
+    steps,
+    check,
+  );
+
+  const refresh = () => {
+    const curve = figure.curve;
+    const k = curve
+      ? segmentToExplain(figure.selection, (i) => curve.segmentsAffectedBy(i), curve.segmentCount)
+      : -1;
+    if (!curve || k < 0) {
+      heading.textContent = say("differences.none");
+      starts.replaceChildren();
+      steps.replaceChildren();
+      check.textContent = "";
+      return;
+    }
+    const n = figure.samplesPerSegment;
+    const delta = 1 / n;
+    const cubics = axisCubics(curve.segmentCoefficients(k));
+    const start = { x: differenceStart(cubics.x, delta), y: differenceStart(cubics.y, delta) };
+    heading.textContent = say("differences.segment", {
+      segment: segmentLabel(k),
+      n: String(n),
+      delta: fmt(delta, 4),
+      a: `(${fmt(cubics.x[0], 2)}, ${fmt(cubics.y[0], 2)})`,
+      b: `(${fmt(cubics.x[1], 2)}, ${fmt(cubics.y[1], 2)})`,
+      c: `(${fmt(cubics.x[2], 2)}, ${fmt(cubics.y[2], 2)})`,
+      d: `(${fmt(cubics.x[3], 2)}, ${fmt(cubics.y[3], 2)})`,
+    });
+    const startRow = (name: string, formula: string, key: "f" | "d1" | "d2" | "d3") =>
+      h(
+        "tr",
+        {},
+        h("th", { scope: "row", text: name }),
+        h("td", { class: "formula-cell", text: formula }),
+        cell(start.x[key]),
+        cell(start.y[key]),
+      );
+    starts.replaceChildren(
+      h(
+        "table",
+        { class: "numbers", id: "differences-start" },
+        h("caption", { text: say("differences.start.caption") }),
+        h(
+          "thead",
+          {},
+          h(
+            "tr",
+            {},
+            h("th", { scope: "col", text: "" }),
+            h("th", { scope: "col", text: say("differences.formula") }),
+            h("th", { scope: "col", text: "x" }),
+            h("th", { scope: "col", text: "y" }),
+          ),
+        ),
+        h(
+          "tbody",
+          {},
+          startRow("f₀", "d", "f"),
+          startRow("Δf₀", "aδ³ + bδ² + cδ", "d1"),
+          startRow("Δ²f₀", "6aδ³ + 2bδ²", "d2"),
+          startRow("Δ³f", "6aδ³", "d3"),
+        ),
+      ),
+    );
+    const a = axis.value === "y" ? "y" : "x";
+    const all = differenceTable(start[a], delta, n + 1);
+    const { rows, skipped } = rowsToShow(all);
+    const exact = curve.sample(n);
+    const offset = a === "x" ? 0 : 1;
+    let worst = 0;
+    const tr = (row: DifferenceRow) => {
+      const library = exact[2 * (k * n + row.j) + offset];
+      worst = Math.max(worst, Math.abs(library - row.f));
+      return h(
+        "tr",
+        {},
+        h("th", { scope: "row", text: String(row.j) }),
+        h("td", { text: fmt(row.j / n, 4) }),
+        cell(row.f),
+        cell(row.d1),
+        cell(row.d2),
+        cell(library),
+      );
+    };
+    const bodyRows = rows.map(tr);
+    if (skipped)
+      bodyRows.splice(
+        FIRST_ROWS,
+        0,
+        h("tr", { class: "gap" }, h("td", { colspan: "6", text: say("differences.skipped") })),
+      );
+    steps.replaceChildren(
+      h(
+        "table",
+        { class: "numbers", id: "differences-steps" },
+        h("caption", {
+          text: say("differences.steps.caption", { axis: a, d3: fmt(start[a].d3, 4) }),
+        }),
+        h(
+          "thead",
+          {},
+          h(
+            "tr",
+            {},
+            ...["j", "t = j/n", `f = ${a}`, "Δf", "Δ²f", say("differences.library")].map((t) =>
+              h("th", { scope: "col", text: t }),
+            ),
+          ),
+        ),
+        h("tbody", {}, ...bodyRows),
+      ),
+    );
+    check.textContent = say("differences.check", {
+      worst: worst === 0 ? "0" : worst.toExponential(1),
+    });
+  };
+  axis.addEventListener("change", refresh);
+  return { refresh };
+}
