@@ -23,6 +23,7 @@ import { Overlays } from "./overlays.js";
 import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
 import { initialState, Persistence, storage } from "./persistence.js";
 import { mountSelectionPanel, type SelectionPanel } from "./selection-panel.js";
+import { mountSpeedPanel } from "./speed-panel.js";
 import { mountStickyStage } from "./stage.js";
 import type { DemoState } from "./state.js";
 import { mountThemeSelect } from "./theme.js";
@@ -145,6 +146,7 @@ function mountPanels(app: DemoApp): Panels {
       app.save();
     },
   });
+  mountSpeedPanel(app);
   mountGlossary(byId("glossary-body"));
   const host = byId("figure-host");
   mountStickyStage(host.closest(".stage") as HTMLElement, host);

@@ -56,6 +56,36 @@ export const en = {
   "differences.skipped": "… the same three additions for every row …",
   "differences.check":
     "Largest difference from the library's Horner values in this table: {worst} (rounding only).",
+  "speed.heading": "Speed: counted and measured",
+  "speed.intro":
+    "How much work is one sample point? The operations below are counted by running each method over an arithmetic that counts (x and y together; the loop's own t = j/n is not counted).",
+  "speed.ops.caption": "Operations per sample point (x and y)",
+  "speed.ops.method": "method",
+  "speed.ops.perSegment": "once per segment",
+  "speed.ops.setUp": "{mul} ×, {add} +",
+  "speed.method.brute-force": "Brute force (the notes: a·t·t·t + …)",
+  "speed.method.horner": "Horner: ((a·t + b)·t + c)·t + d",
+  "speed.method.forward-differences": "Forward differences",
+  "speed.method.de-casteljau": "de Casteljau on the Bézier form",
+  "speed.short.brute-force": "brute force",
+  "speed.short.horner": "Horner",
+  "speed.short.forward-differences": "forward differences",
+  "speed.short.de-casteljau": "de Casteljau",
+  "speed.ops.note":
+    "Computing t² and t³ once for x and y brings brute force down to 8 multiplications. Counting operations is not timing them: reading and writing memory costs too, as the measurement shows.",
+  "speed.run": "Measure on this device",
+  "speed.stop": "Stop measuring",
+  "speed.progress": "Measuring… {done} of {total} methods (the page stays usable).",
+  "speed.caption":
+    "Measured on this device, just now: {points} points per method, median of 5 runs. Shorter bars are faster; times vary from run to run.",
+  "speed.time": "time",
+  "speed.rate": "million points/s",
+  "speed.bar": "time, relative",
+  "speed.where.wasm": "WASM core",
+  "speed.where.js": "JavaScript",
+  "speed.stopped": "Stopped. The bars show the methods measured so far.",
+  "speed.done": "Done: {cases} methods measured on this device.",
+  "speed.failed": "The measurement failed: {message}",
 } as const;
 
 /** The keys of the string tables. */
