@@ -92,27 +92,20 @@ export function segmentPolynomial(): Element {
  * changes of slope at the ends) and what each says about a, b, c. d appears in none of them.
  */
 export function continuityConditions(): Element {
-  const impl = () => mo("⇒");
-  return aligned([
+  const impl = (result: MathChild) => mrow(mo("⇒"), result);
+  const rows: [string, Element, Element][] = [
+    ["1.", eq(Q("′", mn("0")), half(minus(P(1), P(3)))), eq(mi("c"), half(minus(P(1), P(3))))],
     [
-      mn("1."),
-      eq(Q("′", mn("0")), half(minus(P(1), P(3)))),
-      impl(),
-      eq(mi("c"), half(minus(P(1), P(3)))),
-    ],
-    [
-      mn("2."),
+      "2.",
       eq(Q("′", mn("1")), half(minus(P(0), P(2)))),
-      impl(),
       eq(plus(plus(times(3, mi("a")), times(2, mi("b"))), mi("c")), half(minus(P(0), P(2)))),
     ],
     [
-      mn("3."),
+      "3.",
       eq(
         Q("″", mn("0")),
         minus(fenced("(", minus(P(1), P(2)), ")"), fenced("(", minus(P(2), P(3)), ")")),
       ),
-      impl(),
       eq(
         times(2, mi("b")),
         sum([
@@ -123,12 +116,11 @@ export function continuityConditions(): Element {
       ),
     ],
     [
-      mn("4."),
+      "4.",
       eq(
         Q("″", mn("1")),
         minus(fenced("(", minus(P(0), P(1)), ")"), fenced("(", minus(P(1), P(2)), ")")),
       ),
-      impl(),
       eq(
         plus(times(6, mi("a")), times(2, mi("b"))),
         sum([
@@ -138,7 +130,14 @@ export function continuityConditions(): Element {
         ]),
       ),
     ],
-  ]);
+  ];
+  // Each condition on one line, what it says about a, b, c on the next: narrow enough for a panel.
+  return aligned(
+    rows.flatMap(([n, condition, result]) => [
+      [mn(n), condition],
+      [mtext(""), impl(result)],
+    ]),
+  );
 }
 
 /** a, b, c from the four conditions, and d from the notes' extra condition Q(0) = (P_{i−3} + 4P_{i−2} + P_{i−1})/6. */
@@ -348,6 +347,24 @@ export function differenceStep(): Element {
   return math("block", mrow(step(0), mo(","), step(1), mo(","), step(2)));
 }
 
+/** B_{i−1}(t) as the notes print it (−3t) and as it is (+3t), inline. */
+export function blendingMisprint(sign: 1 | -1): Element {
+  return math(
+    "inline",
+    eq(
+      B(1),
+      sixth(
+        sum([
+          { sign: -1, term: times(3, t(3)) },
+          { sign: 1, term: times(3, t(2)) },
+          { sign, term: times(3, mi("t")) },
+          { sign: 1, term: mn("1") },
+        ]),
+      ),
+    ),
+  );
+}
+
 /** The formulas a lesson can name in `data-formula`. */
 export const FORMULAS: Readonly<Record<string, () => Element>> = Object.freeze({
   polynomial: segmentPolynomial,
@@ -356,6 +373,8 @@ export const FORMULAS: Readonly<Record<string, () => Element>> = Object.freeze({
   "knot-condition": knotCondition,
   "matrix-equation": matrixEquation,
   blending: blendingFunctionFormulas,
+  "blending-printed": () => blendingMisprint(-1),
+  "blending-correct": () => blendingMisprint(1),
   differences: differenceFormulas,
   "difference-start": differenceStartFormulas,
   "difference-step": differenceStep,

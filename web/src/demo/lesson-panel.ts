@@ -6,6 +6,7 @@
  */
 import type { DemoApp } from "./app.js";
 import { byId, h, setDisabled } from "./dom.js";
+import { renderFormulas } from "./formulas.js";
 import { LESSONS, type LessonConfig } from "./lessons.js";
 
 export interface LessonPanel {
@@ -82,6 +83,7 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     section.textContent = `Notes: ${lesson.notesSection}`;
     // Static, trusted markup written for the demo (see lessons.ts).
     body.innerHTML = lesson.html;
+    renderFormulas(body); // the lesson's <div data-formula="…"> as MathML
     if (lesson.variant) {
       const button = h("button", { type: "button", class: "variant", text: lesson.variant.label });
       button.addEventListener("click", () => apply(i, true));

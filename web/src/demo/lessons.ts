@@ -92,26 +92,25 @@ only four points.</p>`,
     id: "matrix",
     title: "The basis matrix, derived from the continuity conditions",
     notesSection: "Uniform Cubic B-Splines · Continuity Conditions · Solution",
-    html: `<p>In the uniform case t<sub>i+1</sub> = t<sub>i</sub> + 1, so each segment is
-Q<sub>i</sub>(t) = a t³ + b t² + c t + d with the local t = t − t<sub>i</sub> ∈ [0, 1]. Four conditions on
-the ends of the segment fix a, b, c (Q′ = 3a t² + 2b t + c, Q″ = 6a t + 2b):</p>
-<ol class="conditions">
-<li>Q′(0) = (P<sub>i−1</sub> − P<sub>i−3</sub>)/2 &nbsp;⇒&nbsp; c = (P<sub>i−1</sub> − P<sub>i−3</sub>)/2</li>
-<li>Q′(1) = (P<sub>i</sub> − P<sub>i−2</sub>)/2 &nbsp;⇒&nbsp; 3a + 2b + c = (P<sub>i</sub> − P<sub>i−2</sub>)/2</li>
-<li>Q″(0) = (P<sub>i−1</sub> − P<sub>i−2</sub>) − (P<sub>i−2</sub> − P<sub>i−3</sub>) &nbsp;⇒&nbsp; 2b = P<sub>i−3</sub> − 2P<sub>i−2</sub> + P<sub>i−1</sub></li>
-<li>Q″(1) = (P<sub>i</sub> − P<sub>i−1</sub>) − (P<sub>i−1</sub> − P<sub>i−2</sub>) &nbsp;⇒&nbsp; 6a + 2b = P<sub>i−2</sub> − 2P<sub>i−1</sub> + P<sub>i</sub></li>
-</ol>
-<p>Solving: a = (−P<sub>i−3</sub> + 3P<sub>i−2</sub> − 3P<sub>i−1</sub> + P<sub>i</sub>)/6,
-b = (3P<sub>i−3</sub> − 6P<sub>i−2</sub> + 3P<sub>i−1</sub>)/6, c = (−3P<sub>i−3</sub> + 3P<sub>i−1</sub>)/6.
-None of the conditions involves d; choosing Q(0) = (P<sub>i−3</sub> + 4P<sub>i−2</sub> + P<sub>i−1</sub>)/6
-gives d = (P<sub>i−3</sub> + 4P<sub>i−2</sub> + P<sub>i−1</sub>)/6, so the last row of M<sub>BS</sub> is
-[1 4 1 0].</p>
+    html: `<p>In the uniform case t<sub>i+1</sub> = t<sub>i</sub> + 1, so each segment is a cubic in the
+local t = t − t<sub>i</sub> ∈ [0, 1], with its first two derivatives:</p>
+<div class="formula" data-formula="polynomial"></div>
+<p>Four conditions on the ends of the segment fix a, b and c: the tangents are the slopes of the chords
+P<sub>i−3</sub>P<sub>i−1</sub> and P<sub>i−2</sub>P<sub>i</sub>, the second derivatives the changes of slope
+along the polygon:</p>
+<div class="formula" data-formula="conditions"></div>
+<p>Solving them gives a, b and c. None of the conditions involves d; choosing
+Q(0) = (P<sub>i−3</sub> + 4P<sub>i−2</sub> + P<sub>i−1</sub>)/6 gives d, the last row [1 4 1 0]:</p>
+<div class="formula" data-formula="solution"></div>
+<div class="formula" data-formula="matrix-equation"></div>
 <p class="typo"><strong>Typos in the notes:</strong> the matrix there has last row [−1 4 1 0]; it must be
 [1 4 1 0] (the d above). The wording of conditions 3 and 4 also mixes up the points (“P<sub>i−2</sub> −
 P<sub>i</sub>”) and the order of the difference; the equations given here (and in the notes' own
 “Condition 3/4” lines) are the right ones.</p>
-<p>The matrix panel shows [a b c d]ᵀ = M<sub>BS</sub> · [P<sub>i−3</sub> … P<sub>i</sub>]ᵀ for the selected
-segment with the actual numbers; drag a point and watch them change.</p>`,
+<p>See it in the <a href="#derivation-panel">derivation panel</a>: shifting d slides Q₄ as a whole, its end
+tangents unchanged, until the extra condition pins it; and at the knot P<sub>i−2</sub> pulls four times as hard
+as its neighbours. The matrix panel shows the equation for the selected segment with the actual numbers;
+drag a point and watch them change.</p>`,
     config: fromPreset("continuity"),
   },
   {
@@ -119,16 +118,11 @@ segment with the actual numbers; drag a point and watch them change.</p>`,
     title: "Blending functions",
     notesSection: "Uniform Cubic B-Spline Coefficient Matrix Equation",
     html: `<p>Multiplying out [t³ t² t 1] · M<sub>BS</sub> writes the segment as a weighted sum of its four
-points, Q<sub>i</sub>(t) = B<sub>i−3</sub>(t)P<sub>i−3</sub> + B<sub>i−2</sub>(t)P<sub>i−2</sub> +
-B<sub>i−1</sub>(t)P<sub>i−1</sub> + B<sub>i</sub>(t)P<sub>i</sub>, with</p>
-<ul class="formulas">
-<li>B<sub>i−3</sub>(t) = (1 − t)³/6</li>
-<li>B<sub>i−2</sub>(t) = (3t³ − 6t² + 4)/6</li>
-<li>B<sub>i−1</sub>(t) = (−3t³ + 3t² + 3t + 1)/6</li>
-<li>B<sub>i</sub>(t) = t³/6</li>
-</ul>
-<p class="typo"><strong>Typo in the notes:</strong> they print B<sub>i−1</sub> with −3t; it is +3t (otherwise
-the four would not add up to 1).</p>
+points, one blending function per point:</p>
+<div class="formula" data-formula="blending"></div>
+<p class="typo"><strong>Typo in the notes:</strong> they print
+<span data-formula="blending-printed">B<sub>i−1</sub> with −3t</span>; it is
+<span data-formula="blending-correct">+3t</span> (otherwise the four would not add up to 1).</p>
 <p>The weights are never negative and always sum to 1. Press <strong>Play</strong>: the point Q(t) moves
 along the curve and the panel shows the four weights; in the lower plot every control point's weight over
 the whole curve is a bump four segments wide.</p>`,
@@ -138,16 +132,22 @@ the whole curve is a bump four segments wide.</p>`,
     id: "plotting",
     title: "Plotting: brute force and forward differences",
     notesSection: "Plotting Uniform Cubic B-Splines · Brute Force Algorithm",
-    html: `<p>The brute-force plot evaluates x = a<sub>x</sub>t³ + b<sub>x</sub>t² + c<sub>x</sub>t + d<sub>x</sub>
-(and y) at t = 0, δ, 2δ, … in every segment and joins the points with lines. The sample points for
-δ = 0.1 are shown; change δ with the slider.</p>
-<p><strong>Forward differences</strong> get the same points with three additions per coordinate per step:
-after computing f(0) and its first three differences once per segment, each step does f += Δf,
-Δf += Δ²f, Δ²f += Δ³f. Switch the method in the Layers panel: the largest distance between the two
-sets of points is printed (only rounding error).</p>`,
+    html: `<p>The notes' brute force evaluates x = a<sub>x</sub>t³ + b<sub>x</sub>t² + c<sub>x</sub>t +
+d<sub>x</sub> (and y) at t = 0, δ, 2δ, … in every segment and joins the points with MoveTo/LineTo. Here
+δ = 0.25: the polyline (dark) is visibly faceted over the exact curve. The
+<a href="#brute-force-panel">brute-force panel</a> runs the notes' own loop
+<code>for (t = 0; t &lt;= 1; t += δ)</code>: with δ = 0.05 floating point runs it 20 times, not 21, and the
+knot at the end of every segment is never drawn. The library counts t = j/n instead.</p>
+<p><strong>Forward differences</strong> get the same points with three additions per coordinate and step,
+after f₀, Δf₀, Δ²f₀ and Δ³f have been computed once per segment:</p>
+<div class="formula" data-formula="difference-step"></div>
+<p>The <a href="#differences-panel">forward-differences panel</a> derives them and lists the first steps for
+the selected segment, with the numbers to follow by hand; switch the method and the largest distance
+between the two sets of points is printed (only rounding error). The <a href="#speed-panel">speed panel</a>
+counts the operations of each method and measures them on your device.</p>`,
     config: fromPreset("forward-differences", {
-      layers: { segmentColors: true },
-      sampleStep: 0.1,
+      layers: { segmentColors: true, polyline: true },
+      sampleStep: 0.25,
       sampleMethod: undefined,
     }),
   },
@@ -195,7 +195,9 @@ segments it moves).</li>
 the selected segment).</li>
 <li><strong>Affine invariance</strong>: transforming the points transforms the curve; try the Affine panel,
 where the maximum deviation stays at rounding level.</li>
-<li><strong>Very smooth</strong>: C² everywhere; the curvature comb (on) changes without jumps at the knots.</li>
+<li><strong>Very smooth</strong>: C² everywhere; the curvature comb (on) changes without jumps at the knots.
+Its teeth stand on the outside of each bend, away from the centre of curvature (the CAD convention), and
+are longer where the curve bends more.</li>
 <li><strong>More computation</strong> than the “equivalent” Bézier curve: every segment needs its own
 matrix product, and each point is used by four segments.</li>
 </ol>`,

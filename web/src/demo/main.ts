@@ -13,8 +13,10 @@ import { browserScheduler, Player } from "../player.js";
 import { mountAffinePanel } from "./affine-panel.js";
 import type { DemoApp } from "./app.js";
 import { type BruteForcePanel, mountBruteForcePanel } from "./brute-force-panel.js";
+import { type DerivationPanel, mountDerivationPanel } from "./derivation-panel.js";
 import { type DifferencesPanel, mountDifferencesPanel } from "./differences-panel.js";
 import { byId, isTextField } from "./dom.js";
+import { renderFormulas } from "./formulas.js";
 import { mountGlossary } from "./glossary.js";
 import { mountIoPanel } from "./io-panel.js";
 import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
@@ -39,6 +41,7 @@ interface Panels {
   lessons: LessonPanel;
   bruteForce: BruteForcePanel;
   differences: DifferencesPanel;
+  derivation: DerivationPanel;
 }
 
 function createFigure(state: DemoState): Figure {
@@ -94,6 +97,7 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       p.affine.refresh();
       p.bruteForce.refresh();
       p.differences.refresh();
+      p.derivation.refresh();
       app.showParameter();
     },
     refreshSampling: () => {
@@ -138,6 +142,11 @@ function mountPanels(app: DemoApp): Panels {
     lessons,
     bruteForce: mountBruteForcePanel(app, overlays.channel("notes-loop")),
     differences: mountDifferencesPanel(app),
+    derivation: mountDerivationPanel(
+      app,
+      overlays.channel("shifted-d"),
+      overlays.channel("knot-weights"),
+    ),
   };
   mountIoPanel(app, {
     onImported: () => {
@@ -147,6 +156,7 @@ function mountPanels(app: DemoApp): Panels {
     },
   });
   mountSpeedPanel(app);
+  renderFormulas(document);
   mountGlossary(byId("glossary-body"));
   const host = byId("figure-host");
   mountStickyStage(host.closest(".stage") as HTMLElement, host);

@@ -86,4 +86,26 @@ export const de: Readonly<Record<StringKey, string>> = {
   "speed.stopped": "Angehalten. Die Balken zeigen die bisher gemessenen Verfahren.",
   "speed.done": "Fertig: {cases} Verfahren auf diesem Gerät gemessen.",
   "speed.failed": "Die Messung ist fehlgeschlagen: {message}",
+  "derivation.heading": "Woher d kommt: die Herleitung zum Ausprobieren",
+  "derivation.intro":
+    "Jedes Segment ist Q(t) = a t³ + b t² + c t + d, also Q′(t) = 3a t² + 2b t + c und Q″(t) = 6a t + 2b. Die vier Stetigkeitsbedingungen des Skripts legen die Ableitungen an beiden Enden fest (korrigiert wie in der Lektion):",
+  "derivation.free":
+    "d kommt in keiner von ihnen vor: Sie legen a, b und c fest und lassen d frei. Verschieben Sie d, und das gewählte Segment gleitet als Ganzes (gestrichelt in der Figur); seine Tangenten an beiden Enden bleiben genau die des echten Segments, aber es trifft seine Nachbarn nicht mehr.",
+  "derivation.shiftX": "d verschieben: x",
+  "derivation.shiftY": "y",
+  "derivation.pin": "d festlegen (die Bedingung des Skripts)",
+  "derivation.none":
+    "Fügen Sie Punkte hinzu, um eine Kurve zu erhalten, und wählen Sie ein Segment.",
+  "derivation.pinned":
+    "{segment}: d = {d}, festgelegt durch die Bedingung des Skripts. Bewegen Sie einen Schieberegler, um d freizugeben.",
+  "derivation.sliding":
+    "{segment} mit d = {d} statt {pinned}: Q′ ist am Anfang immer noch {start}, am Ende immer noch {end} (die Pfeile in der Figur), aber beide Übergänge liegen jetzt {gap} px auseinander. Legen Sie d fest, um die Kurve wieder zu schließen.",
+  "derivation.shifted.label": "{segment} mit verschobenem d",
+  "derivation.condition":
+    "Das Skript wählt den Anfang des Segments: Pᵢ₋₂, der Kontrollpunkt am Knoten tᵢ, zieht 4-mal so stark wie seine Nachbarn auf beiden Seiten:",
+  "derivation.weights": "Die Gewichte 1/6, 4/6, 1/6 des Knotens in der Figur zeigen",
+  "derivation.pull.hint":
+    "Ziehen Sie Pᵢ₋₃, Pᵢ₋₂ oder Pᵢ₋₁ des gewählten Segments (oder bewegen Sie ihn mit den Pfeiltasten) und vergleichen Sie, wie weit sich der Knoten bewegt.",
+  "derivation.pull":
+    "Sie haben {point} um {moved} px bewegt; der Knoten {at} hat sich um {knot} px bewegt: {ratio} davon.",
 };

@@ -86,6 +86,27 @@ export const en = {
   "speed.stopped": "Stopped. The bars show the methods measured so far.",
   "speed.done": "Done: {cases} methods measured on this device.",
   "speed.failed": "The measurement failed: {message}",
+  "derivation.heading": "Where d comes from: the derivation, interactively",
+  "derivation.intro":
+    "Each segment is Q(t) = a t³ + b t² + c t + d, so Q′(t) = 3a t² + 2b t + c and Q″(t) = 6a t + 2b. The four continuity conditions of the notes fix the derivatives at both ends (corrected as in the lesson):",
+  "derivation.free":
+    "d appears in none of them: they fix a, b and c and leave d free. Shift d and the selected segment slides as a whole (dashed on the figure); its tangents at both ends stay exactly those of the real segment, but it no longer meets its neighbours.",
+  "derivation.shiftX": "Shift d: x",
+  "derivation.shiftY": "y",
+  "derivation.pin": "Pin d (the notes' condition)",
+  "derivation.none": "Add points to get a curve, and select a segment.",
+  "derivation.pinned":
+    "{segment}: d = {d}, pinned by the notes' condition. Move a slider to set d free.",
+  "derivation.sliding":
+    "{segment} with d = {d} instead of {pinned}: Q′ at the start is still {start}, at the end still {end} (the arrows on the figure), but both joins are now {gap} px apart. Pin d to join the curve up.",
+  "derivation.shifted.label": "{segment} with d shifted",
+  "derivation.condition":
+    "The notes pick the start of the segment: Pᵢ₋₂, the control point at the knot tᵢ, pulls 4 times as hard as its neighbours on either side:",
+  "derivation.weights": "Show the knot's weights 1/6, 4/6, 1/6 on the figure",
+  "derivation.pull.hint":
+    "Drag Pᵢ₋₃, Pᵢ₋₂ or Pᵢ₋₁ of the selected segment (or move it with the arrow keys) and compare how far the knot moves.",
+  "derivation.pull":
+    "You moved {point} by {moved} px; the knot {at} moved {knot} px: {ratio} of it.",
 } as const;
 
 /** The keys of the string tables. */

@@ -50,7 +50,7 @@ describe("lessons", () => {
     expect(LESSON_PRESETS["local-control"].points[0]).toEqual([40, 250]);
     expect(LESSON_PRESETS["local-control"].points).toHaveLength(9);
     // The plotting lesson keeps the reader's sampling method, with its own δ.
-    expect(byId("plotting")).toMatchObject({ sampleStep: 0.1, sampleMethod: undefined });
+    expect(byId("plotting")).toMatchObject({ sampleStep: 0.25, sampleMethod: undefined });
     expect(byId("matrix")).toMatchObject({
       selection: { kind: "segment", index: 1 },
       parameter: 1,
@@ -101,7 +101,10 @@ describe("lessons", () => {
     expect(matrix).toMatch(/\[1 4 1 0\]/);
     expect(matrix).toMatch(/−1 4 1 0/);
     const blending = LESSONS.find((l) => l.id === "blending")?.html ?? "";
-    expect(blending).toMatch(/\(−3t³ \+ 3t² \+ 3t \+ 1\)\/6/);
+    // The formulas themselves are MathML (formulas.ts, tested in formulas.test.ts).
+    expect(blending).toMatch(/data-formula="blending"/);
+    expect(blending).toMatch(/data-formula="blending-printed"/);
+    expect(blending).toMatch(/data-formula="blending-correct"/);
     expect(blending).toMatch(/Typo/);
   });
 
