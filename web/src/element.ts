@@ -36,6 +36,7 @@ import { readTheme } from "./figure/theme.js";
 import type { EditDetail, WorldPoint } from "./figure/types.js";
 import { lessonPreset } from "./lessons.js";
 
+export type { BSplineDemoAttributeName, BSplineDemoEventMap } from "./element-types.js";
 /** The tag name. */
 export const TAG_NAME = "bspline-demo";
 
