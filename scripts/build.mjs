@@ -3,6 +3,7 @@
 //   node scripts/build.mjs --wasm    only the wasm core (web/src/wasm/), for unit tests and dev
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
+import { buildApiDocs } from "./api-docs.mjs";
 import { ensureNodeModules, ensureRustToolchain, root, run, step } from "./toolchain.mjs";
 
 const wasmOnly = process.argv.includes("--wasm");
@@ -62,4 +63,5 @@ run("vite", ["build", "--config", "vite.config.ts"]);
 mkdirSync(join(dist, "site", "examples"), { recursive: true });
 cpSync(join(dist, "standalone.js"), join(dist, "site", "standalone.js"));
 cpSync(join(root, "web", "examples"), join(dist, "site", "examples"), { recursive: true });
+await buildApiDocs(); // dist/site/api/: the TypeScript (TypeDoc) and Rust (cargo doc) reference
 console.log("\nBuilt dist/ (npm package) and dist/site/ (static site).");

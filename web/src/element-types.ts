@@ -26,6 +26,14 @@ import type { AttributeName } from "./element-attributes.js";
  * script assigns `points` or `closed`; it bubbles and is composed.
  */
 export interface BSplineDemoEventMap extends HTMLElementEventMap {
+  /**
+   * After each edit by the reader: `detail.points` (a copy, `[x, y]` in design pixels) and
+   * `detail.closed`.
+   * @example
+   * ```ts
+   * figure.addEventListener("change", (event) => save(event.detail.points));
+   * ```
+   */
   change: CustomEvent<BSplineDemoChangeDetail>;
 }
 
@@ -34,7 +42,28 @@ export interface BSplineDemoEventMap extends HTMLElementEventMap {
  * `controls`, `autoplay`, `speed`, `readonly`, `width`, `height`, `caption`. Each has a typed
  * property of the same name (`readonly` is `readOnly`; `points` is an array of `[x, y]` pairs).
  */
-export type BSplineDemoAttributeName = AttributeName;
+export type BSplineDemoAttributeName =
+  | "points"
+  | "closed"
+  | "lesson"
+  | "layers"
+  | "blending"
+  | "controls"
+  | "autoplay"
+  | "speed"
+  | "readonly"
+  | "width"
+  | "height"
+  | "caption";
+
+/** Compiles only while the list above is the element's own table (`ATTRIBUTES`). */
+type SameAsTable = [AttributeName, BSplineDemoAttributeName] extends [
+  BSplineDemoAttributeName,
+  AttributeName,
+]
+  ? true
+  : never;
+true satisfies SameAsTable;
 
 declare module "./element.js" {
   interface BSplineDemoElement {
