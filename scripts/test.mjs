@@ -3,6 +3,7 @@
 // (packed package, browser). Installs whatever is missing first.
 //   npm test                 everything
 //   npm test -- --skip-rust  skip the Rust stage (quicker when only web/ changed)
+import { releaseCheck } from "./release-check.mjs";
 import {
   ensureChromium,
   ensureNodeModules,
@@ -56,5 +57,8 @@ run("vitest", ["run"]);
 
 step("Package and browser tests (vitest + playwright-core + Chromium)");
 run("vitest", ["run", "--config", "tests/browser/vitest.config.ts"]);
+
+step("Release check (npm pack contents, publint, are-the-types-wrong, size budgets)");
+await releaseCheck();
 
 console.log(`\n✔ All tests passed in ${Math.round((Date.now() - started) / 1000)} s (${root}).`);
