@@ -15,6 +15,7 @@ import {
   type JoinDerivatives,
   type JoinSide,
   MAX_ABS_COORDINATE,
+  MAX_POINT_COUNT,
   type PointObject,
   type PointsInput,
   type PointTuple,
@@ -63,6 +64,7 @@ const tuples: PointTuple[] = [
 const objects: PointObject[] = tuples.map(([x, y]) => ({ x, y }));
 const shapes: PointsInput[] = [tuples, objects, [0, 0, 1, 2, 3, 2, 4, 0], new Float64Array(8)];
 expectType<number>(MAX_ABS_COORDINATE);
+expectType<number>(MAX_POINT_COUNT);
 // @ts-expect-error a string is not a point
 new BSplineCurve(["0, 0", "1, 2", "3, 2", "4, 0"]);
 const triples = tuples.map(([x, y]): [number, number, number] => [x, y, 0]);
@@ -124,6 +126,17 @@ curve.sample(16, "forward-differences");
 // @ts-expect-error samplesPerSegment is required
 curve.sample();
 
+// sampleInto: the caller's Float64Array, reused every frame.
+const out = new Float64Array(2 * (curve.segmentCount * 16 + 1));
+expectType<Float64Array>(curve.sampleInto(out, 16));
+expectType<Float64Array>(curve.sampleInto(out, 16, sampleOptions));
+// @ts-expect-error out is a Float64Array, not a number[]
+curve.sampleInto(Array.from(out), 16);
+// @ts-expect-error samplesPerSegment is required
+curve.sampleInto(out);
+// @ts-expect-error the output array comes first
+curve.sampleInto(16, out);
+
 expectType<Float64Array>(curve.toBezier());
 expectType<number[]>(curve.segmentsAffectedBy(2));
 curve.setPoint(2, 3, 5);
@@ -136,6 +149,12 @@ expectType<[number, number, number, number]>(weights.weights);
 expectType<Float64Array>(curve.curvatureComb(16, 40));
 curve.free();
 closedCurve.free();
+{
+  // Symbol.dispose: the curve is freed at the end of the block.
+  using scoped = new BSplineCurve(tuples);
+  expectType<number>(scoped.segmentCount);
+}
+closedCurve[Symbol.dispose]();
 
 // ─── functions and constants ────────────────────────────────────────────────
 expectType<[number, number, number, number]>(blendingFunctions(0.5));
@@ -221,4 +240,5 @@ expectType<typeof blendingDerivatives>(standalone.blendingDerivatives);
 expectType<typeof sampleBezierOfPolygon>(standalone.sampleBezierOfPolygon);
 expectType<typeof isReady>(standalone.isReady);
 expectType<number>(standalone.MAX_ABS_COORDINATE);
+expectType<number>(standalone.MAX_POINT_COUNT);
 expectType<typeof BASIS_MATRIX>(standalone.BASIS_MATRIX);
