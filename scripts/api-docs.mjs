@@ -66,6 +66,7 @@ async function typedoc(out) {
     includeVersion: true,
     favicon: join(root, "web", "favicon.svg"),
     excludePrivate: true,
+    excludeExternals: true, // not the hundreds of members an element inherits from lib.dom
     excludeInternal: true,
     searchInComments: true,
     searchInDocuments: true,
