@@ -9,6 +9,8 @@
  * caption and controls) still fits the frame's height.
  * @module
  */
+
+import { adoptSheet, constructedSheet } from "./dom.js";
 import { defineBSplineDemo } from "./element.js";
 import { attributesFromQuery } from "./element-attributes.js";
 
@@ -28,9 +30,7 @@ bspline-demo::part(caption), bspline-demo::part(controls) { padding: 0 8px; }
 // An explicit call, not a bare import: package.json's `sideEffects` lets the bundler drop those.
 defineBSplineDemo();
 
-const sheet = new CSSStyleSheet();
-sheet.replaceSync(PAGE_CSS);
-document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+adoptSheet(document, constructedSheet(PAGE_CSS));
 
 const { attributes, ignored } = attributesFromQuery(location.search);
 if (ignored.length > 0) {

@@ -142,6 +142,23 @@ pub(crate) fn validate_point(index: usize, p: Point) -> Result<(), CurveError> {
     Ok(())
 }
 
+/// The checks of [`UniformCubicBSpline::set_point`] for moving control point `i` of a curve of
+/// `n` points to `p`, for callers that keep the points themselves.
+///
+/// # Errors
+/// [`CurveError::IndexOutOfRange`] (`name: "i"`) if `i ≥ n`, then
+/// [`CurveError::NonFiniteCoordinate`] / [`CurveError::CoordinateTooLarge`] (with `index: i`).
+pub fn check_point(i: usize, n: usize, p: Point) -> Result<(), CurveError> {
+    if i >= n {
+        return Err(CurveError::IndexOutOfRange {
+            name: "i",
+            index: i,
+            len: n,
+        });
+    }
+    validate_point(i, p)
+}
+
 /// [`validate_point`] for every point, in order.
 pub(crate) fn validate_coordinates(points: &[Point]) -> Result<(), CurveError> {
     points
@@ -443,21 +460,11 @@ impl UniformCubicBSpline {
     /// As [`locate`](Self::locate).
     pub fn curvature_at(&self, u: f64) -> Result<f64, CurveError> {
         let (k, t) = self.locate(u)?;
-        let d1 = self.segments[k].derivative(t, 1);
-        let d2 = self.segments[k].derivative(t, 2);
-        let scale = d1.max_abs().max(d2.max_abs());
-        if scale == 0.0 || !scale.is_finite() {
-            return Ok(0.0);
-        }
-        let e1 = Point::new(d1.x / scale, d1.y / scale);
-        let e2 = Point::new(d2.x / scale, d2.y / scale);
-        let speed = e1.x.hypot(e1.y);
-        if speed <= CURVATURE_SPEED_TOLERANCE_REL {
-            return Ok(0.0);
-        }
-        let cross = e1.x * e2.y - e1.y * e2.x;
-        let kappa = cross / (speed * speed * speed) / scale;
-        Ok(if kappa.is_finite() { kappa } else { 0.0 })
+        let segment = &self.segments[k];
+        Ok(crate::point::curvature_of(
+            segment.derivative(t, 1),
+            segment.derivative(t, 2),
+        ))
     }
 
     /// The piecewise Bézier form: `3 · segment_count + 1` control points

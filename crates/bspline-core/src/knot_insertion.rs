@@ -38,7 +38,7 @@ fn insert(
         } else if i <= s {
             let (lo, hi) = (spline.knots[i], spline.knots[i + p]);
             // lo ≤ t_s ≤ u ≤ t_{s+1} ≤ hi and lo < hi (the span is not empty).
-            let alpha = ((u - lo) / (hi - lo)).clamp(0.0, 1.0);
+            let alpha = crate::point::clamp((u - lo) / (hi - lo), 0.0, 1.0);
             combine(spline.weighted(i - 1), spline.weighted(i), alpha, rational)
         } else {
             spline.weighted(i - 1)
@@ -253,14 +253,7 @@ impl BezierSegment {
     /// # Errors
     /// [`CurveError::ParameterOutOfDomain`] (`name: "t"`) unless `τ ∈ [0, 1]`.
     pub fn eval(&self, t: f64) -> Result<Point, CurveError> {
-        if !(0.0..=1.0).contains(&t) {
-            return Err(CurveError::ParameterOutOfDomain {
-                name: "t",
-                value: t,
-                min: 0.0,
-                max: 1.0,
-            });
-        }
+        crate::point::check_unit_parameter(t)?;
         let rational = self.weights.is_some();
         let mut d = [(Point::ZERO, 1.0); MAX_DEGREE + 1];
         let p = self.degree();

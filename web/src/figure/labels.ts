@@ -4,15 +4,10 @@
  * @module
  */
 
-const SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉";
+import type { BSplineCurve } from "../curve.js";
+import { minimumPoints, subscript } from "../model.js";
 
-/** An integer in Unicode subscript digits: 12 → "₁₂", −1 → "₋₁". */
-export function subscript(n: number): string {
-  const text = String(Math.trunc(n));
-  let out = "";
-  for (const c of text) out += c === "-" ? "₋" : SUBSCRIPT_DIGITS[c.charCodeAt(0) - 48];
-  return out;
-}
+export { subscript };
 
 /** "P₀" for index 0. */
 export function pointLabel(i: number): string {
@@ -25,11 +20,6 @@ export function segmentLabel(k: number): string {
 /** "t₃" for the knot at u = 0. */
 export function knotLabel(k: number): string {
   return `t${subscript(k + 3)}`;
-}
-
-/** Fewest points that make a curve: 4 open, 3 closed. */
-export function minimumPoints(closed: boolean): number {
-  return closed ? 3 : 4;
 }
 
 /** The accessible name of a point handle, e.g. "Control point P0 at (120, 45)" (ASCII digits). */
@@ -50,4 +40,27 @@ export function pointsNeededHint(count: number, closed: boolean): string {
   if (missing <= 0) return "";
   const what = missing === 1 ? "1 more point" : `${missing} more points`;
   return closed ? `Add ${what} to see the closed curve` : `Add ${what} to see the first segment Q₃`;
+}
+
+/** The canvas' accessible name: "Open uniform cubic B-spline: 7 control points, 4 segments (Q₃…Q₆)". */
+export function figureDescription(points: number, segments: number, closed: boolean): string {
+  const range = segments > 0 ? ` (${segmentLabel(0)}…${segmentLabel(segments - 1)})` : "";
+  return `${closed ? "Closed" : "Open"} uniform cubic B-spline: ${points} control point${points === 1 ? "" : "s"}, ${segments} segment${segments === 1 ? "" : "s"}${range}`;
+}
+
+/** What a selection shows, for the live region: "P₄ selected: it shapes Q₄, Q₅, Q₆, Q₇." */
+export function selectionMessage(
+  selection: { kind: "point" | "segment"; index: number },
+  curve: Pick<BSplineCurve, "segmentsAffectedBy" | "segmentPointIndices"> | undefined,
+): string {
+  const { kind, index } = selection;
+  if (kind === "point") {
+    const segs = curve ? curve.segmentsAffectedBy(index) : [];
+    return segs.length
+      ? `${pointLabel(index)} selected: it shapes ${segs.map(segmentLabel).join(", ")}.`
+      : `${pointLabel(index)} selected.`;
+  }
+  if (!curve) return "";
+  const pts = curve.segmentPointIndices(index).map(pointLabel).join(", ");
+  return `${segmentLabel(index)} selected: made by ${pts}, inside their convex hull.`;
 }
