@@ -33,11 +33,7 @@ export const ENTRY_POINTS = [
  * Types the public API uses without exporting them, allowed for now, each with the reason. Any
  * other one fails the build: a user cannot name it, and the reference cannot show it.
  */
-const INTENTIONALLY_NOT_EXPORTED = [
-  // BSplineDemoChangeDetail.points (element.ts): the same [x, y] pair as Vec2; #10 unifies the
-  // names of a point, after which the detail can use the exported one.
-  "PointPair",
-];
+const INTENTIONALLY_NOT_EXPORTED = [];
 
 /** Custom-element lifecycle members: the browser calls them, a page never does. */
 const LIFECYCLE = new Set([

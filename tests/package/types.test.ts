@@ -16,7 +16,12 @@ const CONSUMER = join(PROJECT, "consumer.mts");
 const TSC = join(ROOT, "node_modules", "typescript", "bin", "tsc");
 const ENTRIES = ["bspline-lab", "bspline-lab/element", "bspline-lab/standalone"];
 /** Lifecycle callbacks the browser calls; a page never does. */
-const LIFECYCLE = ["connectedCallback", "disconnectedCallback", "attributeChangedCallback"];
+const LIFECYCLE = [
+  "observedAttributes",
+  "connectedCallback",
+  "disconnectedCallback",
+  "attributeChangedCallback",
+];
 
 const baseOptions = {
   strict: true,
@@ -94,7 +99,12 @@ describe("the packed package's types", () => {
     expect(ENTRIES.every((e) => text.includes(`from "${e}"`))).toBe(true);
     for (const [className, symbol] of classes) {
       const instance = checker.getDeclaredTypeOfSymbol(symbol);
-      for (const member of checker.getPropertiesOfType(instance)) {
+      const statics = checker.getTypeOfSymbol(symbol);
+      const members = [
+        ...checker.getPropertiesOfType(instance),
+        ...checker.getPropertiesOfType(statics).filter((m) => m.name !== "prototype"),
+      ];
+      for (const member of members) {
         const ownDeclaration = member.declarations?.some((d) =>
           d.getSourceFile().fileName.includes("/node_modules/bspline-lab/"),
         );

@@ -18,7 +18,7 @@
  * @module
  */
 import type { BSplineDemoChangeDetail } from "./element.js";
-import type { AttributeName } from "./element-attributes.js";
+import type { AttributeName } from "./element-attribute-table.js";
 
 /**
  * The events of `<bspline-demo>`: those of every HTML element, with `change` carrying its detail.
@@ -56,7 +56,7 @@ export type BSplineDemoAttributeName =
   | "height"
   | "caption";
 
-/** Compiles only while the list above is the element's own table (`ATTRIBUTES`). */
+/** Compiles only while the list above is the element's own table (`ATTRIBUTE_TABLE`). */
 type SameAsTable = [AttributeName, BSplineDemoAttributeName] extends [
   BSplineDemoAttributeName,
   AttributeName,

@@ -6,10 +6,12 @@
 // member of BSplineCurve and BSplineDemoElement) is named in this file.
 import {
   BASIS_MATRIX,
+  type BezierSegments,
   BSplineCurve,
   blendingDerivatives,
   blendingFunctions,
   type CurveOptions,
+  clampedKnots,
   init,
   isReady,
   type JoinDerivatives,
@@ -19,9 +21,11 @@ import {
   type PointObject,
   type PointsInput,
   type PointTuple,
+  periodicKnots,
   type SampleMethod,
   type SampleOptions,
   sampleBezierOfPolygon,
+  uniformKnots,
   type Vec2,
   type WasmInput,
   type WeightsAtParameter,
@@ -155,6 +159,34 @@ closedCurve.free();
   expectType<number>(scoped.segmentCount);
 }
 closedCurve[Symbol.dispose]();
+
+// ─── any degree, knot vectors, weights (NURBS) ──────────────────────────────
+const quadratic = new BSplineCurve(tuples, { degree: 2, knots: clampedKnots(4, 2) });
+const rational = new BSplineCurve(tuples, {
+  degree: 3,
+  knots: uniformKnots(4, 3),
+  weights: [1, 2, 2, 1],
+});
+const periodic = new BSplineCurve(tuples, { degree: 2, knots: periodicKnots(4, 2) });
+expectType<number>(quadratic.degree);
+expectType<Float64Array | null>(quadratic.knots);
+expectType<Float64Array | null>(rational.weights);
+expectType<Vec2[][]>(rational.deBoorPoints(0.5));
+expectType<BSplineCurve>(periodic.withKnotInserted(0.5));
+const bezier: BezierSegments = quadratic.toBezierSegments();
+expectType<Float64Array>(bezier.points);
+expectType<BSplineCurve>(BSplineCurve.interpolate(tuples));
+expectType<BSplineCurve>(BSplineCurve.interpolate(objects, { closed: true }));
+// @ts-expect-error the degree is a number
+new BSplineCurve(tuples, { degree: "3" });
+// @ts-expect-error knots are numbers
+new BSplineCurve(tuples, { degree: 2, knots: ["0", "0", "0", "1", "1", "1", "1"] });
+// @ts-expect-error the data points are required
+BSplineCurve.interpolate();
+// @ts-expect-error the parameter u is required
+rational.deBoorPoints();
+// @ts-expect-error read-only: the degree is fixed at construction
+quadratic.degree = 3;
 
 // ─── functions and constants ────────────────────────────────────────────────
 expectType<[number, number, number, number]>(blendingFunctions(0.5));
