@@ -50,5 +50,5 @@ try {
     `${curve.segmentCount} segments, ${samples.length / 2} samples, ${(bezier.length - 2) / 6} Bézier cubics`,
   );
 } finally {
-  curve.free(); // the curve owns wasm memory; free it when done
+  curve.free(); // optional: releases the core's cached copy of the curve now
 }
