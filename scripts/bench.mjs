@@ -1,90 +1,148 @@
-// Benchmarks, side by side: the wasm core (direct vs forward differences, Bézier form) against
-// d3-shape's curveBasis (the well-known JavaScript peer that emits the same Bézier form) and a
-// plain-JavaScript matrix-form sampler. Reports medians over repeated runs and ratios.
-//   npm run bench            (builds the wasm core first if it is missing)
-import { existsSync } from "node:fs";
+// The benchmark of issue #7, in one Node process: the wasm core's sampling (sampleInto, sample,
+// toBezier) against a tuned plain-JavaScript sampler, the `b-spline` package, d3-shape's
+// curveBasis and the two fill rooflines, at 100, 10,000 and 1,000,000 control points; the goals
+// as PASS/FAIL lines; sizes against their budgets; and the frame rate of a drag in headless
+// Chromium. Prints one table and writes it to docs/benchmark.md, with a chart in
+// docs/benchmark.svg. No goal or timing ever makes it fail: only a disagreement between methods.
+//   npm run bench                      full run (about a minute; builds first if dist/ is missing)
+//   node scripts/bench.mjs --quick     tiny sizes, few rounds: checks that all methods agree (CI)
+//   … --no-browser                     skip the Chromium frame-rate measurement
+import { existsSync, mkdirSync, writeFileSync } from "node:fs";
+import { cpus } from "node:os";
 import { join } from "node:path";
-import { performance } from "node:perf_hooks";
-import { root, run } from "./toolchain.mjs";
+import { pathToFileURL } from "node:url";
+import { measureFrames } from "./bench/browser.mjs";
+import { measureMemory, measureSetPoint } from "./bench/library.mjs";
+import { renderChart, renderTable, workloadTitle } from "./bench/report.mjs";
+import { measureSizes } from "./bench/sizes.mjs";
+import { median, pairedMedian } from "./bench/timing.mjs";
+import { CASES, runWorkload } from "./bench/workloads.mjs";
+import { root, run, step } from "./toolchain.mjs";
+
+const quick = process.argv.includes("--quick");
+const browser = !process.argv.includes("--no-browser");
 
 if (!existsSync(join(root, "dist", "node.js"))) run("node", ["scripts/build.mjs"]);
-
-const { BSplineCurve, init } = await import(join(root, "dist", "node.js"));
-const { curveBasis, line } = await import("d3-shape");
+const load = (path) => import(pathToFileURL(join(root, "dist", path)).href);
+const { BSplineCurve, init } = await load("node.js");
+const { core } = await load("core/raw.js");
 await init();
+const lib = { BSplineCurve, core };
 
-const POINTS = 1000;
-const PER_SEGMENT = 20;
-const REPEATS = 31;
-const points = Array.from({ length: POINTS }, (_, i) => [i * 3, Math.sin(i * 0.37) * 100]);
-const flat = Float64Array.from(points.flat());
+// At 1,000,000 points, 4 samples per segment keeps the output (3,999,989 points) under the
+// library's limit of 4,000,000 points per sampling.
+const SIZES = quick
+  ? [
+      { points: 8, per: 8, warmup: 1, rounds: 3, minMs: 0.2 },
+      { points: 60, per: 16, warmup: 1, rounds: 3, minMs: 0.2 },
+    ]
+  : [
+      { points: 100, per: 64, warmup: 3, rounds: 21, minMs: 2 },
+      { points: 10_000, per: 64, warmup: 3, rounds: 21, minMs: 2, bsplineSubset: 32 },
+      { points: 1_000_000, per: 4, warmup: 2, rounds: 9, minMs: 2, bsplineSubset: 2 },
+    ];
+const GOAL_POINTS = quick ? 60 : 10_000;
 
-function median(fn) {
-  for (let i = 0; i < 5; i++) fn(); // warm up
-  const times = [];
-  for (let i = 0; i < REPEATS; i++) {
-    const start = performance.now();
-    fn();
-    times.push(performance.now() - start);
-  }
-  times.sort((a, b) => a - b);
-  return times[Math.floor(times.length / 2)];
-}
+step(`Benchmark${quick ? " (quick: agreement only, timings meaningless)" : ""}`);
+const workloads = SIZES.map((size) => {
+  console.log(`  ${size.points.toLocaleString("en-US")} points × ${size.per} …`);
+  const w = runWorkload(size, lib);
+  const t = (id) => w.times.get(id);
+  const points = (id) => w.outPoints[id];
+  const rate = (id) => (x) => points(id) / x;
+  // Ratios to the tuned JS sampler: round by round within its group of rounds (the cases that
+  // reuse their array), as a ratio of medians for the cases timed in the other group.
+  const vsJs = (id, allocates) =>
+    allocates
+      ? rate(id)(median(t(id))) / rate("js")(median(t("js")))
+      : pairedMedian(t(id), t("js"), (a, b) => rate(id)(a) / rate("js")(b));
+  w.stats = Object.fromEntries(
+    CASES.map(({ id, allocates }) => [
+      id,
+      {
+        median: median(t(id)),
+        mpps: points(id) / median(t(id)) / 1000,
+        vsJs: vsJs(id, allocates),
+      },
+    ]),
+  );
+  /** Median over rounds of time(b) / time(a): how many times faster a is than b. */
+  w.faster = (a, b) => pairedMedian(t(b), t(a), (tb, ta) => tb / ta);
+  return w;
+});
+const goalAt = workloads.find((w) => w.size.points === GOAL_POINTS);
+const goals = [
+  ["`sampleInto` direct ≥ 1.5× tuned JS, reused array", "js", "sampleInto", 1.5],
+  ["`sampleInto` forward differences ≥ 1.5× tuned JS, reused array", "js", "sampleIntoFd", 1.5],
+  ["`sampleInto` direct ≥ 0.8 of `fill()` on a reused array", "fill", "sampleInto", 0.8],
+  ["`sample()` ≥ 1.0× tuned JS, new array", "jsAlloc", "sample", 1.0],
+  ["`sample()` ≥ 0.7 of allocate-and-fill", "allocFill", "sample", 0.7],
+].map(([label, peer, id, bound]) => ({
+  label,
+  op: "≥",
+  bound,
+  value: (w) => w.faster(id, peer),
+  ok: (v) => v >= bound,
+}));
 
-/** The notes' brute-force algorithm in plain JavaScript (matrix form + Horner), as a baseline. */
-function jsSample(pts, per) {
-  const out = new Float64Array(((pts.length - 3) * per + 1) * 2);
-  let o = 0;
-  for (let i = 3; i < pts.length; i++) {
-    const [p0, p1, p2, p3] = [pts[i - 3], pts[i - 2], pts[i - 1], pts[i]];
-    const co = [0, 1].map((a) => [
-      (-p0[a] + 3 * p1[a] - 3 * p2[a] + p3[a]) / 6,
-      (3 * p0[a] - 6 * p1[a] + 3 * p2[a]) / 6,
-      (-3 * p0[a] + 3 * p2[a]) / 6,
-      (p0[a] + 4 * p1[a] + p2[a]) / 6,
-    ]);
-    const steps = i === pts.length - 1 ? per + 1 : per;
-    for (let j = 0; j < steps; j++) {
-      const t = j / per;
-      for (const [a, b, c, d] of co) out[o++] = ((a * t + b) * t + c) * t + d;
-    }
-  }
-  return out;
-}
-
-const curve = new BSplineCurve(flat);
-const sink = { moveTo() {}, lineTo() {}, bezierCurveTo() {}, closePath() {} };
-const d3Line = line().curve(curveBasis).context(sink);
-
-const rows = [
-  ["construct curve (wasm)", median(() => new BSplineCurve(flat).free())],
-  ["sample direct (wasm)", median(() => curve.sample(PER_SEGMENT))],
-  [
-    "sample forward differences (wasm)",
-    median(() => curve.sample(PER_SEGMENT, { method: "forward-differences" })),
-  ],
-  ["sample direct (plain JS)", median(() => jsSample(points, PER_SEGMENT))],
-  ["toBezier (wasm)", median(() => curve.toBezier())],
-  ["d3-shape curveBasis path", median(() => d3Line(points))],
-  [
-    "setPoint + toBezier (wasm, one drag frame)",
-    median(() => {
-      curve.setPoint(500, 1, 2);
-      curve.toBezier();
-    }),
-  ],
-];
-
-console.log(
-  `\n${POINTS} control points, ${PER_SEGMENT} samples per segment, median of ${REPEATS} runs (Node ${process.versions.node})\n`,
+console.log("  setPoint, wasm memory, sizes …");
+const setPoint = measureSetPoint(
+  lib,
+  quick ? { rounds: 3, warmup: 1, large: 2000, batch: 200 } : { rounds: 21, warmup: 3 },
 );
-const base = rows.find((r) => r[0] === "sample direct (plain JS)")[1];
-for (const [name, ms] of rows) {
-  console.log(
-    `${name.padEnd(44)} ${ms.toFixed(3).padStart(9)} ms   ×${(ms / base).toFixed(2)} of plain-JS sampling`,
+const memory = measureMemory(lib, quick ? { points: 10_000, per: 4 } : {});
+const sizes = measureSizes(join(root, "dist"));
+let frames;
+if (browser) {
+  console.log("  dragging in headless Chromium …");
+  frames = await measureFrames(
+    quick ? { root, count: 100, ms: 300, minFrames: 2 } : { root, count: 1000, ms: 2000 },
   );
 }
-const bez = rows.find((r) => r[0] === "toBezier (wasm)")[1];
-const d3 = rows.find((r) => r[0] === "d3-shape curveBasis path")[1];
-console.log(`\ntoBezier (wasm) / d3-shape curveBasis: ×${(bez / d3).toFixed(2)}`);
-curve.free();
+
+const when = new Date().toISOString().slice(0, 10);
+const caption = `Node ${process.versions.node}, ${cpus().length} × ${cpus()[0]?.model ?? "CPU"}, ${when}${quick ? " (quick mode)" : ""}`;
+const result = { workloads, goalAt, goals, setPoint, memory, sizes, frames, caption };
+const table = renderTable(result);
+const rounds = SIZES.map((s) => `${s.rounds} (+${s.warmup} warm-up)`).join(", ");
+const header = [
+  `Benchmark of ${caption}. Random control points in [0, 1000)², open curves. Medians of`,
+  `${rounds} rounds at the ${SIZES.length} sizes; each case timed once per round, the cases in rotated order`,
+  "(a case faster than 2 ms repeated within its timing). The cases that allocate their output run",
+  "in their own rounds, after those that reuse an array: freeing and mapping arrays of megabytes",
+  "slows whatever runs next. Ratios between cases of one group are medians of per-round ratios;",
+  "the × tuned-JS column of an allocating case is a ratio of medians. Goals are evaluated on",
+  `${workloadTitle(goalAt)}, the workload of issue #7.`,
+];
+console.log(`\n${header.join("\n")}\n\n${table.join("\n")}\n`);
+
+const disagreements = workloads.filter((w) => !w.agreement.ok);
+for (const w of disagreements) {
+  console.error(`✘ methods disagree at ${workloadTitle(w)}: ${JSON.stringify(w.agreement.checks)}`);
+}
+const brokenDrags = frames ? [frames.element, frames.demo].filter((m) => m.moved !== 1) : [];
+for (const m of brokenDrags) {
+  console.error(
+    `✘ the ${m.what} drag moved ${m.moved} points instead of 1: the frame rate measured nothing`,
+  );
+}
+if (disagreements.length > 0 || brokenDrags.length > 0) process.exit(1);
+
+// A full run writes the committed docs; a quick run writes the same files to tests/.tmp/ (ignored).
+const docs = quick ? join(root, "tests", ".tmp") : join(root, "docs");
+const base = quick ? "benchmark-quick" : "benchmark";
+mkdirSync(docs, { recursive: true });
+const md = [
+  "# Benchmark",
+  "",
+  `Written by \`npm run bench\` (\`scripts/bench.mjs\`); the chart is [${base}.svg](${base}.svg).`,
+  "",
+  ...header,
+  "",
+  ...table,
+  "",
+];
+writeFileSync(join(docs, `${base}.md`), md.join("\n"));
+writeFileSync(join(docs, `${base}.svg`), renderChart(result));
+console.log(`Wrote ${join(docs, base)}.md and .svg.`);
+if (quick) console.log("✔ All methods agree (quick mode checks agreement, never timings).");

@@ -1,0 +1,65 @@
+// Download sizes: the .wasm, the one-file standalone element, and the demo's first load (its
+// HTML and every JS, CSS and wasm file reachable from it), gzipped at level 9 as a server would.
+import { existsSync, readdirSync, readFileSync } from "node:fs";
+import { basename, dirname, extname, join, relative } from "node:path";
+import { gzipSync } from "node:zlib";
+
+/** Budgets of issue #7, in bytes (1 KB = 1000 bytes, as npm and Vite count). */
+export const BUDGETS = { wasmGzip: 20_000, standaloneGzip: 55_000 };
+
+const gz = (bytes) => gzipSync(bytes, { level: 9 }).length;
+
+function filesUnder(dir) {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
+    e.isDirectory() ? filesUnder(join(dir, e.name)) : [join(dir, e.name)],
+  );
+}
+
+/**
+ * The files of the demo's first load: `index.html`, then every file of `dist/site/` whose name
+ * appears in a file already counted (script src, stylesheet and modulepreload links, chunk
+ * imports, the wasm URL in the JS), restricted to HTML, JS, CSS and wasm.
+ */
+function firstLoad(site) {
+  const kinds = new Set([".html", ".js", ".css", ".wasm"]);
+  const candidates = filesUnder(site).filter(
+    (f) => kinds.has(extname(f)) && !f.includes(`${join(site, "examples")}`),
+  );
+  const counted = [join(site, "index.html")];
+  for (let i = 0; i < counted.length; i++) {
+    if (extname(counted[i]) === ".wasm") continue;
+    const text = readFileSync(counted[i], "utf8");
+    for (const f of candidates) {
+      if (!counted.includes(f) && text.includes(basename(f)) && basename(f) !== "index.html") {
+        counted.push(f);
+      }
+    }
+  }
+  return counted.map((f) => {
+    const bytes = readFileSync(f);
+    return { file: relative(site, f), raw: bytes.length, gzip: gz(bytes) };
+  });
+}
+
+/** Measures the built files under `dist`. */
+export function measureSizes(dist) {
+  const wasmFile = join(dist, "wasm", "bspline_wasm_bg.wasm");
+  const standaloneFile = join(dist, "standalone.js");
+  const site = join(dist, "site");
+  for (const f of [wasmFile, standaloneFile, join(site, "index.html")]) {
+    if (!existsSync(f)) throw new Error(`${f} is missing: run node scripts/build.mjs`);
+  }
+  const wasm = readFileSync(wasmFile);
+  const standalone = readFileSync(standaloneFile);
+  const demo = firstLoad(site);
+  return {
+    wasm: { raw: wasm.length, gzip: gz(wasm) },
+    standalone: { raw: standalone.length, gzip: gz(standalone) },
+    demo: {
+      files: demo,
+      raw: demo.reduce((s, f) => s + f.raw, 0),
+      gzip: demo.reduce((s, f) => s + f.gzip, 0),
+    },
+    site: relative(dirname(dist), site),
+  };
+}
