@@ -54,6 +54,9 @@ run("biome", ["check", "."]);
 step("Unit tests (vitest)");
 run("vitest", ["run"]);
 
+step("Benchmark, quick mode (all methods agree; timings are never checked)");
+run("node", ["scripts/bench.mjs", "--quick"]);
+
 step("Package and browser tests (vitest + playwright-core + Chromium)");
 run("vitest", ["run", "--config", "tests/browser/vitest.config.ts"]);
 
