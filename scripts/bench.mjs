@@ -2,24 +2,26 @@
 // toBezier) against a tuned plain-JavaScript sampler, the `b-spline` package, d3-shape's
 // curveBasis and the two fill rooflines, at 100, 10,000 and 1,000,000 control points; the goals
 // as PASS/FAIL lines; sizes against their budgets; and the frame rate of a drag in headless
-// Chromium. Prints one table and writes it to docs/benchmark.md, with a chart in
-// docs/benchmark.svg. No goal or timing ever makes it fail: only a disagreement between methods.
-//   npm run bench                      full run (about a minute; builds first if dist/ is missing)
+// Chromium. Prints one table and writes it to docs/benchmark.md and the README's Performance
+// section, with a chart in docs/benchmark.svg. No goal or timing ever makes it fail: only a
+// disagreement between methods (or a drag that moved nothing, which would measure nothing).
+//   npm run bench                      full run (about two minutes; builds first if dist/ is missing)
 //   node scripts/bench.mjs --quick     tiny sizes, few rounds: checks that all methods agree (CI)
 //   … --no-browser                     skip the Chromium frame-rate measurement
-import { existsSync, mkdirSync, writeFileSync } from "node:fs";
-import { cpus } from "node:os";
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { cpus, loadavg } from "node:os";
 import { join } from "node:path";
 import { pathToFileURL } from "node:url";
 import { measureFrames } from "./bench/browser.mjs";
 import { measureMemory, measureSetPoint } from "./bench/library.mjs";
 import { renderChart, renderTable, workloadTitle } from "./bench/report.mjs";
 import { measureSizes } from "./bench/sizes.mjs";
-import { median, pairedMedian } from "./bench/timing.mjs";
+import { median, pairedMedian, percentile } from "./bench/timing.mjs";
 import { CASES, runWorkload } from "./bench/workloads.mjs";
 import { root, run, step } from "./toolchain.mjs";
 
 const quick = process.argv.includes("--quick");
+const loadBefore = loadavg()[0];
 const browser = !process.argv.includes("--no-browser");
 
 if (!existsSync(join(root, "dist", "node.js"))) run("node", ["scripts/build.mjs"]);
@@ -37,9 +39,9 @@ const SIZES = quick
       { points: 60, per: 16, warmup: 1, rounds: 3, minMs: 0.2 },
     ]
   : [
-      { points: 100, per: 64, warmup: 3, rounds: 21, minMs: 2 },
-      { points: 10_000, per: 64, warmup: 3, rounds: 21, minMs: 2, bsplineSubset: 32 },
-      { points: 1_000_000, per: 4, warmup: 2, rounds: 9, minMs: 2, bsplineSubset: 2 },
+      { points: 100, per: 64, warmup: 3, rounds: 31, minMs: 2 },
+      { points: 10_000, per: 64, warmup: 3, rounds: 31, minMs: 2, bsplineSubset: 32 },
+      { points: 1_000_000, per: 4, warmup: 2, rounds: 11, minMs: 2, bsplineSubset: 2 },
     ];
 const GOAL_POINTS = quick ? 60 : 10_000;
 
@@ -68,6 +70,8 @@ const workloads = SIZES.map((size) => {
   );
   /** Median over rounds of time(b) / time(a): how many times faster a is than b. */
   w.faster = (a, b) => pairedMedian(t(b), t(a), (tb, ta) => tb / ta);
+  /** The same from the fastest quarter of each case's rounds (noise here only ever adds time). */
+  w.fasterQ1 = (a, b) => percentile(t(b), 25) / percentile(t(a), 25);
   return w;
 });
 const goalAt = workloads.find((w) => w.size.points === GOAL_POINTS);
@@ -82,6 +86,7 @@ const goals = [
   op: "≥",
   bound,
   value: (w) => w.faster(id, peer),
+  q1: (w) => w.fasterQ1(id, peer),
   ok: (v) => v >= bound,
 }));
 
@@ -102,19 +107,22 @@ if (browser) {
 
 const when = new Date().toISOString().slice(0, 10);
 const caption = `Node ${process.versions.node}, ${cpus().length} × ${cpus()[0]?.model ?? "CPU"}, ${when}${quick ? " (quick mode)" : ""}`;
+const loadNote = `load average ${loadBefore.toFixed(1)} at the start, ${loadavg()[0].toFixed(1)} at the end (shared machine)`;
 const result = { workloads, goalAt, goals, setPoint, memory, sizes, frames, caption };
 const table = renderTable(result);
 const rounds = SIZES.map((s) => `${s.rounds} (+${s.warmup} warm-up)`).join(", ");
 const header = [
-  `Benchmark of ${caption}. Random control points in [0, 1000)², open curves. Medians of`,
-  `${rounds} rounds at the ${SIZES.length} sizes; each case timed once per round, the cases in rotated order`,
-  "(a case faster than 2 ms repeated within its timing). The cases that allocate their output run",
-  "in their own rounds, after those that reuse an array: freeing and mapping arrays of megabytes",
-  "slows whatever runs next. Ratios between cases of one group are medians of per-round ratios;",
-  "the × tuned-JS column of an allocating case is a ratio of medians. Goals are evaluated on",
-  `${workloadTitle(goalAt)}, the workload of issue #7.`,
-];
-console.log(`\n${header.join("\n")}\n\n${table.join("\n")}\n`);
+  `Benchmark of ${caption}; ${loadNote}. Random control points in [0, 1000)², open curves.`,
+  `Medians of ${rounds} rounds at the ${SIZES.length} sizes; each case timed once per round, the`,
+  `cases in rotated order (a case faster than ${SIZES[0].minMs} ms repeated within its timing).`,
+  "The cases that allocate their output run in their own rounds, after those that reuse an array:",
+  "freeing and mapping arrays of megabytes slows whatever runs next. Ratios between cases of one",
+  "group are medians of per-round ratios; the × tuned-JS column of an allocating case is a ratio of",
+  `medians. Goals are evaluated on ${workloadTitle(goalAt)}, the workload of issue #7; each goal`,
+  "line also gives the ratio of the two cases' 25th-percentile times, since the neighbours' load",
+  "only ever adds time and can move a median when it hits more than half of the rounds.",
+].join(" ");
+console.log(`\n${header}\n\n${table.join("\n")}\n`);
 
 const disagreements = workloads.filter((w) => !w.agreement.ok);
 for (const w of disagreements) {
@@ -137,7 +145,7 @@ const md = [
   "",
   `Written by \`npm run bench\` (\`scripts/bench.mjs\`); the chart is [${base}.svg](${base}.svg).`,
   "",
-  ...header,
+  header,
   "",
   ...table,
   "",
@@ -145,4 +153,18 @@ const md = [
 writeFileSync(join(docs, `${base}.md`), md.join("\n"));
 writeFileSync(join(docs, `${base}.svg`), renderChart(result));
 console.log(`Wrote ${join(docs, base)}.md and .svg.`);
+if (!quick) {
+  // The README's Performance section shows the same table, between its two markers.
+  const readme = join(root, "README.md");
+  const text = readFileSync(readme, "utf8");
+  const start = "<!-- benchmark:start -->";
+  const end = "<!-- benchmark:end -->";
+  const a = text.indexOf(start);
+  const b = text.indexOf(end);
+  if (a >= 0 && b > a) {
+    const block = [start, "", header, "", ...table, "", end].join("\n");
+    writeFileSync(readme, text.slice(0, a) + block + text.slice(b + end.length));
+    console.log("Updated the table in README.md.");
+  }
+}
 if (quick) console.log("✔ All methods agree (quick mode checks agreement, never timings).");

@@ -63,7 +63,14 @@ export function renderTable(r) {
   for (const g of goals) {
     const cells = workloads.map((w) => ratio(g.value(w)));
     const v = g.value(goalAt);
-    lines.push(row(g.label, cells, `${ratio(v)} ${g.op} ${g.bound}: ${verdict(g.ok(v))}`));
+    const q1 = g.q1(goalAt);
+    lines.push(
+      row(
+        g.label,
+        cells,
+        `${ratio(v)} ${g.op} ${g.bound}: ${verdict(g.ok(v))} (from the fastest quarter of rounds: ${ratio(q1)}, ${verdict(g.ok(q1))})`,
+      ),
+    );
   }
   lines.push(
     row(
@@ -101,7 +108,7 @@ export function renderTable(r) {
   if (frames) {
     lines.push(
       section(
-        `Dragging one point, every layer on: headless Chromium ${frames.version}, requestAnimationFrame intervals (reported, not asserted)`,
+        `Dragging one point, every layer on: headless Chromium ${frames.version}, requestAnimationFrame intervals, idle frames between long ones included (reported, not asserted)`,
       ),
     );
     const f = (m, what) =>
@@ -206,16 +213,19 @@ export function renderChart(r) {
     );
     out.push(
       `<polyline points="${pts.join(" ")}" fill="none" stroke="${color}" stroke-width="2"${dash}/>`,
-      ...pts.map((p) => {
+      ...pts.map((p, i) => {
         const [x, y] = p.split(",");
-        return `<circle cx="${x}" cy="${y}" r="3" fill="${color}"/>`;
+        // Hollow: extrapolated from a subset of the points (b-spline at the large sizes).
+        const w = workloads[i];
+        const hollow = c.id === "bspline" && w.subset < w.samples;
+        return `<circle cx="${x}" cy="${y}" r="3.5" fill="${hollow ? "#ffffff" : color}" stroke="${color}" stroke-width="1.5"/>`;
       }),
     );
     const ly = plot.y + 8 + k * 22;
     const lx = plot.x + plot.w + 30;
     out.push(
       `<line x1="${lx}" x2="${lx + 24}" y1="${ly}" y2="${ly}" stroke="${color}" stroke-width="2"${dash}/>`,
-      `<text x="${lx + 32}" y="${ly + 4}">${xmlText(c.label)}</text>`,
+      `<text x="${lx + 32}" y="${ly + 4}">${xmlText(c.label)}${c.id === "bspline" ? " (hollow: extrapolated)" : ""}</text>`,
     );
   });
   out.push(

@@ -3,6 +3,11 @@
 // dropped. Ratios are taken round by round (both cases of a ratio ran in the same round) and
 // their median reported.
 import { performance } from "node:perf_hooks";
+import v8 from "node:v8";
+import vm from "node:vm";
+
+v8.setFlagsFromString("--expose-gc");
+const gc = vm.runInNewContext("gc");
 
 /** Keeps results alive so that no engine can drop the work that made them. */
 export const sink = { value: undefined };
@@ -14,6 +19,7 @@ export const sink = { value: undefined };
  * @returns `Map<id, number[]>`: milliseconds per call, one entry per timed round, in round order.
  */
 export function runRounds(cases, { rounds, warmup, minMs = 0 }) {
+  gc(); // start from a collected heap: no garbage of earlier cases collected during these
   const reps = new Map(cases.map((c) => [c.id, 1]));
   const times = new Map(cases.map((c) => [c.id, []]));
   for (let r = 0; r < warmup + rounds; r++) {

@@ -77,9 +77,12 @@ export function runWorkload(size, lib) {
   const curve = new BSplineCurve(coords);
   const samples = sampleCount(points, per);
   const length = 2 * samples;
-  const reused = new Float64Array(length);
-  const jsReused = new Float64Array(length);
-  const fillReused = new Float64Array(length);
+  // One reused array per case: each finds its array as it left it a round earlier (a shared one
+  // would still be in cache for whichever case runs right after another that wrote it).
+  const [directOut, fdOut, jsReused, fillReused, copyOut] = Array.from(
+    { length: 5 },
+    () => new Float64Array(length),
+  );
   const pairs = [];
   for (let i = 0; i < points; i++) pairs.push([coords[2 * i], coords[2 * i + 1]]);
   const d3 = d3Peers(pairs);
@@ -103,8 +106,8 @@ export function runWorkload(size, lib) {
 
   let value = 0;
   const run = {
-    sampleInto: () => curve.sampleInto(reused, per),
-    sampleIntoFd: () => curve.sampleInto(reused, per, { method: "forward-differences" }),
+    sampleInto: () => curve.sampleInto(directOut, per),
+    sampleIntoFd: () => curve.sampleInto(fdOut, per, { method: "forward-differences" }),
     sample: () => curve.sample(per),
     js: () => jsSampleInto(coords, per, jsReused),
     jsAlloc: () => jsSample(coords, per),
@@ -129,9 +132,9 @@ export function runWorkload(size, lib) {
     copy: () => {
       const staging = c.staging;
       for (let w = 0; w < windows.length; w += 2) {
-        reused.set(staging.subarray(0, 2 * windows[w + 1]), 2 * windows[w]);
+        copyOut.set(staging.subarray(0, 2 * windows[w + 1]), 2 * windows[w]);
       }
-      return reused;
+      return copyOut;
     },
   };
   const outPoints = {
