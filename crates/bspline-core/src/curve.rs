@@ -301,7 +301,11 @@ impl UniformCubicBSpline {
 
     /// Control points of segment `k`, which must be valid.
     pub(crate) fn control_points(&self, k: usize) -> [Point; 4] {
-        self.indices(k).map(|i| self.points[i])
+        match self.points.get(k..k + 4) {
+            // No wrap (every open segment, most closed ones): no division for the modulo.
+            Some(&[a, b, c, d]) => [a, b, c, d],
+            _ => self.indices(k).map(|i| self.points[i]),
+        }
     }
 
     /// The control-point indices `[k, k+1, k+2, k+3]` of segment `k` (0-based), taken mod `n`

@@ -213,15 +213,19 @@ impl UniformCubicBSpline {
                 continue;
             }
             let (k, j) = (index / per, index % per);
+            // From the four points rather than the cached coefficients: the same numbers (the
+            // cache is made this way), but a quarter of the memory read when few samples per
+            // segment make the sampling memory-bound.
+            let segment = CubicSegment::from_control_points(self.control_points(k));
             let count = (per - j).min(capacity - written);
             let dst = &mut out[2 * written..2 * (written + count)];
             match cursor.method {
                 SampleMethod::Direct => {
-                    horner_at(&segments[k], &cursor.parameters, j, per, dst);
+                    horner_at(&segment, &cursor.parameters, j, per, dst);
                 }
                 SampleMethod::ForwardDifferences => {
                     let differences = cursor.differences.get_or_insert_with(|| {
-                        let mut d = ForwardDifferences::new(&segments[k], per);
+                        let mut d = ForwardDifferences::new(&segment, per);
                         // Only a cursor resumed mid-segment without its state gets here with j > 0.
                         for _ in 0..j {
                             d.next();
