@@ -87,6 +87,7 @@ step("Compiling the TypeScript package into dist/ (tsc)");
 run("tsc", ["-p", "web/tsconfig.build.json"]);
 mkdirSync(join(dist, "wasm"), { recursive: true });
 cpSync(wasmFile, join(dist, "wasm", WASM_FILE_NAME));
+cpSync(cubicFile, join(dist, "wasm", CUBIC_WASM_FILE_NAME));
 
 step("Bundling dist/standalone.js (one file, wasm inlined)");
 run("esbuild", [

@@ -35,9 +35,23 @@ export const FORBIDDEN = [
   { pattern: /\.tgz$/, why: "a tarball" },
 ];
 
-/** The budgets of #7 (.wasm ≤ 20 KB, the standalone element ≤ 55 KB), gzipped. */
+/**
+ * The budgets, gzipped: #7's 20 KB for the core of the notes' uniform cubic curve (the module
+ * the standalone element inlines, also shipped as `bspline-lab/wasm-cubic`) and 55 KB for the
+ * standalone element; the package's default module also carries #9's general curves (any degree,
+ * knots, weights, de Boor, knot insertion, interpolation), which #7's budget predates: 36 KB.
+ */
 export const SIZE_BUDGETS = [
-  { file: "dist/wasm/bspline_wasm_bg.wasm", maxGzipBytes: 20_000, what: "the .wasm core" },
+  {
+    file: "dist/wasm/bspline_cubic.wasm",
+    maxGzipBytes: 20_000,
+    what: "the uniform cubic core (#7)",
+  },
+  {
+    file: "dist/wasm/bspline_wasm_bg.wasm",
+    maxGzipBytes: 36_000,
+    what: "the package's core with general curves (#9)",
+  },
   {
     file: "dist/standalone.js",
     maxGzipBytes: 55_000,
@@ -50,9 +64,10 @@ export const ATTW_ARGS = [
   // ESM-only is deliberate (README, "Versioning"): skip the node10 and node16-from-CJS resolutions.
   "--profile",
   "esm-only",
-  // `bspline-lab/wasm` is the raw .wasm file for custom hosting, not a module with types.
+  // `bspline-lab/wasm` and `/wasm-cubic` are raw .wasm files for custom hosting, not modules.
   "--exclude-entrypoints",
   "./wasm",
+  "./wasm-cubic",
 ];
 
 const read = (path) => readFileSync(join(root, path), "utf8");

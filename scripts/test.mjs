@@ -55,7 +55,7 @@ if (!skipRust) {
   });
 }
 
-step("Build (wasm-pack, tsc, esbuild, vite)");
+step("Build (cargo + wasm-opt, tsc, esbuild, vite, API reference)");
 run("node", ["scripts/build.mjs"]);
 
 step("TypeScript: type check (tsc --noEmit)");

@@ -8,8 +8,8 @@ import { fileURLToPath } from "node:url";
 export const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 /** The core's file name in web/src/wasm/ and dist/wasm/ (the package's `./wasm` export). */
 export const WASM_FILE_NAME = "bspline_wasm_bg.wasm";
-/** The uniform cubic module (no general curves) that the standalone element inlines; not shipped
- * as a file. */
+/** The uniform cubic module (no general curves): the standalone element inlines it, and the
+ * package ships it as `bspline-lab/wasm-cubic` for hosts that only need the notes' curve. */
 export const CUBIC_WASM_FILE_NAME = "bspline_cubic.wasm";
 export const CHROMIUM = process.env.CHROMIUM_PATH || "/usr/bin/chromium";
 

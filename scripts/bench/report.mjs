@@ -1,5 +1,7 @@
 // The benchmark's outputs: one Markdown table (printed, and written to docs/benchmark.md) and a
 // hand-written SVG chart of throughput against curve size (docs/benchmark.svg).
+
+import { BUDGETS } from "./sizes.mjs";
 import { CASES } from "./workloads.mjs";
 
 const int = (v) => Math.round(v).toLocaleString("en-US");
@@ -90,14 +92,19 @@ export function renderTable(r) {
     ),
     section("Sizes, gzip level 9 (1 kB = 1000 B)"),
     row(
-      "`.wasm` core",
+      "uniform cubic `.wasm` (`bspline-lab/wasm-cubic`, inlined by the standalone element)",
       [],
-      `${kB(sizes.wasm.raw)} raw, ${kB(sizes.wasm.gzip)} gzipped ≤ 20 kB: ${verdict(sizes.wasm.gzip <= 20_000)}`,
+      `${kB(sizes.cubic.raw)} raw, ${kB(sizes.cubic.gzip)} gzipped ≤ 20 kB (#7): ${verdict(sizes.cubic.gzip <= BUDGETS.cubicGzip)}`,
+    ),
+    row(
+      "the package's `.wasm` (with #9's general curves)",
+      [],
+      `${kB(sizes.wasm.raw)} raw, ${kB(sizes.wasm.gzip)} gzipped: ${verdict(sizes.wasm.gzip <= BUDGETS.cubicGzip)} against #7's 20 kB (which predates #9), ${verdict(sizes.wasm.gzip <= BUDGETS.wasmGzip)} against 36 kB`,
     ),
     row(
       "`dist/standalone.js` (element + inlined core)",
       [],
-      `${kB(sizes.standalone.raw)} raw, ${kB(sizes.standalone.gzip)} gzipped ≤ 55 kB: ${verdict(sizes.standalone.gzip <= 55_000)}`,
+      `${kB(sizes.standalone.raw)} raw, ${kB(sizes.standalone.gzip)} gzipped ≤ 55 kB: ${verdict(sizes.standalone.gzip <= BUDGETS.standaloneGzip)}`,
     ),
     row(
       "demo first load (`dist/site/index.html` + the JS, CSS, wasm it loads)",

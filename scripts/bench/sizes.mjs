@@ -5,7 +5,7 @@ import { basename, dirname, extname, join, relative } from "node:path";
 import { gzipSync } from "node:zlib";
 
 /** Budgets of issue #7, in bytes (1 KB = 1000 bytes, as npm and Vite count). */
-export const BUDGETS = { wasmGzip: 20_000, standaloneGzip: 55_000 };
+export const BUDGETS = { cubicGzip: 20_000, wasmGzip: 36_000, standaloneGzip: 55_000 };
 
 const gz = (bytes) => gzipSync(bytes, { level: 9 }).length;
 
@@ -44,16 +44,19 @@ function firstLoad(site) {
 /** Measures the built files under `dist`. */
 export function measureSizes(dist) {
   const wasmFile = join(dist, "wasm", "bspline_wasm_bg.wasm");
+  const cubicFile = join(dist, "wasm", "bspline_cubic.wasm");
   const standaloneFile = join(dist, "standalone.js");
   const site = join(dist, "site");
-  for (const f of [wasmFile, standaloneFile, join(site, "index.html")]) {
+  for (const f of [wasmFile, cubicFile, standaloneFile, join(site, "index.html")]) {
     if (!existsSync(f)) throw new Error(`${f} is missing: run node scripts/build.mjs`);
   }
   const wasm = readFileSync(wasmFile);
+  const cubic = readFileSync(cubicFile);
   const standalone = readFileSync(standaloneFile);
   const demo = firstLoad(site);
   return {
     wasm: { raw: wasm.length, gzip: gz(wasm) },
+    cubic: { raw: cubic.length, gzip: gz(cubic) },
     standalone: { raw: standalone.length, gzip: gz(standalone) },
     demo: {
       files: demo,

@@ -1,3 +1,4 @@
+/// <reference lib="esnext.disposable" preserve="true" />
 /**
  * {@link BSplineCurve}: a uniform cubic B-spline whose maths runs in WebAssembly.
  *
@@ -221,6 +222,11 @@ export class BSplineCurve {
    * wrapped points (n + degree + 1 of them) with periodic knots.
    * @throws RangeError for u outside the domain or a knot that already has multiplicity
    *   `degree`.
+   * @example
+   * ```ts
+   * const finer = curve.withKnotInserted(0.5);
+   * finer.pointCount; // curve.pointCount + 1, and finer.pointAt(u) equals curve.pointAt(u)
+   * ```
    */
   withKnotInserted(u: number): BSplineCurve {
     checkNumber(u, "u");
@@ -228,7 +234,11 @@ export class BSplineCurve {
     return new BSplineCurve(coords, options);
   }
 
-  /** Every curve as Bézier segments (by knot insertion): one per non-empty knot span. */
+  /** Every curve as Bézier segments (by knot insertion): one per non-empty knot span. * @example
+   * ```ts
+   * const { degree, count, points } = curve.toBezierSegments(); // count × (degree + 1) points
+   * ```
+   */
   toBezierSegments(): BezierSegments {
     return bezierSegments(this.#core());
   }
@@ -260,6 +270,10 @@ export class BSplineCurve {
    * unit-spaced): Q′ = 3a t² + 2b t + c, Q″ = 6a t + 2b, Q‴ = 6a. At a knot the segment on the
    * right is used (the left one for u = segmentCount); Q′ and Q″ agree there, Q‴ may jump.
    * @throws RangeError for u outside the domain or an order other than 1, 2, 3.
+   * @example
+   * ```ts
+   * curve.derivativeAt(1, 1); // Q′ at the knot u = 1: (P3 − P1) / 2
+   * ```
    */
   derivativeAt(u: number, order = 1): Vec2 {
     checkNumber(u, "u");
@@ -276,6 +290,11 @@ export class BSplineCurve {
    * rounding); Q‴ jumps by {@link JoinDerivatives.thirdDerivativeJump}.
    * @throws RangeError unless j is an integer in `[1, segmentCount)` (open) or
    *   `[0, segmentCount)` (closed).
+   * @example
+   * ```ts
+   * const { left, right, thirdDerivativeJump } = curve.joinDerivatives(1);
+   * left.d2; // equals right.d2 (C²); Q‴ jumps by thirdDerivativeJump
+   * ```
    */
   joinDerivatives(j: number): JoinDerivatives {
     checkNumber(j, "j");
@@ -300,7 +319,8 @@ export class BSplineCurve {
     };
   }
 
-  /** Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes). */
+  /** Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes). * @throws TypeError if u is not a number; RangeError for u outside the domain.
+   */
   curvatureAt(u: number): number {
     checkNumber(u, "u");
     const c = this.#core();
@@ -312,6 +332,10 @@ export class BSplineCurve {
    * The coefficients of segment k: `[ax, bx, cx, dx, ay, by, cy, dy]` with
    * Q_k(t) = a t³ + b t² + c t + d and (a, b, c, d) = M_BS · (P_k, P_{k+1}, P_{k+2}, P_{k+3}).
    * @throws RangeError if k is not an integer in `[0, segmentCount)`.
+   * @example
+   * ```ts
+   * const [ax, bx, cx, dx] = curve.segmentCoefficients(0); // dx = (P0 + 4P1 + P2)/6 (x)
+   * ```
    */
   segmentCoefficients(k: number): Float64Array {
     checkNumber(k, "k");
@@ -328,7 +352,8 @@ export class BSplineCurve {
     return out;
   }
 
-  /** The indices of the four control points of segment k (mod n when closed). */
+  /** The indices of the four control points of segment k (mod n when closed). * @throws RangeError if k is not an integer in `[0, segmentCount)`.
+   */
   segmentPointIndices(k: number): [number, number, number, number] {
     checkNumber(k, "k");
     const c = this.#uniform("segmentPointIndices");
@@ -399,6 +424,10 @@ export class BSplineCurve {
    * Each segment as a cubic Bézier, interleaved, 3 × segmentCount + 1 points (neighbours share the
    * join point). For P₀…P₃: B₀ = (P₀ + 4P₁ + P₂)/6, B₁ = (2P₁ + P₂)/3, B₂ = (P₁ + 2P₂)/3,
    * B₃ = (P₁ + 4P₂ + P₃)/6, the conversion d3-shape's curveBasis uses.
+   * @example
+   * ```ts
+   * const b = curve.toBezier(); // draw with ctx.moveTo(b[0], b[1]); ctx.bezierCurveTo(b[2], …, b[7]) per segment
+   * ```
    */
   toBezier(): Float64Array {
     const c = this.#uniform("toBezier");
@@ -407,7 +436,12 @@ export class BSplineCurve {
     return out;
   }
 
-  /** The segments (0-based, ascending) that control point i influences: at most 4 (local control). */
+  /** The segments (0-based, ascending) that control point i influences: at most 4 (local control). * @throws RangeError if i is not an integer in `[0, pointCount)`.
+   * @example
+   * ```ts
+   * curve.segmentsAffectedBy(2); // [0, 1] for five points: P2 shapes Q3 and Q4 only
+   * ```
+   */
   segmentsAffectedBy(i: number): number[] {
     checkNumber(i, "i");
     const c = this.#uniform("segmentsAffectedBy");
@@ -421,6 +455,10 @@ export class BSplineCurve {
    * On error nothing changes.
    * @throws TypeError for a coordinate that is not a finite number within ±1e300; RangeError for
    *   an index that is not a point's.
+   * @example
+   * ```ts
+   * curve.setPoint(2, 3, 5); // recomputes segments 0…2 at most
+   * ```
    */
   setPoint(i: number, x: number, y: number): void {
     checkNumber(i, "i");
@@ -443,7 +481,8 @@ export class BSplineCurve {
     changedInCore(record);
   }
 
-  /** The convex hull of segment k's four control points, interleaved, counter-clockwise (y up). */
+  /** The convex hull of segment k's four control points, interleaved, counter-clockwise (y up). * @throws RangeError if k is not an integer in `[0, segmentCount)`.
+   */
   segmentHull(k: number): Float64Array {
     checkNumber(k, "k");
     const c = this.#uniform("segmentHull");
@@ -452,7 +491,8 @@ export class BSplineCurve {
     return r.slice(1, 1 + 2 * r[0]);
   }
 
-  /** The basis function N_i(u) of control point i at u = j / samplesPerSegment over the domain. */
+  /** The basis function N_i(u) of control point i at u = j / samplesPerSegment over the domain. * @throws RangeError for an index that is not a point's or a bad sample count.
+   */
   basisFunction(i: number, samplesPerSegment: number): Float64Array {
     checkNumber(i, "i");
     checkNumber(samplesPerSegment, "samplesPerSegment");
@@ -460,7 +500,12 @@ export class BSplineCurve {
     return streamCounted(c, 1, (first) => c.raw.bs_basis(i, samplesPerSegment, first));
   }
 
-  /** Which four points make Q(u) and with what weights. */
+  /** Which four points make Q(u) and with what weights. * @throws RangeError for u outside the domain.
+   * @example
+   * ```ts
+   * curve.weightsAt(0.5).weights; // [1/48, 23/48, 23/48, 1/48]
+   * ```
+   */
   weightsAt(u: number): WeightsAtParameter {
     checkNumber(u, "u");
     const c = this.#uniform("weightsAt");
@@ -477,6 +522,7 @@ export class BSplineCurve {
   /**
    * For each sample `[x, y, tipX, tipY]`: the curve point and the end of its curvature-comb tooth,
    * moved along the unit normal by `scale × κ(u)`.
+   * @throws RangeError for a bad sample count or a scale that is not finite.
    */
   curvatureComb(samplesPerSegment: number, scale: number): Float64Array {
     checkNumber(samplesPerSegment, "samplesPerSegment");

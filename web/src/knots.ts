@@ -52,6 +52,10 @@ export function clampedKnots(n: number, degree: number): Float64Array {
  * the n + degree wrapped points P₀ … P_{n−1}, P₀ … P_{degree−1} (domain [degree, n + degree]).
  * `new BSplineCurve(points, { degree, closed: true })` does this wrapping itself.
  * @throws RangeError for n < 3 or a degree outside 1 … 32.
+ * @example
+ * ```ts
+ * periodicKnots(3, 2); // [0, 1, 2, 3, 4, 5, 6, 7]: domain [2, 5]
+ * ```
  */
 export function periodicKnots(n: number, degree: number): Float64Array {
   return knotVector(2, n, degree);
