@@ -79,7 +79,7 @@ impl BSpline {
     ///
     /// # Errors
     /// [`CurveError::InvalidSampleCount`] if `per_segment == 0` or the count exceeds
-    /// [`MAX_SAMPLE_POINTS`].
+    /// [`MAX_SAMPLE_POINTS`](crate::MAX_SAMPLE_POINTS).
     pub fn sample_total(&self, per_segment: usize) -> Result<usize, CurveError> {
         crate::sampling::sample_total(self.segment_count(), per_segment)
     }
