@@ -106,31 +106,7 @@ pub fn checked_blending_derivatives(t: f64, order: usize) -> Result<[f64; 4], Cu
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::TIGHT_ABS;
-    use proptest::prelude::*;
-
-    /// `[a, b, c, d] = m · p` for scalar control values.
-    fn coefficients(m: &[[f64; 4]; 4], p: [f64; 4]) -> [f64; 4] {
-        let mut out = [0.0; 4];
-        for (o, row) in out.iter_mut().zip(m) {
-            *o = row.iter().zip(p).map(|(r, v)| r * v).sum();
-        }
-        out
-    }
-
-    fn eval(c: [f64; 4], t: f64) -> f64 {
-        ((c[0] * t + c[1]) * t + c[2]) * t + c[3]
-    }
-    fn d1(c: [f64; 4], t: f64) -> f64 {
-        (3.0 * c[0] * t + 2.0 * c[1]) * t + c[2]
-    }
-    fn d2(c: [f64; 4], t: f64) -> f64 {
-        6.0 * c[0] * t + 2.0 * c[1]
-    }
-
-    fn close(a: f64, b: f64, tol: f64) -> bool {
-        (a - b).abs() <= tol
-    }
+    use crate::test_util::{close, cubic_d2, cubic_value, matrix_times, TIGHT_ABS};
 
     #[test]
     fn known_values() {
@@ -250,8 +226,8 @@ mod tests {
         // C0 at the join of Q_i (P0..P3) and Q_{i+1} (P1..P4).
         let p = [0.3, -1.2, 2.5, 0.7, 4.1];
         let join = |m: &[[f64; 4]; 4]| {
-            let left = eval(coefficients(m, [p[0], p[1], p[2], p[3]]), 1.0);
-            let right = eval(coefficients(m, [p[1], p[2], p[3], p[4]]), 0.0);
+            let left = cubic_value(matrix_times(m, [p[0], p[1], p[2], p[3]]), 1.0);
+            let right = cubic_value(matrix_times(m, [p[1], p[2], p[3], p[4]]), 0.0);
             (left - right).abs()
         };
         assert!(join(&BASIS_MATRIX) <= TIGHT_ABS, "{}", join(&BASIS_MATRIX));
@@ -295,69 +271,14 @@ mod tests {
     fn notes_typo_condition_3_slope_points() {
         let p = [0.3, -1.2, 2.5, 0.7, 4.1]; // P_{i-4}, P_{i-3}, P_{i-2}, P_{i-1}, P_i
         let (pm3, pm2, pm1, pi) = (p[1], p[2], p[3], p[4]);
-        let q_i = coefficients(&BASIS_MATRIX, [pm3, pm2, pm1, pi]);
-        let q_prev = coefficients(&BASIS_MATRIX, [p[0], pm3, pm2, pm1]);
+        let q_i = matrix_times(&BASIS_MATRIX, [pm3, pm2, pm1, pi]);
+        let q_prev = matrix_times(&BASIS_MATRIX, [p[0], pm3, pm2, pm1]);
         let corrected = (pm3 - pm2) - (pm2 - pm1);
         let printed = (pm3 - pm2) - (pm2 - pi);
-        assert!(close(d2(q_i, 0.0), corrected, TIGHT_ABS));
-        assert!(!close(d2(q_i, 0.0), printed, 0.1));
+        assert!(close(cubic_d2(q_i, 0.0), corrected, TIGHT_ABS));
+        assert!(!close(cubic_d2(q_i, 0.0), printed, 0.1));
         // C2: Q_{i-1}''(1) (its condition 4) must equal Q_i''(0).
-        assert!(close(d2(q_prev, 1.0), corrected, TIGHT_ABS));
-        assert!(!close(d2(q_prev, 1.0), printed, 0.1));
-    }
-
-    proptest! {
-        #[test]
-        fn partition_of_unity_and_non_negative(t in 0.0..=1.0f64) {
-            let w = blending_functions(t);
-            let sum: f64 = w.iter().sum();
-            prop_assert!(close(sum, 1.0, TIGHT_ABS), "t = {}, w = {:?}", t, w);
-            prop_assert!(w.iter().all(|&v| v >= 0.0), "t = {}, w = {:?}", t, w);
-            for order in 1..=3 {
-                let d = blending_derivatives(t, order);
-                let s: f64 = d.iter().sum();
-                prop_assert!(close(s, 0.0, TIGHT_ABS), "t = {}, order {}: {:?}", t, order, d);
-            }
-        }
-
-        #[test]
-        fn symmetric(t in 0.0..=1.0f64) {
-            let mut w = blending_functions(1.0 - t);
-            w.reverse();
-            let v = blending_functions(t);
-            for j in 0..4 {
-                prop_assert!(close(w[j], v[j], TIGHT_ABS), "t = {}", t);
-            }
-        }
-
-        #[test]
-        fn derivatives_match_finite_differences(t in 0.01..0.99f64) {
-            const H: f64 = 1e-5;
-            // Central differences of a cubic have truncation error h²·|f'''|/6 <= 1e-10 and
-            // rounding error ~ 1e-16/h = 1e-11, so 1e-8 absolute is ample for order-one values.
-            const FD_ABS: f64 = 1e-8;
-            for order in 1..=3u32 {
-                let plus = blending_derivatives(t + H, order - 1);
-                let minus = blending_derivatives(t - H, order - 1);
-                let d = blending_derivatives(t, order);
-                for j in 0..4 {
-                    let fd = (plus[j] - minus[j]) / (2.0 * H);
-                    prop_assert!(close(fd, d[j], FD_ABS), "t = {}, order {}, j {}: {} vs {}", t, order, j, fd, d[j]);
-                }
-            }
-        }
-
-        /// The notes' four continuity conditions and the `d` condition hold for every segment.
-        #[test]
-        fn continuity_conditions_hold(p in prop::array::uniform4(-100.0..100.0f64)) {
-            let c = coefficients(&BASIS_MATRIX, p);
-            let tol = 1e-12 * 100.0;
-            prop_assert!(close(d1(c, 0.0), (p[2] - p[0]) / 2.0, tol), "{:?}", p);
-            prop_assert!(close(d1(c, 1.0), (p[3] - p[1]) / 2.0, tol), "{:?}", p);
-            prop_assert!(close(d2(c, 0.0), p[0] - 2.0 * p[1] + p[2], tol), "{:?}", p);
-            prop_assert!(close(d2(c, 1.0), p[1] - 2.0 * p[2] + p[3], tol), "{:?}", p);
-            prop_assert!(close(eval(c, 0.0), (p[0] + 4.0 * p[1] + p[2]) / 6.0, tol), "{:?}", p);
-            prop_assert!(close(eval(c, 1.0), (p[1] + 4.0 * p[2] + p[3]) / 6.0, tol), "{:?}", p);
-        }
+        assert!(close(cubic_d2(q_prev, 1.0), corrected, TIGHT_ABS));
+        assert!(!close(cubic_d2(q_prev, 1.0), printed, 0.1));
     }
 }

@@ -1,6 +1,6 @@
 //! Cubic Bézier form of a B-spline segment, and de Casteljau evaluation.
 
-use crate::curve::validate_coordinates;
+use crate::limits::{validate_coordinates, validate_flat};
 use crate::{CurveError, Point};
 
 /// A cubic Bézier curve `B(t) = (1−t)³p0 + 3(1−t)²t p1 + 3(1−t)t² p2 + t³p3`, `t ∈ [0, 1]`.
@@ -122,9 +122,7 @@ pub fn bezier_of_polygon_into(
             minimum: 2,
         });
     }
-    for (index, c) in coords.chunks_exact(2).enumerate() {
-        crate::curve::validate_point(index, Point::new(c[0], c[1]))?;
-    }
+    validate_flat(coords)?;
     if samples == 0 || samples >= crate::MAX_SAMPLE_POINTS {
         return Err(CurveError::InvalidPolygonSampleCount {
             value: samples,
@@ -165,9 +163,7 @@ pub fn bezier_of_polygon_into(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{assert_close, four_points, points, scale_of, EVAL_REL};
     use crate::{CubicSegment, MAX_ABS_COORDINATE};
-    use proptest::prelude::*;
 
     #[test]
     fn polygon_errors() {
@@ -215,42 +211,5 @@ mod tests {
         assert_eq!(bezier_of_polygon(&poly, 1.0), Ok(poly[3]));
         let bspline_start = CubicSegment::from_control_points(poly).eval(0.0);
         assert!(bspline_start.distance(poly[0]) > 1.0, "{bspline_start:?}");
-    }
-
-    proptest! {
-        #[test]
-        fn bezier_form_equals_direct_evaluation(p in four_points(), t in 0.0..=1.0f64) {
-            let bez = CubicBez::from_bspline(p);
-            let seg = CubicSegment::from_control_points(p);
-            let tol = EVAL_REL * scale_of(&p);
-            assert_close(bez.eval(t), seg.eval(t), tol, &format!("p = {p:?}, t = {t}"));
-        }
-
-        #[test]
-        fn polygon_of_four_is_the_cubic_bezier(p in four_points(), t in 0.0..=1.0f64) {
-            let bez = CubicBez { p0: p[0], p1: p[1], p2: p[2], p3: p[3] };
-            let r = bezier_of_polygon(&p, t);
-            prop_assert!(r.is_ok(), "{:?}", r);
-            if let Ok(q) = r {
-                assert_close(q, bez.eval(t), EVAL_REL * scale_of(&p), &format!("p = {p:?}, t = {t}"));
-            }
-        }
-
-        /// Degree elevation check: a polygon and its elevated polygon give the same curve.
-        #[test]
-        fn degree_elevation_preserves_curve(poly in points(2, 8), t in 0.0..=1.0f64) {
-            let n = poly.len();
-            let mut elevated = vec![poly[0]];
-            for k in 1..n {
-                let a = k as f64 / n as f64;
-                elevated.push(poly[k - 1] * a + poly[k] * (1.0 - a));
-            }
-            elevated.push(poly[n - 1]);
-            let (a, b) = (bezier_of_polygon(&poly, t), bezier_of_polygon(&elevated, t));
-            prop_assert!(a.is_ok() && b.is_ok());
-            if let (Ok(a), Ok(b)) = (a, b) {
-                assert_close(a, b, EVAL_REL * scale_of(&poly), &format!("poly = {poly:?}, t = {t}"));
-            }
-        }
     }
 }

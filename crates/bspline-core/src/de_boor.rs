@@ -1,6 +1,6 @@
 //! De Boor's algorithm for the uniform cubic B-spline: an independent reference evaluator.
 
-use crate::curve::{validate_coordinates, validate_count};
+use crate::limits::{locate_in, validate_coordinates, validate_count};
 use crate::{CurveError, Point};
 
 /// Evaluates the uniform cubic B-spline with knots `t_j = j` at `u` by de Boor's algorithm
@@ -35,19 +35,7 @@ pub fn de_boor(points: &[Point], closed: bool, u: f64) -> Result<Point, CurveErr
     validate_count(points.len(), closed)?;
     validate_coordinates(points)?;
     let n = points.len();
-    let segments = if closed { n } else { n - 3 };
-    let max = segments as f64;
-    if !(0.0..=max).contains(&u) {
-        return Err(CurveError::ParameterOutOfDomain {
-            name: "u",
-            value: u,
-            min: 0.0,
-            max,
-        });
-    }
-    // u is finite and in [0, segments], so the cast is exact for the integer part.
-    let k = (u.floor() as usize).min(segments - 1);
-    let t = u - k as f64;
+    let (k, t) = locate_in(if closed { n } else { n - 3 }, u)?;
     let mut d = [0, 1, 2, 3].map(|j| points[(k + j) % n]);
     for r in 1..=3usize {
         for j in (r..=3).rev() {
@@ -61,25 +49,7 @@ pub fn de_boor(points: &[Point], closed: bool, u: f64) -> Result<Point, CurveErr
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{assert_close, points, scale_of, EVAL_REL};
-    use crate::UniformCubicBSpline;
-    use proptest::prelude::*;
-
-    /// Cox–de Boor recursion for `N_{j,4}(x)` with knots `t_m = m` (a third, independent
-    /// formulation).
-    fn cox_de_boor(j: i64, order: u32, x: f64) -> f64 {
-        let tj = j as f64;
-        if order == 1 {
-            return if (tj..tj + 1.0).contains(&x) {
-                1.0
-            } else {
-                0.0
-            };
-        }
-        let w = f64::from(order - 1);
-        (x - tj) / w * cox_de_boor(j, order - 1, x)
-            + (tj + f64::from(order) - x) / w * cox_de_boor(j + 1, order - 1, x)
-    }
+    use crate::test_util::{assert_close, cox_de_boor};
 
     #[test]
     fn errors() {
@@ -122,30 +92,12 @@ mod tests {
             let x = if u == 4.0 { x - 1e-15 * 8.0 } else { x };
             let mut expected = Point::ZERO;
             for (j, p) in pts.iter().enumerate() {
-                expected += *p * cox_de_boor(j as i64, 4, x);
+                expected += *p * cox_de_boor(j as f64, 4, x);
             }
             let got = de_boor(&pts, false, u);
             assert!(got.is_ok(), "{got:?}");
             if let Ok(got) = got {
                 assert_close(got, expected, 1e-12, &format!("u = {u}"));
-            }
-        }
-    }
-
-    proptest! {
-        #[test]
-        fn de_boor_equals_point_at(pts in points(3, 10), closed: bool, frac in 0.0..=1.0f64) {
-            prop_assume!(closed || pts.len() >= 4);
-            let curve = UniformCubicBSpline::new(pts.clone(), closed);
-            prop_assert!(curve.is_ok(), "{:?}", curve);
-            if let Ok(curve) = curve {
-                let u = frac * curve.domain().1;
-                let a = de_boor(&pts, closed, u);
-                let b = curve.point_at(u);
-                prop_assert!(a.is_ok() && b.is_ok());
-                if let (Ok(a), Ok(b)) = (a, b) {
-                    assert_close(a, b, EVAL_REL * scale_of(&pts), &format!("points = {pts:?}, closed = {closed}, u = {u}"));
-                }
             }
         }
     }

@@ -143,12 +143,6 @@ impl ExactSizeIterator for ForwardDifferences {}
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{assert_close, four_points};
-    use proptest::prelude::*;
-
-    /// Relative tolerance (relative to the segment's coefficient scale) of forward differences
-    /// against Horner, per step: the error grows about linearly with the number of steps.
-    const FD_REL_PER_STEP: f64 = 1e-14;
 
     #[test]
     fn counts() {
@@ -196,21 +190,6 @@ mod tests {
         ]);
         for (j, p) in ForwardDifferences::new(&s, 4).enumerate() {
             assert_eq!(p, s.eval(j as f64 / 4.0), "j = {j}");
-        }
-    }
-
-    proptest! {
-        #[test]
-        fn forward_differences_equal_horner(p in four_points(), steps in 1usize..2000) {
-            let s = CubicSegment::from_control_points(p);
-            let tol = FD_REL_PER_STEP * steps as f64 * s.coefficient_scale().max(1.0);
-            let mut n = 0;
-            for (j, q) in ForwardDifferences::new(&s, steps).enumerate() {
-                let t = j as f64 / steps as f64;
-                assert_close(q, s.eval(t), tol, &format!("p = {p:?}, steps = {steps}, j = {j}"));
-                n += 1;
-            }
-            prop_assert_eq!(n, steps + 1);
         }
     }
 }

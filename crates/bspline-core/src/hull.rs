@@ -148,8 +148,6 @@ pub fn hull_contains(hull: &[Point], p: Point, tol: f64) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::points;
-    use proptest::prelude::*;
 
     fn signed_area2(h: &[Point]) -> f64 {
         (0..h.len())
@@ -252,37 +250,5 @@ mod tests {
 
     fn convert(h: &[Point], s: f64) -> Vec<Point> {
         h.iter().map(|&p| p * s).collect()
-    }
-
-    proptest! {
-        #[test]
-        fn hull_is_convex_ccw_and_contains_all_points(pts in points(0, 30)) {
-            let h = convex_hull(&pts);
-            prop_assert!(h.len() <= pts.len());
-            for &p in &h {
-                prop_assert!(pts.contains(&p), "{:?} not an input point", p);
-            }
-            if h.len() >= 3 {
-                for k in 0..h.len() {
-                    let c = cross(h[k], h[(k + 1) % h.len()], h[(k + 2) % h.len()]);
-                    prop_assert!(c > 0.0, "not strictly convex at {}: {:?} (input {:?})", k, h, pts);
-                }
-            }
-            for &p in &pts {
-                prop_assert!(hull_contains(&h, p, 1e-9), "{:?} outside {:?}", p, h);
-            }
-        }
-
-        #[test]
-        fn scaled_hull_is_the_scaled_hull(pts in points(3, 12)) {
-            // A power of two, so scaling is exact and the orientation tests see the same values.
-            let s = 2f64.powi(960);
-            let big: Vec<Point> = pts.iter().map(|&p| p * s).collect();
-            let h = convex_hull(&big);
-            prop_assert_eq!(h.len(), convex_hull(&pts).len(), "{:?}", pts);
-            for &p in &big {
-                prop_assert!(hull_contains(&h, p, 1e-9 * s), "{:?}", p);
-            }
-        }
     }
 }

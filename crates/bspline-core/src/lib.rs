@@ -39,12 +39,15 @@ mod forward_diff;
 mod hull;
 mod index;
 mod interpolate;
+mod join;
 mod knot_insertion;
 mod knots;
+mod limits;
 mod point;
 mod sampling;
 mod segment;
 mod small_sort;
+mod weights;
 
 #[cfg(test)]
 mod test_splines;
@@ -57,18 +60,18 @@ pub use crate::basis::{
 pub use crate::bezier::{
     bezier_of_polygon, bezier_of_polygon_into, CubicBez, MAX_BEZIER_POLYGON_WORK,
 };
-pub use crate::curve::{
-    check_point, minimum_points, JoinDerivatives, SegmentSet, SegmentWeights, UniformCubicBSpline,
-    CURVATURE_SPEED_TOLERANCE_REL, MAX_ABS_COORDINATE, MAX_POINT_COUNT,
-};
+pub use crate::curve::{SegmentSet, UniformCubicBSpline, CURVATURE_SPEED_TOLERANCE_REL};
 pub use crate::de_boor::de_boor;
 pub use crate::error::{Axis, CurveError, ErrorKind};
 pub use crate::forward_diff::ForwardDifferences;
 pub use crate::hull::{convex_hull, hull_contains};
 pub use crate::index::{index_from_f64, MAX_INDEX};
+pub use crate::join::JoinDerivatives;
+pub use crate::limits::{check_point, minimum_points, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
 pub use crate::point::Point;
 pub use crate::sampling::{SampleCursor, SampleMethod, MAX_SAMPLE_POINTS};
 pub use crate::segment::CubicSegment;
+pub use crate::weights::SegmentWeights;
 
 // General B-splines: any degree, knot vectors, weights (NURBS), knot insertion, Bézier
 // segments, interpolation.

@@ -114,16 +114,7 @@ pub(crate) fn curvature_of(d1: Point, d2: Point) -> f64 {
 /// `ParameterOutOfDomain` (`name: "t"`) unless `t ∈ [0, 1]` (the parameter of one segment or
 /// of a Bézier curve).
 pub(crate) fn check_unit_parameter(t: f64) -> Result<(), crate::CurveError> {
-    if (0.0..=1.0).contains(&t) {
-        Ok(())
-    } else {
-        Err(crate::CurveError::ParameterOutOfDomain {
-            name: "t",
-            value: t,
-            min: 0.0,
-            max: 1.0,
-        })
-    }
+    crate::limits::check_parameter("t", t, 0.0, 1.0)
 }
 
 /// `v` limited to `[lo, hi]` (NaN stays NaN), like `f64::clamp` but without its panic for
@@ -175,5 +166,14 @@ mod tests {
         assert_eq!(Point::new(0.0, 0.0).distance(Point::new(3.0, 4.0)), 5.0);
         let d = Point::new(-1e300, -1e300).distance(Point::new(1e300, 1e300));
         assert!((d - 2.0 * 2f64.sqrt() * 1e300).abs() <= 1e285, "{d}");
+    }
+
+    #[test]
+    fn max_diff_helper_is_symmetric() {
+        let (a, b) = (Point::new(1.0, -2.0), Point::new(0.5, 3.0));
+        assert_eq!(
+            crate::test_util::max_diff(a, b),
+            crate::test_util::max_diff(b, a)
+        );
     }
 }

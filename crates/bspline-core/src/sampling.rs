@@ -10,6 +10,7 @@
 use crate::bezier::CubicBez;
 use crate::error::CurveError;
 use crate::forward_diff::ForwardDifferences;
+use crate::limits::check_parameter;
 use crate::point::Point;
 use crate::segment::CubicSegment;
 use crate::UniformCubicBSpline;
@@ -333,14 +334,7 @@ impl UniformCubicBSpline {
         out: &mut [f64],
     ) -> Result<usize, CurveError> {
         let total = self.sample_total(per_segment)?;
-        if !scale.is_finite() {
-            return Err(CurveError::ParameterOutOfDomain {
-                name: "scale",
-                value: scale,
-                min: -f64::MAX,
-                max: f64::MAX,
-            });
-        }
+        check_parameter("scale", scale, -f64::MAX, f64::MAX)?;
         let count = (out.len() / 4).min(total.saturating_sub(first));
         for (tooth, j) in out.chunks_exact_mut(4).zip(first..first + count) {
             let u = self.sample_parameter(j, per_segment);
@@ -407,6 +401,7 @@ impl UniformCubicBSpline {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_util::{curve, ok, square};
 
     fn wavy(n: usize, closed: bool) -> UniformCubicBSpline {
         let points = (0..n)
@@ -468,5 +463,123 @@ mod tests {
         assert!(curve
             .curvature_comb_into(5, f64::NAN, 0, &mut window)
             .is_err());
+    }
+
+    #[test]
+    fn basis_functions_sum_to_one_and_span_at_most_four_segments() {
+        for closed in [false, true] {
+            let points: Vec<Point> = (0..7)
+                .map(|i| Point::new(i as f64, (i * i % 5) as f64))
+                .collect();
+            let curve = UniformCubicBSpline::new(points, closed).expect("valid curve");
+            let per = 8;
+            let bases: Vec<Vec<f64>> = (0..curve.point_count())
+                .map(|i| curve.basis_function(i, per).expect("valid index and count"))
+                .collect();
+            let total = curve.segment_count() * per + 1;
+            for j in 0..total {
+                let sum: f64 = bases.iter().map(|b| b[j]).sum();
+                assert!(
+                    (sum - 1.0).abs() < 1e-12,
+                    "closed {closed}, j {j}: sum {sum}"
+                );
+            }
+            for (i, b) in bases.iter().enumerate() {
+                let nonzero = b.iter().filter(|&&w| w > 0.0).count();
+                assert!(nonzero <= 4 * per + 1, "closed {closed}: N_{i} is too wide");
+                assert!(b.iter().all(|&w| w >= 0.0));
+            }
+        }
+        let curve = UniformCubicBSpline::new(vec![Point::ZERO; 4], false).expect("valid curve");
+        assert!(matches!(
+            curve.basis_function(4, 8),
+            Err(CurveError::IndexOutOfRange { .. })
+        ));
+    }
+
+    #[test]
+    fn curvature_comb_teeth_follow_the_normal_and_stay_finite() {
+        // A circle-like closed curve: every tooth points the same way round (inwards, for a
+        // counter-clockwise square of points in a y-up frame, κ > 0 and the normal points left).
+        let square = vec![
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(0.0, 1.0),
+        ];
+        let curve = UniformCubicBSpline::new(square, true).expect("valid curve");
+        let comb = curve.curvature_comb(8, 0.1).expect("valid sample count");
+        assert_eq!(comb.len(), 4 * 8 + 1);
+        for (j, (base, tip)) in comb.iter().enumerate() {
+            let u = (j as f64 / 8.0).min(4.0);
+            let kappa = curve.curvature_at(u).expect("in domain");
+            assert!(kappa > 0.0, "u = {u}: kappa = {kappa}");
+            let centre = Point::new(0.5, 0.5);
+            assert!(
+                tip.distance(centre) < base.distance(centre),
+                "u = {u}: the tooth {base:?} -> {tip:?} should point inwards"
+            );
+            assert!((tip.distance(*base) - 0.1 * kappa).abs() < 1e-12);
+        }
+        // An enormous scale gives no tooth rather than an infinite one.
+        let huge = curve.curvature_comb(4, 1e308).expect("valid sample count");
+        assert!(huge.iter().all(|(b, t)| b.is_finite() && t.is_finite()));
+        assert!(matches!(
+            curve.curvature_comb(0, 1.0),
+            Err(CurveError::InvalidSampleCount { .. })
+        ));
+    }
+
+    #[test]
+    fn sample_counts_and_errors() {
+        let c = curve(square(), false);
+        for method in [SampleMethod::Direct, SampleMethod::ForwardDifferences] {
+            let s = ok(c.sample(5, method), "sample");
+            assert_eq!(s.len(), 6);
+            assert_eq!(s[0], ok(c.point_at(0.0), "start"));
+            assert_eq!(s[5], ok(c.segment(0), "segment").eval(1.0));
+            assert_eq!(
+                c.sample(0, method),
+                Err(CurveError::InvalidSampleCount {
+                    value: 0,
+                    max: MAX_SAMPLE_POINTS
+                })
+            );
+            assert!(c.sample(MAX_SAMPLE_POINTS, method).is_err());
+            assert!(c.sample(usize::MAX, method).is_err());
+        }
+        let closed = curve(square(), true);
+        // 3 segments · 1 333 333 + 1 = MAX_SAMPLE_POINTS exactly.
+        let triangle = curve(square()[..3].to_vec(), true);
+        let per = (MAX_SAMPLE_POINTS - 1) / 3;
+        let s = triangle.sample(per, SampleMethod::ForwardDifferences);
+        assert!(
+            matches!(&s, Ok(s) if s.len() == MAX_SAMPLE_POINTS),
+            "per = {per}"
+        );
+        assert!(triangle.sample(per + 1, SampleMethod::Direct).is_err());
+        for method in [SampleMethod::Direct, SampleMethod::ForwardDifferences] {
+            let s = ok(closed.sample(7, method), "closed sample");
+            assert_eq!(s.len(), 29);
+            assert_eq!(s[0], s[28], "closed: last == first exactly");
+        }
+    }
+
+    /// The notes' brute-force loop `for (t = 0; t <= 1; t += 0.05)` accumulates rounding:
+    /// after 20 steps t = 1.0000000000000002 > 1, so the segment's end point is never drawn.
+    /// `sample` uses t = i/n and appends Q_last(1) explicitly.
+    #[test]
+    fn notes_brute_force_loop_misses_the_end_point() {
+        let mut t = 0.0f64;
+        let mut drawn = 0;
+        while t <= 1.0 {
+            drawn += 1;
+            t += 0.05;
+        }
+        assert_eq!(drawn, 20, "the loop draws t = 0, 0.05, ..., 0.95 only");
+        let c = curve(square(), false);
+        let s = ok(c.sample(20, SampleMethod::Direct), "sample");
+        assert_eq!(s.len(), 21);
+        assert_eq!(s[20], c.segments()[0].eval(1.0));
     }
 }

@@ -1,11 +1,21 @@
-//! A tiny JSON reader for the committed fixtures (objects, arrays, numbers, strings without
-//! escapes beyond `\"` and `\\`, `true`, `false`, `null`), so the tests need no dependency.
-//! Numbers are parsed by `str::parse::<f64>`, which reads Python's shortest round-trip `repr`
-//! back to the same `f64`.
+//! What the integration tests share: the helpers of `src/test_util.rs` (tolerances, proptest
+//! strategies, the Cox–de Boor reference), included from that same file so that they exist once
+//! for unit and integration tests, and a tiny JSON reader for the committed fixtures.
+//!
+//! The JSON reader handles objects, arrays, numbers, strings without escapes beyond `\"` and
+//! `\\`, `true`, `false`, `null`, so the tests need no dependency. Numbers are parsed by
+//! `str::parse::<f64>`, which reads Python's shortest round-trip `repr` back to the same `f64`.
 
-#![allow(dead_code)] // each test binary uses part of it
+#![allow(dead_code, unused_imports)] // each test binary uses part of it
 
 use std::collections::BTreeMap;
+
+pub use bspline_core::{CurveError, Point, UniformCubicBSpline};
+
+#[path = "../../src/test_util.rs"]
+mod test_util;
+
+pub use test_util::*;
 
 /// A parsed JSON value.
 #[derive(Clone, Debug, PartialEq)]
