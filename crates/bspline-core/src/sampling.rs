@@ -32,9 +32,12 @@ pub enum SampleMethod {
 /// advanced by [`UniformCubicBSpline::sample_next`].
 ///
 /// A cursor belongs to the curve that created it, in the state it had then: after
-/// [`set_point`](UniformCubicBSpline::set_point) start a new one.
+/// [`set_point`](UniformCubicBSpline::set_point) or
+/// [`reload`](UniformCubicBSpline::reload) start a new one. Used on a curve with another number
+/// of segments it writes nothing.
 #[derive(Clone, Debug)]
 pub struct SampleCursor {
+    segments: usize,
     per_segment: usize,
     method: SampleMethod,
     total: usize,
@@ -177,6 +180,7 @@ impl UniformCubicBSpline {
             Vec::new()
         };
         Ok(SampleCursor {
+            segments: self.segment_count(),
             per_segment,
             method,
             total,
@@ -188,9 +192,13 @@ impl UniformCubicBSpline {
 
     /// Writes the next points of `cursor`'s sampling into `out` (interleaved `[x, y, …]`, as many
     /// as fit in `out.len() / 2` and remain) and returns how many it wrote. The points do not
-    /// depend on how the sampling is split into calls.
+    /// depend on how the sampling is split into calls. A cursor made for a curve with another
+    /// number of segments writes nothing (returns 0).
     pub fn sample_next(&self, cursor: &mut SampleCursor, out: &mut [f64]) -> usize {
         let segments = self.segments();
+        if segments.len() != cursor.segments {
+            return 0;
+        }
         let per = cursor.per_segment;
         let capacity = out.len() / 2;
         let mut written = 0;
@@ -373,11 +381,11 @@ impl UniformCubicBSpline {
 
     /// The coefficients of segments `first, first + 1, …` into `out`, 8 numbers each
     /// (`[ax, bx, cx, dx, ay, by, cy, dy]`, see [`CubicSegment`]), as many as fit and remain;
-    /// returns how many segments.
+    /// returns how many segments (0 when `first ≥ segment_count`).
     pub fn coefficients_into(&self, first: usize, out: &mut [f64]) -> usize {
-        let segments = self.segments();
-        let count = (out.len() / 8).min(segments.len().saturating_sub(first));
-        for (slot, segment) in out.chunks_exact_mut(8).zip(&segments[first..first + count]) {
+        let rest = self.segments().get(first..).unwrap_or(&[]);
+        let count = (out.len() / 8).min(rest.len());
+        for (slot, segment) in out.chunks_exact_mut(8).zip(rest) {
             slot[..4].copy_from_slice(&segment.x);
             slot[4..].copy_from_slice(&segment.y);
         }
