@@ -52,6 +52,11 @@ if (!skipRust) {
   run("cargo", ["doc", "--no-deps", "--workspace"], {
     env: { ...process.env, RUSTDOCFLAGS: "-D warnings" },
   });
+  // `npm test -- --skip-fuzz` skips this step (nightly Rust, about a minute and a half).
+  if (!process.argv.includes("--skip-fuzz")) {
+    step("Rust: fuzz the core for 60 s (scripts/fuzz.mjs)");
+    run("node", ["scripts/fuzz.mjs", "--seconds", "60"]);
+  }
 }
 
 step("Build (wasm-pack, tsc, esbuild, vite)");
