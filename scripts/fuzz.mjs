@@ -11,7 +11,7 @@ import { spawnSync } from "node:child_process";
 import { join } from "node:path";
 import { fail, root, run, step } from "./toolchain.mjs";
 
-const TARGETS = ["curve", "functions"];
+const TARGETS = ["curve", "functions", "general"];
 const fuzzDir = join(root, "crates", "bspline-core", "fuzz");
 
 const args = process.argv.slice(2);
