@@ -3,6 +3,8 @@
  * options argument is an object. Every rule about values (domains, ranges, counts) is the core's.
  * @module
  */
+import { typedArrayName, typedLength } from "./core/stream.js";
+import { MAX_POINT_COUNT } from "./limits.js";
 
 /** Describes a value for an error message without running any of its code. */
 export function describeType(value: unknown): string {
@@ -27,21 +29,45 @@ export function checkOptions<T extends object>(options: unknown, example: string
   return options as T;
 }
 
+/** The longest list of numbers (knots, weights) read from a caller: more than any curve has. */
+const MAX_LIST_LENGTH = 2 * MAX_POINT_COUNT;
+
 /**
  * A list of numbers (an array or a typed array) as a `Float64Array`; `name` labels errors, which
  * name the index. Whether the numbers are acceptable (finite, ordered, positive) is the core's
- * judgement.
+ * judgement. The length is read once and bounded before anything is copied; a typed array is
+ * copied without running the caller's code (a subclass's own iterator or `length`).
  */
 export function toNumberList(value: unknown, name: string): Float64Array {
-  if (ArrayBuffer.isView(value) && !(value instanceof DataView)) {
-    return Float64Array.from(value as unknown as ArrayLike<number>);
+  const kind = typedArrayName(value);
+  if (kind !== undefined) {
+    if (kind.startsWith("Big")) {
+      throw new TypeError(`${name} must hold numbers, got a typed array of BigInts (${kind})`);
+    }
+    checkListLength(typedLength(value as ArrayBufferView), name);
+    return new Float64Array(value as Float64Array);
   }
   if (!Array.isArray(value)) {
     throw new TypeError(`${name} must be an array of numbers, got ${describeType(value)}`);
   }
-  const out = new Float64Array(value.length);
-  for (let i = 0; i < value.length; i++) {
+  const length: unknown = value.length;
+  if (typeof length !== "number" || !Number.isSafeInteger(length) || length < 0) {
+    throw new TypeError(
+      `${name}.length must be a non-negative integer, got ${describeType(length)}`,
+    );
+  }
+  checkListLength(length, name);
+  const out = new Float64Array(length);
+  for (let i = 0; i < length; i++) {
     out[i] = checkNumber(value[i], `${name}[${i}]`);
   }
   return out;
+}
+
+function checkListLength(length: number, name: string): void {
+  if (length > MAX_LIST_LENGTH) {
+    throw new RangeError(
+      `${name} has ${length} entries; no curve has more than ${MAX_LIST_LENGTH}`,
+    );
+  }
 }

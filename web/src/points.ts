@@ -7,6 +7,9 @@
  * @module
  */
 
+import { typedArrayName, typedLength } from "./core/stream.js";
+import { MAX_POINT_COUNT } from "./limits.js";
+
 /** Largest accepted coordinate magnitude. Every output of the core (points, derivatives up to
  * order 3, Bézier points, coefficients) is a combination of the inputs with weights of total size
  * below 100, so inputs up to 1e300 can never overflow to Infinity. */
@@ -46,8 +49,30 @@ function describe(value: unknown): string {
   if (value === null) return "null";
   if (Array.isArray(value)) return "an array";
   if (typeof value === "string") return `the string ${JSON.stringify(value.slice(0, 20))}`;
-  if (ArrayBuffer.isView(value)) return `a typed array (${value.constructor.name})`;
+  const kind = typedArrayName(value);
+  if (kind) return `a typed array (${kind})`;
   return typeof value;
+}
+
+/**
+ * The length of an array, read once: a Proxy may report anything, and a getter may change it
+ * while the entries are read.
+ */
+function arrayLength(points: readonly unknown[], name: string): number {
+  const length: unknown = points.length;
+  if (typeof length !== "number" || !Number.isSafeInteger(length) || length < 0) {
+    throw new TypeError(`${name}.length must be a non-negative integer, got ${describe(length)}`);
+  }
+  return length;
+}
+
+/** RangeError for more points than {@link MAX_POINT_COUNT}, before anything is copied. */
+function checkPointCount(points: number, name: string): void {
+  if (points > MAX_POINT_COUNT) {
+    throw new RangeError(
+      `${name} has ${Math.ceil(points)} points; a curve accepts at most ${MAX_POINT_COUNT} control points`,
+    );
+  }
 }
 
 /**
@@ -57,13 +82,13 @@ function describe(value: unknown): string {
  *   malformed point, or an odd-length flat list.
  */
 export function toFlatCoordinates(points: unknown, name = "points"): Float64Array {
-  if (points instanceof Float64Array || points instanceof Float32Array) {
-    if (points.length % 2 !== 0) {
-      throw new TypeError(
-        `${name} has an odd number of coordinates (${points.length}); a flat list interleaves x and y`,
-      );
-    }
-    const out = new Float64Array(points);
+  const kind = typedArrayName(points);
+  if (kind === "Float64Array" || kind === "Float32Array") {
+    const typed = points as Float64Array | Float32Array;
+    const length = typedLength(typed);
+    checkPointCount(length / 2, name);
+    checkEven(length, name);
+    const out = new Float64Array(typed);
     for (let i = 0; i < out.length; i++) checkCoordinate(out[i], `${name}[${i}]`);
     return out;
   }
@@ -72,26 +97,26 @@ export function toFlatCoordinates(points: unknown, name = "points"): Float64Arra
       `${name} must be an array of numbers, of [x, y] pairs or of {x, y} objects, or a Float64Array; got ${describe(points)}`,
     );
   }
-  if (points.length === 0) return new Float64Array(0);
+  const length = arrayLength(points, name);
+  if (length === 0) return new Float64Array(0);
   const first = points[0];
   if (typeof first === "number" || typeof first !== "object" || first === null) {
     // Flat list (or garbage, which the per-entry check reports by index).
-    if (points.length % 2 !== 0) {
-      throw new TypeError(
-        `${name} has an odd number of coordinates (${points.length}); a flat list interleaves x and y`,
-      );
-    }
-    const out = new Float64Array(points.length);
-    for (let i = 0; i < points.length; i++) out[i] = checkCoordinate(points[i], `${name}[${i}]`);
+    checkPointCount(length / 2, name);
+    checkEven(length, name);
+    const out = new Float64Array(length);
+    for (let i = 0; i < length; i++) out[i] = checkCoordinate(points[i], `${name}[${i}]`);
     return out;
   }
-  const out = new Float64Array(points.length * 2);
-  for (let i = 0; i < points.length; i++) {
+  checkPointCount(length, name);
+  const out = new Float64Array(length * 2);
+  for (let i = 0; i < length; i++) {
     const p: unknown = points[i];
     if (Array.isArray(p)) {
-      if (p.length !== 2) {
+      const pair = p.length;
+      if (pair !== 2) {
         throw new TypeError(
-          `${name}[${i}] must be an [x, y] pair, got an array of length ${p.length}`,
+          `${name}[${i}] must be an [x, y] pair, got an array of length ${typeof pair === "number" ? pair : describe(pair)}`,
         );
       }
       out[2 * i] = checkCoordinate(p[0], `${name}[${i}][0]`);
@@ -106,4 +131,12 @@ export function toFlatCoordinates(points: unknown, name = "points"): Float64Arra
     }
   }
   return out;
+}
+
+function checkEven(length: number, name: string): void {
+  if (length % 2 !== 0) {
+    throw new TypeError(
+      `${name} has an odd number of coordinates (${length}); a flat list interleaves x and y`,
+    );
+  }
 }

@@ -17,13 +17,19 @@ const tagOf = Object.getOwnPropertyDescriptor(typedArrayPrototype, Symbol.toStri
 ) => string | undefined;
 const setTyped = Float64Array.prototype.set;
 
+/** The kind of a real typed array (`"Float64Array"`, `"Int32Array"`, …), read without running
+ * any of the caller's code; `undefined` for anything else (a Proxy, a look-alike, a DataView). */
+export function typedArrayName(value: unknown): string | undefined {
+  return tagOf.call(value);
+}
+
 /** True for a real `Float64Array` (not a look-alike, a Proxy or another typed array). */
 export function isFloat64Array(value: unknown): value is Float64Array {
-  return tagOf.call(value) === "Float64Array";
+  return typedArrayName(value) === "Float64Array";
 }
 
 /** The length of a real typed array, read without running any of the caller's code. */
-export function typedLength(array: Float64Array): number {
+export function typedLength(array: ArrayBufferView): number {
   return lengthOf.call(array);
 }
 
