@@ -102,11 +102,14 @@ impl UniformCubicBSpline {
         }
         validate_count(coords.len() / 2, closed)?;
         validate_flat(coords)?;
+        let n = coords.len() / 2;
         self.points.clear();
+        self.points.reserve_exact(n);
         self.points
             .extend(coords.chunks_exact(2).map(|c| Point::new(c[0], c[1])));
         self.closed = closed;
         self.segments.clear();
+        self.segments.reserve_exact(self.segment_count());
         for k in 0..self.segment_count() {
             let segment = CubicSegment::from_control_points(self.control_points(k));
             self.segments.push(segment);
@@ -579,5 +582,20 @@ mod tests {
         );
         assert_eq!(ok(cusp.derivative_at(0.0, 1), "cusp"), Point::ZERO);
         assert_eq!(ok(cusp.curvature_at(0.0), "cusp"), 0.0);
+    }
+
+    /// Reloading a slot with a curve of a few more segments (open → closed) grows the cached
+    /// coefficients to exactly that size: pushing one by one doubled the capacity, and the wasm
+    /// core's four slots of the largest curves took 566 MB of memory instead of 322 MB.
+    #[test]
+    fn reload_grows_to_the_exact_size() {
+        let coords: Vec<f64> = (0..2000).map(|i| f64::from(i % 97)).collect();
+        let mut c = ok(UniformCubicBSpline::from_flat(&coords, false), "open");
+        assert_eq!(c.segments.capacity(), 997);
+        ok(c.reload(&coords, true), "closed");
+        assert_eq!(c.segments.len(), 1000);
+        assert_eq!(c.segments.capacity(), 1000);
+        ok(c.reload(&coords[..400], false), "smaller");
+        assert_eq!(c.segments.capacity(), 1000, "the allocation is kept");
     }
 }
