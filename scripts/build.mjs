@@ -4,6 +4,7 @@
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync } from "node:zlib";
+import { buildApiDocs } from "./api-docs.mjs";
 import {
   CUBIC_WASM_FILE_NAME,
   ensureNodeModules,
@@ -86,6 +87,7 @@ step("Compiling the TypeScript package into dist/ (tsc)");
 run("tsc", ["-p", "web/tsconfig.build.json"]);
 mkdirSync(join(dist, "wasm"), { recursive: true });
 cpSync(wasmFile, join(dist, "wasm", WASM_FILE_NAME));
+cpSync(cubicFile, join(dist, "wasm", CUBIC_WASM_FILE_NAME));
 
 step("Bundling dist/standalone.js (one file, wasm inlined)");
 run("esbuild", [
@@ -103,4 +105,5 @@ run("vite", ["build", "--config", "vite.config.ts"]);
 mkdirSync(join(dist, "site", "examples"), { recursive: true });
 cpSync(join(dist, "standalone.js"), join(dist, "site", "standalone.js"));
 cpSync(join(root, "web", "examples"), join(dist, "site", "examples"), { recursive: true });
+await buildApiDocs(); // dist/site/api/: the TypeScript (TypeDoc) and Rust (cargo doc) reference
 console.log("\nBuilt dist/ (npm package) and dist/site/ (static site).");

@@ -3,6 +3,7 @@
 // (packed package, browser). Installs whatever is missing first.
 //   npm test                 everything
 //   npm test -- --skip-rust  skip the Rust stage (quicker when only web/ changed)
+import { releaseCheck } from "./release-check.mjs";
 import {
   ensureChromium,
   ensureNodeModules,
@@ -52,9 +53,14 @@ if (!skipRust) {
   run("cargo", ["doc", "--no-deps", "--workspace"], {
     env: { ...process.env, RUSTDOCFLAGS: "-D warnings" },
   });
+  // `npm test -- --skip-fuzz` skips this step (nightly Rust, about a minute and a half).
+  if (!process.argv.includes("--skip-fuzz")) {
+    step("Rust: fuzz the core for 60 s (scripts/fuzz.mjs)");
+    run("node", ["scripts/fuzz.mjs", "--seconds", "60"]);
+  }
 }
 
-step("Build (wasm-pack, tsc, esbuild, vite)");
+step("Build (cargo + wasm-opt, tsc, esbuild, vite, API reference)");
 run("node", ["scripts/build.mjs"]);
 
 step("TypeScript: type check (tsc --noEmit)");
@@ -66,7 +72,13 @@ run("biome", ["check", "."]);
 step("Unit tests (vitest)");
 run("vitest", ["run"]);
 
+step("Benchmark, quick mode (all methods agree; timings are never checked)");
+run("node", ["scripts/bench.mjs", "--quick"]);
+
 step("Package and browser tests (vitest + playwright-core + Chromium)");
 run("vitest", ["run", "--config", "tests/browser/vitest.config.ts"]);
+
+step("Release check (npm pack contents, publint, are-the-types-wrong, size budgets)");
+await releaseCheck();
 
 console.log(`\n✔ All tests passed in ${Math.round((Date.now() - started) / 1000)} s (${root}).`);
