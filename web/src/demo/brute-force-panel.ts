@@ -201,7 +201,7 @@ export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): Bru
     figure.setLayers({ polyline: polyline.checked });
     app.syncControls();
     app.save();
-    refresh();
+    app.refreshSampling();
   });
   for (const b of steps) {
     b.addEventListener("click", () => {
@@ -225,7 +225,7 @@ export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): Bru
       app.syncControls();
       app.activity(r.value === "notes" ? "notes-loop" : "robust-loop");
       app.save();
-      refresh();
+      app.refreshSampling();
     });
   }
   return { refresh };

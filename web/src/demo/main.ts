@@ -16,6 +16,7 @@ import { type BruteForcePanel, mountBruteForcePanel } from "./brute-force-panel.
 import { type DerivationPanel, mountDerivationPanel } from "./derivation-panel.js";
 import { type DifferencesPanel, mountDifferencesPanel } from "./differences-panel.js";
 import { byId, isTextField } from "./dom.js";
+import { type ExercisePanel, mountExercisePanel } from "./exercise-panel.js";
 import { renderFormulas } from "./formulas.js";
 import { mountGlossary } from "./glossary.js";
 import { mountIoPanel } from "./io-panel.js";
@@ -42,6 +43,7 @@ interface Panels {
   bruteForce: BruteForcePanel;
   differences: DifferencesPanel;
   derivation: DerivationPanel;
+  exercises: ExercisePanel;
 }
 
 function createFigure(state: DemoState): Figure {
@@ -57,9 +59,6 @@ function createFigure(state: DemoState): Figure {
     label: "B-spline curve editor",
   });
 }
-
-/** Where `app.activity(name)` is announced (the exercises listen). */
-const activities = new EventTarget();
 
 /** The app the panels share; its refreshes reach the panels through `panels()`. */
 function createApp(figure: Figure, state: DemoState, panels: () => Panels): DemoApp {
@@ -99,14 +98,16 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       p.differences.refresh();
       p.derivation.refresh();
       app.showParameter();
+      p.exercises.refresh();
     },
     refreshSampling: () => {
       const p = panels();
       p.layers.refreshDifference();
       p.bruteForce.refresh();
       p.differences.refresh();
+      p.exercises.check();
     },
-    activity: (name) => activities.dispatchEvent(new CustomEvent("activity", { detail: name })),
+    activity: (name) => panels().exercises.activity(name),
     showParameter: () => {
       panels().selection.refreshJoin();
       panels().parameter.show();
@@ -147,6 +148,7 @@ function mountPanels(app: DemoApp): Panels {
       overlays.channel("shifted-d"),
       overlays.channel("knot-weights"),
     ),
+    exercises: mountExercisePanel(app),
   };
   mountIoPanel(app, {
     onImported: () => {

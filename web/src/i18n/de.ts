@@ -108,4 +108,134 @@ export const de: Readonly<Record<StringKey, string>> = {
     "Ziehen Sie Pᵢ₋₃, Pᵢ₋₂ oder Pᵢ₋₁ des gewählten Segments (oder bewegen Sie ihn mit den Pfeiltasten) und vergleichen Sie, wie weit sich der Knoten bewegt.",
   "derivation.pull":
     "Sie haben {point} um {moved} px bewegt; der Knoten {at} hat sich um {knot} px bewegt: {ratio} davon.",
+  "exercises.heading": "Übungen",
+  "exercises.hint": "Tipp",
+  "exercises.hideHint": "Tipp ausblenden",
+  "exercises.done": "Erledigt",
+  "exercises.todo": "Noch nicht erledigt",
+  "exercises.solved": "Übung erledigt: {task}",
+  "exercises.progress":
+    "{done} von {total} in dieser Lektion erledigt · {all} von {allTotal} insgesamt",
+  "exercises.reset": "Die Übungen dieser Lektion neu beginnen",
+  "exercises.check": "Prüfen",
+  "exercises.wrong": "Noch nicht: versuchen Sie es noch einmal.",
+  "exercise.draftsman.four.task":
+    "Ziehen Sie einen Punkt so, dass sich genau vier Segmente ändern.",
+  "exercise.draftsman.four.hint":
+    "Ein Punkt gehört zu jedem Segment, unter dessen vier Punkten er ist. Wählen Sie zuerst einen Punkt: Die hervorgehobenen Segmente sind die, die er ändert.",
+  "exercise.draftsman.four.done":
+    "Pᵢ gehört zu Qᵢ, Qᵢ₊₁, Qᵢ₊₂ und Qᵢ₊₃: vier Segmente, mehr kann ein Punkt nicht ändern.",
+  "exercise.draftsman.one.task": "Bewegen Sie jetzt einen Punkt, der nur ein Segment ändert.",
+  "exercise.draftsman.one.hint": "Versuchen Sie eines der beiden Enden des Kontrollpolygons.",
+  "exercise.draftsman.one.done": "P₀ gehört nur zu Q₃, und Pₘ nur zu Qₘ.",
+  "exercise.segments.six.task":
+    "Geben Sie der offenen Kurve genau sechs Segmente. Wie viele Kontrollpunkte braucht das?",
+  "exercise.segments.six.hint":
+    "m + 1 Punkte ergeben m − 2 Segmente: Klicken Sie auf eine freie Stelle der Figur, um einen Punkt hinzuzufügen.",
+  "exercise.segments.six.done": "Neun Punkte P₀…P₈ (m = 8) ergeben die sechs Segmente Q₃…Q₈.",
+  "exercise.segments.which.task":
+    "Wählen Sie das Segment, das durch P₂, P₃, P₄ und P₅ bestimmt ist.",
+  "exercise.segments.which.hint":
+    "Qᵢ ist durch Pᵢ₋₃ … Pᵢ bestimmt: Welches i endet mit P₅? Klicken Sie das Segment an oder wählen Sie es in der Segmentliste.",
+  "exercise.segments.which.done": "Q₅: Sein letzter Kontrollpunkt gibt ihm den Namen.",
+  "exercise.matrix.d.task":
+    "Verschieben Sie d im Herleitungsfeld und beobachten Sie die Tangenten an beiden Enden; legen Sie d dann wieder fest.",
+  "exercise.matrix.d.hint":
+    "Bewegen Sie die Schieberegler „d verschieben“ (unter der Matrixgleichung) und drücken Sie dann „d festlegen“.",
+  "exercise.matrix.d.done":
+    "Die vier Bedingungen erwähnen d nie: Jedes d erhält die Ableitungen an den Enden. Erst Q(0) = (Pᵢ₋₃ + 4Pᵢ₋₂ + Pᵢ₋₁)/6 legt es fest, und dann schließen die Segmente aneinander an.",
+  "exercise.matrix.pull.task":
+    "Zeigen Sie die Gewichte des Knotens und ziehen Sie den Kontrollpunkt, der viermal so stark zieht.",
+  "exercise.matrix.pull.hint":
+    "Aktivieren Sie „Die Gewichte … des Knotens zeigen“ im Herleitungsfeld. Für das gewählte Segment Q₄ (i = 4) ist es Pᵢ₋₂.",
+  "exercise.matrix.pull.done":
+    "Der Knoten hat sich um 4/6 des Wegs von Pᵢ₋₂ bewegt: das mittlere Gewicht von 1, 4, 1.",
+  "exercise.blending.equal.task": "Finden Sie ein t, bei dem Bᵢ₋₂ und Bᵢ₋₁ gleich sind.",
+  "exercise.blending.equal.hint":
+    "Halten Sie an, bewegen Sie dann den Parameter-Schieberegler (oder ziehen Sie Q(u) an der Kurve entlang) und beobachten Sie die Gewichte.",
+  "exercise.blending.equal.done":
+    "Bei t = ½ sind beide 23/48: Die beiden mittleren Funktionen sind Spiegelbilder voneinander.",
+  "exercise.blending.knot.task":
+    "Setzen Sie den Cursor genau auf einen Knoten. Welche Gewichte bekommen die vier Punkte dort?",
+  "exercise.blending.knot.hint":
+    "Stellen Sie die Schrittweite auf „1 (ein Segment)“ und drücken Sie Schritt ▶, oder Bild ab auf dem Schieberegler.",
+  "exercise.blending.knot.label": "Die Gewichte an einem Knoten",
+  "exercise.blending.knot.quarters": "1/4, 1/4, 1/4, 1/4",
+  "exercise.blending.knot.141": "1/6, 4/6, 1/6, 0",
+  "exercise.blending.knot.halves": "0, 1/2, 1/2, 0",
+  "exercise.blending.knot.done":
+    "1/6, 4/6, 1/6 und 0: An einem Knoten zählen nur drei Punkte, der mittlere viermal so viel.",
+  "exercise.plotting.facets.task":
+    "Machen Sie die Kanten deutlich: Zeichnen Sie den Polygonzug mit nur zwei Linien pro Segment.",
+  "exercise.plotting.facets.hint":
+    "Im Brute-Force-Feld: δ = 0,5, und die Abtastpunkte mit Linien verbinden.",
+  "exercise.plotting.facets.done": "δ = 0,5: drei Abtastpunkte pro Segment, zwei gerade Linien.",
+  "exercise.plotting.count.task":
+    "Wie oft läuft die Schleife des Skripts for (t = 0; t <= 1; t += δ) für δ = 0,05?",
+  "exercise.plotting.count.hint":
+    "Wählen Sie im Brute-Force-Feld die Schleife „des Skripts“ und δ = 0,05: Es zählt für Sie.",
+  "exercise.plotting.count.label": "Anzahl der Durchläufe",
+  "exercise.plotting.count.done":
+    "20, nicht 21: Nach 20 Additionen ist t = 1.0000000000000002 > 1, also wird t = 1, der Knoten, nie gezeichnet.",
+  "exercise.plotting.forward.task":
+    "Berechnen Sie die Abtastpunkte mit Vorwärtsdifferenzen und vergleichen Sie sie mit Brute Force.",
+  "exercise.plotting.forward.hint":
+    "Wählen Sie „Vorwärtsdifferenzen“ unter Abtastverfahren (oder im Brute-Force-Feld).",
+  "exercise.plotting.forward.done":
+    "Der größte Abstand zwischen den beiden Punktmengen ist Rundungsfehler: dieselben Punkte, nur durch Additionen.",
+  "exercise.closed.count.task": "Schließen Sie die Kurve und zählen Sie ihre Segmente.",
+  "exercise.closed.count.hint":
+    "Aktivieren Sie „Geschlossene Kurve“ und zählen Sie die Farben, oder lesen Sie die Zählzeile.",
+  "exercise.closed.count.label": "Segmente",
+  "exercise.closed.count.done":
+    "Eine geschlossene Kurve mit n Punkten hat n Segmente: Die Indizes laufen im Kreis.",
+  "exercise.closed.three.task": "Bilden Sie eine geschlossene Kurve aus nur drei Kontrollpunkten.",
+  "exercise.closed.three.hint":
+    "Wählen Sie bei eingeschalteter „Geschlossener Kurve“ Punkte aus und löschen Sie sie, bis drei übrig sind.",
+  "exercise.closed.three.done":
+    "Drei Punkte sind das Minimum für eine geschlossene Kurve: drei Segmente.",
+  "exercise.interpolation.through.task":
+    "Lassen Sie die Kurve durch P₁ laufen, ohne P₁ zu bewegen.",
+  "exercise.interpolation.through.hint": "Wählen Sie P₁ und drücken Sie „Punkt verdreifachen“.",
+  "exercise.interpolation.through.done":
+    "Mit P₁ dreimal ist der Knoten dazwischen (P₁ + 4P₁ + P₁)/6 = P₁.",
+  "exercise.interpolation.ends.task":
+    "Lassen Sie die Kurve bei P₀ beginnen und beim letzten Punkt enden.",
+  "exercise.interpolation.ends.hint":
+    "„Enden einspannen“ verdreifacht den ersten und den letzten Punkt.",
+  "exercise.interpolation.ends.done":
+    "Eingespannt: Jedes Ende ist ein dreifacher Punkt, also erreicht die Kurve es.",
+  "exercise.properties.hull.task":
+    "Ziehen Sie Punkte so, dass das gewählte Segment die konvexe Hülle seiner vier Punkte verlässt. Es geht nicht: Warum?",
+  "exercise.properties.hull.hint":
+    "Ziehen Sie einen seiner vier Punkte beliebig weit und beobachten Sie die schattierte Hülle; denken Sie dann an die Basisfunktionen.",
+  "exercise.properties.hull.label": "Warum bleibt das Segment innen?",
+  "exercise.properties.hull.straight": "Weil das Segment fast gerade ist",
+  "exercise.properties.hull.weights":
+    "Weil seine Gewichte nie negativ sind und sich zu 1 addieren: Jeder Punkt ist ein Mittel der vier",
+  "exercise.properties.hull.figure": "Weil die Figur die Punkte auseinanderhält",
+  "exercise.properties.hull.done":
+    "Q(t) = Σ Bⱼ(t) Pⱼ mit Bⱼ ≥ 0 und Σ Bⱼ = 1 ist eine Konvexkombination: immer in der Hülle.",
+  "exercise.properties.affine.task":
+    "Wenden Sie eine affine Abbildung auf die Punkte an und prüfen Sie, dass die Kurve mit ihnen abgebildet wird.",
+  "exercise.properties.affine.hint":
+    "Bewegen Sie einen Schieberegler im Feld Affine Invarianz, vergleichen Sie die beiden Kurven und drücken Sie dann „Auf die Figur anwenden“.",
+  "exercise.properties.affine.done":
+    "Die Kurve der bewegten Punkte ist die bewegte Kurve: Die Gewichte hängen nicht davon ab, wo die Punkte liegen.",
+  "exercise.bezier.degree.task":
+    "Fügen Sie Punkte hinzu, bis die eine Bézierkurve Grad 9 hat. Welchen Grad haben die B-Spline-Segmente?",
+  "exercise.bezier.degree.hint":
+    "n Punkte ergeben eine Bézierkurve vom Grad n − 1: Fügen Sie drei Punkte hinzu.",
+  "exercise.bezier.degree.done":
+    "Zehn Punkte: Die Bézierkurve hat Grad 9, jedes B-Spline-Segment ist weiter kubisch.",
+  "exercise.bezier.global.task":
+    "Ziehen Sie P₃ und beobachten Sie beide Kurven. Welche ändert sich überall?",
+  "exercise.bezier.global.hint":
+    "Ziehen Sie P₃ weit weg und schauen Sie auf die beiden Enden der Figur.",
+  "exercise.bezier.global.label": "Welche Kurve ändert sich überall?",
+  "exercise.bezier.global.bspline": "Der B-Spline",
+  "exercise.bezier.global.bezier": "Die Bézierkurve",
+  "exercise.bezier.global.both": "Beide",
+  "exercise.bezier.global.done":
+    "Die Bézierkurve: Jeder Punkt gewichtet die ganze Kurve. Der B-Spline bewegt sich nur in den vier Segmenten von P₃.",
 };
