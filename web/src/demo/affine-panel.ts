@@ -18,6 +18,7 @@ import {
   NEUTRAL_CONTROLS,
 } from "./affine.js";
 import { byId, fmtSmall, setDisabled } from "./dom.js";
+import { fitAfter } from "./fit.js";
 
 export const AFFINE_SAMPLES_PER_SEGMENT = 16;
 
@@ -158,6 +159,8 @@ export function mountAffinePanel(
     // Neutral controls first, so that the edit's refresh draws no stale preview.
     toNeutral();
     figure.transformPoints(cmp.matrix); // one edit: one undo step
+    const fitted = fitAfter(figure, false);
+    if (fitted) deviation.textContent = fitted;
     inputs[0].focus();
   });
   panel.addEventListener("keydown", (e) => {

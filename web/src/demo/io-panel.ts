@@ -6,6 +6,7 @@
  */
 import type { DemoApp } from "./app.js";
 import { byId } from "./dom.js";
+import { farOutside, fitAfter } from "./fit.js";
 import { download, parsePointsJSON, pointsToJSON } from "./io.js";
 
 export function mountIoPanel(app: DemoApp, options: { onImported(): void }): void {
@@ -40,8 +41,10 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
         figure.setClosed(closed, { record: true });
     });
     options.onImported();
-    ioMessage.dataset.kind = "ok";
-    ioMessage.textContent = `Imported ${points.length} points from ${source}. Undo brings back the previous ones.`;
+    const fitted = fitAfter(figure, true);
+    ioMessage.dataset.kind =
+      fitted && farOutside(points, figure.width, figure.height) ? "error" : "ok";
+    ioMessage.textContent = `Imported ${points.length} points from ${source}. Undo brings back the previous ones.${fitted ? ` ${fitted}` : ""}`;
   };
   byId("import-button").addEventListener("click", () => {
     importText(byId<HTMLTextAreaElement>("import-text").value, "the pasted text");

@@ -32,6 +32,7 @@ function loadConfig(app: DemoApp, c: LessonConfig, record: boolean): void {
     figure.setClosed(c.closed, { record: false });
     figure.setPoints(c.points, { record: false });
   }
+  figure.fitToView(); // the lesson's points lie in the design area: back to it
   figure.setLayers(c.layers);
   if (c.sampleStep !== undefined) figure.sampleStep = c.sampleStep;
   if (c.sampleMethod !== undefined) figure.sampleMethod = c.sampleMethod;

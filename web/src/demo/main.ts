@@ -218,6 +218,7 @@ async function main(): Promise<void> {
   };
 
   app.syncControls();
+  figure.fitToView(); // a saved or linked figure with points outside the design area
   if (fresh) {
     lessons.apply(0, false, false);
   } else {

@@ -8,6 +8,7 @@ import { segmentLabel } from "../figure/index.js";
 import { subscript } from "../model.js";
 import type { DemoApp } from "./app.js";
 import { byId, h, setDisabled } from "./dom.js";
+import { fitByHand } from "./fit.js";
 
 export interface Toolbar {
   /** After an edit: counts, segment chooser and buttons. */
@@ -54,6 +55,9 @@ export function mountToolbar(app: DemoApp): Toolbar {
     withPoint((i) => figure.triplicatePoint(i)),
   );
   clamp.addEventListener("click", () => figure.clampEnds());
+  byId("fit-button").addEventListener("click", () => {
+    byId("message").textContent = fitByHand(figure);
+  });
   closedBox.addEventListener("change", () => figure.setClosed(closedBox.checked, { record: true }));
   segmentSelect.addEventListener("change", () => {
     const v = segmentSelect.value;

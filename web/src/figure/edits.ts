@@ -23,6 +23,36 @@ export function insertPoint(
   return { next, remap: (i) => (i >= index ? i + 1 : i) };
 }
 
+/**
+ * Where a point clicked at p in empty space goes, so that the polygon grows where the reader
+ * clicked instead of drawing an edge across the figure: on an open curve, before P₀ when p is
+ * nearer P₀ than P_m (else after P_m); on a closed curve, into the edge whose detour
+ * |P_i p| + |p P_{i+1}| − |P_i P_{i+1}| is smallest. Returns the insertion index (n appends).
+ */
+export function newPointIndex(
+  points: readonly WorldPoint[],
+  closed: boolean,
+  p: WorldPoint,
+): number {
+  const n = points.length;
+  const d = (a: WorldPoint, b: WorldPoint) => Math.hypot(a.x - b.x, a.y - b.y);
+  if (n < 2) return n;
+  if (!closed) return d(p, points[0]) < d(p, points[n - 1]) ? 0 : n;
+  let best = n;
+  let bestDetour = Number.POSITIVE_INFINITY;
+  for (let i = 0; i < n; i++) {
+    const a = points[i];
+    const b = points[(i + 1) % n];
+    const detour = d(a, p) + d(p, b) - d(a, b);
+    // Ties go to the closing edge (an append), then to the earlier edge.
+    if (detour < bestDetour - 1e-9 || (i === n - 1 && detour <= bestDetour + 1e-9)) {
+      best = i + 1;
+      bestDetour = detour;
+    }
+  }
+  return best;
+}
+
 /** P_i at p. */
 export function movePoint(points: readonly WorldPoint[], i: number, p: WorldPoint): EditResult {
   const next = [...points];

@@ -7,7 +7,7 @@ import type { RenderState } from "./render.js";
 import { renderFigure } from "./render.js";
 import { SvgContext } from "./svg-context.js";
 import type { Theme } from "./theme.js";
-import { Viewport } from "./viewport.js";
+import { Viewport, type ViewWindow } from "./viewport.js";
 
 /** What an export draws: the design size, the theme, the render state for a viewport, a title. */
 export interface ExportSource {
@@ -16,6 +16,8 @@ export interface ExportSource {
   theme: Theme;
   state(viewport: Viewport): RenderState;
   title: string;
+  /** The world window the figure shows (default: the design area), so that exports match it. */
+  window?: ViewWindow;
 }
 
 /** The figure as an SVG document at its design size. */
@@ -24,7 +26,7 @@ export function figureToSVG(source: ExportSource): string {
   const svg = new SvgContext(width, height);
   renderFigure(
     svg,
-    source.state(new Viewport({ worldWidth: width, worldHeight: height })),
+    source.state(new Viewport({ worldWidth: width, worldHeight: height, window: source.window })),
     source.theme,
   );
   return svg.toString(source.title);
@@ -35,7 +37,12 @@ export function figureToPNG(source: ExportSource, doc: Document, scale: number):
   if (typeof scale !== "number" || !Number.isFinite(scale) || scale <= 0 || scale > 16) {
     return Promise.reject(new RangeError(`scale must be in (0, 16], got ${String(scale)}`));
   }
-  const vp = new Viewport({ worldWidth: source.width, worldHeight: source.height, dpr: scale });
+  const vp = new Viewport({
+    worldWidth: source.width,
+    worldHeight: source.height,
+    dpr: scale,
+    window: source.window,
+  });
   const canvas = doc.createElement("canvas");
   canvas.width = vp.backingWidth;
   canvas.height = vp.backingHeight;

@@ -20,7 +20,7 @@ import { figureToPNG, figureToSVG } from "./export.js";
 import { readOverlay } from "./overlay.js";
 import { FigureParts } from "./parts.js";
 import type { FigureOptions, MessageOptions, OverlayPath, Selection } from "./types.js";
-import type { Viewport } from "./viewport.js";
+import { fitWindow, type Viewport, type ViewWindow } from "./viewport.js";
 
 function positiveOption(v: unknown, fallback: number, name: string): number {
   if (v === undefined) return fallback;
@@ -94,6 +94,33 @@ export class Figure extends EventTarget {
   get viewport(): Viewport {
     return this.#p.view.viewport;
   }
+  /** The world window shown: the design area, unless {@link fitToView} fitted another. */
+  get viewWindow(): ViewWindow {
+    return { ...this.#p.view.viewport.window };
+  }
+
+  /** How many control points lie outside the window shown. */
+  get pointsOutOfView(): number {
+    const vp = this.#p.view.viewport;
+    return this.#p.doc.points.filter((p) => !vp.contains(p)).length;
+  }
+
+  /**
+   * Shows every control point: the design area when they all lie in it, else a window around
+   * them with the design's aspect ratio (drags are then kept inside that window). Returns whether
+   * the window changed.
+   */
+  fitToView(): boolean {
+    const next = fitWindow(this.#p.doc.points, this.#p.width, this.#p.height);
+    const old = this.#p.view.viewport.window;
+    if (old.x === next.x && old.y === next.y && old.width === next.width) return false;
+    this.#p.view.setWindow(next);
+    this.#p.layout();
+    this.#p.input.invalidate();
+    this.#p.emit("viewchange", { ...next });
+    return true;
+  }
+
   /** Accessible name of the figure region. */
   get label(): string {
     return this.#label;

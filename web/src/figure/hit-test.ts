@@ -1,5 +1,6 @@
 /**
- * Hit testing in world coordinates. Priority: point handle > curve > polygon edge > empty.
+ * Hit testing in world coordinates. Priority: point handle, then the nearer of curve and polygon
+ * edge (the edge on a tie), then empty.
  * The curve is tested against the library's samples (`BSplineCurve.sample`), segment by segment.
  * @module
  */
@@ -102,7 +103,8 @@ export function nearestEdge(
 
 /**
  * What is at world point p, with `radius` in world units for points and (the same) for the curve
- * and edges. Priority: point > curve segment > polygon edge > empty.
+ * and edges. A point wins; then whichever of the curve and the polygon is nearer (the polygon on a
+ * tie), so that a click on the polygon inserts a point even where the curve passes close by.
  */
 export function hitTest(scene: HitScene, p: WorldPoint, radius: number): Hit {
   const point = nearestPoint(scene.points, p, radius);
@@ -110,11 +112,12 @@ export function hitTest(scene: HitScene, p: WorldPoint, radius: number): Hit {
     const q = scene.points[point];
     return { kind: "point", index: point, distance: Math.hypot(q.x - p.x, q.y - p.y) };
   }
-  if (scene.samples && scene.samplesPerSegment && scene.samples.length >= 4) {
-    const seg = nearestCurveSegment(scene.samples, scene.samplesPerSegment, p, radius);
-    if (seg) return { kind: "segment", ...seg };
-  }
+  const seg =
+    scene.samples && scene.samplesPerSegment && scene.samples.length >= 4
+      ? nearestCurveSegment(scene.samples, scene.samplesPerSegment, p, radius)
+      : undefined;
   const edge = nearestEdge(scene.points, scene.closed, p, radius);
-  if (edge) return { kind: "edge", ...edge };
+  if (edge && (!seg || edge.distance <= seg.distance)) return { kind: "edge", ...edge };
+  if (seg) return { kind: "segment", ...seg };
   return { kind: "empty" };
 }

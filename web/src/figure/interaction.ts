@@ -1,7 +1,7 @@
 /**
  * Pointer and keyboard input of a figure: one code path for mouse, pen and touch (Pointer
  * Events). A press on a point drags it (one undo step at the end), a click selects, inserts on
- * the polygon or appends; the current point Q(u) can be dragged along the curve; the single-
+ * the polygon, or adds a point at the nearer end (edits.newPointIndex); the current point Q(u) can be dragged along the curve; the single-
  * pointer "move mode" moves a point to the next click. Keys: see keyboard.ts.
  * @module
  */
@@ -9,6 +9,7 @@ import type { BSplineCurve } from "../curve.js";
 import { screenPoint, type WorldPoint } from "../model.js";
 import type { DisplayState } from "./display.js";
 import type { PointDocument } from "./document.js";
+import { newPointIndex } from "./edits.js";
 import type { Figure } from "./figure.js";
 import { HANDLE_CLASS, type PointHandles } from "./handles.js";
 import { type Hit, hitRadiusFor, hitTest, nearestCurveSegment } from "./hit-test.js";
@@ -371,7 +372,12 @@ export class Interaction {
         else figure.insertPoint(hit.index, hit.at);
       } else {
         figure.select(null);
-        if (!figure.readOnly) figure.appendPoint(viewport.clamp(w));
+        if (figure.readOnly) return;
+        // Prepend near the start of an open curve, append near its end (see newPointIndex).
+        const p = viewport.clamp(w);
+        const index = newPointIndex(host.doc.points, host.doc.closed, p);
+        if (index === host.doc.points.length) figure.appendPoint(p);
+        else figure.insertPoint(index, p);
       }
     } catch (e) {
       host.reportError(e);

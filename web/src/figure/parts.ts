@@ -170,6 +170,7 @@ export class FigureParts {
     return {
       width: this.width,
       height: this.height,
+      window: this.view.viewport.window,
       theme: this.view.theme,
       state: (vp) => this.renderState(vp, true),
       title,

@@ -19,7 +19,7 @@ export interface Theme {
   accent: string;
   /** The Bézier-of-the-polygon curve. */
   bezier: string;
-  /** Q′ arrow, Q″ arrow, curvature comb. */
+  /** Q′ arrow, Q″ arrow, curvature comb: colours that no segment of the palette has. */
   derivative1: string;
   derivative2: string;
   comb: string;
@@ -55,10 +55,12 @@ export const LIGHT_THEME: Readonly<Theme> = Object.freeze({
     OKABE_ITO.skyBlue,
   ],
   accent: "#D55E00",
-  bezier: "#CC79A7",
-  derivative1: "#D55E00",
-  derivative2: "#009E73",
-  comb: "#CC79A7",
+  // Layers of their own colours, none of them a segment colour of the palette: violet, maroon,
+  // dark teal, brown (darker than every palette colour on the light page).
+  bezier: "#6A3D9A",
+  derivative1: "#8B1A1A",
+  derivative2: "#00606B",
+  comb: "#7A4A1E",
 });
 
 /** Dark defaults. */
@@ -79,10 +81,11 @@ export const DARK_THEME: Readonly<Theme> = Object.freeze({
     OKABE_ITO.vermillion,
   ],
   accent: "#E69F00",
-  bezier: "#CC79A7",
-  derivative1: "#E69F00",
-  derivative2: "#009E73",
-  comb: "#CC79A7",
+  // Lighter than every palette colour on the dark page: lavender, light red, pale green, tan.
+  bezier: "#B9A3E3",
+  derivative1: "#FF9E9E",
+  derivative2: "#C5E1A5",
+  comb: "#D2A679",
 });
 
 /** The resolved custom properties on the figure wrapper (see styles.ts) → theme keys. */

@@ -7,7 +7,7 @@ import { overlayColor } from "./layers/overlay.js";
 import { type RenderState, renderFigure } from "./render.js";
 import { DARK_THEME, LIGHT_THEME, readTheme, type Theme } from "./theme.js";
 import type { OverlayPath } from "./types.js";
-import { Viewport } from "./viewport.js";
+import { Viewport, type ViewWindow } from "./viewport.js";
 
 /** Resolves the overlay's custom-property colours: theme names from the theme, others from `style`. */
 export function resolveOverlay(
@@ -39,6 +39,8 @@ export class FigureView {
   readonly #state: (viewport: Viewport) => RenderState;
   readonly #onError: (e: unknown) => void;
   #viewport: Viewport;
+  /** The world window shown; undefined: the design area. */
+  #window: ViewWindow | undefined;
   #theme: Theme = LIGHT_THEME;
   #overlay: readonly OverlayPath[] | null = null;
   #overlayDrawn: OverlayPath[] | null = null;
@@ -124,7 +126,7 @@ export class FigureView {
     const dpr = view?.devicePixelRatio || 1;
     const measured = this.#root.clientWidth;
     const cssWidth = measured > 0 ? measured : this.#viewport.cssWidth || this.#width;
-    const vp = Viewport.fit(this.#width, this.#height, cssWidth, dpr);
+    const vp = Viewport.fit(this.#width, this.#height, cssWidth, dpr, this.#window);
     const old = this.#viewport;
     this.#viewport = vp;
     const canvas = this.#canvas;
@@ -135,7 +137,12 @@ export class FigureView {
     canvas.style.width = `${vp.cssWidth}px`;
     canvas.style.height = `${vp.cssHeight}px`;
     this.draw();
-    return old.scale !== vp.scale;
+    return old.scale !== vp.scale || old.originX !== vp.originX || old.originY !== vp.originY;
+  }
+
+  /** Shows another window of the world (undefined: the design area); call `layout()` after. */
+  setWindow(window: ViewWindow | undefined): void {
+    this.#window = window;
   }
 
   /** Schedules one draw on the next animation frame (calls within a frame coalesce). */

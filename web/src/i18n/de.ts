@@ -238,4 +238,14 @@ export const de: Readonly<Record<StringKey, string>> = {
   "exercise.bezier.global.both": "Beide",
   "exercise.bezier.global.done":
     "Die Bézierkurve: Jeder Punkt gewichtet die ganze Kurve. Der B-Spline bewegt sich nur in den vier Segmenten von P₃.",
+  "view.fit": "Alles zeigen",
+  "view.design": "Die Ansicht zeigt den Entwurfsbereich der Figur: Alle Punkte liegen darin.",
+  "view.all":
+    "Die Ansicht zeigt jetzt alle {count} Punkte; „Alles zeigen“ kehrt zum Entwurfsbereich zurück, sobald sie wieder darin liegen.",
+  "view.far":
+    "Die importierten Punkte reichen bis {where}, weit außerhalb der Figur von {size}: Die Ansicht wurde angepasst, um alle zu zeigen. Prüfen Sie die Koordinaten, falls das nicht gemeint war.",
+  "view.importFitted":
+    "Einige importierte Punkte lagen außerhalb der Figur: Die Ansicht wurde angepasst, um alle zu zeigen.",
+  "view.affineFitted":
+    "Die abgebildeten Punkte haben die Figur verlassen: Die Ansicht wurde angepasst, um alle zu zeigen.",
 };

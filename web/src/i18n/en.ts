@@ -226,6 +226,16 @@ export const en = {
   "exercise.bezier.global.both": "Both",
   "exercise.bezier.global.done":
     "The Bézier curve: every point weights the whole curve. The B-spline moves only in the four segments of P₃.",
+  "view.fit": "Fit to view",
+  "view.design": "The view shows the figure's design area: every point is in it.",
+  "view.all":
+    "The view now shows all {count} points; Fit to view again returns to the design area once they are back in it.",
+  "view.far":
+    "The imported points reach {where}, far outside the {size} figure: the view was fitted to show them all. Check the coordinates if that is not what you meant.",
+  "view.importFitted":
+    "Some imported points lay outside the figure: the view was fitted to show them all.",
+  "view.affineFitted":
+    "The transformed points left the figure: the view was fitted to show them all.",
 } as const;
 
 /** The keys of the string tables. */

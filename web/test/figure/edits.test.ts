@@ -5,6 +5,7 @@ import {
   deletePoint,
   focusAfterDelete,
   insertPoint,
+  newPointIndex,
   triplicatePoint,
 } from "../../src/figure/edits.js";
 
@@ -39,5 +40,23 @@ describe("edits", () => {
     expect(focusAfterDelete(1, 1, 4)).toBe(1);
     expect(focusAfterDelete(4, 4, 4)).toBe(3);
     expect(focusAfterDelete(0, 1, 4)).toBe(0);
+  });
+
+  it("a new point goes to the nearer end of an open curve, or into the nearest edge of a closed one", () => {
+    const open = [
+      { x: 100, y: 300 },
+      { x: 200, y: 100 },
+      { x: 400, y: 100 },
+      { x: 500, y: 300 },
+    ];
+    // Near the start: prepended (no edge from P₃ across the figure); near the end: appended.
+    expect(newPointIndex(open, false, { x: 60, y: 330 })).toBe(0);
+    expect(newPointIndex(open, false, { x: 560, y: 330 })).toBe(4);
+    expect(newPointIndex(open.slice(0, 1), false, { x: 0, y: 0 })).toBe(1);
+    expect(newPointIndex([], false, { x: 0, y: 0 })).toBe(0);
+    // Closed: into the edge it detours least from (P₃P₀ is the closing edge: an append).
+    expect(newPointIndex(open, true, { x: 300, y: 60 })).toBe(2);
+    expect(newPointIndex(open, true, { x: 300, y: 330 })).toBe(4);
+    expect(newPointIndex(open, true, { x: 120, y: 180 })).toBe(1);
   });
 });

@@ -53,7 +53,7 @@ describe("hit testing", () => {
     });
   });
 
-  it("priority: point > curve > polygon edge > empty", () => {
+  it("priority: point > the nearer of curve and polygon edge (edge on a tie) > empty", () => {
     const curve = new BSplineCurve(square, { closed: true });
     const spp = 24;
     const samples = curve.sample(spp);
@@ -69,7 +69,11 @@ describe("hit testing", () => {
     // On an edge, far from the curve (the curve lies well inside the square).
     // (Q passes 8.3 below the middle of the edge P0P1, at (200, 108.3).)
     expect(hitTest(scene, { x: 200, y: 98 }, 5)).toMatchObject({ kind: "edge", index: 1 });
-    expect(hitTest(scene, { x: 200, y: 104 }, 5)).toMatchObject({ kind: "segment" });
+    // Both within reach: the nearer one wins, so a click on the polygon inserts even where the
+    // curve passes close by (the edge is 4 away, the curve 4.3), and one on the curve selects.
+    expect(hitTest(scene, { x: 200, y: 104 }, 5)).toMatchObject({ kind: "edge", index: 1 });
+    expect(hitTest(scene, { x: 200, y: 105 }, 6)).toMatchObject({ kind: "segment" });
+    expect(hitTest(scene, { x: 200, y: 107 }, 10)).toMatchObject({ kind: "segment" });
     // Nowhere.
     expect(hitTest(scene, { x: 500, y: 50 }, 10)).toEqual({ kind: "empty" });
     curve.free();

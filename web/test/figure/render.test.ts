@@ -5,7 +5,7 @@ import { overlayColor } from "../../src/figure/layers/overlay.js";
 import { fontSizeOf, overlapArea, textHeight, textWidth } from "../../src/figure/placement.js";
 import { RecordingContext } from "../../src/figure/recording-context.js";
 import { type RenderState, renderFigure } from "../../src/figure/render.js";
-import { LIGHT_THEME } from "../../src/figure/theme.js";
+import { DARK_THEME, LIGHT_THEME } from "../../src/figure/theme.js";
 import { Viewport } from "../../src/figure/viewport.js";
 import { LESSON_PRESETS, SEVEN_POINTS } from "../../src/lessons.js";
 import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/model.js";
@@ -132,7 +132,8 @@ describe("renderFigure", () => {
   });
 
   it("selecting a segment draws its convex hull from curve.segmentHull", () => {
-    const s = state(six, { selection: { kind: "segment", index: 1 } });
+    const mono = { segmentColors: false };
+    const s = state(six, { selection: { kind: "segment", index: 1 }, layers: mono });
     const ctx = draw(s);
     const hull = curveOf(s).segmentHull(1);
     const fills = ctx.ops("fill").filter((c) => c.style.fillStyle === LIGHT_THEME.hull);
@@ -143,15 +144,32 @@ describe("renderFigure", () => {
     expect(first).toBeGreaterThanOrEqual(0);
     // No hulls without a selection unless the layer is on; then all of them, faintly.
     expect(
-      draw(state(six))
+      draw(state(six, { layers: mono }))
         .ops("fill")
         .filter((c) => c.style.fillStyle === LIGHT_THEME.hull),
     ).toHaveLength(0);
-    const all = draw(state(six, { layers: { hulls: true } }))
+    const all = draw(state(six, { layers: { hulls: true, ...mono } }))
       .ops("fill")
       .filter((c) => c.style.fillStyle === LIGHT_THEME.hull);
     expect(all).toHaveLength(3);
     expect(all[0].style.globalAlpha).toBeLessThan(0.18);
+  });
+
+  it("with segment colours each hull takes its segment's colour", () => {
+    const fills = draw(state(six, { layers: { hulls: true } })).ops("fill");
+    for (const k of [0, 1, 2])
+      expect(
+        fills.some((c) => c.style.fillStyle === LIGHT_THEME.palette[k]),
+        `hull ${k}`,
+      ).toBe(true);
+  });
+
+  it("layers that are not segments never share a segment's colour", () => {
+    for (const theme of [LIGHT_THEME, DARK_THEME]) {
+      const palette = theme.palette.map((c) => c.toLowerCase());
+      for (const key of ["bezier", "derivative1", "derivative2", "comb"] as const)
+        expect(palette, key).not.toContain(theme[key].toLowerCase());
+    }
   });
 
   it("samples layer: one dot per sample at step δ, by the selected method", () => {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { Viewport } from "../../src/figure/viewport.js";
+import { designWindow, fitWindow, Viewport } from "../../src/figure/viewport.js";
 import { screenPoint } from "../../src/model.js";
 
 describe("Viewport", () => {
@@ -53,5 +53,35 @@ describe("Viewport", () => {
     // @ts-expect-error a plain object is not a ScreenPoint
     vp.toWorld({ x: 1, y: 2 });
     expect(s).toEqual({ x: 1, y: 2 });
+  });
+
+  it("shows a window of the world: origin, scale, clamp and contains follow it", () => {
+    const vp = Viewport.fit(640, 360, 320, 1, { x: -640, y: -360, width: 1280 });
+    expect(vp.scale).toBe(0.25);
+    expect(vp.cssHeight).toBe(180);
+    expect(vp.toScreen({ x: -640, y: -360 })).toEqual({ x: 0, y: 0 });
+    expect(vp.toScreen({ x: 0, y: 0 })).toEqual({ x: 160, y: 90 });
+    const back = vp.toWorld(screenPoint(160, 90));
+    expect(back).toEqual({ x: 0, y: 0 });
+    expect(vp.contains({ x: -600, y: 300 })).toBe(true);
+    expect(vp.clamp({ x: 1000, y: -1000 })).toEqual({ x: 640, y: -360 });
+    expect(vp.isDesignWindow).toBe(false);
+    expect(Viewport.fit(640, 360, 320).isDesignWindow).toBe(true);
+    expect(vp.with({ cssWidth: 640 }).window).toEqual(vp.window);
+  });
+
+  it("fitWindow: the design area while every point is in it, else all points with a margin", () => {
+    expect(fitWindow([{ x: 10, y: 10 }], 640, 360)).toEqual(designWindow(640));
+    expect(fitWindow([], 640, 360)).toEqual(designWindow(640));
+    const far = [
+      { x: 100, y: 100 },
+      { x: 5000, y: -200 },
+    ];
+    const w = fitWindow(far, 640, 360);
+    const vp = Viewport.fit(640, 360, 640, 1, w);
+    for (const p of [...far, { x: 0, y: 0 }, { x: 640, y: 360 }]) expect(vp.contains(p)).toBe(true);
+    // The aspect ratio stays the design's, and the margin keeps points off the edge.
+    expect(w.width).toBeGreaterThan(5000);
+    expect(vp.toScreen(far[1]).x).toBeLessThan(640 - 10);
   });
 });

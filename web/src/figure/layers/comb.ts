@@ -1,47 +1,115 @@
 /**
- * The curvature comb: a tooth from each curve sample along the normal, length ∝ κ, and the
- * envelope through the tips. One `curvatureComb` call per frame: with scale 1 each tooth's length
- * is |κ|, and each drawn tooth is that unit tooth scaled so that the 90th percentile of |κ| is
- * `combTooth` long, capped at `combMaxTooth` (computed on the unit length, so nothing overflows).
+ * The curvature comb, in the CAD convention: from each curve sample a tooth of length ∝ |κ|
+ * along the normal, on the side AWAY from the centre of curvature (the core's teeth point
+ * towards it; a negative scale turns them round), and the envelope through the tips.
+ *
+ * Outward teeth fan out, so they do not cross where the curve bends one way; at an inflection
+ * they change sides with length 0. One scale for the whole comb keeps it proportional (no tooth
+ * is cut off, so a C² join shows as a smooth envelope, never as a jump): the 90th percentile of
+ * |κ| gets `combTooth`, no tooth is longer than `combMaxTooth`, and the scale shrinks further if
+ * two neighbouring teeth would still cross (a sharp bend between two samples).
  * @module
  */
 import type { Layer } from "./frame.js";
 import { strokePath, tracePolyline } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";
 
-/** |κ| at the 90th percentile of the unit teeth `[x, y, tipX, tipY, …]`. */
-function typicalCurvature(unit: Float64Array): number {
+/** Tooth j of unit teeth `[x, y, tipX, tipY, …]`: its base and direction (length |κ|). */
+function tooth(unit: ArrayLike<number>, j: number): [number, number, number, number] {
+  const i = 4 * j;
+  return [unit[i], unit[i + 1], unit[i + 2] - unit[i], unit[i + 3] - unit[i + 1]];
+}
+
+/** Whether the closed line segments p0p1 and q0q1 share a point (touching counts). */
+export function segmentsCross(
+  p0: readonly number[],
+  p1: readonly number[],
+  q0: readonly number[],
+  q1: readonly number[],
+): boolean {
+  const orient = (a: readonly number[], b: readonly number[], c: readonly number[]) =>
+    Math.sign((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  const o1 = orient(p0, p1, q0);
+  const o2 = orient(p0, p1, q1);
+  const o3 = orient(q0, q1, p0);
+  const o4 = orient(q0, q1, p1);
+  if (o1 !== o2 && o3 !== o4 && o1 !== 0 && o2 !== 0 && o3 !== 0 && o4 !== 0) return true;
+  const on = (a: readonly number[], b: readonly number[], c: readonly number[]) =>
+    Math.min(a[0], b[0]) <= c[0] &&
+    c[0] <= Math.max(a[0], b[0]) &&
+    Math.min(a[1], b[1]) <= c[1] &&
+    c[1] <= Math.max(a[1], b[1]);
+  return (
+    (o1 === 0 && on(p0, p1, q0)) ||
+    (o2 === 0 && on(p0, p1, q1)) ||
+    (o3 === 0 && on(q0, q1, p0)) ||
+    (o4 === 0 && on(q0, q1, p1))
+  );
+}
+
+/** Whether any two neighbouring teeth cross at `scale` (teeth of length 0 never do). */
+export function neighbouringTeethCross(unit: ArrayLike<number>, scale: number): boolean {
+  const count = unit.length / 4;
+  for (let j = 0; j + 1 < count; j++) {
+    const [ax, ay, adx, ady] = tooth(unit, j);
+    const [bx, by, bdx, bdy] = tooth(unit, j + 1);
+    if (Math.hypot(bx - ax, by - ay) < 1e-9) continue; // a closed curve's last sample is its first
+    if (Math.hypot(adx, ady) * scale < 1e-9 || Math.hypot(bdx, bdy) * scale < 1e-9) continue;
+    if (
+      segmentsCross(
+        [ax, ay],
+        [ax + scale * adx, ay + scale * ady],
+        [bx, by],
+        [bx + scale * bdx, by + scale * bdy],
+      )
+    )
+      return true;
+  }
+  return false;
+}
+
+/**
+ * The one scale for a comb of unit teeth (length |κ| each): the 90th percentile of |κ| becomes
+ * `typical` long, the longest tooth at most `longest`, and it halves (up to 30 times) while two
+ * neighbouring teeth cross. 0 for a straight curve.
+ */
+export function combScale(unit: ArrayLike<number>, typical: number, longest: number): number {
   const kappas: number[] = [];
-  for (let j = 0; j < unit.length; j += 4)
-    kappas.push(Math.hypot(unit[j + 2] - unit[j], unit[j + 3] - unit[j + 1]));
-  kappas.sort((a, b) => a - b);
-  return kappas[Math.floor(0.9 * (kappas.length - 1))] ?? 0;
+  for (let j = 0; j < unit.length / 4; j++) {
+    const [, , dx, dy] = tooth(unit, j);
+    kappas.push(Math.hypot(dx, dy));
+  }
+  if (kappas.length === 0) return 0;
+  const sorted = [...kappas].sort((a, b) => a - b);
+  const p90 = sorted[Math.floor(0.9 * (sorted.length - 1))];
+  const max = sorted[sorted.length - 1];
+  if (!(max > 1e-12)) return 0;
+  let scale = Math.min(p90 > 1e-12 ? typical / p90 : Number.POSITIVE_INFINITY, longest / max);
+  for (let k = 0; k < 30 && neighbouringTeethCross(unit, scale); k++) scale /= 2;
+  return scale;
 }
 
 export const combLayer: Layer = {
   name: "comb",
   draw(f) {
-    const { curve } = f.state;
+    const { curve, closed } = f.state;
     if (!curve || !f.layers.comb || f.segmentCount === 0) return;
     const { ctx, vp, theme } = f;
-    const unit = curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, 1);
-    const typical = typicalCurvature(unit);
-    if (!(typical > 1e-12)) return; // straight: no teeth
-    const scale = RENDER_SIZES.combTooth / typical;
+    // Scale −1: unit teeth of length |κ| pointing away from the centre of curvature.
+    const unit = curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, -1);
+    const scale = combScale(unit, RENDER_SIZES.combTooth, RENDER_SIZES.combMaxTooth);
+    if (!(scale > 0)) return; // straight: no teeth
     const tips = new Float64Array(unit.length / 2);
     ctx.beginPath();
-    for (let j = 0; j < unit.length; j += 4) {
-      const dx = unit[j + 2] - unit[j];
-      const dy = unit[j + 3] - unit[j + 1];
-      const length = Math.hypot(dx, dy);
-      const s = length > 0 ? Math.min(scale * length, RENDER_SIZES.combMaxTooth) / length : 0;
-      tips[j / 2] = unit[j] + s * dx;
-      tips[j / 2 + 1] = unit[j + 1] + s * dy;
-      tracePolyline(ctx, vp, [unit[j], unit[j + 1], tips[j / 2], tips[j / 2 + 1]]);
+    for (let j = 0; j < unit.length / 4; j++) {
+      const [x, y, dx, dy] = tooth(unit, j);
+      tips[2 * j] = x + scale * dx;
+      tips[2 * j + 1] = y + scale * dy;
+      tracePolyline(ctx, vp, [x, y, tips[2 * j], tips[2 * j + 1]]);
     }
     strokePath(ctx, { color: theme.comb, width: 1, alpha: 0.7 });
     ctx.beginPath();
-    tracePolyline(ctx, vp, tips);
+    tracePolyline(ctx, vp, tips, closed);
     strokePath(ctx, { color: theme.comb, width: 1.5 });
   },
 };

@@ -1,10 +1,13 @@
 /**
  * Convex hulls, underneath everything: the selected segment's hull strongly; with the hulls layer
- * on, the hulls of the emphasised segments, or every segment's hull faintly.
+ * on, the hulls of the emphasised segments, or every segment's hull faintly. With segment colours
+ * each hull takes its segment's colour (so that it is never mistaken for another segment's), else
+ * the hull colour. The faint ones stay visible on a dark background too.
  * @module
  */
-import type { Frame, Layer } from "./frame.js";
+import { type Frame, type Layer, segmentColor } from "./frame.js";
 import { strokePath, tracePolyline } from "./path.js";
+import { RENDER_SIZES } from "./sizes.js";
 
 /** Which hulls to draw, and whether strongly. */
 function hullsToDraw(f: Frame): { k: number; strong: boolean }[] {
@@ -21,16 +24,21 @@ export const hullsLayer: Layer = {
   draw(f) {
     const { curve } = f.state;
     if (!curve) return;
-    const { ctx, theme } = f;
+    const { ctx, theme, layers } = f;
     for (const { k, strong } of hullsToDraw(f)) {
       const hull = curve.segmentHull(k);
       if (hull.length === 0) continue;
+      const colour = layers.segmentColors ? segmentColor(theme, layers, k) : theme.hull;
       ctx.beginPath();
       tracePolyline(ctx, f.vp, hull, true);
-      ctx.globalAlpha = strong ? 0.18 : 0.06;
-      ctx.fillStyle = theme.hull;
+      ctx.globalAlpha = strong ? RENDER_SIZES.hullFill : RENDER_SIZES.hullFaintFill;
+      ctx.fillStyle = colour;
       ctx.fill();
-      strokePath(ctx, { color: theme.hull, width: 1, alpha: strong ? 0.8 : 0.25 });
+      strokePath(ctx, {
+        color: colour,
+        width: strong ? 1.5 : 1,
+        alpha: strong ? 0.9 : RENDER_SIZES.hullFaintStroke,
+      });
     }
   },
 };

@@ -18,9 +18,11 @@ export function tracePolyline(
   closed = false,
 ): void {
   const s = vp.scale;
+  const ox = vp.originX;
+  const oy = vp.originY;
   for (let j = 0; j + 1 < flat.length; j += 2) {
-    const x = flat[j] * s;
-    const y = flat[j + 1] * s;
+    const x = (flat[j] - ox) * s;
+    const y = (flat[j + 1] - oy) * s;
     if (j === 0) ctx.moveTo(x, y);
     else ctx.lineTo(x, y);
   }

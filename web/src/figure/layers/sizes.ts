@@ -30,9 +30,14 @@ export const RENDER_SIZES = Object.freeze({
   derivativeScale: 1 / 3,
   /** Curvature-comb teeth: the 90th percentile of |κ| gets this length (world units). */
   combTooth: 40,
-  /** No tooth longer than this (world units). */
+  /** No tooth longer than this (world units): the whole comb is scaled down to fit, never cut. */
   combMaxTooth: 150,
   combSamplesPerSegment: 16,
   bezierCurveSamples: 200,
-  dimAlpha: 0.25,
+  /** Segments the selection does not emphasise: faded, but legible on both backgrounds. */
+  dimAlpha: 0.45,
+  /** Convex hulls: fill and outline opacity, strong (selected) and faint (all hulls). */
+  hullFill: 0.18,
+  hullFaintFill: 0.1,
+  hullFaintStroke: 0.5,
 });
