@@ -1,22 +1,37 @@
 /**
  * The lesson panel: the list of lessons, Previous / Next / Reset, the open lesson's text (static,
  * trusted markup from lessons.ts) and its optional variant; or "Your figure" for a figure that
- * comes from a link, a saved session or an import. Loading a lesson is one undo step.
+ * comes from a link, a saved session or an import. Loading a lesson is one undo step, and undoing
+ * it brings back the lesson before (its text, layers and selection) with its figure. Under the
+ * text a note says when the figure is no longer the lesson's own, so the text never describes a
+ * figure that is not there.
  * @module
  */
 import type { DemoApp } from "./app.js";
 import { byId, h, setDisabled } from "./dom.js";
 import { renderFormulas } from "./formulas.js";
 import { LESSONS, type LessonConfig } from "./lessons.js";
+import { say } from "./say.js";
 
 export interface LessonPanel {
   /** Shows the open lesson (or "Your figure"). */
   render(): void;
+  /** After an edit: says whether the figure is still the lesson's own (the text describes that). */
+  refresh(): void;
   /**
    * Opens lesson i (clamped), or its variant. `record: false` loads it as the starting document
    * (a first visit: nothing to undo).
    */
   apply(i: number, variant?: boolean, record?: boolean): void;
+}
+
+/** Whether the figure shows exactly `c`'s points (and closed). */
+export function showsConfig(
+  figure: { points: readonly { x: number; y: number }[]; closed: boolean },
+  c: LessonConfig,
+): boolean {
+  if (figure.closed !== c.closed || figure.points.length !== c.points.length) return false;
+  return figure.points.every((p, i) => p.x === c.points[i].x && p.y === c.points[i].y);
 }
 
 /** Puts a lesson's canvas on the figure: points and closed (one undo step if `record`), then the rest. */
@@ -33,6 +48,12 @@ function loadConfig(app: DemoApp, c: LessonConfig, record: boolean): void {
     figure.setPoints(c.points, { record: false });
   }
   figure.fitToView(); // the lesson's points lie in the design area: back to it
+  showConfig(app, c);
+}
+
+/** A lesson's layers, sampling, selection and cursor (not its points). */
+function showConfig(app: DemoApp, c: LessonConfig): void {
+  const { figure, player } = app;
   figure.setLayers(c.layers);
   if (c.sampleStep !== undefined) figure.sampleStep = c.sampleStep;
   if (c.sampleMethod !== undefined) figure.sampleMethod = c.sampleMethod;
@@ -48,6 +69,7 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
   const prev = byId<HTMLButtonElement>("lesson-prev");
   const next = byId<HTMLButtonElement>("lesson-next");
   const counter = byId("lesson-counter");
+  const note = byId("lesson-note");
   const title = byId("lesson-title");
   const section = byId("lesson-section");
   select.replaceChildren(
@@ -73,6 +95,8 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     setDisabled(next, false);
   };
   const render = () => {
+    remember(); // this step of the history shows this lesson
+    refresh();
     const i = app.lesson;
     if (i === undefined) {
       renderOwnFigure();
@@ -105,9 +129,54 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     app.refreshAll();
     app.save();
   };
+  const refresh = () => {
+    const i = app.lesson;
+    const lesson = i === undefined ? undefined : LESSONS[i];
+    const own =
+      !lesson ||
+      showsConfig(app.figure, lesson.config) ||
+      (lesson.variant !== undefined && showsConfig(app.figure, lesson.variant.config));
+    const n = app.figure.points.length;
+    note.hidden = own;
+    note.textContent = own
+      ? ""
+      : app.figure.segmentCount === 0
+        ? say("lesson.tooFew", { count: n })
+        : say("lesson.changed");
+  };
+
+  // Undo and redo bring back the lesson that was open at that step of the history.
+  const lessonAt = new Map<number, { lesson: number | undefined; key: string }>();
+  const key = () => JSON.stringify([app.figure.closed, app.figure.points.map((p) => [p.x, p.y])]);
+  const remember = () => lessonAt.set(app.figure.undoDepth, { lesson: app.lesson, key: key() });
+  app.figure.addEventListener("edit", (e) => {
+    const kind = (e as CustomEvent<{ kind: string }>).detail?.kind;
+    if (kind !== "undo" && kind !== "redo") {
+      remember();
+      return;
+    }
+    const then = lessonAt.get(app.figure.undoDepth);
+    if (!then || then.key !== key() || then.lesson === app.lesson) return;
+    app.lesson = then.lesson;
+    const lesson = then.lesson === undefined ? undefined : LESSONS[then.lesson];
+    if (lesson) {
+      const c =
+        lesson.variant && showsConfig(app.figure, lesson.variant.config)
+          ? lesson.variant.config
+          : lesson.config;
+      showConfig(app, c);
+      app.syncControls();
+    }
+    render();
+    app.save();
+  });
+  app.figure.addEventListener("historychange", () => {
+    if (!app.figure.canUndo) remember(); // a load: the history starts again here
+  });
+
   prev.addEventListener("click", () => apply((app.lesson ?? 0) - 1));
   next.addEventListener("click", () => apply(app.lesson === undefined ? 0 : app.lesson + 1));
   reload.addEventListener("click", () => apply(app.lesson ?? 0));
   select.addEventListener("change", () => apply(Number(select.value)));
-  return { render, apply };
+  return { render, apply, refresh };
 }

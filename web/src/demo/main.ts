@@ -99,6 +99,7 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       p.derivation.refresh();
       app.showParameter();
       p.exercises.refresh();
+      p.lessons.refresh();
     },
     refreshSampling: () => {
       const p = panels();
@@ -128,6 +129,7 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
     speed: player.speed,
     parameter: player.playing ? undefined : player.u,
     lesson,
+    selection: figure.selection,
   };
 }
 
@@ -178,6 +180,7 @@ function listen(app: DemoApp, { toolbar, selection, differences }: Panels): void
     selection.refresh();
     toolbar.refreshSelection();
     differences.refresh();
+    app.save();
   });
   figure.addEventListener("historychange", () => toolbar.refreshButtons());
   figure.addEventListener("parameterchange", (e) => {
@@ -222,6 +225,7 @@ async function main(): Promise<void> {
   if (fresh) {
     lessons.apply(0, false, false);
   } else {
+    if (state.selection) figure.select(state.selection);
     lessons.render();
     app.refreshAll();
     if (state.parameter !== undefined) app.player.set(state.parameter);

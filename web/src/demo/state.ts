@@ -5,7 +5,8 @@
  * Hash format (all keys optional, `&`-separated, values URI-encoded):
  * `p=x0,y0;x1,y1;…` points (world coordinates, rounded to 0.1) · `c=1` closed · `l=polygon.curve…`
  * enabled layers · `d=0.05` sample step δ · `m=fd|bf` sampling method · `s=0.5` animation speed
- * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3`.
+ * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3` ·
+ * `sel=p4` / `sel=s1` the selected point P₄ or segment index 1 (Q₄).
  * @module
  */
 import { SEVEN_POINTS } from "../lessons.js";
@@ -29,6 +30,8 @@ export interface DemoState {
   parameter?: number;
   /** Index into the lesson list, or undefined when no lesson is open. */
   lesson?: number;
+  /** The selected point or segment (so that a reload shows what the lesson text describes). */
+  selection?: { kind: "point" | "segment"; index: number } | null;
 }
 
 /** Layers shown on a first visit: a figure's defaults, with Q(t) as a weighted sum. */
@@ -85,6 +88,8 @@ export function encodeState(s: DemoState): string {
   parts.push(`s=${round(s.speed, 2)}`);
   if (s.parameter !== undefined) parts.push(`u=${round(s.parameter, 3)}`);
   if (s.lesson !== undefined) parts.push(`lesson=${s.lesson}`);
+  if (s.selection)
+    parts.push(`sel=${s.selection.kind === "point" ? "p" : "s"}${s.selection.index}`);
   return parts.join("&");
 }
 
@@ -118,6 +123,7 @@ export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): Demo
   const s = cloneState(base);
   s.parameter = undefined;
   s.lesson = undefined;
+  s.selection = null;
   const text = hash.startsWith("#") ? hash.slice(1) : hash;
   if (text === "") return s;
   for (const part of text.split("&")) {
@@ -164,6 +170,11 @@ export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): Demo
       case "u": {
         const u = Number(value);
         if (value !== "" && Number.isFinite(u) && u >= 0) s.parameter = u;
+        break;
+      }
+      case "sel": {
+        const m = /^([ps])(\d{1,6})$/.exec(value);
+        if (m) s.selection = { kind: m[1] === "p" ? "point" : "segment", index: Number(m[2]) };
         break;
       }
       case "lesson": {

@@ -105,6 +105,10 @@ export class PointDocument {
   get canRedo(): boolean {
     return this.#history.canRedo;
   }
+  /** How many undo steps there are (the position in the history). */
+  get undoDepth(): number {
+    return this.#history.undoDepth;
+  }
   get inBatch(): boolean {
     return this.#batch !== undefined;
   }

@@ -34,7 +34,8 @@ function positiveOption(v: unknown, fallback: number, name: string): number {
  * - `"edit"` `{ points, closed, kind }` after every user or API edit (not for `setPoints`/`setClosed`
  *   with `record: false`); a drag fires one, kind "move", at its end;
  * - `"input"` `{ points, closed, kind: "drag" }` on every pointer move during a drag (not recorded);
- * - `"selectionchange"` `Selection`; `"parameterchange"` `{ u }`; `"historychange"`.
+ * - `"selectionchange"` `Selection`; `"parameterchange"` `{ u }`; `"historychange"`;
+ * - `"viewchange"` `{ x, y, width }` after {@link Figure.fitToView} changed the window shown.
  */
 export class Figure extends EventTarget {
   /** The wrapper element (part="figure"), appended to the host. */
@@ -202,6 +203,10 @@ export class Figure extends EventTarget {
   }
   get canRedo(): boolean {
     return this.#p.doc.canRedo;
+  }
+  /** How many undo steps there are: the position in the history (an undo lowers it by one). */
+  get undoDepth(): number {
+    return this.#p.doc.undoDepth;
   }
 
   // ---------------------------------------------------------------- edits

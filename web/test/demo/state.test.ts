@@ -34,7 +34,24 @@ describe("URL state", () => {
 
   it("round-trips the defaults", () => {
     const back = decodeState(encodeState(DEFAULT_STATE));
-    expect(back).toEqual({ ...DEFAULT_STATE, parameter: undefined, lesson: undefined });
+    expect(back).toEqual({
+      ...DEFAULT_STATE,
+      parameter: undefined,
+      lesson: undefined,
+      selection: null,
+    });
+  });
+
+  it("keeps the selection, so that a reload shows what the lesson describes", () => {
+    for (const selection of [
+      { kind: "point", index: 4 },
+      { kind: "segment", index: 1 },
+    ] as const) {
+      const back = decodeState(encodeState({ ...DEFAULT_STATE, selection }));
+      expect(back.selection).toEqual(selection);
+    }
+    expect(decodeState("#sel=x9").selection).toBeNull();
+    expect(decodeState("#sel=p-1").selection).toBeNull();
   });
 
   it("keeps the base value for broken keys instead of failing", () => {
