@@ -568,7 +568,9 @@ describe("demo page", () => {
       "Segment Q₄ (i = 4) is determined by Pᵢ₋₃…Pᵢ = P₁, P₂, P₃, P₄",
     );
     // The equation is MathML (a <math> element, read as mathematics).
-    await expect(page.getByRole("math", { name: "Matrix equation for x" }).count()).resolves.toBe(1);
+    await expect(page.getByRole("math", { name: "Matrix equation for x" }).count()).resolves.toBe(
+      1,
+    );
     // d_x of Q₄ = (P1 + 4 P2 + P3)/6 = (120 + 920 + 300)/6 = 223.33
     await expect(body.textContent()).resolves.toContain("dx=223.33");
     // Clicking the curve selects the segment under the pointer.

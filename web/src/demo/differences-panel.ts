@@ -112,7 +112,7 @@ export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
           h(
             "tr",
             {},
-            h("th", { scope: "col", text: "" }),
+            h("td", {}),
             h("th", { scope: "col", text: say("differences.formula") }),
             h("th", { scope: "col", text: "x" }),
             h("th", { scope: "col", text: "y" }),

@@ -8,6 +8,7 @@
  * @module
  */
 import type { DemoApp } from "./app.js";
+import { openLinkedPanels } from "./collapsible.js";
 import { byId, h, setDisabled } from "./dom.js";
 import { renderFormulas } from "./formulas.js";
 import { LESSONS, type LessonConfig } from "./lessons.js";
@@ -109,6 +110,7 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     // Static, trusted markup written for the demo (see lessons.ts).
     body.innerHTML = lesson.html;
     renderFormulas(body); // the lesson's <div data-formula="…"> as MathML
+    openLinkedPanels(body); // the panels the text points to are open
     if (lesson.variant) {
       const button = h("button", { type: "button", class: "variant", text: lesson.variant.label });
       button.addEventListener("click", () => apply(i, true));
@@ -169,9 +171,6 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     }
     render();
     app.save();
-  });
-  app.figure.addEventListener("historychange", () => {
-    if (!app.figure.canUndo) remember(); // a load: the history starts again here
   });
 
   prev.addEventListener("click", () => apply((app.lesson ?? 0) - 1));

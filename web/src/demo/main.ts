@@ -13,6 +13,7 @@ import { browserScheduler, Player } from "../player.js";
 import { mountAffinePanel } from "./affine-panel.js";
 import type { DemoApp } from "./app.js";
 import { type BruteForcePanel, mountBruteForcePanel } from "./brute-force-panel.js";
+import { mountCollapsibles } from "./collapsible.js";
 import { type DerivationPanel, mountDerivationPanel } from "./derivation-panel.js";
 import { type DifferencesPanel, mountDifferencesPanel } from "./differences-panel.js";
 import { byId, isTextField } from "./dom.js";
@@ -134,6 +135,7 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
 }
 
 function mountPanels(app: DemoApp): Panels {
+  mountCollapsibles(document); // before the panels fill them
   const lessons = mountLessonPanel(app);
   const overlays = new Overlays(app.figure);
   const panels: Panels = {
