@@ -12,6 +12,8 @@ import { join } from "node:path";
 import { fail, root, run, step } from "./toolchain.mjs";
 
 const TARGETS = ["curve", "functions", "general"];
+/** Pinned, like every other tool the scripts install. */
+const CARGO_FUZZ_VERSION = "0.13.2";
 const fuzzDir = join(root, "crates", "bspline-core", "fuzz");
 
 const args = process.argv.slice(2);
@@ -34,8 +36,8 @@ if (!works("rustup", ["run", "nightly", "rustc", "--version"])) {
   run("rustup", ["toolchain", "install", "nightly", "--profile", "minimal"]);
 }
 if (!works("cargo", ["fuzz", "--version"])) {
-  step("Installing cargo-fuzz");
-  run("cargo", ["install", "cargo-fuzz"]);
+  step(`Installing cargo-fuzz ${CARGO_FUZZ_VERSION}`);
+  run("cargo", ["install", "--force", "cargo-fuzz", "--version", CARGO_FUZZ_VERSION]);
 }
 
 step(`Fuzz: build the targets (${targets.join(", ")})`);
