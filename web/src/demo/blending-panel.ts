@@ -12,6 +12,8 @@ import { drawPlot, type PlotSeries, type PlotTheme } from "./plot.js";
 
 export const LOCAL_SAMPLES = 100;
 export const BASIS_SAMPLES_PER_SEGMENT = 24;
+/** Curves with more points show the four basis functions at the cursor only. */
+export const BASIS_PLOT_POINTS = 64;
 
 export interface BlendingView {
   /** Current global parameter u. */
@@ -24,7 +26,8 @@ export class BlendingPanel {
   readonly #local: HTMLCanvasElement;
   readonly #global: HTMLCanvasElement;
   #basisKey = "";
-  #basis: Float64Array[] = [];
+  /** Basis functions by point index, for the current curve's point count and closedness. */
+  #basis = new Map<number, Float64Array>();
 
   constructor(local: HTMLCanvasElement, global: HTMLCanvasElement) {
     this.#local = local;
@@ -102,33 +105,7 @@ export class BlendingPanel {
     const global = this.#prepare(this.#global);
     if (!global) return;
     const segs = curve?.segmentCount ?? 0;
-    const series: PlotSeries[] = [];
-    if (curve && segs > 0) {
-      const key = `${curve.pointCount}/${curve.closed}`;
-      if (key !== this.#basisKey) {
-        this.#basis = [];
-        for (let i = 0; i < curve.pointCount; i++) {
-          this.#basis.push(curve.basisFunction(i, BASIS_SAMPLES_PER_SEGMENT));
-        }
-        this.#basisKey = key;
-      }
-      const active = view.at?.indices ?? [];
-      this.#basis.forEach((values, i) => {
-        const r = active.indexOf(i);
-        series.push({
-          values,
-          x0: 0,
-          x1: segs,
-          color: r >= 0 ? colour(r) : theme.axis,
-          dash: r >= 0 ? [...BLENDING_FUNCTIONS[r].dash] : [],
-          width: r >= 0 ? 2.5 : 1,
-          cursorValue: r >= 0 ? view.at?.weights[r] : undefined,
-          peakLabel: r >= 0 ? `P${subscript(i)}` : undefined,
-        });
-      });
-      // Draw the active ones last (on top).
-      series.sort((a, b) => (a.width ?? 0) - (b.width ?? 0));
-    }
+    const series = curve && segs > 0 ? this.#basisSeries(curve, view, colour, theme) : [];
     const ticks = [];
     const every = segs > 12 ? Math.ceil(segs / 12) : 1;
     for (let k = 0; k <= segs; k += every) ticks.push({ value: k, label: `t${subscript(k + 3)}` });
@@ -145,4 +122,67 @@ export class BlendingPanel {
       theme,
     });
   }
+
+  /** B_i over the whole curve (computed once per point count and closedness). */
+  #basisOf(curve: BSplineCurve, i: number): Float64Array {
+    const key = `${curve.pointCount}/${curve.closed}`;
+    if (key !== this.#basisKey) {
+      this.#basis.clear();
+      this.#basisKey = key;
+    }
+    let values = this.#basis.get(i);
+    if (!values) {
+      values = curve.basisFunction(i, BASIS_SAMPLES_PER_SEGMENT);
+      this.#basis.set(i, values);
+    }
+    return values;
+  }
+
+  /**
+   * The whole-curve plot's series: every control point's bump, the four at the cursor in colour
+   * (drawn last, on top). A curve of more than {@link BASIS_PLOT_POINTS} points shows only the
+   * four, each over the four segments where it is not zero.
+   */
+  #basisSeries(
+    curve: BSplineCurve,
+    view: BlendingView,
+    colour: (r: number) => string,
+    theme: PlotTheme,
+  ): PlotSeries[] {
+    const segs = curve.segmentCount;
+    const active = view.at?.indices ?? [];
+    const all = curve.pointCount <= BASIS_PLOT_POINTS;
+    const indices = all ? Array.from({ length: curve.pointCount }, (_, i) => i) : [...active];
+    const series = indices.map((i): PlotSeries => {
+      const r = active.indexOf(i);
+      const shown = all
+        ? { values: this.#basisOf(curve, i), x0: 0, x1: segs }
+        : support(curve, i, this.#basisOf(curve, i));
+      return {
+        ...shown,
+        color: r >= 0 ? colour(r) : theme.axis,
+        dash: r >= 0 ? [...BLENDING_FUNCTIONS[r].dash] : [],
+        width: r >= 0 ? 2.5 : 1,
+        cursorValue: r >= 0 ? view.at?.weights[r] : undefined,
+        peakLabel: r >= 0 ? `P${subscript(i)}` : undefined,
+      };
+    });
+    return series.sort((a, b) => (a.width ?? 0) - (b.width ?? 0));
+  }
+}
+
+/** The samples of B_i where it can be non-zero (segments i − 3 … i of an open curve), or all of them. */
+function support(
+  curve: BSplineCurve,
+  i: number,
+  values: Float64Array,
+): { values: Float64Array; x0: number; x1: number } {
+  const segs = curve.segmentCount;
+  const k0 = i - 3;
+  const k1 = i;
+  if (curve.closed && (k0 < 0 || k1 >= segs)) return { values, x0: 0, x1: segs };
+  const from = Math.max(0, k0);
+  const to = Math.min(segs - 1, k1) + 1;
+  const spp = BASIS_SAMPLES_PER_SEGMENT;
+  return { values: values.subarray(from * spp, to * spp + 1), x0: from, x1: to };
 }

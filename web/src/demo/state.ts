@@ -53,7 +53,8 @@ export const SAMPLE_STEP_RANGE = { min: 0.01, max: 0.5 } as const;
 export const SPEED_RANGE = { min: 0.05, max: 4 } as const;
 /** Coordinates beyond this are rejected when decoding (a link or import is not trusted). */
 export const MAX_COORDINATE = 100_000;
-export const MAX_POINTS = 500;
+/** The most points a link or an import may hold (the figures stay interactive up to here). */
+export const MAX_POINTS = 10_000;
 
 /** A fresh deep copy of the defaults. */
 export function defaultState(): DemoState {

@@ -81,7 +81,13 @@ export function mountToolbar(app: DemoApp): Toolbar {
     counts.textContent = `${n} control point${n === 1 ? "" : "s"}${n > 0 ? ` (m = ${n - 1})` : ""} · ${segs} segment${segs === 1 ? "" : "s"}${range}${figure.closed ? " · closed" : ""}`;
     counts.dataset.segments = String(segs);
   };
+  let listed = -1;
   const refreshSegments = () => {
+    if (listed === figure.segmentCount) {
+      refreshSelection();
+      return;
+    }
+    listed = figure.segmentCount;
     const options = [h("option", { value: "", text: "none" })];
     for (let k = 0; k < figure.segmentCount; k++)
       options.push(h("option", { value: String(k), text: segmentLabel(k) }));

@@ -20,8 +20,11 @@ export type Remap = (index: number) => number | undefined;
 
 /** What the document tells its owner. */
 export interface DocumentEvents {
-  /** The state changed (points, closed, curve): redraw, re-check what refers to points. */
-  applied(): void;
+  /**
+   * The state changed (points, closed, curve): redraw, re-check what refers to points.
+   * `moved`: only that point moved (same count, same closed).
+   */
+  applied(moved?: number): void;
   /** An edit moved the indices of points (after `applied`, before the history and edit events). */
   remapped(remap: Remap): void;
   historyChanged(): void;
@@ -145,11 +148,14 @@ export class PointDocument {
       this.#events.failed(e);
       return false;
     }
+    const onlyMoved =
+      moved !== undefined && closed === this.#closed && next.length === this.#points.length;
     if (curve !== this.#curve) this.#curve?.free();
     this.#curve = curve;
-    this.#points = copyPoints(next);
+    if (onlyMoved) this.#points[moved] = { x: next[moved].x, y: next[moved].y };
+    else this.#points = copyPoints(next);
     this.#closed = closed;
-    this.#events.applied();
+    this.#events.applied(onlyMoved ? moved : undefined);
     return true;
   }
 

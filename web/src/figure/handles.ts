@@ -11,6 +11,17 @@ import type { Viewport } from "./viewport.js";
 
 export const HANDLE_CLASS = "bspline-figure__handle";
 
+/** A handle of a point off the canvas stays this far (CSS px) outside it: focusable, not shown. */
+const OFF_CANVAS = 1000;
+
+/** Puts a handle over its point (a point far off the canvas: just outside it). */
+function place(b: HTMLElement, p: WorldPoint, viewport: Viewport): void {
+  const s = viewport.toScreen(p);
+  const x = Math.min(viewport.cssWidth + OFF_CANVAS, Math.max(-OFF_CANVAS, s.x));
+  const y = Math.min(viewport.cssHeight + OFF_CANVAS, Math.max(-OFF_CANVAS, s.y));
+  b.style.transform = `translate(${x.toFixed(2)}px, ${y.toFixed(2)}px) translate(-50%, -50%)`;
+}
+
 /** The focused element of the document or shadow root that `node` is in. */
 export function activeElementOf(node: Node): Element | null {
   return (node.getRootNode() as Document | ShadowRoot).activeElement ?? null;
@@ -92,9 +103,17 @@ export class PointHandles {
   /** Moves every handle over its point. */
   position(points: readonly WorldPoint[], viewport: Viewport): void {
     this.#buttons.forEach((b, i) => {
-      const s = viewport.toScreen(points[i]);
-      b.style.transform = `translate(${s.x.toFixed(2)}px, ${s.y.toFixed(2)}px) translate(-50%, -50%)`;
+      place(b, points[i], viewport);
     });
+  }
+
+  /** Updates the handle of the one point that moved: its name and its place. */
+  moved(i: number, points: readonly WorldPoint[], viewport: Viewport): void {
+    const b = this.#buttons[i];
+    if (!b || !points[i]) return;
+    const name = handleName(i, points[i]);
+    if (b.getAttribute("aria-label") !== name) b.setAttribute("aria-label", name);
+    place(b, points[i], viewport);
   }
 
   #add(): void {

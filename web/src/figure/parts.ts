@@ -95,7 +95,7 @@ export class FigureParts {
       (e) => this.reportError(e),
     );
     this.doc = new PointDocument(config.closed, {
-      applied: () => this.#onApplied(),
+      applied: (moved) => this.#onApplied(moved),
       remapped: (remap) => this.display.remap(remap),
       historyChanged: () => this.emit("historychange", undefined),
       edited: (type, kind) => this.#emitEdit(type, kind),
@@ -187,11 +187,12 @@ export class FigureParts {
   }
 
   /** After every change of the document: keep selection and u valid, update handles and text. */
-  #onApplied(): void {
+  #onApplied(moved?: number): void {
     this.input.invalidate();
     this.display.revalidate();
     const { points, closed, segmentCount } = this.doc;
-    this.handles.sync(points, this.display.selection, this.view.viewport, this.root);
+    if (moved !== undefined) this.handles.moved(moved, points, this.view.viewport);
+    else this.handles.sync(points, this.display.selection, this.view.viewport, this.root);
     this.hint.textContent = pointsNeededHint(points.length, closed);
     this.canvas.setAttribute("aria-label", figureDescription(points.length, segmentCount, closed));
     this.view.requestRedraw();

@@ -99,10 +99,24 @@ export function candidatesAround(
 /** How much worse covering a placed label is than covering a blocked shape (forced labels' choice). */
 export const LABEL_WEIGHT = 1000;
 
-/** Greedy placement with collision rectangles. */
+/** Side of a cell of the placer's spatial grid, in CSS px. */
+const CELL = 32;
+/** Rectangles spanning more cells than this are kept in one list that every query checks. */
+const MAX_CELLS = 64;
+
+/**
+ * Greedy placement with collision rectangles. The reserved rectangles are kept in a uniform grid
+ * of {@link CELL}-px cells, so that a query looks only at the rectangles near it: placing n labels
+ * among m reserved shapes costs O(n + m) for evenly spread figures, not O(n·m).
+ */
 export class LabelPlacer {
   readonly #occupied: Rect[] = [];
   readonly #weights: number[] = [];
+  readonly #cells = new Map<number, number[]>();
+  readonly #large: number[] = [];
+  /** Per rectangle, the query that last counted it (so a rectangle in several cells counts once). */
+  readonly #seen: number[] = [];
+  #query = 0;
   readonly #bounds: Rect | undefined;
   readonly fontSize: number;
 
@@ -122,8 +136,23 @@ export class LabelPlacer {
    * what covering it costs a forced label (placed labels weigh {@link LABEL_WEIGHT}).
    */
   block(rect: Rect, weight = 1): void {
+    const id = this.#occupied.length;
     this.#occupied.push(rect);
     this.#weights.push(weight);
+    this.#seen.push(0);
+    const range = cellRange(rect);
+    if (!range || range.count > MAX_CELLS) {
+      this.#large.push(id);
+      return;
+    }
+    for (let cy = range.y0; cy <= range.y1; cy++) {
+      for (let cx = range.x0; cx <= range.x1; cx++) {
+        const key = cellKey(cx, cy);
+        const list = this.#cells.get(key);
+        if (list) list.push(id);
+        else this.#cells.set(key, [id]);
+      }
+    }
   }
 
   /** Reserves a disc of radius r around (x, y), as its bounding square. */
@@ -133,10 +162,25 @@ export class LabelPlacer {
 
   /** Weighted overlap of `rect` with what is reserved (and its area outside the bounds, ×{@link LABEL_WEIGHT}). */
   cost(rect: Rect): number {
+    const query = ++this.#query;
     let c = 0;
-    this.#occupied.forEach((o, i) => {
-      c += overlapArea(rect, o) * this.#weights[i];
-    });
+    const count = (id: number) => {
+      if (this.#seen[id] === query) return;
+      this.#seen[id] = query;
+      c += overlapArea(rect, this.#occupied[id]) * this.#weights[id];
+    };
+    for (const id of this.#large) count(id);
+    const range = cellRange(rect);
+    if (range && range.count <= MAX_CELLS) {
+      for (let cy = range.y0; cy <= range.y1; cy++) {
+        for (let cx = range.x0; cx <= range.x1; cx++) {
+          const list = this.#cells.get(cellKey(cx, cy));
+          if (list) for (const id of list) count(id);
+        }
+      }
+    } else {
+      for (let id = 0; id < this.#occupied.length; id++) count(id);
+    }
     const b = this.#bounds;
     if (b) c += Math.max(0, rect.w * rect.h - overlapArea(rect, b)) * LABEL_WEIGHT;
     return c;
@@ -171,4 +215,21 @@ export class LabelPlacer {
     this.block(best.box, LABEL_WEIGHT);
     return best;
   }
+}
+
+/** The cells a rectangle covers, or undefined for one that is not finite. */
+function cellRange(
+  r: Rect,
+): { x0: number; y0: number; x1: number; y1: number; count: number } | undefined {
+  const x0 = Math.floor(r.x / CELL);
+  const y0 = Math.floor(r.y / CELL);
+  const x1 = Math.floor((r.x + r.w) / CELL);
+  const y1 = Math.floor((r.y + r.h) / CELL);
+  if (![x0, y0, x1, y1].every(Number.isFinite)) return undefined;
+  return { x0, y0, x1, y1, count: (x1 - x0 + 1) * (y1 - y0 + 1) };
+}
+
+/** One number per cell (cells within ±2²⁰ of the origin are distinct). */
+function cellKey(cx: number, cy: number): number {
+  return (cx + 0x100000) * 0x200000 + (cy + 0x100000);
 }

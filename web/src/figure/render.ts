@@ -15,6 +15,7 @@ import { curveLayer, knotsLayer } from "./layers/curve.js";
 import { Frame, type Layer } from "./layers/frame.js";
 import { hullsLayer } from "./layers/hulls.js";
 import { labelsLayer } from "./layers/labels.js";
+import { notesLayer } from "./layers/notes.js";
 import { overlayLayer } from "./layers/overlay.js";
 import { insertGhostLayer, pointsLayer } from "./layers/points.js";
 import { polygonLayer } from "./layers/polygon.js";
@@ -67,6 +68,7 @@ export const RENDER_LAYERS: readonly Layer[] = Object.freeze([
   insertGhostLayer,
   pointsLayer,
   labelsLayer,
+  notesLayer,
 ]);
 
 /** Draws the whole figure. Does not touch the context's transform; callers set dpr scaling. */

@@ -62,6 +62,9 @@ export const FIGURE_CSS = `
   inset: 0;
   overflow: hidden;
   pointer-events: none;
+  /* The handles' touch-action (an ancestor's applies to them): set on each of thousands of
+     handles, every layout would rebuild thousands of touch regions. */
+  touch-action: none;
 }
 .bspline-figure__handle {
   position: absolute;
@@ -81,7 +84,6 @@ export const FIGURE_CSS = `
   font: inherit;
   cursor: grab;
   pointer-events: auto;
-  touch-action: none;
   -webkit-tap-highlight-color: transparent;
 }
 .bspline-figure__handle:active { cursor: grabbing; }

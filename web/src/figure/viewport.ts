@@ -85,6 +85,15 @@ export class Viewport {
   contains(p: WorldPoint): boolean {
     return p.x >= 0 && p.y >= 0 && p.x <= this.worldWidth && p.y <= this.worldHeight;
   }
+  /** Whether a screen point lies on the canvas, or within `margin` CSS px of it. */
+  showsScreenPoint(p: { x: number; y: number }, margin = 0): boolean {
+    return (
+      p.x >= -margin &&
+      p.y >= -margin &&
+      p.x <= this.cssWidth + margin &&
+      p.y <= this.cssHeight + margin
+    );
+  }
   /** Clamps a world point into the design area. */
   clamp(p: WorldPoint): WorldPoint {
     return {

@@ -6,8 +6,8 @@
  * @module
  */
 import type { Layer } from "./frame.js";
-import { strokePath, tracePolyline } from "./path.js";
-import { RENDER_SIZES } from "./sizes.js";
+import { Pen, strokePath, tracePolyline } from "./path.js";
+import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
 
 /** |κ| at the 90th percentile of the unit teeth `[x, y, tipX, tipY, …]`. */
 function typicalCurvature(unit: Float64Array): number {
@@ -24,20 +24,30 @@ export const combLayer: Layer = {
     const { curve } = f.state;
     if (!curve || !f.layers.comb || f.segmentCount === 0) return;
     const { ctx, vp, theme } = f;
+    const teeth = f.segmentCount * RENDER_SIZES.combSamplesPerSegment + 1;
+    if (teeth > RENDER_BUDGET.combTeeth) {
+      f.note(
+        `Curvature comb: not drawn (${count(teeth)} teeth; drawn up to ${count(RENDER_BUDGET.combTeeth)})`,
+      );
+      return;
+    }
     const unit = curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, 1);
     const typical = typicalCurvature(unit);
     if (!(typical > 1e-12)) return; // straight: no teeth
     const scale = RENDER_SIZES.combTooth / typical;
     const tips = new Float64Array(unit.length / 2);
+    const pen = new Pen(ctx, vp);
+    const px = vp.scale;
     ctx.beginPath();
     for (let j = 0; j < unit.length; j += 4) {
       const dx = unit[j + 2] - unit[j];
       const dy = unit[j + 3] - unit[j + 1];
       const length = Math.hypot(dx, dy);
-      const s = length > 0 ? Math.min(scale * length, RENDER_SIZES.combMaxTooth) / length : 0;
-      tips[j / 2] = unit[j] + s * dx;
-      tips[j / 2 + 1] = unit[j + 1] + s * dy;
-      tracePolyline(ctx, vp, [unit[j], unit[j + 1], tips[j / 2], tips[j / 2 + 1]]);
+      const stretch = length > 0 ? Math.min(scale * length, RENDER_SIZES.combMaxTooth) / length : 0;
+      tips[j / 2] = unit[j] + stretch * dx;
+      tips[j / 2 + 1] = unit[j + 1] + stretch * dy;
+      pen.down = false;
+      pen.segment(unit[j] * px, unit[j + 1] * px, tips[j / 2] * px, tips[j / 2 + 1] * px);
     }
     strokePath(ctx, { color: theme.comb, width: 1, alpha: 0.7 });
     ctx.beginPath();

@@ -6,9 +6,15 @@
 import type { ScreenPoint } from "../../model.js";
 import type { DrawingContext } from "../context.js";
 import type { Layer } from "./frame.js";
-import { outlinedDisc } from "./path.js";
+import { outlinedDisc, Pen } from "./path.js";
 
-function drawArrow(ctx: DrawingContext, from: ScreenPoint, to: ScreenPoint, colour: string): void {
+function drawArrow(
+  pen: Pen,
+  ctx: DrawingContext,
+  from: ScreenPoint,
+  to: ScreenPoint,
+  colour: string,
+): void {
   const dx = to.x - from.x;
   const dy = to.y - from.y;
   const len = Math.hypot(dx, dy);
@@ -16,10 +22,10 @@ function drawArrow(ctx: DrawingContext, from: ScreenPoint, to: ScreenPoint, colo
   ctx.fillStyle = colour;
   ctx.lineWidth = 2;
   ctx.beginPath();
-  ctx.moveTo(from.x, from.y);
-  ctx.lineTo(to.x, to.y);
+  pen.down = false;
+  pen.segment(from.x, from.y, to.x, to.y);
   ctx.stroke();
-  if (len > 1e-9) {
+  if (len > 1e-9 && pen.safe([to.x, to.y])) {
     const ux = dx / len;
     const uy = dy / len;
     const h = Math.min(10, len / 2);
@@ -39,17 +45,19 @@ export const currentPointLayer: Layer = {
     if (!current) return;
     const { ctx, theme } = f;
     const { q } = current;
+    const pen = new Pen(ctx, f.vp);
     for (const line of current.weightLines) {
       ctx.beginPath();
-      ctx.moveTo(line.p.x, line.p.y);
-      ctx.lineTo(q.x, q.y);
+      pen.down = false;
+      pen.segment(line.p.x, line.p.y, q.x, q.y);
       ctx.strokeStyle = theme.point;
       ctx.globalAlpha = 0.35 + 0.65 * line.weight;
       ctx.lineWidth = line.width;
       ctx.stroke();
       ctx.globalAlpha = 1;
     }
-    for (const a of current.arrows) drawArrow(ctx, q, a.tip, a.colour);
+    for (const a of current.arrows) drawArrow(pen, ctx, q, a.tip, a.colour);
+    if (!f.vp.showsScreenPoint(q, 8)) return;
     outlinedDisc(ctx, q.x, q.y, 6, { fill: theme.accent, stroke: theme.background, width: 2 });
   },
 };

@@ -1,18 +1,56 @@
 /**
  * The curve, one cubic Bézier per segment (from `curve.toBezier()`): one path in one colour, or
- * one path per segment (segment colours, the selection's emphasis, the hovered segment); and the
- * knots, where the segments join.
+ * one path per style (segment colour, the selection's emphasis, the hovered segment) holding every
+ * segment of that style; and the knots, where the segments join. Segments off the canvas are
+ * skipped; a segment whose Bézier points lie far off it is drawn as its clipped samples.
  * @module
  */
 import { type Frame, type Layer, segmentColor } from "./frame.js";
-import { circle } from "./path.js";
+import { fillDots, Pen } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";
 
-/** Adds segment k of the Bézier form to the path (with its start point if `move`). */
-function traceSegment(f: Frame, bezier: Float64Array, k: number, move: boolean): void {
-  const [b0, b1, b2, b3] = [0, 1, 2, 3].map((j) => f.flatToScreen(bezier, 3 * k + j));
-  if (move) f.ctx.moveTo(b0.x, b0.y);
-  f.ctx.bezierCurveTo(b1.x, b1.y, b2.x, b2.y, b3.x, b3.y);
+/** Samples per segment for segments drawn as polylines (those reaching far off the canvas). */
+const FAR_SAMPLES = 32;
+
+/** Traces the segments `ks` (ascending) of the Bézier form, continuing the path between neighbours. */
+function traceSegments(f: Frame, bezier: Float64Array, ks: Iterable<number>): void {
+  const { ctx } = f;
+  const s = f.vp.scale;
+  const pen = new Pen(ctx, f.vp);
+  let far: Float64Array | undefined;
+  let last = -2;
+  for (const k of ks) {
+    if (k !== last + 1) pen.down = false;
+    last = k;
+    const o = 6 * k;
+    const xs = [0, 1, 2, 3, 4, 5, 6, 7].map((j) => bezier[o + j] * s);
+    if (!pen.touches(xs)) {
+      pen.down = false;
+      continue;
+    }
+    if (pen.safe(xs)) {
+      if (!pen.down) ctx.moveTo(xs[0], xs[1]);
+      ctx.bezierCurveTo(xs[2], xs[3], xs[4], xs[5], xs[6], xs[7]);
+      pen.down = true;
+      continue;
+    }
+    far ??= f.state.curve?.sample(FAR_SAMPLES);
+    if (!far) continue;
+    for (let j = k * FAR_SAMPLES; j < (k + 1) * FAR_SAMPLES; j++) {
+      pen.segment(far[2 * j] * s, far[2 * j + 1] * s, far[2 * j + 2] * s, far[2 * j + 3] * s);
+    }
+  }
+}
+
+/** The stroke of segment k: its colour, dimmed or emphasised by the selection, wide when hovered. */
+function segmentStyle(f: Frame, k: number, hovered: number) {
+  const { emphasised } = f;
+  const strong = emphasised?.has(k) || k === hovered;
+  return {
+    color: segmentColor(f.theme, f.layers, k),
+    alpha: emphasised && !emphasised.has(k) ? RENDER_SIZES.dimAlpha : 1,
+    width: strong ? RENDER_SIZES.highlightWidth : RENDER_SIZES.curveWidth,
+  };
 }
 
 export const curveLayer: Layer = {
@@ -21,21 +59,30 @@ export const curveLayer: Layer = {
     const { bezier, ctx, theme, layers, emphasised } = f;
     if (!f.state.curve || !bezier || !layers.curve) return;
     const hovered = f.state.hover?.kind === "segment" ? f.state.hover.index : -1;
+    const all = Array.from({ length: f.segmentCount }, (_, k) => k);
     if (!layers.segmentColors && !emphasised && hovered < 0) {
       ctx.beginPath();
-      for (let k = 0; k < f.segmentCount; k++) traceSegment(f, bezier, k, k === 0);
+      traceSegments(f, bezier, all);
       ctx.strokeStyle = theme.curve;
       ctx.lineWidth = RENDER_SIZES.curveWidth;
       ctx.stroke();
       return;
     }
-    for (let k = 0; k < f.segmentCount; k++) {
+    // One path per style, in the order of each style's first segment.
+    const groups = new Map<string, { style: ReturnType<typeof segmentStyle>; ks: number[] }>();
+    for (const k of all) {
+      const style = segmentStyle(f, k, hovered);
+      const key = `${style.color} ${style.alpha} ${style.width}`;
+      const group = groups.get(key);
+      if (group) group.ks.push(k);
+      else groups.set(key, { style, ks: [k] });
+    }
+    for (const { style, ks } of groups.values()) {
       ctx.beginPath();
-      traceSegment(f, bezier, k, true);
-      const strong = emphasised?.has(k) || k === hovered;
-      ctx.globalAlpha = emphasised && !emphasised.has(k) ? RENDER_SIZES.dimAlpha : 1;
-      ctx.strokeStyle = segmentColor(theme, layers, k);
-      ctx.lineWidth = strong ? RENDER_SIZES.highlightWidth : RENDER_SIZES.curveWidth;
+      traceSegments(f, bezier, ks);
+      ctx.globalAlpha = style.alpha;
+      ctx.strokeStyle = style.color;
+      ctx.lineWidth = style.width;
       ctx.stroke();
     }
     ctx.globalAlpha = 1;
@@ -45,13 +92,9 @@ export const curveLayer: Layer = {
 export const knotsLayer: Layer = {
   name: "knots",
   draw(f) {
-    const { bezier, ctx } = f;
-    if (!bezier) return;
-    for (let k = 0; k < f.knotCount; k++) {
-      const p = f.flatToScreen(bezier, 3 * k);
-      circle(ctx, p.x, p.y, RENDER_SIZES.knotRadius);
-      ctx.fillStyle = f.theme.text;
-      ctx.fill();
-    }
+    const { bezier } = f;
+    if (!bezier || f.knotCount === 0) return;
+    const at = (k: number) => f.flatToScreen(bezier, 3 * k);
+    fillDots(f.ctx, f.vp, f.knotCount, at, RENDER_SIZES.knotRadius, f.theme.text);
   },
 };

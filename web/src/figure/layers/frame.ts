@@ -67,6 +67,8 @@ export class Frame {
   readonly emphasised: ReadonlySet<number> | undefined;
   /** The control points of a selected segment (ringed). */
   readonly selectedSegmentPoints: readonly number[];
+  /** What layers over their budget say instead of drawing (shown at the top left). */
+  readonly notes: string[] = [];
   #bezier: Float64Array | undefined | null = null;
   #current: CurrentPoint | undefined | null = null;
   #screenPoints: ScreenPoint[] | undefined;
@@ -91,6 +93,11 @@ export class Frame {
     }
     this.emphasised = emphasised;
     this.selectedSegmentPoints = selectedSegmentPoints;
+  }
+
+  /** A layer's note: what it did not draw and why ("Labels hidden: 10,000 points"). */
+  note(text: string): void {
+    this.notes.push(text);
   }
 
   /** World → screen. */

@@ -4,7 +4,8 @@
  * @module
  */
 import type { Frame, Layer } from "./frame.js";
-import { strokePath, tracePolyline } from "./path.js";
+import { strokePath, tracePolygon } from "./path.js";
+import { count, RENDER_BUDGET } from "./sizes.js";
 
 /** Which hulls to draw, and whether strongly. */
 function hullsToDraw(f: Frame): { k: number; strong: boolean }[] {
@@ -22,11 +23,18 @@ export const hullsLayer: Layer = {
     const { curve } = f.state;
     if (!curve) return;
     const { ctx, theme } = f;
-    for (const { k, strong } of hullsToDraw(f)) {
+    const hulls = hullsToDraw(f);
+    if (hulls.length > RENDER_BUDGET.hulls) {
+      f.note(
+        `Convex hulls: not drawn (${count(hulls.length)}; drawn up to ${count(RENDER_BUDGET.hulls)})`,
+      );
+      return;
+    }
+    for (const { k, strong } of hulls) {
       const hull = curve.segmentHull(k);
       if (hull.length === 0) continue;
       ctx.beginPath();
-      tracePolyline(ctx, f.vp, hull, true);
+      tracePolygon(ctx, f.vp, hull);
       ctx.globalAlpha = strong ? 0.18 : 0.06;
       ctx.fillStyle = theme.hull;
       ctx.fill();

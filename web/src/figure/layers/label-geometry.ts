@@ -4,6 +4,7 @@
  */
 import type { ScreenPoint } from "../../model.js";
 import type { LabelPlacer } from "../placement.js";
+import { clipSegment } from "./path.js";
 
 /** A screen position or direction (the helpers take any `{x, y}` in CSS px). */
 export type Vector = { readonly x: number; readonly y: number };
@@ -59,16 +60,31 @@ export function awayFromPolyline(p: Vector, line: readonly Vector[]): Vector {
   return upward({ x: b.y - a.y, y: a.x - b.x });
 }
 
-/** Blocks a polyline for labels: small squares every few px along it. */
-export function blockPolyline(placer: LabelPlacer, line: readonly Vector[], width: number): void {
+/**
+ * Blocks a polyline for labels: small squares every few px along it, on the canvas of size
+ * `bounds` only (labels are never placed off it, and a line reaching far off it costs nothing).
+ */
+export function blockPolyline(
+  placer: LabelPlacer,
+  line: readonly Vector[],
+  width: number,
+  bounds: { w: number; h: number },
+): void {
   const r = Math.max(2, width / 2);
+  const box = { x0: -r, y0: -r, x1: bounds.w + r, y1: bounds.h + r };
   for (let j = 0; j < line.length; j++) {
     const a = line[j];
-    placer.blockDisc(a.x, a.y, r);
+    if (a.x >= box.x0 && a.x <= box.x1 && a.y >= box.y0 && a.y <= box.y1)
+      placer.blockDisc(a.x, a.y, r);
     const b = line[j + 1];
     if (!b) break;
+    const t = clipSegment(box, a.x, a.y, b.x, b.y);
+    if (!t) continue;
+    // Squares at s / (steps + 1) of the way, for the s whose place is inside the box.
     const steps = Math.floor(Math.hypot(b.x - a.x, b.y - a.y) / (1.5 * r));
-    for (let s = 1; s <= steps; s++) {
+    const first = Math.max(1, Math.ceil(t[0] * (steps + 1)));
+    const last = Math.min(steps, Math.floor(t[1] * (steps + 1)));
+    for (let s = first; s <= last; s++) {
       const f = s / (steps + 1);
       placer.blockDisc(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), r);
     }

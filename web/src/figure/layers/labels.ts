@@ -29,7 +29,7 @@ import {
   type Vector,
 } from "./label-geometry.js";
 import { overlayColor } from "./overlay.js";
-import { RENDER_SIZES } from "./sizes.js";
+import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
 
 /** Groups indices of points that coincide (within 0.5 world units), in index order. */
 export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
@@ -49,6 +49,24 @@ export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
   return groups;
 }
 
+/** Whether every point, segment and knot can be labelled (the points on screen fit the budget). */
+function labelsFit(f: Frame): boolean {
+  const budget = Math.floor((f.vp.cssWidth * f.vp.cssHeight) / RENDER_BUDGET.labelAreaPerPoint);
+  if (f.screenPoints.length <= budget) return true;
+  let visible = 0;
+  for (const p of f.screenPoints) if (f.vp.showsScreenPoint(p)) visible++;
+  if (visible <= budget) return true;
+  f.note(
+    `Labels: only P₀ and the last point (${count(visible)} points, room for ${count(budget)})`,
+  );
+  return false;
+}
+
+/** The first and the last point, each alone (the labels of a figure too big to label whole). */
+function endGroups(n: number): number[][] {
+  return n > 1 ? [[0], [n - 1]] : n === 1 ? [[0]] : [];
+}
+
 /** The placer of one frame and the labels placed so far. */
 class LabelLayout {
   readonly frame: Frame;
@@ -57,20 +75,30 @@ class LabelLayout {
   readonly labels: { placed: PlacedLabel; colour: string; alpha: number }[] = [];
   /** The curve on screen (what point labels turn away from); empty without the curve layer. */
   curveScreen: ScreenPoint[] = [];
+  /** Whether there is room to label every point, segment and knot (else only the ends). */
+  readonly full: boolean;
+  /** The canvas size (CSS px). */
+  readonly bounds: { w: number; h: number };
 
   constructor(frame: Frame) {
     this.frame = frame;
     const { vp } = frame;
     this.placer = new LabelPlacer(frame.fontSize, { x: 0, y: 0, w: vp.cssWidth, h: vp.cssHeight });
     this.lineHeight = textHeight(frame.fontSize);
+    this.full = !frame.layers.labels || labelsFit(frame);
+    this.bounds = { w: vp.cssWidth, h: vp.cssHeight };
   }
 
   width(text: string): number {
     return textWidth(text, this.frame.fontSize);
   }
 
+  /** Places a label (see `LabelPlacer.place`); one whose anchor is off the canvas is left out. */
   put(text: string, candidates: Candidate[], colour: string, alpha = 1, force = false): void {
-    const placed = this.placer.place(text, candidates, force);
+    const vp = this.frame.vp;
+    const near = candidates.filter((c) => vp.showsScreenPoint(c, this.width(text)));
+    if (near.length === 0) return;
+    const placed = this.placer.place(text, near, force);
     if (placed) this.labels.push({ placed, colour, alpha });
   }
 
@@ -94,20 +122,21 @@ function blockScene(l: LabelLayout): void {
     const p = f.flatToScreen(bezier, 3 * k);
     placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 1);
   }
-  if (curve && f.layers.curve && f.segmentCount > 0) {
+  if (curve && f.layers.curve && f.segmentCount > 0 && l.full) {
     const samples = curve.sample(RENDER_SIZES.labelCurveSamples);
     l.curveScreen = screenPolyline(samples, (p) => f.toScreen(p));
-    blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1);
+    blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1, l.bounds);
   }
   for (const path of overlay ?? []) {
     const line = screenPolyline(path.points, (p) => f.toScreen(p));
     const width = path.width ?? RENDER_SIZES.overlayWidth;
-    if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5));
+    if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5), l.bounds);
   }
   const current = f.current;
   if (current) {
-    for (const line of current.weightLines) blockPolyline(placer, [line.p, current.q], line.width);
-    for (const a of current.arrows) blockPolyline(placer, [current.q, a.tip], 3);
+    for (const line of current.weightLines)
+      blockPolyline(placer, [line.p, current.q], line.width, l.bounds);
+    for (const a of current.arrows) blockPolyline(placer, [current.q, a.tip], 3, l.bounds);
     placer.blockDisc(current.q.x, current.q.y, 8);
   }
   const { points, closed, hint } = f.state;
@@ -146,7 +175,8 @@ function placePointLabels(l: LabelLayout): void {
   if (!f.layers.labels) return;
   const screen = f.screenPoints;
   const centroid = centroidOf(screen);
-  for (const group of coincidentGroups(f.state.points)) {
+  const groups = l.full ? coincidentGroups(f.state.points) : endGroups(screen.length);
+  for (const group of groups) {
     const p = screen[group[0]];
     const text = group.map(pointLabel).join(" = ");
     const d = l.curveScreen.length ? awayFromPolyline(p, l.curveScreen) : sub(p, centroid);
@@ -220,7 +250,7 @@ function placeOverlayLabels(l: LabelLayout): void {
 function placeSegmentLabels(l: LabelLayout): void {
   const f = l.frame;
   const { curve } = f.state;
-  if (!curve || !f.layers.curve || !f.layers.labels || f.segmentCount === 0) return;
+  if (!curve || !f.layers.curve || !f.layers.labels || f.segmentCount === 0 || !l.full) return;
   const quarters = curve.sample(4); // u = 0, ¼, ½, …
   const gap = RENDER_SIZES.labelGap;
   for (let k = 0; k < f.segmentCount; k++) {
@@ -247,7 +277,7 @@ function placeSegmentLabels(l: LabelLayout): void {
 function placeKnotLabels(l: LabelLayout): void {
   const f = l.frame;
   const { bezier } = f;
-  if (!f.layers.labels || f.knotCount === 0 || !bezier) return;
+  if (!f.layers.labels || f.knotCount === 0 || !bezier || !l.full) return;
   for (let k = 0; k < f.knotCount; k++) {
     const p = f.flatToScreen(bezier, 3 * k);
     const text = knotLabel(k);

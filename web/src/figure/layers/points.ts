@@ -4,7 +4,7 @@
  * @module
  */
 import type { Layer } from "./frame.js";
-import { circle, outlinedDisc } from "./path.js";
+import { circle, fillDots, outlinedDisc } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";
 
 export const insertGhostLayer: Layer = {
@@ -14,6 +14,7 @@ export const insertGhostLayer: Layer = {
     if (hover?.kind !== "insert") return;
     const { ctx, theme } = f;
     const p = f.toScreen(hover.at);
+    if (!f.vp.showsScreenPoint(p, 8)) return;
     outlinedDisc(ctx, p.x, p.y, 7, { fill: theme.background, stroke: theme.accent, width: 1.5 });
     ctx.beginPath();
     ctx.moveTo(p.x - 4, p.y);
@@ -27,20 +28,31 @@ export const insertGhostLayer: Layer = {
 export const pointsLayer: Layer = {
   name: "points",
   draw(f) {
-    const { ctx, theme, state } = f;
+    const { ctx, theme, state, vp } = f;
     const selected = state.selection?.kind === "point" ? state.selection.index : -1;
     const hovered = state.hover?.kind === "point" ? state.hover.index : -1;
-    const ringed = new Set(f.selectedSegmentPoints);
-    f.screenPoints.forEach((p, i) => {
-      if (i === selected || ringed.has(i) || i === hovered) {
-        circle(ctx, p.x, p.y, RENDER_SIZES.selectedRing);
-        ctx.strokeStyle = i === selected ? theme.accent : theme.hull;
-        ctx.lineWidth = i === hovered && i !== selected ? 1.5 : 2.5;
-        ctx.stroke();
-      }
-      circle(ctx, p.x, p.y, RENDER_SIZES.pointRadius);
-      ctx.fillStyle = i === selected ? theme.accent : theme.point;
+    const points = f.screenPoints;
+    const r = RENDER_SIZES.pointRadius;
+    // Every point but the selected one in one path; then the rings and the selected point.
+    const plain = (j: number) => (j === selected ? OFF_CANVAS : points[j]);
+    fillDots(ctx, vp, points.length, plain, r, theme.point);
+    const ringed = new Set([...f.selectedSegmentPoints, selected, hovered]);
+    for (const i of ringed) {
+      const p = points[i];
+      if (!p || !vp.showsScreenPoint(p, RENDER_SIZES.selectedRing)) continue;
+      circle(ctx, p.x, p.y, RENDER_SIZES.selectedRing);
+      ctx.strokeStyle = i === selected ? theme.accent : theme.hull;
+      ctx.lineWidth = i === hovered && i !== selected ? 1.5 : 2.5;
+      ctx.stroke();
+    }
+    const p = points[selected];
+    if (p && vp.showsScreenPoint(p, r)) {
+      circle(ctx, p.x, p.y, r);
+      ctx.fillStyle = theme.accent;
       ctx.fill();
-    });
+    }
   },
 };
+
+/** A position that is never on the canvas (skips a dot in `fillDots`). */
+const OFF_CANVAS = { x: Number.NEGATIVE_INFINITY, y: Number.NEGATIVE_INFINITY };

@@ -1,19 +1,22 @@
 /** Dots at the sample step δ, computed by the selected method (`curve.sample`). @module */
 import type { Layer } from "./frame.js";
-import { circle } from "./path.js";
-import { RENDER_SIZES } from "./sizes.js";
+import { fillDots } from "./path.js";
+import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
 
 export const samplesLayer: Layer = {
   name: "samples",
   draw(f) {
     const { curve, samplesPerSegment, sampleMethod } = f.state;
     if (!curve || !f.layers.samples || f.segmentCount === 0) return;
-    const samples = curve.sample(samplesPerSegment, { method: sampleMethod });
-    f.ctx.fillStyle = f.theme.text;
-    for (let j = 0; j < samples.length / 2; j++) {
-      const p = f.flatToScreen(samples, j);
-      circle(f.ctx, p.x, p.y, RENDER_SIZES.sampleRadius);
-      f.ctx.fill();
+    const total = f.segmentCount * samplesPerSegment + 1;
+    if (total > RENDER_BUDGET.samples) {
+      f.note(
+        `Samples: not drawn (${count(total)} points; drawn up to ${count(RENDER_BUDGET.samples)})`,
+      );
+      return;
     }
+    const samples = curve.sample(samplesPerSegment, { method: sampleMethod });
+    const at = (j: number) => f.flatToScreen(samples, j);
+    fillDots(f.ctx, f.vp, samples.length / 2, at, RENDER_SIZES.sampleRadius, f.theme.text);
   },
 };

@@ -34,3 +34,27 @@ export const RENDER_SIZES = Object.freeze({
   bezierCurveSamples: 200,
   dimAlpha: 0.25,
 });
+
+/**
+ * The most a layer draws. Beyond it the layer draws a summary instead and says so in the figure
+ * (see `Frame.note`), so that a big figure stays interactive instead of freezing the page.
+ */
+export const RENDER_BUDGET = Object.freeze({
+  /** Point, segment and knot labels need about this much canvas area (CSS px²) per point. */
+  labelAreaPerPoint: 1500,
+  /** The Bézier curve of the whole polygon (degree n − 1, O(n²) work per sample). */
+  bezierPolygonPoints: 200,
+  /** Sample dots. */
+  samples: 50_000,
+  /** Convex hulls (translucent polygons). */
+  hulls: 2_000,
+  /** Segments whose Bézier control points are drawn. */
+  bezierPointSegments: 2_000,
+  /** Curvature-comb teeth. */
+  combTeeth: 80_000,
+});
+
+/** A count for a note: 10000 → "10,000". */
+export function count(n: number): string {
+  return n.toLocaleString("en-US");
+}
