@@ -21,7 +21,10 @@ import type { OverlayPath, Selection } from "./types.js";
 const MAX_SAMPLES_PER_SEGMENT = 10000;
 
 export interface DisplayEvents {
+  /** Something drawn changed. */
   redraw(): void;
+  /** Only u changed (what hangs on the current point is drawn again). */
+  redrawCurrent(): void;
   selectionChanged(selection: Selection): void;
   parameterChanged(u: number): void;
 }
@@ -125,7 +128,7 @@ export class DisplayState {
     const clamped = Math.min(Math.max(Number.isFinite(u) ? u : 0, 0), this.#extent().segments);
     if (clamped === this.#parameter) return;
     this.#parameter = clamped;
-    if (this.showsCurrentPoint) this.#events.redraw();
+    if (this.showsCurrentPoint) this.#events.redrawCurrent();
     this.#events.parameterChanged(clamped);
   }
 

@@ -318,7 +318,7 @@ export class Figure extends EventTarget {
 
   /** Schedules one redraw on the next animation frame (calls within a frame coalesce). */
   requestRedraw(): void {
-    this.#p.view.requestRedraw();
+    this.#p.view.invalidate();
   }
 
   /** Re-reads the theme from CSS (call after changing `--bspline-*` properties or overlay colours). */

@@ -31,13 +31,16 @@ export interface InteractionHost {
   readonly root: HTMLElement;
   readonly canvas: HTMLCanvasElement;
   readonly handleLayer: HTMLElement;
-  readonly view: { readonly viewport: Viewport };
   readonly handles: PointHandles;
   readonly doc: PointDocument;
   readonly display: DisplayState;
+  readonly view: { readonly viewport: Viewport; requestRedraw(): void };
   /** Selects because of user input and says what the selection shows. */
   userSelect(sel: Selection): void;
   reportError(e: unknown): void;
+  /** P_i is being moved (big figures redraw only what it touches), and when it no longer is. */
+  heat(i: number): void;
+  cool(): void;
 }
 
 interface Drag {
@@ -126,7 +129,9 @@ export class Interaction {
     ) => el.addEventListener(type, fn, { signal });
     on(root, "keydown", (e) => handleKey(e, this.#host, this));
     on(root, "focusout", (e) => {
-      if ((e.target as Element).classList?.contains(HANDLE_CLASS)) doc.breakCoalescing();
+      if (!(e.target as Element).classList?.contains(HANDLE_CLASS)) return;
+      doc.breakCoalescing();
+      this.#host.cool();
     });
     on(handleLayer, "click", (e) => {
       const i = handles.indexOf(e.target);
@@ -244,6 +249,7 @@ export class Interaction {
     const drag = this.#drag;
     if (drag && e.pointerId === drag.pointerId) {
       if (!drag.moved && Math.hypot(e.clientX - drag.start.x, e.clientY - drag.start.y) < 2) return;
+      if (!drag.moved) this.#host.heat(drag.index);
       drag.moved = true;
       const w = this.#worldOf(e);
       const target = { x: w.x + drag.offset.x, y: w.y + drag.offset.y };
@@ -288,7 +294,7 @@ export class Interaction {
     const { root } = this.#host;
     if (hover) root.dataset.hover = hover.kind;
     else delete root.dataset.hover;
-    this.#host.figure.requestRedraw();
+    this.#host.view.requestRedraw();
   }
 
   #onPointerUp(e: PointerEvent): void {
@@ -341,6 +347,7 @@ export class Interaction {
     const drag = this.#drag;
     this.#drag = undefined;
     if (!drag) return;
+    this.#host.cool();
     if (drag.moved) this.#host.doc.endDrag();
     // A press on a point without moving selects it (the handle's own click does this for handles).
     else if (drag.element === this.#host.canvas)

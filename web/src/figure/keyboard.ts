@@ -60,6 +60,7 @@ export function handleKey(
     const f = e.shiftKey ? 10 : 1;
     const p = doc.points[i];
     const target = host.view.viewport.clamp({ x: p.x + step[0] * f, y: p.y + step[1] * f });
+    host.heat(i);
     doc.move(i, target, `key-move:${i}`);
     return;
   }

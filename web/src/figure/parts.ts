@@ -22,7 +22,7 @@ import { MessageArea } from "./messages.js";
 import type { RenderState } from "./render.js";
 import { adoptFigureStyles } from "./styles.js";
 import type { EditDetail, Selection } from "./types.js";
-import { FigureView } from "./view.js";
+import { FigureView, LAYERED_POINTS } from "./view.js";
 import type { Viewport } from "./viewport.js";
 
 /** A figure's options, checked (see `FigureOptions`). */
@@ -66,10 +66,11 @@ export class FigureParts {
       () => ({ points: this.doc.points.length, segments: this.doc.segmentCount }),
       {
         // The display is configured before the view exists: nothing to redraw yet.
-        redraw: () => this.view?.requestRedraw(),
+        redraw: () => this.view?.invalidate(),
+        redrawCurrent: () => this.view?.requestRedraw(),
         selectionChanged: (sel) => {
           this.handles.press(sel);
-          this.view.requestRedraw();
+          this.view.invalidate();
           this.emit("selectionchange", sel ? { ...sel } : null);
         },
         parameterChanged: (u) => this.emit("parameterchange", { u }),
@@ -195,7 +196,22 @@ export class FigureParts {
     else this.handles.sync(points, this.display.selection, this.view.viewport, this.root);
     this.hint.textContent = pointsNeededHint(points.length, closed);
     this.canvas.setAttribute("aria-label", figureDescription(points.length, segmentCount, closed));
-    this.view.requestRedraw();
+    this.view.layered = points.length > LAYERED_POINTS;
+    // A move of the hot point is drawn by the dynamic pass: the kept bitmap still holds.
+    if (moved === undefined || moved !== this.view.hot?.point) this.view.invalidate();
+    else this.view.requestRedraw();
+  }
+
+  /** P_i is being moved: its segments are drawn every frame, the rest is kept (big figures). */
+  heat(i: number): void {
+    if (!this.view.layered || this.view.hot?.point === i) return;
+    const segments = new Set(this.doc.curve?.segmentsAffectedBy(i) ?? []);
+    this.view.setHot({ point: i, segments });
+  }
+
+  /** No point is being moved any more: the whole figure is drawn again. */
+  cool(): void {
+    if (this.view.hot) this.view.setHot(undefined);
   }
 
   #emitEdit(type: "edit" | "input", kind: string): void {

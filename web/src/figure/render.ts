@@ -33,6 +33,19 @@ export type Hover =
   | { kind: "parameter" }
   | null;
 
+/** What a moved point touches: the point and the (≤ 4) segments it shapes. */
+export interface Hot {
+  point?: number;
+  segments: ReadonlySet<number>;
+}
+
+/**
+ * Part of a figure, for drawing a big figure in two passes: `static` is everything the hot
+ * point does not touch, without the current point and the pointer feedback (drawn once and
+ * kept as a bitmap); `dynamic` is the rest, drawn over that bitmap each frame.
+ */
+export type RenderPart = { kind: "static"; hot: Hot } | { kind: "dynamic"; hot: Hot };
+
 /** Everything {@link renderFigure} draws. */
 export interface RenderState {
   viewport: Viewport;
@@ -51,6 +64,8 @@ export interface RenderState {
   hint?: string;
   /** The host's extra paths (world coordinates), drawn above the curve; colours as given or theme names. */
   overlay?: readonly OverlayPath[] | null;
+  /** Draw only this part (default: the whole figure). */
+  part?: RenderPart;
 }
 
 /** The layers, bottom to top. Labels come last: they are placed around everything drawn. */
@@ -80,8 +95,10 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
   ctx.setLineDash([]);
   ctx.lineCap = "round";
   ctx.lineJoin = "round";
-  ctx.fillStyle = theme.background;
-  ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
+  if (frame.drawsStatic) {
+    ctx.fillStyle = theme.background;
+    ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
+  }
   ctx.font = theme.font.replace(/(\d+(?:\.\d+)?)px/, `${frame.fontSize}px`);
   for (const layer of RENDER_LAYERS) layer.draw(frame);
   ctx.restore();

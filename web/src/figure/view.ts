@@ -4,7 +4,7 @@
  * @module
  */
 import { overlayColor } from "./layers/overlay.js";
-import { type RenderState, renderFigure } from "./render.js";
+import { type Hot, type RenderState, renderFigure } from "./render.js";
 import { DARK_THEME, LIGHT_THEME, readTheme, type Theme } from "./theme.js";
 import type { OverlayPath } from "./types.js";
 import { Viewport } from "./viewport.js";
@@ -31,6 +31,15 @@ export function resolveOverlay(
   });
 }
 
+/** Figures with more points than this draw in two passes (see `RenderPart`). */
+export const LAYERED_POINTS = 300;
+
+/** The bitmap of the static pass, and what it was drawn for. */
+interface StaticCache {
+  canvas: HTMLCanvasElement;
+  version: number;
+}
+
 export class FigureView {
   readonly #root: HTMLElement;
   readonly #canvas: HTMLCanvasElement;
@@ -44,6 +53,12 @@ export class FigureView {
   #overlayDrawn: OverlayPath[] | null = null;
   #frame = 0;
   #destroyed = false;
+  /** Draw in two passes: a kept bitmap of what is static, then the rest over it each frame. */
+  layered = false;
+  /** Bumped by every change the static pass shows. */
+  #version = 0;
+  #hot: Hot | undefined;
+  #cache: StaticCache | undefined;
 
   /**
    * @param state the render state for a viewport (asked for at each draw)
@@ -80,12 +95,14 @@ export class FigureView {
   setOverlay(overlay: readonly OverlayPath[] | null): void {
     this.#overlay = overlay;
     this.#resolveOverlay();
+    this.invalidate();
   }
 
   /** Re-reads the theme from the computed style of the figure (light/dark defaults without one), and the overlay's colours. */
   readTheme(): void {
     this.#readThemeOnly();
     this.#resolveOverlay();
+    this.#version += 1;
   }
 
   #resolveOverlay(): void {
@@ -138,6 +155,23 @@ export class FigureView {
     return old.scale !== vp.scale;
   }
 
+  /** The point being moved, and the segments it shapes, if any. */
+  get hot(): Hot | undefined {
+    return this.#hot;
+  }
+
+  /** The point now being moved (its segments are drawn each frame, the rest is kept), or none. */
+  setHot(hot: Hot | undefined): void {
+    this.#hot = hot;
+    this.invalidate();
+  }
+
+  /** Something the static pass shows changed: draw it again at the next frame. */
+  invalidate(): void {
+    this.#version += 1;
+    this.requestRedraw();
+  }
+
   /** Schedules one draw on the next animation frame (calls within a frame coalesce). */
   requestRedraw(): void {
     if (this.#frame || this.#destroyed) return;
@@ -153,12 +187,51 @@ export class FigureView {
     if (this.#destroyed) return;
     const ctx = this.#canvas.getContext("2d");
     if (!ctx) return;
-    ctx.setTransform(...this.#viewport.backingTransform());
     try {
-      renderFigure(ctx, this.#state(this.#viewport), this.#theme);
+      if (this.layered && typeof ctx.drawImage === "function") this.#drawLayered(ctx);
+      else {
+        ctx.setTransform(...this.#viewport.backingTransform());
+        renderFigure(ctx, this.#state(this.#viewport), this.#theme);
+      }
     } catch (e) {
       this.#onError(e);
     }
+  }
+
+  /** The static pass from the kept bitmap (drawn again if anything changed), the dynamic pass over it. */
+  #drawLayered(ctx: CanvasRenderingContext2D): void {
+    const vp = this.#viewport;
+    const state = this.#state(vp);
+    const hot = this.#hot ?? { segments: new Set<number>() };
+    const cache = this.#staticBitmap(vp, state, hot);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(cache.canvas, 0, 0);
+    ctx.setTransform(...vp.backingTransform());
+    const hovered = state.hover?.kind === "segment" ? [state.hover.index] : [];
+    const dynamic = { point: hot.point, segments: new Set([...hot.segments, ...hovered]) };
+    renderFigure(ctx, { ...state, part: { kind: "dynamic", hot: dynamic } }, this.#theme);
+  }
+
+  #staticBitmap(vp: Viewport, state: RenderState, hot: Hot): StaticCache {
+    const c = this.#cache;
+    if (
+      c &&
+      c.version === this.#version &&
+      c.canvas.width === vp.backingWidth &&
+      c.canvas.height === vp.backingHeight
+    )
+      return c;
+    const canvas = c?.canvas ?? this.#root.ownerDocument.createElement("canvas");
+    canvas.width = vp.backingWidth;
+    canvas.height = vp.backingHeight;
+    const ctx = canvas.getContext("2d");
+    if (ctx) {
+      ctx.setTransform(...vp.backingTransform());
+      const part = { kind: "static", hot } as const;
+      renderFigure(ctx, { ...state, hover: null, part }, this.#theme);
+    }
+    this.#cache = { canvas, version: this.#version };
+    return this.#cache;
   }
 
   /**

@@ -15,7 +15,7 @@ export const bezierCurveLayer: Layer = {
   draw(f) {
     const { points } = f.state;
     // Needs the WebAssembly core, which a lazy figure may not have loaded yet.
-    if (!f.layers.bezierCurve || points.length < 2 || !isReady()) return;
+    if (!f.layers.bezierCurve || points.length < 2 || !isReady() || !f.drawsStatic) return;
     if (points.length > RENDER_BUDGET.bezierPolygonPoints) {
       f.note(
         `Bézier curve of the polygon: not drawn (degree ${count(points.length - 1)}; drawn up to ${RENDER_BUDGET.bezierPolygonPoints} points)`,
@@ -47,6 +47,7 @@ export const bezierPointsLayer: Layer = {
     ctx.lineWidth = 1;
     const pen = new Pen(ctx, f.vp);
     for (let k = 0; k < f.segmentCount; k++) {
+      if (!f.showsSegment(k)) continue;
       const [b0, b1, b2, b3] = [0, 1, 2, 3].map((j) => f.flatToScreen(bezier, 3 * k + j));
       ctx.beginPath();
       pen.down = false;
@@ -59,6 +60,7 @@ export const bezierPointsLayer: Layer = {
     for (let j = 0; j < bezier.length / 2; j++) {
       const p = f.flatToScreen(bezier, j);
       if (!f.vp.showsScreenPoint(p, h)) continue;
+      if (!f.showsSegment(Math.min(Math.floor(j / 3), f.segmentCount - 1))) continue;
       ctx.beginPath();
       ctx.rect(p.x - h, p.y - h, 2 * h, 2 * h);
       ctx.fillStyle = j % 3 === 0 ? theme.bezier : theme.background;

@@ -39,6 +39,8 @@ export const combLayer: Layer = {
     const pen = new Pen(ctx, vp);
     const px = vp.scale;
     ctx.beginPath();
+    const spp = RENDER_SIZES.combSamplesPerSegment;
+    const segmentOf = (tooth: number) => Math.min(Math.floor(tooth / spp), f.segmentCount - 1);
     for (let j = 0; j < unit.length; j += 4) {
       const dx = unit[j + 2] - unit[j];
       const dy = unit[j + 3] - unit[j + 1];
@@ -46,12 +48,14 @@ export const combLayer: Layer = {
       const stretch = length > 0 ? Math.min(scale * length, RENDER_SIZES.combMaxTooth) / length : 0;
       tips[j / 2] = unit[j] + stretch * dx;
       tips[j / 2 + 1] = unit[j + 1] + stretch * dy;
+      if (!f.showsSegment(segmentOf(j / 4))) continue;
       pen.down = false;
       pen.segment(unit[j] * px, unit[j + 1] * px, tips[j / 2] * px, tips[j / 2 + 1] * px);
     }
     strokePath(ctx, { color: theme.comb, width: 1, alpha: 0.7 });
     ctx.beginPath();
-    tracePolyline(ctx, vp, tips);
+    const skip = f.state.part ? (edge: number) => !f.showsSegment(segmentOf(edge)) : undefined;
+    tracePolyline(ctx, vp, tips, false, skip);
     strokePath(ctx, { color: theme.comb, width: 1.5 });
   },
 };

@@ -42,7 +42,7 @@ export const currentPointLayer: Layer = {
   name: "current-point",
   draw(f) {
     const current = f.current;
-    if (!current) return;
+    if (!current || !f.drawsDynamic) return;
     const { ctx, theme } = f;
     const { q } = current;
     const pen = new Pen(ctx, f.vp);

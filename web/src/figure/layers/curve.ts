@@ -59,7 +59,8 @@ export const curveLayer: Layer = {
     const { bezier, ctx, theme, layers, emphasised } = f;
     if (!f.state.curve || !bezier || !layers.curve) return;
     const hovered = f.state.hover?.kind === "segment" ? f.state.hover.index : -1;
-    const all = Array.from({ length: f.segmentCount }, (_, k) => k);
+    const all: number[] = [];
+    for (let k = 0; k < f.segmentCount; k++) if (f.showsSegment(k)) all.push(k);
     if (!layers.segmentColors && !emphasised && hovered < 0) {
       ctx.beginPath();
       traceSegments(f, bezier, all);
@@ -94,7 +95,7 @@ export const knotsLayer: Layer = {
   draw(f) {
     const { bezier } = f;
     if (!bezier || f.knotCount === 0) return;
-    const at = (k: number) => f.flatToScreen(bezier, 3 * k);
+    const at = (k: number) => (f.showsKnot(k) ? f.flatToScreen(bezier, 3 * k) : undefined);
     fillDots(f.ctx, f.vp, f.knotCount, at, RENDER_SIZES.knotRadius, f.theme.text);
   },
 };

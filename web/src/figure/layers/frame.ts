@@ -100,6 +100,43 @@ export class Frame {
     this.notes.push(text);
   }
 
+  /** Whether the parts that never change with u or the pointer are drawn (not a dynamic pass). */
+  get drawsStatic(): boolean {
+    return this.state.part?.kind !== "dynamic";
+  }
+  /** Whether the current point and the pointer feedback are drawn (not a static pass). */
+  get drawsDynamic(): boolean {
+    return this.state.part?.kind !== "static";
+  }
+  /** Whether segment k (its stroke, hull, samples, comb teeth, Bézier points) is drawn. */
+  showsSegment(k: number): boolean {
+    const part = this.state.part;
+    return !part || part.hot.segments.has(k) === (part.kind === "dynamic");
+  }
+  /** Whether control point i is drawn. */
+  showsPoint(i: number): boolean {
+    const part = this.state.part;
+    return !part || (part.hot.point === i) === (part.kind === "dynamic");
+  }
+  /** Whether the polygon edge from P_j to the next point is drawn. */
+  showsEdge(j: number): boolean {
+    const part = this.state.part;
+    if (!part) return true;
+    const n = this.state.points.length;
+    const hot = part.hot.point;
+    const touched = hot !== undefined && (j === hot || (j + 1) % n === hot);
+    return touched === (part.kind === "dynamic");
+  }
+  /** Whether knot k (where segment k − 1 meets segment k) is drawn. */
+  showsKnot(k: number): boolean {
+    const part = this.state.part;
+    if (!part) return true;
+    const n = this.segmentCount;
+    const hot = part.hot.segments;
+    const touched = hot.has(k) || hot.has(this.state.closed ? (k - 1 + n) % n : k - 1);
+    return touched === (part.kind === "dynamic");
+  }
+
   /** World → screen. */
   toScreen(p: WorldPoint): ScreenPoint {
     return this.vp.toScreen(p);

@@ -11,10 +11,13 @@ import { count, RENDER_BUDGET } from "./sizes.js";
 function hullsToDraw(f: Frame): { k: number; strong: boolean }[] {
   const { selection } = f.state;
   const { emphasised } = f;
-  if (selection?.kind === "segment" && emphasised) return [{ k: selection.index, strong: true }];
-  if (!f.layers.hulls) return [];
-  if (emphasised) return [...emphasised].map((k) => ({ k, strong: true }));
-  return Array.from({ length: f.segmentCount }, (_, k) => ({ k, strong: false }));
+  const all = (): { k: number; strong: boolean }[] => {
+    if (selection?.kind === "segment" && emphasised) return [{ k: selection.index, strong: true }];
+    if (!f.layers.hulls) return [];
+    if (emphasised) return [...emphasised].map((k) => ({ k, strong: true }));
+    return Array.from({ length: f.segmentCount }, (_, k) => ({ k, strong: false }));
+  };
+  return f.state.part ? all().filter(({ k }) => f.showsSegment(k)) : all();
 }
 
 export const hullsLayer: Layer = {

@@ -122,17 +122,17 @@ function blockScene(l: LabelLayout): void {
     const p = f.flatToScreen(bezier, 3 * k);
     placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 1);
   }
-  if (curve && f.layers.curve && f.segmentCount > 0 && l.full) {
+  if (curve && f.layers.curve && f.segmentCount > 0 && l.full && f.drawsStatic) {
     const samples = curve.sample(RENDER_SIZES.labelCurveSamples);
     l.curveScreen = screenPolyline(samples, (p) => f.toScreen(p));
     blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1, l.bounds);
   }
-  for (const path of overlay ?? []) {
+  for (const path of (f.drawsStatic && overlay) || []) {
     const line = screenPolyline(path.points, (p) => f.toScreen(p));
     const width = path.width ?? RENDER_SIZES.overlayWidth;
     if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5), l.bounds);
   }
-  const current = f.current;
+  const current = f.drawsDynamic ? f.current : undefined;
   if (current) {
     for (const line of current.weightLines)
       blockPolyline(placer, [line.p, current.q], line.width, l.bounds);
@@ -140,7 +140,7 @@ function blockScene(l: LabelLayout): void {
     placer.blockDisc(current.q.x, current.q.y, 8);
   }
   const { points, closed, hint } = f.state;
-  const hintText = hint ?? (curve ? "" : pointsNeededHint(points.length, closed));
+  const hintText = hint ?? (curve || !f.drawsStatic ? "" : pointsNeededHint(points.length, closed));
   if (hintText) {
     const room = Math.max(1, f.vp.cssWidth - 30);
     const width = l.width(hintText) + 12;
@@ -293,13 +293,18 @@ export const labelsLayer: Layer = {
   draw(f) {
     const l = new LabelLayout(f);
     blockScene(l);
-    placeCaption(l);
-    placePointLabels(l);
-    placeCurrentLabels(l);
-    placeWeightLabels(l);
-    placeOverlayLabels(l);
-    placeSegmentLabels(l);
-    placeKnotLabels(l);
+    // In this order: what is placed first gets the best place.
+    if (f.drawsDynamic) placeCaption(l);
+    if (f.drawsStatic) placePointLabels(l);
+    if (f.drawsDynamic) {
+      placeCurrentLabels(l);
+      placeWeightLabels(l);
+    }
+    if (f.drawsStatic) {
+      placeOverlayLabels(l);
+      placeSegmentLabels(l);
+      placeKnotLabels(l);
+    }
     const { ctx } = f;
     ctx.textAlign = "center";
     ctx.textBaseline = "middle";
@@ -309,7 +314,7 @@ export const labelsLayer: Layer = {
       ctx.fillText(placed.text, placed.x, placed.y);
     }
     ctx.globalAlpha = 1;
-    if (f.state.hint) {
+    if (f.state.hint && f.drawsStatic) {
       ctx.fillStyle = f.theme.text;
       ctx.textAlign = "left";
       ctx.textBaseline = "top";

@@ -9,7 +9,7 @@ import type { Layer } from "./frame.js";
 export const notesLayer: Layer = {
   name: "notes",
   draw(f) {
-    if (f.notes.length === 0) return;
+    if (f.notes.length === 0 || !f.drawsStatic) return;
     const { ctx, theme, fontSize } = f;
     const lineHeight = textHeight(fontSize);
     const pad = 4;

@@ -22,6 +22,7 @@ export function overlayColor(color: string | undefined, theme: Theme): string {
 export const overlayLayer: Layer = {
   name: "overlay",
   draw(f) {
+    if (!f.drawsStatic) return;
     for (const path of f.state.overlay ?? []) {
       if (path.points.length < 4) continue;
       strokePolyline(

@@ -159,13 +159,15 @@ export class Pen {
 /**
  * Adds the polyline through interleaved world coordinates `[x₀, y₀, x₁, y₁, …]` to the current
  * path, mapped to screen by `vp` (culled and clipped, see the module); `closed` joins the last
- * point to the first. Does not begin, stroke or fill the path.
+ * point to the first; edges j (from point j) for which `skip(j)` holds are left out. Does not
+ * begin, stroke or fill the path.
  */
 export function tracePolyline(
   ctx: DrawingContext,
   vp: Viewport,
   flat: ArrayLike<number>,
   closed = false,
+  skip?: (edge: number) => boolean,
 ): void {
   const s = vp.scale;
   const n = Math.floor(flat.length / 2);
@@ -175,9 +177,15 @@ export function tracePolyline(
     pen.start(flat[0] * s, flat[1] * s);
     return;
   }
-  for (let j = 0; j + 1 < n; j++)
+  for (let j = 0; j + 1 < n; j++) {
+    if (skip?.(j)) {
+      pen.down = false;
+      pen.broken = true;
+      continue;
+    }
     pen.segment(flat[2 * j] * s, flat[2 * j + 1] * s, flat[2 * j + 2] * s, flat[2 * j + 3] * s);
-  if (!closed) return;
+  }
+  if (!closed || skip?.(n - 1)) return;
   if (!pen.broken) ctx.closePath();
   else pen.segment(flat[2 * n - 2] * s, flat[2 * n - 1] * s, flat[0] * s, flat[1] * s);
 }
@@ -286,21 +294,21 @@ export function circle(ctx: DrawingContext, x: number, y: number, r: number): vo
 }
 
 /**
- * Fills a disc of radius r at each screen point of `at(j)`, j < count, in one path: the discs
- * off the canvas are left out.
+ * Fills a disc of radius r at each screen point `at(j)`, j < count, in one path: the discs off
+ * the canvas, and those for which `at` gives undefined, are left out.
  */
 export function fillDots(
   ctx: DrawingContext,
   vp: Viewport,
   count: number,
-  at: (j: number) => { x: number; y: number },
+  at: (j: number) => { x: number; y: number } | undefined,
   r: number,
   color: string,
 ): void {
   ctx.beginPath();
   for (let j = 0; j < count; j++) {
     const p = at(j);
-    if (!vp.showsScreenPoint(p, r)) continue;
+    if (!p || !vp.showsScreenPoint(p, r)) continue;
     ctx.moveTo(p.x + r, p.y);
     ctx.arc(p.x, p.y, r, 0, 2 * Math.PI);
   }

@@ -11,7 +11,7 @@ export const insertGhostLayer: Layer = {
   name: "insert-ghost",
   draw(f) {
     const { hover } = f.state;
-    if (hover?.kind !== "insert") return;
+    if (hover?.kind !== "insert" || !f.drawsDynamic) return;
     const { ctx, theme } = f;
     const p = f.toScreen(hover.at);
     if (!f.vp.showsScreenPoint(p, 8)) return;
@@ -34,25 +34,23 @@ export const pointsLayer: Layer = {
     const points = f.screenPoints;
     const r = RENDER_SIZES.pointRadius;
     // Every point but the selected one in one path; then the rings and the selected point.
-    const plain = (j: number) => (j === selected ? OFF_CANVAS : points[j]);
+    const plain = (j: number) => (j === selected || !f.showsPoint(j) ? undefined : points[j]);
     fillDots(ctx, vp, points.length, plain, r, theme.point);
     const ringed = new Set([...f.selectedSegmentPoints, selected, hovered]);
     for (const i of ringed) {
       const p = points[i];
       if (!p || !vp.showsScreenPoint(p, RENDER_SIZES.selectedRing)) continue;
+      if (!f.showsPoint(i) && !(i === hovered && f.drawsDynamic)) continue;
       circle(ctx, p.x, p.y, RENDER_SIZES.selectedRing);
       ctx.strokeStyle = i === selected ? theme.accent : theme.hull;
       ctx.lineWidth = i === hovered && i !== selected ? 1.5 : 2.5;
       ctx.stroke();
     }
     const p = points[selected];
-    if (p && vp.showsScreenPoint(p, r)) {
+    if (p && vp.showsScreenPoint(p, r) && f.showsPoint(selected)) {
       circle(ctx, p.x, p.y, r);
       ctx.fillStyle = theme.accent;
       ctx.fill();
     }
   },
 };
-
-/** A position that is never on the canvas (skips a dot in `fillDots`). */
-const OFF_CANVAS = { x: Number.NEGATIVE_INFINITY, y: Number.NEGATIVE_INFINITY };

@@ -1,6 +1,6 @@
 /** The control polygon P₀P₁…P_m, dashed. @module */
 import type { Layer } from "./frame.js";
-import { strokePolyline } from "./path.js";
+import { strokePath, tracePolyline } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";
 
 export const polygonLayer: Layer = {
@@ -8,12 +8,9 @@ export const polygonLayer: Layer = {
   draw(f) {
     const { points, closed } = f.state;
     if (!f.layers.polygon || points.length < 2) return;
-    strokePolyline(
-      f.ctx,
-      f.vp,
-      f.flatPoints,
-      { color: f.theme.polygon, width: 1.25, dash: RENDER_SIZES.polygonDash },
-      closed && points.length >= 3,
-    );
+    const skip = f.state.part ? (j: number) => !f.showsEdge(j) : undefined;
+    f.ctx.beginPath();
+    tracePolyline(f.ctx, f.vp, f.flatPoints, closed && points.length >= 3, skip);
+    strokePath(f.ctx, { color: f.theme.polygon, width: 1.25, dash: RENDER_SIZES.polygonDash });
   },
 };

@@ -16,7 +16,10 @@ export const samplesLayer: Layer = {
       return;
     }
     const samples = curve.sample(samplesPerSegment, { method: sampleMethod });
-    const at = (j: number) => f.flatToScreen(samples, j);
+    const segmentOf = (j: number) =>
+      Math.min(Math.floor(j / samplesPerSegment), f.segmentCount - 1);
+    const at = (j: number) =>
+      f.showsSegment(segmentOf(j)) ? f.flatToScreen(samples, j) : undefined;
     fillDots(f.ctx, f.vp, samples.length / 2, at, RENDER_SIZES.sampleRadius, f.theme.text);
   },
 };
