@@ -15,6 +15,7 @@ import { curveLayer, knotsLayer } from "./layers/curve.js";
 import { Frame, type Layer } from "./layers/frame.js";
 import { hullsLayer } from "./layers/hulls.js";
 import { labelsLayer } from "./layers/labels.js";
+import { notesLayer } from "./layers/notes.js";
 import { overlayLayer } from "./layers/overlay.js";
 import { insertGhostLayer, pointsLayer } from "./layers/points.js";
 import { polygonLayer } from "./layers/polygon.js";
@@ -31,6 +32,19 @@ export type Hover =
   /** Over the current point Q(u), which can be dragged along the curve. */
   | { kind: "parameter" }
   | null;
+
+/** What a moved point touches: the point and the (≤ 4) segments it shapes. */
+export interface Hot {
+  point?: number;
+  segments: ReadonlySet<number>;
+}
+
+/**
+ * Part of a figure, for drawing a big figure in two passes: `static` is everything the hot
+ * point does not touch, without the current point and the pointer feedback (drawn once and
+ * kept as a bitmap); `dynamic` is the rest, drawn over that bitmap each frame.
+ */
+export type RenderPart = { kind: "static"; hot: Hot } | { kind: "dynamic"; hot: Hot };
 
 /** Everything {@link renderFigure} draws. */
 export interface RenderState {
@@ -50,6 +64,8 @@ export interface RenderState {
   hint?: string;
   /** The host's extra paths (world coordinates), drawn above the curve; colours as given or theme names. */
   overlay?: readonly OverlayPath[] | null;
+  /** Draw only this part (default: the whole figure). */
+  part?: RenderPart;
 }
 
 /** The layers, bottom to top. Labels come last: they are placed around everything drawn. */
@@ -67,6 +83,7 @@ export const RENDER_LAYERS: readonly Layer[] = Object.freeze([
   insertGhostLayer,
   pointsLayer,
   labelsLayer,
+  notesLayer,
 ]);
 
 /** Draws the whole figure. Does not touch the context's transform; callers set dpr scaling. */
@@ -78,8 +95,10 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
   ctx.setLineDash([]);
   ctx.lineCap = "round";
   ctx.lineJoin = "round";
-  ctx.fillStyle = theme.background;
-  ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
+  if (frame.drawsStatic) {
+    ctx.fillStyle = theme.background;
+    ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
+  }
   ctx.font = theme.font.replace(/(\d+(?:\.\d+)?)px/, `${frame.fontSize}px`);
   for (const layer of RENDER_LAYERS) layer.draw(frame);
   ctx.restore();
