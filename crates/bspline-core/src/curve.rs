@@ -1,5 +1,6 @@
 //! The uniform cubic B-spline curve: validated control points and cached segment coefficients.
 
+use crate::bezier::CubicBez;
 use crate::error::CurveError;
 use crate::hull::convex_hull_of_four;
 use crate::limits::{locate_in, validate_flat};
@@ -273,7 +274,7 @@ impl UniformCubicBSpline {
 
     /// The piecewise Bézier form: `3 · segment_count + 1` control points
     /// `b0, b1, b2, b3 = b0', b1', b2', b3' = b0'', …`, each segment converted by
-    /// [`CubicBez::from_bspline`](crate::CubicBez::from_bspline) and neighbours sharing their join point. For a closed curve
+    /// [`CubicBez::from_bspline`] and neighbours sharing their join point. For a closed curve
     /// the last point is exactly equal to the first.
     pub fn to_bezier(&self) -> Vec<Point> {
         let mut flat = vec![0.0; 2 * (3 * self.segment_count() + 1)];
@@ -281,6 +282,33 @@ impl UniformCubicBSpline {
         flat.chunks_exact(2)
             .map(|c| Point::new(c[0], c[1]))
             .collect()
+    }
+
+    /// Points `first, first + 1, …` of [`to_bezier`](Self::to_bezier) into `out` (interleaved),
+    /// as many as fit in `out.len() / 2` and remain; returns how many.
+    pub fn to_bezier_into(&self, first: usize, out: &mut [f64]) -> usize {
+        let total = 3 * self.segment_count() + 1;
+        let count = (out.len() / 2).min(total.saturating_sub(first));
+        let mut cached: Option<(usize, CubicBez)> = None;
+        for (pair, p) in out.chunks_exact_mut(2).zip(first..first + count) {
+            let point = if self.is_closed() && p == total - 1 {
+                CubicBez::from_bspline(self.control_points(0)).p0
+            } else {
+                let (k, r) = if p == 0 {
+                    (0, 0)
+                } else {
+                    ((p - 1) / 3, (p - 1) % 3 + 1)
+                };
+                let bez = match cached {
+                    Some((ck, bez)) if ck == k => bez,
+                    _ => CubicBez::from_bspline(self.control_points(k)),
+                };
+                cached = Some((k, bez));
+                [bez.p0, bez.p1, bez.p2, bez.p3][r]
+            };
+            pair.copy_from_slice(&[point.x, point.y]);
+        }
+        count
     }
 
     /// The segments whose four control points include `P_i`, ascending and without

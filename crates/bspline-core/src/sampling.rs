@@ -7,7 +7,6 @@
 //! in cache; [`SampleCursor`] does the same for curve points, keeping the state of the forward
 //! differences between windows so that the result does not depend on the window size.
 
-use crate::bezier::CubicBez;
 use crate::error::CurveError;
 use crate::forward_diff::ForwardDifferences;
 use crate::limits::check_parameter;
@@ -350,33 +349,6 @@ impl UniformCubicBSpline {
             tooth.copy_from_slice(&[p.x, p.y, tip.x, tip.y]);
         }
         Ok(count)
-    }
-
-    /// Points `first, first + 1, …` of [`to_bezier`](Self::to_bezier) into `out` (interleaved),
-    /// as many as fit in `out.len() / 2` and remain; returns how many.
-    pub fn to_bezier_into(&self, first: usize, out: &mut [f64]) -> usize {
-        let total = 3 * self.segment_count() + 1;
-        let count = (out.len() / 2).min(total.saturating_sub(first));
-        let mut cached: Option<(usize, CubicBez)> = None;
-        for (pair, p) in out.chunks_exact_mut(2).zip(first..first + count) {
-            let point = if self.is_closed() && p == total - 1 {
-                CubicBez::from_bspline(self.control_points(0)).p0
-            } else {
-                let (k, r) = if p == 0 {
-                    (0, 0)
-                } else {
-                    ((p - 1) / 3, (p - 1) % 3 + 1)
-                };
-                let bez = match cached {
-                    Some((ck, bez)) if ck == k => bez,
-                    _ => CubicBez::from_bspline(self.control_points(k)),
-                };
-                cached = Some((k, bez));
-                [bez.p0, bez.p1, bez.p2, bez.p3][r]
-            };
-            pair.copy_from_slice(&[point.x, point.y]);
-        }
-        count
     }
 
     /// The coefficients of segments `first, first + 1, …` into `out`, 8 numbers each
