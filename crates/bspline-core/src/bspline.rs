@@ -400,9 +400,13 @@ pub fn bspline_derivative_limit(
 }
 
 /// The number of points of a de Boor triangle of degree `degree`:
-/// `(p + 1) + p + … + 1 = (p + 1)(p + 2)/2`.
+/// `(p + 1) + p + … + 1 = (p + 1)(p + 2)/2`; `usize::MAX` where that does not fit (no curve has
+/// such a degree, see [`MAX_DEGREE`](crate::MAX_DEGREE)).
 pub fn de_boor_triangle_len(degree: usize) -> usize {
-    (degree + 1) * (degree + 2) / 2
+    let len = degree
+        .checked_add(2)
+        .and_then(|two| two.checked_mul(degree + 1));
+    len.map_or(usize::MAX, |v| v / 2)
 }
 
 /// The de Boor triangle at `u`, level by level, as flat coordinates into `out`: level `r`

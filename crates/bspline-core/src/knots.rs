@@ -122,7 +122,7 @@ pub(crate) fn validate_knot_vector(degree: usize, knots: &[f64]) -> Result<usize
     if degree == 0 || degree > MAX_DEGREE {
         return Err(CurveError::InvalidDegree {
             degree,
-            point_count: knots.len().saturating_sub(degree + 1),
+            point_count: knots.len().saturating_sub(degree.saturating_add(1)),
         });
     }
     if knots.len() < 2 * degree + 2 {

@@ -2,7 +2,10 @@
 //! (`crates/bspline-core/fuzz`) found, reduced and kept.
 
 use crate::common::{assert_close, curve, ok, square};
-use bspline_core::{convex_hull, hull_contains, Point, SampleMethod};
+use bspline_core::{
+    bezier_segment_count, convex_hull, de_boor_triangle_len, hull_contains,
+    nonzero_basis_derivatives, CurveError, Point, SampleMethod,
+};
 
 /// Regression (proptest `joins_are_c2`, shrunk): the expected third-derivative jump was
 /// first written with the wrong sign. Only P_4 non-zero: Q_1''' − Q_0''' = +P_4.
@@ -116,4 +119,26 @@ fn hull_turns_do_not_underflow_regression() {
             "{p:?} outside {hull:?}"
         );
     }
+}
+
+/// Fuzz target `general`: for a degree of `usize::MAX` (which `u32::MAX` from JavaScript is on
+/// wasm32) the refusal of the knot vector computed `degree + 1` for its message and overflowed: a
+/// panic ("attempt to add with overflow") with overflow checks, a wrapped count without.
+/// `de_boor_triangle_len` overflowed the same way for degrees no curve has.
+#[test]
+fn the_largest_degree_is_refused_without_overflow_regression() {
+    let knots = [0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0];
+    for degree in [usize::MAX, usize::MAX - 1, 1 << 40] {
+        assert_eq!(
+            bezier_segment_count(degree, &knots),
+            Err(CurveError::InvalidDegree {
+                degree,
+                point_count: 0
+            })
+        );
+        let mut out = [0.0; 4];
+        assert!(nonzero_basis_derivatives(degree, &knots, 1.0, 1, &mut out).is_err());
+    }
+    assert_eq!(de_boor_triangle_len(usize::MAX), usize::MAX);
+    assert_eq!(de_boor_triangle_len(3), 10);
 }
