@@ -23,23 +23,30 @@ ensureRustToolchain();
 const wasmDir = join(root, "web", "src", "wasm");
 rmSync(wasmDir, { recursive: true, force: true });
 mkdirSync(wasmDir, { recursive: true });
-const compiled = join(root, "target", "wasm32-unknown-unknown", "release", "bspline_wasm.wasm");
+const compiled = (profile) =>
+  join(root, "target", "wasm32-unknown-unknown", profile, "bspline_wasm.wasm");
 
-/** Builds the core with or without general curves and optimises it into `out`. */
+/**
+ * Builds the core into `out`: the package's module with general curves at opt-level 3 (the
+ * sampling throughput of #7), or the uniform cubic module for the standalone element at
+ * opt-level s and wasm-opt -Oz (its size, within the element's budget).
+ */
 function buildCore(features, out) {
+  const profile = features ? "release" : "release-small";
   run("cargo", [
     "build",
-    "--release",
+    "--profile",
+    profile,
     "--package",
     "bspline-wasm",
     "--target",
     "wasm32-unknown-unknown",
     ...(features ? [] : ["--no-default-features"]),
   ]);
-  // -O3: the sampling loops are the point of the core; the features are those the Rust target
-  // emits (SIMD among them, see .cargo/config.toml), all in every current browser and Node 20.
+  // The features are those the Rust target emits (SIMD among them, see .cargo/config.toml), all
+  // in every current browser and Node 20.
   run("wasm-opt", [
-    "-O3",
+    features ? "-O3" : "-Oz",
     "--enable-simd",
     "--enable-bulk-memory",
     "--enable-nontrapping-float-to-int",
@@ -49,7 +56,7 @@ function buildCore(features, out) {
     "--enable-reference-types",
     "--strip-debug",
     "--strip-producers",
-    compiled,
+    compiled(profile),
     "-o",
     out,
   ]);

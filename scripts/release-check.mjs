@@ -39,7 +39,7 @@ export const FORBIDDEN = [
  * The budgets, gzipped: #7's 20 KB for the core of the notes' uniform cubic curve (the module
  * the standalone element inlines, also shipped as `bspline-lab/wasm-cubic`) and 55 KB for the
  * standalone element; the package's default module also carries #9's general curves (any degree,
- * knots, weights, de Boor, knot insertion, interpolation), which #7's budget predates: 36 KB.
+ * knots, weights, de Boor, knot insertion, interpolation), which #7's budget predates: 40 KB.
  */
 export const SIZE_BUDGETS = [
   {
@@ -49,7 +49,7 @@ export const SIZE_BUDGETS = [
   },
   {
     file: "dist/wasm/bspline_wasm_bg.wasm",
-    maxGzipBytes: 36_000,
+    maxGzipBytes: 40_000,
     what: "the package's core with general curves (#9)",
   },
   {

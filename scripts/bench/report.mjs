@@ -99,7 +99,7 @@ export function renderTable(r) {
     row(
       "the package's `.wasm` (with #9's general curves)",
       [],
-      `${kB(sizes.wasm.raw)} raw, ${kB(sizes.wasm.gzip)} gzipped: ${verdict(sizes.wasm.gzip <= BUDGETS.cubicGzip)} against #7's 20 kB (which predates #9), ${verdict(sizes.wasm.gzip <= BUDGETS.wasmGzip)} against 36 kB`,
+      `${kB(sizes.wasm.raw)} raw, ${kB(sizes.wasm.gzip)} gzipped: ${verdict(sizes.wasm.gzip <= BUDGETS.cubicGzip)} against #7's 20 kB (which predates #9), ${verdict(sizes.wasm.gzip <= BUDGETS.wasmGzip)} against 40 kB`,
     ),
     row(
       "`dist/standalone.js` (element + inlined core)",

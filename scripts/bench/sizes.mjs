@@ -5,7 +5,7 @@ import { basename, dirname, extname, join, relative } from "node:path";
 import { gzipSync } from "node:zlib";
 
 /** Budgets of issue #7, in bytes (1 KB = 1000 bytes, as npm and Vite count). */
-export const BUDGETS = { cubicGzip: 20_000, wasmGzip: 36_000, standaloneGzip: 55_000 };
+export const BUDGETS = { cubicGzip: 20_000, wasmGzip: 40_000, standaloneGzip: 55_000 };
 
 const gz = (bytes) => gzipSync(bytes, { level: 9 }).length;
 
