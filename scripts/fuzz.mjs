@@ -39,7 +39,10 @@ if (!works("cargo", ["fuzz", "--version"])) {
 }
 
 step(`Fuzz: build the targets (${targets.join(", ")})`);
-run("cargo", ["+nightly", "fuzz", "build", ...targets], { cwd: fuzzDir });
+// `cargo fuzz build` takes one target or none (then all).
+for (const target of targets.length === TARGETS.length ? [undefined] : targets) {
+  run("cargo", ["+nightly", "fuzz", "build", ...(target ? [target] : [])], { cwd: fuzzDir });
+}
 
 const each = Math.max(1, Math.floor(seconds / targets.length));
 for (const target of targets) {
