@@ -109,6 +109,8 @@ export interface Layers {
   bezierCurve: boolean;
   /** The current point Q(u) as the weighted sum of its four control points. */
   weights: boolean;
+  /** de Boor's construction at Q(u): the intermediate polygons, level by level (any degree). */
+  deBoor: boolean;
 }
 
 /** The name of one layer. */
@@ -160,6 +162,7 @@ export const LAYERS: readonly LayerInfo[] = Object.freeze([
     label: "Q(t) as weighted sum (on the canvas)",
     shown: false,
   },
+  { key: "deBoor", attribute: "de-boor", label: "de Boor construction", shown: false },
 ] satisfies readonly LayerInfo[]);
 
 /** The layer names in table order. */

@@ -41,6 +41,7 @@ export class DisplayState {
   #selection: Selection = null;
   #parameter = 0;
   #overlay: OverlayPath[] | null = null;
+  #deBoorLevels = Number.POSITIVE_INFINITY;
 
   constructor(extent: () => Extent, events: DisplayEvents) {
     this.#extent = extent;
@@ -59,9 +60,21 @@ export class DisplayState {
     }
     this.#events.redraw();
   }
-  /** Whether Q(u) is drawn (the weights or derivatives layer is on). */
+  /** Whether Q(u) is drawn (the weights, derivatives or de Boor layer is on). */
   get showsCurrentPoint(): boolean {
-    return this.#layers.weights || this.#layers.derivatives;
+    return this.#layers.weights || this.#layers.derivatives || this.#layers.deBoor;
+  }
+
+  /** Levels of the de Boor construction drawn: 0 (the control points of Q(u)) … the degree
+   * (Q(u)); Infinity: all. */
+  get deBoorLevels(): number {
+    return this.#deBoorLevels;
+  }
+  set deBoorLevels(levels: number) {
+    if (typeof levels !== "number" || Number.isNaN(levels) || levels < 0)
+      throw new RangeError(`deBoorLevels must be a number ≥ 0, got ${String(levels)}`);
+    this.#deBoorLevels = levels === Infinity ? levels : Math.floor(levels);
+    this.#events.redraw();
   }
 
   get sampleStep(): number {

@@ -1,6 +1,7 @@
 /**
- * The point document of a figure: the control points, open or closed, the live curve built from
- * them, the undo history and the edits. No DOM: what changed is reported through
+ * The point document of a figure: the control points, open or closed, the curve's settings
+ * (degree, knots, weights or interpolation: `spline.ts`), the live curve built from them, the
+ * undo history and the edits. No DOM: what changed is reported through
  * {@link DocumentEvents}, which the figure turns into redraws and events.
  *
  * Invariants: `curve` is the curve of `points` and `closed` whenever there are enough points and
@@ -8,12 +9,19 @@
  * edit either applies completely or, on a library error, changes nothing and reports it.
  * @module
  */
-import { BSplineCurve } from "../curve.js";
+import type { BSplineCurve } from "../curve.js";
 import { isReady } from "../loader.js";
-import { type Affine, minimumPoints, type WorldPoint } from "../model.js";
+import type { Affine, WorldPoint } from "../model.js";
 import { toFlatCoordinates } from "../points.js";
 import * as edits from "./edits.js";
 import { History, type Snapshot } from "./history.js";
+import {
+  adaptSpline,
+  buildCurve,
+  minimumPointsFor,
+  type SplineSettings,
+  UNIFORM_CUBIC,
+} from "./spline.js";
 
 /** How indices of points moved in an edit: old index → new index, or undefined (deleted). */
 export type Remap = (index: number) => number | undefined;
@@ -73,6 +81,7 @@ interface Batch {
 export class PointDocument {
   #points: WorldPoint[] = [];
   #closed: boolean;
+  #spline: SplineSettings = UNIFORM_CUBIC;
   #curve: BSplineCurve | undefined;
   readonly #history: History;
   readonly #events: DocumentEvents;
@@ -91,6 +100,10 @@ export class PointDocument {
   }
   get closed(): boolean {
     return this.#closed;
+  }
+  /** Degree, knots, weights, interpolation (immutable). */
+  get spline(): SplineSettings {
+    return this.#spline;
   }
   /** The live curve, or undefined while there are too few points or no core. */
   get curve(): BSplineCurve | undefined {
@@ -121,21 +134,28 @@ export class PointDocument {
   }
 
   /**
-   * Makes (points, closed) the state: `setPoint` on the curve for a single moved point, otherwise
-   * a new curve. On a library error reports it and changes nothing.
+   * Makes (points, closed, spline) the state: `setPoint` on the curve for a single moved point,
+   * otherwise a new curve. On a library error reports it and changes nothing.
    */
-  apply(next: WorldPoint[], closed: boolean, moved?: number): boolean {
+  apply(
+    next: WorldPoint[],
+    closed: boolean,
+    moved?: number,
+    spline: SplineSettings = this.#spline,
+  ): boolean {
     let curve = this.#curve;
     try {
       if (
         moved !== undefined &&
         curve &&
         closed === this.#closed &&
-        next.length === this.#points.length
+        next.length === this.#points.length &&
+        spline === this.#spline &&
+        !spline.interpolate
       ) {
         curve.setPoint(moved, next[moved].x, next[moved].y);
-      } else if (next.length >= minimumPoints(closed) && isReady()) {
-        curve = new BSplineCurve(next, { closed });
+      } else if (next.length >= minimumPointsFor(closed, spline) && isReady()) {
+        curve = buildCurve(next, closed, spline);
       } else {
         // Too few points, or the core is not loaded yet (a lazy <bspline-demo>): points,
         // polygon and handles work without it; attachCore() adds the curve later.
@@ -149,6 +169,7 @@ export class PointDocument {
     this.#curve = curve;
     this.#points = copyPoints(next);
     this.#closed = closed;
+    this.#spline = spline;
     this.#events.applied();
     return true;
   }
@@ -158,16 +179,21 @@ export class PointDocument {
     if (!this.#curve && isReady()) this.apply(this.#points, this.#closed);
   }
 
-  /** Loads (points, closed) as a new document: no edit event, history cleared. */
-  load(next: WorldPoint[], closed: boolean): boolean {
-    if (!this.apply(next, closed)) return false;
+  /** Loads (points, closed, spline) as a new document: no edit event, history cleared. */
+  load(next: WorldPoint[], closed: boolean, spline = this.#adapt(next.length, closed)): boolean {
+    if (!this.apply(next, closed, undefined, spline)) return false;
     this.#history.reset(this.#snapshot());
     return true;
   }
 
-  /** Like {@link load}, but silent: the figure's first state. */
-  reset(next: WorldPoint[], closed: boolean): void {
-    if (!this.apply(next, closed)) this.apply([], closed);
+  /** Like {@link load}, but silent: the figure's first state (settings the core rejects fall
+   * back to the uniform cubic curve, which was reported). */
+  reset(next: WorldPoint[], closed: boolean, spline: SplineSettings = UNIFORM_CUBIC): void {
+    if (
+      !this.apply(next, closed, undefined, spline) &&
+      !this.apply(next, closed, undefined, UNIFORM_CUBIC)
+    )
+      this.apply([], closed, undefined, UNIFORM_CUBIC);
     this.#history.reset(this.#snapshot());
   }
 
@@ -177,19 +203,70 @@ export class PointDocument {
     this.#events.historyChanged();
   }
 
-  /** An undoable edit: apply, remap indices, record, announce (once per batch inside one). */
+  /** An undoable edit: apply, remap indices, record, announce (once per batch inside one).
+   * Without `spline` the settings follow the points (see `adaptSpline`). */
   edit(
     next: WorldPoint[],
     closed: boolean,
     kind: string,
-    opts: { moved?: number; coalesce?: string; remap?: Remap } = {},
+    opts: { moved?: number; coalesce?: string; remap?: Remap; spline?: SplineSettings } = {},
   ): boolean {
-    if (!this.apply(next, closed, opts.moved)) return false;
+    const spline = opts.spline ?? this.#adapt(next.length, closed, opts.remap);
+    if (!this.apply(next, closed, opts.moved, spline)) return false;
     if (opts.remap) this.#events.remapped(opts.remap);
     if (this.#batch) return true;
     if (this.#history.commit(this.#snapshot(), opts.coalesce)) this.#events.historyChanged();
     this.#events.edited("edit", kind);
     return true;
+  }
+
+  /**
+   * Replaces the curve's settings (and, with `points`, the points with them): an edit "spline"
+   * (edits with the same `coalesce` key in a row are one undo step), or with `record: false` a
+   * {@link load}. False if the core rejected them (reported; nothing changed).
+   */
+  setSpline(
+    spline: SplineSettings,
+    opts: { record: boolean; coalesce?: string; points?: PointsArg; kind?: string },
+  ): boolean {
+    const next = opts.points ? readPoints(opts.points) : copyPoints(this.#points);
+    if (!opts.record) return this.load(next, this.#closed, spline);
+    return this.edit(next, this.#closed, opts.kind ?? "spline", {
+      spline,
+      coalesce: opts.coalesce,
+    });
+  }
+
+  /**
+   * Inserts the knot u (Boehm's algorithm, `BSplineCurve.withKnotInserted`): one more control
+   * point around the same curve, as the edit "insert-knot". Open curves of control points only.
+   * @throws RangeError from the core (u outside the domain, a knot already of multiplicity p).
+   */
+  insertKnot(u: number): boolean {
+    const curve = this.#curve;
+    if (!curve || this.#closed || this.#spline.interpolate) return false;
+    const finer = curve.withKnotInserted(u);
+    const flat = finer.getPoints();
+    const next: WorldPoint[] = [];
+    for (let j = 0; j < flat.length; j += 2) next.push({ x: flat[j], y: flat[j + 1] });
+    const knots = finer.knots;
+    const weights = finer.weights;
+    const spline: SplineSettings = Object.freeze({
+      degree: finer.degree,
+      knots: knots ? Object.freeze(Array.from(knots)) : null,
+      weights: weights ? Object.freeze(Array.from(weights)) : null,
+      interpolate: false,
+    });
+    finer.free();
+    // Boehm keeps P_0 … P_{k−p} and shifts P_k … by one; the p − 1 between are new.
+    const old = this.#points;
+    const same = (a: WorldPoint | undefined, b: WorldPoint) => !!a && a.x === b.x && a.y === b.y;
+    const remap: Remap = (i) => {
+      if (same(next[i], old[i])) return i;
+      if (same(next[i + 1], old[i])) return i + 1;
+      return undefined;
+    };
+    return this.edit(next, false, "insert-knot", { spline, remap });
   }
 
   /** Replaces the points: an edit "set", or with `record: false` a {@link load}. */
@@ -281,7 +358,8 @@ export class PointDocument {
       if (snapshot) revert();
       return false;
     }
-    if (!this.apply(copyPoints(snapshot.points), snapshot.closed)) {
+    const spline = snapshot.spline ?? UNIFORM_CUBIC;
+    if (!this.apply(copyPoints(snapshot.points), snapshot.closed, undefined, spline)) {
       revert();
       return false;
     }
@@ -309,7 +387,12 @@ export class PointDocument {
       this.#batch = undefined;
       // Back to the state the history holds (the one before the batch, or a load inside it).
       const present = this.#history.present;
-      this.apply(copyPoints(present.points), present.closed);
+      this.apply(
+        copyPoints(present.points),
+        present.closed,
+        undefined,
+        present.spline ?? UNIFORM_CUBIC,
+      );
       throw e;
     }
     const kind = this.#batch.label;
@@ -327,6 +410,11 @@ export class PointDocument {
   }
 
   #snapshot(): Snapshot {
-    return { points: this.#points, closed: this.#closed };
+    return { points: this.#points, closed: this.#closed, spline: this.#spline };
+  }
+
+  /** The settings for `count` points (closed or not) after an edit; see `adaptSpline`. */
+  #adapt(count: number, closed: boolean, remap?: Remap): SplineSettings {
+    return adaptSpline(this.#spline, this.#points.length, count, closed, remap);
   }
 }

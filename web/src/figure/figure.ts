@@ -19,8 +19,19 @@ import { focusAfterDelete } from "./edits.js";
 import { figureToPNG, figureToSVG } from "./export.js";
 import { readOverlay } from "./overlay.js";
 import { FigureParts } from "./parts.js";
-import type { FigureOptions, MessageOptions, OverlayPath, Selection } from "./types.js";
+import { spanGeometry } from "./spans.js";
+import { copySpline, readSpline } from "./spline.js";
+import type {
+  FigureOptions,
+  MessageOptions,
+  OverlayPath,
+  Selection,
+  SplineOptions,
+} from "./types.js";
 import type { Viewport } from "./viewport.js";
+
+/** The curve's settings as `Figure.spline` returns them. */
+export type SplineOptionsValue = ReturnType<typeof copySpline>;
 
 function positiveOption(v: unknown, fallback: number, name: string): number {
   if (v === undefined) return fallback;
@@ -61,6 +72,7 @@ export class Figure extends EventTarget {
       layers: options.layers,
       sampleStep: options.sampleStep,
       sampleMethod: options.sampleMethod,
+      spline: options.spline === undefined ? undefined : readSpline(options.spline),
     });
     this.root = this.#p.root;
     this.canvas = this.#p.canvas;
@@ -75,6 +87,70 @@ export class Figure extends EventTarget {
   get closed(): boolean {
     return this.#p.doc.closed;
   }
+  /**
+   * The curve's degree, knots, weights and whether the points are interpolated (a copy; the
+   * notes' uniform cubic curve is `{ degree: 3, knots: null, weights: null, interpolate: false }`).
+   */
+  get spline(): SplineOptionsValue {
+    return copySpline(this.#p.doc.spline);
+  }
+
+  /**
+   * Changes the curve's settings; missing fields keep their value, `null` is the notes' uniform
+   * cubic curve. An undoable edit "spline" (with the same `coalesce` key in a row: one step; with
+   * `points`: the points change with it in the same step), or with `record: false` a new
+   * document. Returns false when the core rejects the settings (the message says why; nothing
+   * changes). @throws TypeError for a malformed argument.
+   */
+  setSpline(
+    spline: SplineOptions | null,
+    opts: { record?: boolean; coalesce?: string; points?: PointsArg } = {},
+  ): boolean {
+    const next = readSpline(spline, this.#p.doc.spline);
+    const record = opts.record !== false;
+    const done = this.#p.doc.setSpline(next, {
+      record,
+      coalesce: opts.coalesce,
+      points: opts.points,
+    });
+    if (done && !record) this.#p.emit("historychange", undefined);
+    return done;
+  }
+
+  /** The curve's own parameter u (in its domain) at the figure's parameter (see `spans.ts`). */
+  get curveParameter(): number {
+    const curve = this.#p.doc.curve;
+    return curve ? spanGeometry(curve).uAt(this.#p.display.parameter) : 0;
+  }
+
+  /**
+   * Inserts a knot at the current parameter: one more control point around the same curve, one
+   * undo step "insert-knot" (the parameter stays at the same point of the curve). Returns false
+   * (with a message) where it cannot: no curve, a closed curve, an interpolation, or a knot
+   * already of multiplicity = degree there.
+   */
+  insertKnot(): boolean {
+    const { doc, display } = this.#p;
+    const u = this.curveParameter;
+    try {
+      if (!doc.insertKnot(u)) return false;
+    } catch (e) {
+      this.#p.reportError(e);
+      return false;
+    }
+    const curve = doc.curve;
+    if (curve) display.setParameter(spanGeometry(curve).sAt(u));
+    return true;
+  }
+
+  /** Levels of the de Boor construction drawn (0 … degree; Infinity, the default: all). */
+  get deBoorLevels(): number {
+    return this.#p.display.deBoorLevels;
+  }
+  set deBoorLevels(levels: number) {
+    this.#p.display.deBoorLevels = levels;
+  }
+
   /** Number of curve segments (0 while there are too few points). */
   get segmentCount(): number {
     return this.#p.doc.segmentCount;

@@ -6,6 +6,7 @@
  */
 import type { WorldPoint } from "../model.js";
 import { handleName } from "./labels.js";
+import { dataHandleName } from "./spline-labels.js";
 import type { Selection } from "./types.js";
 import type { Viewport } from "./viewport.js";
 
@@ -56,7 +57,8 @@ export class PointHandles {
   }
 
   /**
-   * One handle per point with its name and pressed state, positioned. Handles of removed points
+   * One handle per point with its name and pressed state, positioned (`data`: the points are an
+   * interpolation's data points D₀…, not control points). Handles of removed points
    * go; if one of them had the focus, it moves to the last handle (or `fallback`, the figure).
    */
   sync(
@@ -64,6 +66,7 @@ export class PointHandles {
     selection: Selection,
     viewport: Viewport,
     fallback: HTMLElement,
+    data = false,
   ): void {
     const active = activeElementOf(fallback);
     const n = points.length;
@@ -75,7 +78,7 @@ export class PointHandles {
       if (hadFocus) (n > 0 ? this.#buttons[n - 1] : fallback).focus({ preventScroll: true });
     }
     this.#buttons.forEach((b, i) => {
-      const name = handleName(i, points[i]);
+      const name = data ? dataHandleName(i, points[i]) : handleName(i, points[i]);
       if (b.getAttribute("aria-label") !== name) b.setAttribute("aria-label", name);
     });
     this.press(selection);

@@ -1,5 +1,5 @@
 /**
- * Undo/redo of figure snapshots `{ points, closed }`.
+ * Undo/redo of figure snapshots `{ points, closed, spline }`.
  *
  * The history holds the *present* state plus the states before (undo) and after (redo) it. An edit
  * calls {@link History.commit} with the state after it; a drag commits once, at its end. Commits
@@ -8,20 +8,25 @@
  * @module
  */
 import type { WorldPoint } from "../model.js";
+import { type SplineSettings, sameSpline, UNIFORM_CUBIC } from "./spline.js";
 
 /** One undoable state. */
 export interface Snapshot {
   readonly points: readonly WorldPoint[];
   readonly closed: boolean;
+  /** Degree, knots, weights, interpolation (immutable; absent: the notes' uniform cubic curve). */
+  readonly spline?: SplineSettings;
 }
 
 function copy(s: Snapshot): Snapshot {
-  return { points: s.points.map((p) => ({ x: p.x, y: p.y })), closed: s.closed };
+  const points = s.points.map((p) => ({ x: p.x, y: p.y }));
+  return s.spline ? { points, closed: s.closed, spline: s.spline } : { points, closed: s.closed };
 }
 
 /** Snapshot equality (exact coordinates). */
 export function sameSnapshot(a: Snapshot, b: Snapshot): boolean {
   if (a.closed !== b.closed || a.points.length !== b.points.length) return false;
+  if (!sameSpline(a.spline ?? UNIFORM_CUBIC, b.spline ?? UNIFORM_CUBIC)) return false;
   return a.points.every((p, i) => p.x === b.points[i].x && p.y === b.points[i].y);
 }
 

@@ -15,6 +15,7 @@ import { type Hit, hitRadiusFor, hitTest, nearestCurveSegment } from "./hit-test
 import { handleKey } from "./keyboard.js";
 import { pointLabel } from "./labels.js";
 import type { Hover } from "./render.js";
+import { spanGeometry } from "./spans.js";
 import type { Selection } from "./types.js";
 import type { Viewport } from "./viewport.js";
 
@@ -321,7 +322,7 @@ export class Interaction {
     const curve = doc.curve;
     if (!curve || !display.showsCurrentPoint) return false;
     try {
-      const [x, y] = curve.pointAt(display.parameter);
+      const [x, y] = curve.pointAt(spanGeometry(curve).uAt(display.parameter));
       const r = view.viewport.lengthToWorld(hitRadiusFor(pointerType) + 4);
       return Math.hypot(p.x - x, p.y - y) <= r;
     } catch {

@@ -20,6 +20,9 @@ import { Interaction } from "./interaction.js";
 import { figureDescription, pointsNeededHint, selectionMessage } from "./labels.js";
 import { MessageArea } from "./messages.js";
 import type { RenderState } from "./render.js";
+import { spanGeometry } from "./spans.js";
+import { copySpline, isGeneralCurve, type SplineSettings } from "./spline.js";
+import { spanSelectionMessage, splineDescription } from "./spline-labels.js";
 import { adoptFigureStyles } from "./styles.js";
 import type { EditDetail, Selection } from "./types.js";
 import { FigureView } from "./view.js";
@@ -36,6 +39,7 @@ export interface FigureConfig {
   layers?: Partial<Layers>;
   sampleStep?: number;
   sampleMethod?: SampleMethod;
+  spline?: SplineSettings;
 }
 
 export class FigureParts {
@@ -102,7 +106,7 @@ export class FigureParts {
       failed: (e) => this.reportError(e),
     });
     this.input = new Interaction(this);
-    this.doc.reset(config.points, config.closed);
+    this.doc.reset(config.points, config.closed, config.spline);
     this.#listen();
     this.view.readTheme();
     this.layout();
@@ -131,7 +135,11 @@ export class FigureParts {
     this.display.select(sel);
     const now = this.display.selection;
     if (!now || (before && before.kind === now.kind && before.index === now.index)) return;
-    const text = selectionMessage(now, this.doc.curve);
+    const { curve, spline } = this.doc;
+    const text =
+      isGeneralCurve(curve) || spline.interpolate
+        ? spanSelectionMessage(now, curve && spanGeometry(curve), spline)
+        : selectionMessage(now, curve);
     if (text) this.showMessage(text);
   }
 
@@ -155,6 +163,8 @@ export class FigureParts {
       points,
       closed,
       curve: doc.curve,
+      spline: doc.spline,
+      deBoorLevels: display.deBoorLevels,
       layers: display.layers,
       selection: display.selection,
       parameter: display.parameter,
@@ -190,10 +200,21 @@ export class FigureParts {
   #onApplied(): void {
     this.input.invalidate();
     this.display.revalidate();
-    const { points, closed, segmentCount } = this.doc;
-    this.handles.sync(points, this.display.selection, this.view.viewport, this.root);
-    this.hint.textContent = pointsNeededHint(points.length, closed);
-    this.canvas.setAttribute("aria-label", figureDescription(points.length, segmentCount, closed));
+    const { points, closed, segmentCount, spline, curve } = this.doc;
+    this.handles.sync(
+      points,
+      this.display.selection,
+      this.view.viewport,
+      this.root,
+      spline.interpolate,
+    );
+    this.hint.textContent = curve ? "" : pointsNeededHint(points.length, closed);
+    this.canvas.setAttribute(
+      "aria-label",
+      isGeneralCurve(curve) || spline.interpolate
+        ? splineDescription(points.length, segmentCount, closed, spline)
+        : figureDescription(points.length, segmentCount, closed),
+    );
     this.view.requestRedraw();
   }
 
@@ -201,6 +222,7 @@ export class FigureParts {
     const detail: EditDetail = {
       points: copyPoints(this.doc.points),
       closed: this.doc.closed,
+      spline: copySpline(this.doc.spline),
       kind,
     };
     this.emit(type, detail);

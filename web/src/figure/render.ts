@@ -12,13 +12,21 @@ import { bezierCurveLayer, bezierPointsLayer } from "./layers/bezier.js";
 import { combLayer } from "./layers/comb.js";
 import { currentPointLayer } from "./layers/current-point.js";
 import { curveLayer, knotsLayer } from "./layers/curve.js";
+import { deBoorLayer } from "./layers/de-boor.js";
 import { Frame, type Layer } from "./layers/frame.js";
+import {
+  generalBezierPointsLayer,
+  generalCurveLayer,
+  generalKnotsLayer,
+} from "./layers/general-curve.js";
 import { hullsLayer } from "./layers/hulls.js";
+import { interpolationLayer } from "./layers/interpolation.js";
 import { labelsLayer } from "./layers/labels.js";
 import { overlayLayer } from "./layers/overlay.js";
 import { insertGhostLayer, pointsLayer } from "./layers/points.js";
 import { polygonLayer } from "./layers/polygon.js";
 import { samplesLayer } from "./layers/samples.js";
+import type { SplineSettings } from "./spline.js";
 import type { Theme } from "./theme.js";
 import type { OverlayPath, Selection } from "./types.js";
 import type { Viewport } from "./viewport.js";
@@ -39,9 +47,14 @@ export interface RenderState {
   closed: boolean;
   /** The live curve, or undefined while there are too few points. */
   curve?: BSplineCurve;
+  /** Degree, knots, weights, interpolation (absent: the notes' uniform cubic curve). */
+  spline?: SplineSettings;
+  /** Levels of the de Boor construction drawn (default all). */
+  deBoorLevels?: number;
   layers: Layers;
   selection: Selection;
-  /** Current parameter u ∈ [0, segmentCount] (derivatives and weights layers). */
+  /** The figure's parameter s ∈ [0, segmentCount] (derivatives, weights, de Boor layers): the
+   * curve's u for the uniform cubic curve, else mapped span by span (`spans.ts`). */
   parameter: number;
   samplesPerSegment: number;
   sampleMethod: SampleMethod;
@@ -57,12 +70,17 @@ export const RENDER_LAYERS: readonly Layer[] = Object.freeze([
   hullsLayer,
   bezierCurveLayer,
   polygonLayer,
+  interpolationLayer,
   curveLayer,
+  generalCurveLayer,
   combLayer,
   samplesLayer,
   overlayLayer,
   knotsLayer,
+  generalKnotsLayer,
   bezierPointsLayer,
+  generalBezierPointsLayer,
+  deBoorLayer,
   currentPointLayer,
   insertGhostLayer,
   pointsLayer,

@@ -31,13 +31,31 @@ export interface FigureOptions {
   sampleMethod?: SampleMethod;
   /** Accessible name of the figure region (default "B-spline figure"). */
   label?: string;
+  /** Degree, knots, weights or interpolation (default: the notes' uniform cubic curve); see
+   * `Figure.setSpline`. Settings the core rejects fall back to the default, with a message. */
+  spline?: SplineOptions | null;
+}
+
+/** The curve's settings as hosts give and get them (see `spline.ts`). */
+export interface SplineOptions {
+  degree?: number;
+  knots?: ArrayLike<number> | null;
+  weights?: ArrayLike<number> | null;
+  interpolate?: boolean;
 }
 
 /** Payload of the `edit` event. */
 export interface EditDetail {
   points: WorldPoint[];
   closed: boolean;
-  /** "append" | "insert" | "move" | "delete" | "triplicate" | "clamp" | "transform" | "set" | "closed" | "undo" | "redo", or the label of a `Figure.batch` */
+  /** Degree, knots, weights, interpolation after the edit (a copy). */
+  spline: {
+    degree: number;
+    knots: number[] | null;
+    weights: number[] | null;
+    interpolate: boolean;
+  };
+  /** "append" | "insert" | "move" | "delete" | "triplicate" | "clamp" | "transform" | "set" | "closed" | "spline" | "insert-knot" | "undo" | "redo", or the label of a `Figure.batch` */
   kind: string;
 }
 

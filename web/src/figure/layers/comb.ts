@@ -5,7 +5,7 @@
  * `combTooth` long, capped at `combMaxTooth` (computed on the unit length, so nothing overflows).
  * @module
  */
-import type { Layer } from "./frame.js";
+import type { Frame, Layer } from "./frame.js";
 import { strokePath, tracePolyline } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";
 
@@ -18,13 +18,41 @@ function typicalCurvature(unit: Float64Array): number {
   return kappas[Math.floor(0.9 * (kappas.length - 1))] ?? 0;
 }
 
+/**
+ * A general curve's unit teeth (its `curvatureComb` is the uniform cubic curve's): at the same
+ * parameters as its samples, κ(u) from `curvatureAt` along the left normal of `derivativeAt`.
+ */
+function generalUnitTeeth(f: Frame): Float64Array {
+  const { curve } = f.state;
+  const spans = f.spans;
+  if (!curve || !spans) return new Float64Array(0);
+  const per = RENDER_SIZES.combSamplesPerSegment;
+  const out = new Float64Array(4 * (spans.count * per + 1));
+  let j = 0;
+  for (let k = 0; k < spans.count; k++) {
+    const a = spans.ends[k];
+    const b = spans.ends[k + 1];
+    for (let i = 0; i < per || (k === spans.count - 1 && i === per); i++) {
+      const u = i === per ? b : a + (i / per) * (b - a);
+      const [x, y] = curve.pointAt(u);
+      const [dx, dy] = curve.derivativeAt(u, 1);
+      const speed = Math.hypot(dx, dy);
+      const kappa = speed > 0 ? curve.curvatureAt(u) : 0;
+      out.set([x, y, x - (kappa * dy) / (speed || 1), y + (kappa * dx) / (speed || 1)], 4 * j++);
+    }
+  }
+  return out;
+}
+
 export const combLayer: Layer = {
   name: "comb",
   draw(f) {
     const { curve } = f.state;
     if (!curve || !f.layers.comb || f.segmentCount === 0) return;
     const { ctx, vp, theme } = f;
-    const unit = curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, 1);
+    const unit = f.general
+      ? generalUnitTeeth(f)
+      : curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, 1);
     const typical = typicalCurvature(unit);
     if (!(typical > 1e-12)) return; // straight: no teeth
     const scale = RENDER_SIZES.combTooth / typical;

@@ -8,6 +8,7 @@ import type { Layers, ScreenPoint, WorldPoint } from "../../model.js";
 import type { DrawingContext } from "../context.js";
 import { fontSizeOf } from "../placement.js";
 import type { RenderState } from "../render.js";
+import { type SpanGeometry, spanGeometry } from "../spans.js";
 import type { Theme } from "../theme.js";
 import type { Viewport } from "../viewport.js";
 import { RENDER_SIZES } from "./sizes.js";
@@ -28,7 +29,8 @@ export interface Arrow {
 
 /** The current point Q(u) and what hangs on it (weights and derivatives layers). */
 export interface CurrentPoint {
-  /** u clamped to [0, segmentCount]. */
+  /** The curve's u at the figure's parameter (for the uniform cubic curve, the parameter
+   * clamped to [0, segmentCount]). */
   u: number;
   q: ScreenPoint;
   weights?: { segment: number; t: number; indices: number[]; weights: number[] };
@@ -54,6 +56,14 @@ export interface Layer {
   draw(frame: Frame): void;
 }
 
+/** A general curve sampled span by span (what its curve, knot and label layers share). */
+export interface GeneralSamples {
+  spans: SpanGeometry;
+  /** Points per span: span k runs from point k·perSpan to (k + 1)·perSpan. */
+  perSpan: number;
+  samples: Float64Array;
+}
+
 /** The render state of one draw and what is derived from it. */
 export class Frame {
   readonly ctx: DrawingContext;
@@ -67,7 +77,16 @@ export class Frame {
   readonly emphasised: ReadonlySet<number> | undefined;
   /** The control points of a selected segment (ringed). */
   readonly selectedSegmentPoints: readonly number[];
+  /** The curve's spans (any curve), when there is a curve. */
+  readonly spans: SpanGeometry | undefined;
+  /** Whether the curve is a general one (other degree, knots or weights): the uniform cubic
+   * members of BSplineCurve throw on it. */
+  readonly general: boolean;
+  /** Whether the points are an interpolation's data (the curve has control points of its own). */
+  readonly interpolate: boolean;
   #bezier: Float64Array | undefined | null = null;
+  #generalSamples: GeneralSamples | undefined | null = null;
+  #curvePoints: ScreenPoint[] | undefined;
   #current: CurrentPoint | undefined | null = null;
   #screenPoints: ScreenPoint[] | undefined;
   #flatPoints: Float64Array | undefined;
@@ -81,13 +100,23 @@ export class Frame {
     const { curve, selection, points } = state;
     this.segmentCount = curve ? curve.segmentCount : 0;
     this.fontSize = labelFontSize(theme.font, this.vp.cssWidth);
+    this.spans = curve ? spanGeometry(curve) : undefined;
+    this.general = this.spans?.general ?? false;
+    this.interpolate = state.spline?.interpolate ?? false;
+    const spans = this.spans;
     let emphasised: Set<number> | undefined;
     let selectedSegmentPoints: number[] = [];
-    if (curve && selection?.kind === "point" && selection.index < points.length) {
-      emphasised = new Set(curve.segmentsAffectedBy(selection.index));
-    } else if (curve && selection?.kind === "segment" && selection.index < this.segmentCount) {
+    if (curve && spans && selection?.kind === "point" && selection.index < points.length) {
+      // An interpolation's data point moves the whole curve: nothing to emphasise.
+      if (!this.interpolate) emphasised = new Set(spans.affectedBy(selection.index));
+    } else if (
+      curve &&
+      spans &&
+      selection?.kind === "segment" &&
+      selection.index < this.segmentCount
+    ) {
       emphasised = new Set([selection.index]);
-      selectedSegmentPoints = curve.segmentPointIndices(selection.index);
+      if (!this.interpolate) selectedSegmentPoints = spans.pointsOf(selection.index);
     }
     this.emphasised = emphasised;
     this.selectedSegmentPoints = selectedSegmentPoints;
@@ -109,11 +138,44 @@ export class Frame {
       const { curve } = this.state;
       const { layers } = this;
       this.#bezier =
-        curve && (layers.curve || layers.bezierPoints || layers.knots)
+        curve && !this.general && (layers.curve || layers.bezierPoints || layers.knots)
           ? curve.toBezier()
           : undefined;
     }
     return this.#bezier;
+  }
+
+  /** A general curve's samples per span, when a layer that needs them is on. */
+  get generalSamples(): GeneralSamples | undefined {
+    if (this.#generalSamples === null) {
+      const { curve } = this.state;
+      const { layers, spans } = this;
+      const needed = layers.curve || layers.knots || layers.labels;
+      if (curve && spans && this.general && needed && spans.count > 0) {
+        const perSpan = RENDER_SIZES.generalSamplesPerSpan;
+        this.#generalSamples = { spans, perSpan, samples: curve.sample(perSpan) };
+      } else {
+        this.#generalSamples = undefined;
+      }
+    }
+    return this.#generalSamples;
+  }
+
+  /** The curve's own control points on screen: the points, or an interpolation's control
+   * points (which are not the figure's points). */
+  get curvePoints(): readonly ScreenPoint[] {
+    if (!this.#curvePoints) {
+      const { curve } = this.state;
+      if (this.interpolate && curve) {
+        const flat = curve.getPoints();
+        this.#curvePoints = [];
+        for (let j = 0; j < flat.length / 2; j++)
+          this.#curvePoints.push(this.flatToScreen(flat, j));
+      } else {
+        this.#curvePoints = [...this.screenPoints];
+      }
+    }
+    return this.#curvePoints;
   }
 
   /** Knots drawn (segment joins): segmentCount open + 1, closed segmentCount; 0 with the layer off. */
@@ -149,39 +211,38 @@ export class Frame {
   }
 
   #computeCurrent(): CurrentPoint | undefined {
-    const { curve, points } = this.state;
-    const { layers, theme } = this;
-    if (!curve || !(layers.weights || layers.derivatives) || this.segmentCount === 0) {
+    const { curve } = this.state;
+    const { layers, theme, spans } = this;
+    if (!curve || !spans || !(layers.weights || layers.derivatives) || this.segmentCount === 0) {
       return undefined;
     }
-    const u = Math.min(Math.max(this.state.parameter, 0), this.segmentCount);
+    const u = spans.uAt(this.state.parameter);
     const [wx, wy] = curve.pointAt(u);
     const q = this.toScreen({ x: wx, y: wy });
-    const weights = layers.weights ? curve.weightsAt(u) : undefined;
+    // Q(t) as the weighted sum of four points is the notes' uniform cubic curve's.
+    const weights = layers.weights && !this.general ? curve.weightsAt(u) : undefined;
     const weightLines: WeightLine[] = [];
     if (weights) {
+      const own = this.curvePoints;
       weights.indices.forEach((index, j) => {
         const weight = weights.weights[j];
-        weightLines.push({ p: this.toScreen(points[index]), weight, width: 0.5 + 10 * weight });
+        weightLines.push({ p: own[index], weight, width: 0.5 + 10 * weight });
       });
     }
     const arrows: Arrow[] = [];
     if (layers.derivatives) {
       const f = RENDER_SIZES.derivativeScale;
-      const d1 = curve.derivativeAt(u, 1);
-      const d2 = curve.derivativeAt(u, 2);
-      arrows.push(
-        {
-          tip: this.toScreen({ x: wx + f * d1[0], y: wy + f * d1[1] }),
-          label: "Q′(u) × ⅓",
-          colour: theme.derivative1,
-        },
-        {
-          tip: this.toScreen({ x: wx + f * d2[0], y: wy + f * d2[1] }),
-          label: "Q″(u) × ⅓",
-          colour: theme.derivative2,
-        },
-      );
+      const labels = ["Q′(u) × ⅓", "Q″(u) × ⅓"];
+      const colours = [theme.derivative1, theme.derivative2];
+      // A curve of degree p has derivatives of orders ≤ p only (degree 1: no Q″).
+      for (let order = 1; order <= Math.min(2, spans.degree); order++) {
+        const d = curve.derivativeAt(u, order);
+        arrows.push({
+          tip: this.toScreen({ x: wx + f * d[0], y: wy + f * d[1] }),
+          label: labels[order - 1],
+          colour: colours[order - 1],
+        });
+      }
     }
     return { u, q, weights, weightLines, arrows };
   }

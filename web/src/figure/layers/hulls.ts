@@ -20,7 +20,9 @@ export const hullsLayer: Layer = {
   name: "hulls",
   draw(f) {
     const { curve } = f.state;
-    if (!curve) return;
+    // segmentHull is the uniform cubic curve's (a general curve's span lies in the hull of its
+    // p + 1 points too; the demo says that hulls are not drawn for it).
+    if (!curve || f.general) return;
     const { ctx, theme } = f;
     for (const { k, strong } of hullsToDraw(f)) {
       const hull = curve.segmentHull(k);

@@ -15,8 +15,11 @@ import {
   textHeight,
   textWidth,
 } from "../placement.js";
+import { knotGroupLabel } from "../spans.js";
+import { dataPointLabel } from "../spline-labels.js";
 import { drawCaption } from "./caption.js";
 import { type Frame, type Layer, segmentColor } from "./frame.js";
+import { generalKnotEnds } from "./general-curve.js";
 import {
   awayFromPolyline,
   blockPolyline,
@@ -94,6 +97,11 @@ function blockScene(l: LabelLayout): void {
     const p = f.flatToScreen(bezier, 3 * k);
     placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 1);
   }
+  const general = f.generalSamples;
+  for (let e = 0; general && e < generalKnotEnds(f); e++) {
+    const p = f.flatToScreen(general.samples, e * general.perSpan);
+    placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 4);
+  }
   if (curve && f.layers.curve && f.segmentCount > 0) {
     const samples = curve.sample(RENDER_SIZES.labelCurveSamples);
     l.curveScreen = screenPolyline(samples, (p) => f.toScreen(p));
@@ -148,7 +156,7 @@ function placePointLabels(l: LabelLayout): void {
   const centroid = centroidOf(screen);
   for (const group of coincidentGroups(f.state.points)) {
     const p = screen[group[0]];
-    const text = group.map(pointLabel).join(" = ");
+    const text = group.map(f.interpolate ? dataPointLabel : pointLabel).join(" = ");
     const d = l.curveScreen.length ? awayFromPolyline(p, l.curveScreen) : sub(p, centroid);
     l.put(text, l.rings(p, d, text, RENDER_SIZES.pointRadius + 3), f.theme.text, 1, true);
   }
@@ -223,10 +231,14 @@ function placeSegmentLabels(l: LabelLayout): void {
   if (!curve || !f.layers.curve || !f.layers.labels || f.segmentCount === 0) return;
   const quarters = curve.sample(4); // u = 0, ¼, ½, …
   const gap = RENDER_SIZES.labelGap;
+  const { spans } = f;
   for (let k = 0; k < f.segmentCount; k++) {
-    const text = segmentLabel(k);
+    // A general curve's span k is Q_i after its last point P_i (the notes' name for degree 3).
+    const general = f.general && spans;
+    const text = general ? spans.label(k) : segmentLabel(k);
     const w = l.width(text);
-    const inner = centroidOf(curve.segmentPointIndices(k).map((i) => f.screenPoints[i]));
+    const own = general ? spans.pointsOf(k) : curve.segmentPointIndices(k);
+    const inner = centroidOf(own.map((i) => f.curvePoints[i]));
     const candidates: Candidate[] = [];
     for (const j of [2, 1, 3]) {
       const a = f.flatToScreen(quarters, 4 * k + j - 1);
@@ -243,9 +255,28 @@ function placeSegmentLabels(l: LabelLayout): void {
   }
 }
 
+/** A general curve's knot labels at the span ends ("t₂ = t₃" for a repeated knot). */
+function placeGeneralKnotLabels(l: LabelLayout): void {
+  const f = l.frame;
+  const g = f.generalSamples;
+  if (!f.layers.labels || !g) return;
+  for (let e = 0; e < generalKnotEnds(f); e++) {
+    const p = f.flatToScreen(g.samples, e * g.perSpan);
+    const text = knotGroupLabel(g.spans.knotsAt(e));
+    const near = nearestIndex(p, f.screenPoints);
+    const d = near >= 0 ? sub(p, f.screenPoints[near]) : { x: 1, y: 1 };
+    const gap = RENDER_SIZES.knotRadius + 4;
+    l.put(text, candidatesAround(p, d.x, d.y, l.width(text), l.lineHeight, gap), f.theme.text, 0.8);
+  }
+}
+
 /** Knot labels t₃…, away from the nearest control point. */
 function placeKnotLabels(l: LabelLayout): void {
   const f = l.frame;
+  if (f.general) {
+    placeGeneralKnotLabels(l);
+    return;
+  }
   const { bezier } = f;
   if (!f.layers.labels || f.knotCount === 0 || !bezier) return;
   for (let k = 0; k < f.knotCount; k++) {

@@ -7,7 +7,8 @@ export const polygonLayer: Layer = {
   name: "polygon",
   draw(f) {
     const { points, closed } = f.state;
-    if (!f.layers.polygon || points.length < 2) return;
+    // An interpolation's data points have no polygon (the interpolation layer draws the curve's).
+    if (!f.layers.polygon || points.length < 2 || f.interpolate) return;
     strokePolyline(
       f.ctx,
       f.vp,

@@ -32,5 +32,9 @@ export const RENDER_SIZES = Object.freeze({
   combMaxTooth: 150,
   combSamplesPerSegment: 16,
   bezierCurveSamples: 200,
+  /** Samples per knot span of a general curve (drawn as a polyline). */
+  generalSamplesPerSpan: 32,
+  /** The de Boor construction: radius of its intermediate points. */
+  deBoorPointRadius: 3.5,
   dimAlpha: 0.25,
 });
