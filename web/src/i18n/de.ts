@@ -8,7 +8,8 @@ export const de: Readonly<Record<StringKey, string>> = {
   "language.name": "Deutsch",
   // ── #9 advanced mode: the figure's words for general curves ──────────────────
   "advanced.figure.dataHandle": "Datenpunkt D{index} bei ({x}, {y})",
-  "advanced.figure.describe": "Offener B-Spline vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
+  "advanced.figure.describe":
+    "Offener B-Spline vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
   "advanced.figure.describeClosed":
     "Geschlossener B-Spline vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
   "advanced.figure.describeRational":

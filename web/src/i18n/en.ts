@@ -9,7 +9,8 @@ export const en = {
   "language.name": "English",
   // ── #9 advanced mode: the figure's words for general curves ──────────────────
   "advanced.figure.dataHandle": "Data point D{index} at ({x}, {y})",
-  "advanced.figure.describe": "Open B-spline of degree {degree}: {points} control points, {spans} spans",
+  "advanced.figure.describe":
+    "Open B-spline of degree {degree}: {points} control points, {spans} spans",
   "advanced.figure.describeClosed":
     "Closed B-spline of degree {degree}: {points} control points, {spans} spans",
   "advanced.figure.describeRational":

@@ -29,7 +29,8 @@ const eight: WorldPoint[] = [...SIX, { x: 620, y: 200 }, { x: 560, y: 330 }];
 const ALL_LAYERS = Object.fromEntries(LAYER_KEYS.map((k) => [k, true])) as unknown as Layers;
 const close = (a: readonly number[], b: readonly number[], tol = 1e-9) => {
   expect(a.length).toBe(b.length);
-  a.forEach((v, i) => expect(Math.abs(v - b[i]), `[${i}] ${v} vs ${b[i]}`).toBeLessThan(tol));
+  for (let i = 0; i < a.length; i++)
+    expect(Math.abs(a[i] - b[i]), `[${i}] ${a[i]} vs ${b[i]}`).toBeLessThan(tol);
 };
 
 describe("span geometry", () => {
@@ -260,7 +261,7 @@ describe("the settings in the figure", () => {
     expect(after.knots).toHaveLength(13);
     expect(after.domain).toEqual([a, b]);
     close(after.pointAt(fig.curveParameter), q, 1e-9);
-    at.forEach((t, j) => close(after.pointAt(t), shape[j], 1e-9));
+    for (const [j, t] of at.entries()) close(after.pointAt(t), shape[j], 1e-9);
     fig.undo();
     expect(fig.points).toHaveLength(8);
     expect(fig.spline.knots).toHaveLength(12);
@@ -280,7 +281,7 @@ describe("the settings in the figure", () => {
     fig.setSpline({ interpolate: true });
     const curve = fig.curve as BSplineCurve;
     expect(curve.pointCount).toBe(10);
-    eight.forEach((p, j) => close(curve.pointAt(j), [p.x, p.y], 1e-9));
+    for (const [j, p] of eight.entries()) close(curve.pointAt(j), [p.x, p.y], 1e-9);
     fig.movePoint(2, { x: 250, y: 200 });
     close((fig.curve as BSplineCurve).pointAt(2), [250, 200], 1e-9);
     fig.undo();
