@@ -29,6 +29,12 @@ export interface LessonPreset {
   readonly sampleMethod?: SampleMethod;
   /** δ of the samples layer. */
   readonly sampleStep?: number;
+  /** A curve beyond the notes (#9): its degree, knots and weights (absent: uniform cubic). */
+  readonly spline?: {
+    readonly degree: number;
+    readonly knots: readonly number[] | null;
+    readonly weights: readonly number[] | null;
+  };
 }
 
 /** The figure's default layers with `changes`. */
@@ -51,6 +57,25 @@ const A: PointTuple = [190, 80];
 const B: PointTuple = [470, 70];
 const C: PointTuple = [540, 280];
 const D: PointTuple = [130, 290];
+
+/** Centre (320, 180), radius 140: the control points of the exact circle, P₀ = P₈. */
+export const EXACT_CIRCLE = { cx: 320, cy: 180, r: 140 } as const;
+const EXACT_CIRCLE_POINTS: readonly PointTuple[] = [
+  [1, 0],
+  [1, -1],
+  [0, -1],
+  [-1, -1],
+  [-1, 0],
+  [-1, 1],
+  [0, 1],
+  [1, 1],
+  [1, 0],
+].map(
+  ([x, y]): PointTuple => [
+    EXACT_CIRCLE.cx + EXACT_CIRCLE.r * x,
+    EXACT_CIRCLE.cy + EXACT_CIRCLE.r * y,
+  ],
+);
 
 const definePresets = <T extends Record<string, LessonPreset>>(presets: T) =>
   Object.freeze(presets) as Readonly<T>;
@@ -182,6 +207,25 @@ export const LESSON_PRESETS = definePresets({
     caption:
       "Q(t) = Σ B(t)·P: the four blending functions weight the four control points of a segment.",
   },
+});
+
+/**
+ * The exact circle (#9), a lesson of the demo only: a curve beyond the notes needs the package's
+ * full core, which the standalone element does not carry, so it is not an element `lesson`.
+ */
+export const EXACT_CIRCLE_PRESET: LessonPreset = Object.freeze({
+  // The quadratic rational circle (#9): the corners of a square around the centre (320, 180)
+  // with weight √½, the midpoints of its sides with weight 1, a double knot at each quarter.
+  points: EXACT_CIRCLE_POINTS,
+  closed: false,
+  layers: layers({ segmentColors: true, knots: true }),
+  spline: {
+    degree: 2,
+    knots: [0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4],
+    weights: [1, Math.SQRT1_2, 1, Math.SQRT1_2, 1, Math.SQRT1_2, 1, Math.SQRT1_2, 1],
+  },
+  caption:
+    "An exact circle: a quadratic rational B-spline (NURBS), four quarter arcs with the corner weights √½.",
 });
 
 /** The name of a preset. */

@@ -9,17 +9,30 @@ export interface Canvas {
   closed: boolean;
   selection?: Selection;
   parameter?: number;
+  /** Degree, knots, weights of a lesson beyond the notes (#9). */
+  spline?: {
+    readonly degree: number;
+    readonly knots: readonly number[] | null;
+    readonly weights: readonly number[] | null;
+  };
 }
 
 /** Checks `canvas` (wasm must be initialised); returns its segment count. */
 export function expectValidCanvas(canvas: Canvas, name: string): number {
-  const { points, closed, selection, parameter } = canvas;
+  const { points, closed, selection, parameter, spline } = canvas;
   for (const [x, y] of points) {
     expect(x >= 0 && x <= 640 && y >= 0 && y <= 360, `${name}: (${x}, ${y})`).toBe(true);
   }
   const curve = new BSplineCurve(
     points.map(([x, y]): [number, number] => [x, y]),
-    { closed },
+    spline
+      ? {
+          closed,
+          degree: spline.degree,
+          knots: spline.knots ?? undefined,
+          weights: spline.weights ?? undefined,
+        }
+      : { closed },
   );
   try {
     const segments = curve.segmentCount;

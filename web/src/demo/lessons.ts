@@ -6,13 +6,19 @@
  * @module
  */
 import type { Selection } from "../figure/index.js";
-import { LESSON_PRESETS, type LessonName, type LessonPreset } from "../lessons.js";
+import {
+  EXACT_CIRCLE_PRESET,
+  LESSON_PRESETS,
+  type LessonName,
+  type LessonPreset,
+} from "../lessons.js";
 import type { Layers, SampleMethod, WorldPoint } from "../model.js";
+import { say } from "./advanced/strings.js";
 
 /** The canvas a lesson sets up (a preset with the lesson's changes applied). */
 export interface LessonConfig {
-  /** The preset it starts from. */
-  preset: LessonName;
+  /** The preset it starts from (the exact circle is the demo's own, #9). */
+  preset: LessonName | "exact-circle";
   points: WorldPoint[];
   closed: boolean;
   /** Every layer. */
@@ -22,6 +28,8 @@ export interface LessonConfig {
   parameter?: number;
   sampleStep?: number;
   sampleMethod?: SampleMethod;
+  /** Degree, knots, weights of a lesson beyond the notes (#9); absent: the uniform cubic curve. */
+  spline?: LessonPreset["spline"];
 }
 
 /** What a lesson changes on a preset; `layers` are merged over the preset's. */
@@ -41,12 +49,20 @@ export interface Lesson {
   variant?: { label: string; config: LessonConfig };
 }
 
+/** The exact circle's text (#9), from the string table. */
+const EXACT_CIRCLE_HTML = `<p>${say("advanced.lesson.circle1")}</p>
+<p>${say("advanced.lesson.circle2")}</p>
+<p>${say("advanced.lesson.circle3")}</p>`;
+
 /** Every lesson in the demo shows Q(t) as the weighted sum of its points (the player moves it). */
 const DEMO_LAYERS: Partial<Layers> = { weights: true };
 
 /** The canvas of preset `name` with `changes`: fresh copies, safe to hand to the figure. */
-export function fromPreset(name: LessonName, changes: PresetChanges = {}): LessonConfig {
-  const preset: LessonPreset = LESSON_PRESETS[name];
+export function fromPreset(
+  name: LessonName | "exact-circle",
+  changes: PresetChanges = {},
+): LessonConfig {
+  const preset: LessonPreset = name === "exact-circle" ? EXACT_CIRCLE_PRESET : LESSON_PRESETS[name];
   const c = { ...preset, ...changes };
   return {
     preset: name,
@@ -57,6 +73,7 @@ export function fromPreset(name: LessonName, changes: PresetChanges = {}): Lesso
     parameter: c.parameter,
     sampleStep: c.sampleStep,
     sampleMethod: c.sampleMethod,
+    spline: preset.spline,
   };
 }
 
@@ -217,5 +234,13 @@ each curve moves.</p>`,
     config: fromPreset("bezier-vs-bspline", {
       layers: { segmentColors: true, knots: true, bezierPoints: true },
     }),
+  },
+  // ── #9: beyond the notes ───────────────────────────────────────────────────
+  {
+    id: "exact-circle",
+    title: "Beyond the notes: an exact circle",
+    notesSection: "(beyond the notes: rational B-splines)",
+    html: EXACT_CIRCLE_HTML,
+    config: fromPreset("exact-circle", { layers: { deBoor: true }, parameter: 0.5 }),
   },
 ];

@@ -20,6 +20,7 @@ describe("lessons", () => {
       "interpolation",
       "properties",
       "bezier",
+      "exact-circle",
     ]);
   });
 
@@ -30,10 +31,12 @@ describe("lessons", () => {
     expect(lesson.html).not.toMatch(/<script|on\w+=/i);
     expect(Object.keys(c.layers).sort()).toEqual([...LAYER_KEYS].sort());
     expect(c.layers.weights).toBe(true);
-    expect(Object.keys(LESSON_PRESETS)).toContain(c.preset);
+    expect([...Object.keys(LESSON_PRESETS), "exact-circle"]).toContain(c.preset);
     const points = c.points.map((p): [number, number] => [p.x, p.y]);
     const segments = expectValidCanvas({ ...c, points }, lesson.id);
-    expect(segments).toBe(segmentCountFor(c.points.length, c.closed));
+    // The uniform cubic rule, or the spans of a lesson beyond the notes (#9).
+    if (c.spline) expect(segments).toBe(new Set(c.spline.knots).size - 1);
+    else expect(segments).toBe(segmentCountFor(c.points.length, c.closed));
   });
 
   it("take their figures from the shared presets, with the lesson's own changes", () => {
