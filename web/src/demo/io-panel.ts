@@ -4,6 +4,9 @@
  * copied to the clipboard or shown for copying by hand.
  * @module
  */
+
+import { readSplineFields, splineFields } from "./advanced/io.js";
+import { say } from "./advanced/strings.js";
 import type { DemoApp } from "./app.js";
 import { byId } from "./dom.js";
 import { download, parsePointsJSON, pointsToJSON } from "./io.js";
@@ -23,7 +26,7 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
     }
   });
   byId("export-json").addEventListener("click", () => {
-    const json = pointsToJSON(figure.points, figure.closed);
+    const json = pointsToJSON(figure.points, figure.closed, splineFields(figure.spline));
     download(new Blob([json], { type: "application/json" }), "bspline-points.json");
   });
   const importText = (text: string, source: string) => {
@@ -34,14 +37,21 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
       return;
     }
     const { points, closed } = result.value;
+    // Degree, knots, weights (#9): a malformed field, or settings the core rejects, are ignored.
+    const { spline, problems } = readSplineFields(JSON.parse(text));
     figure.batch("import", () => {
-      figure.setPoints(points, { record: true });
       if (closed !== undefined && closed !== figure.closed)
         figure.setClosed(closed, { record: true });
+      if (!figure.setSpline(spline, { points })) {
+        problems.push(say("advanced.state.rejected"));
+        figure.setSpline(null, { points });
+      }
     });
     options.onImported();
     ioMessage.dataset.kind = "ok";
     ioMessage.textContent = `Imported ${points.length} points from ${source}. Undo brings back the previous ones.`;
+    if (problems.length)
+      ioMessage.textContent += ` ${say("advanced.io.ignored", { problems: problems.join(" ") })}`;
   };
   byId("import-button").addEventListener("click", () => {
     importText(byId<HTMLTextAreaElement>("import-text").value, "the pasted text");

@@ -12,8 +12,12 @@ export interface PointsFile {
   closed?: boolean;
 }
 
-/** The JSON text for export (coordinates rounded to 0.01). */
-export function pointsToJSON(points: readonly WorldPoint[], closed: boolean): string {
+/** The JSON text for export (coordinates rounded to 0.01; `extra`: advanced mode's fields). */
+export function pointsToJSON(
+  points: readonly WorldPoint[],
+  closed: boolean,
+  extra: Record<string, unknown> = {},
+): string {
   const r = (v: number) => Math.round(v * 100) / 100;
   return JSON.stringify(
     {
@@ -21,6 +25,7 @@ export function pointsToJSON(points: readonly WorldPoint[], closed: boolean): st
       version: 1,
       closed,
       points: points.map((p) => [r(p.x), r(p.y)]),
+      ...extra,
     },
     null,
     2,

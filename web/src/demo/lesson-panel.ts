@@ -24,12 +24,12 @@ function loadConfig(app: DemoApp, c: LessonConfig, record: boolean): void {
   if (record) {
     // Points and closed as one undo step: Undo brings back the whole previous figure.
     figure.batch("lesson", () => {
-      figure.setPoints(c.points, { record: true });
+      figure.setSpline(c.spline ?? null, { points: c.points }); // points with their curve (#9)
       if (figure.closed !== c.closed) figure.setClosed(c.closed, { record: true });
     });
   } else {
     figure.setClosed(c.closed, { record: false });
-    figure.setPoints(c.points, { record: false });
+    figure.setSpline(c.spline ?? null, { points: c.points, record: false });
   }
   figure.setLayers(c.layers);
   if (c.sampleStep !== undefined) figure.sampleStep = c.sampleStep;

@@ -7,9 +7,13 @@
  */
 import "./demo.css";
 import { adoptFigureStyles, Figure, historyShortcut } from "../figure/index.js";
+import { buildCurve, minimumPointsFor, readSpline } from "../figure/spline.js";
 import { init } from "../index.js";
 import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model.js";
 import { browserScheduler, Player } from "../player.js";
+import { type AdvancedPanel, mountAdvancedPanel } from "./advanced/panel.js";
+import { checkSpline } from "./advanced/state.js";
+import { say } from "./advanced/strings.js";
 import { mountAffinePanel } from "./affine-panel.js";
 import type { DemoApp } from "./app.js";
 import { byId, isTextField } from "./dom.js";
@@ -33,6 +37,7 @@ interface Panels {
   layers: LayersPanel;
   affine: { refresh(): void };
   lessons: LessonPanel;
+  advanced: AdvancedPanel;
 }
 
 function createFigure(state: DemoState): Figure {
@@ -45,8 +50,25 @@ function createFigure(state: DemoState): Figure {
     layers: state.layers,
     sampleStep: state.sampleStep,
     sampleMethod: state.sampleMethod,
+    spline: state.spline,
     label: "B-spline curve editor",
   });
+}
+
+/** Settings from a link or a session that the core rejects are dropped, and said (#9). */
+function checkInitialSpline(state: DemoState, problems: string[]): void {
+  state.spline = checkSpline(
+    state.points,
+    state.closed,
+    state.spline,
+    (points, closed, s) => {
+      const settings = readSpline(s);
+      // Too few points for the curve is not an error: the figure says how many to add.
+      if (points.length < minimumPointsFor(closed, settings)) return { free() {} };
+      return buildCurve(points, closed, settings);
+    },
+    problems,
+  );
 }
 
 /** The app the panels share; its refreshes reach the panels through `panels()`. */
@@ -80,14 +102,24 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       player.setDomain(figure.segmentCount);
       p.parameter.refresh();
       p.toolbar.refresh();
-      p.selection.refresh();
+      p.advanced.refresh();
+      // The panels of the notes' uniform cubic curve hide while the curve is another (#9).
+      if (!p.advanced.general()) {
+        p.selection.refresh();
+        p.affine.refresh();
+      } else figure.setOverlay(null);
       p.layers.refreshDifference();
-      p.affine.refresh();
       app.showParameter();
     },
     showParameter: () => {
-      panels().selection.refreshJoin();
-      panels().parameter.show();
+      const p = panels();
+      if (p.advanced.general()) {
+        p.advanced.showParameter();
+        return;
+      }
+      p.selection.refreshJoin();
+      p.parameter.show();
+      p.advanced.showParameter();
     },
     syncControls: () => panels().layers.sync(),
   };
@@ -105,11 +137,18 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
     speed: player.speed,
     parameter: player.playing ? undefined : player.u,
     lesson,
+    advanced: advancedOn(),
+    spline: figure.spline,
   };
 }
 
-function mountPanels(app: DemoApp): Panels {
+/** Whether advanced mode is on (set once the panel is mounted). */
+let advancedOn = () => false;
+
+function mountPanels(app: DemoApp, state: DemoState): Panels {
   const lessons = mountLessonPanel(app);
+  const advanced = mountAdvancedPanel(app, state.advanced === true);
+  advancedOn = () => advanced.enabled;
   const panels: Panels = {
     toolbar: mountToolbar(app),
     parameter: mountParameterPanel(app),
@@ -117,6 +156,7 @@ function mountPanels(app: DemoApp): Panels {
     layers: mountLayersPanel(app),
     affine: mountAffinePanel(app.figure),
     lessons,
+    advanced,
   };
   mountIoPanel(app, {
     onImported: () => {
@@ -132,7 +172,7 @@ function mountPanels(app: DemoApp): Panels {
 }
 
 /** The figure's events refresh the panels; the undo shortcut works from anywhere on the page. */
-function listen(app: DemoApp, { toolbar, selection }: Panels): void {
+function listen(app: DemoApp, { toolbar, selection, advanced }: Panels): void {
   const { figure, player } = app;
   figure.addEventListener("edit", () => {
     byId("message").textContent = "";
@@ -141,7 +181,8 @@ function listen(app: DemoApp, { toolbar, selection }: Panels): void {
   });
   figure.addEventListener("selectionchange", () => {
     toolbar.refreshButtons();
-    selection.refresh();
+    if (!advanced.general()) selection.refresh();
+    advanced.refreshSelection();
     toolbar.refreshSelection();
   });
   figure.addEventListener("historychange", () => toolbar.refreshButtons());
@@ -167,19 +208,21 @@ async function main(): Promise<void> {
   await init();
   adoptFigureStyles(document);
 
-  const { state, fresh } = initialState();
+  const { state, fresh, problems } = initialState();
+  checkInitialSpline(state, problems);
   const reducedMotion =
     globalThis.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
   const figure = createFigure(state);
   let panels: Panels | undefined;
   const app = createApp(figure, state, () => panels as Panels);
-  panels = mountPanels(app);
+  panels = mountPanels(app, state);
   listen(app, panels);
   const { affine, lessons } = panels;
   redrawForTheme = () => {
     figure.refreshTheme();
     app.showParameter();
-    affine.refresh();
+    if (panels?.advanced.general()) panels.advanced.refresh();
+    else affine.refresh();
   };
 
   app.syncControls();
@@ -193,6 +236,9 @@ async function main(): Promise<void> {
   if (!reducedMotion && state.parameter === undefined) app.player.play();
   else app.showParameter();
 
+  if (problems.length) {
+    byId("message").textContent = say("advanced.state.ignored", { problems: problems.join(" ") });
+  }
   Object.assign(globalThis, {
     bsplineDemo: { figure, player: app.player, state: () => currentState(app) },
   });

@@ -16,12 +16,14 @@ export function storage(): Storage | undefined {
   }
 }
 
-/** The state to start from, and whether it is a first visit. */
-export function initialState(): { state: DemoState; fresh: boolean } {
-  if (/(^#|&)p=/.test(location.hash)) return { state: decodeState(location.hash), fresh: false };
+/** The state to start from, whether it is a first visit, and what was ignored (`problems`). */
+export function initialState(): { state: DemoState; fresh: boolean; problems: string[] } {
+  const problems: string[] = [];
+  if (/(^#|&)p=/.test(location.hash))
+    return { state: decodeState(location.hash, undefined, problems), fresh: false, problems };
   const saved = storage()?.getItem(STORAGE_KEY);
-  if (saved) return { state: decodeState(saved), fresh: false };
-  return { state: defaultState(), fresh: true };
+  if (saved) return { state: decodeState(saved, undefined, problems), fresh: false, problems };
+  return { state: defaultState(), fresh: true, problems };
 }
 
 /** Saving `current()`: debounced to storage and the link, or the link at once (sharing). */

@@ -5,7 +5,8 @@
  * Hash format (all keys optional, `&`-separated, values URI-encoded):
  * `p=x0,y0;x1,y1;…` points (world coordinates, rounded to 0.1) · `c=1` closed · `l=polygon.curve…`
  * enabled layers · `d=0.05` sample step δ · `m=fd|bf` sampling method · `s=0.5` animation speed
- * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3`.
+ * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3` · advanced
+ * mode's `a`, `deg`, `k`, `w`, `ip` (see advanced/state.ts).
  * @module
  */
 import { SEVEN_POINTS } from "../lessons.js";
@@ -17,8 +18,9 @@ import {
   type SampleMethod,
   type WorldPoint,
 } from "../model.js";
+import { type AdvancedState, encodeAdvanced, readAdvancedKey } from "./advanced/state.js";
 
-export interface DemoState {
+export interface DemoState extends AdvancedState {
   points: WorldPoint[];
   closed: boolean;
   layers: Layers;
@@ -65,6 +67,11 @@ export function cloneState(s: DemoState): DemoState {
     ...s,
     points: s.points.map((p) => ({ x: p.x, y: p.y })),
     layers: { ...s.layers },
+    spline: s.spline && {
+      ...s.spline,
+      knots: s.spline.knots && [...s.spline.knots],
+      weights: s.spline.weights && [...s.spline.weights],
+    },
   };
 }
 
@@ -84,6 +91,7 @@ export function encodeState(s: DemoState): string {
   parts.push(`m=${s.sampleMethod === "forward-differences" ? "fd" : "bf"}`);
   parts.push(`s=${round(s.speed, 2)}`);
   if (s.parameter !== undefined) parts.push(`u=${round(s.parameter, 3)}`);
+  parts.push(...encodeAdvanced(s));
   if (s.lesson !== undefined) parts.push(`lesson=${s.lesson}`);
   return parts.join("&");
 }
@@ -112,9 +120,14 @@ function parsePoints(text: string): WorldPoint[] | undefined {
 
 /**
  * Reads a hash (with or without `#`) over `base`: keys that are missing or malformed keep the
- * base's value, so a damaged link still opens (with defaults where it is broken).
+ * base's value, so a damaged link still opens (with defaults where it is broken). Advanced
+ * mode's malformed fields are also named in `problems`, for the page to show.
  */
-export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): DemoState {
+export function decodeState(
+  hash: string,
+  base: DemoState = DEFAULT_STATE,
+  problems: string[] = [],
+): DemoState {
   const s = cloneState(base);
   s.parameter = undefined;
   s.lesson = undefined;
@@ -171,6 +184,8 @@ export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): Demo
         if (Number.isInteger(n) && n >= 0) s.lesson = n;
         break;
       }
+      default:
+        readAdvancedKey(key, value, s, problems);
     }
   }
   return s;

@@ -20,11 +20,9 @@ export function deBoorColor(theme: Theme, r: number): string {
 export const deBoorLayer: Layer = {
   name: "de-boor",
   draw(f) {
-    const { curve } = f.state;
-    const { spans } = f;
-    if (!curve || !spans || !f.layers.deBoor || f.segmentCount === 0) return;
-    const levels = curve.deBoorPoints(spans.uAt(f.state.parameter));
-    const last = Math.min(levels.length - 1, f.state.deBoorLevels ?? Number.POSITIVE_INFINITY);
+    const construction = f.deBoor;
+    if (!construction) return;
+    const { levels, last } = construction;
     const { ctx, theme, vp } = f;
     for (let r = 0; r <= last; r++) {
       const level = levels[r];

@@ -86,6 +86,7 @@ export class Frame {
   readonly interpolate: boolean;
   #bezier: Float64Array | undefined | null = null;
   #generalSamples: GeneralSamples | undefined | null = null;
+  #deBoor: { levels: [number, number][][]; last: number } | undefined | null = null;
   #curvePoints: ScreenPoint[] | undefined;
   #current: CurrentPoint | undefined | null = null;
   #screenPoints: ScreenPoint[] | undefined;
@@ -159,6 +160,25 @@ export class Frame {
       }
     }
     return this.#generalSamples;
+  }
+
+  /** de Boor's triangle at Q(u) and the last level drawn, while the de Boor layer is on. */
+  get deBoor(): { levels: [number, number][][]; last: number } | undefined {
+    if (this.#deBoor === null) {
+      const { curve } = this.state;
+      const { spans } = this;
+      if (curve && spans && this.layers.deBoor && this.segmentCount > 0) {
+        const levels = curve.deBoorPoints(spans.uAt(this.state.parameter));
+        const last = Math.min(
+          levels.length - 1,
+          this.state.deBoorLevels ?? Number.POSITIVE_INFINITY,
+        );
+        this.#deBoor = { levels, last };
+      } else {
+        this.#deBoor = undefined;
+      }
+    }
+    return this.#deBoor;
   }
 
   /** The curve's own control points on screen: the points, or an interpolation's control

@@ -112,6 +112,12 @@ function blockScene(l: LabelLayout): void {
     const width = path.width ?? RENDER_SIZES.overlayWidth;
     if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5));
   }
+  const construction = f.deBoor;
+  for (let r = 0; construction && r <= construction.last; r++) {
+    const level = construction.levels[r].map(([x, y]) => f.toScreen({ x, y }));
+    if (level.length > 1) blockPolyline(placer, level, 3);
+    for (const p of level) placer.blockDisc(p.x, p.y, RENDER_SIZES.deBoorPointRadius + 2);
+  }
   const current = f.current;
   if (current) {
     for (const line of current.weightLines) blockPolyline(placer, [line.p, current.q], line.width);

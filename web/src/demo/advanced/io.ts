@@ -1,0 +1,57 @@
+/**
+ * Advanced mode in the JSON export and import (#9): the fields `degree`, `knots`, `weights`
+ * and `interpolate` next to `points` and `closed`, written only for a curve other than the
+ * notes' uniform cubic one. On import a malformed field is ignored and named; a file without
+ * them is the notes' curve of its points.
+ * @module
+ */
+import { DEGREE_RANGE, type SplineState, UNIFORM_SPLINE } from "./state.js";
+import { say } from "./strings.js";
+
+/** The fields to add to an exported file. */
+export function splineFields(s: SplineState): Record<string, unknown> {
+  const out: Record<string, unknown> = {};
+  if (s.degree !== 3) out.degree = s.degree;
+  if (s.knots) out.knots = [...s.knots];
+  if (s.weights) out.weights = [...s.weights];
+  if (s.interpolate) out.interpolate = true;
+  return out;
+}
+
+const isNumbers = (v: unknown): v is number[] =>
+  Array.isArray(v) && v.every((x) => typeof x === "number" && Number.isFinite(x));
+
+/** The settings of an imported object (`data` as parsed), and what was ignored. */
+export function readSplineFields(data: unknown): { spline: SplineState; problems: string[] } {
+  const spline: SplineState = { ...UNIFORM_SPLINE };
+  const problems: string[] = [];
+  if (typeof data !== "object" || data === null || Array.isArray(data)) return { spline, problems };
+  const o = data as Record<string, unknown>;
+  if (o.degree !== undefined) {
+    const d = o.degree;
+    if (
+      typeof d === "number" &&
+      Number.isInteger(d) &&
+      d >= DEGREE_RANGE.min &&
+      d <= DEGREE_RANGE.max
+    )
+      spline.degree = d;
+    else
+      problems.push(
+        say("advanced.state.degree", { value: JSON.stringify(d)?.slice(0, 20) ?? "?" }),
+      );
+  }
+  if (o.knots !== undefined && o.knots !== null) {
+    if (isNumbers(o.knots)) spline.knots = [...o.knots];
+    else problems.push(say("advanced.state.knots"));
+  }
+  if (o.weights !== undefined && o.weights !== null) {
+    if (isNumbers(o.weights) && o.weights.every((w) => w > 0)) spline.weights = [...o.weights];
+    else problems.push(say("advanced.state.weights"));
+  }
+  if (o.interpolate !== undefined) {
+    if (typeof o.interpolate === "boolean") spline.interpolate = o.interpolate;
+    else problems.push(say("advanced.state.interpolate"));
+  }
+  return { spline, problems };
+}

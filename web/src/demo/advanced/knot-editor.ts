@@ -1,0 +1,433 @@
+/**
+ * The knot-vector editor: the basis functions N_{i,p} over the whole knot range (the domain
+ * [t_p, t_n] shaded, the cursor at the current u, the selected point's function strong) and,
+ * under them, the knots on a number line with their multiplicities. Every knot is a focusable
+ * slider ("Knot t3"): arrow keys move it (Shift: ×10), Page Up/Down by 1, Home/End onto its
+ * neighbour (raising the multiplicity); the pointer drags a knot, or the end of a stack of equal
+ * knots that the drag points away from. Knots keep their order; a vector the core rejects is not
+ * applied and the status line says why. One drag or one focus visit is one undo step.
+ * @module
+ */
+import { BSplineCurve, type CurveOptions } from "../../index.js";
+import { subscript } from "../../model.js";
+import { BlendingPanel } from "../blending-panel.js";
+import { fmt, h } from "../dom.js";
+import { drawPlot, type PlotSeries, plotScales } from "../plot.js";
+import { isDark } from "../theme.js";
+import { basisFunctions } from "./basis.js";
+import { say } from "./strings.js";
+
+/** Height of the knot number line under the plot (CSS px). */
+const LINE_HEIGHT = 56;
+const PLOT_HEIGHT = 170;
+/** Pointer values snap to this step, and onto a neighbour within this many CSS px. */
+const SNAP_STEP = 0.05;
+const SNAP_PX = 8;
+
+/** What the editor shows and edits. */
+export interface KnotModel {
+  degree: number;
+  /** The full knot vector (explicit, or the default one). */
+  knots: readonly number[];
+  /** Whether the knots can be changed (open curves of control points). */
+  editable: boolean;
+  /** The curve's u at the cursor, or undefined. */
+  u?: number;
+  /** The selected point, whose basis function is drawn strongly. */
+  selected?: number;
+}
+
+export interface KnotEditorHost {
+  /** The constructor options the new knots would make, for checking them in the core. */
+  optionsFor(knots: number[]): { points: [number, number][]; options: CurveOptions };
+  /** Applies new knots; `session` names one drag or focus visit (one undo step). */
+  apply(knots: number[], session: string): void;
+}
+
+/** Groups of equal knots: [first index, last index]. */
+export function knotGroups(knots: readonly number[]): [number, number][] {
+  const groups: [number, number][] = [];
+  knots.forEach((t, j) => {
+    const last = groups[groups.length - 1];
+    if (last && knots[last[1]] === t) last[1] = j;
+    else groups.push([j, j]);
+  });
+  return groups;
+}
+
+/** The palette of the figure (CSS `--bspline-palette`). */
+function palette(): string[] {
+  const text = getComputedStyle(document.documentElement).getPropertyValue("--bspline-palette");
+  const list = text
+    .split(",")
+    .map((c) => c.trim())
+    .filter(Boolean);
+  return list.length ? list : ["#0072b2", "#d55e00", "#009e73", "#cc79a7"];
+}
+
+export class KnotEditor {
+  readonly element: HTMLElement;
+  readonly #canvas: HTMLCanvasElement;
+  readonly #line: HTMLElement;
+  readonly #vector: HTMLElement;
+  readonly #status: HTMLElement;
+  readonly #host: KnotEditorHost;
+  #handles: HTMLElement[] = [];
+  #model: KnotModel | undefined;
+  #range: [number, number] = [0, 1];
+  #frozen = false;
+  #session = 0;
+  #basisKey = "";
+  #basis: Float64Array[] = [];
+  #drag: { pointerId: number; group: [number, number]; index?: number; x0: number } | undefined;
+
+  constructor(host: KnotEditorHost) {
+    this.#host = host;
+    this.#canvas = h("canvas", { class: "basis-plot", role: "img" });
+    this.#line = h("div", {
+      class: "knot-line",
+      role: "group",
+      "aria-label": say("advanced.knots.line"),
+    });
+    this.#vector = h("p", { class: "readout knot-vector" });
+    this.#status = h("p", { class: "knot-status", role: "status" });
+    this.element = h(
+      "div",
+      { class: "knot-editor" },
+      h("div", { class: "knot-stage" }, this.#canvas, this.#line),
+      this.#vector,
+      this.#status,
+    );
+    this.#listen();
+  }
+
+  /** Shows `model` (rebuilding the handles if the knot count changed) and redraws. */
+  show(model: KnotModel): void {
+    this.#model = model;
+    const { knots } = model;
+    if (!this.#frozen) {
+      const lo = knots[0];
+      const hi = knots[knots.length - 1];
+      const pad = (hi - lo) * 0.04 || 0.5;
+      this.#range = [lo - pad, hi + pad];
+    }
+    while (this.#handles.length < knots.length) this.#handles.push(this.#addHandle());
+    for (const extra of this.#handles.splice(knots.length)) extra.remove();
+    this.element.classList.toggle("locked", !model.editable);
+    this.#syncHandles();
+    const p = model.degree;
+    const n = knots.length - p - 1;
+    this.#vector.textContent = say("advanced.knots.vector", {
+      knots: knots.map((t) => fmt(t, 2)).join(", "),
+      start: fmt(knots[p], 2),
+      end: fmt(knots[n], 2),
+    });
+    this.draw();
+  }
+
+  /** Redraws the plot and the number line (after a theme or size change, or a new u). */
+  draw(): void {
+    const model = this.#model;
+    const canvas = this.#canvas;
+    if (!model) return;
+    const w = Math.max(200, Math.round(canvas.clientWidth || 320));
+    const height = PLOT_HEIGHT + LINE_HEIGHT;
+    const dpr = globalThis.devicePixelRatio || 1;
+    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(height * dpr)) {
+      canvas.width = Math.round(w * dpr);
+      canvas.height = Math.round(height * dpr);
+    }
+    const ctx = canvas.getContext("2d");
+    if (!ctx) return;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const { degree: p, knots } = model;
+    const theme = BlendingPanel.theme(isDark());
+    const series = this.#series(model);
+    const [xMin, xMax] = this.#range;
+    const distinct = [...new Set(knots)];
+    const step = Math.ceil(distinct.length / Math.max(2, Math.floor(w / 48)));
+    drawPlot(ctx, {
+      width: w,
+      height: PLOT_HEIGHT,
+      xMin,
+      xMax,
+      yMax: 1,
+      series,
+      xTicks: distinct
+        .filter((_, j) => j % step === 0)
+        .map((v) => ({ value: v, label: fmt(v, 2) })),
+      yTicks: [0, 0.5, 1],
+      cursor: model.u,
+      theme,
+    });
+    const s = plotScales({ width: w, height: PLOT_HEIGHT, xMin, xMax, yMax: 1 });
+    // The domain [t_p, t_n]: where the curve lives.
+    const n = knots.length - p - 1;
+    ctx.globalAlpha = isDark() ? 0.12 : 0.08;
+    ctx.fillStyle = theme.text;
+    ctx.fillRect(s.x(knots[p]), s.y(1), s.x(knots[n]) - s.x(knots[p]), s.y(0) - s.y(1));
+    ctx.globalAlpha = 1;
+    this.#drawLine(ctx, w, s.x, theme.text, theme.background);
+    canvas.setAttribute(
+      "aria-label",
+      say("advanced.knots.plot", {
+        degree: String(p),
+        knots: knots.map((t) => fmt(t, 2)).join(", "),
+      }),
+    );
+  }
+
+  /** Moves the cursor to u (the current parameter) and redraws. */
+  cursor(u: number | undefined): void {
+    if (!this.#model || this.#model.u === u) return;
+    this.#model = { ...this.#model, u };
+    this.draw();
+  }
+
+  /** The status line (errors of the last edit, or a hint). */
+  say(text: string, kind: "info" | "error" = "info"): void {
+    this.#status.textContent = text;
+    this.#status.dataset.kind = kind;
+  }
+
+  #series(model: KnotModel): PlotSeries[] {
+    const { degree: p, knots } = model;
+    const key = `${p}|${knots.join(",")}`;
+    if (key !== this.#basisKey) {
+      try {
+        this.#basis = basisFunctions(knots, p);
+      } catch {
+        this.#basis = [];
+      }
+      this.#basisKey = key;
+    }
+    const colours = palette();
+    const series: PlotSeries[] = [];
+    const spans: [number, number][] = [];
+    for (let j = 0; j + 1 < knots.length; j++)
+      if (knots[j] < knots[j + 1]) spans.push([knots[j], knots[j + 1]]);
+    const per = (this.#basis[0]?.length ?? 0) / 2 - 1;
+    const perSpan = spans.length ? per / spans.length : 0;
+    this.#basis.forEach((samples, i) => {
+      const strong = model.selected === undefined || model.selected === i;
+      let peak = { value: -1, span: 0 };
+      const own: PlotSeries[] = [];
+      spans.forEach(([a, b], k) => {
+        const values: number[] = [];
+        for (let j = 0; j <= perSpan; j++) values.push(samples[2 * (k * perSpan + j) + 1]);
+        const top = Math.max(...values);
+        if (!(top > 1e-9)) return;
+        if (top > peak.value) peak = { value: top, span: own.length };
+        own.push({
+          values,
+          x0: a,
+          x1: b,
+          color: colours[i % colours.length],
+          width: strong ? 2.5 : 1.25,
+        });
+      });
+      if (own[peak.span]) own[peak.span].peakLabel = `N${subscript(i)}`;
+      series.push(...own);
+    });
+    return series;
+  }
+
+  #drawLine(
+    ctx: CanvasRenderingContext2D,
+    w: number,
+    x: (v: number) => number,
+    text: string,
+    background: string,
+  ): void {
+    const model = this.#model as KnotModel;
+    const y = PLOT_HEIGHT + 30;
+    ctx.fillStyle = background;
+    ctx.fillRect(0, PLOT_HEIGHT, w, LINE_HEIGHT);
+    ctx.strokeStyle = text;
+    ctx.fillStyle = text;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.moveTo(x(this.#range[0]), y);
+    ctx.lineTo(x(this.#range[1]), y);
+    ctx.stroke();
+    ctx.font = "11px system-ui, sans-serif";
+    ctx.textAlign = "center";
+    ctx.textBaseline = "bottom";
+    for (const [first, last] of knotGroups(model.knots)) {
+      const m = last - first + 1;
+      const cx = x(model.knots[first]);
+      for (let r = 0; r < m; r++) {
+        ctx.beginPath();
+        ctx.moveTo(cx, y - 3 - 7 * r);
+        ctx.lineTo(cx - 5, y + 5 - 7 * r);
+        ctx.lineTo(cx + 5, y + 5 - 7 * r);
+        ctx.closePath();
+        ctx.fill();
+      }
+      if (m > 1) ctx.fillText(`×${m}`, cx, y - 6 - 7 * (m - 1));
+    }
+  }
+
+  #addHandle(): HTMLElement {
+    const el = h("div", { class: "knot-handle", role: "slider", tabindex: "0" });
+    el.addEventListener("keydown", (e) => this.#onKey(e, this.#handles.indexOf(el)));
+    el.addEventListener("focus", () => {
+      this.#session++;
+    });
+    this.#line.append(el);
+    return el;
+  }
+
+  #syncHandles(): void {
+    const model = this.#model as KnotModel;
+    const { knots } = model;
+    const groups = knotGroups(knots);
+    const [lo, hi] = this.#range;
+    for (const [first, last] of groups) {
+      for (let j = first; j <= last; j++) {
+        const el = this.#handles[j];
+        const m = last - first + 1;
+        el.setAttribute("aria-label", say("advanced.knots.knot", { index: String(j) }));
+        el.setAttribute("aria-valuenow", String(knots[j]));
+        el.setAttribute("aria-valuemin", String(j > 0 ? knots[j - 1] : lo));
+        el.setAttribute("aria-valuemax", String(j + 1 < knots.length ? knots[j + 1] : hi));
+        el.setAttribute(
+          "aria-valuetext",
+          say("advanced.knots.value", {
+            index: String(j),
+            value: fmt(knots[j], 2),
+            multiplicity: String(m),
+          }),
+        );
+        el.setAttribute("aria-disabled", String(!model.editable));
+        el.style.left = `${(100 * (knots[j] - lo)) / (hi - lo)}%`;
+        el.style.setProperty("--rank", String(j - first));
+      }
+    }
+  }
+
+  /** Knot j moved to `value`, kept between its neighbours and rounded; checked by the core. */
+  #move(j: number, value: number, session: string): void {
+    const model = this.#model;
+    if (!model?.editable) return;
+    const knots = [...model.knots];
+    const lo = j > 0 ? knots[j - 1] : this.#range[0];
+    const hi = j + 1 < knots.length ? knots[j + 1] : this.#range[1];
+    const v = Math.min(hi, Math.max(lo, Math.round(value * 1e6) / 1e6));
+    if (v === knots[j]) return;
+    knots[j] = v;
+    const { points, options } = this.#host.optionsFor(knots);
+    try {
+      new BSplineCurve(points, options).free();
+    } catch (e) {
+      this.say(say("advanced.knots.rejected", { reason: (e as Error).message }), "error");
+      return;
+    }
+    this.say("");
+    this.#host.apply(knots, session);
+  }
+
+  #onKey(e: KeyboardEvent, j: number): void {
+    const model = this.#model;
+    if (!model || j < 0 || e.altKey || e.ctrlKey || e.metaKey) return;
+    const t = model.knots;
+    const big = e.shiftKey ? 10 : 1;
+    const moves: Record<string, () => number> = {
+      ArrowRight: () => t[j] + 0.1 * big,
+      ArrowUp: () => t[j] + 0.1 * big,
+      ArrowLeft: () => t[j] - 0.1 * big,
+      ArrowDown: () => t[j] - 0.1 * big,
+      PageUp: () => t[j] + 1,
+      PageDown: () => t[j] - 1,
+      Home: () => (j > 0 ? t[j - 1] : this.#range[0]),
+      End: () => (j + 1 < t.length ? t[j + 1] : this.#range[1]),
+    };
+    const target = moves[e.key];
+    if (!target) return;
+    e.preventDefault();
+    if (!model.editable) {
+      this.say(say("advanced.knots.locked"));
+      return;
+    }
+    const before = t[j];
+    this.#move(j, target(), `key:${this.#session}`);
+    if (this.#model?.knots[j] === before && this.#status.dataset.kind !== "error") {
+      this.say(say("advanced.knots.held", { index: String(j) }));
+    }
+  }
+
+  #valueAt(clientX: number): number {
+    const rect = this.#canvas.getBoundingClientRect();
+    const s = plotScales({
+      width: rect.width,
+      height: PLOT_HEIGHT,
+      xMin: this.#range[0],
+      xMax: this.#range[1],
+      yMax: 1,
+    });
+    const [lo, hi] = this.#range;
+    const x0 = s.x(lo);
+    const x1 = s.x(hi);
+    return lo + ((clientX - rect.left - x0) / (x1 - x0)) * (hi - lo);
+  }
+
+  #pxPerUnit(): number {
+    const rect = this.#canvas.getBoundingClientRect();
+    const s = plotScales({ width: rect.width, height: PLOT_HEIGHT, xMin: 0, xMax: 1, yMax: 1 });
+    return (s.x(1) - s.x(0)) / (this.#range[1] - this.#range[0]);
+  }
+
+  #listen(): void {
+    const line = this.#line;
+    line.addEventListener("pointerdown", (e) => {
+      const model = this.#model;
+      if (!model?.editable || this.#drag || (e.pointerType === "mouse" && e.button !== 0)) return;
+      const v = this.#valueAt(e.clientX);
+      const px = this.#pxPerUnit();
+      let best: [number, number] | undefined;
+      let bestD = 14;
+      for (const g of knotGroups(model.knots)) {
+        const d = Math.abs(model.knots[g[0]] - v) * px;
+        if (d <= bestD) {
+          best = g;
+          bestD = d;
+        }
+      }
+      if (!best) return;
+      e.preventDefault();
+      this.#session++;
+      this.#frozen = true;
+      this.#drag = { pointerId: e.pointerId, group: best, x0: e.clientX };
+      // A single knot is the one dragged; a stack gives its first or last knot, by direction.
+      if (best[0] === best[1]) this.#drag.index = best[0];
+      this.#handles[best[0] === best[1] ? best[0] : best[1]]?.focus({ preventScroll: true });
+      line.setPointerCapture?.(e.pointerId);
+    });
+    line.addEventListener("pointermove", (e) => {
+      const drag = this.#drag;
+      const model = this.#model;
+      if (!drag || !model || e.pointerId !== drag.pointerId) return;
+      if (drag.index === undefined) {
+        if (Math.abs(e.clientX - drag.x0) < 3) return;
+        drag.index = e.clientX > drag.x0 ? drag.group[1] : drag.group[0];
+        this.#handles[drag.index]?.focus({ preventScroll: true });
+      }
+      const j = drag.index;
+      let v = Math.round(this.#valueAt(e.clientX) / SNAP_STEP) * SNAP_STEP;
+      const px = this.#pxPerUnit();
+      for (const nb of [j - 1, j + 1]) {
+        const t = model.knots[nb];
+        if (t !== undefined && Math.abs(this.#valueAt(e.clientX) - t) * px <= SNAP_PX) v = t;
+      }
+      this.#move(j, v, `drag:${this.#session}`);
+    });
+    const end = (e: PointerEvent) => {
+      if (!this.#drag || e.pointerId !== this.#drag.pointerId) return;
+      this.#drag = undefined;
+      this.#frozen = false;
+      if (this.#model) this.show(this.#model);
+    };
+    line.addEventListener("pointerup", end);
+    line.addEventListener("pointercancel", end);
+  }
+}

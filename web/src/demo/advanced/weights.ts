@@ -1,0 +1,80 @@
+/**
+ * The weights section: "Weight of P3" for the selected point (a rational curve, NURBS: a heavier
+ * point pulls the curve towards itself), and "All weights 1". Typing or arrow keys in one visit
+ * of the field are one undo step.
+ * @module
+ */
+import type { DemoApp } from "../app.js";
+import { h, setDisabled } from "../dom.js";
+import { titledSection } from "./parts.js";
+import { say } from "./strings.js";
+
+export function mountWeights(app: DemoApp): { element: HTMLElement; refresh(): void } {
+  const { figure } = app;
+  const input = h("input", {
+    type: "number",
+    id: "weight-input",
+    min: "0.1",
+    max: "100",
+    step: "0.1",
+    inputmode: "decimal",
+  });
+  const label = h("label", { for: "weight-input", class: "inline" });
+  const row = h("div", { class: "row weight-row" }, label, input);
+  const hint = h("p", { class: "hint" });
+  const status = h("p", { class: "adv-status", role: "status" });
+  const reset = h("button", { type: "button", text: say("advanced.weights.reset") });
+  const formula = h("p", { class: "caption", text: say("advanced.weights.formula") });
+  let session = 0;
+  let index = -1;
+
+  const refresh = () => {
+    const sel = figure.selection;
+    const s = figure.spline;
+    const n = figure.points.length;
+    index = sel?.kind === "point" && !s.interpolate ? sel.index : -1;
+    row.hidden = index < 0;
+    hint.hidden = index >= 0;
+    hint.textContent = say(
+      s.interpolate ? "advanced.weights.interpolation" : "advanced.weights.none",
+    );
+    if (index >= 0) {
+      label.textContent = say("advanced.weights.label", { index: String(index) });
+      const w = s.weights?.[index] ?? 1;
+      if (Number(input.value) !== w || input.value === "") input.value = String(w);
+    }
+    setDisabled(reset, !s.weights || n === 0);
+  };
+  input.addEventListener("focus", () => {
+    session++;
+  });
+  input.addEventListener("input", () => {
+    const w = Number(input.value);
+    if (index < 0 || input.value.trim() === "") return;
+    if (!(w > 0) || !Number.isFinite(w)) {
+      status.textContent = say("advanced.weights.invalid");
+      return;
+    }
+    status.textContent = "";
+    const n = figure.points.length;
+    const weights = figure.spline.weights ?? new Array<number>(n).fill(1);
+    const next = weights.map((v, i) => (i === index ? w : v));
+    figure.setSpline(
+      { weights: next.every((v) => v === 1) ? null : next },
+      { coalesce: `weight:${index}:${session}` },
+    );
+  });
+  reset.addEventListener("click", () => {
+    figure.setSpline({ weights: null });
+    status.textContent = say("advanced.weights.wasReset");
+  });
+  const element = titledSection(
+    "advanced.weights.heading",
+    formula,
+    hint,
+    row,
+    h("div", { class: "row" }, reset),
+    status,
+  );
+  return { element, refresh };
+}
