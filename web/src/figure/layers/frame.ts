@@ -4,6 +4,7 @@
  * points on screen), each computed at most once per frame.
  * @module
  */
+import type { BSplineCurve } from "../../curve.js";
 import type { Layers, ScreenPoint, WorldPoint } from "../../model.js";
 import type { DrawingContext } from "../context.js";
 import { fontSizeOf } from "../placement.js";
@@ -54,6 +55,15 @@ export function segmentColor(theme: Theme, layers: Layers, k: number): string {
 export interface Layer {
   readonly name: string;
   draw(frame: Frame): void;
+}
+
+/** `curve.deBoorPoints(u)`, or undefined where the core lacks it (the standalone element). */
+function deBoorOrUndefined(curve: BSplineCurve, u: number): [number, number][][] | undefined {
+  try {
+    return curve.deBoorPoints(u);
+  } catch {
+    return undefined;
+  }
 }
 
 /** A general curve sampled span by span (what its curve, knot and label layers share). */
@@ -167,8 +177,12 @@ export class Frame {
     if (this.#deBoor === null) {
       const { curve } = this.state;
       const { spans } = this;
-      if (curve && spans && this.layers.deBoor && this.segmentCount > 0) {
-        const levels = curve.deBoorPoints(spans.uAt(this.state.parameter));
+      // The standalone element's core has the uniform cubic curve only: no de Boor triangle.
+      const levels =
+        curve && spans && this.layers.deBoor && this.segmentCount > 0
+          ? deBoorOrUndefined(curve, spans.uAt(this.state.parameter))
+          : undefined;
+      if (levels) {
         const last = Math.min(
           levels.length - 1,
           this.state.deBoorLevels ?? Number.POSITIVE_INFINITY,
