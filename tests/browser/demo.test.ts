@@ -7,6 +7,7 @@
 import AxeBuilder from "@axe-core/playwright";
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { LESSONS } from "../../web/src/demo/lessons.js";
 import type { Figure } from "../../web/src/figure/index.js";
 import {
   collectErrors,
@@ -481,7 +482,9 @@ describe("demo page", () => {
     const before = await demo();
     await pressUntil("Tab", /^Go to lesson/);
     await page.keyboard.press("ArrowDown");
-    await expect(page.locator("#lesson-counter").textContent()).resolves.toBe("Lesson 1 of 9");
+    await expect(page.locator("#lesson-counter").textContent()).resolves.toBe(
+      `Lesson 1 of ${LESSONS.length}`,
+    );
     expect(await demo()).not.toEqual(before);
     await page.keyboard.press("Control+z");
     expect(await demo()).toEqual(before);
@@ -687,7 +690,9 @@ describe("demo page", () => {
     await expect(page.locator("#lesson-select").inputValue()).resolves.toBe("");
     await expect(page.getByRole("button", { name: "← Previous" }).isDisabled()).resolves.toBe(true);
     await page.getByRole("button", { name: "Next →" }).click();
-    await expect(page.locator("#lesson-counter").textContent()).resolves.toBe("Lesson 1 of 9");
+    await expect(page.locator("#lesson-counter").textContent()).resolves.toBe(
+      `Lesson 1 of ${LESSONS.length}`,
+    );
     await expect.poll(() => handles(page).count()).toBe(9);
     await page.getByRole("button", { name: "Undo" }).click();
     await expect.poll(() => handles(page).count()).toBe(7);
@@ -724,7 +729,9 @@ describe("demo page", () => {
     );
     await expect.poll(() => handles(page).count()).toBe(9);
     await page.getByRole("button", { name: "← Previous" }).click();
-    await expect(page.locator("#lesson-counter").textContent()).resolves.toBe("Lesson 6 of 9");
+    await expect(page.locator("#lesson-counter").textContent()).resolves.toBe(
+      `Lesson 6 of ${LESSONS.length}`,
+    );
     expect(errors).toEqual([]);
     await close();
   });
