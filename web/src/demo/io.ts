@@ -1,7 +1,8 @@
 /**
  * Export and import of the control points as JSON, and small download helpers. The JSON written is
  * `{ "format": "bspline-lab/points", "version": 1, "closed": false, "points": [[x, y], …] }`;
- * import also accepts a bare array of `[x, y]` or `{x, y}`.
+ * import also accepts a bare array of `[x, y]` or `{x, y}`. Advanced mode (#9) adds `degree`,
+ * `knots`, `weights` and `interpolate` for a curve beyond the notes (see advanced/io.ts).
  * @module
  */
 import type { WorldPoint } from "../model.js";

@@ -28,6 +28,7 @@ export const de: Readonly<Record<StringKey, string>> = {
     "{span} ausgewählt: bestimmt durch {points}, innerhalb ihrer konvexen Hülle.",
   // ── #9 advanced mode: the demo's panel "Beyond the notes" ────────────────────
   "advanced.heading": "Über das Skript hinaus",
+  "advanced.layer.deBoor": "de-Boor-Konstruktion",
   "advanced.toggle": "Erweiterter Modus",
   "advanced.offNote":
     "Das Skript endet bei uniformen kubischen Kurven. Der erweiterte Modus ergänzt beliebige Grade, Knotenvektoren und Gewichte (NURBS), den Algorithmus von de Boor, das Einfügen von Knoten und die Interpolation. Die Lektionen bleiben bei der Kurve des Skripts.",

@@ -28,6 +28,8 @@ export const en = {
   "advanced.figure.spanSelected": "{span} selected: made by {points}, inside their convex hull.",
   // ── #9 advanced mode: the demo's panel "Beyond the notes" ────────────────────
   "advanced.heading": "Beyond the notes",
+  /** The layer table's label of the de Boor layer (model.ts LAYERS), for the layer labels' conversion. */
+  "advanced.layer.deBoor": "de Boor construction",
   "advanced.toggle": "Advanced mode",
   "advanced.offNote":
     "The notes stop at uniform cubic curves. Advanced mode adds any degree, knot vectors and weights (NURBS), de Boor's algorithm, knot insertion and interpolation. The lessons keep the notes' curve.",
