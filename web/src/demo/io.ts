@@ -1,7 +1,8 @@
 /**
  * Export and import of the control points as JSON, and small download helpers. The JSON written is
  * `{ "format": "bspline-lab/points", "version": 1, "closed": false, "points": [[x, y], …] }`;
- * import also accepts a bare array of `[x, y]` or `{x, y}`.
+ * import also accepts a bare array of `[x, y]` or `{x, y}`. Advanced mode (#9) adds `degree`,
+ * `knots`, `weights` and `interpolate` for a curve beyond the notes (see advanced/io.ts).
  * @module
  */
 import type { WorldPoint } from "../model.js";
@@ -12,8 +13,12 @@ export interface PointsFile {
   closed?: boolean;
 }
 
-/** The JSON text for export (coordinates rounded to 0.01). */
-export function pointsToJSON(points: readonly WorldPoint[], closed: boolean): string {
+/** The JSON text for export (coordinates rounded to 0.01; `extra`: advanced mode's fields). */
+export function pointsToJSON(
+  points: readonly WorldPoint[],
+  closed: boolean,
+  extra: Record<string, unknown> = {},
+): string {
   const r = (v: number) => Math.round(v * 100) / 100;
   return JSON.stringify(
     {
@@ -21,6 +26,7 @@ export function pointsToJSON(points: readonly WorldPoint[], closed: boolean): st
       version: 1,
       closed,
       points: points.map((p) => [r(p.x), r(p.y)]),
+      ...extra,
     },
     null,
     2,
