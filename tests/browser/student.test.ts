@@ -157,7 +157,7 @@ describe("the student half of #11", () => {
       6 * ax * d ** 3 + 2 * bx * d ** 2,
       6 * ax * d ** 3,
     ];
-    start.forEach((row, k) => expect(parse(row[2])).toBeCloseTo(expected[k], 3));
+    for (const [k, row] of start.entries()) expect(parse(row[2])).toBeCloseTo(expected[k], 3);
     // Each row is the row above plus its right-hand neighbour; f ends at the library's Q(1).
     const steps = await cells("#differences-steps");
     expect(steps).toHaveLength(5);

@@ -90,6 +90,7 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
     activities,
     start,
     answer,
+    weights: figure.spline.weights ? [...figure.spline.weights] : null,
   });
 
   const showProgress = () => {

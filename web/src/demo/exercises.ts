@@ -41,6 +41,8 @@ export interface ExerciseState extends Shape {
   start: Shape;
   /** The reader's answer to this exercise ("" when none is asked or given). */
   answer: string;
+  /** The control points' weights of a rational curve (#9's advanced mode), or null. */
+  weights: readonly number[] | null;
 }
 
 /** An answer the reader gives besides the figure: a number typed, or one of a few choices. */
@@ -305,6 +307,32 @@ export const EXERCISES: Readonly<Record<string, readonly Exercise[]>> = Object.f
         ],
       },
       check: (s) => s.answer === "bezier" && s.lastEdit?.kind === "move",
+    },
+  ],
+  "exact-circle": [
+    {
+      id: "circle.radius",
+      task: "exercise.circle.radius.task",
+      hint: "exercise.circle.radius.hint",
+      done: "exercise.circle.radius.done",
+      answer: {
+        kind: "choice",
+        label: "exercise.circle.radius.label",
+        options: [
+          { value: "nearly", text: "exercise.circle.radius.nearly" },
+          { value: "same", text: "exercise.circle.radius.same" },
+          { value: "depends", text: "exercise.circle.radius.depends" },
+        ],
+      },
+      check: (s) => s.answer === "same",
+    },
+    {
+      id: "circle.weight",
+      task: "exercise.circle.weight.task",
+      hint: "exercise.circle.weight.hint",
+      done: "exercise.circle.weight.done",
+      // The corners are the odd control points (weight √½ on the circle).
+      check: (s) => s.weights?.some((w, i) => i % 2 === 1 && w >= 1 - 1e-9) ?? false,
     },
   ],
 });

@@ -41,12 +41,12 @@ function loadConfig(app: DemoApp, c: LessonConfig, record: boolean): void {
   if (record) {
     // Points and closed as one undo step: Undo brings back the whole previous figure.
     figure.batch("lesson", () => {
-      figure.setPoints(c.points, { record: true });
+      figure.setSpline(c.spline ?? null, { points: c.points }); // points with their curve (#9)
       if (figure.closed !== c.closed) figure.setClosed(c.closed, { record: true });
     });
   } else {
     figure.setClosed(c.closed, { record: false });
-    figure.setPoints(c.points, { record: false });
+    figure.setSpline(c.spline ?? null, { points: c.points, record: false });
   }
   figure.fitToView(); // the lesson's points lie in the design area: back to it
   showConfig(app, c);

@@ -7,9 +7,13 @@
  */
 import "./demo.css";
 import { adoptFigureStyles, Figure, historyShortcut } from "../figure/index.js";
+import { buildCurve, minimumPointsFor, readSpline } from "../figure/spline.js";
 import { init } from "../index.js";
 import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model.js";
 import { browserScheduler, Player } from "../player.js";
+import { type AdvancedPanel, mountAdvancedPanel } from "./advanced/panel.js";
+import { checkSpline } from "./advanced/state.js";
+import { say } from "./advanced/strings.js";
 import { mountAffinePanel } from "./affine-panel.js";
 import type { DemoApp } from "./app.js";
 import { type BruteForcePanel, mountBruteForcePanel } from "./brute-force-panel.js";
@@ -45,6 +49,9 @@ interface Panels {
   differences: DifferencesPanel;
   derivation: DerivationPanel;
   exercises: ExercisePanel;
+  advanced: AdvancedPanel;
+  /** The figure's one overlay, shared by the panels that draw on it. */
+  overlays: Overlays;
 }
 
 function createFigure(state: DemoState): Figure {
@@ -57,8 +64,25 @@ function createFigure(state: DemoState): Figure {
     layers: state.layers,
     sampleStep: state.sampleStep,
     sampleMethod: state.sampleMethod,
+    spline: state.spline,
     label: "B-spline curve editor",
   });
+}
+
+/** Settings from a link or a session that the core rejects are dropped, and said (#9). */
+function checkInitialSpline(state: DemoState, problems: string[]): void {
+  state.spline = checkSpline(
+    state.points,
+    state.closed,
+    state.spline,
+    (points, closed, s) => {
+      const settings = readSpline(s);
+      // Too few points for the curve is not an error: the figure says how many to add.
+      if (points.length < minimumPointsFor(closed, settings)) return { free() {} };
+      return buildCurve(points, closed, settings);
+    },
+    problems,
+  );
 }
 
 /** The app the panels share; its refreshes reach the panels through `panels()`. */
@@ -92,12 +116,18 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       player.setDomain(figure.segmentCount);
       p.parameter.refresh();
       p.toolbar.refresh();
-      p.selection.refresh();
+      p.advanced.refresh();
+      // The panels of the notes' uniform cubic curve hide while the curve is another (#9).
+      if (!p.advanced.general()) {
+        p.selection.refresh();
+        p.affine.refresh();
+      } else p.overlays.clear();
       p.layers.refreshDifference();
-      p.affine.refresh();
-      p.bruteForce.refresh();
-      p.differences.refresh();
-      p.derivation.refresh();
+      if (!p.advanced.general()) {
+        p.bruteForce.refresh();
+        p.differences.refresh();
+        p.derivation.refresh();
+      }
       app.showParameter();
       p.exercises.refresh();
       p.lessons.refresh();
@@ -105,14 +135,22 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
     refreshSampling: () => {
       const p = panels();
       p.layers.refreshDifference();
-      p.bruteForce.refresh();
-      p.differences.refresh();
+      if (!p.advanced.general()) {
+        p.bruteForce.refresh();
+        p.differences.refresh();
+      }
       p.exercises.check();
     },
     activity: (name) => panels().exercises.activity(name),
     showParameter: () => {
-      panels().selection.refreshJoin();
-      panels().parameter.show();
+      const p = panels();
+      if (p.advanced.general()) {
+        p.advanced.showParameter();
+        return;
+      }
+      p.selection.refreshJoin();
+      p.parameter.show();
+      p.advanced.showParameter();
     },
     syncControls: () => panels().layers.sync(),
   };
@@ -131,12 +169,19 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
     parameter: player.playing ? undefined : player.u,
     lesson,
     selection: figure.selection,
+    advanced: advancedOn(),
+    spline: figure.spline,
   };
 }
 
-function mountPanels(app: DemoApp): Panels {
+/** Whether advanced mode is on (set once the panel is mounted). */
+let advancedOn = () => false;
+
+function mountPanels(app: DemoApp, state: DemoState): Panels {
   mountCollapsibles(document); // before the panels fill them
   const lessons = mountLessonPanel(app);
+  const advanced = mountAdvancedPanel(app, state.advanced === true);
+  advancedOn = () => advanced.enabled;
   const overlays = new Overlays(app.figure);
   const panels: Panels = {
     toolbar: mountToolbar(app),
@@ -153,6 +198,8 @@ function mountPanels(app: DemoApp): Panels {
       overlays.channel("knot-weights"),
     ),
     exercises: mountExercisePanel(app),
+    advanced,
+    overlays,
   };
   mountIoPanel(app, {
     onImported: () => {
@@ -170,7 +217,7 @@ function mountPanels(app: DemoApp): Panels {
 }
 
 /** The figure's events refresh the panels; the undo shortcut works from anywhere on the page. */
-function listen(app: DemoApp, { toolbar, selection, differences }: Panels): void {
+function listen(app: DemoApp, { toolbar, selection, advanced, differences }: Panels): void {
   const { figure, player } = app;
   figure.addEventListener("edit", () => {
     byId("message").textContent = "";
@@ -179,9 +226,10 @@ function listen(app: DemoApp, { toolbar, selection, differences }: Panels): void
   });
   figure.addEventListener("selectionchange", () => {
     toolbar.refreshButtons();
-    selection.refresh();
+    if (!advanced.general()) selection.refresh();
+    advanced.refreshSelection();
     toolbar.refreshSelection();
-    differences.refresh();
+    if (!advanced.general()) differences.refresh();
     app.save();
   });
   figure.addEventListener("historychange", () => toolbar.refreshButtons());
@@ -207,19 +255,21 @@ async function main(): Promise<void> {
   await init();
   adoptFigureStyles(document);
 
-  const { state, fresh } = initialState();
+  const { state, fresh, problems } = initialState();
+  checkInitialSpline(state, problems);
   const reducedMotion =
     globalThis.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
   const figure = createFigure(state);
   let panels: Panels | undefined;
   const app = createApp(figure, state, () => panels as Panels);
-  panels = mountPanels(app);
+  panels = mountPanels(app, state);
   listen(app, panels);
   const { affine, lessons } = panels;
   redrawForTheme = () => {
     figure.refreshTheme();
     app.showParameter();
-    affine.refresh();
+    if (panels?.advanced.general()) panels.advanced.refresh();
+    else affine.refresh();
   };
 
   app.syncControls();
@@ -235,6 +285,9 @@ async function main(): Promise<void> {
   if (!reducedMotion && state.parameter === undefined) app.player.play();
   else app.showParameter();
 
+  if (problems.length) {
+    byId("message").textContent = say("advanced.state.ignored", { problems: problems.join(" ") });
+  }
   Object.assign(globalThis, {
     bsplineDemo: { figure, player: app.player, state: () => currentState(app) },
   });

@@ -20,6 +20,12 @@ export class Overlays {
     this.#figure = figure;
   }
 
+  /** Empties every channel (a general curve, #9: the uniform panels' drawings do not apply). */
+  clear(): void {
+    for (const name of this.#channels.keys()) this.#channels.set(name, []);
+    this.#figure.setOverlay(null);
+  }
+
   /** The channel named `name` (made on first use). */
   channel(name: string): OverlayChannel {
     if (!this.#channels.has(name)) this.#channels.set(name, []);

@@ -12,14 +12,23 @@ import { bezierCurveLayer, bezierPointsLayer } from "./layers/bezier.js";
 import { combLayer } from "./layers/comb.js";
 import { currentPointLayer } from "./layers/current-point.js";
 import { curveLayer, knotsLayer } from "./layers/curve.js";
+import { deBoorLayer } from "./layers/de-boor.js";
 import { Frame, type Layer } from "./layers/frame.js";
+import {
+  generalBezierPointsLayer,
+  generalCurveLayer,
+  generalKnotsLayer,
+} from "./layers/general-curve.js";
 import { hullsLayer } from "./layers/hulls.js";
+import { interpolationLayer } from "./layers/interpolation.js";
 import { labelsLayer } from "./layers/labels.js";
+import { notesLayer } from "./layers/notes.js";
 import { overlayLayer } from "./layers/overlay.js";
 import { insertGhostLayer, pointsLayer } from "./layers/points.js";
 import { polygonLayer } from "./layers/polygon.js";
 import { polylineLayer } from "./layers/polyline.js";
 import { samplesLayer } from "./layers/samples.js";
+import type { SplineSettings } from "./spline.js";
 import type { Theme } from "./theme.js";
 import type { OverlayPath, Selection } from "./types.js";
 import type { Viewport } from "./viewport.js";
@@ -33,6 +42,19 @@ export type Hover =
   | { kind: "parameter" }
   | null;
 
+/** What a moved point touches: the point and the (≤ 4) segments it shapes. */
+export interface Hot {
+  point?: number;
+  segments: ReadonlySet<number>;
+}
+
+/**
+ * Part of a figure, for drawing a big figure in two passes: `static` is everything the hot
+ * point does not touch, without the current point and the pointer feedback (drawn once and
+ * kept as a bitmap); `dynamic` is the rest, drawn over that bitmap each frame.
+ */
+export type RenderPart = { kind: "static"; hot: Hot } | { kind: "dynamic"; hot: Hot };
+
 /** Everything {@link renderFigure} draws. */
 export interface RenderState {
   viewport: Viewport;
@@ -40,9 +62,14 @@ export interface RenderState {
   closed: boolean;
   /** The live curve, or undefined while there are too few points. */
   curve?: BSplineCurve;
+  /** Degree, knots, weights, interpolation (absent: the notes' uniform cubic curve). */
+  spline?: SplineSettings;
+  /** Levels of the de Boor construction drawn (default all). */
+  deBoorLevels?: number;
   layers: Layers;
   selection: Selection;
-  /** Current parameter u ∈ [0, segmentCount] (derivatives and weights layers). */
+  /** The figure's parameter s ∈ [0, segmentCount] (derivatives, weights, de Boor layers): the
+   * curve's u for the uniform cubic curve, else mapped span by span (`spans.ts`). */
   parameter: number;
   samplesPerSegment: number;
   sampleMethod: SampleMethod;
@@ -51,6 +78,8 @@ export interface RenderState {
   hint?: string;
   /** The host's extra paths (world coordinates), drawn above the curve; colours as given or theme names. */
   overlay?: readonly OverlayPath[] | null;
+  /** Draw only this part (default: the whole figure). */
+  part?: RenderPart;
 }
 
 /** The layers, bottom to top. Labels come last: they are placed around everything drawn. */
@@ -58,17 +87,23 @@ export const RENDER_LAYERS: readonly Layer[] = Object.freeze([
   hullsLayer,
   bezierCurveLayer,
   polygonLayer,
+  interpolationLayer,
   curveLayer,
+  generalCurveLayer,
   combLayer,
   polylineLayer,
   samplesLayer,
   overlayLayer,
   knotsLayer,
+  generalKnotsLayer,
   bezierPointsLayer,
+  generalBezierPointsLayer,
+  deBoorLayer,
   currentPointLayer,
   insertGhostLayer,
   pointsLayer,
   labelsLayer,
+  notesLayer,
 ]);
 
 /** Draws the whole figure. Does not touch the context's transform; callers set dpr scaling. */
@@ -80,8 +115,10 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
   ctx.setLineDash([]);
   ctx.lineCap = "round";
   ctx.lineJoin = "round";
-  ctx.fillStyle = theme.background;
-  ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
+  if (frame.drawsStatic) {
+    ctx.fillStyle = theme.background;
+    ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
+  }
   ctx.font = theme.font.replace(/(\d+(?:\.\d+)?)px/, `${frame.fontSize}px`);
   for (const layer of RENDER_LAYERS) layer.draw(frame);
   ctx.restore();

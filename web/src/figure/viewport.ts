@@ -144,6 +144,14 @@ export class Viewport {
   toScreen(p: WorldPoint): ScreenPoint {
     return screenPoint((p.x - this.window.x) * this.scale, (p.y - this.window.y) * this.scale);
   }
+  /** A world x on screen (CSS px), for hot loops over interleaved coordinates. */
+  screenX(x: number): number {
+    return (x - this.window.x) * this.scale;
+  }
+  /** A world y on screen (CSS px). */
+  screenY(y: number): number {
+    return (y - this.window.y) * this.scale;
+  }
   /** Screen (CSS px) → world. */
   toWorld(p: ScreenPoint): WorldPoint {
     return { x: p.x / this.scale + this.window.x, y: p.y / this.scale + this.window.y };
@@ -164,6 +172,15 @@ export class Viewport {
   contains(p: WorldPoint): boolean {
     const { x, y, width } = this.window;
     return p.x >= x && p.y >= y && p.x <= x + width && p.y <= y + this.windowHeight;
+  }
+  /** Whether a screen point lies on the canvas, or within `margin` CSS px of it. */
+  showsScreenPoint(p: { x: number; y: number }, margin = 0): boolean {
+    return (
+      p.x >= -margin &&
+      p.y >= -margin &&
+      p.x <= this.cssWidth + margin &&
+      p.y <= this.cssHeight + margin
+    );
   }
   /** Clamps a world point into the window shown (the design area unless fitted). */
   clamp(p: WorldPoint): WorldPoint {

@@ -40,6 +40,7 @@ function state(points: WorldPoint[], changes: Partial<ExerciseState> = {}): Exer
     activities: new Set(),
     start: { points, closed },
     answer: "",
+    weights: null,
     ...changes,
   };
 }
@@ -203,6 +204,23 @@ describe("exercises", () => {
     expect(global.check(state(after, { lastEdit: edit(SEVEN, after), answer: "both" }))).toBe(
       false,
     );
+  });
+
+  it("the exact circle: the same distance everywhere; a corner of weight 1 or more", () => {
+    const radius = find("circle.radius");
+    expect(radius.check(state(SEVEN, { answer: "same" }))).toBe(true);
+    expect(radius.check(state(SEVEN, { answer: "nearly" }))).toBe(false);
+    const weight = find("circle.weight");
+    const h = Math.SQRT1_2;
+    const circle = [1, h, 1, h, 1, h, 1, h, 1];
+    expect(weight.check(state(SEVEN, { weights: circle }))).toBe(false);
+    expect(weight.check(state(SEVEN, { weights: circle.map((w, i) => (i === 3 ? 1.5 : w)) }))).toBe(
+      true,
+    );
+    expect(weight.check(state(SEVEN, { weights: circle.map((w, i) => (i === 2 ? 3 : w)) }))).toBe(
+      false,
+    );
+    expect(weight.check(state(SEVEN))).toBe(false);
   });
 
   it("progress survives storage, and damaged storage counts as none", () => {

@@ -10,9 +10,9 @@
  * two neighbouring teeth would still cross (a sharp bend between two samples).
  * @module
  */
-import type { Layer } from "./frame.js";
-import { strokePath, tracePolyline } from "./path.js";
-import { RENDER_SIZES } from "./sizes.js";
+import type { Frame, Layer } from "./frame.js";
+import { Pen, strokePath, tracePolyline } from "./path.js";
+import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
 
 /** Tooth j of unit teeth `[x, y, tipX, tipY, …]`: its base and direction (length |κ|). */
 function tooth(unit: ArrayLike<number>, j: number): [number, number, number, number] {
@@ -89,27 +89,74 @@ export function combScale(unit: ArrayLike<number>, typical: number, longest: num
   return scale;
 }
 
+/**
+ * A general curve's unit teeth (its `curvatureComb` is the uniform cubic curve's): at the same
+ * parameters as its samples, κ(u) from `curvatureAt` along the right normal of `derivativeAt`,
+ * that is away from the centre of curvature (the CAD convention, as the uniform comb's scale −1).
+ */
+function generalUnitTeeth(f: Frame): Float64Array {
+  const { curve } = f.state;
+  const spans = f.spans;
+  if (!curve || !spans) return new Float64Array(0);
+  const per = RENDER_SIZES.combSamplesPerSegment;
+  const out = new Float64Array(4 * (spans.count * per + 1));
+  let j = 0;
+  for (let k = 0; k < spans.count; k++) {
+    const a = spans.ends[k];
+    const b = spans.ends[k + 1];
+    for (let i = 0; i < per || (k === spans.count - 1 && i === per); i++) {
+      const u = i === per ? b : a + (i / per) * (b - a);
+      const [x, y] = curve.pointAt(u);
+      const [dx, dy] = curve.derivativeAt(u, 1);
+      const speed = Math.hypot(dx, dy);
+      const kappa = speed > 0 ? curve.curvatureAt(u) : 0;
+      out.set([x, y, x + (kappa * dy) / (speed || 1), y - (kappa * dx) / (speed || 1)], 4 * j++);
+    }
+  }
+  return out;
+}
+
 export const combLayer: Layer = {
   name: "comb",
   draw(f) {
     const { curve, closed } = f.state;
     if (!curve || !f.layers.comb || f.segmentCount === 0) return;
     const { ctx, vp, theme } = f;
+    const teeth = f.segmentCount * RENDER_SIZES.combSamplesPerSegment + 1;
+    if (teeth > RENDER_BUDGET.combTeeth) {
+      f.note(
+        `Curvature comb: not drawn (${count(teeth)} teeth; drawn up to ${count(RENDER_BUDGET.combTeeth)})`,
+      );
+      return;
+    }
     // Scale −1: unit teeth of length |κ| pointing away from the centre of curvature.
-    const unit = curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, -1);
+    const unit = f.general
+      ? generalUnitTeeth(f)
+      : curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, -1);
     const scale = combScale(unit, RENDER_SIZES.combTooth, RENDER_SIZES.combMaxTooth);
     if (!(scale > 0)) return; // straight: no teeth
     const tips = new Float64Array(unit.length / 2);
+    const pen = new Pen(ctx, vp);
     ctx.beginPath();
+    const spp = RENDER_SIZES.combSamplesPerSegment;
+    const segmentOf = (tooth: number) => Math.min(Math.floor(tooth / spp), f.segmentCount - 1);
     for (let j = 0; j < unit.length / 4; j++) {
       const [x, y, dx, dy] = tooth(unit, j);
       tips[2 * j] = x + scale * dx;
       tips[2 * j + 1] = y + scale * dy;
-      tracePolyline(ctx, vp, [x, y, tips[2 * j], tips[2 * j + 1]]);
+      if (!f.showsSegment(segmentOf(j))) continue;
+      pen.down = false;
+      pen.segment(
+        vp.screenX(x),
+        vp.screenY(y),
+        vp.screenX(tips[2 * j]),
+        vp.screenY(tips[2 * j + 1]),
+      );
     }
     strokePath(ctx, { color: theme.comb, width: 1, alpha: 0.7 });
     ctx.beginPath();
-    tracePolyline(ctx, vp, tips, closed);
+    const skip = f.state.part ? (edge: number) => !f.showsSegment(segmentOf(edge)) : undefined;
+    tracePolyline(ctx, vp, tips, closed && !skip, skip);
     strokePath(ctx, { color: theme.comb, width: 1.5 });
   },
 };

@@ -34,6 +34,10 @@ export const RENDER_SIZES = Object.freeze({
   combMaxTooth: 150,
   combSamplesPerSegment: 16,
   bezierCurveSamples: 200,
+  /** Samples per knot span of a general curve (drawn as a polyline). */
+  generalSamplesPerSpan: 32,
+  /** The de Boor construction: radius of its intermediate points. */
+  deBoorPointRadius: 3.5,
   /** Segments the selection does not emphasise: faded, but legible on both backgrounds. */
   dimAlpha: 0.45,
   /** Convex hulls: fill and outline opacity, strong (selected) and faint (all hulls). */
@@ -41,3 +45,27 @@ export const RENDER_SIZES = Object.freeze({
   hullFaintFill: 0.1,
   hullFaintStroke: 0.5,
 });
+
+/**
+ * The most a layer draws. Beyond it the layer draws a summary instead and says so in the figure
+ * (see `Frame.note`), so that a big figure stays interactive instead of freezing the page.
+ */
+export const RENDER_BUDGET = Object.freeze({
+  /** Point, segment and knot labels need about this much canvas area (CSS px²) per point. */
+  labelAreaPerPoint: 1500,
+  /** The Bézier curve of the whole polygon (degree n − 1, O(n²) work per sample). */
+  bezierPolygonPoints: 200,
+  /** Sample dots. */
+  samples: 50_000,
+  /** Convex hulls (translucent polygons). */
+  hulls: 2_000,
+  /** Segments whose Bézier control points are drawn. */
+  bezierPointSegments: 2_000,
+  /** Curvature-comb teeth. */
+  combTeeth: 80_000,
+});
+
+/** A count for a note: 10000 → "10,000". */
+export function count(n: number): string {
+  return n.toLocaleString("en-US");
+}
