@@ -13,6 +13,7 @@ import { byId, h } from "./dom.js";
 import type { OverlayChannel } from "./overlays.js";
 import { notesLoop } from "./plotting.js";
 import { say } from "./say.js";
+import { uniformCurve } from "./uniform.js";
 
 /** The δ buttons: two coarse steps that show the facets, and the notes' own 0.05. */
 export const QUICK_STEPS = [0.5, 0.25, 0.1, 0.05] as const;
@@ -151,7 +152,7 @@ export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): Bru
 
   /** The notes' loop drawn on the figure: its polyline per segment and rings at lost points. */
   const drawNotesLoop = (): OverlayPath[] => {
-    const curve = figure.curve;
+    const curve = uniformCurve(figure);
     if (!curve || !notesLoopChosen()) return [];
     const loop = notesLoop(figure.sampleStep);
     const paths: OverlayPath[] = [];

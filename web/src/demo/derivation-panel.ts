@@ -20,6 +20,7 @@ import { byId, fmt, h } from "./dom.js";
 import { continuityConditions, knotCondition } from "./formulas.js";
 import type { OverlayChannel } from "./overlays.js";
 import { say } from "./say.js";
+import { uniformCurve } from "./uniform.js";
 
 /** Samples of the shifted segment on the overlay. */
 const SEGMENT_SAMPLES = 24;
@@ -101,14 +102,14 @@ export function mountDerivationPanel(
   let shifted = false;
   const shift = (): [number, number] => [Number(sx.value), Number(sy.value)];
   const segment = () => {
-    const curve = figure.curve;
+    const curve = uniformCurve(figure);
     return curve
       ? segmentToExplain(figure.selection, (i) => curve.segmentsAffectedBy(i), curve.segmentCount)
       : -1;
   };
 
   const drawShift = (): OverlayPath[] => {
-    const curve = figure.curve;
+    const curve = uniformCurve(figure);
     const k = segment();
     const [dx, dy] = shift();
     if (!curve || k < 0 || (dx === 0 && dy === 0)) return [];
@@ -144,7 +145,7 @@ export function mountDerivationPanel(
   };
 
   const drawWeights = (): OverlayPath[] => {
-    const curve = figure.curve;
+    const curve = uniformCurve(figure);
     const k = segment();
     if (!curve || k < 0 || !showWeights.checked) return [];
     const knot = curve.pointAt(k);
@@ -162,7 +163,7 @@ export function mountDerivationPanel(
   };
 
   const describeShift = () => {
-    const curve = figure.curve;
+    const curve = uniformCurve(figure);
     const k = segment();
     if (!curve || k < 0) {
       shiftReadout.textContent = say("derivation.none");
@@ -216,12 +217,12 @@ export function mountDerivationPanel(
   // How far the knot moves when one point moves: measured from the last settled state.
   let before: { points: WorldPoint[]; knot: readonly number[]; k: number } | undefined;
   const settle = () => {
-    const curve = figure.curve;
+    const curve = uniformCurve(figure);
     const k = segment();
     before = curve && k >= 0 ? { points: figure.points, knot: curve.pointAt(k), k } : undefined;
   };
   const measurePull = () => {
-    const curve = figure.curve;
+    const curve = uniformCurve(figure);
     if (!showWeights.checked || !curve || !before) return;
     const now = figure.points;
     if (now.length !== before.points.length || before.k >= curve.segmentCount) return;

@@ -12,6 +12,7 @@ import { byId, fmt, h } from "./dom.js";
 import { differenceFormulas, differenceStartFormulas, differenceStep } from "./formulas.js";
 import { axisCubics, type DifferenceRow, differenceStart, differenceTable } from "./plotting.js";
 import { say } from "./say.js";
+import { uniformCurve } from "./uniform.js";
 
 /** Rows of the table shown from the start (then the last one, t = 1). */
 export const FIRST_ROWS = 6;
@@ -68,7 +69,7 @@ export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
   );
 
   const refresh = () => {
-    const curve = figure.curve;
+    const curve = uniformCurve(figure);
     const k = curve
       ? segmentToExplain(figure.selection, (i) => curve.segmentsAffectedBy(i), curve.segmentCount)
       : -1;

@@ -19,6 +19,7 @@ import {
 import { LESSONS } from "./lessons.js";
 import { storage } from "./persistence.js";
 import { say } from "./say.js";
+import { uniformCurve } from "./uniform.js";
 
 export const PROGRESS_KEY = "bspline-lab:exercises";
 
@@ -79,7 +80,7 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
   const state = (answer: string): ExerciseState => ({
     points: figure.points,
     closed: figure.closed,
-    curve: figure.curve,
+    curve: uniformCurve(figure), // the checkers ask the notes' curve (none in advanced mode)
     layers: figure.layers,
     selection: figure.selection,
     parameter: figure.parameter,

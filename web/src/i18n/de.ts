@@ -264,7 +264,7 @@ export const de: Readonly<Record<StringKey, string>> = {
   "view.affineFitted":
     "Die abgebildeten Punkte haben die Figur verlassen: Die Ansicht wurde angepasst, um alle zu zeigen.",
   "lesson.changed":
-    "Sie haben die Figur dieser Lektion verändert: Der Text oben beschreibt sie so, wie die Lektion sie angelegt hat. „Die Figur dieser Lektion zurücksetzen“ stellt das wieder her (und Rückgängig Ihre letzten Schritte).",
+    "Die Figur ist jetzt Ihre: Der Text oben beschreibt sie so, wie die Lektion sie angelegt hat, und „Die Figur dieser Lektion zurücksetzen“ stellt das wieder her.",
   "lesson.tooFew":
     "Die Figur hat jetzt {count} Punkte, zu wenige für eine Kurve (4 für eine offene, 3 für eine geschlossene): Der Text oben beschreibt die eigene Figur der Lektion. Fügen Sie Punkte hinzu oder setzen Sie die Figur der Lektion zurück.",
   // ── #9 advanced mode: the figure's words for general curves ──────────────────

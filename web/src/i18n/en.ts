@@ -252,7 +252,7 @@ export const en = {
   "view.affineFitted":
     "The transformed points left the figure: the view was fitted to show them all.",
   "lesson.changed":
-    "You have changed this lesson's figure: the text above describes it as the lesson set it up. “Reset this lesson's figure” brings that back (and Undo your last steps).",
+    "The figure is now yours: the text above describes it as the lesson set it up, and “Reset this lesson's figure” brings that back.",
   "lesson.tooFew":
     "The figure has {count} points now, too few for a curve (4 for an open curve, 3 for a closed one): the text above describes the lesson's own figure. Add points, or reset the lesson's figure.",
   // ── #9 advanced mode: the figure's words for general curves ──────────────────
