@@ -9,6 +9,7 @@
 import type { OverlayPath } from "../figure/index.js";
 import type { SampleMethod } from "../model.js";
 import type { DemoApp } from "./app.js";
+import { setHeading } from "./collapsible.js";
 import { byId, h } from "./dom.js";
 import type { OverlayChannel } from "./overlays.js";
 import { notesLoop } from "./plotting.js";
@@ -76,6 +77,7 @@ function code(lines: string[], label: string): HTMLElement {
 export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): BruteForcePanel {
   const { figure } = app;
   const body = byId("brute-force-body");
+  setHeading("brute-force-heading", say("plotting.heading"));
   const polyline = h("input", { type: "checkbox", id: "brute-polyline" });
   const steps = QUICK_STEPS.map((d) =>
     h("button", { type: "button", class: "step", "data-step": String(d), text: `δ = ${d}` }),

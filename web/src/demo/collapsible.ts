@@ -54,3 +54,11 @@ export function openLinkedPanels(root: ParentNode): void {
     if (target?.matches("section[data-collapsible]")) setOpen(target, true);
   }
 }
+
+/** Sets the text of a panel's heading (inside its fold button, if it has one). */
+export function setHeading(headingId: string, text: string): void {
+  const heading = document.getElementById(headingId);
+  if (!heading) return;
+  const target = heading.querySelector("button.fold") ?? heading;
+  target.textContent = text;
+}

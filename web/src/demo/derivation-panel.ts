@@ -15,6 +15,7 @@ import { segmentLabel } from "../figure/index.js";
 import type { WorldPoint } from "../model.js";
 import { subscript } from "../model.js";
 import type { DemoApp } from "./app.js";
+import { setHeading } from "./collapsible.js";
 import { segmentToExplain } from "./differences-panel.js";
 import { byId, fmt, h } from "./dom.js";
 import { continuityConditions, knotCondition } from "./formulas.js";
@@ -57,6 +58,7 @@ export function mountDerivationPanel(
 ): DerivationPanel {
   const { figure } = app;
   const body = byId("derivation-body");
+  setHeading("derivation-heading", say("derivation.heading"));
   const slider = (axis: "x" | "y") =>
     h("input", {
       type: "range",

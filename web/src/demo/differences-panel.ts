@@ -8,6 +8,7 @@
  */
 import { segmentLabel } from "../figure/index.js";
 import type { DemoApp } from "./app.js";
+import { setHeading } from "./collapsible.js";
 import { byId, fmt, h } from "./dom.js";
 import { differenceFormulas, differenceStartFormulas, differenceStep } from "./formulas.js";
 import { axisCubics, type DifferenceRow, differenceStart, differenceTable } from "./plotting.js";
@@ -44,6 +45,7 @@ const cell = (v: number) => h("td", { text: fmt(v, 4) });
 export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
   const { figure } = app;
   const body = byId("differences-body");
+  setHeading("differences-heading", say("differences.heading"));
   const axis = h(
     "select",
     { id: "differences-axis" },

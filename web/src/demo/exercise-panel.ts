@@ -63,6 +63,8 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
   const progress = byId("exercises-progress");
   const announce = byId("exercises-status");
   const reset = byId<HTMLButtonElement>("exercises-reset");
+  byId("exercises-heading").textContent = say("exercises.heading");
+  reset.textContent = say("exercises.reset");
   const done = loadProgress(storage());
   const allTotal = Object.values(EXERCISES).reduce((n, l) => n + l.length, 0);
 

@@ -10,6 +10,7 @@
 import type { StringKey } from "../i18n/index.js";
 import { BSplineCurve } from "../index.js";
 import type { DemoApp } from "./app.js";
+import { setHeading } from "./collapsible.js";
 import { byId, fmt, h } from "./dom.js";
 import { countOperations, EVALUATION_METHODS, type EvaluationMethod } from "./evaluation.js";
 import { say } from "./say.js";
@@ -96,6 +97,7 @@ export function resultRows(results: readonly SpeedResult[]): HTMLTableRowElement
 
 export function mountSpeedPanel(app: DemoApp): void {
   const body = byId("speed-body");
+  setHeading("speed-heading", say("speed.heading"));
   const button = h("button", { type: "button", id: "speed-run", text: say("speed.run") });
   const status = h("p", { class: "readout", id: "speed-status", "aria-live": "polite" });
   const chart = h("div", { class: "table-wrap", id: "speed-chart" });

@@ -9,6 +9,7 @@ import { subscript } from "../model.js";
 import type { DemoApp } from "./app.js";
 import { byId, h, setDisabled } from "./dom.js";
 import { fitByHand } from "./fit.js";
+import { say } from "./say.js";
 
 export interface Toolbar {
   /** After an edit: counts, segment chooser and buttons. */
@@ -55,6 +56,7 @@ export function mountToolbar(app: DemoApp): Toolbar {
     withPoint((i) => figure.triplicatePoint(i)),
   );
   clamp.addEventListener("click", () => figure.clampEnds());
+  byId("fit-button").textContent = say("view.fit");
   byId("fit-button").addEventListener("click", () => {
     byId("message").textContent = fitByHand(figure);
   });
