@@ -185,6 +185,47 @@ describe("drawing general curves", () => {
   }
 });
 
+describe("general curves in the two passes of a big figure", () => {
+  it("the static pass draws the curve, the dynamic pass the de Boor construction, never both", async () => {
+    const { buildCurve } = await import("../../src/figure/spline.js");
+    const spline = freezeSpline({
+      degree: 2,
+      knots: Array.from(clampedKnots(8, 2)),
+      weights: null,
+      interpolate: false,
+    });
+    const curve = buildCurve(eight, false, spline);
+    const lines = (part: RenderState["part"], deBoor: boolean) => {
+      const ctx = new RecordingContext();
+      renderFigure(
+        ctx,
+        {
+          viewport: new Viewport({ worldWidth: 640, worldHeight: 360 }),
+          points: eight,
+          closed: false,
+          curve,
+          spline,
+          layers: { ...ALL_LAYERS, labels: false, deBoor },
+          selection: null,
+          parameter: 2.5,
+          samplesPerSegment: 8,
+          sampleMethod: "direct",
+          part,
+        },
+        LIGHT_THEME,
+      );
+      return ctx.calls.filter((c) => c.op === "lineTo").length;
+    };
+    const hot = { segments: new Set<number>() };
+    const dynamicOff = lines({ kind: "dynamic", hot }, false);
+    expect(lines({ kind: "static", hot }, true)).toBe(lines({ kind: "static", hot }, false));
+    expect(lines({ kind: "dynamic", hot }, true)).toBeGreaterThan(dynamicOff);
+    // Nothing of the curve is drawn again over the kept bitmap.
+    expect(dynamicOff).toBeLessThan(lines(undefined, false) / 4);
+    curve.free();
+  });
+});
+
 describe("the settings in the figure", () => {
   let figures: Figure[] = [];
   beforeEach(() => {

@@ -20,7 +20,8 @@ export function deBoorColor(theme: Theme, r: number): string {
 export const deBoorLayer: Layer = {
   name: "de-boor",
   draw(f) {
-    const construction = f.deBoor;
+    // It moves with u: the dynamic pass of a big figure (never the kept static bitmap).
+    const construction = f.drawsDynamic ? f.deBoor : undefined;
     if (!construction) return;
     const { levels, last } = construction;
     const { ctx, theme, vp } = f;

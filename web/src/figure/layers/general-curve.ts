@@ -24,13 +24,15 @@ export const generalCurveLayer: Layer = {
     const { ctx, theme, layers, emphasised } = f;
     if (!g || !layers.curve) return;
     const hovered = f.state.hover?.kind === "segment" ? f.state.hover.index : -1;
-    if (!layers.segmentColors && !emphasised && hovered < 0) {
+    // One path when nothing differs between spans (and the whole figure is drawn in one pass).
+    if (!layers.segmentColors && !emphasised && hovered < 0 && !f.state.part) {
       ctx.beginPath();
       tracePolyline(ctx, f.vp, g.samples);
       strokePath(ctx, { color: theme.curve, width: RENDER_SIZES.curveWidth });
       return;
     }
     for (let k = 0; k < g.spans.count; k++) {
+      if (!f.showsSegment(k)) continue; // the other pass of a big figure draws it
       ctx.beginPath();
       traceSpan(f, g, k);
       const strong = emphasised?.has(k) || k === hovered;
@@ -58,6 +60,7 @@ export const generalKnotsLayer: Layer = {
     const { ctx, theme } = f;
     const ends = generalKnotEnds(f);
     for (let e = 0; e < ends; e++) {
+      if (!f.showsKnot(e)) continue;
       const p = f.flatToScreen(g.samples, e * g.perSpan);
       circle(ctx, p.x, p.y, RENDER_SIZES.knotRadius);
       ctx.fillStyle = theme.text;
@@ -81,6 +84,7 @@ export const generalBezierPointsLayer: Layer = {
     const { ctx, theme } = f;
     const per = degree + 1;
     for (let s = 0; s < count; s++) {
+      if (!f.showsSegment(s)) continue;
       ctx.beginPath();
       tracePolyline(ctx, f.vp, points.subarray(2 * s * per, 2 * (s + 1) * per));
       strokePath(ctx, { color: theme.bezier, width: 1 });
@@ -89,6 +93,7 @@ export const generalBezierPointsLayer: Layer = {
     ctx.strokeStyle = theme.bezier;
     ctx.lineWidth = 1;
     for (let j = 0; j < count * per; j++) {
+      if (!f.showsSegment(Math.floor(j / per))) continue;
       const p = f.flatToScreen(points, j);
       ctx.beginPath();
       ctx.rect(p.x - h, p.y - h, 2 * h, 2 * h);

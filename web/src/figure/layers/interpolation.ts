@@ -21,7 +21,9 @@ export const interpolationLayer: Layer = {
   name: "interpolation",
   draw(f) {
     const { curve, points, closed } = f.state;
-    if (!curve || !f.interpolate) return;
+    // Every control point moves with any data point: drawn whole, in the static pass of a big
+    // figure (which is drawn again after each edit).
+    if (!curve || !f.interpolate || !f.drawsStatic) return;
     const { ctx, theme, vp } = f;
     const own = curve.getPoints();
     const n = own.length / 2;
