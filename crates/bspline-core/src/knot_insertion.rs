@@ -13,9 +13,10 @@
 //! (rational curves: the same on `(w x, w y, w)`). Raising every knot of the domain to
 //! multiplicity `p` leaves one Bézier curve per non-empty span.
 
-use crate::bspline::{combine, BSpline, Spline, Weighted};
+use crate::bspline::{combine, Spline, Weighted};
 use crate::bspline_basis::check_len;
 use crate::knots::{check_parameter, knot_multiplicity, validate_knot_vector, Side, MAX_DEGREE};
+use crate::BSpline;
 use crate::{CurveError, Point};
 
 /// Writes the knot-inserted curve of a validated `spline` (no checks).

@@ -32,9 +32,12 @@ mod bezier;
 mod bspline;
 mod bspline_basis;
 mod bspline_curve;
+mod bspline_owned;
+mod bspline_slices;
 mod curve;
 mod de_boor;
 mod error;
+mod error_display;
 mod forward_diff;
 mod hull;
 mod index;
@@ -75,12 +78,14 @@ pub use crate::weights::SegmentWeights;
 
 // General B-splines: any degree, knot vectors, weights (NURBS), knot insertion, Bézier
 // segments, interpolation.
-pub use crate::bspline::{
-    bspline_de_boor_triangle, bspline_derivative_at, bspline_derivative_limit, bspline_point_at,
-    bspline_sample_into, de_boor_triangle_len, validate_bspline, BSpline, MAX_WEIGHT, MIN_WEIGHT,
-};
+pub use crate::bspline::{MAX_WEIGHT, MIN_WEIGHT};
 pub use crate::bspline_basis::{basis_function_value, nonzero_basis, nonzero_basis_derivatives};
 pub use crate::bspline_curve::uniform_knots_from_zero;
+pub use crate::bspline_owned::BSpline;
+pub use crate::bspline_slices::{
+    bspline_de_boor_triangle, bspline_derivative_at, bspline_derivative_limit, bspline_point_at,
+    bspline_sample_into, de_boor_triangle_len, validate_bspline,
+};
 pub use crate::interpolate::{
     interpolate_uniform_cubic, interpolate_uniform_cubic_into, interpolation_point_count,
     interpolation_scratch_len, MAX_ABS_INTERPOLATION_DATA,
