@@ -217,7 +217,10 @@ export class LabelPlacer {
   }
 }
 
-/** The cells a rectangle covers, or undefined for one that is not finite. */
+/** Cells are numbered within ±2²⁰ of the origin (±33 million px); rectangles beyond have none. */
+const MAX_CELL = 0x100000;
+
+/** The cells a rectangle covers, or undefined for one that reaches beyond the numbered cells. */
 function cellRange(
   r: Rect,
 ): { x0: number; y0: number; x1: number; y1: number; count: number } | undefined {
@@ -225,11 +228,11 @@ function cellRange(
   const y0 = Math.floor(r.y / CELL);
   const x1 = Math.floor((r.x + r.w) / CELL);
   const y1 = Math.floor((r.y + r.h) / CELL);
-  if (![x0, y0, x1, y1].every(Number.isFinite)) return undefined;
+  if (![x0, y0, x1, y1].every((c) => Math.abs(c) < MAX_CELL)) return undefined;
   return { x0, y0, x1, y1, count: (x1 - x0 + 1) * (y1 - y0 + 1) };
 }
 
-/** One number per cell (cells within ±2²⁰ of the origin are distinct). */
+/** One number per cell. */
 function cellKey(cx: number, cy: number): number {
-  return (cx + 0x100000) * 0x200000 + (cy + 0x100000);
+  return (cx + MAX_CELL) * 2 * MAX_CELL + (cy + MAX_CELL);
 }

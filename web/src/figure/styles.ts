@@ -63,8 +63,10 @@ export const FIGURE_CSS = `
   overflow: hidden;
   pointer-events: none;
   /* The handles' touch-action (an ancestor's applies to them): set on each of thousands of
-     handles, every layout would rebuild thousands of touch regions. */
+     handles, every layout would rebuild thousands of touch regions. Containment keeps a moved
+     handle from invalidating the page around the figure. */
   touch-action: none;
+  contain: strict;
 }
 .bspline-figure__handle {
   position: absolute;

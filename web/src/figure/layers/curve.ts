@@ -6,7 +6,7 @@
  * @module
  */
 import { type Frame, type Layer, segmentColor } from "./frame.js";
-import { fillDots, Pen } from "./path.js";
+import { fillDots, Pen, strokePath, strokeThin } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";
 
 /** Samples per segment for segments drawn as polylines (those reaching far off the canvas). */
@@ -49,8 +49,14 @@ function segmentStyle(f: Frame, k: number, hovered: number) {
   return {
     color: segmentColor(f.theme, f.layers, k),
     alpha: emphasised && !emphasised.has(k) ? RENDER_SIZES.dimAlpha : 1,
-    width: strong ? RENDER_SIZES.highlightWidth : RENDER_SIZES.curveWidth,
+    width: strong ? RENDER_SIZES.highlightWidth : f.thin ? 1 : RENDER_SIZES.curveWidth,
   };
+}
+
+/** Strokes the current path; a 1-px line of a thin figure solid with butt caps and bevel joins. */
+function strokeCurve(f: Frame, style: { color: string; alpha: number; width: number }): void {
+  if (f.thin && style.width === 1) strokeThin(f.ctx, style);
+  else strokePath(f.ctx, style);
 }
 
 export const curveLayer: Layer = {
@@ -64,9 +70,8 @@ export const curveLayer: Layer = {
     if (!layers.segmentColors && !emphasised && hovered < 0) {
       ctx.beginPath();
       traceSegments(f, bezier, all);
-      ctx.strokeStyle = theme.curve;
-      ctx.lineWidth = RENDER_SIZES.curveWidth;
-      ctx.stroke();
+      const width = f.thin ? 1 : RENDER_SIZES.curveWidth;
+      strokeCurve(f, { color: theme.curve, alpha: 1, width });
       return;
     }
     // One path per style, in the order of each style's first segment.
@@ -81,12 +86,8 @@ export const curveLayer: Layer = {
     for (const { style, ks } of groups.values()) {
       ctx.beginPath();
       traceSegments(f, bezier, ks);
-      ctx.globalAlpha = style.alpha;
-      ctx.strokeStyle = style.color;
-      ctx.lineWidth = style.width;
-      ctx.stroke();
+      strokeCurve(f, style);
     }
-    ctx.globalAlpha = 1;
   },
 };
 

@@ -10,7 +10,7 @@ import { fontSizeOf } from "../placement.js";
 import type { RenderState } from "../render.js";
 import type { Theme } from "../theme.js";
 import type { Viewport } from "../viewport.js";
-import { RENDER_SIZES } from "./sizes.js";
+import { RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
 
 /** One weight line of the weights layer: from a control point to Q(u), width ∝ its weight. */
 export interface WeightLine {
@@ -73,6 +73,7 @@ export class Frame {
   #current: CurrentPoint | undefined | null = null;
   #screenPoints: ScreenPoint[] | undefined;
   #flatPoints: Float64Array | undefined;
+  #thin: boolean | undefined;
 
   constructor(ctx: DrawingContext, state: RenderState, theme: Theme) {
     this.ctx = ctx;
@@ -170,6 +171,18 @@ export class Frame {
   get screenPoints(): readonly ScreenPoint[] {
     this.#screenPoints ??= this.state.points.map((p) => this.vp.toScreen(p));
     return this.#screenPoints;
+  }
+
+  /** Whether the polygon and the curve are drawn as 1-px lines (see `RENDER_BUDGET.wideLineLength`). */
+  get thin(): boolean {
+    if (this.#thin === undefined) {
+      const p = this.screenPoints;
+      let length = 0;
+      for (let i = 1; i < p.length && length <= RENDER_BUDGET.wideLineLength; i++)
+        length += Math.hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+      this.#thin = length > RENDER_BUDGET.wideLineLength;
+    }
+    return this.#thin;
   }
 
   /** The control points as interleaved world coordinates. */

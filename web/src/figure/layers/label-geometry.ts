@@ -80,13 +80,14 @@ export function blockPolyline(
     if (!b) break;
     const t = clipSegment(box, a.x, a.y, b.x, b.y);
     if (!t) continue;
-    // Squares at s / (steps + 1) of the way, for the s whose place is inside the box.
-    const steps = Math.floor(Math.hypot(b.x - a.x, b.y - a.y) / (1.5 * r));
-    const first = Math.max(1, Math.ceil(t[0] * (steps + 1)));
-    const last = Math.min(steps, Math.floor(t[1] * (steps + 1)));
-    for (let s = first; s <= last; s++) {
+    // Squares every 1.5 r between the two ends, of the part of ab on the canvas.
+    const [t0, t1] = t;
+    const from = { x: a.x + t0 * (b.x - a.x), y: a.y + t0 * (b.y - a.y) };
+    const to = { x: a.x + t1 * (b.x - a.x), y: a.y + t1 * (b.y - a.y) };
+    const steps = Math.floor(Math.hypot(to.x - from.x, to.y - from.y) / (1.5 * r));
+    for (let s = 1; s <= steps; s++) {
       const f = s / (steps + 1);
-      placer.blockDisc(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), r);
+      placer.blockDisc(from.x + f * (to.x - from.x), from.y + f * (to.y - from.y), r);
     }
   }
 }

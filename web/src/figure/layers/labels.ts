@@ -291,6 +291,8 @@ function placeKnotLabels(l: LabelLayout): void {
 export const labelsLayer: Layer = {
   name: "labels",
   draw(f) {
+    // A dynamic pass has labels only for the current point.
+    if (!f.drawsStatic && !f.current) return;
     const l = new LabelLayout(f);
     blockScene(l);
     // In this order: what is placed first gets the best place.

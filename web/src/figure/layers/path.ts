@@ -258,6 +258,15 @@ export function strokePath(ctx: DrawingContext, style: StrokeStyle): void {
   if (style.alpha !== undefined) ctx.globalAlpha = 1;
 }
 
+/** Strokes the current path solid, with butt caps and bevel joins (a 1-px line: fast to draw). */
+export function strokeThin(ctx: DrawingContext, style: StrokeStyle): void {
+  ctx.save();
+  ctx.lineCap = "butt";
+  ctx.lineJoin = "bevel";
+  strokePath(ctx, { ...style, dash: undefined });
+  ctx.restore();
+}
+
 /** A new path holding the polyline through interleaved world coordinates, stroked. */
 export function strokePolyline(
   ctx: DrawingContext,

@@ -1,6 +1,6 @@
 /** The control polygon P₀P₁…P_m, dashed. @module */
 import type { Layer } from "./frame.js";
-import { strokePath, tracePolyline } from "./path.js";
+import { strokePath, strokeThin, tracePolyline } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";
 
 export const polygonLayer: Layer = {
@@ -11,6 +11,7 @@ export const polygonLayer: Layer = {
     const skip = f.state.part ? (j: number) => !f.showsEdge(j) : undefined;
     f.ctx.beginPath();
     tracePolyline(f.ctx, f.vp, f.flatPoints, closed && points.length >= 3, skip);
-    strokePath(f.ctx, { color: f.theme.polygon, width: 1.25, dash: RENDER_SIZES.polygonDash });
+    if (f.thin) strokeThin(f.ctx, { color: f.theme.polygon, width: 1, alpha: 0.6 });
+    else strokePath(f.ctx, { color: f.theme.polygon, width: 1.25, dash: RENDER_SIZES.polygonDash });
   },
 };

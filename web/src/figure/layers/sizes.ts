@@ -52,6 +52,11 @@ export const RENDER_BUDGET = Object.freeze({
   bezierPointSegments: 2_000,
   /** Curvature-comb teeth. */
   combTeeth: 80_000,
+  /**
+   * Polygons longer than this on screen (CSS px) are drawn, with the curve, as solid 1-px lines:
+   * wider and dashed lines cost time in proportion to their length (seconds for 10⁶ px).
+   */
+  wideLineLength: 20_000,
 });
 
 /** A count for a note: 10000 → "10,000". */
