@@ -41,7 +41,8 @@ export async function serveStatic(
     routes?: Record<string, { body: string; type?: string }>;
   } = {},
 ): Promise<StaticServer> {
-  const server: Server = createServer((req, res) => {
+  // Big enough for the longest URL a test uses (embed.html with 10,000 points in its query).
+  const server: Server = createServer({ maxHeaderSize: 4 << 20 }, (req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? "/", "http://x").pathname);
     const extra = options.headers?.(path) ?? {};
     const route = options.routes?.[path];
