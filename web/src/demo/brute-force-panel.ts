@@ -6,6 +6,7 @@
  * (each segment from its MoveTo) and rings the points it loses: each segment's end, the knot.
  * @module
  */
+import type { BSplineCurve } from "../curve.js";
 import type { OverlayPath } from "../figure/index.js";
 import type { SampleMethod } from "../model.js";
 import type { DemoApp } from "./app.js";
@@ -74,25 +75,59 @@ function code(lines: string[], label: string): HTMLElement {
   );
 }
 
-export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): BruteForcePanel {
-  const { figure } = app;
-  const body = byId("brute-force-body");
-  setHeading("brute-force-heading", say("plotting.heading"));
-  const polyline = h("input", { type: "checkbox", id: "brute-polyline" });
-  const steps = QUICK_STEPS.map((d) =>
-    h("button", { type: "button", class: "step", "data-step": String(d), text: `δ = ${d}` }),
-  );
-  const method = h(
-    "select",
-    { id: "brute-method" },
-    h("option", { value: "direct", text: say("plotting.method.direct") }),
-    h("option", { value: "forward-differences", text: say("plotting.method.fd") }),
-  );
-  const loopRadios = (["robust", "notes"] as const).map((value) =>
-    h("input", { type: "radio", name: "brute-loop", value, checked: value === "robust" }),
-  );
-  const facts = h("p", { class: "readout", id: "loop-facts", "aria-live": "polite" });
-  const legend = h("p", { class: "caption", id: "loop-legend" });
+/** The panel's controls. */
+interface Controls {
+  polyline: HTMLInputElement;
+  steps: HTMLButtonElement[];
+  method: HTMLSelectElement;
+  loopRadios: HTMLInputElement[];
+  facts: HTMLElement;
+  legend: HTMLElement;
+}
+
+const NOTES_CODE = [
+  "for (t = 0; t <= 1; t += δ)",
+  "    x = ax*t^3 + bx*t^2 + cx*t + dx",
+  "    y = ay*t^3 + by*t^2 + cy*t + dy",
+  "    if (t == 0) MoveTo(x, y)",
+  "    else        LineTo(x, y)",
+];
+const ROBUST_CODE = [
+  "n = round(1 / δ)",
+  "for (j = 0; j <= n; j++)",
+  "    t = j / n        // exactly 1 at j = n",
+  "    x = ((ax*t + bx)*t + cx)*t + dx",
+  "    y = ((ay*t + by)*t + cy)*t + dy",
+  "    if (j == 0) MoveTo(x, y)",
+  "    else        LineTo(x, y)",
+];
+
+/** Builds the panel's markup into `body` and returns its controls. */
+function buildPanel(body: HTMLElement): Controls {
+  const c: Controls = {
+    polyline: h("input", { type: "checkbox", id: "brute-polyline" }),
+    steps: QUICK_STEPS.map((d) =>
+      h("button", { type: "button", class: "step", "data-step": String(d), text: `δ = ${d}` }),
+    ),
+    method: h(
+      "select",
+      { id: "brute-method" },
+      h("option", { value: "direct", text: say("plotting.method.direct") }),
+      h("option", { value: "forward-differences", text: say("plotting.method.fd") }),
+    ),
+    loopRadios: (["robust", "notes"] as const).map((value) =>
+      h("input", { type: "radio", name: "brute-loop", value, checked: value === "robust" }),
+    ),
+    facts: h("p", { class: "readout", id: "loop-facts", "aria-live": "polite" }),
+    legend: h("p", { class: "caption", id: "loop-legend" }),
+  };
+  const loopLabel = (r: HTMLInputElement) =>
+    h(
+      "label",
+      { class: "check" },
+      r,
+      ` ${say(r.value === "robust" ? "plotting.loop.robust" : "plotting.loop.notes")}`,
+    );
   body.replaceChildren(
     h("p", { text: say("plotting.intro") }),
     h(
@@ -100,88 +135,73 @@ export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): Bru
       { class: "row" },
       h(
         "label",
-        { class: "check", for: "brute-polyline" },
-        polyline,
+        { class: "check", for: c.polyline.id },
+        c.polyline,
         ` ${say("plotting.polyline")}`,
       ),
-      h("label", { class: "inline" }, say("plotting.method"), method),
+      h("label", { class: "inline" }, say("plotting.method"), c.method),
     ),
-    h("div", { class: "row", role: "group", "aria-label": say("plotting.steps") }, ...steps),
+    h("div", { class: "row", role: "group", "aria-label": say("plotting.steps") }, ...c.steps),
     h(
       "fieldset",
       { class: "method" },
       h("legend", { text: say("plotting.loop") }),
-      ...loopRadios.map((r) =>
-        h(
-          "label",
-          { class: "check" },
-          r,
-          ` ${say(r.value === "robust" ? "plotting.loop.robust" : "plotting.loop.notes")}`,
-        ),
-      ),
+      ...c.loopRadios.map(loopLabel),
     ),
     h(
       "div",
       { class: "code-pair" },
-      code(
-        [
-          "for (t = 0; t <= 1; t += δ)",
-          "    x = ax*t^3 + bx*t^2 + cx*t + dx",
-          "    y = ay*t^3 + by*t^2 + cy*t + dy",
-          "    if (t == 0) MoveTo(x, y)",
-          "    else        LineTo(x, y)",
-        ],
-        say("plotting.code.notes"),
-      ),
-      code(
-        [
-          "n = round(1 / δ)",
-          "for (j = 0; j <= n; j++)",
-          "    t = j / n        // exactly 1 at j = n",
-          "    x = ((ax*t + bx)*t + cx)*t + dx",
-          "    y = ((ay*t + by)*t + cy)*t + dy",
-          "    if (j == 0) MoveTo(x, y)",
-          "    else        LineTo(x, y)",
-        ],
-        say("plotting.code.robust"),
-      ),
+      code(NOTES_CODE, say("plotting.code.notes")),
+      code(ROBUST_CODE, say("plotting.code.robust")),
     ),
-    facts,
-    legend,
+    c.facts,
+    c.legend,
   );
+  return c;
+}
 
+/**
+ * The notes' loop at step δ drawn on the figure: each segment's polyline from its MoveTo (the
+ * points from the core's `pointAt`), and a ring of radius `r` (world units) at each point it loses.
+ */
+export function notesLoopPaths(curve: BSplineCurve, delta: number, r: number): OverlayPath[] {
+  const loop = notesLoop(delta);
+  const paths: OverlayPath[] = [];
+  const segments = curve.segmentCount;
+  for (let k = 0; k < segments; k++) {
+    const pts = new Float64Array(2 * loop.values.length);
+    loop.values.forEach((t, j) => {
+      const [x, y] = curve.pointAt(Math.min(k + t, segments));
+      pts[2 * j] = x;
+      pts[2 * j + 1] = y;
+    });
+    paths.push({ points: pts, color: "--bspline-text", width: 1.5 });
+  }
+  if (loop.reachesOne) return paths;
+  for (let k = 0; k < segments; k++) {
+    const [x, y] = curve.pointAt(k + 1);
+    paths.push({
+      points: ring(x, y, r),
+      closed: true,
+      color: "--bspline-text",
+      width: 2,
+      ...(k === 0 ? { label: say("plotting.lost.label") } : {}),
+    });
+  }
+  return paths;
+}
+
+export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): BruteForcePanel {
+  const { figure } = app;
+  setHeading("brute-force-heading", say("plotting.heading"));
+  const { polyline, steps, method, loopRadios, facts, legend } = buildPanel(
+    byId("brute-force-body"),
+  );
   const notesLoopChosen = () => loopRadios[1].checked;
-
-  /** The notes' loop drawn on the figure: its polyline per segment and rings at lost points. */
   const drawNotesLoop = (): OverlayPath[] => {
     const curve = uniformCurve(figure);
     if (!curve || !notesLoopChosen()) return [];
-    const loop = notesLoop(figure.sampleStep);
-    const paths: OverlayPath[] = [];
-    const r = figure.viewport.lengthToWorld(RING_RADIUS);
-    const segments = curve.segmentCount;
-    for (let k = 0; k < segments; k++) {
-      const pts = new Float64Array(2 * loop.values.length);
-      loop.values.forEach((t, j) => {
-        const [x, y] = curve.pointAt(Math.min(k + t, segments));
-        pts[2 * j] = x;
-        pts[2 * j + 1] = y;
-      });
-      paths.push({ points: pts, color: "--bspline-text", width: 1.5 });
-    }
-    if (!loop.reachesOne) {
-      for (let k = 0; k < segments; k++) {
-        const [x, y] = curve.pointAt(k + 1);
-        paths.push({
-          points: ring(x, y, r),
-          closed: true,
-          color: "--bspline-text",
-          width: 2,
-          ...(k === 0 ? { label: say("plotting.lost.label") } : {}),
-        });
-      }
-    }
-    return paths;
+    return notesLoopPaths(curve, figure.sampleStep, figure.viewport.lengthToWorld(RING_RADIUS));
   };
 
   const refresh = () => {

@@ -10,6 +10,7 @@
  * knot moved compared with the point: 1/6, 4/6 or 0 of it.
  * @module
  */
+import type { BSplineCurve } from "../curve.js";
 import type { OverlayPath } from "../figure/index.js";
 import { segmentLabel } from "../figure/index.js";
 import type { WorldPoint } from "../model.js";
@@ -51,14 +52,118 @@ export interface DerivationPanel {
 const line = (a: readonly number[], b: readonly number[]) =>
   new Float64Array([a[0], a[1], b[0], b[1]]);
 
-export function mountDerivationPanel(
-  app: DemoApp,
-  shiftChannel: OverlayChannel,
-  weightsChannel: OverlayChannel,
-): DerivationPanel {
-  const { figure } = app;
-  const body = byId("derivation-body");
-  setHeading("derivation-heading", say("derivation.heading"));
+/** The shifted segment k (dashed) and the tangents at both ends, on it and on the real segment. */
+export function shiftPaths(curve: BSplineCurve, k: number, dx: number, dy: number): OverlayPath[] {
+  if (dx === 0 && dy === 0) return [];
+  const samples = curve.sample(SEGMENT_SAMPLES);
+  const piece = samples.slice(2 * k * SEGMENT_SAMPLES, 2 * (k + 1) * SEGMENT_SAMPLES + 2);
+  for (let j = 0; j < piece.length; j += 2) {
+    piece[j] += dx;
+    piece[j + 1] += dy;
+  }
+  const paths: OverlayPath[] = [
+    {
+      points: piece,
+      color: "--bspline-text",
+      width: 2.5,
+      dash: [7, 5],
+      label: say("derivation.shifted.label", { segment: segmentLabel(k) }),
+    },
+  ];
+  for (const u of [k, k + 1]) {
+    const p = curve.pointAt(u);
+    const d = curve.derivativeAt(u, 1);
+    for (const [ox, oy] of [
+      [0, 0],
+      [dx, dy],
+    ]) {
+      const a = [p[0] + ox, p[1] + oy];
+      const b = [a[0] + TANGENT_SCALE * d[0], a[1] + TANGENT_SCALE * d[1]];
+      paths.push({ points: line(a, b), color: "--bspline-text", width: 2.5 });
+    }
+  }
+  return paths;
+}
+
+/** The first knot of segment k joined to P_{i−3}, P_{i−2}, P_{i−1} by lines of widths 1 : 4 : 1. */
+export function weightPaths(
+  curve: BSplineCurve,
+  points: readonly WorldPoint[],
+  k: number,
+): OverlayPath[] {
+  const knot = curve.pointAt(k);
+  const indices = curve.segmentPointIndices(k);
+  return [1 / 6, 4 / 6, 1 / 6].map((w, j) => {
+    const p = points[indices[j]];
+    return {
+      points: line(knot, [p.x, p.y]),
+      color: "--bspline-text",
+      width: WEIGHT_WIDTH * 6 * w,
+      label: j === 1 ? "4/6" : "1/6",
+    };
+  });
+}
+
+/** The readout under the sliders: d pinned, or d shifted with the unchanged end tangents. */
+export function describeShift(curve: BSplineCurve, k: number, dx: number, dy: number): string {
+  const c = curve.segmentCoefficients(k);
+  const d1 = curve.derivativeAt(k, 1);
+  const e1 = curve.derivativeAt(k + 1, 1);
+  const pair = (x: number, y: number) => `(${fmt(x, 1)}, ${fmt(y, 1)})`;
+  if (dx === 0 && dy === 0)
+    return say("derivation.pinned", { segment: segmentLabel(k), d: pair(c[3], c[7]) });
+  return say("derivation.sliding", {
+    segment: segmentLabel(k),
+    d: pair(c[3] + dx, c[7] + dy),
+    pinned: pair(c[3], c[7]),
+    start: pair(d1[0], d1[1]),
+    end: pair(e1[0], e1[1]),
+    gap: fmt(Math.hypot(dx, dy), 1),
+  });
+}
+
+/** How far the first knot of a segment moved when one point moved, from the last settled state. */
+export class PullMeter {
+  #before: { points: WorldPoint[]; knot: readonly number[]; k: number } | undefined;
+
+  /** Remembers the figure as it is now (after an edit, or a new selection). */
+  settle(curve: BSplineCurve | undefined, points: WorldPoint[], k: number): void {
+    this.#before = curve && k >= 0 ? { points, knot: curve.pointAt(k), k } : undefined;
+  }
+
+  /** The moved point, the distances and the weight they come to; undefined if none moved. */
+  measure(
+    curve: BSplineCurve | undefined,
+    now: readonly WorldPoint[],
+  ): { moved: number; dp: number; dk: number; k: number; role: number; ratio: string } | undefined {
+    const before = this.#before;
+    if (!curve || !before || now.length !== before.points.length) return undefined;
+    if (before.k >= curve.segmentCount) return undefined;
+    const moved = now.findIndex((p, i) => p.x !== before.points[i].x || p.y !== before.points[i].y);
+    if (moved < 0) return undefined;
+    const dp = Math.hypot(
+      now[moved].x - before.points[moved].x,
+      now[moved].y - before.points[moved].y,
+    );
+    if (dp < 1) return undefined;
+    const knot = curve.pointAt(before.k);
+    const dk = Math.hypot(knot[0] - before.knot[0], knot[1] - before.knot[1]);
+    const role = curve.segmentPointIndices(before.k).indexOf(moved);
+    return { moved, dp, dk, k: before.k, role, ratio: nearestWeight(dk / dp).label };
+  }
+}
+
+/** The panel's controls. */
+interface Controls {
+  sx: HTMLInputElement;
+  sy: HTMLInputElement;
+  pin: HTMLButtonElement;
+  shiftReadout: HTMLElement;
+  showWeights: HTMLInputElement;
+  pull: HTMLElement;
+}
+
+function buildPanel(body: HTMLElement): Controls {
   const slider = (axis: "x" | "y") =>
     h("input", {
       type: "range",
@@ -68,12 +173,14 @@ export function mountDerivationPanel(
       step: "1",
       value: "0",
     });
-  const sx = slider("x");
-  const sy = slider("y");
-  const pin = h("button", { type: "button", id: "derivation-pin", text: say("derivation.pin") });
-  const shiftReadout = h("p", { class: "readout", id: "derivation-shift", "aria-live": "polite" });
-  const showWeights = h("input", { type: "checkbox", id: "derivation-weights" });
-  const pull = h("p", { class: "readout", id: "derivation-pull", "aria-live": "polite" });
+  const c: Controls = {
+    sx: slider("x"),
+    sy: slider("y"),
+    pin: h("button", { type: "button", id: "derivation-pin", text: say("derivation.pin") }),
+    shiftReadout: h("p", { class: "readout", id: "derivation-shift", "aria-live": "polite" }),
+    showWeights: h("input", { type: "checkbox", id: "derivation-weights" }),
+    pull: h("p", { class: "readout", id: "derivation-pull", "aria-live": "polite" }),
+  };
   body.replaceChildren(
     h("p", { text: say("derivation.intro") }),
     h("div", { class: "formula" }, continuityConditions()),
@@ -81,11 +188,11 @@ export function mountDerivationPanel(
     h(
       "div",
       { class: "row" },
-      h("label", { class: "inline", for: sx.id }, say("derivation.shiftX"), sx),
-      h("label", { class: "inline", for: sy.id }, say("derivation.shiftY"), sy),
-      pin,
+      h("label", { class: "inline", for: c.sx.id }, say("derivation.shiftX"), c.sx),
+      h("label", { class: "inline", for: c.sy.id }, say("derivation.shiftY"), c.sy),
+      c.pin,
     ),
-    shiftReadout,
+    c.shiftReadout,
     h("p", { text: say("derivation.condition") }),
     h("div", { class: "formula" }, knotCondition()),
     h(
@@ -93,14 +200,24 @@ export function mountDerivationPanel(
       { class: "row" },
       h(
         "label",
-        { class: "check", for: showWeights.id },
-        showWeights,
+        { class: "check", for: c.showWeights.id },
+        c.showWeights,
         ` ${say("derivation.weights")}`,
       ),
     ),
-    pull,
+    c.pull,
   );
+  return c;
+}
 
+export function mountDerivationPanel(
+  app: DemoApp,
+  shiftChannel: OverlayChannel,
+  weightsChannel: OverlayChannel,
+): DerivationPanel {
+  const { figure } = app;
+  setHeading("derivation-heading", say("derivation.heading"));
+  const { sx, sy, pin, shiftReadout, showWeights, pull } = buildPanel(byId("derivation-body"));
   let shifted = false;
   const shift = (): [number, number] => [Number(sx.value), Number(sy.value)];
   const segment = () => {
@@ -109,93 +226,21 @@ export function mountDerivationPanel(
       ? segmentToExplain(figure.selection, (i) => curve.segmentsAffectedBy(i), curve.segmentCount)
       : -1;
   };
-
-  const drawShift = (): OverlayPath[] => {
+  const draw = () => {
     const curve = uniformCurve(figure);
     const k = segment();
-    const [dx, dy] = shift();
-    if (!curve || k < 0 || (dx === 0 && dy === 0)) return [];
-    const samples = curve.sample(SEGMENT_SAMPLES);
-    const piece = samples.slice(2 * k * SEGMENT_SAMPLES, 2 * (k + 1) * SEGMENT_SAMPLES + 2);
-    for (let j = 0; j < piece.length; j += 2) {
-      piece[j] += dx;
-      piece[j + 1] += dy;
-    }
-    const paths: OverlayPath[] = [
-      {
-        points: piece,
-        color: "--bspline-text",
-        width: 2.5,
-        dash: [7, 5],
-        label: say("derivation.shifted.label", { segment: segmentLabel(k) }),
-      },
-    ];
-    // The tangents at both ends, on the real and on the shifted segment: the same arrows.
-    for (const u of [k, k + 1]) {
-      const p = curve.pointAt(u);
-      const d = curve.derivativeAt(u, 1);
-      for (const [ox, oy] of [
-        [0, 0],
-        [dx, dy],
-      ]) {
-        const a = [p[0] + ox, p[1] + oy];
-        const b = [a[0] + TANGENT_SCALE * d[0], a[1] + TANGENT_SCALE * d[1]];
-        paths.push({ points: line(a, b), color: "--bspline-text", width: 2.5 });
-      }
-    }
-    return paths;
+    const ok = curve !== undefined && k >= 0;
+    shiftChannel.set(ok ? shiftPaths(curve, k, ...shift()) : []);
+    weightsChannel.set(ok && showWeights.checked ? weightPaths(curve, figure.points, k) : []);
   };
-
-  const drawWeights = (): OverlayPath[] => {
-    const curve = uniformCurve(figure);
-    const k = segment();
-    if (!curve || k < 0 || !showWeights.checked) return [];
-    const knot = curve.pointAt(k);
-    const indices = curve.segmentPointIndices(k);
-    const points = figure.points;
-    return [1 / 6, 4 / 6, 1 / 6].map((w, j) => {
-      const p = points[indices[j]];
-      return {
-        points: line(knot, [p.x, p.y]),
-        color: "--bspline-text",
-        width: WEIGHT_WIDTH * 6 * w,
-        label: j === 1 ? "4/6" : "1/6",
-      };
-    });
-  };
-
-  const describeShift = () => {
-    const curve = uniformCurve(figure);
-    const k = segment();
-    if (!curve || k < 0) {
-      shiftReadout.textContent = say("derivation.none");
-      return;
-    }
-    const [dx, dy] = shift();
-    const c = curve.segmentCoefficients(k);
-    const d1 = curve.derivativeAt(k, 1);
-    const e1 = curve.derivativeAt(k + 1, 1);
-    const pair = (x: number, y: number) => `(${fmt(x, 1)}, ${fmt(y, 1)})`;
-    shiftReadout.textContent =
-      dx === 0 && dy === 0
-        ? say("derivation.pinned", { segment: segmentLabel(k), d: pair(c[3], c[7]) })
-        : say("derivation.sliding", {
-            segment: segmentLabel(k),
-            d: pair(c[3] + dx, c[7] + dy),
-            pinned: pair(c[3], c[7]),
-            start: pair(d1[0], d1[1]),
-            end: pair(e1[0], e1[1]),
-            gap: fmt(Math.hypot(dx, dy), 1),
-          });
-  };
-
   const refresh = () => {
-    describeShift();
-    shiftChannel.set(drawShift());
-    weightsChannel.set(drawWeights());
+    const curve = uniformCurve(figure);
+    const k = segment();
+    shiftReadout.textContent =
+      curve && k >= 0 ? describeShift(curve, k, ...shift()) : say("derivation.none");
+    draw();
     pin.disabled = shift()[0] === 0 && shift()[1] === 0;
   };
-
   for (const s of [sx, sy]) {
     s.addEventListener("input", () => {
       if (!shifted) app.activity("d-shifted");
@@ -216,48 +261,27 @@ export function mountDerivationPanel(
     refresh();
   });
 
-  // How far the knot moves when one point moves: measured from the last settled state.
-  let before: { points: WorldPoint[]; knot: readonly number[]; k: number } | undefined;
-  const settle = () => {
-    const curve = uniformCurve(figure);
-    const k = segment();
-    before = curve && k >= 0 ? { points: figure.points, knot: curve.pointAt(k), k } : undefined;
-  };
+  const meter = new PullMeter();
+  const settle = () => meter.settle(uniformCurve(figure), figure.points, segment());
   const measurePull = () => {
-    const curve = uniformCurve(figure);
-    if (!showWeights.checked || !curve || !before) return;
-    const now = figure.points;
-    if (now.length !== before.points.length || before.k >= curve.segmentCount) return;
-    const moved = now.findIndex(
-      (p, i) => p.x !== before?.points[i].x || p.y !== before?.points[i].y,
-    );
-    if (moved < 0) return;
-    const dp = Math.hypot(
-      now[moved].x - before.points[moved].x,
-      now[moved].y - before.points[moved].y,
-    );
-    const knot = curve.pointAt(before.k);
-    const dk = Math.hypot(knot[0] - before.knot[0], knot[1] - before.knot[1]);
-    if (dp < 1) return;
-    const w = nearestWeight(dk / dp);
-    const role = curve.segmentPointIndices(before.k).indexOf(moved);
+    if (!showWeights.checked) return;
+    const m = meter.measure(uniformCurve(figure), figure.points);
+    if (!m) return;
     pull.textContent = say("derivation.pull", {
-      point: `P${subscript(moved)}`,
-      moved: fmt(dp, 0),
-      knot: fmt(dk, 0),
-      ratio: w.label,
-      at: `t${subscript(before.k + 3)}`,
+      point: `P${subscript(m.moved)}`,
+      moved: fmt(m.dp, 0),
+      knot: fmt(m.dk, 0),
+      ratio: m.ratio,
+      at: `t${subscript(m.k + 3)}`,
     });
-    if (role === 1 && w.label === "4/6") app.activity("pulled-4-6");
+    if (m.role === 1 && m.ratio === "4/6") app.activity("pulled-4-6");
   };
   figure.addEventListener("input", () => {
     measurePull();
-    shiftChannel.set(drawShift());
-    weightsChannel.set(drawWeights());
+    draw();
   });
   figure.addEventListener("edit", (e) => {
-    const kind = (e as CustomEvent<{ kind: string }>).detail?.kind;
-    if (kind === "move") measurePull();
+    if ((e as CustomEvent<{ kind: string }>).detail?.kind === "move") measurePull();
     settle();
   });
   figure.addEventListener("selectionchange", () => {

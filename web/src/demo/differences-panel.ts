@@ -11,7 +11,13 @@ import type { DemoApp } from "./app.js";
 import { setHeading } from "./collapsible.js";
 import { byId, fmt, h } from "./dom.js";
 import { differenceFormulas, differenceStartFormulas, differenceStep } from "./formulas.js";
-import { axisCubics, type DifferenceRow, differenceStart, differenceTable } from "./plotting.js";
+import {
+  axisCubics,
+  type DifferenceRow,
+  type DifferenceStart,
+  differenceStart,
+  differenceTable,
+} from "./plotting.js";
 import { say } from "./say.js";
 import { uniformCurve } from "./uniform.js";
 
@@ -41,6 +47,87 @@ export function rowsToShow(all: DifferenceRow[]): { rows: DifferenceRow[]; skipp
 }
 
 const cell = (v: number) => h("td", { text: fmt(v, 4) });
+
+/** The start values f₀, Δf₀, Δ²f₀, Δ³f with their formulas, for x and y. */
+function startTable(start: { x: DifferenceStart; y: DifferenceStart }): HTMLElement {
+  const row = (name: string, formula: string, key: keyof DifferenceStart) =>
+    h(
+      "tr",
+      {},
+      h("th", { scope: "row", text: name }),
+      h("td", { class: "formula-cell", text: formula }),
+      cell(start.x[key]),
+      cell(start.y[key]),
+    );
+  return h(
+    "table",
+    { class: "numbers", id: "differences-start" },
+    h("caption", { text: say("differences.start.caption") }),
+    h(
+      "thead",
+      {},
+      h(
+        "tr",
+        {},
+        h("td", {}),
+        h("th", { scope: "col", text: say("differences.formula") }),
+        h("th", { scope: "col", text: "x" }),
+        h("th", { scope: "col", text: "y" }),
+      ),
+    ),
+    h(
+      "tbody",
+      {},
+      row("f₀", "d", "f"),
+      row("Δf₀", "aδ³ + bδ² + cδ", "d1"),
+      row("Δ²f₀", "6aδ³ + 2bδ²", "d2"),
+      row("Δ³f", "6aδ³", "d3"),
+    ),
+  );
+}
+
+/**
+ * The step-by-step table of one axis: the first rows (and the last) with the library's value
+ * beside each f (`library(j)`); returns it and the largest difference from the library.
+ */
+function stepsTable(
+  axis: "x" | "y",
+  start: DifferenceStart,
+  n: number,
+  library: (j: number) => number,
+): { table: HTMLElement; worst: number } {
+  const { rows, skipped } = rowsToShow(differenceTable(start, 1 / n, n + 1));
+  let worst = 0;
+  const body = rows.map((row) => {
+    const exact = library(row.j);
+    worst = Math.max(worst, Math.abs(exact - row.f));
+    return h(
+      "tr",
+      {},
+      h("th", { scope: "row", text: String(row.j) }),
+      h("td", { text: fmt(row.j / n, 4) }),
+      cell(row.f),
+      cell(row.d1),
+      cell(row.d2),
+      cell(exact),
+    );
+  });
+  if (skipped)
+    body.splice(
+      FIRST_ROWS,
+      0,
+      h("tr", { class: "gap" }, h("td", { colspan: "6", text: say("differences.skipped") })),
+    );
+  const head = ["j", "t = j/n", `f = ${axis}`, "Δf", "Δ²f", say("differences.library")];
+  const table = h(
+    "table",
+    { class: "numbers", id: "differences-steps" },
+    h("caption", { text: say("differences.steps.caption", { axis, d3: fmt(start.d3, 4) }) }),
+    h("thead", {}, h("tr", {}, ...head.map((t) => h("th", { scope: "col", text: t })))),
+    h("tbody", {}, ...body),
+  );
+  return { table, worst };
+}
 
 export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
   const { figure } = app;
@@ -83,102 +170,24 @@ export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
       return;
     }
     const n = figure.samplesPerSegment;
-    const delta = 1 / n;
     const cubics = axisCubics(curve.segmentCoefficients(k));
-    const start = { x: differenceStart(cubics.x, delta), y: differenceStart(cubics.y, delta) };
+    const start = { x: differenceStart(cubics.x, 1 / n), y: differenceStart(cubics.y, 1 / n) };
+    const pair = (j: number) => `(${fmt(cubics.x[j], 2)}, ${fmt(cubics.y[j], 2)})`;
     heading.textContent = say("differences.segment", {
       segment: segmentLabel(k),
       n: String(n),
-      delta: fmt(delta, 4),
-      a: `(${fmt(cubics.x[0], 2)}, ${fmt(cubics.y[0], 2)})`,
-      b: `(${fmt(cubics.x[1], 2)}, ${fmt(cubics.y[1], 2)})`,
-      c: `(${fmt(cubics.x[2], 2)}, ${fmt(cubics.y[2], 2)})`,
-      d: `(${fmt(cubics.x[3], 2)}, ${fmt(cubics.y[3], 2)})`,
+      delta: fmt(1 / n, 4),
+      a: pair(0),
+      b: pair(1),
+      c: pair(2),
+      d: pair(3),
     });
-    const startRow = (name: string, formula: string, key: "f" | "d1" | "d2" | "d3") =>
-      h(
-        "tr",
-        {},
-        h("th", { scope: "row", text: name }),
-        h("td", { class: "formula-cell", text: formula }),
-        cell(start.x[key]),
-        cell(start.y[key]),
-      );
-    starts.replaceChildren(
-      h(
-        "table",
-        { class: "numbers", id: "differences-start" },
-        h("caption", { text: say("differences.start.caption") }),
-        h(
-          "thead",
-          {},
-          h(
-            "tr",
-            {},
-            h("td", {}),
-            h("th", { scope: "col", text: say("differences.formula") }),
-            h("th", { scope: "col", text: "x" }),
-            h("th", { scope: "col", text: "y" }),
-          ),
-        ),
-        h(
-          "tbody",
-          {},
-          startRow("f₀", "d", "f"),
-          startRow("Δf₀", "aδ³ + bδ² + cδ", "d1"),
-          startRow("Δ²f₀", "6aδ³ + 2bδ²", "d2"),
-          startRow("Δ³f", "6aδ³", "d3"),
-        ),
-      ),
-    );
+    starts.replaceChildren(startTable(start));
     const a = axis.value === "y" ? "y" : "x";
-    const all = differenceTable(start[a], delta, n + 1);
-    const { rows, skipped } = rowsToShow(all);
     const exact = curve.sample(n);
     const offset = a === "x" ? 0 : 1;
-    let worst = 0;
-    const tr = (row: DifferenceRow) => {
-      const library = exact[2 * (k * n + row.j) + offset];
-      worst = Math.max(worst, Math.abs(library - row.f));
-      return h(
-        "tr",
-        {},
-        h("th", { scope: "row", text: String(row.j) }),
-        h("td", { text: fmt(row.j / n, 4) }),
-        cell(row.f),
-        cell(row.d1),
-        cell(row.d2),
-        cell(library),
-      );
-    };
-    const bodyRows = rows.map(tr);
-    if (skipped)
-      bodyRows.splice(
-        FIRST_ROWS,
-        0,
-        h("tr", { class: "gap" }, h("td", { colspan: "6", text: say("differences.skipped") })),
-      );
-    steps.replaceChildren(
-      h(
-        "table",
-        { class: "numbers", id: "differences-steps" },
-        h("caption", {
-          text: say("differences.steps.caption", { axis: a, d3: fmt(start[a].d3, 4) }),
-        }),
-        h(
-          "thead",
-          {},
-          h(
-            "tr",
-            {},
-            ...["j", "t = j/n", `f = ${a}`, "Δf", "Δ²f", say("differences.library")].map((t) =>
-              h("th", { scope: "col", text: t }),
-            ),
-          ),
-        ),
-        h("tbody", {}, ...bodyRows),
-      ),
-    );
+    const { table, worst } = stepsTable(a, start[a], n, (j) => exact[2 * (k * n + j) + offset]);
+    steps.replaceChildren(table);
     check.textContent = say("differences.check", {
       worst: worst === 0 ? "0" : worst.toExponential(1),
     });

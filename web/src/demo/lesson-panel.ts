@@ -63,6 +63,52 @@ function showConfig(app: DemoApp, c: LessonConfig): void {
   player.set(c.parameter ?? 0);
 }
 
+/** The note under the lesson's text: "" while the figure is the lesson's own. */
+export function lessonNote(app: DemoApp): string {
+  const lesson = app.lesson === undefined ? undefined : LESSONS[app.lesson];
+  const own =
+    !lesson ||
+    showsConfig(app.figure, lesson.config) ||
+    (lesson.variant !== undefined && showsConfig(app.figure, lesson.variant.config));
+  if (own) return "";
+  return app.figure.segmentCount === 0
+    ? say("lesson.tooFew", { count: app.figure.points.length })
+    : say("lesson.changed");
+}
+
+/**
+ * Which lesson was open at each step of the history, so that undo and redo bring it back (its
+ * text, layers and selection; the points come from the history). `remember()` after each step;
+ * `onReturn()` is called when an undo or redo came back to another lesson's step.
+ */
+function trackLessonHistory(app: DemoApp, onReturn: () => void): { remember(): void } {
+  const lessonAt = new Map<number, { lesson: number | undefined; key: string }>();
+  const key = () => JSON.stringify([app.figure.closed, app.figure.points.map((p) => [p.x, p.y])]);
+  const remember = () => lessonAt.set(app.figure.undoDepth, { lesson: app.lesson, key: key() });
+  app.figure.addEventListener("edit", (e) => {
+    const kind = (e as CustomEvent<{ kind: string }>).detail?.kind;
+    if (kind !== "undo" && kind !== "redo") {
+      remember();
+      return;
+    }
+    const then = lessonAt.get(app.figure.undoDepth);
+    if (!then || then.key !== key() || then.lesson === app.lesson) return;
+    app.lesson = then.lesson;
+    const lesson = then.lesson === undefined ? undefined : LESSONS[then.lesson];
+    if (lesson) {
+      const c =
+        lesson.variant && showsConfig(app.figure, lesson.variant.config)
+          ? lesson.variant.config
+          : lesson.config;
+      showConfig(app, c);
+      app.syncControls();
+    }
+    onReturn();
+    app.save();
+  });
+  return { remember };
+}
+
 export function mountLessonPanel(app: DemoApp): LessonPanel {
   const select = byId<HTMLSelectElement>("lesson-select");
   const body = byId("lesson-body");
@@ -96,7 +142,7 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     setDisabled(next, false);
   };
   const render = () => {
-    remember(); // this step of the history shows this lesson
+    history.remember(); // this step of the history shows this lesson
     refresh();
     const i = app.lesson;
     if (i === undefined) {
@@ -132,46 +178,10 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     app.save();
   };
   const refresh = () => {
-    const i = app.lesson;
-    const lesson = i === undefined ? undefined : LESSONS[i];
-    const own =
-      !lesson ||
-      showsConfig(app.figure, lesson.config) ||
-      (lesson.variant !== undefined && showsConfig(app.figure, lesson.variant.config));
-    const n = app.figure.points.length;
-    note.hidden = own;
-    note.textContent = own
-      ? ""
-      : app.figure.segmentCount === 0
-        ? say("lesson.tooFew", { count: n })
-        : say("lesson.changed");
+    note.textContent = lessonNote(app);
+    note.hidden = note.textContent === "";
   };
-
-  // Undo and redo bring back the lesson that was open at that step of the history.
-  const lessonAt = new Map<number, { lesson: number | undefined; key: string }>();
-  const key = () => JSON.stringify([app.figure.closed, app.figure.points.map((p) => [p.x, p.y])]);
-  const remember = () => lessonAt.set(app.figure.undoDepth, { lesson: app.lesson, key: key() });
-  app.figure.addEventListener("edit", (e) => {
-    const kind = (e as CustomEvent<{ kind: string }>).detail?.kind;
-    if (kind !== "undo" && kind !== "redo") {
-      remember();
-      return;
-    }
-    const then = lessonAt.get(app.figure.undoDepth);
-    if (!then || then.key !== key() || then.lesson === app.lesson) return;
-    app.lesson = then.lesson;
-    const lesson = then.lesson === undefined ? undefined : LESSONS[then.lesson];
-    if (lesson) {
-      const c =
-        lesson.variant && showsConfig(app.figure, lesson.variant.config)
-          ? lesson.variant.config
-          : lesson.config;
-      showConfig(app, c);
-      app.syncControls();
-    }
-    render();
-    app.save();
-  });
+  const history = trackLessonHistory(app, () => render());
 
   prev.addEventListener("click", () => apply((app.lesson ?? 0) - 1));
   next.addEventListener("click", () => apply(app.lesson === undefined ? 0 : app.lesson + 1));
