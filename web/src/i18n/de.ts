@@ -79,8 +79,8 @@ export const de: Readonly<Record<StringKey, string>> = {
   "speed.caption":
     "Gemessen auf diesem Gerät, gerade eben: {points} Punkte pro Verfahren, Median aus 5 Läufen. Kürzere Balken sind schneller; die Zeiten schwanken von Lauf zu Lauf.",
   "speed.time": "Zeit",
-  "speed.rate": "Millionen Punkte/s",
-  "speed.bar": "Zeit, relativ",
+  "speed.rate": "Mio. Punkte/s",
+  "speed.bar": "relativ",
   "speed.where.wasm": "WASM-Kern",
   "speed.where.js": "JavaScript",
   "speed.stopped": "Angehalten. Die Balken zeigen die bisher gemessenen Verfahren.",

@@ -79,8 +79,8 @@ export const en = {
   "speed.caption":
     "Measured on this device, just now: {points} points per method, median of 5 runs. Shorter bars are faster; times vary from run to run.",
   "speed.time": "time",
-  "speed.rate": "million points/s",
-  "speed.bar": "time, relative",
+  "speed.rate": "M points/s",
+  "speed.bar": "relative",
   "speed.where.wasm": "WASM core",
   "speed.where.js": "JavaScript",
   "speed.stopped": "Stopped. The bars show the methods measured so far.",
