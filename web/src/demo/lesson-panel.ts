@@ -37,7 +37,7 @@ export function showsConfig(
 
 /** Puts a lesson's canvas on the figure: points and closed (one undo step if `record`), then the rest. */
 function loadConfig(app: DemoApp, c: LessonConfig, record: boolean): void {
-  const { figure, player } = app;
+  const { figure } = app;
   if (record) {
     // Points and closed as one undo step: Undo brings back the whole previous figure.
     figure.batch("lesson", () => {
