@@ -212,7 +212,7 @@ export class Interaction {
     if (i === undefined || !this.#isPrimary(e) || this.#drag) return;
     if (this.#moveMode !== undefined) return; // the click completes the move mode
     e.preventDefault(); // no text selection / compat mouse events; focus is set by hand
-    const handle = handles.get(i) as HTMLButtonElement;
+    const handle = handles.handleFor(i) as HTMLButtonElement;
     handle.focus(POINTER_FOCUS);
     if (this.#host.figure.readOnly) return; // the click selects
     this.#startDrag(e, i, handle);
@@ -227,7 +227,7 @@ export class Interaction {
     const hit: Hit =
       this.#moveMode === undefined ? this.#hitAt(w, e.pointerType) : { kind: "empty" };
     if (hit.kind === "point" && !readOnly) {
-      handles.get(hit.index)?.focus(POINTER_FOCUS);
+      handles.handleFor(hit.index)?.focus(POINTER_FOCUS);
       this.#startDrag(e, hit.index, canvas);
       return;
     }

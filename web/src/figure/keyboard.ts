@@ -2,7 +2,7 @@
  * The figure's keys: Ctrl/⌘+Z undoes, Ctrl/⌘+Shift+Z and Ctrl/⌘+Y redo (anywhere in the figure);
  * Escape ends the move mode, else clears the selection; on a point's handle the arrow keys move
  * the point by 1 (×10 with Shift; one undo step per run of presses) and Delete / Backspace
- * remove it.
+ * remove it; on the roving handle of a big figure Page Up / Page Down go to the neighbours.
  * @module
  */
 import type { InteractionHost } from "./interaction.js";
@@ -62,6 +62,11 @@ export function handleKey(
     const target = host.view.viewport.clamp({ x: p.x + step[0] * f, y: p.y + step[1] * f });
     host.heat(i);
     doc.move(i, target, `key-move:${i}`);
+    return;
+  }
+  if ((e.key === "PageUp" || e.key === "PageDown") && handles.roving) {
+    e.preventDefault();
+    handles.step(e.key === "PageUp" ? -1 : 1, host.root);
     return;
   }
   if (e.key === "Delete" || e.key === "Backspace") {

@@ -86,7 +86,7 @@ export class FigureParts {
     this.handleLayer = el.handleLayer;
     this.hint = el.hint;
     this.messages = new MessageArea(el.message);
-    this.handles = new PointHandles(el.handleLayer, el.descriptionId);
+    this.handles = new PointHandles(el.handleLayer, el.help);
     this.adoptStyles();
     this.view = new FigureView(
       this.root,
