@@ -1,6 +1,6 @@
+/// <reference lib="esnext.disposable" preserve="true" />
 /**
- * The public TypeScript API over the WebAssembly core: {@link BSplineCurve},
- * {@link blendingFunctions} and {@link BASIS_MATRIX}.
+ * {@link BSplineCurve}: a uniform cubic B-spline whose maths runs in WebAssembly.
  *
  * Notation follows the lecture notes: control points P₀…P_m (n = m + 1 of them), segments
  * Q₃…Q_m. Here segments are numbered from 0: segment k is the notes' Q_{k+3} and is determined by
@@ -8,240 +8,261 @@
  * runs over [0, segmentCount]; in segment k the local parameter is t = u − k ∈ [0, 1].
  * @module
  */
-import { assertReady } from "./loader.js";
-import { type PointsInput, toFlatCoordinates } from "./points.js";
+import { checkNumber, checkOptions, describeType } from "./arguments.js";
+import type { Core } from "./core/raw.js";
+import { core } from "./core/raw.js";
+import { bind, type CurveRecord, changedInCore, newCurveId, release } from "./core/residency.js";
+import { isFloat64Array, streamCounted, streamInto, typedLength } from "./core/stream.js";
 import {
-  WasmCurve,
-  blendingDerivatives as wasmBlendingDerivatives,
-  blendingFunctions as wasmBlendingFunctions,
-  sampleBezierOfPolygon as wasmSampleBezierOfPolygon,
-} from "./wasm/bspline_wasm.js";
+  bezierSegments,
+  deBoorTriangle,
+  insertKnot,
+  interpolatingPoints,
+  readCurveOptions,
+} from "./curve-general.js";
+import type {
+  BezierSegments,
+  CurveOptions,
+  JoinDerivatives,
+  JoinSide,
+  SampleOptions,
+  Vec2,
+  WeightsAtParameter,
+} from "./curve-types.js";
+import { type PointsInput, toFlatCoordinates } from "./points.js";
 
-/** A point in the plane as returned by the API. */
-export type Vec2 = [x: number, y: number];
+export type {
+  BezierSegments,
+  CurveOptions,
+  JoinDerivatives,
+  JoinSide,
+  SampleMethod,
+  SampleOptions,
+  Vec2,
+  WeightsAtParameter,
+} from "./curve-types.js";
+export {
+  BASIS_MATRIX,
+  blendingDerivatives,
+  blendingFunctions,
+  sampleBezierOfPolygon,
+} from "./functions.js";
 
-/** Options of the {@link BSplineCurve} constructor. */
-export interface CurveOptions {
-  /** Closed curves wrap around: n points give n segments (default `false`: n − 3 segments). */
-  closed?: boolean;
-}
+const METHOD_CODES: Readonly<Record<"direct" | "forward-differences", number>> = {
+  direct: 0,
+  "forward-differences": 1,
+};
 
-/** How {@link BSplineCurve.sample} evaluates. */
-export type SampleMethod = "direct" | "forward-differences";
-
-/** Options of {@link BSplineCurve.sample}. */
-export interface SampleOptions {
-  /** `"direct"` (Horner's rule at each t, the notes' brute force) or `"forward-differences"`
-   * (3 additions per coordinate per step after a setup per segment, summed relative to the
-   * segment's start point so that small steps survive large offsets). Both are exact to rounding. */
-  method?: SampleMethod;
-}
-
-/** Which four control points make Q(u), and their weights (the blending functions at t). */
-export interface WeightsAtParameter {
-  /** 0-based segment index k (the notes' Q_{k+3}). */
-  segment: number;
-  /** Local parameter t ∈ [0, 1] within the segment. */
-  t: number;
-  /** Indices of P_{i−3}, P_{i−2}, P_{i−1}, P_i. */
-  indices: [number, number, number, number];
-  /** B_{i−3}(t), B_{i−2}(t), B_{i−1}(t), B_i(t); they sum to 1. */
-  weights: [number, number, number, number];
-}
-
-/** One side of a join: the point and its first three derivatives with respect to u. */
-export interface JoinSide {
-  /** The segment (0-based; the notes' Q_{segment+3}). */
-  segment: number;
-  point: Vec2;
-  /** Q′, Q″, Q‴. */
-  d1: Vec2;
-  d2: Vec2;
-  d3: Vec2;
-}
-
-/** Both sides of a join of two segments, from {@link BSplineCurve.joinDerivatives}. */
-export interface JoinDerivatives {
-  /** The join index j = the parameter u of the knot (the notes' knot t_{j+3}). */
-  join: number;
-  /** The segment that ends at the join, at its t = 1 (segment j − 1; n − 1 for a closed curve's join 0). */
-  left: JoinSide;
-  /** The segment that starts at the join, at its t = 0 (segment j). */
-  right: JoinSide;
-  /** Q‴ right − Q‴ left: P_{j−1} − 4P_j + 6P_{j+1} − 4P_{j+2} + P_{j+3} (indices mod n when closed). */
-  thirdDerivativeJump: Vec2;
-}
-
-/**
- * M_BS, the uniform cubic B-spline basis matrix, rows of `[a, b, c, d]ᵀ = M_BS · [P_{i−3}, P_{i−2},
- * P_{i−1}, P_i]ᵀ` with the 1/6 factor included:
- * ```
- *        ⎡ −1   3  −3   1 ⎤
- *  1/6 · ⎢  3  −6   3   0 ⎥
- *        ⎢ −3   0   3   0 ⎥
- *        ⎣  1   4   1   0 ⎦
- * ```
- * (The notes print the last row as −1 4 1 0; the sign is a typo: d = (P_{i−3} + 4P_{i−2} + P_{i−1})/6.)
- * A frozen array of frozen rows; a unit test checks it against the Rust core's matrix.
- */
-export const BASIS_MATRIX: readonly (readonly [number, number, number, number])[] = Object.freeze([
-  Object.freeze([-1 / 6, 3 / 6, -3 / 6, 1 / 6] as const),
-  Object.freeze([3 / 6, -6 / 6, 3 / 6, 0] as const),
-  Object.freeze([-3 / 6, 0, 3 / 6, 0] as const),
-  Object.freeze([1 / 6, 4 / 6, 1 / 6, 0] as const),
-]);
-
-function checkNumber(value: unknown, name: string): number {
-  if (typeof value !== "number") {
-    throw new TypeError(`${name} must be a number, got ${value === null ? "null" : typeof value}`);
+function methodCode(options: unknown): number {
+  const method =
+    checkOptions<{ method?: unknown }>(options, '{ method: "forward-differences" }').method ??
+    "direct";
+  if (method !== "direct" && method !== "forward-differences") {
+    throw new RangeError(
+      `options.method must be "direct" or "forward-differences", got ${typeof method === "string" ? JSON.stringify(method.slice(0, 40)) : describeType(method)}`,
+    );
   }
-  return value;
+  return METHOD_CODES[method];
 }
 
-function checkUnitParameter(t: unknown): number {
-  checkNumber(t, "t");
-  if (!((t as number) >= 0 && (t as number) <= 1)) {
-    throw new RangeError(`t = ${t} is outside [0, 1]`);
-  }
-  return t as number;
+function pointAt(r: Float64Array, at: number): Vec2 {
+  return [r[at], r[at + 1]];
 }
-
-/**
- * The four uniform cubic blending functions at t ∈ [0, 1]:
- * - B_{i−3}(t) = (1 − t)³ / 6
- * - B_{i−2}(t) = (3t³ − 6t² + 4) / 6
- * - B_{i−1}(t) = (−3t³ + 3t² + 3t + 1) / 6   (the notes print −3t in place of +3t: a typo)
- * - B_i(t) = t³ / 6
- *
- * They are non-negative on [0, 1] and sum to 1 (partition of unity).
- * @throws TypeError if t is not a number; RangeError if t is outside [0, 1] or not finite.
- */
-export function blendingFunctions(t: number): [number, number, number, number] {
-  checkUnitParameter(t);
-  assertReady();
-  const w = wasmBlendingFunctions(t);
-  return [w[0], w[1], w[2], w[3]];
-}
-
-/**
- * Derivatives d^order/dt^order of the four blending functions at t ∈ [0, 1], order 0 to 3.
- * @throws RangeError for t outside [0, 1] or an order other than 0, 1, 2, 3.
- */
-export function blendingDerivatives(t: number, order: number): [number, number, number, number] {
-  checkUnitParameter(t);
-  checkNumber(order, "order");
-  assertReady();
-  const w = wasmBlendingDerivatives(t, order);
-  return [w[0], w[1], w[2], w[3]];
-}
-
-/**
- * Samples the single Bézier curve of degree n − 1 whose control polygon is `points`
- * (the notes' closing comparison "Bézier vs B-spline"), at t = j / samples, j = 0…samples.
- * @returns interleaved `[x0, y0, …]`, samples + 1 points.
- */
-export function sampleBezierOfPolygon(points: PointsInput, samples: number): Float64Array {
-  const coords = toFlatCoordinates(points);
-  checkNumber(samples, "samples");
-  assertReady();
-  return wasmSampleBezierOfPolygon(coords, samples);
-}
-
-const registry =
-  typeof FinalizationRegistry === "undefined"
-    ? undefined
-    : new FinalizationRegistry<WasmCurve>((handle) => {
-        // An exception thrown here would surface as an uncaught error (and end a Node process)
-        // at an arbitrary moment: the safety net must never throw.
-        try {
-          handle.free();
-        } catch {
-          // Nothing useful to do: the handle is unusable either way.
-        }
-      });
 
 /**
  * A uniform cubic B-spline curve (open or closed) whose maths runs in WebAssembly.
  *
- * Memory: the curve owns a handle to wasm memory. Call {@link BSplineCurve.free} when done; if you
- * forget, a `FinalizationRegistry` frees it after the object is garbage-collected. Using a curve
- * after `free()` throws an `Error`.
+ * Memory: the curve keeps its points in a JavaScript `Float64Array`; the WebAssembly core works
+ * on a cached copy of the few curves in use. Nothing per curve lives in wasm memory, so a curve
+ * that is simply dropped costs nothing: {@link BSplineCurve.free} (or `using`, through
+ * `Symbol.dispose`) is optional and only releases the cached copy early. Using a curve after
+ * `free()` throws an `Error`.
  *
  * @example
  * ```ts
  * await init();
  * const curve = new BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]]);
- * curve.pointAt(0); // [(P0 + 4P1 + P2) / 6] = [0.8333…, 1.6666…]
- * curve.free();
+ * curve.pointAt(0); // (P0 + 4P1 + P2) / 6 = [0.8333…, 1.6666…]
  * ```
  */
 export class BSplineCurve {
-  #handle: WasmCurve | undefined;
-  readonly #closed: boolean;
+  #record: CurveRecord | undefined;
+  readonly #segmentCount: number;
+  readonly #domain: [number, number];
 
   /**
    * @param points control points P₀…P_m: `number[]`/`Float64Array` interleaved `[x0, y0, …]`,
-   *   `Array<[x, y]>` or `Array<{x, y}>`.
+   *   `Array<[x, y]>` or `Array<{x, y}>`. The curve keeps a copy.
    * @param options `{ closed }`, default open.
    * @throws TypeError for a malformed point, a non-number, non-finite or too large coordinate
    *   (|c| > 1e300), or an odd-length flat list, naming the index.
-   * @throws RangeError for fewer than 4 points (open) or 3 points (closed).
+   * @throws RangeError for fewer than 4 points (open) or 3 points (closed), or more than
+   *   1 000 000.
    */
   constructor(points: PointsInput, options: CurveOptions = {}) {
-    if (typeof options !== "object" || options === null) {
-      throw new TypeError("options must be an object such as { closed: true }");
-    }
-    const closed = options.closed ?? false;
-    if (typeof closed !== "boolean") {
-      throw new TypeError(`options.closed must be a boolean, got ${typeof closed}`);
-    }
-    const coords = toFlatCoordinates(points);
-    assertReady();
-    this.#closed = closed;
-    this.#handle = new WasmCurve(coords, closed);
-    registry?.register(this, this.#handle, this);
+    const { closed, general } = readCurveOptions(options);
+    const record: CurveRecord = {
+      id: newCurveId(),
+      version: 0,
+      coords: toFlatCoordinates(points),
+      closed,
+      general,
+    };
+    const c = bind(record); // the core validates the points, degree, knots and weights here
+    c.check(c.raw.bs_info());
+    const r = c.result;
+    this.#segmentCount = r[1];
+    this.#domain = [r[2], r[3]];
+    this.#record = record;
   }
 
-  get #live(): WasmCurve {
-    if (!this.#handle) throw new Error("this BSplineCurve was freed; create a new one");
-    return this.#handle;
+  /**
+   * The uniform cubic curve through every data point D₀ … D_{n−1} (the notes' "forcing
+   * interpolation" done properly): open, n + 2 control points and Q(j) = D_j for u = j ∈
+   * [0, n − 1], with natural ends (Q″ = 0 at both ends), so it is the natural cubic spline at
+   * uniform parameters (d3-shape's curveNatural); closed, n control points and Q(j) = D_j for
+   * j = 0 … n − 1. Solved in O(n) from (P_j + 4P_{j+1} + P_{j+2})/6 = D_j (cyclic when closed).
+   * @throws TypeError for malformed data (as the constructor's points); RangeError for fewer
+   *   than 2 data points (3 when closed).
+   * @example
+   * ```ts
+   * const curve = BSplineCurve.interpolate([[0, 0], [1, 2], [3, 2], [4, 0]]);
+   * curve.pointAt(1); // [1, 2]
+   * ```
+   */
+  static interpolate(data: PointsInput, options: { closed?: boolean } = {}): BSplineCurve {
+    const closed = checkOptions<{ closed?: unknown }>(options, "{ closed: true }").closed ?? false;
+    if (typeof closed !== "boolean") {
+      throw new TypeError(`options.closed must be a boolean, got ${describeType(closed)}`);
+    }
+    const coords = interpolatingPoints(core(), toFlatCoordinates(data, "data"), closed);
+    return new BSplineCurve(coords, { closed });
+  }
+
+  get #live(): CurveRecord {
+    if (!this.#record) throw new Error("this BSplineCurve was freed; create a new one");
+    return this.#record;
+  }
+
+  /** Binds this curve in the core and returns the core. */
+  #core(): Core {
+    return bind(this.#live);
+  }
+
+  /** Binds this curve, which must be the notes' uniform cubic curve, for `member`. */
+  #uniform(member: string): Core {
+    const record = this.#live;
+    if (record.general) {
+      throw new RangeError(
+        `${member} is defined for the uniform cubic curve (degree 3, default knots, no weights); this curve has degree ${record.general.degree}${record.general.knots ? " and knots" : ""}${record.general.weights ? " and weights" : ""}`,
+      );
+    }
+    return bind(record);
   }
 
   /** n, the number of control points. */
   get pointCount(): number {
-    return this.#live.pointCount();
+    return this.#live.coords.length / 2;
   }
 
   /** Open: n − 3 segments (the notes' Q₃…Q_m); closed: n. */
   get segmentCount(): number {
-    return this.#live.segmentCount();
+    this.#live;
+    return this.#segmentCount;
   }
 
   /** Whether the curve wraps around (segment k uses indices mod n). */
   get closed(): boolean {
-    this.#live; // like every other member, refuse use after free()
-    return this.#closed;
+    return this.#live.closed;
   }
 
-  /** The parameter range `[0, segmentCount]`. */
+  /** The parameter range: `[0, segmentCount]` by default, `[knots[degree], knots[n]]` when
+   * knots are given. */
   get domain(): [number, number] {
-    return [0, this.segmentCount];
+    this.#live;
+    return [this.#domain[0], this.#domain[1]];
+  }
+
+  /** The degree p (3 for the notes' curve). */
+  get degree(): number {
+    return this.#live.general?.degree ?? 3;
+  }
+
+  /** A copy of the knots given to the constructor, or null for the default uniform knots. */
+  get knots(): Float64Array | null {
+    return this.#live.general?.knots?.slice() ?? null;
+  }
+
+  /** A copy of the weights, or null for a non-rational curve. */
+  get weights(): Float64Array | null {
+    return this.#live.general?.weights?.slice() ?? null;
+  }
+
+  /**
+   * The de Boor triangle at u: `degree + 1` levels; level 0 holds the `degree + 1` control
+   * points that make the curve at u, level r holds `degree + 1 − r` points, each a blend
+   * (1 − α) d_{i−1} + α d_i of two points of the level before with α = (u − t_i)/(t_{i+p+1−r} − t_i),
+   * and the last level's single point is `pointAt(u)`. For a rational curve the points are the
+   * projections of the homogeneous construction.
+   * @throws RangeError for u outside the domain.
+   * @example
+   * ```ts
+   * const levels = curve.deBoorPoints(0.5);
+   * levels.at(-1)?.[0]; // equals curve.pointAt(0.5)
+   * ```
+   */
+  deBoorPoints(u: number): Vec2[][] {
+    checkNumber(u, "u");
+    return deBoorTriangle(this.#core(), u);
+  }
+
+  /**
+   * A new curve with the knot u inserted once (Boehm's algorithm): n + 1 control points, one
+   * more knot, exactly the same shape. For a closed curve the result is the open curve of its
+   * wrapped points (n + degree + 1 of them) with periodic knots.
+   * @throws RangeError for u outside the domain or a knot that already has multiplicity
+   *   `degree`.
+   * @example
+   * ```ts
+   * const finer = curve.withKnotInserted(0.5);
+   * finer.pointCount; // curve.pointCount + 1, and finer.pointAt(u) equals curve.pointAt(u)
+   * ```
+   */
+  withKnotInserted(u: number): BSplineCurve {
+    checkNumber(u, "u");
+    const { coords, options } = insertKnot(this.#core(), u);
+    return new BSplineCurve(coords, options);
+  }
+
+  /** Every curve as Bézier segments (by knot insertion): one per non-empty knot span. * @example
+   * ```ts
+   * const { degree, count, points } = curve.toBezierSegments(); // count × (degree + 1) points
+   * ```
+   */
+  toBezierSegments(): BezierSegments {
+    return bezierSegments(this.#core());
   }
 
   /** A copy of the control points, interleaved `[x0, y0, x1, y1, …]`. */
   getPoints(): Float64Array {
-    return this.#live.points();
+    return this.#live.coords.slice();
   }
 
   /**
    * Q(u): segment k = min(⌊u⌋, segmentCount − 1), t = u − k, evaluated by Horner's rule on
    * Q_k(t) = a t³ + b t² + c t + d.
-   * @throws RangeError if u is not finite or outside `[0, segmentCount]`.
+   * @throws TypeError if u is not a number; RangeError if u is not finite or outside
+   *   `[0, segmentCount]`.
+   * @example
+   * ```ts
+   * new BSplineCurve([[0, 0], [6, 0], [6, 6], [0, 6]]).pointAt(1); // [5, 5]
+   * ```
    */
   pointAt(u: number): Vec2 {
     checkNumber(u, "u");
-    const p = this.#live.pointAt(u);
-    return [p[0], p[1]];
+    const c = this.#core();
+    c.check(c.raw.bs_point_at(u));
+    return pointAt(c.result, 0);
   }
 
   /**
@@ -249,12 +270,17 @@ export class BSplineCurve {
    * unit-spaced): Q′ = 3a t² + 2b t + c, Q″ = 6a t + 2b, Q‴ = 6a. At a knot the segment on the
    * right is used (the left one for u = segmentCount); Q′ and Q″ agree there, Q‴ may jump.
    * @throws RangeError for u outside the domain or an order other than 1, 2, 3.
+   * @example
+   * ```ts
+   * curve.derivativeAt(1, 1); // Q′ at the knot u = 1: (P3 − P1) / 2
+   * ```
    */
   derivativeAt(u: number, order = 1): Vec2 {
     checkNumber(u, "u");
     checkNumber(order, "order");
-    const p = this.#live.derivativeAt(u, order);
-    return [p[0], p[1]];
+    const c = this.#core();
+    c.check(c.raw.bs_derivative_at(u, order));
+    return pointAt(c.result, 0);
   }
 
   /**
@@ -264,22 +290,27 @@ export class BSplineCurve {
    * rounding); Q‴ jumps by {@link JoinDerivatives.thirdDerivativeJump}.
    * @throws RangeError unless j is an integer in `[1, segmentCount)` (open) or
    *   `[0, segmentCount)` (closed).
+   * @example
+   * ```ts
+   * const { left, right, thirdDerivativeJump } = curve.joinDerivatives(1);
+   * left.d2; // equals right.d2 (C²); Q‴ jumps by thirdDerivativeJump
+   * ```
    */
   joinDerivatives(j: number): JoinDerivatives {
     checkNumber(j, "j");
-    const v = this.#live.joinDerivatives(j);
-    const n = this.segmentCount;
-    // Layout (see crates/bspline-wasm): for order r = 0…3, [left x, left y, right x, right y] at 4r.
-    const at = (r: number, side: 0 | 1): Vec2 => [v[4 * r + 2 * side], v[4 * r + 2 * side + 1]];
-    const side = (s: 0 | 1, segment: number): JoinSide => ({
+    const c = this.#uniform("joinDerivatives");
+    c.check(c.raw.bs_join(j));
+    // The record's fields: [left segment, right segment, left Q Q′ Q″ Q‴, right Q Q′ Q″ Q‴].
+    const r = c.result;
+    const side = (segment: number, at: number): JoinSide => ({
       segment,
-      point: at(0, s),
-      d1: at(1, s),
-      d2: at(2, s),
-      d3: at(3, s),
+      point: pointAt(r, at),
+      d1: pointAt(r, at + 2),
+      d2: pointAt(r, at + 4),
+      d3: pointAt(r, at + 6),
     });
-    const left = side(0, (j + n - 1) % n);
-    const right = side(1, j);
+    const left = side(r[0], 2);
+    const right = side(r[1], 10);
     return {
       join: j,
       left,
@@ -288,32 +319,47 @@ export class BSplineCurve {
     };
   }
 
-  /** Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes). */
+  /** Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes). * @throws TypeError if u is not a number; RangeError for u outside the domain.
+   */
   curvatureAt(u: number): number {
     checkNumber(u, "u");
-    return this.#live.curvatureAt(u);
+    const c = this.#core();
+    c.check(c.raw.bs_curvature_at(u));
+    return c.result[0];
   }
 
   /**
    * The coefficients of segment k: `[ax, bx, cx, dx, ay, by, cy, dy]` with
    * Q_k(t) = a t³ + b t² + c t + d and (a, b, c, d) = M_BS · (P_k, P_{k+1}, P_{k+2}, P_{k+3}).
    * @throws RangeError if k is not an integer in `[0, segmentCount)`.
+   * @example
+   * ```ts
+   * const [ax, bx, cx, dx] = curve.segmentCoefficients(0); // dx = (P0 + 4P1 + P2)/6 (x)
+   * ```
    */
   segmentCoefficients(k: number): Float64Array {
     checkNumber(k, "k");
-    return this.#live.segmentCoefficients(k);
+    const c = this.#uniform("segmentCoefficients");
+    c.check(c.raw.bs_segment_coefficients(k));
+    return c.result.slice(0, 8);
   }
 
   /** The coefficients of every segment, 8 numbers per segment as in {@link segmentCoefficients}. */
   allCoefficients(): Float64Array {
-    return this.#live.allCoefficients();
+    const c = this.#uniform("allCoefficients");
+    const out = new Float64Array(8 * this.#segmentCount);
+    streamInto(c, out, 8, (first) => c.raw.bs_coefficients(first));
+    return out;
   }
 
-  /** The indices of the four control points of segment k (mod n when closed). */
+  /** The indices of the four control points of segment k (mod n when closed). * @throws RangeError if k is not an integer in `[0, segmentCount)`.
+   */
   segmentPointIndices(k: number): [number, number, number, number] {
     checkNumber(k, "k");
-    const i = this.#live.segmentPointIndices(k);
-    return [i[0], i[1], i[2], i[3]];
+    const c = this.#uniform("segmentPointIndices");
+    c.check(c.raw.bs_segment_indices(k));
+    const r = c.result;
+    return [r[0], r[1], r[2], r[3]];
   }
 
   /**
@@ -322,67 +368,149 @@ export class BSplineCurve {
    * so errors do not accumulate along the curve. For a closed curve the last point equals the first.
    * @throws RangeError if samplesPerSegment is not a positive integer (or the output would exceed
    *   4 000 000 points); also for an unknown method. TypeError if `options` is not an object.
+   * @example
+   * ```ts
+   * curve.sample(20, { method: "forward-differences" }); // 2 × (20 × segmentCount + 1) numbers
+   * ```
    */
-  sample(samplesPerSegment: number, options: SampleOptions = { method: "direct" }): Float64Array {
+  sample(samplesPerSegment: number, options: SampleOptions = {}): Float64Array {
     checkNumber(samplesPerSegment, "samplesPerSegment");
-    if (typeof options !== "object" || options === null) {
-      // e.g. `sample(8, "forward-differences")`, which would otherwise silently sample directly.
-      throw new TypeError(
-        `options must be an object such as { method: "forward-differences" }, got ${options === null ? "null" : typeof options}`,
-      );
+    const method = methodCode(options);
+    const c = this.#core();
+    c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
+    const out = new Float64Array(2 * c.result[0]);
+    streamInto(c, out, 2, () => c.raw.bs_sample_next());
+    return out;
+  }
+
+  /**
+   * Writes the points of {@link sample} into the first `2 × (segmentCount × samplesPerSegment + 1)`
+   * entries of `out` and returns `out`: what an animation loop uses, with no allocation per frame.
+   * @throws TypeError if `out` is not a `Float64Array`; RangeError if it is too short (then
+   *   nothing is written), and as {@link sample}.
+   * @example
+   * ```ts
+   * const out = new Float64Array(2 * (curve.segmentCount * 32 + 1));
+   * function frame() {
+   *   curve.sampleInto(out, 32); // same points as curve.sample(32), no new array
+   *   requestAnimationFrame(frame);
+   * }
+   * ```
+   */
+  sampleInto(
+    out: Float64Array,
+    samplesPerSegment: number,
+    options: SampleOptions = {},
+  ): Float64Array {
+    if (!isFloat64Array(out)) {
+      throw new TypeError(`out must be a Float64Array, got ${describeType(out)}`);
     }
-    const method = options.method ?? "direct";
-    if (method !== "direct" && method !== "forward-differences") {
+    checkNumber(samplesPerSegment, "samplesPerSegment");
+    const method = methodCode(options);
+    const c = this.#core();
+    c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
+    const needed = 2 * c.result[0];
+    const length = typedLength(out);
+    if (length < needed) {
       throw new RangeError(
-        `options.method must be "direct" or "forward-differences", got ${JSON.stringify(method)}`,
+        `out has ${length} entries; ${needed} are needed (2 × (segmentCount × samplesPerSegment + 1))`,
       );
     }
-    return this.#live.sample(samplesPerSegment, method === "forward-differences");
+    streamInto(c, out, 2, () => c.raw.bs_sample_next());
+    return out;
   }
 
   /**
    * Each segment as a cubic Bézier, interleaved, 3 × segmentCount + 1 points (neighbours share the
    * join point). For P₀…P₃: B₀ = (P₀ + 4P₁ + P₂)/6, B₁ = (2P₁ + P₂)/3, B₂ = (P₁ + 2P₂)/3,
    * B₃ = (P₁ + 4P₂ + P₃)/6, the conversion d3-shape's curveBasis uses.
+   * @example
+   * ```ts
+   * const b = curve.toBezier(); // draw with ctx.moveTo(b[0], b[1]); ctx.bezierCurveTo(b[2], …, b[7]) per segment
+   * ```
    */
   toBezier(): Float64Array {
-    return this.#live.toBezier();
+    const c = this.#uniform("toBezier");
+    const out = new Float64Array(2 * (3 * this.#segmentCount + 1));
+    streamInto(c, out, 2, (first) => c.raw.bs_bezier(first));
+    return out;
   }
 
-  /** The segments (0-based, ascending) that control point i influences: at most 4 (local control). */
+  /** The segments (0-based, ascending) that control point i influences: at most 4 (local control). * @throws RangeError if i is not an integer in `[0, pointCount)`.
+   * @example
+   * ```ts
+   * curve.segmentsAffectedBy(2); // [0, 1] for five points: P2 shapes Q3 and Q4 only
+   * ```
+   */
   segmentsAffectedBy(i: number): number[] {
     checkNumber(i, "i");
-    return Array.from(this.#live.segmentsAffectedBy(i));
+    const c = this.#uniform("segmentsAffectedBy");
+    c.check(c.raw.bs_segments_affected_by(i));
+    const r = c.result;
+    return Array.from(r.subarray(1, 1 + r[0]));
   }
 
   /**
-   * Moves control point i to (x, y), recomputing only the segments it affects.
+   * Moves control point i to (x, y), recomputing only the segments it affects (O(1)).
    * On error nothing changes.
+   * @throws TypeError for a coordinate that is not a finite number within ±1e300; RangeError for
+   *   an index that is not a point's.
+   * @example
+   * ```ts
+   * curve.setPoint(2, 3, 5); // recomputes segments 0…2 at most
+   * ```
    */
   setPoint(i: number, x: number, y: number): void {
     checkNumber(i, "i");
     checkNumber(x, "x");
     checkNumber(y, "y");
-    this.#live.setPoint(i, x, y);
+    const record = this.#live;
+    const c = bind(record);
+    if (record.general) {
+      // The core reloads a general curve on its next use; here it only checks the move.
+      const raw = c.requireGeneral("setPoint");
+      c.check(raw.bs_check_point(i, x, y, record.coords.length / 2));
+      record.coords[2 * i] = x;
+      record.coords[2 * i + 1] = y;
+      record.version++;
+      return;
+    }
+    c.check(c.raw.bs_set_point(i, x, y));
+    record.coords[2 * i] = x;
+    record.coords[2 * i + 1] = y;
+    changedInCore(record);
   }
 
-  /** The convex hull of segment k's four control points, interleaved, counter-clockwise (y up). */
+  /** The convex hull of segment k's four control points, interleaved, counter-clockwise (y up). * @throws RangeError if k is not an integer in `[0, segmentCount)`.
+   */
   segmentHull(k: number): Float64Array {
     checkNumber(k, "k");
-    return this.#live.segmentHull(k);
+    const c = this.#uniform("segmentHull");
+    c.check(c.raw.bs_segment_hull(k));
+    const r = c.result;
+    return r.slice(1, 1 + 2 * r[0]);
   }
 
-  /** The basis function N_i(u) of control point i at u = j / samplesPerSegment over the domain. */
+  /** The basis function N_i(u) of control point i at u = j / samplesPerSegment over the domain. * @throws RangeError for an index that is not a point's or a bad sample count.
+   */
   basisFunction(i: number, samplesPerSegment: number): Float64Array {
     checkNumber(i, "i");
     checkNumber(samplesPerSegment, "samplesPerSegment");
-    return this.#live.basisFunction(i, samplesPerSegment);
+    const c = this.#uniform("basisFunction");
+    return streamCounted(c, 1, (first) => c.raw.bs_basis(i, samplesPerSegment, first));
   }
 
-  /** Which four points make Q(u) and with what weights. */
+  /** Which four points make Q(u) and with what weights. * @throws RangeError for u outside the domain.
+   * @example
+   * ```ts
+   * curve.weightsAt(0.5).weights; // [1/48, 23/48, 23/48, 1/48]
+   * ```
+   */
   weightsAt(u: number): WeightsAtParameter {
     checkNumber(u, "u");
-    const w = this.#live.weightsAt(u);
+    const c = this.#uniform("weightsAt");
+    c.check(c.raw.bs_weights_at(u));
+    const w = c.result;
     return {
       segment: w[0],
       t: w[1],
@@ -394,18 +522,27 @@ export class BSplineCurve {
   /**
    * For each sample `[x, y, tipX, tipY]`: the curve point and the end of its curvature-comb tooth,
    * moved along the unit normal by `scale × κ(u)`.
+   * @throws RangeError for a bad sample count or a scale that is not finite.
    */
   curvatureComb(samplesPerSegment: number, scale: number): Float64Array {
     checkNumber(samplesPerSegment, "samplesPerSegment");
     checkNumber(scale, "scale");
-    return this.#live.curvatureComb(samplesPerSegment, scale);
+    const c = this.#uniform("curvatureComb");
+    return streamCounted(c, 4, (first) => c.raw.bs_comb(samplesPerSegment, scale, first));
   }
 
-  /** Releases the wasm memory. Idempotent; the curve is unusable afterwards. */
+  /**
+   * Releases the core's cached copy of this curve at once (optional: a dropped curve holds no
+   * wasm memory). Idempotent; the curve is unusable afterwards.
+   */
   free(): void {
-    if (!this.#handle) return;
-    registry?.unregister(this);
-    this.#handle.free();
-    this.#handle = undefined;
+    if (!this.#record) return;
+    release(this.#record);
+    this.#record = undefined;
+  }
+
+  /** `using curve = new BSplineCurve(…)` frees it at the end of the block. */
+  [Symbol.dispose](): void {
+    this.free();
   }
 }

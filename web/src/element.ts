@@ -36,6 +36,7 @@ import { adoptFigureStyles, type EditDetail, Figure } from "./figure/index.js";
 import { lessonPreset } from "./lessons.js";
 import { segmentCountFor, type Vec2, type WorldPoint } from "./model.js";
 
+export type { BSplineDemoAttributeName, BSplineDemoEventMap } from "./element-types.js";
 /** The tag name. */
 export const TAG_NAME = "bspline-demo";
 

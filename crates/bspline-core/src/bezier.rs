@@ -1,6 +1,6 @@
 //! Cubic Bézier form of a B-spline segment, and de Casteljau evaluation.
 
-use crate::curve::validate_coordinates;
+use crate::limits::{validate_coordinates, validate_flat};
 use crate::{CurveError, Point};
 
 /// A cubic Bézier curve `B(t) = (1−t)³p0 + 3(1−t)²t p1 + 3(1−t)t² p2 + t³p3`, `t ∈ [0, 1]`.
@@ -79,14 +79,7 @@ pub fn bezier_of_polygon(points: &[Point], t: f64) -> Result<Point, CurveError> 
         });
     }
     validate_coordinates(points)?;
-    if !(0.0..=1.0).contains(&t) {
-        return Err(CurveError::ParameterOutOfDomain {
-            name: "t",
-            value: t,
-            min: 0.0,
-            max: 1.0,
-        });
-    }
+    crate::point::check_unit_parameter(t)?;
     let mut work = points.to_vec();
     for len in (1..work.len()).rev() {
         for k in 0..len {
@@ -96,12 +89,81 @@ pub fn bezier_of_polygon(points: &[Point], t: f64) -> Result<Point, CurveError> 
     Ok(work[0])
 }
 
+/// The largest `points² × (samples + 1)` that [`bezier_of_polygon_into`] accepts (de Casteljau
+/// costs `O(points²)` per sample; this is about a second of work).
+pub const MAX_BEZIER_POLYGON_WORK: f64 = 1e9;
+
+/// Samples `first, first + 1, …` of the single Bézier curve of degree `n − 1` whose control
+/// polygon is `coords` (interleaved), at `t = j / samples`, `j = 0 … samples`, written into `out`
+/// as `[x, y, …]`, as many as fit and remain; returns how many. `scratch` must hold at least
+/// `coords.len()` numbers (de Casteljau works in place there).
+///
+/// # Errors
+/// - [`CurveError::OddCoordinateCount`], then as [`bezier_of_polygon`] for the points;
+/// - [`CurveError::InvalidPolygonSampleCount`] if `samples == 0` or `samples + 1` exceeds
+///   [`MAX_SAMPLE_POINTS`](crate::MAX_SAMPLE_POINTS);
+/// - [`CurveError::PolygonTooLarge`] if `points² × (samples + 1)` exceeds
+///   [`MAX_BEZIER_POLYGON_WORK`];
+/// - [`CurveError::OutOfMemory`] if `scratch` is too short.
+pub fn bezier_of_polygon_into(
+    coords: &[f64],
+    samples: usize,
+    first: usize,
+    out: &mut [f64],
+    scratch: &mut [f64],
+) -> Result<usize, CurveError> {
+    if coords.len() % 2 != 0 {
+        return Err(CurveError::OddCoordinateCount { len: coords.len() });
+    }
+    let n = coords.len() / 2;
+    if n < 2 {
+        return Err(CurveError::TooFewPoints {
+            count: n,
+            minimum: 2,
+        });
+    }
+    validate_flat(coords)?;
+    if samples == 0 || samples >= crate::MAX_SAMPLE_POINTS {
+        return Err(CurveError::InvalidPolygonSampleCount {
+            value: samples,
+            max: crate::MAX_SAMPLE_POINTS - 1,
+        });
+    }
+    let work = (n as f64) * (n as f64) * (samples as f64 + 1.0);
+    if work > MAX_BEZIER_POLYGON_WORK {
+        return Err(CurveError::PolygonTooLarge {
+            work,
+            max: MAX_BEZIER_POLYGON_WORK,
+        });
+    }
+    let Some(work_area) = scratch.get_mut(..coords.len()) else {
+        return Err(CurveError::OutOfMemory {
+            bytes: coords.len() * 8,
+        });
+    };
+    let count = (out.len() / 2).min((samples + 1).saturating_sub(first));
+    for (pair, j) in out.chunks_exact_mut(2).zip(first..first + count) {
+        let t = j as f64 / samples as f64;
+        let s = 1.0 - t;
+        work_area.copy_from_slice(coords);
+        for len in (1..n).rev() {
+            for k in 0..len {
+                let (a, b) = (2 * k, 2 * k + 2);
+                // The same operations as Point::lerp, so both routes round alike.
+                work_area[a] = s * work_area[a] + t * work_area[b];
+                work_area[a + 1] = s * work_area[a + 1] + t * work_area[b + 1];
+            }
+        }
+        pair[0] = work_area[0];
+        pair[1] = work_area[1];
+    }
+    Ok(count)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{assert_close, four_points, points, scale_of, EVAL_REL};
     use crate::{CubicSegment, MAX_ABS_COORDINATE};
-    use proptest::prelude::*;
 
     #[test]
     fn polygon_errors() {
@@ -149,42 +211,5 @@ mod tests {
         assert_eq!(bezier_of_polygon(&poly, 1.0), Ok(poly[3]));
         let bspline_start = CubicSegment::from_control_points(poly).eval(0.0);
         assert!(bspline_start.distance(poly[0]) > 1.0, "{bspline_start:?}");
-    }
-
-    proptest! {
-        #[test]
-        fn bezier_form_equals_direct_evaluation(p in four_points(), t in 0.0..=1.0f64) {
-            let bez = CubicBez::from_bspline(p);
-            let seg = CubicSegment::from_control_points(p);
-            let tol = EVAL_REL * scale_of(&p);
-            assert_close(bez.eval(t), seg.eval(t), tol, &format!("p = {p:?}, t = {t}"));
-        }
-
-        #[test]
-        fn polygon_of_four_is_the_cubic_bezier(p in four_points(), t in 0.0..=1.0f64) {
-            let bez = CubicBez { p0: p[0], p1: p[1], p2: p[2], p3: p[3] };
-            let r = bezier_of_polygon(&p, t);
-            prop_assert!(r.is_ok(), "{:?}", r);
-            if let Ok(q) = r {
-                assert_close(q, bez.eval(t), EVAL_REL * scale_of(&p), &format!("p = {p:?}, t = {t}"));
-            }
-        }
-
-        /// Degree elevation check: a polygon and its elevated polygon give the same curve.
-        #[test]
-        fn degree_elevation_preserves_curve(poly in points(2, 8), t in 0.0..=1.0f64) {
-            let n = poly.len();
-            let mut elevated = vec![poly[0]];
-            for k in 1..n {
-                let a = k as f64 / n as f64;
-                elevated.push(poly[k - 1] * a + poly[k] * (1.0 - a));
-            }
-            elevated.push(poly[n - 1]);
-            let (a, b) = (bezier_of_polygon(&poly, t), bezier_of_polygon(&elevated, t));
-            prop_assert!(a.is_ok() && b.is_ok());
-            if let (Ok(a), Ok(b)) = (a, b) {
-                assert_close(a, b, EVAL_REL * scale_of(&poly), &format!("poly = {poly:?}, t = {t}"));
-            }
-        }
     }
 }

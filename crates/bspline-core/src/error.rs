@@ -116,6 +116,175 @@ pub enum CurveError {
         /// Whether the curve is closed.
         closed: bool,
     },
+    /// More control points than [`MAX_POINT_COUNT`](crate::MAX_POINT_COUNT).
+    TooManyPoints {
+        /// How many points were given.
+        count: usize,
+        /// The largest accepted count.
+        max: usize,
+    },
+    /// A number that should be an index or a count is negative, fractional, NaN or too large
+    /// to be one (what the bindings receive from JavaScript, where every number is an `f64`).
+    NotAnIndex {
+        /// The name of the argument.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+    },
+    /// A blending-function derivative order other than 0, 1, 2 or 3.
+    InvalidBlendingOrder {
+        /// The rejected order.
+        order: usize,
+    },
+    /// A sample count of the single Bézier curve of a polygon that is zero or too large.
+    InvalidPolygonSampleCount {
+        /// The rejected count.
+        value: usize,
+        /// The largest accepted count.
+        max: usize,
+    },
+    /// De Casteljau on the whole polygon would cost more than `max` point operations
+    /// (`points² × (samples + 1)`): refused rather than freezing the caller.
+    PolygonTooLarge {
+        /// `points² × (samples + 1)`.
+        work: f64,
+        /// The largest accepted work.
+        max: f64,
+    },
+    /// The memory an operation needs could not be allocated.
+    OutOfMemory {
+        /// The number of bytes requested.
+        bytes: usize,
+    },
+    // General B-splines (knot vectors, any degree, weights) and interpolation.
+    /// A degree of 0, above [`MAX_DEGREE`](crate::MAX_DEGREE), or not less than the number of
+    /// control points (a curve of degree `p` needs at least `p + 1` of them).
+    InvalidDegree {
+        /// The rejected degree.
+        degree: usize,
+        /// The number of control points `n`.
+        point_count: usize,
+    },
+    /// A knot vector whose length is not `n + degree + 1`.
+    KnotCount {
+        /// The number of knots given.
+        len: usize,
+        /// The number of control points `n`.
+        point_count: usize,
+        /// The degree `p`.
+        degree: usize,
+    },
+    /// A knot vector given without control points that is too short for its degree: it needs
+    /// at least `2·degree + 2` knots (`n ≥ degree + 1` control points).
+    TooFewKnots {
+        /// The number of knots given.
+        len: usize,
+        /// The degree `p`.
+        degree: usize,
+    },
+    /// A knot that is NaN, infinite, or larger than
+    /// [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE) in magnitude.
+    InvalidKnot {
+        /// The index of the knot.
+        index: usize,
+        /// The rejected value.
+        value: f64,
+    },
+    /// `knots[index] < knots[index − 1]`.
+    DecreasingKnots {
+        /// The index of the first knot that is smaller than its predecessor.
+        index: usize,
+        /// `knots[index]`.
+        value: f64,
+        /// `knots[index − 1]`.
+        previous: f64,
+    },
+    /// A knot value repeated more than `degree + 1` times (a basis function would vanish
+    /// identically).
+    KnotMultiplicityTooHigh {
+        /// The index of the first repetition beyond `degree + 1`.
+        index: usize,
+        /// The repeated value.
+        value: f64,
+        /// The degree `p`.
+        degree: usize,
+    },
+    /// `knots[degree] == knots[n]`: the domain `[knots[degree], knots[n]]` is a single point.
+    EmptyDomain {
+        /// The degree `p`.
+        degree: usize,
+        /// The number of control points `n`.
+        point_count: usize,
+        /// The common value of `knots[degree]` and `knots[n]`.
+        value: f64,
+    },
+    /// A weight array whose length is not the number of control points.
+    WeightCount {
+        /// The number of weights given.
+        len: usize,
+        /// The number of control points `n`.
+        point_count: usize,
+    },
+    /// A weight that is NaN, infinite, not positive, or outside
+    /// `[MIN_WEIGHT, MAX_WEIGHT]` ([`MIN_WEIGHT`](crate::MIN_WEIGHT),
+    /// [`MAX_WEIGHT`](crate::MAX_WEIGHT)).
+    InvalidWeight {
+        /// The index of the weight (= of its control point).
+        index: usize,
+        /// The rejected value.
+        value: f64,
+    },
+    /// A derivative order above the degree of a general B-spline curve.
+    DerivativeOrderAboveDegree {
+        /// The rejected order.
+        order: u32,
+        /// The degree `p` of the curve.
+        degree: usize,
+    },
+    /// A derivative whose value does not fit in an `f64` (knot spans so short, or weights so
+    /// uneven, that the true derivative exceeds about `1.8e308`).
+    DerivativeOverflow {
+        /// The derivative order.
+        order: u32,
+        /// The parameter.
+        u: f64,
+    },
+    /// Inserting the knot `u` would raise its multiplicity above the degree.
+    InsertionMultiplicity {
+        /// The knot to insert.
+        u: f64,
+        /// Its multiplicity before the insertion.
+        multiplicity: usize,
+        /// The degree `p`.
+        degree: usize,
+    },
+    /// An output or scratch slice of the wrong length.
+    BufferLength {
+        /// The name of the slice argument.
+        name: &'static str,
+        /// Its length.
+        len: usize,
+        /// The required length.
+        expected: usize,
+    },
+    /// Fewer data points than an interpolating curve needs (2 open, 3 closed).
+    TooFewDataPoints {
+        /// How many data points were given.
+        count: usize,
+        /// How many are needed at least.
+        minimum: usize,
+    },
+    /// A control point of an interpolating curve would exceed
+    /// [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE) (possible only for data coordinates
+    /// above [`MAX_ABS_INTERPOLATION_DATA`](crate::MAX_ABS_INTERPOLATION_DATA)).
+    InterpolatedPointTooLarge {
+        /// The index of the control point.
+        index: usize,
+        /// Which coordinate.
+        axis: Axis,
+        /// Its value.
+        value: f64,
+    },
 }
 
 impl CurveError {
@@ -131,123 +300,28 @@ impl CurveError {
             | CurveError::IndexOutOfRange { .. }
             | CurveError::InvalidSampleCount { .. }
             | CurveError::InvalidDerivativeOrder { .. }
-            | CurveError::JoinOutOfRange { .. } => ErrorKind::Range,
-        }
-    }
-}
-
-/// Formats a number the way JavaScript prints it for the common cases (`NaN`, `Infinity`,
-/// exponent notation for very large or very small magnitudes).
-struct JsNumber(f64);
-
-impl fmt::Display for JsNumber {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let v = self.0;
-        if v.is_nan() {
-            f.write_str("NaN")
-        } else if v.is_infinite() {
-            f.write_str(if v > 0.0 { "Infinity" } else { "-Infinity" })
-        } else if v != 0.0 && (v.abs() >= 1e21 || v.abs() < 1e-6) {
-            write!(f, "{v:e}")
-        } else {
-            write!(f, "{v}")
-        }
-    }
-}
-
-impl fmt::Display for CurveError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match *self {
-            CurveError::TooFewPoints { count, minimum } => {
-                let what = match minimum {
-                    4 => "an open curve needs",
-                    3 => "a closed curve needs",
-                    2 => "a Bézier control polygon needs",
-                    _ => "this operation needs",
-                };
-                write!(f, "{what} at least {minimum} control points, got {count}")
-            }
-            CurveError::OddCoordinateCount { len } => write!(
-                f,
-                "points must be a flat array [x0, y0, x1, y1, ...] of even length, got length {len}"
-            ),
-            CurveError::NonFiniteCoordinate { index, axis } => {
-                write!(f, "points[{index}].{axis} is not a finite number")
-            }
-            CurveError::CoordinateTooLarge { index, axis, value } => write!(
-                f,
-                "points[{index}].{axis} = {} exceeds the largest accepted magnitude {}",
-                JsNumber(value),
-                JsNumber(crate::MAX_ABS_COORDINATE)
-            ),
-            CurveError::ParameterOutOfDomain {
-                name,
-                value,
-                min,
-                max,
-            } => {
-                if value.is_finite() {
-                    write!(
-                        f,
-                        "{name} = {} is outside the domain [{}, {}]",
-                        JsNumber(value),
-                        JsNumber(min),
-                        JsNumber(max)
-                    )
-                } else {
-                    write!(
-                        f,
-                        "{name} = {} is not a finite number (the domain is [{}, {}])",
-                        JsNumber(value),
-                        JsNumber(min),
-                        JsNumber(max)
-                    )
-                }
-            }
-            CurveError::IndexOutOfRange { name, index, len } => {
-                if name == "k" {
-                    write!(
-                        f,
-                        "segment index k = {index} is out of range (the curve has {len} segments)"
-                    )
-                } else {
-                    write!(
-                        f,
-                        "point index {name} = {index} is out of range (the curve has {len} control points)"
-                    )
-                }
-            }
-            CurveError::InvalidSampleCount { value, max } => write!(
-                f,
-                "samplesPerSegment must be a positive integer such that \
-                 segmentCount * samplesPerSegment + 1 <= {max}, got {value}"
-            ),
-            CurveError::InvalidDerivativeOrder { order } => {
-                write!(f, "order must be 1, 2 or 3, got {order}")
-            }
-            CurveError::JoinOutOfRange {
-                index,
-                segments,
-                closed,
-            } => {
-                write!(f, "join index j = {index} is out of range ")?;
-                match (closed, segments) {
-                    (true, _) => write!(
-                        f,
-                        "(a closed curve with {segments} segments has the joins 0…{})",
-                        segments.saturating_sub(1)
-                    ),
-                    (false, 0 | 1) => write!(
-                        f,
-                        "(an open curve with {segments} segment has no interior join)"
-                    ),
-                    (false, _) => write!(
-                        f,
-                        "(the interior joins of this open curve are 1…{})",
-                        segments - 1
-                    ),
-                }
-            }
+            | CurveError::JoinOutOfRange { .. }
+            | CurveError::TooManyPoints { .. }
+            | CurveError::NotAnIndex { .. }
+            | CurveError::InvalidBlendingOrder { .. }
+            | CurveError::InvalidPolygonSampleCount { .. }
+            | CurveError::PolygonTooLarge { .. }
+            | CurveError::OutOfMemory { .. } => ErrorKind::Range,
+            CurveError::InvalidDegree { .. }
+            | CurveError::KnotCount { .. }
+            | CurveError::TooFewKnots { .. }
+            | CurveError::InvalidKnot { .. }
+            | CurveError::DecreasingKnots { .. }
+            | CurveError::KnotMultiplicityTooHigh { .. }
+            | CurveError::EmptyDomain { .. }
+            | CurveError::WeightCount { .. }
+            | CurveError::InvalidWeight { .. }
+            | CurveError::DerivativeOrderAboveDegree { .. }
+            | CurveError::DerivativeOverflow { .. }
+            | CurveError::InsertionMultiplicity { .. }
+            | CurveError::BufferLength { .. }
+            | CurveError::TooFewDataPoints { .. }
+            | CurveError::InterpolatedPointTooLarge { .. } => ErrorKind::Range,
         }
     }
 }
@@ -423,5 +497,70 @@ mod tests {
         let e: Box<dyn std::error::Error> =
             Box::new(CurveError::InvalidDerivativeOrder { order: 9 });
         assert_eq!(e.to_string(), "order must be 1, 2 or 3, got 9");
+    }
+
+    #[test]
+    fn general_bspline_messages_and_kinds() {
+        let cases: Vec<(CurveError, &str)> = vec![
+            (
+                CurveError::InvalidDegree {
+                    degree: 0,
+                    point_count: 5,
+                },
+                "degree must be at least 1, got 0",
+            ),
+            (
+                CurveError::InvalidDegree {
+                    degree: 4,
+                    point_count: 4,
+                },
+                "a curve of degree 4 needs at least 5 control points, got 4",
+            ),
+            (
+                CurveError::DecreasingKnots {
+                    index: 5,
+                    value: 2.0,
+                    previous: 3.0,
+                },
+                "knots[5] = 2 is less than knots[4] = 3: knots must be non-decreasing",
+            ),
+            (
+                CurveError::WeightCount {
+                    len: 2,
+                    point_count: 3,
+                },
+                "weights must have one entry per control point (3), got 2",
+            ),
+            (
+                CurveError::InvalidWeight {
+                    index: 1,
+                    value: -0.5,
+                },
+                "weights[1] = -0.5 must be positive",
+            ),
+            (
+                CurveError::DerivativeOrderAboveDegree {
+                    order: 4,
+                    degree: 3,
+                },
+                "order must be between 0 and the degree 3, got 4",
+            ),
+            (
+                CurveError::DerivativeOverflow { order: 2, u: 0.5 },
+                "the derivative of order 2 at u = 0.5 is too large to represent",
+            ),
+            (
+                CurveError::BufferLength {
+                    name: "out",
+                    len: 3,
+                    expected: 4,
+                },
+                "out has length 3, expected 4",
+            ),
+        ];
+        for (error, expected) in cases {
+            assert_eq!(error.to_string(), expected, "for {error:?}");
+            assert_eq!(error.kind(), ErrorKind::Range, "for {error:?}");
+        }
     }
 }

@@ -6,6 +6,7 @@
  */
 import type { WorldPoint } from "../model.js";
 import { handleName } from "./labels.js";
+import { dataHandleName } from "./spline-labels.js";
 import type { Selection } from "./types.js";
 import type { Viewport } from "./viewport.js";
 
@@ -50,6 +51,8 @@ export class PointHandles {
   #selection: Selection = null;
   /** Roving: the point the one button stands for. */
   #current = 0;
+  /** The points are an interpolation's data points D₀…, not control points. */
+  #data = false;
 
   /** @param layer the element the buttons live in; @param help the keyboard help they point to. */
   constructor(layer: HTMLElement, help: HTMLElement) {
@@ -100,19 +103,22 @@ export class PointHandles {
   }
 
   /**
-   * One handle per point (or the roving one) with its name and pressed state, positioned.
-   * Handles of removed points go; if one of them had the focus, it moves to the last handle
-   * (or `fallback`, the figure).
+   * One handle per point (or the roving one) with its name and pressed state, positioned
+   * (`data`: the points are an interpolation's data points D₀…, not control points). Handles
+   * of removed points go; if one of them had the focus, it moves to the last handle (or
+   * `fallback`, the figure).
    */
   sync(
     points: readonly WorldPoint[],
     selection: Selection,
     viewport: Viewport,
     fallback: HTMLElement,
+    data = false,
   ): void {
     const active = activeElementOf(fallback);
     const focused = this.#buttons.indexOf(active as HTMLButtonElement);
     const wasRoving = this.roving;
+    this.#data = data;
     this.#points = points;
     this.#viewport = viewport;
     this.#selection = selection;
@@ -176,7 +182,8 @@ export class PointHandles {
   }
 
   #name(b: HTMLButtonElement, i: number): void {
-    const name = handleName(i, this.#points[i]);
+    const p = this.#points[i];
+    const name = this.#data ? dataHandleName(i, p) : handleName(i, p);
     if (b.getAttribute("aria-label") !== name) b.setAttribute("aria-label", name);
     b.dataset.index = String(i);
   }

@@ -24,7 +24,9 @@ export const hullsLayer: Layer = {
   name: "hulls",
   draw(f) {
     const { curve } = f.state;
-    if (!curve) return;
+    // segmentHull is the uniform cubic curve's (a general curve's span lies in the hull of its
+    // p + 1 points too; the demo says that hulls are not drawn for it).
+    if (!curve || f.general) return;
     const { ctx, theme } = f;
     const hulls = hullsToDraw(f);
     if (hulls.length > RENDER_BUDGET.hulls) {
