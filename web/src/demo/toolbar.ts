@@ -18,43 +18,58 @@ export interface Toolbar {
   refreshSelection(): void;
 }
 
-export function mountToolbar(app: DemoApp): Toolbar {
-  const { figure } = app;
-  const undo = byId<HTMLButtonElement>("undo-button");
-  const redo = byId<HTMLButtonElement>("redo-button");
-  const del = byId<HTMLButtonElement>("delete-button");
-  const move = byId<HTMLButtonElement>("move-button");
-  const triplicate = byId<HTMLButtonElement>("triplicate-button");
-  const clamp = byId<HTMLButtonElement>("clamp-button");
-  const closedBox = byId<HTMLInputElement>("closed-checkbox");
-  const counts = byId("counts");
-  const segmentSelect = byId<HTMLSelectElement>("segment-select");
+/** The counts line: "7 control points (m = 6) · 4 segments (Q₃…Q₆)". */
+function countsText(n: number, segs: number, closed: boolean): string {
+  const range = segs > 0 ? ` (Q${subscript(3)}…Q${subscript(segs + 2)})` : "";
+  return `${n} control point${n === 1 ? "" : "s"}${n > 0 ? ` (m = ${n - 1})` : ""} · ${segs} segment${segs === 1 ? "" : "s"}${range}${closed ? " · closed" : ""}`;
+}
 
-  const selectedPoint = (): number | undefined => {
-    const sel = figure.selection;
-    return sel?.kind === "point" ? sel.index : undefined;
-  };
+/** The edit buttons act on the figure (those for a point on the selected one). */
+function listenButtons(app: DemoApp, b: ReturnType<typeof buttons>): void {
+  const { figure } = app;
   const withPoint = (action: (i: number) => void) => () => {
-    const i = selectedPoint();
-    if (i !== undefined) action(i);
+    const sel = figure.selection;
+    if (sel?.kind === "point") action(sel.index);
   };
-  undo.addEventListener("click", () => figure.undo());
-  redo.addEventListener("click", () => figure.redo());
-  del.addEventListener(
+  b.undo.addEventListener("click", () => figure.undo());
+  b.redo.addEventListener("click", () => figure.redo());
+  b.del.addEventListener(
     "click",
     withPoint((i) => figure.deletePoint(i)),
   );
   // The figure says "Click where P_i should go" in its live region.
-  move.addEventListener(
+  b.move.addEventListener(
     "click",
     withPoint((i) => figure.beginMoveMode(i)),
   );
-  triplicate.addEventListener(
+  b.triplicate.addEventListener(
     "click",
     withPoint((i) => figure.triplicatePoint(i)),
   );
-  clamp.addEventListener("click", () => figure.clampEnds());
-  closedBox.addEventListener("change", () => figure.setClosed(closedBox.checked, { record: true }));
+  b.clamp.addEventListener("click", () => figure.clampEnds());
+  b.closedBox.addEventListener("change", () =>
+    figure.setClosed(b.closedBox.checked, { record: true }),
+  );
+}
+
+function buttons() {
+  return {
+    undo: byId<HTMLButtonElement>("undo-button"),
+    redo: byId<HTMLButtonElement>("redo-button"),
+    del: byId<HTMLButtonElement>("delete-button"),
+    move: byId<HTMLButtonElement>("move-button"),
+    triplicate: byId<HTMLButtonElement>("triplicate-button"),
+    clamp: byId<HTMLButtonElement>("clamp-button"),
+    closedBox: byId<HTMLInputElement>("closed-checkbox"),
+  };
+}
+
+export function mountToolbar(app: DemoApp): Toolbar {
+  const { figure } = app;
+  const b = buttons();
+  const counts = byId("counts");
+  const segmentSelect = byId<HTMLSelectElement>("segment-select");
+  listenButtons(app, b);
   segmentSelect.addEventListener("change", () => {
     const v = segmentSelect.value;
     figure.select(v === "" ? null : { kind: "segment", index: Number(v) });
@@ -65,38 +80,30 @@ export function mountToolbar(app: DemoApp): Toolbar {
     segmentSelect.value = sel?.kind === "segment" ? String(sel.index) : "";
   };
   const refreshButtons = () => {
-    setDisabled(undo, !figure.canUndo);
-    setDisabled(redo, !figure.canRedo);
+    setDisabled(b.undo, !figure.canUndo);
+    setDisabled(b.redo, !figure.canRedo);
     const point = figure.selection?.kind === "point";
-    setDisabled(del, !point);
-    setDisabled(move, !point);
-    setDisabled(triplicate, !point);
-    setDisabled(clamp, figure.points.length < 2 || figure.closed);
-    closedBox.checked = figure.closed;
-  };
-  const refreshCounts = () => {
-    const n = figure.points.length;
-    const segs = figure.segmentCount;
-    const range = segs > 0 ? ` (Q${subscript(3)}…Q${subscript(segs + 2)})` : "";
-    counts.textContent = `${n} control point${n === 1 ? "" : "s"}${n > 0 ? ` (m = ${n - 1})` : ""} · ${segs} segment${segs === 1 ? "" : "s"}${range}${figure.closed ? " · closed" : ""}`;
-    counts.dataset.segments = String(segs);
+    setDisabled(b.del, !point);
+    setDisabled(b.move, !point);
+    setDisabled(b.triplicate, !point);
+    setDisabled(b.clamp, figure.points.length < 2 || figure.closed);
+    b.closedBox.checked = figure.closed;
   };
   let listed = -1;
   const refreshSegments = () => {
-    if (listed === figure.segmentCount) {
-      refreshSelection();
-      return;
+    if (listed !== figure.segmentCount) {
+      listed = figure.segmentCount;
+      const options = [h("option", { value: "", text: "none" })];
+      for (let k = 0; k < figure.segmentCount; k++)
+        options.push(h("option", { value: String(k), text: segmentLabel(k) }));
+      segmentSelect.replaceChildren(...options);
     }
-    listed = figure.segmentCount;
-    const options = [h("option", { value: "", text: "none" })];
-    for (let k = 0; k < figure.segmentCount; k++)
-      options.push(h("option", { value: String(k), text: segmentLabel(k) }));
-    segmentSelect.replaceChildren(...options);
     refreshSelection();
   };
   return {
     refresh() {
-      refreshCounts();
+      counts.textContent = countsText(figure.points.length, figure.segmentCount, figure.closed);
+      counts.dataset.segments = String(figure.segmentCount);
       refreshSegments();
       refreshButtons();
     },
