@@ -103,4 +103,6 @@ run("vite", ["build", "--config", "vite.config.ts"]);
 mkdirSync(join(dist, "site", "examples"), { recursive: true });
 cpSync(join(dist, "standalone.js"), join(dist, "site", "standalone.js"));
 cpSync(join(root, "web", "examples"), join(dist, "site", "examples"), { recursive: true });
+step("Writing the attribute reference page dist/site/attributes.html");
+run("node", [join(root, "scripts", "attribute-reference.mjs"), "--site", join(dist, "site")]);
 console.log("\nBuilt dist/ (npm package) and dist/site/ (static site).");

@@ -26,8 +26,15 @@ export interface AttributeInfo {
   readonly value: string;
   /** The default (the README's "Default" column). */
   readonly default: string;
+  /** A figure that shows the attribute (HTML), for the attribute reference page. */
+  readonly example: string;
   /** Bounds and unit of a number attribute. */
-  readonly range?: { readonly min: number; readonly max: number; readonly unit: string };
+  readonly range?: {
+    readonly min: number;
+    readonly max: number;
+    /** Named in messages (translated: i18n `attr.unit.*`). */
+    readonly unit: "pixels" | "segments per second";
+  };
 }
 
 /** Default animation speed, in segments per second. */
@@ -48,6 +55,8 @@ export const ATTRIBUTE_TABLE = [
     reflect: "own",
     value: "JSON array of `[x, y]` pairs: P₀, P₁, …, P_m",
     default: "none (or the lesson's)",
+    example:
+      '<bspline-demo points="[[60,280],[150,70],[300,60],[330,290],[470,300],[560,120]]"></bspline-demo>',
   },
   {
     name: "closed",
@@ -55,6 +64,8 @@ export const ATTRIBUTE_TABLE = [
     reflect: "own",
     value: "boolean: the indices wrap around, n points give n segments",
     default: "off",
+    example:
+      '<bspline-demo points="[[190,80],[470,70],[540,280],[130,290]]" closed height="300"></bspline-demo>',
   },
   {
     name: "lesson",
@@ -62,6 +73,7 @@ export const ATTRIBUTE_TABLE = [
     reflect: "text",
     value: "a preset (points, layers, caption), see below; the other attributes override it",
     default: "none",
+    example: '<bspline-demo lesson="local-control"></bspline-demo>',
   },
   {
     name: "layers",
@@ -69,6 +81,7 @@ export const ATTRIBUTE_TABLE = [
     reflect: "text",
     value: "which layers show, see below",
     default: "`polygon curve segment-colors labels knots`",
+    example: '<bspline-demo lesson="segments" layers="+hulls +comb -knots"></bspline-demo>',
   },
   {
     name: "blending",
@@ -76,6 +89,7 @@ export const ATTRIBUTE_TABLE = [
     reflect: "flag",
     value: "boolean: a small plot of the four blending functions B(t), with the cursor",
     default: "off",
+    example: '<bspline-demo lesson="blending" blending></bspline-demo>',
   },
   {
     name: "controls",
@@ -83,6 +97,7 @@ export const ATTRIBUTE_TABLE = [
     reflect: "flag",
     value: "boolean: a Play/Pause button and a slider for the parameter u",
     default: "off (on with `autoplay` or `blending`)",
+    example: '<bspline-demo lesson="segments" controls></bspline-demo>',
   },
   {
     name: "autoplay",
@@ -91,6 +106,7 @@ export const ATTRIBUTE_TABLE = [
     value:
       "boolean: move Q(u) along the curve on its own (never when the reader asked for reduced motion, and only while the figure is on screen)",
     default: "off",
+    example: '<bspline-demo lesson="blending" autoplay></bspline-demo>',
   },
   {
     name: "speed",
@@ -99,6 +115,7 @@ export const ATTRIBUTE_TABLE = [
     value: "animation speed, segments per second (0–20)",
     default: "`0.5`",
     range: { min: 0, max: MAX_SPEED, unit: "segments per second" },
+    example: '<bspline-demo lesson="closed-m6" autoplay speed="2"></bspline-demo>',
   },
   {
     name: "readonly",
@@ -106,6 +123,7 @@ export const ATTRIBUTE_TABLE = [
     reflect: "flag",
     value: "boolean: points cannot be moved, added or deleted (they stay focusable and named)",
     default: "off",
+    example: '<bspline-demo lesson="triplicate" readonly></bspline-demo>',
   },
   {
     name: "width",
@@ -114,6 +132,8 @@ export const ATTRIBUTE_TABLE = [
     value: "design width in pixels (40–4000): the coordinate range and the aspect ratio",
     default: "`640`",
     range: SIZE,
+    example:
+      '<bspline-demo points="[[40,160],[120,40],[200,160],[280,40],[360,160]]" width="400" height="200"></bspline-demo>',
   },
   {
     name: "height",
@@ -122,6 +142,8 @@ export const ATTRIBUTE_TABLE = [
     value: "design height in pixels (40–4000)",
     default: "`360`",
     range: SIZE,
+    example:
+      '<bspline-demo points="[[60,60],[200,200],[340,60],[480,200],[580,80]]" height="260"></bspline-demo>',
   },
   {
     name: "caption",
@@ -129,6 +151,17 @@ export const ATTRIBUTE_TABLE = [
     reflect: "text",
     value: "text under the figure (shown as text, never as HTML)",
     default: "none (or the lesson's)",
+    example:
+      '<bspline-demo lesson="convex-hull" caption="Each segment stays inside the convex hull of its four points."></bspline-demo>',
+  },
+  {
+    name: "lang",
+    property: "lang",
+    reflect: "own",
+    value:
+      "language of the figure's text: the names of points and controls, messages, numbers (`en`, `de`); followed when it changes",
+    default: "the nearest ancestor's `lang`, as in HTML (`en` if none)",
+    example: '<bspline-demo lesson="local-control" lang="de" controls></bspline-demo>',
   },
 ] as const satisfies readonly AttributeInfo[];
 

@@ -90,7 +90,7 @@ describe("parseBoolean", () => {
 });
 
 describe("parseNumber", () => {
-  const range = { min: 40, max: 4000, unit: "pixels" };
+  const range = { min: 40, max: 4000, unit: "pixels" } as const;
   it("reads numbers, with an optional px", () => {
     expect(parseNumber("height", "300", 360, range)).toEqual({ value: 300 });
     expect(parseNumber("height", " 250px ", 360, range)).toEqual({ value: 250 });
