@@ -64,12 +64,12 @@ async function screenOf(page: Page, x: number, y: number): Promise<{ x: number; 
 }
 
 describe("demo page", () => {
-  it("loads with the figure, the closed checkbox, Play and the Parameter t slider, without errors", async () => {
+  it("loads with the figure, the closed checkbox, Play and the global parameter u slider, without errors", async () => {
     const { page, errors, close } = await open();
     await expect.poll(() => handles(page).count()).toBe(7);
     await expect(page.getByRole("checkbox", { name: /Closed/ }).count()).resolves.toBe(1);
     await expect(page.getByRole("button", { name: /^(Play|Pause)/ }).count()).resolves.toBe(1);
-    const slider = page.getByRole("slider", { name: "Parameter t", exact: true });
+    const slider = page.getByRole("slider", { name: "Global parameter u", exact: true });
     await expect(slider.getAttribute("max")).resolves.toBe("4");
     expect(await segments(page)).toBe(4);
     await expect(page.locator("#counts").textContent()).resolves.toContain("4 segments (Q₃…Q₆)");
@@ -423,10 +423,10 @@ describe("demo page", () => {
     await pressUntil("Tab", /^Segment/);
     const order = [
       "Play",
-      "Step back",
-      "Step forward",
+      "Step u back",
+      "Step u forward",
       "Speed",
-      "Parameter t",
+      "Global parameter u",
       "Go to lesson",
       "Segment",
     ];
@@ -452,7 +452,7 @@ describe("demo page", () => {
     expect(await segments(page)).toBe(9);
 
     // Play, then pause.
-    const slider = page.getByRole("slider", { name: "Parameter t", exact: true });
+    const slider = page.getByRole("slider", { name: "Global parameter u", exact: true });
     await pressUntil("Tab", /^Play$/);
     const u0 = Number(await slider.inputValue());
     await page.keyboard.press("Enter");
@@ -465,8 +465,8 @@ describe("demo page", () => {
     await page.waitForTimeout(200);
     expect(Number(await slider.inputValue())).toBe(u1);
 
-    // Scrub Parameter t with the arrow keys: one Step (0.05) per press, a segment per Page Up.
-    await pressUntil("Tab", /^Parameter t$/);
+    // Scrub the global parameter u with the arrow keys: one Step (0.05) per press, a segment per Page Up.
+    await pressUntil("Tab", /^Global parameter u$/);
     await page.keyboard.press("Home");
     expect(Number(await slider.inputValue())).toBe(0);
     for (let i = 0; i < 3; i++) await page.keyboard.press("ArrowRight");
@@ -526,7 +526,7 @@ describe("demo page", () => {
     await page.getByRole("checkbox", { name: /Closed/ }).check();
     expect(await segments(page)).toBe(7);
     await expect(
-      page.getByRole("slider", { name: "Parameter t" }).getAttribute("max"),
+      page.getByRole("slider", { name: "Global parameter u" }).getAttribute("max"),
     ).resolves.toBe("7");
     await page.getByRole("button", { name: "Undo" }).click();
     expect(await segments(page)).toBe(4);
@@ -593,7 +593,7 @@ describe("demo page", () => {
 
   it("animates while playing and stands still when paused", async () => {
     const { page, errors, close } = await open({ reducedMotion: "no-preference" });
-    const slider = page.getByRole("slider", { name: "Parameter t", exact: true });
+    const slider = page.getByRole("slider", { name: "Global parameter u", exact: true });
     const pause = page.getByRole("button", { name: /^Pause/ });
     await expect(pause.count()).resolves.toBe(1);
     const v0 = Number(await slider.inputValue());
@@ -612,7 +612,7 @@ describe("demo page", () => {
   it("starts paused under prefers-reduced-motion", async () => {
     const { page, errors, close } = await open({ reducedMotion: "reduce" });
     await expect(page.getByRole("button", { name: /^Play/ }).count()).resolves.toBe(1);
-    const slider = page.getByRole("slider", { name: "Parameter t", exact: true });
+    const slider = page.getByRole("slider", { name: "Global parameter u", exact: true });
     const v0 = await slider.inputValue();
     await page.waitForTimeout(500);
     expect(await slider.inputValue()).toBe(v0);

@@ -5,7 +5,8 @@
  *
  * A bad value never throws: it yields an {@link AttributeError} that names the attribute, and the
  * option falls back to its default (or, for `points`, to no points), so one typo in a course page
- * costs one figure one option, not the page.
+ * costs one figure one option, not the page. Messages are in the language of the translator given
+ * (the element's; English by default), with the attribute names and values as written.
  * @module
  */
 import {
@@ -15,6 +16,7 @@ import {
   type AttributeName,
   DEFAULT_SPEED,
 } from "./element-attribute-table.js";
+import { type Translator, translator } from "./i18n/index.js";
 import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "./lessons.js";
 import {
   DEFAULT_LAYERS,
@@ -68,12 +70,14 @@ export const LAYER_NAMES: Readonly<Record<string, LayerKey>> = Object.freeze(
   Object.fromEntries(LAYERS.map((l) => [l.attribute, l.key])),
 );
 
+/** English, for messages to programmers (thrown errors) and by default. */
+const EN = translator("en");
+
 /** The message shown for too few points, or "" when there are enough. */
-export function tooFewPointsMessage(count: number, closed: boolean): string {
+export function tooFewPointsMessage(count: number, closed: boolean, t: Translator = EN): string {
   const need = minimumPoints(closed);
   if (count >= need) return "";
-  const kind = closed ? "a closed curve" : "an open curve";
-  return `points: ${count} ${count === 1 ? "point makes" : "points make"} no segment; ${kind} needs at least ${need}`;
+  return t.plural(closed ? "attr.tooFew.closed" : "attr.tooFew.open", count, { need });
 }
 
 function quote(text: string, max = 24): string {
@@ -81,20 +85,22 @@ function quote(text: string, max = 24): string {
   return JSON.stringify(short);
 }
 
-function describe(value: unknown): string {
+function describe(value: unknown, t: Translator): string {
   if (value === null) return "null";
-  if (Array.isArray(value)) return "an array";
-  if (typeof value === "string") return `the text ${quote(value, 12)}`;
+  if (Array.isArray(value)) return t("attr.value.array");
+  if (typeof value === "string") return t("attr.value.text", { text: quote(value, 12) });
   if (typeof value === "number") return String(value);
   if (value === undefined) return "undefined";
-  return typeof value === "object" ? "an object" : `a ${typeof value}`;
+  return typeof value === "object"
+    ? t("attr.value.object")
+    : t("attr.value.type", { type: typeof value });
 }
 
-function coordinate(value: unknown, where: string): number {
+function coordinate(value: unknown, where: string, t: Translator): number {
   if (typeof value !== "number")
-    throw new TypeError(`${where} is ${describe(value)}, expected a number`);
+    throw new TypeError(t("attr.coordinate.notNumber", { where, value: describe(value, t) }));
   if (!Number.isFinite(value) || Math.abs(value) > MAX_ABS_COORDINATE) {
-    throw new TypeError(`${where} is ${value}, expected a finite number`);
+    throw new TypeError(t("attr.coordinate.notFinite", { where, value: String(value) }));
   }
   return value;
 }
@@ -104,24 +110,21 @@ function coordinate(value: unknown, where: string): number {
  * `{x, y}` objects. Returns a fresh array of pairs.
  * @throws TypeError naming the point, e.g. `P2 y is the text "a", expected a number`.
  */
-export function normalizePoints(value: unknown): Vec2[] {
+export function normalizePoints(value: unknown, t: Translator = EN): Vec2[] {
   if (!Array.isArray(value)) {
-    throw new TypeError(`expected an array of [x, y] pairs, got ${describe(value)}`);
+    throw new TypeError(t("attr.points.notArray", { value: describe(value, t) }));
   }
   return value.map((p: unknown, i): Vec2 => {
+    const index = String(i);
     if (Array.isArray(p)) {
-      if (p.length !== 2) {
-        throw new TypeError(
-          `P${i} has ${p.length} ${p.length === 1 ? "value" : "values"}, expected an [x, y] pair`,
-        );
-      }
-      return [coordinate(p[0], `P${i} x`), coordinate(p[1], `P${i} y`)];
+      if (p.length !== 2) throw new TypeError(t.plural("attr.points.length", p.length, { index }));
+      return [coordinate(p[0], `P${i} x`, t), coordinate(p[1], `P${i} y`, t)];
     }
     if (typeof p === "object" && p !== null && "x" in p && "y" in p) {
       const o = p as { x: unknown; y: unknown };
-      return [coordinate(o.x, `P${i} x`), coordinate(o.y, `P${i} y`)];
+      return [coordinate(o.x, `P${i} x`, t), coordinate(o.y, `P${i} y`, t)];
     }
-    throw new TypeError(`P${i} is ${describe(p)}, expected an [x, y] pair`);
+    throw new TypeError(t("attr.points.notPair", { index, value: describe(p, t) }));
   });
 }
 
@@ -135,15 +138,18 @@ function shortJsonError(error: unknown): string {
  * Parses the `points` attribute: JSON, an array of `[x, y]` pairs.
  * @returns the points, or an error message that starts with `points:`.
  */
-export function parsePoints(text: string): { points: Vec2[] } | { error: string } {
+export function parsePoints(
+  text: string,
+  t: Translator = EN,
+): { points: Vec2[] } | { error: string } {
   let data: unknown;
   try {
     data = JSON.parse(text);
   } catch (error) {
-    return { error: `points: expected a JSON array of [x, y] pairs (${shortJsonError(error)})` };
+    return { error: t("attr.points.json", { detail: shortJsonError(error) }) };
   }
   try {
-    return { points: normalizePoints(data) };
+    return { points: normalizePoints(data, t) };
   } catch (error) {
     return { error: `points: ${(error as Error).message}` };
   }
@@ -161,21 +167,35 @@ export function parseBoolean(text: string | null, fallback = false): boolean {
 /** The bounds and unit of a number attribute. */
 export type NumberRange = NonNullable<AttributeInfo["range"]>;
 
+/** The units of the number attributes, in the reader's language. */
+const UNITS: Readonly<Record<NumberRange["unit"], "attr.unit.pixels" | "attr.unit.speed">> = {
+  pixels: "attr.unit.pixels",
+  "segments per second": "attr.unit.speed",
+};
+
 /** A number attribute within [min, max]; null text → the fallback without an error. */
 export function parseNumber(
   name: AttributeName,
   text: string | null,
   fallback: number,
   { min, max, unit }: NumberRange,
+  t: Translator = EN,
 ): { value: number; error?: string } {
   if (text === null) return { value: fallback };
   const trimmed = text.trim().replace(/px$/i, "");
   const value = trimmed === "" ? Number.NaN : Number(trimmed);
+  const units = t(UNITS[unit]);
   if (!Number.isFinite(value)) {
-    return { value: fallback, error: `${name}: expected a number of ${unit}, got ${quote(text)}` };
+    return {
+      value: fallback,
+      error: t("attr.number.nan", { name, unit: units, text: quote(text) }),
+    };
   }
   if (value < min || value > max) {
-    return { value: fallback, error: `${name}: ${value} is outside ${min}…${max} ${unit}` };
+    return {
+      value: fallback,
+      error: t("attr.number.range", { name, value, min, max, unit: units }),
+    };
   }
   return { value };
 }
@@ -189,6 +209,7 @@ export function parseNumber(
 export function parseLayers(
   text: string,
   base: Readonly<Layers>,
+  t: Translator = EN,
 ): { layers: Layers; error?: string } {
   const tokens = text.split(/[\s,]+/).filter(Boolean);
   if (tokens.length === 1 && tokens[0] === "none") return { layers: { ...NO_LAYERS } };
@@ -196,7 +217,7 @@ export function parseLayers(
   if (signed.length !== 0 && signed.length !== tokens.length) {
     return {
       layers: { ...base },
-      error: `layers: use either a list of names or only +name/-name changes, not both (${quote(text)})`,
+      error: t("attr.layers.mixed", { text: quote(text) }),
     };
   }
   const layers: Layers = signed.length ? { ...base } : { ...NO_LAYERS };
@@ -211,14 +232,23 @@ export function parseLayers(
   if (unknown.length) {
     return {
       layers,
-      error: `layers: unknown ${unknown.length === 1 ? "name" : "names"} ${unknown.map((u) => quote(u, 20)).join(", ")} (known: ${Object.keys(LAYER_NAMES).join(" ")})`,
+      error: t.plural("attr.layers.unknown", unknown.length, {
+        names: unknown.map((u) => quote(u, 20)).join(", "),
+        known: Object.keys(LAYER_NAMES).join(" "),
+      }),
     };
   }
   return { layers };
 }
 
-/** Reads every attribute (a `getAttribute`-like function) into a configuration and its errors. */
-export function resolveConfig(get: (name: AttributeName) => string | null): {
+/**
+ * Reads every attribute (a `getAttribute`-like function) into a configuration and its errors,
+ * phrased in `t`'s language (a lesson's caption too).
+ */
+export function resolveConfig(
+  get: (name: AttributeName) => string | null,
+  t: Translator = EN,
+): {
   config: ElementConfig;
   errors: AttributeError[];
 } {
@@ -233,7 +263,10 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
     if (!lesson) {
       fail(
         "lesson",
-        `lesson: unknown lesson ${quote(lessonName)} (known: ${Object.keys(LESSON_PRESETS).join(", ")})`,
+        t("attr.lesson.unknown", {
+          name: quote(lessonName),
+          known: Object.keys(LESSON_PRESETS).join(", "),
+        }),
       );
     }
   }
@@ -241,7 +274,7 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
   let points: Vec2[] = lesson ? lesson.points.map(([x, y]): Vec2 => [x, y]) : [];
   const pointsText = get("points");
   if (pointsText !== null) {
-    const parsed = parsePoints(pointsText);
+    const parsed = parsePoints(pointsText, t);
     if ("error" in parsed) {
       fail("points", parsed.error);
       points = [];
@@ -252,21 +285,21 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
   const closed = parseBoolean(get("closed"), lesson?.closed ?? false);
   const pointsOk = !errors.some((e) => e.attribute === "points");
   if (pointsOk && (pointsText !== null || lesson)) {
-    const few = tooFewPointsMessage(points.length, closed);
+    const few = tooFewPointsMessage(points.length, closed, t);
     if (few) fail("points", few, true);
   }
 
   let layers: Layers = { ...(lesson?.layers ?? DEFAULT_LAYERS) };
   const layersText = get("layers");
   if (layersText !== null && layersText.trim() !== "") {
-    const parsed = parseLayers(layersText, layers);
+    const parsed = parseLayers(layersText, layers, t);
     layers = parsed.layers;
     if (parsed.error) fail("layers", parsed.error);
   }
 
   const number = (name: "width" | "height" | "speed", fallback: number) => {
     const { range } = ATTRIBUTE_TABLE.find((a) => a.name === name) as { range: NumberRange };
-    const parsed = parseNumber(name, get(name), fallback, range);
+    const parsed = parseNumber(name, get(name), fallback, range, t);
     if (parsed.error) fail(name, parsed.error);
     return parsed.value;
   };
@@ -286,13 +319,18 @@ export function resolveConfig(get: (name: AttributeName) => string | null): {
       readOnly: parseBoolean(get("readonly")),
       width,
       height,
-      caption: get("caption") ?? lesson?.caption ?? "",
+      caption: get("caption") ?? (lesson ? presetCaption(lessonName, lesson, t) : ""),
       sampleMethod: lesson?.sampleMethod ?? "direct",
       sampleStep: lesson?.sampleStep ?? DEFAULT_SAMPLE_STEP,
       lesson: lesson ? lessonName : "",
     },
     errors,
   };
+}
+
+/** A lesson preset's caption in `t`'s language (the preset's own English one without a translation). */
+export function presetCaption(name: string, lesson: LessonPreset, t: Translator = EN): string {
+  return t.lookup(`preset.${name}.caption`) ?? lesson.caption;
 }
 
 /**

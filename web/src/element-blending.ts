@@ -7,6 +7,7 @@
 import { blendingTable } from "./blending-table.js";
 import { blendingFunctions } from "./curve.js";
 import { pointLabel } from "./figure/index.js";
+import { type Translator, translator } from "./i18n/index.js";
 import { BLENDING_FUNCTIONS } from "./model.js";
 
 const SAMPLES = 64;
@@ -137,6 +138,7 @@ function drawLegend(
   theme: PanelTheme,
   indices: PanelState["indices"],
   weights: readonly number[],
+  t: Translator,
 ): void {
   ctx.textAlign = "left";
   ctx.textBaseline = "middle";
@@ -148,7 +150,7 @@ function drawLegend(
     ctx.fillRect(x, y - 1.5, 12, 3);
     ctx.fillStyle = theme.text;
     const who = indices ? pointLabel(indices[j]) : `P${BLENDING_FUNCTIONS[j].point}`;
-    ctx.fillText(`${who}  ${weights[j].toFixed(2)}`, x + 17, y);
+    ctx.fillText(`${who}  ${t.num(weights[j], 2)}`, x + 17, y);
   }
 }
 
@@ -157,12 +159,14 @@ export class BlendingPanel {
   readonly canvas: HTMLCanvasElement;
   #state: PanelState = { t: 0, indices: null };
   #theme: PanelTheme;
+  #t: Translator;
   #frame = 0;
   #resize: ResizeObserver | undefined;
 
-  constructor(canvas: HTMLCanvasElement, theme: PanelTheme) {
+  constructor(canvas: HTMLCanvasElement, theme: PanelTheme, t: Translator = translator("en")) {
     this.canvas = canvas;
     this.#theme = theme;
+    this.#t = t;
     canvas.setAttribute("role", "img");
     if (typeof ResizeObserver !== "undefined") {
       this.#resize = new ResizeObserver(() => this.requestDraw());
@@ -173,6 +177,12 @@ export class BlendingPanel {
 
   set theme(theme: PanelTheme) {
     this.#theme = theme;
+    this.requestDraw();
+  }
+
+  /** The language of the legend's numbers and of the accessible name. */
+  set t(t: Translator) {
+    this.#t = t;
     this.requestDraw();
   }
 
@@ -213,8 +223,8 @@ export class BlendingPanel {
     drawAxes(ctx, box, this.#theme);
     drawFunctions(ctx, box, this.#theme);
     drawCursor(ctx, box, this.#theme, t, weights);
-    drawLegend(ctx, box, this.#theme, indices, weights);
-    canvas.setAttribute("aria-label", describeWeights(t, indices, weights));
+    drawLegend(ctx, box, this.#theme, indices, weights, this.#t);
+    canvas.setAttribute("aria-label", describeWeights(t, indices, weights, this.#t));
   }
 
   /** Stops observing the canvas. */
@@ -230,7 +240,8 @@ export function describeWeights(
   t: number,
   indices: readonly number[] | null,
   weights: readonly number[],
+  say: Translator = translator("en"),
 ): string {
-  const parts = weights.map((w, j) => `${indices ? `P${indices[j]}` : `B${j}`} ${w.toFixed(2)}`);
-  return `Blending functions at t = ${t.toFixed(2)}: ${parts.join(", ")}`;
+  const parts = weights.map((w, j) => `${indices ? `P${indices[j]}` : `B${j}`} ${say.num(w, 2)}`);
+  return say("element.blendingWeights", { t: say.num(t, 2), weights: parts.join(", ") });
 }

@@ -9,6 +9,7 @@
 import { element } from "./dom.js";
 import { BlendingPanel, type PanelTheme } from "./element-blending.js";
 import { type Figure, readTheme } from "./figure/index.js";
+import { type Translator, translator } from "./i18n/index.js";
 import { subscript } from "./model.js";
 import { browserScheduler, Player } from "./player.js";
 
@@ -55,6 +56,7 @@ export class ElementControls {
   #wantsPlay: boolean | undefined;
   /** Listeners outside the element (media queries), removed by {@link destroyPanel}. */
   #listeners = new AbortController();
+  #t: Translator = translator("en");
 
   constructor(host: ControlsHost) {
     this.#host = host;
@@ -67,7 +69,6 @@ export class ElementControls {
     });
     this.#controls.hidden = true;
     this.#play.type = "button";
-    this.#play.textContent = "Play";
     this.#play.setAttribute("aria-pressed", "false");
     this.#play.addEventListener("click", () => {
       this.#wantsPlay = !this.#wants();
@@ -79,7 +80,6 @@ export class ElementControls {
     slider.max = "1";
     slider.step = "0.01";
     slider.value = "0";
-    slider.setAttribute("aria-label", "Parameter u");
     slider.addEventListener("input", () => {
       this.#wantsPlay = false;
       this.#updatePlayback();
@@ -89,6 +89,16 @@ export class ElementControls {
     this.#controls.append(this.#play, slider, this.#readout);
     this.#blendingCanvas.hidden = true;
     this.below.append(this.#controls, this.#blendingCanvas);
+    this.locale = this.#t;
+  }
+
+  /** The language of the controls' names and numbers. */
+  set locale(t: Translator) {
+    this.#t = t;
+    this.#slider.setAttribute("aria-label", t("element.parameter"));
+    if (this.#panel) this.#panel.t = t;
+    this.#updatePlayback();
+    this.#show();
   }
 
   /** The current parameter u ∈ [0, segments]. */
@@ -115,6 +125,11 @@ export class ElementControls {
     this.#updatePlayback();
   }
 
+  /** Draws the blending panel at once (before printing). */
+  drawNow(): void {
+    this.#panel?.draw();
+  }
+
   /** Stops the animation until the next {@link update} (the element left the page, maybe for a move). */
   pause(): void {
     this.#player.pause();
@@ -130,7 +145,7 @@ export class ElementControls {
   }
 
   #createPanel(): void {
-    this.#panel = new BlendingPanel(this.#blendingCanvas, this.#panelTheme());
+    this.#panel = new BlendingPanel(this.#blendingCanvas, this.#panelTheme(), this.#t);
     // Follow a switch between light and dark (the figure re-reads its own theme).
     matchMedia("(prefers-color-scheme: dark)").addEventListener(
       "change",
@@ -149,7 +164,7 @@ export class ElementControls {
 
   #updatePlayback(): void {
     const wants = this.#wants();
-    this.#play.textContent = wants ? "Pause" : "Play";
+    this.#play.textContent = this.#t(wants ? "element.pause" : "element.play");
     this.#play.setAttribute("aria-pressed", String(wants));
     const s = this.#state;
     if (wants && s?.ready && s.visible && s.segments > 0) this.#player.play();
@@ -164,11 +179,15 @@ export class ElementControls {
     this.#slider.value = String(u);
     if (segments === 0 || !this.#state?.ready || !figure) {
       this.#readout.textContent = "";
+      this.#slider.removeAttribute("aria-valuetext");
       return;
     }
     const k = Math.min(Math.floor(u), segments - 1);
     const t = u - k;
-    this.#readout.textContent = `u = ${u.toFixed(2)} · Q${subscript(k + 3)}, t = ${t.toFixed(2)}`;
+    const { num } = this.#t;
+    const where = { u: num(u, 2), segment: `Q${subscript(k + 3)}`, t: num(t, 2) };
+    this.#readout.textContent = this.#t("element.readout", where);
+    this.#slider.setAttribute("aria-valuetext", this.#t("element.parameterValue", where));
     if (this.#panel && !this.#blendingCanvas.hidden) {
       const w = figure.curve?.weightsAt(u);
       this.#panel.update({ t: w ? w.t : t, indices: w ? w.indices : null });

@@ -11,12 +11,15 @@ import {
   tooFewPointsMessage,
 } from "./element-attributes.js";
 import type { Figure } from "./figure/index.js";
+import { type Translator, translator } from "./i18n/index.js";
 
 export class AttributeReport {
   readonly #message: HTMLElement;
   readonly #warned = new Set<string>();
   #errors: AttributeError[] = [];
   #queued = false;
+  /** The language of the messages (the element's). */
+  t: Translator = translator("en");
 
   /** @param message the element's own message area (used while there is no figure). */
   constructor(message: HTMLElement) {
@@ -39,12 +42,25 @@ export class AttributeReport {
     points: { count: number; closed: boolean },
   ): void {
     const closed = changed === "closed" ? config.closed : points.closed;
-    const few = tooFewPointsMessage(points.count, closed);
+    const few = tooFewPointsMessage(points.count, closed, this.t);
     const kept = this.#errors.filter((e) => e.attribute === "points" && !e.tooFew);
     if (few && this.#errors.some((e) => e.tooFew)) {
       kept.push({ attribute: "points", message: few, tooFew: true });
     }
     this.#errors = [...errors.filter((e) => e.attribute !== "points"), ...kept];
+  }
+
+  /**
+   * The language changed: every message is said again in `fresh` (the same attributes read in the
+   * new language), the too-few message for the points as they are now.
+   */
+  relocalize(fresh: AttributeError[], points: { count: number; closed: boolean }): void {
+    this.#errors = this.#errors.map((e) => {
+      if (e.tooFew) {
+        return { ...e, message: tooFewPointsMessage(points.count, points.closed, this.t) };
+      }
+      return fresh.find((f) => f.attribute === e.attribute && !f.tooFew) ?? e;
+    });
   }
 
   /** A programmatic or user change of the points replaces what the points attribute said. */

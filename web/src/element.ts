@@ -15,6 +15,10 @@
  * - Event: `change` (bubbles, composed) after each user edit, `detail: { points, closed }`.
  * - Lazy: the WebAssembly core is loaded when a figure first comes within 200px of the viewport;
  *   all figures share one instance.
+ * - Language: the `lang` attribute, or the nearest ancestor's (as HTML resolves it), followed when
+ *   either changes: the names of the point handles and controls, messages, numbers.
+ * - Print: before printing (`beforeprint`, or the print media query) every figure is drawn, also
+ *   those that never came near the viewport.
  * - CSP-safe: constructable style sheets only, `textContent` only.
  * @module
  */
@@ -28,11 +32,14 @@ import {
 } from "./element-attribute-table.js";
 import { type ElementConfig, normalizePoints, resolveConfig } from "./element-attributes.js";
 import { ElementControls } from "./element-controls.js";
+import { localeOf, observeLanguage, unobserveLanguage } from "./element-language.js";
+import { observePrint, unobservePrint } from "./element-print.js";
 import { AttributeReport } from "./element-report.js";
 import { ElementState } from "./element-state.js";
 import { ELEMENT_CSS } from "./element-styles.js";
 import { observeVisibility, unobserveVisibility } from "./element-visibility.js";
 import { adoptFigureStyles, type EditDetail, Figure } from "./figure/index.js";
+import { type Translator, translator } from "./i18n/index.js";
 import { lessonPreset } from "./lessons.js";
 import { segmentCountFor, type Vec2, type WorldPoint } from "./model.js";
 
@@ -111,6 +118,10 @@ export class BSplineDemoElement extends Base {
   #visible = false;
   #reflecting = false;
   readonly #life: ElementState;
+  /** The language of the element's text (resolved from `lang` when connected). */
+  #t: Translator = translator("en");
+  /** Printing: every figure is drawn, on screen or not. */
+  #printing = false;
 
   constructor() {
     super();
@@ -135,13 +146,16 @@ export class BSplineDemoElement extends Base {
     outer.append(frame, this.#chrome.below, this.#caption);
     this.#root.append(outer);
 
-    this.#config = resolveConfig((name) => this.getAttribute(name)).config;
+    this.#config = resolveConfig((name) => this.getAttribute(name), this.#t).config;
     this.#sync(null);
   }
 
   // ─── lifecycle ──────────────────────────────────────────────────────────────
 
   connectedCallback(): void {
+    observeLanguage(this, () => this.#updateLocale());
+    this.#updateLocale();
+    observePrint(this, (printing) => this.#onPrint(printing));
     this.#queueReport();
     if (this.#life.phase === "idle") this.#life.phase = "waiting";
     // The canvas, the polygon and the point handles exist at once (they need no WebAssembly);
@@ -156,6 +170,8 @@ export class BSplineDemoElement extends Base {
     queueMicrotask(() => {
       if (this.isConnected) return;
       unobserveVisibility(this);
+      unobserveLanguage(this);
+      unobservePrint(this);
       this.#visible = false;
       this.#teardown();
     });
@@ -175,7 +191,8 @@ export class BSplineDemoElement extends Base {
 
   attributeChangedCallback(name: string, oldValue: string | null, value: string | null): void {
     if (oldValue === value || this.#reflecting) return;
-    this.#sync(name as AttributeName);
+    if (name === "lang") this.#updateLocale();
+    else this.#sync(name as AttributeName);
   }
 
   // ─── properties ─────────────────────────────────────────────────────────────
@@ -234,7 +251,7 @@ export class BSplineDemoElement extends Base {
   /** Re-reads the attributes. `changed` null: everything (first time). */
   #sync(changed: AttributeName | null): void {
     const previous = this.#config;
-    const { config, errors } = resolveConfig((name) => this.getAttribute(name));
+    const { config, errors } = resolveConfig((name) => this.getAttribute(name), this.#t);
     const all = changed === null;
     this.#config = config;
     const fromAttributes = all || changed === "points" || changed === "lesson";
@@ -267,6 +284,28 @@ export class BSplineDemoElement extends Base {
     this.#queueReport();
   }
 
+  /** Follows the language of `lang` (the element's or an ancestor's): names, messages, numbers. */
+  #updateLocale(): void {
+    const locale = localeOf(this);
+    if (locale === this.#t.locale) return;
+    const t = translator(locale);
+    this.#t = t;
+    this.#report.t = t;
+    this.#chrome.locale = t;
+    const { config, errors } = resolveConfig((name) => this.getAttribute(name), t);
+    this.#config = { ...this.#config, caption: config.caption };
+    this.#report.relocalize(errors, { count: this.points.length, closed: this.closed });
+    this.#caption.textContent = config.caption;
+    this.#caption.hidden = config.caption === "";
+    if (this.#figure) {
+      this.#figure.locale = locale;
+      this.#figure.label = config.caption || t("figure.label");
+      this.#report.render(this.#figure);
+    } else {
+      this.#report.render(undefined);
+    }
+  }
+
   #queueReport(): void {
     this.#report.queue(this, () => this.#figure);
   }
@@ -296,12 +335,26 @@ export class BSplineDemoElement extends Base {
     this.#updateChrome();
   }
 
+  /**
+   * Printing starts (or ends): a figure that never came near the viewport loads the core now, and
+   * every figure is drawn at once with the print theme, so the printout has every curve.
+   */
+  #onPrint(printing: boolean): void {
+    this.#printing = printing;
+    const phase = this.#life.phase;
+    if (printing && (phase === "waiting" || phase === "idle")) void this.#load();
+    this.#figure?.refreshTheme();
+    this.#figure?.drawNow();
+    this.#chrome.drawNow();
+  }
+
   async #load(): Promise<void> {
     this.#life.phase = "loading";
     try {
       await ensureCore();
     } catch (error) {
-      const message = `could not load the B-spline core (${(error as Error)?.message ?? error})`;
+      const detail = String((error as Error)?.message ?? error);
+      const message = this.#t("element.coreFailed", { detail });
       console.warn(`<bspline-demo> ${message}`, this);
       this.#life.reject(error);
       this.#report.render(this.#figure, message);
@@ -315,6 +368,10 @@ export class BSplineDemoElement extends Base {
     else this.#build();
     this.#life.resolve();
     this.#updateChrome();
+    if (this.#printing) {
+      this.#figure?.drawNow();
+      this.#chrome.drawNow();
+    }
   }
 
   #build(): void {
@@ -328,7 +385,8 @@ export class BSplineDemoElement extends Base {
       readOnly: config.readOnly,
       sampleMethod: config.sampleMethod,
       sampleStep: config.sampleStep,
-      label: config.caption || "B-spline figure",
+      label: config.caption || this.#t("figure.label"),
+      locale: this.#t.locale,
     });
     figure.addEventListener("edit", (event) => this.#onEdit(event as CustomEvent<EditDetail>));
     figure.addEventListener("parameterchange", () => {
@@ -363,7 +421,7 @@ export class BSplineDemoElement extends Base {
     if (!figure) return;
     figure.setLayers(this.#config.layers);
     figure.readOnly = this.#config.readOnly;
-    figure.label = this.#config.caption || "B-spline figure";
+    figure.label = this.#config.caption || this.#t("figure.label");
   }
 
   #onEdit(event: CustomEvent<EditDetail>): void {

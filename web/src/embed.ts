@@ -6,26 +6,37 @@
  *
  * Every attribute of the element is a query parameter; a parameter without a value (`&closed`) is
  * a boolean that is on. The figure is as wide as the frame allows while the whole figure (with its
- * caption and controls) still fits the frame's height.
+ * caption and controls) still fits the frame's height. The page has a main landmark and a
+ * level-one heading (visually hidden: the figure's caption, or "B-spline figure"), in the
+ * language of `?lang=` (which sets the page's `lang`, so the figure follows it).
  * @module
  */
 
 import { adoptSheet, constructedSheet } from "./dom.js";
 import { defineBSplineDemo } from "./element.js";
-import { attributesFromQuery } from "./element-attributes.js";
+import { attributesFromQuery, presetCaption } from "./element-attributes.js";
+import { resolveLocale, translator } from "./i18n/index.js";
+import { lessonPreset } from "./lessons.js";
 
 const PAGE_CSS = `
 html, body { margin: 0; height: 100%; }
 body {
-  display: flex;
-  align-items: center;
-  justify-content: center;
   overflow: hidden;
   background: var(--bspline-background, Canvas);
   color-scheme: light dark;
 }
+main {
+  display: flex;
+  align-items: center;
+  justify-content: center;
+  height: 100%;
+}
 bspline-demo { flex: 0 1 auto; width: 100%; }
 bspline-demo::part(caption), bspline-demo::part(controls) { padding: 0 8px; }
+.visually-hidden {
+  position: absolute; width: 1px; height: 1px; margin: -1px; padding: 0; border: 0;
+  overflow: hidden; clip: rect(0 0 0 0); clip-path: inset(50%); white-space: nowrap;
+}
 `;
 // An explicit call, not a bare import: package.json's `sideEffects` lets the bundler drop those.
 defineBSplineDemo();
@@ -36,9 +47,24 @@ const { attributes, ignored } = attributesFromQuery(location.search);
 if (ignored.length > 0) {
   console.warn(`bspline-lab embed: ignored unknown query parameter(s): ${ignored.join(", ")}`);
 }
+const locale = resolveLocale(attributes.lang ?? document.documentElement.lang);
+document.documentElement.lang = locale;
+const t = translator(locale);
+const lesson = attributes.lesson ? lessonPreset(attributes.lesson.trim()) : undefined;
+const name =
+  attributes.caption ||
+  (lesson && attributes.lesson ? presetCaption(attributes.lesson.trim(), lesson, t) : "") ||
+  t("figure.label");
+document.title = name;
+
 const figure = document.createElement("bspline-demo");
-for (const [name, value] of Object.entries(attributes)) figure.setAttribute(name, value);
-document.body.append(figure);
+for (const [key, value] of Object.entries(attributes)) figure.setAttribute(key, value);
+const main = document.createElement("main");
+const heading = document.createElement("h1");
+heading.className = "visually-hidden";
+heading.textContent = name;
+main.append(heading, figure);
+document.body.append(main);
 
 /** Widest figure whose drawing (width × height/width) plus caption and controls fits the frame. */
 function fitToFrame(): void {

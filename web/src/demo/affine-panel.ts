@@ -18,6 +18,7 @@ import {
   NEUTRAL_CONTROLS,
 } from "./affine.js";
 import { byId, fmtSmall, setDisabled } from "./dom.js";
+import { t } from "./locale.js";
 
 export const AFFINE_SAMPLES_PER_SEGMENT = 16;
 
@@ -89,7 +90,7 @@ export function affineOverlay(cmp: AffineComparison, closed: boolean): OverlayPa
       color: "--bspline-accent",
       width: 2,
       dash: [6, 5],
-      label: "moved curve = curve of the moved points",
+      label: t("demo.affine.overlay"),
     },
   ];
 }
@@ -122,7 +123,7 @@ export function mountAffinePanel(figure: Figure): { refresh(): void } {
   const refresh = () => {
     const c = controls();
     keys.forEach((k, j) => {
-      outputs[j].textContent = String(c[k]);
+      outputs[j].textContent = t.short(c[k]);
     });
     const identity = isIdentity(c);
     const cmp = compareAffine(figure.points, figure.closed, c);
@@ -130,10 +131,10 @@ export function mountAffinePanel(figure: Figure): { refresh(): void } {
     figure.setOverlay(cmp && !identity ? affineOverlay(cmp, figure.closed) : null);
     panel.classList.toggle("previewing", Boolean(cmp && !identity));
     deviation.textContent = !cmp
-      ? "Add points to get a curve."
+      ? t("demo.affine.noCurve")
       : identity
-        ? "Move a slider: the figure previews the map until you apply or reset it."
-        : `Previewed on the figure. Wide line: the curve of the transformed points. Dashed: the original curve's samples, transformed. Largest deviation: ${fmtSmall(cmp.deviation)} px (rounding only).`;
+        ? t("demo.affine.idle")
+        : t("demo.affine.preview", { d: fmtSmall(cmp.deviation) });
     setDisabled(apply, !cmp || identity);
     setDisabled(reset, identity);
   };

@@ -8,6 +8,7 @@
 import { blendingTable } from "../blending-table.js";
 import type { BSplineCurve } from "../index.js";
 import { BLENDING_FUNCTIONS, subscript } from "../model.js";
+import { t } from "./locale.js";
 import { drawPlot, type PlotSeries, type PlotTheme } from "./plot.js";
 
 export const LOCAL_SAMPLES = 100;
@@ -90,7 +91,8 @@ export class BlendingPanel {
         xMax: 1,
         yMax: 1,
         yTicks: [0, 1 / 6, 2 / 3, 1].map((v) => Math.round(v * 1000) / 1000),
-        xTicks: [0, 0.25, 0.5, 0.75, 1].map((v) => ({ value: v, label: String(v) })),
+        xTicks: [0, 0.25, 0.5, 0.75, 1].map((v) => ({ value: v, label: t.short(v) })),
+        formatY: (v) => t.short(v, 3),
         series,
         cursor: view.at?.t,
         theme,
@@ -143,6 +145,7 @@ export class BlendingPanel {
       series,
       cursor: segs > 0 ? view.u : undefined,
       theme,
+      formatY: (v) => t.short(v, 3),
     });
   }
 }

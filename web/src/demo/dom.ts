@@ -1,4 +1,5 @@
 /** Small DOM and formatting helpers shared by the demo panels. @module */
+import { t } from "./locale.js";
 
 type Child = Node | string | null | undefined | false;
 
@@ -28,12 +29,9 @@ export function byId<T extends HTMLElement = HTMLElement>(id: string): T {
   return el as T;
 }
 
-/** A number for display: fixed digits, a real minus sign, no "−0". */
+/** A number for display in the page's language: fixed digits, a real minus sign, no "−0". */
 export function fmt(v: number, digits = 2): string {
-  if (!Number.isFinite(v)) return String(v);
-  let s = v.toFixed(digits);
-  if (/^-0(\.0+)?$/.test(s)) s = s.slice(1);
-  return s.replace("-", "−");
+  return t.num(v, digits);
 }
 
 /** A small number in scientific notation when tiny (for deviations that are rounding noise). */
@@ -43,7 +41,7 @@ export function fmtSmall(v: number): string {
     const [mantissa, exponent] = v.toExponential(1).split("e");
     const sup = "⁰¹²³⁴⁵⁶⁷⁸⁹";
     const e = [...String(Number(exponent))].map((c) => (c === "-" ? "⁻" : sup[Number(c)])).join("");
-    return `${mantissa.replace("-", "−")} × 10${e}`;
+    return `${fmt(Number(mantissa), 1)} × 10${e}`;
   }
   return fmt(v, 4);
 }

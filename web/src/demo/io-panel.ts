@@ -1,25 +1,45 @@
 /**
- * The export and import panel: the figure as SVG, PNG or JSON; points imported from a file or
- * pasted text (one undo step; a bad file changes nothing and says why); and the share link,
- * copied to the clipboard or shown for copying by hand.
+ * The export and import panel: the figure as SVG, PNG or JSON, for slides optionally clean (no
+ * selection, hover or preview), on a light or transparent background, the PNG at 1×, 2× or 4×;
+ * points imported from a file or pasted text (one undo step; a bad file changes nothing and says
+ * why); and the share link, copied to the clipboard or shown for copying by hand. Messages say
+ * what is true now: they end with the next edit.
  * @module
  */
+import type { ExportOptions } from "../figure/index.js";
 import type { DemoApp } from "./app.js";
 import { byId } from "./dom.js";
 import { download, parsePointsJSON, pointsToJSON } from "./io.js";
+import { t } from "./locale.js";
+
+/** The export options chosen in the panel. */
+export function exportChoice(): { options: ExportOptions; scale: number } {
+  const background = byId<HTMLSelectElement>("export-background").value;
+  const scale = Number(byId<HTMLSelectElement>("export-scale").value);
+  return {
+    options: {
+      clean: byId<HTMLInputElement>("export-clean").checked,
+      background: background === "transparent" || background === "page" ? background : "light",
+    },
+    scale: scale === 1 || scale === 4 ? scale : 2,
+  };
+}
 
 export function mountIoPanel(app: DemoApp, options: { onImported(): void }): void {
   const { figure } = app;
   const ioMessage = byId("io-message");
   const message = byId("message");
   byId("export-svg").addEventListener("click", () => {
-    download(new Blob([figure.toSVG()], { type: "image/svg+xml" }), "bspline.svg");
+    const { options } = exportChoice();
+    download(new Blob([figure.toSVG(options)], { type: "image/svg+xml" }), "bspline.svg");
   });
   byId("export-png").addEventListener("click", async () => {
+    const { options, scale } = exportChoice();
     try {
-      download(await figure.toPNGBlob(), "bspline.png");
+      download(await figure.toPNGBlob(scale, options), `bspline@${scale}x.png`);
     } catch (e) {
-      ioMessage.textContent = `Could not make the PNG: ${(e as Error).message}`;
+      ioMessage.dataset.kind = "error";
+      ioMessage.textContent = t("demo.export.pngFailed", { detail: (e as Error).message });
     }
   });
   byId("export-json").addEventListener("click", () => {
@@ -27,10 +47,10 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
     download(new Blob([json], { type: "application/json" }), "bspline-points.json");
   });
   const importText = (text: string, source: string) => {
-    const result = parsePointsJSON(text);
+    const result = parsePointsJSON(text, t);
     if (!result.ok) {
       ioMessage.dataset.kind = "error";
-      ioMessage.textContent = `Could not import ${source}: ${result.error}. Your points are unchanged.`;
+      ioMessage.textContent = t("demo.import.failed", { source, error: result.error });
       return;
     }
     const { points, closed } = result.value;
@@ -41,10 +61,10 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
     });
     options.onImported();
     ioMessage.dataset.kind = "ok";
-    ioMessage.textContent = `Imported ${points.length} points from ${source}. Undo brings back the previous ones.`;
+    ioMessage.textContent = t.plural("demo.import.done", points.length, { source });
   };
   byId("import-button").addEventListener("click", () => {
-    importText(byId<HTMLTextAreaElement>("import-text").value, "the pasted text");
+    importText(byId<HTMLTextAreaElement>("import-text").value, t("demo.import.pasted"));
   });
   byId<HTMLInputElement>("import-file").addEventListener("change", async (e) => {
     const input = e.target as HTMLInputElement;
@@ -59,12 +79,12 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
     field.value = url;
     try {
       await navigator.clipboard.writeText(url);
-      message.textContent = "Share link copied: it contains the points and the settings.";
+      message.textContent = t("demo.share.copied");
     } catch {
       byId("share-fallback").hidden = false;
       field.focus();
       field.select();
-      message.textContent = "Copy the share link from the Export & import panel.";
+      message.textContent = t("demo.share.manual");
     }
   });
 }

@@ -4,6 +4,7 @@
  * import also accepts a bare array of `[x, y]` or `{x, y}`.
  * @module
  */
+import { type Translator, translator } from "../i18n/index.js";
 import type { WorldPoint } from "../model.js";
 import { MAX_COORDINATE, MAX_POINTS } from "./state.js";
 
@@ -30,34 +31,33 @@ export function pointsToJSON(points: readonly WorldPoint[], closed: boolean): st
 /** Result of parsing: either the points or a message for the reader (naming the bad index). */
 export type ParseResult = { ok: true; value: PointsFile } | { ok: false; error: string };
 
-function readPoint(value: unknown, i: number): WorldPoint | string {
+function readPoint(value: unknown, i: number, t: Translator): WorldPoint | string {
   let x: unknown;
   let y: unknown;
   if (Array.isArray(value)) {
-    if (value.length !== 2) return `point ${i} must have exactly 2 numbers, has ${value.length}`;
+    if (value.length !== 2) return t("io.point.count", { i, n: value.length });
     [x, y] = value;
   } else if (typeof value === "object" && value !== null) {
     x = (value as Record<string, unknown>).x;
     y = (value as Record<string, unknown>).y;
   } else {
-    return `point ${i} must be [x, y] or {"x": …, "y": …}`;
+    return t("io.point.shape", { i });
   }
-  if (typeof x !== "number" || typeof y !== "number")
-    return `point ${i} has a non-number coordinate`;
-  if (!Number.isFinite(x) || !Number.isFinite(y)) return `point ${i} has a non-finite coordinate`;
+  if (typeof x !== "number" || typeof y !== "number") return t("io.point.notNumber", { i });
+  if (!Number.isFinite(x) || !Number.isFinite(y)) return t("io.point.notFinite", { i });
   if (Math.abs(x) > MAX_COORDINATE || Math.abs(y) > MAX_COORDINATE) {
-    return `point ${i} is out of range (|coordinate| ≤ ${MAX_COORDINATE})`;
+    return t("io.point.range", { i, max: String(MAX_COORDINATE) });
   }
   return { x, y };
 }
 
-/** Parses imported text; never throws. */
-export function parsePointsJSON(text: string): ParseResult {
+/** Parses imported text (messages in `t`'s language, English by default); never throws. */
+export function parsePointsJSON(text: string, t: Translator = translator("en")): ParseResult {
   let data: unknown;
   try {
     data = JSON.parse(text);
   } catch (e) {
-    return { ok: false, error: `not valid JSON (${(e as Error).message})` };
+    return { ok: false, error: t("io.json", { detail: (e as Error).message }) };
   }
   let list: unknown;
   let closed: boolean | undefined;
@@ -67,19 +67,17 @@ export function parsePointsJSON(text: string): ParseResult {
     const obj = data as Record<string, unknown>;
     list = obj.points;
     if (obj.closed !== undefined) {
-      if (typeof obj.closed !== "boolean")
-        return { ok: false, error: `"closed" must be true or false` };
+      if (typeof obj.closed !== "boolean") return { ok: false, error: t("io.closed") };
       closed = obj.closed;
     }
   } else {
-    return { ok: false, error: `expected an array of points or an object with "points"` };
+    return { ok: false, error: t("io.shape") };
   }
-  if (!Array.isArray(list)) return { ok: false, error: `"points" must be an array` };
-  if (list.length > MAX_POINTS)
-    return { ok: false, error: `too many points (at most ${MAX_POINTS})` };
+  if (!Array.isArray(list)) return { ok: false, error: t("io.pointsArray") };
+  if (list.length > MAX_POINTS) return { ok: false, error: t("io.tooMany", { max: MAX_POINTS }) };
   const points: WorldPoint[] = [];
   for (let i = 0; i < list.length; i++) {
-    const p = readPoint(list[i], i);
+    const p = readPoint(list[i], i, t);
     if (typeof p === "string") return { ok: false, error: p };
     points.push(p);
   }

@@ -9,7 +9,8 @@
 import { knotLabel, segmentLabel } from "../figure/index.js";
 import type { BSplineCurve, JoinDerivatives, Vec2 } from "../index.js";
 import { subscript } from "../model.js";
-import { fmt, fmtSmall, h } from "./dom.js";
+import { fmtSmall, h } from "./dom.js";
+import { t } from "./locale.js";
 
 /** How close u must be to an integer to count as "at the knot". */
 const KNOT_EPSILON = 1e-9;
@@ -35,7 +36,7 @@ export function joinToShow(
   return undefined;
 }
 
-const pair = (v: Vec2, digits = 2) => `(${fmt(v[0], digits)}, ${fmt(v[1], digits)})`;
+const pair = (v: Vec2, digits = 2) => t.pair(v[0], v[1], digits);
 const maxDiff = (a: Vec2, b: Vec2) => Math.max(Math.abs(a[0] - b[0]), Math.abs(a[1] - b[1]));
 
 /** The panel's text for one join: a summary sentence and the closed form / verdict. */
@@ -46,21 +47,30 @@ export function describeJoin(
 ): { summary: string; detail: string } {
   const { left, right } = d;
   const knot = knotLabel(d.join);
-  const summary =
-    `At knot ${knot} (u = ${d.join}, where ${segmentLabel(left.segment)} meets ${segmentLabel(right.segment)}): ` +
-    `Q′ left = ${pair(left.d1)}, right = ${pair(right.d1)}; ` +
-    `Q″ left = ${pair(left.d2)}, right = ${pair(right.d2)}; ` +
-    `Q‴ jumps by ${pair(d.thirdDerivativeJump)} (left ${pair(left.d3)}, right ${pair(right.d3)}).`;
+  const summary = t("demo.join.summary", {
+    knot,
+    u: d.join,
+    left: segmentLabel(left.segment),
+    right: segmentLabel(right.segment),
+    d1l: pair(left.d1),
+    d1r: pair(right.d1),
+    d2l: pair(left.d2),
+    d2r: pair(right.d2),
+    jump: pair(d.thirdDerivativeJump),
+    d3l: pair(left.d3),
+    d3r: pair(right.d3),
+  });
   const p = (i: number) => `P${subscript((((d.join + i) % pointCount) + pointCount) % pointCount)}`;
   const difference = Math.max(
     maxDiff(left.point, right.point),
     maxDiff(left.d1, right.d1),
     maxDiff(left.d2, right.d2),
   );
-  const detail =
-    `Q = ${pair(right.point, 1)} on both sides. Largest left/right difference in Q, Q′, Q″: ` +
-    `${fmtSmall(difference)} (rounding only): C² continuity. ` +
-    `The jump of Q‴ is ${p(-1)} − 4${p(0)} + 6${p(1)} − 4${p(2)} + ${p(3)}${closed ? " (indices mod n)" : ""}.`;
+  const detail = t(closed ? "demo.join.detail.closed" : "demo.join.detail", {
+    q: pair(right.point, 1),
+    difference: fmtSmall(difference),
+    formula: `${p(-1)} − 4${p(0)} + 6${p(1)} − 4${p(2)} + ${p(3)}`,
+  });
   return { summary, detail };
 }
 

@@ -6,12 +6,15 @@
 import { LAYERS, type LayerKey, type SampleMethod } from "../model.js";
 import type { DemoApp } from "./app.js";
 import { byId, fmt, fmtSmall, h } from "./dom.js";
+import { t } from "./locale.js";
 
 export interface LayersPanel {
   /** Sets the check boxes and the sampling controls from the figure. */
   sync(): void;
   /** The brute-force / forward-difference comparison line. */
   refreshDifference(): void;
+  /** The language changed: the check boxes' labels and the numbers. */
+  relabel(): void;
 }
 
 export function mountLayersPanel(app: DemoApp): LayersPanel {
@@ -28,9 +31,11 @@ export function mountLayersPanel(app: DemoApp): LayersPanel {
     const spp = Math.max(1, Math.round(1 / figure.sampleStep));
     differenceOutput.textContent =
       figure.segmentCount > 0 && typeof d === "number"
-        ? `${spp} steps per segment. Largest distance between brute-force and forward-difference points: ${fmtSmall(d)} px.`
+        ? `${t.plural("demo.difference.steps", spp)} ${t("demo.difference", { d: fmtSmall(d) })}`
         : "";
   };
+  const labels = new Map<LayerKey, HTMLElement>();
+  const layerLabel = (key: LayerKey, fallback: string) => t.lookup(`layer.${key}`) ?? fallback;
   for (const { key, label } of LAYERS) {
     const box = h("input", { type: "checkbox", id: `layer-${key}` });
     box.addEventListener("change", () => {
@@ -39,7 +44,9 @@ export function mountLayersPanel(app: DemoApp): LayersPanel {
       refreshDifference();
     });
     boxes.set(key, box);
-    list.append(h("label", { class: "check", for: `layer-${key}` }, box, ` ${label}`));
+    const text = h("span", { text: layerLabel(key, label) });
+    labels.set(key, text);
+    list.append(h("label", { class: "check", for: `layer-${key}` }, box, " ", text));
   }
   deltaInput.addEventListener("input", () => {
     figure.sampleStep = Number(deltaInput.value);
@@ -68,5 +75,10 @@ export function mountLayersPanel(app: DemoApp): LayersPanel {
       for (const radio of radios()) radio.checked = radio.value === figure.sampleMethod;
     },
     refreshDifference,
+    relabel() {
+      for (const { key, label } of LAYERS) labels.get(key)?.replaceChildren(layerLabel(key, label));
+      deltaOutput.textContent = fmt(figure.sampleStep, 2);
+      refreshDifference();
+    },
   };
 }

@@ -2,11 +2,18 @@
  * The lesson panel: the list of lessons, Previous / Next / Reset, the open lesson's text (static,
  * trusted markup from lessons.ts) and its optional variant; or "Your figure" for a figure that
  * comes from a link, a saved session or an import. Loading a lesson is one undo step.
+ *
+ * Titles and variant labels are translated (i18n/lessons-de.ts); a lesson's prose that has no
+ * translation is shown in English and marked `lang="en"`, so that a screen reader reads it in
+ * English on a German page.
  * @module
  */
+
+import { lessonText } from "../i18n/lessons.js";
 import type { DemoApp } from "./app.js";
 import { byId, h, setDisabled } from "./dom.js";
-import { LESSONS, type LessonConfig } from "./lessons.js";
+import { LESSONS, type Lesson, type LessonConfig } from "./lessons.js";
+import { t } from "./locale.js";
 
 export interface LessonPanel {
   /** Shows the open lesson (or "Your figure"). */
@@ -16,6 +23,8 @@ export interface LessonPanel {
    * (a first visit: nothing to undo).
    */
   apply(i: number, variant?: boolean, record?: boolean): void;
+  /** The language changed: the list and the open lesson again. */
+  relabel(): void;
 }
 
 /** Puts a lesson's canvas on the figure: points and closed (one undo step if `record`), then the rest. */
@@ -48,22 +57,29 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
   const counter = byId("lesson-counter");
   const title = byId("lesson-title");
   const section = byId("lesson-section");
-  select.replaceChildren(
-    h("option", { value: "", text: "Your figure (no lesson)", disabled: true }),
-    ...LESSONS.map((l, i) => h("option", { value: String(i), text: `${i + 1}. ${l.title}` })),
-  );
+  const fillList = () =>
+    select.replaceChildren(
+      h("option", { value: "", text: t("demo.lesson.ownOption"), disabled: true }),
+      ...LESSONS.map((l, i) => {
+        const text = localized(l);
+        return h("option", {
+          value: String(i),
+          text: `${i + 1}. ${text.title}`,
+          lang: text.lang,
+        });
+      }),
+    );
+  fillList();
 
   const renderOwnFigure = () => {
-    counter.textContent = `${LESSONS.length} lessons`;
-    title.textContent = "Your figure";
+    counter.textContent = t.plural("demo.lesson.count", LESSONS.length);
+    title.textContent = t("demo.lesson.own");
+    title.removeAttribute("lang");
     section.textContent = "";
+    body.removeAttribute("lang");
     body.replaceChildren(
-      h("p", {
-        text: "This figure is not one of the lessons: it comes from a shared link, a saved session or an import.",
-      }),
-      h("p", {
-        text: "Choose a lesson in the list or press Next to start with lesson 1. Loading a lesson replaces these points; Undo brings them back.",
-      }),
+      h("p", { text: t("demo.lesson.own.where") }),
+      h("p", { text: t("demo.lesson.own.how") }),
     );
     select.value = "";
     setDisabled(reload, true);
@@ -77,13 +93,25 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
       return;
     }
     const lesson = LESSONS[i];
-    counter.textContent = `Lesson ${i + 1} of ${LESSONS.length}`;
-    title.textContent = lesson.title;
-    section.textContent = `Notes: ${lesson.notesSection}`;
+    const text = localized(lesson);
+    counter.textContent = t("demo.lesson.counter", { n: i + 1, count: LESSONS.length });
+    setText(title, text.title, text.lang);
+    // The notes are English: their section names stay as printed.
+    section.replaceChildren(
+      t("demo.lesson.notes"),
+      " ",
+      h("span", { lang: "en", text: lesson.notesSection }),
+    );
     // Static, trusted markup written for the demo (see lessons.ts).
-    body.innerHTML = lesson.html;
+    body.innerHTML = text.html;
+    setLang(body, text.htmlLang);
     if (lesson.variant) {
-      const button = h("button", { type: "button", class: "variant", text: lesson.variant.label });
+      const button = h("button", {
+        type: "button",
+        class: "variant",
+        text: text.variant ?? lesson.variant.label,
+        lang: text.variant ? undefined : "en",
+      });
       button.addEventListener("click", () => apply(i, true));
       body.append(button);
     }
@@ -106,5 +134,42 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
   next.addEventListener("click", () => apply(app.lesson === undefined ? 0 : app.lesson + 1));
   reload.addEventListener("click", () => apply(app.lesson ?? 0));
   select.addEventListener("change", () => apply(Number(select.value)));
-  return { render, apply };
+  return {
+    render,
+    apply,
+    relabel() {
+      fillList();
+      render();
+    },
+  };
+}
+
+/** A lesson's texts in the page's language, and which of them stayed English. */
+function localized(lesson: Lesson): {
+  title: string;
+  html: string;
+  variant?: string;
+  /** `"en"` where the title has no translation (for the `lang` attribute), else undefined. */
+  lang?: string;
+  htmlLang?: string;
+} {
+  const own = lessonText(t.locale, lesson.id);
+  const english = t.locale === "en";
+  return {
+    title: own?.title ?? lesson.title,
+    html: own?.html ?? lesson.html,
+    variant: english ? lesson.variant?.label : own?.variant,
+    lang: english || own?.title ? undefined : "en",
+    htmlLang: english || own?.html ? undefined : "en",
+  };
+}
+
+function setLang(el: HTMLElement, lang: string | undefined): void {
+  if (lang) el.lang = lang;
+  else el.removeAttribute("lang");
+}
+
+function setText(el: HTMLElement, text: string, lang: string | undefined): void {
+  el.textContent = text;
+  setLang(el, lang);
 }

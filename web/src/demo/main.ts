@@ -2,7 +2,10 @@
  * The teaching demo page: creates the shared {@link Figure} and the parameter {@link Player},
  * mounts each panel on them and connects their refreshes. Every panel lives in its own module
  * (toolbar, parameter, selection, layers, affine, lessons, export/import, theme, glossary,
- * sticky stage); points and settings are kept in the URL hash and localStorage (persistence.ts).
+ * sticky stage); points and settings are kept in the URL hash and localStorage (persistence.ts);
+ * the language menu relabels the page (locale.ts); lesson links open a lesson (deep-link.ts);
+ * printing draws every figure in the light theme (print.ts); on a phone the lesson text sits
+ * under the figure (phone.ts).
  * @module
  */
 import "./demo.css";
@@ -12,13 +15,18 @@ import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model.js";
 import { browserScheduler, Player } from "../player.js";
 import { mountAffinePanel } from "./affine-panel.js";
 import type { DemoApp } from "./app.js";
+import { findLesson, readLink } from "./deep-link.js";
 import { byId, isTextField } from "./dom.js";
 import { mountGlossary } from "./glossary.js";
 import { mountIoPanel } from "./io-panel.js";
 import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
 import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
+import { LESSONS } from "./lessons.js";
+import { mountLanguageSelect, setLocale, t } from "./locale.js";
 import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
-import { initialState, Persistence, storage } from "./persistence.js";
+import { initialState, Persistence, type Start, storage } from "./persistence.js";
+import { mountPhoneLayout } from "./phone.js";
+import { mountPrint } from "./print.js";
 import { mountSelectionPanel, type SelectionPanel } from "./selection-panel.js";
 import { mountStickyStage } from "./stage.js";
 import type { DemoState } from "./state.js";
@@ -33,6 +41,8 @@ interface Panels {
   layers: LayersPanel;
   affine: { refresh(): void };
   lessons: LessonPanel;
+  /** The language changed: everything the panels wrote themselves. */
+  relabel(): void;
 }
 
 function createFigure(state: DemoState): Figure {
@@ -45,7 +55,8 @@ function createFigure(state: DemoState): Figure {
     layers: state.layers,
     sampleStep: state.sampleStep,
     sampleMethod: state.sampleMethod,
-    label: "B-spline curve editor",
+    label: t("demo.figureLabel"),
+    locale: t.locale,
   });
 }
 
@@ -59,7 +70,7 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       app.showParameter();
     },
     onPlayingChange: (playing) => {
-      playButton.textContent = playing ? "Pause" : "Play";
+      playButton.textContent = t(playing ? "demo.pause" : "demo.play");
       if (playing && !figure.layers.weights) {
         figure.setLayers({ weights: true });
         app.syncControls();
@@ -69,6 +80,7 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
   });
   player.speed = state.speed;
   const persistence = new Persistence(() => currentState(app));
+  addEventListener("pagehide", () => persistence.flush());
   const app: DemoApp = {
     figure,
     player,
@@ -105,6 +117,7 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
     speed: player.speed,
     parameter: player.playing ? undefined : player.u,
     lesson,
+    locale: t.locale,
   };
 }
 
@@ -117,6 +130,14 @@ function mountPanels(app: DemoApp): Panels {
     layers: mountLayersPanel(app),
     affine: mountAffinePanel(app.figure),
     lessons,
+    relabel() {
+      app.figure.label = t("demo.figureLabel");
+      lessons.relabel();
+      panels.layers.relabel();
+      panels.parameter.relabel();
+      mountGlossary(byId("glossary-body"));
+      app.refreshAll();
+    },
   };
   mountIoPanel(app, {
     onImported: () => {
@@ -161,13 +182,53 @@ function listen(app: DemoApp, { toolbar, selection }: Panels): void {
   });
 }
 
+/** Opens the lesson a link names, or says that it names none and keeps the work. */
+function followLessonLink(lessons: LessonPanel, start: Start): boolean {
+  const link = start.lessonLink;
+  if (!link) return false;
+  if ("index" in link) {
+    // Over a saved session, one undo step brings the session back; on a first visit, nothing to undo.
+    lessons.apply(link.index, false, !start.fresh);
+    return true;
+  }
+  byId("message").textContent = t("demo.link.badLesson", {
+    value: link.bad,
+    count: LESSONS.length,
+  });
+  return false;
+}
+
+/** A link followed within the page (the hash edited, an in-page link): lessons open in place. */
+function listenToLinks(app: DemoApp, lessons: LessonPanel): void {
+  addEventListener("hashchange", () => {
+    const link = readLink(location.hash);
+    if (link.points) {
+      location.reload(); // a whole state: start from it
+      return;
+    }
+    if (link.lesson === undefined) return;
+    const index = findLesson(link.lesson);
+    if (index === undefined) {
+      byId("message").textContent = t("demo.link.badLesson", {
+        value: link.lesson,
+        count: LESSONS.length,
+      });
+      app.save(); // the hash shows the current work again
+    } else {
+      lessons.apply(index);
+    }
+  });
+}
+
 async function main(): Promise<void> {
   let redrawForTheme = () => {};
+  const start = initialState();
+  setLocale(start.state.locale ?? "en");
   mountThemeSelect(byId<HTMLSelectElement>("theme-select"), storage(), () => redrawForTheme());
   await init();
   adoptFigureStyles(document);
 
-  const { state, fresh } = initialState();
+  const { state, fresh } = start;
   const reducedMotion =
     globalThis.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
   const figure = createFigure(state);
@@ -183,7 +244,18 @@ async function main(): Promise<void> {
   };
 
   app.syncControls();
-  if (fresh) {
+  mountLanguageSelect(byId<HTMLSelectElement>("language-select"), (locale) => {
+    setLocale(locale);
+    figure.locale = locale;
+    panels?.relabel();
+    app.save();
+  });
+  mountPhoneLayout();
+  mountPrint(app, () => affine.refresh());
+  listenToLinks(app, lessons);
+  if (followLessonLink(lessons, start)) {
+    // the linked lesson is open
+  } else if (fresh) {
     lessons.apply(0, false, false);
   } else {
     lessons.render();
@@ -201,6 +273,6 @@ async function main(): Promise<void> {
 
 main().catch((e: unknown) => {
   const el = document.getElementById("figure-fallback") ?? document.getElementById("message");
-  if (el) el.textContent = `The demo could not start: ${(e as Error).message}`;
+  if (el) el.textContent = t("demo.failed", { detail: (e as Error).message });
   console.error(e);
 });

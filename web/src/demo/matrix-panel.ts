@@ -9,6 +9,7 @@ import { BASIS_MATRIX, type BSplineCurve } from "../index.js";
 import type { WorldPoint } from "../model.js";
 import { subscript } from "../model.js";
 import { fmt, h } from "./dom.js";
+import { t } from "./locale.js";
 
 /** M_BS × 6, as integers for display (the 1/6 is written in front). */
 export function basisMatrixTimesSix(): number[][] {
@@ -53,7 +54,7 @@ function matrix(rows: number[][]): HTMLElement {
       const cell = h("span", { class: "cell", text: fmt(v, 0) });
       if (r === 3 && c === 0) {
         cell.classList.add("fixed");
-        cell.title = "The notes print −1 here; it is +1 (a typo)";
+        cell.title = t("demo.matrix.typoCell");
       }
       el.append(cell);
     });
@@ -68,7 +69,11 @@ function equationFor(eq: AxisEquation, pointNames: string[]): HTMLElement {
   const rhs = bracketColumn(eq.inputs.map((v, k) => `${pointNames[k]}.${eq.axis} = ${fmt(v, 1)}`));
   return h(
     "div",
-    { class: "equation", role: "group", "aria-label": `Equation for ${eq.axis}` },
+    {
+      class: "equation",
+      role: "group",
+      "aria-label": t("demo.matrix.equation", { axis: eq.axis }),
+    },
     lhs,
     h("span", { class: "op", text: "=" }),
     h("span", { class: "op", text: "⅙ ·" }),
@@ -95,19 +100,11 @@ export function renderSelectionPanel(
 ): void {
   host.replaceChildren();
   if (!curve || curve.segmentCount === 0) {
-    host.append(
-      h("p", {
-        text: "Add control points to get a curve (4 for an open curve, 3 for a closed one).",
-      }),
-    );
+    host.append(h("p", { text: t("demo.matrix.noCurve") }));
     return;
   }
   if (!selection) {
-    host.append(
-      h("p", {
-        text: "Select a segment (click it, or choose it above) to see its matrix equation with the actual numbers; select a control point to see which segments it affects.",
-      }),
-    );
+    host.append(h("p", { text: t("demo.matrix.none") }));
     return;
   }
   if (selection.kind === "point") {
@@ -116,12 +113,14 @@ export function renderSelectionPanel(
     if (!p) return;
     const segs = curve.segmentsAffectedBy(i);
     host.append(
-      h("p", {}, h("strong", { text: `P${subscript(i)} = (${fmt(p.x, 1)}, ${fmt(p.y, 1)})` })),
+      h("p", {}, h("strong", { text: `P${subscript(i)} = ${t.pair(p.x, p.y, 1)}` })),
       h("p", {
         text:
           segs.length === 0
-            ? "This point affects no segment yet."
-            : `Local control: it affects only ${segs.length} segment${segs.length === 1 ? "" : "s"}: ${segs.map((k) => `Q${subscript(k + 3)}`).join(", ")} (highlighted). A point affects at most 4 segments.`,
+            ? t("demo.matrix.pointNone")
+            : t.plural("demo.matrix.point", segs.length, {
+                segments: segs.map((k) => `Q${subscript(k + 3)}`).join(", "),
+              }),
       }),
     );
     return;
@@ -136,21 +135,24 @@ export function renderSelectionPanel(
     h(
       "p",
       {},
-      h("strong", { text: `Segment ${label}` }),
-      ` (i = ${k + 3}) is determined by Pᵢ₋₃…Pᵢ = ${names.join(", ")}${curve.closed ? " (indices mod n)" : ""}; it stays inside their convex hull (shaded).`,
+      h("strong", { text: t("demo.matrix.segment", { segment: label }) }),
+      t(curve.closed ? "demo.matrix.segment.closed" : "demo.matrix.segment.open", {
+        i: k + 3,
+        points: names.join(", "),
+      }),
     ),
     h(
       "p",
       { class: "eq-caption" },
       "[a b c d]ᵀ = M",
       h("sub", { text: "BS" }),
-      " · [Pᵢ₋₃ Pᵢ₋₂ Pᵢ₋₁ Pᵢ]ᵀ, for x and for y:",
+      t("demo.matrix.caption"),
     ),
     ...eqs.map((eq) => equationFor(eq, names)),
     ...eqs.map((eq) => h("p", { class: "poly", text: polynomial(eq, label) })),
     h("p", {
       class: "typo",
-      text: "The highlighted 1 in the last row: the notes print −1 there, a typo. d = (Pᵢ₋₃ + 4Pᵢ₋₂ + Pᵢ₋₁)/6.",
+      text: t("demo.matrix.typo"),
     }),
   );
 }

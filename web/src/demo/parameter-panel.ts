@@ -10,6 +10,7 @@ import { BLENDING_FUNCTIONS, subscript } from "../model.js";
 import type { DemoApp } from "./app.js";
 import { BlendingPanel } from "./blending-panel.js";
 import { byId, fmt, h } from "./dom.js";
+import { t } from "./locale.js";
 import { isDark } from "./theme.js";
 
 export interface ParameterPanel {
@@ -17,6 +18,15 @@ export interface ParameterPanel {
   refresh(): void;
   /** After u or the curve changed: readout, weights, plots. */
   show(): void;
+  /** The language changed: Play/Pause, the step sizes, the speed, the readout. */
+  relabel(): void;
+}
+
+/** The step sizes in the page's language (the "1 (a segment)" entry is marked up). */
+function relabelSteps(select: HTMLSelectElement): void {
+  for (const option of select.options) {
+    if (!option.dataset.i18n) option.textContent = t.short(Number(option.value));
+  }
 }
 
 /** Arrow keys move u by the chosen Step (the slider's own step, 0.001, is for dragging). */
@@ -97,7 +107,7 @@ function weightsList(w: WeightsAtParameter, q: readonly [number, number]): HTMLE
     h("ol", { class: "weight-list" }, ...rows),
     h("p", {
       class: "sum",
-      text: `Σ = ${fmt(sum, 3)}  ·  Q(t) = (${fmt(q[0], 1)}, ${fmt(q[1], 1)})`,
+      text: `Σ = ${fmt(sum, 3)}  ·  Q(u) = ${t.pair(q[0], q[1], 1)}`,
     }),
   ];
 }
@@ -118,7 +128,7 @@ export function mountParameterPanel(app: DemoApp): ParameterPanel {
     const u = player.u;
     input.value = String(u);
     if (!curve || curve.segmentCount === 0) {
-      readout.textContent = "No curve yet: add control points.";
+      readout.textContent = t("demo.readout.none");
       weightsBody.replaceChildren(h("p", { text: "—" }));
       blending.draw(figure.curve, { u }, isDark());
       return;
@@ -126,10 +136,16 @@ export function mountParameterPanel(app: DemoApp): ParameterPanel {
     const uu = Math.min(u, curve.segmentCount);
     const w = curve.weightsAt(uu);
     const [x, y] = curve.pointAt(uu);
-    readout.textContent = `u = ${fmt(u, 3)} · segment Q${subscript(w.segment + 3)} · local t = ${fmt(w.t, 3)} · Q = (${fmt(x, 1)}, ${fmt(y, 1)})`;
+    const segment = `Q${subscript(w.segment + 3)}`;
+    readout.textContent = t("demo.readout", {
+      u: fmt(u, 3),
+      segment,
+      t: fmt(w.t, 3),
+      q: t.pair(x, y, 1),
+    });
     input.setAttribute(
       "aria-valuetext",
-      `u = ${fmt(u, 2)}, segment Q${w.segment + 3}, t = ${fmt(w.t, 2)}`,
+      t("demo.readout.value", { u: fmt(u, 2), segment: `Q${w.segment + 3}`, t: fmt(w.t, 2) }),
     );
     const d1 = curve.derivativeAt(uu, 1);
     const d2 = curve.derivativeAt(uu, 2);
@@ -137,7 +153,7 @@ export function mountParameterPanel(app: DemoApp): ParameterPanel {
       ...weightsList(w, [x, y]),
       h("p", {
         class: "derivs",
-        text: `Q′(t) = (${fmt(d1[0], 1)}, ${fmt(d1[1], 1)}) · Q″(t) = (${fmt(d2[0], 1)}, ${fmt(d2[1], 1)}) · κ = ${fmt(curve.curvatureAt(uu), 4)}`,
+        text: `Q′(u) = ${t.pair(d1[0], d1[1], 1)} · Q″(u) = ${t.pair(d2[0], d2[1], 1)} · κ = ${fmt(curve.curvatureAt(uu), 4)}`,
       }),
     );
     blending.draw(figure.curve, { u, at: w }, isDark());
@@ -145,10 +161,21 @@ export function mountParameterPanel(app: DemoApp): ParameterPanel {
   new ResizeObserver(() => app.showParameter()).observe(
     byId("blending-heading").parentElement as HTMLElement,
   );
+  const stepSelect = byId<HTMLSelectElement>("step-select");
+  const speedOutput = byId<HTMLOutputElement>("speed-output");
+  const playButton = byId<HTMLButtonElement>("play-button");
+  const relabel = () => {
+    relabelSteps(stepSelect);
+    speedOutput.textContent = fmt(player.speed, 2);
+    playButton.textContent = t(player.playing ? "demo.pause" : "demo.play");
+    show();
+  };
+  relabel();
   return {
     refresh() {
       input.max = String(Math.max(0, figure.segmentCount));
     },
     show,
+    relabel,
   };
 }

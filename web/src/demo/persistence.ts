@@ -1,11 +1,17 @@
 /**
- * Where the demo keeps its state: the URL hash (the share link) and localStorage. A link wins
- * over a saved session; a first visit starts from the defaults (and lesson 1).
+ * Where the demo keeps its state: the URL hash (the share link) and localStorage. A link with
+ * points wins over a saved session; a lesson link (`#lesson=6`, `#lesson=closed-curves`) opens
+ * that lesson over the saved session (one undo step brings the session back); a first visit
+ * starts from the defaults (and lesson 1). A link that names no lesson keeps the work and says so.
  * @module
  */
+import { isLocale } from "../i18n/index.js";
+import { findLesson, readLink } from "./deep-link.js";
 import { type DemoState, decodeState, defaultState, encodeState } from "./state.js";
 
-const STORAGE_KEY = "bspline-lab:demo";
+const STORAGE_KEY = "bspline-lab:demo:2";
+/** Sessions saved before lessons were numbered from 1 in the saved text. */
+const OLD_STORAGE_KEY = "bspline-lab:demo";
 
 /** localStorage, or undefined where it is disabled. */
 export function storage(): Storage | undefined {
@@ -16,12 +22,50 @@ export function storage(): Storage | undefined {
   }
 }
 
-/** The state to start from, and whether it is a first visit. */
-export function initialState(): { state: DemoState; fresh: boolean } {
-  if (/(^#|&)p=/.test(location.hash)) return { state: decodeState(location.hash), fresh: false };
-  const saved = storage()?.getItem(STORAGE_KEY);
-  if (saved) return { state: decodeState(saved), fresh: false };
-  return { state: defaultState(), fresh: true };
+/** The saved session, if any. */
+function savedState(): DemoState | undefined {
+  const store = storage();
+  try {
+    const saved = store?.getItem(STORAGE_KEY);
+    if (saved) return decodeState(saved);
+    const old = store?.getItem(OLD_STORAGE_KEY);
+    if (old) {
+      return decodeState(old, undefined, (v) => (/^\d+$/.test(v) ? Number(v) : undefined));
+    }
+  } catch {
+    /* storage disabled */
+  }
+  return undefined;
+}
+
+/** What the page starts from. */
+export interface Start {
+  state: DemoState;
+  /** A first visit: no link, no saved session. */
+  fresh: boolean;
+  /** A lesson link: the lesson to open (index), or the value that names none. */
+  lessonLink?: { index: number } | { bad: string };
+}
+
+/** The state to start from (see the module's comment). */
+export function initialState(hash = location.hash): Start {
+  const link = readLink(hash);
+  const saved = savedState();
+  if (link.points) {
+    const state = decodeState(hash, undefined, (v) => findLesson(v));
+    if (state.locale === undefined && saved?.locale) state.locale = saved.locale;
+    const bad = link.lesson !== undefined && state.lesson === undefined;
+    return { state, fresh: false, lessonLink: bad ? { bad: link.lesson as string } : undefined };
+  }
+  const base = saved ?? defaultState();
+  if (link.lang !== undefined && isLocale(link.lang)) base.locale = link.lang;
+  if (link.lesson === undefined) return { state: base, fresh: !saved };
+  const index = findLesson(link.lesson);
+  return {
+    state: base,
+    fresh: !saved,
+    lessonLink: index === undefined ? { bad: link.lesson } : { index },
+  };
 }
 
 /** Saving `current()`: debounced to storage and the link, or the link at once (sharing). */
@@ -36,21 +80,33 @@ export class Persistence {
   /** Saves within 200 ms (later calls restart the wait). */
   save(): void {
     clearTimeout(this.#timer);
-    this.#timer = setTimeout(() => {
-      const text = encodeState(this.#current());
-      try {
-        storage()?.setItem(STORAGE_KEY, text);
-      } catch {
-        /* storage full or disabled: the link still works */
-      }
-      history.replaceState(null, "", `#${text}`);
-    }, 200);
+    this.#timer = setTimeout(() => this.#write(), 200);
+  }
+
+  /** Saves now (before the page goes away, or a language switch). */
+  flush(): void {
+    if (this.#timer === undefined) return;
+    clearTimeout(this.#timer);
+    this.#write();
   }
 
   /** Writes the link now (dropping a pending save) and returns it. */
   linkNow(): string {
     clearTimeout(this.#timer);
-    history.replaceState(null, "", `#${encodeState(this.#current())}`);
+    this.#timer = undefined;
+    this.#write();
     return location.href;
+  }
+
+  #write(): void {
+    this.#timer = undefined;
+    const text = encodeState(this.#current());
+    try {
+      storage()?.setItem(STORAGE_KEY, text);
+      storage()?.removeItem(OLD_STORAGE_KEY);
+    } catch {
+      /* storage full or disabled: the link still works */
+    }
+    history.replaceState(null, "", `#${text}`);
   }
 }

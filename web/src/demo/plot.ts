@@ -42,6 +42,8 @@ export interface PlotOptions {
   theme: PlotTheme;
   /** Legend entries drawn in the top-left corner, in order. */
   legend?: boolean;
+  /** How the y ticks are written (the page's language); `String` by default. */
+  formatY?: (value: number) => string;
 }
 
 export const PLOT_MARGIN = { left: 40, right: 10, top: 12, bottom: 24 } as const;
@@ -82,7 +84,7 @@ function drawGrid(ctx: DrawingContext, o: PlotOptions, { x, y }: Scales): void {
     ctx.moveTo(x(o.xMin), y(v));
     ctx.lineTo(x(o.xMax), y(v));
     ctx.stroke();
-    ctx.fillText(String(v), PLOT_MARGIN.left - 4, y(v));
+    ctx.fillText((o.formatY ?? String)(v), PLOT_MARGIN.left - 4, y(v));
   }
   ctx.textAlign = "center";
   ctx.textBaseline = "top";

@@ -5,9 +5,12 @@
  * Hash format (all keys optional, `&`-separated, values URI-encoded):
  * `p=x0,y0;x1,y1;…` points (world coordinates, rounded to 0.1) · `c=1` closed · `l=polygon.curve…`
  * enabled layers · `d=0.05` sample step δ · `m=fd|bf` sampling method · `s=0.5` animation speed
- * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3`.
+ * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3` the open
+ * lesson, numbered from 1 as the lesson list shows it (a link may also name it, see
+ * deep-link.ts) · `lang=de` the page's language (not written for English).
  * @module
  */
+import { isLocale, type Locale } from "../i18n/index.js";
 import { SEVEN_POINTS } from "../lessons.js";
 import {
   DEFAULT_LAYERS,
@@ -27,8 +30,10 @@ export interface DemoState {
   speed: number;
   /** Global parameter u ∈ [0, segmentCount], or undefined (start of the curve). */
   parameter?: number;
-  /** Index into the lesson list, or undefined when no lesson is open. */
+  /** Index into the lesson list (0-based; the link writes it from 1), or undefined: no lesson. */
   lesson?: number;
+  /** The page's language, or undefined: English (or, for a link, the reader's saved choice). */
+  locale?: Locale;
 }
 
 /** Layers shown on a first visit: a figure's defaults, with Q(t) as a weighted sum. */
@@ -84,7 +89,8 @@ export function encodeState(s: DemoState): string {
   parts.push(`m=${s.sampleMethod === "forward-differences" ? "fd" : "bf"}`);
   parts.push(`s=${round(s.speed, 2)}`);
   if (s.parameter !== undefined) parts.push(`u=${round(s.parameter, 3)}`);
-  if (s.lesson !== undefined) parts.push(`lesson=${s.lesson}`);
+  if (s.lesson !== undefined) parts.push(`lesson=${s.lesson + 1}`);
+  if (s.locale !== undefined && s.locale !== "en") parts.push(`lang=${s.locale}`);
   return parts.join("&");
 }
 
@@ -110,11 +116,22 @@ function parsePoints(text: string): WorldPoint[] | undefined {
   return out;
 }
 
+/** A lesson number from 1 → its index; anything else → undefined (the default way to read `lesson`). */
+export function lessonNumber(value: string): number | undefined {
+  const n = Number(value);
+  return /^\s*\d+\s*$/.test(value) && Number.isInteger(n) && n >= 1 ? n - 1 : undefined;
+}
+
 /**
  * Reads a hash (with or without `#`) over `base`: keys that are missing or malformed keep the
- * base's value, so a damaged link still opens (with defaults where it is broken).
+ * base's value, so a damaged link still opens (with defaults where it is broken). `lesson` is
+ * read by `findLesson` (by default a number from 1).
  */
-export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): DemoState {
+export function decodeState(
+  hash: string,
+  base: DemoState = DEFAULT_STATE,
+  findLesson: (value: string) => number | undefined = lessonNumber,
+): DemoState {
   const s = cloneState(base);
   s.parameter = undefined;
   s.lesson = undefined;
@@ -166,11 +183,12 @@ export function decodeState(hash: string, base: DemoState = DEFAULT_STATE): Demo
         if (value !== "" && Number.isFinite(u) && u >= 0) s.parameter = u;
         break;
       }
-      case "lesson": {
-        const n = Number(value);
-        if (Number.isInteger(n) && n >= 0) s.lesson = n;
+      case "lesson":
+        s.lesson = findLesson(value);
         break;
-      }
+      case "lang":
+        if (isLocale(value)) s.locale = value;
+        break;
     }
   }
   return s;

@@ -8,6 +8,7 @@ import { segmentLabel } from "../figure/index.js";
 import { subscript } from "../model.js";
 import type { DemoApp } from "./app.js";
 import { byId, h, setDisabled } from "./dom.js";
+import { t } from "./locale.js";
 
 export interface Toolbar {
   /** After an edit: counts, segment chooser and buttons. */
@@ -78,11 +79,16 @@ export function mountToolbar(app: DemoApp): Toolbar {
     const n = figure.points.length;
     const segs = figure.segmentCount;
     const range = segs > 0 ? ` (Q${subscript(3)}…Q${subscript(segs + 2)})` : "";
-    counts.textContent = `${n} control point${n === 1 ? "" : "s"}${n > 0 ? ` (m = ${n - 1})` : ""} · ${segs} segment${segs === 1 ? "" : "s"}${range}${figure.closed ? " · closed" : ""}`;
+    const parts = [
+      `${t.plural("count.points", n)}${n > 0 ? ` (m = ${n - 1})` : ""}`,
+      `${t.plural("count.segments", segs)}${range}`,
+    ];
+    if (figure.closed) parts.push(t("demo.counts.closed"));
+    counts.textContent = parts.join(" · ");
     counts.dataset.segments = String(segs);
   };
   const refreshSegments = () => {
-    const options = [h("option", { value: "", text: "none" })];
+    const options = [h("option", { value: "", text: t("demo.segment.none") })];
     for (let k = 0; k < figure.segmentCount; k++)
       options.push(h("option", { value: String(k), text: segmentLabel(k) }));
     segmentSelect.replaceChildren(...options);

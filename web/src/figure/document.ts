@@ -234,12 +234,12 @@ export class PointDocument {
     return this.edit(next, this.#closed, "triplicate", { remap });
   }
 
-  /** Clamps the ends (see `edits.clampEnds`); returns why not, or "" when done. */
-  clampEnds(): string {
+  /** Clamps the ends (see `edits.clampEnds`); returns why not (a message key), or undefined when done. */
+  clampEnds(): edits.ClampRefusal | undefined {
     const result = edits.clampEnds(this.#points, this.#closed);
     if (typeof result === "string") return result;
     this.edit(result.next, this.#closed, "clamp", { remap: result.remap });
-    return "";
+    return undefined;
   }
 
   transform(m: Affine): boolean {

@@ -15,6 +15,8 @@ export interface FigureElements {
   handleLayer: HTMLElement;
   hint: HTMLElement;
   message: HTMLElement;
+  /** The keyboard help the handles point to (its text follows the figure's language). */
+  help: HTMLElement;
   /** The id of the keyboard help (the handles' `aria-describedby`). */
   descriptionId: string;
 }
@@ -41,8 +43,6 @@ export function buildFigureElements(
 
   const help = element(doc, "span", "bspline-figure__sr");
   help.id = descriptionId;
-  help.textContent =
-    "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes.";
 
   const hint = element(doc, "p", "bspline-figure__hint", "hint");
   const message = element(doc, "div", "bspline-figure__message", "message");
@@ -50,5 +50,5 @@ export function buildFigureElements(
 
   root.append(canvas, handleLayer, hint, message, help);
   host.append(root);
-  return { root, canvas, handleLayer, hint, message, descriptionId };
+  return { root, canvas, handleLayer, hint, message, help, descriptionId };
 }

@@ -47,13 +47,19 @@ export function triplicatePoint(points: readonly WorldPoint[], i: number): EditR
 
 const same = (a: WorldPoint, b: WorldPoint) => a.x === b.x && a.y === b.y;
 
+/** Why the ends cannot be clamped: the key of its message (see i18n/en.ts). */
+export type ClampRefusal = "figure.clamp.closed" | "figure.clamp.few" | "figure.clamp.done";
+
 /**
  * The first and last points triplicated (an open curve then starts at P₀ and ends at P_m), counting
- * copies already there; or the reason there is nothing to do.
+ * copies already there; or the reason there is nothing to do (the key of its message).
  */
-export function clampEnds(points: readonly WorldPoint[], closed: boolean): EditResult | string {
-  if (closed) return "Clamping the ends applies to open curves only.";
-  if (points.length < 2) return "Add at least 2 points before clamping the ends.";
+export function clampEnds(
+  points: readonly WorldPoint[],
+  closed: boolean,
+): EditResult | ClampRefusal {
+  if (closed) return "figure.clamp.closed";
+  if (points.length < 2) return "figure.clamp.few";
   const n = points.length;
   let lead = 1;
   while (lead < 3 && lead < n && same(points[lead], points[0])) lead++;
@@ -67,7 +73,7 @@ export function clampEnds(points: readonly WorldPoint[], closed: boolean): EditR
     ...points,
     ...Array.from({ length: 3 - trail }, () => ({ ...last })),
   ];
-  if (next.length === n) return "The ends are already clamped.";
+  if (next.length === n) return "figure.clamp.done";
   return { next, remap: (j) => j + addFront };
 }
 

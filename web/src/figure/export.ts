@@ -1,6 +1,7 @@
 /**
  * Exports of a figure: SVG (the same renderer drawing onto an SVG-building context) and PNG (onto
- * an offscreen canvas at a chosen scale).
+ * an offscreen canvas at a chosen scale), optionally clean for slides: no selection, hover or
+ * overlay, the light theme, a transparent background.
  * @module
  */
 import type { RenderState } from "./render.js";
@@ -8,6 +9,40 @@ import { renderFigure } from "./render.js";
 import { SvgContext } from "./svg-context.js";
 import type { Theme } from "./theme.js";
 import { Viewport } from "./viewport.js";
+
+/** How an export looks (`Figure.toSVG`, `Figure.toPNGBlob`). */
+export interface ExportOptions {
+  /**
+   * Only the figure: no selection (its highlight and hull), no host overlay (such as the demo's
+   * affine preview). The hover is never exported. Layers stay as they are shown.
+   */
+  clean?: boolean;
+  /**
+   * `"page"` (default): the figure's current colours. `"light"`: the light theme, also on a dark
+   * page. `"transparent"`: the light theme with no background (for slides of any colour).
+   */
+  background?: "page" | "light" | "transparent";
+}
+
+/** Whether a CSS hex or rgb() colour is dark (relative luminance below one half); false if unknown. */
+export function isDarkColour(colour: string): boolean {
+  const c = colour.trim().toLowerCase();
+  let rgb: number[] | undefined;
+  const hex = /^#([0-9a-f]{3}|[0-9a-f]{6})$/.exec(c);
+  if (hex) {
+    const h = hex[1].length === 3 ? [...hex[1]].map((d) => d + d).join("") : hex[1];
+    rgb = [0, 2, 4].map((i) => Number.parseInt(h.slice(i, i + 2), 16));
+  } else {
+    const m = /^rgba?\(\s*([\d.]+)[,\s]+([\d.]+)[,\s]+([\d.]+)/.exec(c);
+    if (m) rgb = [m[1], m[2], m[3]].map(Number);
+  }
+  if (!rgb) return false;
+  const [r, g, b] = rgb.map((v) => {
+    const s = v / 255;
+    return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+  });
+  return 0.2126 * r + 0.7152 * g + 0.0722 * b < 0.5;
+}
 
 /** What an export draws: the design size, the theme, the render state for a viewport, a title. */
 export interface ExportSource {

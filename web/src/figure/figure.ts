@@ -6,6 +6,7 @@
  * @module
  */
 import type { BSplineCurve } from "../curve.js";
+import { type Locale, resolveLocale, translator } from "../i18n/index.js";
 import {
   type Affine,
   DESIGN_HEIGHT,
@@ -16,7 +17,7 @@ import {
 } from "../model.js";
 import { checkIndex, copyPoints, type PointsArg, readPoints } from "./document.js";
 import { focusAfterDelete } from "./edits.js";
-import { figureToPNG, figureToSVG } from "./export.js";
+import { type ExportOptions, figureToPNG, figureToSVG } from "./export.js";
 import { readOverlay } from "./overlay.js";
 import { FigureParts } from "./parts.js";
 import type { FigureOptions, MessageOptions, OverlayPath, Selection } from "./types.js";
@@ -49,13 +50,15 @@ export class Figure extends EventTarget {
     super();
     if (!host || typeof host.appendChild !== "function")
       throw new TypeError("host must be an HTMLElement");
-    this.#label = options.label ?? "B-spline figure";
+    const locale = resolveLocale(options.locale);
+    this.#label = options.label ?? translator(locale)("figure.label");
     this.#readOnly = options.readOnly === true;
     this.#p = new FigureParts(this, host, {
       width: positiveOption(options.width, DESIGN_WIDTH, "width"),
       height: positiveOption(options.height, DESIGN_HEIGHT, "height"),
       label: this.#label,
       readOnly: this.#readOnly,
+      locale,
       points: options.points ? readPoints(options.points, "options.points") : [],
       closed: options.closed === true,
       layers: options.layers,
@@ -101,6 +104,18 @@ export class Figure extends EventTarget {
   set label(text: string) {
     this.#label = String(text);
     this.root.setAttribute("aria-label", this.#label);
+  }
+
+  /**
+   * The language of the figure's text (handle names, help, hint, messages, numbers on the
+   * canvas): a supported locale, English by default. Setting a BCP 47 tag picks the best match
+   * (`"de-AT"` → `"de"`); the figure's label is the host's to translate.
+   */
+  get locale(): Locale {
+    return this.#p.t.locale;
+  }
+  set locale(tag: string) {
+    this.#p.setLocale(resolveLocale(tag));
   }
 
   /** A copy of the visible layers. */
@@ -211,7 +226,7 @@ export class Figure extends EventTarget {
   deletePoint(i: number): void {
     const n = this.#p.doc.points.length;
     if (!Number.isInteger(i) || i < 0 || i >= n) {
-      this.showMessage(`There is no control point P${String(i)} to delete.`, "error");
+      this.showMessage(this.#p.t("figure.deleteMissing", { index: String(i) }), "error");
       return;
     }
     const { handles } = this.#p;
@@ -228,7 +243,7 @@ export class Figure extends EventTarget {
   /** Triplicates the first and last points (open curves) so the curve starts at P₀ and ends at P_m. */
   clampEnds(): void {
     const why = this.#p.doc.clampEnds();
-    if (why) this.showMessage(why, "info");
+    if (why) this.showMessage(this.#p.t(why), "info");
   }
 
   /** Applies x' = a x + c y + e, y' = b x + d y + f to every point (about the world origin). */
@@ -279,20 +294,28 @@ export class Figure extends EventTarget {
   /** Single-pointer alternative to dragging: the next click on the canvas moves P_i there (Escape cancels). */
   beginMoveMode(i: number): void {
     checkIndex(i, this.#p.doc.points.length, "i");
-    if (this.#readOnly) this.showMessage("This figure is read-only.", "info");
+    if (this.#readOnly) this.showMessage(this.#p.t("figure.readOnly"), "info");
     else this.#p.input.beginMoveMode(i);
   }
 
   // ---------------------------------------------------------------- output
 
-  /** The figure as an SVG document (the same renderer, drawing onto an SVG-building context). */
-  toSVG(): string {
-    return figureToSVG(this.#p.exportSource(this.#label));
+  /**
+   * The figure as an SVG document (the same renderer, drawing onto an SVG-building context).
+   * `options`: a clean figure for slides (no selection or overlay), light or transparent.
+   */
+  toSVG(options: ExportOptions = {}): string {
+    return figureToSVG(this.#p.exportSource(this.#label, options));
   }
 
-  /** The figure as a PNG at `scale` × the design size (default 2). */
-  toPNGBlob(scale = 2): Promise<Blob> {
-    return figureToPNG(this.#p.exportSource(this.#label), this.root.ownerDocument, scale);
+  /** The figure as a PNG at `scale` × the design size (default 2); `options` as for {@link toSVG}. */
+  toPNGBlob(scale = 2, options: ExportOptions = {}): Promise<Blob> {
+    return figureToPNG(this.#p.exportSource(this.#label, options), this.root.ownerDocument, scale);
+  }
+
+  /** Draws now instead of on the next animation frame (before printing, say). */
+  drawNow(): void {
+    if (!this.#p.destroyed) this.#p.view.draw();
   }
 
   /**

@@ -4,6 +4,7 @@
  * carry the keyboard focus and the pointer presses on points.
  * @module
  */
+import { type Translator, translator } from "../i18n/index.js";
 import type { WorldPoint } from "../model.js";
 import { handleName } from "./labels.js";
 import type { Selection } from "./types.js";
@@ -20,6 +21,8 @@ export class PointHandles {
   readonly #layer: HTMLElement;
   readonly #descriptionId: string;
   readonly #buttons: HTMLButtonElement[] = [];
+  /** The language of the handles' names (set by the figure, English by default). */
+  t: Translator = translator("en");
 
   /** @param layer the element the buttons live in; @param descriptionId the keyboard help's id. */
   constructor(layer: HTMLElement, descriptionId: string) {
@@ -75,7 +78,7 @@ export class PointHandles {
       if (hadFocus) (n > 0 ? this.#buttons[n - 1] : fallback).focus({ preventScroll: true });
     }
     this.#buttons.forEach((b, i) => {
-      const name = handleName(i, points[i]);
+      const name = handleName(i, points[i], this.t);
       if (b.getAttribute("aria-label") !== name) b.setAttribute("aria-label", name);
     });
     this.press(selection);

@@ -8,6 +8,7 @@
  * @module
  */
 export type { DrawingContext } from "./context.js";
+export type { ExportOptions } from "./export.js";
 export { Figure } from "./figure.js";
 export { historyShortcut } from "./keyboard.js";
 export { knotLabel, pointLabel, segmentLabel } from "./labels.js";

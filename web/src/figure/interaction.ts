@@ -6,6 +6,7 @@
  * @module
  */
 import type { BSplineCurve } from "../curve.js";
+import type { Translator } from "../i18n/index.js";
 import { screenPoint, type WorldPoint } from "../model.js";
 import type { DisplayState } from "./display.js";
 import type { PointDocument } from "./document.js";
@@ -35,8 +36,12 @@ export interface InteractionHost {
   readonly handles: PointHandles;
   readonly doc: PointDocument;
   readonly display: DisplayState;
+  /** The figure's strings. */
+  readonly t: Translator;
   /** Selects because of user input and says what the selection shows. */
   userSelect(sel: Selection): void;
+  /** Shows a message that lasts until it is replaced or ended. */
+  prompt(text: string): void;
   reportError(e: unknown): void;
 }
 
@@ -69,6 +74,8 @@ export class Interaction {
   #parameterDrag: number | undefined;
   #press: Press | undefined;
   #moveMode: number | undefined;
+  /** Ends the page-wide Escape listener of move mode. */
+  #moveModeKeys: AbortController | undefined;
   #hover: Hover = null;
   #hitSamples: Float64Array | undefined;
 
@@ -101,7 +108,19 @@ export class Interaction {
   beginMoveMode(i: number): void {
     this.#moveMode = i;
     this.#host.root.dataset.mode = "move";
-    this.#host.figure.showMessage(`Click where ${pointLabel(i)} should go. Escape cancels.`);
+    this.#host.prompt(this.#host.t("figure.movePrompt", { point: pointLabel(i) }));
+    // "Escape cancels" wherever the focus is (the host's button that started the mode, say).
+    this.#moveModeKeys?.abort();
+    this.#moveModeKeys = new AbortController();
+    this.#host.root.ownerDocument.addEventListener(
+      "keydown",
+      (e) => {
+        if (e.key !== "Escape" || this.#moveMode === undefined || e.defaultPrevented) return;
+        e.preventDefault();
+        this.cancelMoveMode();
+      },
+      { signal: this.#moveModeKeys.signal },
+    );
   }
 
   /** Whether the next click moves a point. */
@@ -112,6 +131,8 @@ export class Interaction {
   cancelMoveMode(): void {
     if (this.#moveMode === undefined) return;
     this.#moveMode = undefined;
+    this.#moveModeKeys?.abort();
+    this.#moveModeKeys = undefined;
     delete this.#host.root.dataset.mode;
     this.#host.figure.showMessage("");
   }

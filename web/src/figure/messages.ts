@@ -1,7 +1,9 @@
 /**
- * The figure's message area, a live region: transient messages fade after 5 s (errors after
- * 10 s) and then give way to the sticky message, if any. The region is only written when its
- * text or kind changes, so that screen readers do not hear a message twice.
+ * The figure's message area, a live region under the canvas (never over the figure's content):
+ * transient messages fade after 5 s (errors after 10 s) and then give way to the sticky message,
+ * if any; a lasting one (a prompt such as move mode's) stays until it is replaced or ended,
+ * because it describes a state that lasts. The region is only written when its text or kind
+ * changes, so that screen readers do not hear a message twice.
  * @module
  */
 
@@ -13,6 +15,8 @@ export type MessageKind = "info" | "error";
 export class MessageArea {
   readonly element: HTMLElement;
   #timer: ReturnType<typeof setTimeout> | undefined;
+  /** A transient message shows (fading on #timer, or lasting without one). */
+  #transient = false;
   /** The sticky message, shown whenever no transient one is. */
   #sticky: { text: string; kind: MessageKind } | undefined;
 
@@ -20,13 +24,13 @@ export class MessageArea {
     this.element = element;
   }
 
-  /** See `Figure.showMessage`. */
-  show(text: string, kind: MessageKind, sticky: boolean): void {
+  /** See `Figure.showMessage`. `lasting`: a transient message that does not fade (a prompt). */
+  show(text: string, kind: MessageKind, sticky: boolean, lasting = false): void {
     const k: MessageKind = kind === "error" ? "error" : "info";
     if (sticky) {
       this.#sticky = text ? { text, kind: k } : undefined;
       // A new sticky message shows at once; clearing it leaves a transient message showing.
-      if (!text && this.#timer !== undefined) return;
+      if (!text && this.#transient) return;
       this.#stopTimer();
       this.#write(text, k);
       return;
@@ -37,6 +41,8 @@ export class MessageArea {
       return;
     }
     this.#write(text, k);
+    this.#transient = true;
+    if (lasting) return;
     this.#timer = setTimeout(
       () => {
         this.#timer = undefined;
@@ -44,6 +50,11 @@ export class MessageArea {
       },
       k === "error" ? 2 * MESSAGE_MS : MESSAGE_MS,
     );
+  }
+
+  /** Ends the transient message if it is `text` (it no longer describes the figure). */
+  withdraw(text: string): void {
+    if (this.#transient && this.element.textContent === text) this.show("", "info", false);
   }
 
   /** Clears the sticky message and any transient one. */
@@ -58,8 +69,7 @@ export class MessageArea {
     const text = this.element.textContent ?? "";
     if (!text) return null;
     const kind = this.element.dataset.kind === "error" ? "error" : "info";
-    const sticky =
-      this.#timer === undefined && this.#sticky !== undefined && this.#sticky.text === text;
+    const sticky = !this.#transient && this.#sticky !== undefined && this.#sticky.text === text;
     return { text, kind, sticky };
   }
 
@@ -69,12 +79,14 @@ export class MessageArea {
   }
 
   #showSticky(): void {
+    this.#transient = false;
     this.#write(this.#sticky?.text ?? "", this.#sticky?.kind ?? "info");
   }
 
   #stopTimer(): void {
     clearTimeout(this.#timer);
     this.#timer = undefined;
+    this.#transient = false;
   }
 
   #write(text: string, kind: MessageKind): void {

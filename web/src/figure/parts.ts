@@ -9,11 +9,12 @@
  *                          → history and edit events
  * @module
  */
+import { type Locale, type Translator, translator } from "../i18n/index.js";
 import type { Layers, SampleMethod, WorldPoint } from "../model.js";
 import { DisplayState } from "./display.js";
 import { copyPoints, PointDocument } from "./document.js";
 import { buildFigureElements } from "./dom.js";
-import type { ExportSource } from "./export.js";
+import { type ExportOptions, type ExportSource, isDarkColour } from "./export.js";
 import type { Figure } from "./figure.js";
 import { PointHandles } from "./handles.js";
 import { Interaction } from "./interaction.js";
@@ -21,6 +22,7 @@ import { figureDescription, pointsNeededHint, selectionMessage } from "./labels.
 import { MessageArea } from "./messages.js";
 import type { RenderState } from "./render.js";
 import { adoptFigureStyles } from "./styles.js";
+import { LIGHT_THEME } from "./theme.js";
 import type { EditDetail, Selection } from "./types.js";
 import { FigureView } from "./view.js";
 import type { Viewport } from "./viewport.js";
@@ -31,6 +33,8 @@ export interface FigureConfig {
   height: number;
   label: string;
   readOnly: boolean;
+  /** The language of the figure's text. */
+  locale: Locale;
   points: WorldPoint[];
   closed: boolean;
   layers?: Partial<Layers>;
@@ -45,6 +49,7 @@ export class FigureParts {
   readonly canvas: HTMLCanvasElement;
   readonly handleLayer: HTMLElement;
   readonly hint: HTMLElement;
+  readonly help: HTMLElement;
   readonly messages: MessageArea;
   readonly handles: PointHandles;
   readonly display: DisplayState;
@@ -55,6 +60,10 @@ export class FigureParts {
   readonly height: number;
   readonly #abort = new AbortController();
   #destroyed = false;
+  /** The figure's strings, in its language. */
+  #t: Translator;
+  /** The selection message showing, withdrawn when the selection it describes changes. */
+  #selectionText = "";
 
   /** Checks the display options (which may throw) before it touches the host. */
   constructor(figure: Figure, host: HTMLElement, config: FigureConfig) {
@@ -62,12 +71,14 @@ export class FigureParts {
     this.host = host;
     this.width = config.width;
     this.height = config.height;
+    this.#t = translator(config.locale);
     this.display = new DisplayState(
       () => ({ points: this.doc.points.length, segments: this.doc.segmentCount }),
       {
         // The display is configured before the view exists: nothing to redraw yet.
         redraw: () => this.view?.requestRedraw(),
         selectionChanged: (sel) => {
+          this.#refreshSelectionText();
           this.handles.press(sel);
           this.view.requestRedraw();
           this.emit("selectionchange", sel ? { ...sel } : null);
@@ -84,8 +95,11 @@ export class FigureParts {
     this.canvas = el.canvas;
     this.handleLayer = el.handleLayer;
     this.hint = el.hint;
+    this.help = el.help;
     this.messages = new MessageArea(el.message);
     this.handles = new PointHandles(el.handleLayer, el.descriptionId);
+    this.handles.t = this.#t;
+    this.help.textContent = this.#t("figure.help");
     this.adoptStyles();
     this.view = new FigureView(
       this.root,
@@ -112,6 +126,22 @@ export class FigureParts {
     return this.#destroyed;
   }
 
+  /** The figure's strings. */
+  get t(): Translator {
+    return this.#t;
+  }
+
+  /** Switches the figure's language: names, help, hint, canvas text (a transient message ends). */
+  setLocale(locale: Locale): void {
+    if (this.#destroyed || locale === this.#t.locale) return;
+    this.#t = translator(locale);
+    this.handles.t = this.#t;
+    this.help.textContent = this.#t("figure.help");
+    this.messages.show("", "info", false); // a transient message in the old language ends
+    this.#selectionText = "";
+    this.#onApplied();
+  }
+
   emit(type: string, detail: unknown): void {
     if (!this.#destroyed) this.figure.dispatchEvent(new CustomEvent(type, { detail }));
   }
@@ -125,14 +155,38 @@ export class FigureParts {
     this.showMessage(e instanceof Error ? e.message : String(e), "error");
   }
 
+  /** A message that lasts until it is replaced or ended (move mode's prompt). */
+  prompt(text: string): void {
+    if (!this.#destroyed) this.messages.show(text, "info", false, true);
+  }
+
   /** Selects because of user input and says what the selection shows in the live region. */
   userSelect(sel: Selection): void {
     const before = this.display.selection;
     this.display.select(sel);
     const now = this.display.selection;
     if (!now || (before && before.kind === now.kind && before.index === now.index)) return;
-    const text = selectionMessage(now, this.doc.curve);
-    if (text) this.showMessage(text);
+    const text = selectionMessage(now, this.doc.curve, this.#t);
+    if (!text) return;
+    this.showMessage(text);
+    this.#selectionText = text;
+  }
+
+  /**
+   * A selection message describes the selection now, never a past one: when the selection or the
+   * curve changes it is rewritten (the same selection) or withdrawn (another one, or none).
+   */
+  #refreshSelectionText(): void {
+    const shown = this.#selectionText;
+    if (!shown || this.messages.current?.text !== shown) {
+      this.#selectionText = "";
+      return;
+    }
+    const sel = this.display.selection;
+    const text = sel ? selectionMessage(sel, this.doc.curve, this.#t) : "";
+    if (text === shown) return;
+    this.messages.withdraw(shown);
+    this.#selectionText = "";
   }
 
   adoptStyles(): void {
@@ -146,8 +200,12 @@ export class FigureParts {
     if (this.view.layout()) this.handles.position(this.doc.points, this.view.viewport);
   }
 
-  /** Everything the renderer draws, for the figure's viewport or an export's. */
-  renderState(viewport: Viewport, forExport: boolean): RenderState {
+  /**
+   * Everything the renderer draws, for the figure's viewport or an export's (`clean`: without
+   * what belongs to the session, the selection and the host's overlay; `transparent`: no
+   * background).
+   */
+  renderState(viewport: Viewport, forExport: boolean, options: ExportOptions = {}): RenderState {
     const { doc, display } = this;
     const { points, closed } = doc;
     return {
@@ -156,28 +214,33 @@ export class FigureParts {
       closed,
       curve: doc.curve,
       layers: display.layers,
-      selection: display.selection,
+      selection: options.clean ? null : display.selection,
       parameter: display.parameter,
       samplesPerSegment: display.samplesPerSegment,
       sampleMethod: display.sampleMethod,
       hover: forExport ? null : this.input.hover,
-      overlay: this.view.overlay,
-      hint: forExport ? pointsNeededHint(points.length, closed) || undefined : undefined,
+      overlay: options.clean ? null : this.view.overlay,
+      transparent: options.background === "transparent",
+      hint: forExport ? pointsNeededHint(points.length, closed, this.#t) || undefined : undefined,
+      t: this.#t,
     };
   }
 
-  exportSource(title: string): ExportSource {
+  exportSource(title: string, options: ExportOptions = {}): ExportSource {
+    const page = this.view.theme;
+    const light = options.background === "light" || options.background === "transparent";
     return {
       width: this.width,
       height: this.height,
-      theme: this.view.theme,
-      state: (vp) => this.renderState(vp, true),
+      theme: light && isDarkColour(page.background) ? LIGHT_THEME : page,
+      state: (vp) => this.renderState(vp, true, options),
       title,
     };
   }
 
   destroy(): void {
     if (this.#destroyed) return;
+    this.input.cancelMoveMode();
     this.#destroyed = true;
     this.view.destroy();
     this.messages.destroy();
@@ -192,8 +255,12 @@ export class FigureParts {
     this.display.revalidate();
     const { points, closed, segmentCount } = this.doc;
     this.handles.sync(points, this.display.selection, this.view.viewport, this.root);
-    this.hint.textContent = pointsNeededHint(points.length, closed);
-    this.canvas.setAttribute("aria-label", figureDescription(points.length, segmentCount, closed));
+    this.hint.textContent = pointsNeededHint(points.length, closed, this.#t);
+    this.canvas.setAttribute(
+      "aria-label",
+      figureDescription(points.length, segmentCount, closed, this.#t),
+    );
+    this.#refreshSelectionText();
     this.view.requestRedraw();
   }
 

@@ -6,6 +6,7 @@
  * @module
  */
 import type { BSplineCurve } from "../curve.js";
+import type { Translator } from "../i18n/index.js";
 import type { Layers, SampleMethod, WorldPoint } from "../model.js";
 import type { DrawingContext } from "./context.js";
 import { bezierCurveLayer, bezierPointsLayer } from "./layers/bezier.js";
@@ -50,6 +51,10 @@ export interface RenderState {
   hint?: string;
   /** The host's extra paths (world coordinates), drawn above the curve; colours as given or theme names. */
   overlay?: readonly OverlayPath[] | null;
+  /** The language of the text drawn (numbers, the hint); English if absent. */
+  t?: Translator;
+  /** No background fill (a transparent export). */
+  transparent?: boolean;
 }
 
 /** The layers, bottom to top. Labels come last: they are placed around everything drawn. */
@@ -78,8 +83,10 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
   ctx.setLineDash([]);
   ctx.lineCap = "round";
   ctx.lineJoin = "round";
-  ctx.fillStyle = theme.background;
-  ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
+  if (!state.transparent) {
+    ctx.fillStyle = theme.background;
+    ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
+  }
   ctx.font = theme.font.replace(/(\d+(?:\.\d+)?)px/, `${frame.fontSize}px`);
   for (const layer of RENDER_LAYERS) layer.draw(frame);
   ctx.restore();

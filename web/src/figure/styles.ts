@@ -108,22 +108,20 @@ export const FIGURE_CSS = `
 }
 .bspline-figure__hint:empty { display: none; }
 .bspline-figure__message {
-  position: absolute;
-  left: 12px;
-  right: 12px;
-  bottom: 10px;
+  position: relative;
   margin: 0;
   padding: 4px 8px;
-  border-radius: 4px;
+  border-top: 1px solid var(--bspline-fig-polygon);
   background: var(--bspline-fig-background);
   color: var(--bspline-fig-text);
-  border: 1px solid var(--bspline-fig-polygon);
   white-space: pre-line;
   overflow-wrap: anywhere;
-  pointer-events: none;
 }
 .bspline-figure__message:empty { display: none; }
-.bspline-figure__message[data-kind="error"] { border-color: var(--bspline-fig-accent); font-weight: 600; }
+.bspline-figure__message[data-kind="error"] {
+  border-top: 2px solid var(--bspline-fig-accent);
+  font-weight: 600;
+}
 .bspline-figure__sr {
   position: absolute;
   width: 1px;
@@ -135,6 +133,22 @@ export const FIGURE_CSS = `
   clip: rect(0 0 0 0);
   clip-path: inset(50%);
   white-space: nowrap;
+}
+@media print {
+  .bspline-figure {
+    --bspline-fig-background: var(--bspline-print-background, #ffffff);
+    --bspline-fig-curve: var(--bspline-curve, #0072B2);
+    --bspline-fig-point: var(--bspline-point, #1f2328);
+    --bspline-fig-hull: var(--bspline-hull, #56B4E9);
+    --bspline-fig-polygon: var(--bspline-polygon, #8c959f);
+    --bspline-fig-text: var(--bspline-print-text, #1f2328);
+    --bspline-fig-accent: var(--bspline-accent, #D55E00);
+    break-inside: avoid;
+    print-color-adjust: exact;
+  }
+  /* The canvas is as wide as the printed column (its screen width is set in px). */
+  .bspline-figure__canvas { width: 100% !important; height: auto !important; }
+  .bspline-figure__handles, .bspline-figure__message, .bspline-figure__hint { display: none; }
 }
 @media (forced-colors: active) {
   .bspline-figure__handle:focus-visible { outline-color: Highlight; }

@@ -29,8 +29,10 @@ export interface FigureOptions {
   sampleStep?: number;
   /** Method of the samples layer (default "direct"). */
   sampleMethod?: SampleMethod;
-  /** Accessible name of the figure region (default "B-spline figure"). */
+  /** Accessible name of the figure region (default "B-spline figure", in the figure's language). */
   label?: string;
+  /** Language of the figure's text, a BCP 47 tag (default and fallback "en"; see `Figure.locale`). */
+  locale?: string;
 }
 
 /** Payload of the `edit` event. */

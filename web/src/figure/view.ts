@@ -97,7 +97,10 @@ export class FigureView {
 
   #readThemeOnly(): void {
     const view = this.#root.ownerDocument.defaultView;
-    const dark = view?.matchMedia?.("(prefers-color-scheme: dark)").matches ?? false;
+    // Printed on paper: the light defaults, whatever the screen's scheme.
+    const dark =
+      (view?.matchMedia?.("(prefers-color-scheme: dark)").matches ?? false) &&
+      !view?.matchMedia?.("print").matches;
     try {
       this.#theme = view
         ? readTheme(view.getComputedStyle(this.#root), dark)

@@ -1,12 +1,325 @@
 /**
  * The English strings of the demo and the element: the default and the reference table. Every
- * user-visible string (accessible names included) has a key here; `{name}` marks a parameter.
+ * user-visible string (accessible names included) has a key here; `{name}` marks a parameter
+ * (numbers in it are formatted for the locale). A plural is two keys, `….one` and `….other`
+ * (`t.plural(key, count)`).
+ *
  * Add a key here and its translation to every other table (`de.ts`); a unit test checks that
- * the tables have the same keys and parameters.
+ * the tables have the same keys and parameters. Keep the keys flat and one block per feature,
+ * so that work on different features merges without conflicts.
  * @module
  */
 export const en = {
+  // ─── the language itself ──────────────────────────────────────────────────
   "language.name": "English",
+  /** Between the two numbers of a coordinate pair: "(1.5, 2)". */
+  "number.pairSeparator": ", ",
+
+  // ─── counts ───────────────────────────────────────────────────────────────
+  "count.points.one": "{count} control point",
+  "count.points.other": "{count} control points",
+  "count.segments.one": "{count} segment",
+  "count.segments.other": "{count} segments",
+
+  // ─── the figure (shared by the demo and the element) ──────────────────────
+  "figure.label": "B-spline figure",
+  "figure.help":
+    "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes.",
+  "figure.handle": "Control point P{index} at {position}",
+  "figure.hint.open.one": "Add {count} more point to see the first segment Q₃",
+  "figure.hint.open.other": "Add {count} more points to see the first segment Q₃",
+  "figure.hint.closed.one": "Add {count} more point to see the closed curve",
+  "figure.hint.closed.other": "Add {count} more points to see the closed curve",
+  "figure.description.open": "Open uniform cubic B-spline: {points}, {segments}{range}",
+  "figure.description.closed": "Closed uniform cubic B-spline: {points}, {segments}{range}",
+  "figure.selected.point": "{point} selected.",
+  "figure.selected.pointShapes": "{point} selected: it shapes {segments}.",
+  "figure.selected.segment": "{segment} selected: made by {points}, inside their convex hull.",
+  "figure.movePrompt": "Click where {point} should go. Escape cancels.",
+  "figure.readOnly": "This figure is read-only.",
+  "figure.deleteMissing": "There is no control point P{index} to delete.",
+  "figure.clamp.closed": "Clamping the ends applies to open curves only.",
+  "figure.clamp.few": "Add at least 2 points before clamping the ends.",
+  "figure.clamp.done": "The ends are already clamped.",
+
+  // ─── layers (the demo's check boxes; by the keys of model.ts's LAYERS) ────
+  "layer.polygon": "Control polygon",
+  "layer.curve": "Curve",
+  "layer.segmentColors": "Segment colours",
+  "layer.labels": "Labels (Pᵢ, Qᵢ, knots)",
+  "layer.knots": "Knots",
+  "layer.hulls": "Convex hulls",
+  "layer.samples": "Sample points at step δ",
+  "layer.derivatives": "Tangent Q′ and second derivative Q″",
+  "layer.comb": "Curvature comb",
+  "layer.bezierPoints": "Bézier control points of each segment",
+  "layer.bezierCurve": "Bézier curve of the same polygon",
+  "layer.weights": "Q(u) as a weighted sum (on the canvas)",
+
+  // ─── <bspline-demo> ───────────────────────────────────────────────────────
+  "element.play": "Play",
+  "element.pause": "Pause",
+  "element.parameter": "Global parameter u",
+  "element.parameterValue": "u = {u}, segment {segment}, local t = {t}",
+  "element.readout": "u = {u} · {segment}, t = {t}",
+  "element.blendingWeights": "Blending functions at t = {t}: {weights}",
+  "element.coreFailed": "could not load the B-spline core ({detail})",
+
+  // ─── the element's attribute messages (the attribute names stay as written) ─
+  "attr.points.json": "points: expected a JSON array of [x, y] pairs ({detail})",
+  "attr.points.notArray": "expected an array of [x, y] pairs, got {value}",
+  "attr.points.length.one": "P{index} has {count} value, expected an [x, y] pair",
+  "attr.points.length.other": "P{index} has {count} values, expected an [x, y] pair",
+  "attr.points.notPair": "P{index} is {value}, expected an [x, y] pair",
+  "attr.coordinate.notNumber": "{where} is {value}, expected a number",
+  "attr.coordinate.notFinite": "{where} is {value}, expected a finite number",
+  "attr.value.array": "an array",
+  "attr.value.object": "an object",
+  "attr.value.text": "the text {text}",
+  "attr.value.type": "a {type}",
+  "attr.tooFew.open.one":
+    "points: {count} point makes no segment; an open curve needs at least {need}",
+  "attr.tooFew.open.other":
+    "points: {count} points make no segment; an open curve needs at least {need}",
+  "attr.tooFew.closed.one":
+    "points: {count} point makes no segment; a closed curve needs at least {need}",
+  "attr.tooFew.closed.other":
+    "points: {count} points make no segment; a closed curve needs at least {need}",
+  "attr.number.nan": "{name}: expected a number of {unit}, got {text}",
+  "attr.number.range": "{name}: {value} is outside {min}…{max} {unit}",
+  "attr.unit.pixels": "pixels",
+  "attr.unit.speed": "segments per second",
+  "attr.layers.mixed":
+    "layers: use either a list of names or only +name/-name changes, not both ({text})",
+  "attr.layers.unknown.one": "layers: unknown name {names} (known: {known})",
+  "attr.layers.unknown.other": "layers: unknown names {names} (known: {known})",
+  "attr.lesson.unknown": "lesson: unknown lesson {name} (known: {known})",
+
+  // ─── the lesson presets' captions (the element's `lesson`), by preset name ─
+  "preset.local-control.caption":
+    "Local control: P₄ shapes only Q₄…Q₇, the four segments it belongs to. Select or drag it: Q₃ and Q₈ do not move.",
+  "preset.segments.caption":
+    "Seven points, four segments Q₃…Q₆: Q₃ is selected, determined by P₀…P₃ alone; the knots are where the segments meet.",
+  "preset.continuity.caption":
+    "At the knot t₄, where Q₃ ends and Q₄ begins, both segments have the same Q′ and Q″: the conditions that fix the basis matrix.",
+  "preset.convex-hull.caption":
+    "Each segment lies inside the convex hull of its four control points.",
+  "preset.closed-m6.caption":
+    "Closed curve, m = 6: P₄ = P₀, P₅ = P₁, P₆ = P₂, so the segments Q₃…Q₆ join into a loop. Drag P₄ off P₀ to open it.",
+  "preset.triplicate.caption":
+    "P₃ = P₄ = P₅: a control point repeated three times is interpolated.",
+  "preset.bezier-vs-bspline.caption":
+    "The same seven points as a uniform cubic B-spline (four segments, local) and as one Bézier curve of degree 6 (dashed, global).",
+  "preset.forward-differences.caption":
+    "Samples at δ = 0.05 computed by forward differences: three additions per point.",
+  "preset.smoothness.caption":
+    "Level-2 continuity: the curvature comb changes smoothly across every knot, even when you drag a point.",
+  "preset.blending.caption":
+    "Q(t) = Σ B(t)·P: the four blending functions weight the four control points of a segment.",
+
+  // ─── the demo: page and header ────────────────────────────────────────────
+  "demo.title": "bspline-lab — uniform cubic B-splines, interactively",
+  "demo.description":
+    "Interactive lessons on uniform cubic B-spline curves: local control, the basis matrix, blending functions, forward differences, closed curves and interpolation.",
+  "demo.skip": "Skip to the curve",
+  "demo.tagline": "Uniform cubic B-spline curves, interactively",
+  "demo.language": "Language",
+  "demo.theme": "Theme",
+  "demo.theme.auto": "Auto (system)",
+  "demo.theme.light": "Light",
+  "demo.theme.dark": "Dark",
+  "demo.share": "Copy share link",
+  "demo.share.copied": "The share link is on the clipboard: it holds the points and the settings.",
+  "demo.share.manual": "Copy the share link from the Export & import panel.",
+  "demo.shareLink": "Share link",
+  "demo.footer":
+    "Follows the lecture notes “Uniform cubic B-splines” (after Foley & van Dam). The curve maths runs in Rust compiled to WebAssembly.",
+  "demo.failed": "The demo could not start: {detail}",
+  "demo.loading": "Loading the WebAssembly core…",
+  "demo.link.badLesson":
+    "This link asks for lesson “{value}”, which does not exist: lessons are numbered 1 to {count}, or named as in links such as #lesson=closed-curves. Your figure is as it was.",
+
+  // ─── the demo: the stage (toolbar, figure, player) ───────────────────────
+  "demo.stage": "Curve editor",
+  "demo.figureLabel": "B-spline curve editor",
+  "demo.toolbar": "Edit",
+  "demo.undo": "Undo",
+  "demo.redo": "Redo",
+  "demo.delete": "Delete point",
+  "demo.move": "Move point…",
+  "demo.triplicate": "Triplicate point",
+  "demo.clamp": "Clamp the ends",
+  "demo.closed": "Closed curve",
+  "demo.help":
+    "Click or tap an empty spot to add a point, click the polygon to insert one, drag points to move them. With the keyboard: Tab to a point, arrow keys move it (Shift: 10×), Delete removes it.",
+  "demo.counts.closed": "closed",
+  "demo.segment": "Segment",
+  "demo.segment.none": "none",
+  "demo.player": "Animation of the global parameter u",
+  "demo.play": "Play",
+  "demo.pause": "Pause",
+  "demo.stepBack": "◀ Back",
+  "demo.stepBack.label": "Step u back by Δu",
+  "demo.stepForward": "Forward ▶",
+  "demo.stepForward.label": "Step u forward by Δu",
+  "demo.speed": "Speed",
+  "demo.stepSize": "Step size Δu",
+  "demo.stepSize.segment": "1 (a segment)",
+  "demo.parameter": "Global parameter u",
+  "demo.readout": "u = {u} · segment {segment} · local t = {t} · Q(u) = {q}",
+  "demo.readout.value": "u = {u}, segment {segment}, local t = {t}",
+  "demo.readout.none": "No curve yet: add control points.",
+  "demo.weights": "Q(u) as a weighted sum",
+
+  // ─── the demo: lessons ────────────────────────────────────────────────────
+  "demo.lesson": "Lesson",
+  "demo.lesson.goto": "Go to lesson",
+  "demo.lesson.prev": "← Previous",
+  "demo.lesson.next": "Next →",
+  "demo.lesson.reset": "Reset this lesson's figure",
+  "demo.lesson.counter": "Lesson {n} of {count}",
+  "demo.lesson.count.one": "{count} lesson",
+  "demo.lesson.count.other": "{count} lessons",
+  "demo.lesson.notes": "Notes:",
+  "demo.lesson.own": "Your figure",
+  "demo.lesson.ownOption": "Your figure (no lesson)",
+  "demo.lesson.own.where":
+    "This figure is not one of the lessons: it comes from a shared link, a saved session or an import.",
+  "demo.lesson.own.how":
+    "Choose a lesson in the list or press Next to start with lesson 1. Loading a lesson replaces these points; Undo brings them back.",
+
+  // ─── the demo: selection and matrix equation ─────────────────────────────
+  "demo.selection": "Selection & matrix equation",
+  "demo.matrix.noCurve":
+    "Add control points to get a curve (4 for an open curve, 3 for a closed one).",
+  "demo.matrix.none":
+    "Select a segment (click it, or choose it above) to see its matrix equation with the actual numbers; select a control point to see which segments it affects.",
+  "demo.matrix.pointNone": "This point affects no segment yet.",
+  "demo.matrix.point.one":
+    "Local control: it affects only {count} segment: {segments} (highlighted). A point affects at most 4 segments.",
+  "demo.matrix.point.other":
+    "Local control: it affects only {count} segments: {segments} (highlighted). A point affects at most 4 segments.",
+  "demo.matrix.segment": "Segment {segment}",
+  "demo.matrix.segment.open":
+    " (i = {i}) is determined by Pᵢ₋₃…Pᵢ = {points}; it stays inside their convex hull (shaded).",
+  "demo.matrix.segment.closed":
+    " (i = {i}) is determined by Pᵢ₋₃…Pᵢ = {points} (indices mod n); it stays inside their convex hull (shaded).",
+  "demo.matrix.caption": " · [Pᵢ₋₃ Pᵢ₋₂ Pᵢ₋₁ Pᵢ]ᵀ, for x and for y:",
+  "demo.matrix.equation": "Equation for {axis}",
+  "demo.matrix.typoCell": "The notes print −1 here; it is +1 (a typo)",
+  "demo.matrix.typo":
+    "The highlighted 1 in the last row: the notes print −1 there, a typo. d = (Pᵢ₋₃ + 4Pᵢ₋₂ + Pᵢ₋₁)/6.",
+  "demo.join.summary":
+    "At knot {knot} (u = {u}, where {left} meets {right}): Q′ left = {d1l}, right = {d1r}; Q″ left = {d2l}, right = {d2r}; Q‴ jumps by {jump} (left {d3l}, right {d3r}).",
+  "demo.join.detail":
+    "Q = {q} on both sides. Largest left/right difference in Q, Q′, Q″: {difference} (rounding only): C² continuity. The jump of Q‴ is {formula}.",
+  "demo.join.detail.closed":
+    "Q = {q} on both sides. Largest left/right difference in Q, Q′, Q″: {difference} (rounding only): C² continuity. The jump of Q‴ is {formula} (indices mod n).",
+
+  // ─── the demo: blending functions ────────────────────────────────────────
+  "demo.blending": "Blending functions",
+  "demo.blending.local":
+    "B<sub>i−3</sub>(t) … B<sub>i</sub>(t) over one segment, t ∈ [0, 1]; dots: the weights at the current t.",
+  "demo.blending.global":
+    "Each control point's basis function over the whole curve: a bump spanning four segments. The four that make the current point are coloured.",
+  "demo.blending.typo":
+    "The notes print B<sub>i−1</sub> = (−3t³ + 3t² − 3t + 1)/6; the correct function is (−3t³ + 3t² + 3t + 1)/6 (with −3t the four would not sum to 1).",
+
+  // ─── the demo: layers and sampling ───────────────────────────────────────
+  "demo.layers": "Layers",
+  "demo.layers.legend": "Show on the figure",
+  "demo.sampleStep": "Sample step δ",
+  "demo.method": "Sampling method",
+  "demo.method.direct": "Brute force",
+  "demo.method.fd": "Forward differences",
+  "demo.difference.steps.one": "{count} step per segment.",
+  "demo.difference.steps.other": "{count} steps per segment.",
+  "demo.difference": "Largest distance between brute-force and forward-difference points: {d} px.",
+
+  // ─── the demo: affine invariance ─────────────────────────────────────────
+  "demo.affine": "Affine invariance",
+  "demo.affine.caption":
+    "Transform the control points: the curve of the transformed points (wide line) is the transformed curve (dashed).",
+  "demo.affine.rotate": "Rotate (°)",
+  "demo.affine.scaleX": "Scale x",
+  "demo.affine.scaleY": "Scale y",
+  "demo.affine.shear": "Shear",
+  "demo.affine.jump": "See the preview on the figure ↑",
+  "demo.affine.apply": "Apply to the figure",
+  "demo.affine.reset": "Reset transform",
+  "demo.affine.overlay": "moved curve = curve of the moved points",
+  "demo.affine.noCurve": "Add points to get a curve.",
+  "demo.affine.idle": "Move a slider: the figure previews the map until you apply or reset it.",
+  "demo.affine.preview":
+    "Previewed on the figure. Wide line: the curve of the transformed points. Dashed: the original curve's samples, transformed. Largest deviation: {d} px (rounding only).",
+
+  // ─── the demo: export and import ─────────────────────────────────────────
+  "demo.io": "Export & import",
+  "demo.export.legend": "Figure for slides and handouts",
+  "demo.export.clean": "Clean: no selection, hover or preview",
+  "demo.export.background": "Background",
+  "demo.export.background.light": "Light",
+  "demo.export.background.transparent": "Transparent",
+  "demo.export.background.page": "As on the page",
+  "demo.export.scale": "PNG size",
+  "demo.export.svg": "Download SVG",
+  "demo.export.png": "Download PNG",
+  "demo.export.json": "Download points (JSON)",
+  "demo.export.pngFailed": "Could not make the PNG: {detail}",
+  "demo.import.file": "Import points from a JSON file",
+  "demo.import.paste": "…or paste JSON",
+  "demo.import.button": "Import pasted JSON",
+  "demo.import.pasted": "the pasted text",
+  "demo.import.failed": "Could not import {source}: {error}. Your points are unchanged.",
+  "demo.import.done.one":
+    "Imported {count} point from {source}. Undo brings back the previous ones.",
+  "demo.import.done.other":
+    "Imported {count} points from {source}. Undo brings back the previous ones.",
+  "io.json": "not valid JSON ({detail})",
+  "io.closed": '"closed" must be true or false',
+  "io.shape": 'expected an array of points or an object with "points"',
+  "io.pointsArray": '"points" must be an array',
+  "io.tooMany": "too many points (at most {max})",
+  "io.point.count": "point {i} must have exactly 2 numbers, has {n}",
+  "io.point.shape": 'point {i} must be [x, y] or {"x": …, "y": …}',
+  "io.point.notNumber": "point {i} has a non-number coordinate",
+  "io.point.notFinite": "point {i} has a non-finite coordinate",
+  "io.point.range": "point {i} is out of range (|coordinate| ≤ {max})",
+
+  // ─── the demo: glossary (trusted static markup) ──────────────────────────
+  "demo.glossary": "Glossary: terms that differ between sources",
+  "glossary.open.term": "Open, clamped, closed",
+  "glossary.open.html": `<p><strong>Here and in the notes</strong>, an <em>open</em> curve is simply not closed: n points give
+n − 3 segments and the curve starts near P₁ and ends near P<sub>n−2</sub>, not at the end points.</p>
+<p>In many textbooks (e.g. Hearn &amp; Baker, Rogers) an <em>open uniform</em> B-spline instead has repeated
+end knots, so it <em>does</em> start at P₀ and end at P<sub>m</sub>; CAD and NURBS literature calls that
+<em>clamped</em>. This demo's “Clamp the ends” gets end interpolation the notes' way, by triplicating the end
+points: it passes through the same end points but is not the same curve as the clamped-knot one.</p>
+<p><em>Closed</em> (also <em>periodic</em>) curves wrap around: indices are taken mod n, n points give n
+segments, which equals repeating the first three points at the end.</p>`,
+  "glossary.knot.term": "Knot",
+  "glossary.knot.html": `<p>The notes call the <em>join point</em> of two segments on the curve a knot. In general B-spline
+theory a knot is a <em>parameter value</em> t<sub>i</sub> (an entry of the knot vector); the point
+Q(t<sub>i</sub>) is then a <em>knot point</em> or <em>joint</em>. Both meanings are used; this demo marks
+the points on the curve and labels the parameter values u = 0, 1, 2, ….</p>`,
+  "glossary.segment.term": "Segment",
+  "glossary.segment.html": `<p>A segment is the piece of the curve between two consecutive knots: one cubic polynomial. The notes
+number segments Q₃…Q<sub>m</sub> by their <em>last</em> control point; other texts number them from 0 or
+by their first control point. The library's API uses 0-based k: k = i − 3, segment k uses
+P<sub>k</sub>…P<sub>k+3</sub>.</p>`,
+  "glossary.controlPoint.term": "Control point vs de Boor point",
+  "glossary.controlPoint.html": `<p>The same thing: the points P<sub>i</sub> that shape the curve. Graphics texts say control points
+(or control vertices); CAGD texts often say de Boor points, after Carl de Boor's evaluation algorithm; the
+polygon through them is the control polygon or de Boor polygon. A Bézier curve's control points are a
+different set: each B-spline segment has its own four Bézier points (Layers → Bézier control points).</p>`,
+  "glossary.uniform.term": "Uniform",
+  "glossary.uniform.html": `<p><em>Uniform</em> means equally spaced knots: t<sub>i+1</sub> = t<sub>i</sub> + 1, so every segment
+uses the same matrix M<sub>BS</sub> and the same blending functions. <em>Non-uniform</em> B-splines (and
+NURBS) allow any non-decreasing knot vector. Some books write “uniform periodic” for what is here just
+“uniform”, and “open uniform” for uniform with repeated end knots (see Open, clamped, closed).</p>`,
+  "glossary.order.term": "Order and degree",
+  "glossary.order.html": `<p>The subscript 4 in the notes' B<sub>i,4</sub> is the <em>order</em> (number of coefficients); the
+polynomials are of <em>degree</em> 3. “Cubic B-spline” and “B-spline of order 4” are the same thing.</p>`,
 } as const;
 
 /** The keys of the string tables. */

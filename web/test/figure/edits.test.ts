@@ -29,9 +29,9 @@ describe("edits", () => {
     if (typeof once === "string") throw new Error(once);
     expect(once.next.map((q) => q.x)).toEqual([0, 0, 0, 1, 2, 3, 3, 3]);
     expect(once.remap?.(0)).toBe(2);
-    expect(clampEnds(once.next, false)).toBe("The ends are already clamped.");
-    expect(clampEnds(four, true)).toMatch(/open curves only/);
-    expect(clampEnds([p(0)], false)).toMatch(/at least 2 points/);
+    expect(clampEnds(once.next, false)).toBe("figure.clamp.done");
+    expect(clampEnds(four, true)).toBe("figure.clamp.closed");
+    expect(clampEnds([p(0)], false)).toBe("figure.clamp.few");
   });
 
   it("moves the focus to the handle that takes the deleted one's place", () => {

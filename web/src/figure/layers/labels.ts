@@ -5,6 +5,7 @@
  * too-few-points hint (in exports).
  * @module
  */
+import { translator } from "../../i18n/index.js";
 import type { ScreenPoint, WorldPoint } from "../../model.js";
 import { knotLabel, pointLabel, pointsNeededHint, segmentLabel } from "../labels.js";
 import {
@@ -30,6 +31,9 @@ import {
 } from "./label-geometry.js";
 import { overlayColor } from "./overlay.js";
 import { RENDER_SIZES } from "./sizes.js";
+
+/** The figure's strings (numbers in its language); English when the state names none. */
+const textOf = (f: Frame) => f.state.t ?? translator("en");
 
 /** Groups indices of points that coincide (within 0.5 world units), in index order. */
 export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
@@ -111,7 +115,7 @@ function blockScene(l: LabelLayout): void {
     placer.blockDisc(current.q.x, current.q.y, 8);
   }
   const { points, closed, hint } = f.state;
-  const hintText = hint ?? (curve ? "" : pointsNeededHint(points.length, closed));
+  const hintText = hint ?? (curve ? "" : pointsNeededHint(points.length, closed, textOf(f)));
   if (hintText) {
     const room = Math.max(1, f.vp.cssWidth - 30);
     const width = l.width(hintText) + 12;
@@ -128,9 +132,10 @@ function placeCaption(l: LabelLayout): void {
   const { u, q } = f.current;
   let sum = 0;
   for (const w of weights.weights) sum += w;
-  const where = `u = ${u.toFixed(2)} (${segmentLabel(weights.segment)}, t = ${weights.t.toFixed(2)})`;
+  const { num } = textOf(f);
+  const where = `u = ${num(u, 2)} (${segmentLabel(weights.segment)}, t = ${num(weights.t, 2)})`;
   const oneLine = `Q(u) = Σ wᵢ Pᵢ, ${where}`;
-  const total = `Σ wᵢ = ${sum.toFixed(3)}`;
+  const total = `Σ wᵢ = ${num(sum, 3)}`;
   // Two layouts, wide (two lines) where the figure has room for it, and tall (three short lines).
   const layouts = [
     ...(l.width(oneLine) <= 0.45 * f.vp.cssWidth ? [[oneLine, total]] : []),
@@ -175,7 +180,7 @@ function placeWeightLabels(l: LabelLayout): void {
   if (!current) return;
   const { q } = current;
   for (const line of current.weightLines) {
-    const text = line.weight.toFixed(3);
+    const text = textOf(f).num(line.weight, 3);
     const d = sub(line.p, q);
     const len = Math.hypot(d.x, d.y);
     if (len < 1e-9) continue;

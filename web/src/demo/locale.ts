@@ -1,0 +1,88 @@
+/**
+ * The demo's language: the one current {@link Translator} every panel asks (`t("key")`,
+ * `t.num(…)`), the page's static text (elements marked `data-i18n` in index.html) and the
+ * language menu. Changing the language relabels the page and tells the panels to render again.
+ *
+ * Markup hooks: `data-i18n="key"` sets the text, `data-i18n-html="key"` trusted markup from the
+ * table, `data-i18n-label` the `aria-label`, `data-i18n-title` the `title`, `data-i18n-placeholder`
+ * the placeholder, `data-i18n-content` a `<meta>`'s content.
+ * @module
+ */
+import {
+  isLocale,
+  LOCALE_CODES,
+  type Locale,
+  type Params,
+  type PluralKey,
+  type StringKey,
+  type Translator,
+  translator,
+} from "../i18n/index.js";
+
+let current: Translator = translator("en");
+
+/** The current translator, as one object the panels import once. */
+export const t: Translator = Object.defineProperties(
+  ((key: StringKey, params?: Params) => current(key, params)) as Translator,
+  {
+    locale: { get: () => current.locale, enumerable: true },
+    plural: { value: (key: PluralKey, n: number, p?: Params) => current.plural(key, n, p) },
+    num: { value: (v: number, digits?: number) => current.num(v, digits) },
+    short: { value: (v: number, digits?: number) => current.short(v, digits) },
+    pair: { value: (x: number, y: number, digits?: number) => current.pair(x, y, digits) },
+    int: { value: (v: number) => current.int(v) },
+    lookup: { value: (key: string, p?: Params) => current.lookup(key, p) },
+  },
+);
+
+const ATTRIBUTE_HOOKS = [
+  ["i18nLabel", "aria-label"],
+  ["i18nTitle", "title"],
+  ["i18nPlaceholder", "placeholder"],
+  ["i18nContent", "content"],
+] as const;
+
+/** Writes the current language's text into every marked element under `root`. */
+export function localizeStatic(root: ParentNode = document): void {
+  for (const el of root.querySelectorAll<HTMLElement>("[data-i18n]")) {
+    el.textContent = t(el.dataset.i18n as StringKey);
+  }
+  for (const el of root.querySelectorAll<HTMLElement>("[data-i18n-html]")) {
+    el.innerHTML = t(el.dataset.i18nHtml as StringKey); // static markup from the string tables
+  }
+  for (const [hook, attribute] of ATTRIBUTE_HOOKS) {
+    const selector = `[data-${hook.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}]`;
+    for (const el of root.querySelectorAll<HTMLElement>(selector)) {
+      el.setAttribute(attribute, t(el.dataset[hook] as StringKey));
+    }
+  }
+}
+
+/** Every key the page's markup names (for the unit test that checks they exist). */
+export function markupKeys(html: string): string[] {
+  return [...html.matchAll(/data-i18n(?:-[a-z]+)?="([^"]+)"/g)].map((m) => m[1]);
+}
+
+/** Switches the demo's language: the page's `lang`, its static text; then `rerender`. */
+export function setLocale(locale: Locale): void {
+  current = translator(locale);
+  document.documentElement.lang = locale;
+  localizeStatic();
+}
+
+/** The language menu: lists the locales in their own names; `changed` after a choice. */
+export function mountLanguageSelect(select: HTMLSelectElement, changed: (l: Locale) => void): void {
+  select.replaceChildren(
+    ...LOCALE_CODES.map((code) => {
+      const option = document.createElement("option");
+      option.value = code;
+      option.lang = code;
+      option.textContent = translator(code)("language.name");
+      return option;
+    }),
+  );
+  select.value = t.locale;
+  select.addEventListener("change", () => {
+    if (isLocale(select.value)) changed(select.value);
+  });
+}
