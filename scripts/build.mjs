@@ -4,6 +4,7 @@
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync } from "node:zlib";
+import { buildApiDocs } from "./api-docs.mjs";
 import {
   CUBIC_WASM_FILE_NAME,
   ensureNodeModules,
@@ -86,6 +87,7 @@ step("Compiling the TypeScript package into dist/ (tsc)");
 run("tsc", ["-p", "web/tsconfig.build.json"]);
 mkdirSync(join(dist, "wasm"), { recursive: true });
 cpSync(wasmFile, join(dist, "wasm", WASM_FILE_NAME));
+cpSync(cubicFile, join(dist, "wasm", CUBIC_WASM_FILE_NAME));
 
 step("Bundling dist/standalone.js (one file, wasm inlined)");
 run("esbuild", [
@@ -105,4 +107,5 @@ cpSync(join(dist, "standalone.js"), join(dist, "site", "standalone.js"));
 cpSync(join(root, "web", "examples"), join(dist, "site", "examples"), { recursive: true });
 step("Writing the attribute reference page dist/site/attributes.html");
 run("node", [join(root, "scripts", "attribute-reference.mjs"), "--site", join(dist, "site")]);
+await buildApiDocs(); // dist/site/api/: the TypeScript (TypeDoc) and Rust (cargo doc) reference
 console.log("\nBuilt dist/ (npm package) and dist/site/ (static site).");

@@ -43,6 +43,7 @@ import { type Translator, translator } from "./i18n/index.js";
 import { lessonPreset } from "./lessons.js";
 import { segmentCountFor, type Vec2, type WorldPoint } from "./model.js";
 
+export type { BSplineDemoAttributeName, BSplineDemoEventMap } from "./element-types.js";
 /** The tag name. */
 export const TAG_NAME = "bspline-demo";
 

@@ -1,78 +1,15 @@
 //! The uniform cubic B-spline curve: validated control points and cached segment coefficients.
 
-use crate::basis::blending_functions;
-use crate::error::{Axis, CurveError};
+use crate::error::CurveError;
 use crate::hull::convex_hull_of_four;
+use crate::limits::{locate_in, validate_flat};
+pub(crate) use crate::limits::{validate_coordinates, validate_count, validate_point};
 use crate::point::Point;
 use crate::segment::CubicSegment;
-
-/// The largest accepted coordinate magnitude, `1e300`.
-///
-/// Every accepted input gives finite results. With `M = MAX_ABS_COORDINATE` and every
-/// `|coordinate| ≤ M`:
-/// - the coefficients `M_BS · P` satisfy `|a| ≤ 8M/6`, `|b| ≤ 2M`, `|c| ≤ M`, `|d| ≤ M`
-///   (row sums of `|M_BS|`), and the differences they are computed from stay below `8M`;
-/// - on `t ∈ [0, 1]` (Horner and its partial results): `|Q| ≤ |a|+|b|+|c|+|d| ≤ 16M/3`,
-///   `|Q'| ≤ 3|a| + 2|b| + |c| ≤ 9M`, `|Q''| ≤ 6|a| + 2|b| ≤ 12M`, `|Q'''| = 6|a| ≤ 8M`;
-/// - forward differences stay below a small multiple of these bounds;
-/// - Bézier points, de Boor and de Casteljau steps are convex combinations (`≤ M`);
-/// - curvature and convex hulls are computed on rescaled values.
-///
-/// The largest intermediate, `12M = 1.2e301`, is far below `f64::MAX ≈ 1.8e308`; the margin of
-/// about `1e7` also leaves room for callers' own arithmetic on the results (e.g. sums of a few
-/// points or differences of neighbouring samples).
-pub const MAX_ABS_COORDINATE: f64 = 1e300;
-
-/// The largest accepted number of control points, 1 000 000: every operation on a curve of this
-/// size fits in a few hundred MB of (wasm) memory, so no accepted input can exhaust it.
-pub const MAX_POINT_COUNT: usize = 1_000_000;
 
 /// Relative tolerance for a stationary point in [`UniformCubicBSpline::curvature_at`]: the
 /// speed `|Q'|` counts as zero when `|Q'| ≤ CURVATURE_SPEED_TOLERANCE_REL · max(|Q'|∞, |Q''|∞)`.
 pub const CURVATURE_SPEED_TOLERANCE_REL: f64 = 1e-12;
-
-/// The control points and blending weights that make up the curve point at one parameter:
-/// `Q(u) = Σ_j weights[j] · P_{indices[j]}`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SegmentWeights {
-    /// The segment `k` containing `u` (0-based; the notes' `Q_{k+3}`).
-    pub segment: usize,
-    /// The local parameter `t = u − k ∈ [0, 1]`.
-    pub t: f64,
-    /// The control-point indices `[k, k+1, k+2, k+3]` (mod `n` when closed).
-    pub indices: [usize; 4],
-    /// The blending weights `[B_{i−3}(t), B_{i−2}(t), B_{i−1}(t), B_i(t)]`.
-    pub weights: [f64; 4],
-}
-
-/// The two one-sided values of `Q, Q′, Q″, Q‴` at a join (knot) of a curve: what
-/// [`UniformCubicBSpline::join_derivatives`] returns.
-///
-/// `left[r]` and `right[r]` are the derivatives of order `r` (0: the point itself) of the
-/// segment that ends at the join (at its `t = 1`) and of the segment that starts there (at its
-/// `t = 0`). Orders 0, 1 and 2 agree (C² continuity), order 3 jumps.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct JoinDerivatives {
-    /// The join index `j`, also its parameter `u = j` (the notes' knot `t_{j+3}`).
-    pub join: usize,
-    /// The segment that ends at the join: `j − 1` (`n − 1` for join 0 of a closed curve).
-    pub left_segment: usize,
-    /// The segment that starts at the join: `j`.
-    pub right_segment: usize,
-    /// `[Q, Q′, Q″, Q‴]` of the left segment at `t = 1`.
-    pub left: [Point; 4],
-    /// `[Q, Q′, Q″, Q‴]` of the right segment at `t = 0`.
-    pub right: [Point; 4],
-}
-
-impl JoinDerivatives {
-    /// The jump of the third derivative, `Q‴_right − Q‴_left`. In closed form (join `j`, indices
-    /// mod `n` when closed) it is the fourth difference of the control points,
-    /// `P_{j−1} − 4P_j + 6P_{j+1} − 4P_{j+2} + P_{j+3}`.
-    pub fn third_derivative_jump(&self) -> Point {
-        self.right[3] - self.left[3]
-    }
-}
 
 /// At most four segment indices, ascending and distinct: the segments one control point
 /// affects (see [`UniformCubicBSpline::affected_segments`]).
@@ -102,69 +39,6 @@ pub struct UniformCubicBSpline {
     points: Vec<Point>,
     closed: bool,
     segments: Vec<CubicSegment>,
-}
-
-/// The fewest control points a curve needs: 4 open (one segment), 3 closed.
-pub const fn minimum_points(closed: bool) -> usize {
-    if closed {
-        3
-    } else {
-        4
-    }
-}
-
-/// `TooFewPoints` unless `count ≥ minimum_points(closed)`; `TooManyPoints` beyond
-/// [`MAX_POINT_COUNT`].
-pub(crate) fn validate_count(count: usize, closed: bool) -> Result<(), CurveError> {
-    let minimum = minimum_points(closed);
-    if count < minimum {
-        return Err(CurveError::TooFewPoints { count, minimum });
-    }
-    if count > MAX_POINT_COUNT {
-        return Err(CurveError::TooManyPoints {
-            count,
-            max: MAX_POINT_COUNT,
-        });
-    }
-    Ok(())
-}
-
-/// `NonFiniteCoordinate` / `CoordinateTooLarge` for the first bad coordinate of point `index`.
-pub(crate) fn validate_point(index: usize, p: Point) -> Result<(), CurveError> {
-    for (axis, value) in [(Axis::X, p.x), (Axis::Y, p.y)] {
-        if !value.is_finite() {
-            return Err(CurveError::NonFiniteCoordinate { index, axis });
-        }
-        if value.abs() > MAX_ABS_COORDINATE {
-            return Err(CurveError::CoordinateTooLarge { index, axis, value });
-        }
-    }
-    Ok(())
-}
-
-/// The checks of [`UniformCubicBSpline::set_point`] for moving control point `i` of a curve of
-/// `n` points to `p`, for callers that keep the points themselves.
-///
-/// # Errors
-/// [`CurveError::IndexOutOfRange`] (`name: "i"`) if `i ≥ n`, then
-/// [`CurveError::NonFiniteCoordinate`] / [`CurveError::CoordinateTooLarge`] (with `index: i`).
-pub fn check_point(i: usize, n: usize, p: Point) -> Result<(), CurveError> {
-    if i >= n {
-        return Err(CurveError::IndexOutOfRange {
-            name: "i",
-            index: i,
-            len: n,
-        });
-    }
-    validate_point(i, p)
-}
-
-/// [`validate_point`] for every point, in order.
-pub(crate) fn validate_coordinates(points: &[Point]) -> Result<(), CurveError> {
-    points
-        .iter()
-        .enumerate()
-        .try_for_each(|(index, &p)| validate_point(index, p))
 }
 
 impl UniformCubicBSpline {
@@ -227,14 +101,15 @@ impl UniformCubicBSpline {
             return Err(CurveError::OddCoordinateCount { len: coords.len() });
         }
         validate_count(coords.len() / 2, closed)?;
-        for (index, c) in coords.chunks_exact(2).enumerate() {
-            validate_point(index, Point::new(c[0], c[1]))?;
-        }
+        validate_flat(coords)?;
+        let n = coords.len() / 2;
         self.points.clear();
+        self.points.reserve_exact(n);
         self.points
             .extend(coords.chunks_exact(2).map(|c| Point::new(c[0], c[1])));
         self.closed = closed;
         self.segments.clear();
+        self.segments.reserve_exact(self.segment_count());
         for k in 0..self.segment_count() {
             let segment = CubicSegment::from_control_points(self.control_points(k));
             self.segments.push(segment);
@@ -282,7 +157,7 @@ impl UniformCubicBSpline {
         Ok(())
     }
 
-    fn check_point_index(&self, i: usize) -> Result<(), CurveError> {
+    pub(crate) fn check_point_index(&self, i: usize) -> Result<(), CurveError> {
         if i >= self.points.len() {
             return Err(CurveError::IndexOutOfRange {
                 name: "i",
@@ -294,14 +169,18 @@ impl UniformCubicBSpline {
     }
 
     /// Indices of segment `k`, which must be valid.
-    fn indices(&self, k: usize) -> [usize; 4] {
+    pub(crate) fn indices(&self, k: usize) -> [usize; 4] {
         let n = self.points.len();
         [k, k + 1, k + 2, k + 3].map(|i| i % n)
     }
 
     /// Control points of segment `k`, which must be valid.
     pub(crate) fn control_points(&self, k: usize) -> [Point; 4] {
-        self.indices(k).map(|i| self.points[i])
+        match self.points.get(k..k + 4) {
+            // No wrap (every open segment, most closed ones): no division for the modulo.
+            Some(&[a, b, c, d]) => [a, b, c, d],
+            _ => self.indices(k).map(|i| self.points[i]),
+        }
     }
 
     /// The control-point indices `[k, k+1, k+2, k+3]` of segment `k` (0-based), taken mod `n`
@@ -336,19 +215,7 @@ impl UniformCubicBSpline {
     /// [`CurveError::ParameterOutOfDomain`] (`name: "u"`) if `u` is NaN, infinite or outside
     /// `[0, segment_count]`.
     pub fn locate(&self, u: f64) -> Result<(usize, f64), CurveError> {
-        let segments = self.segment_count();
-        let max = segments as f64;
-        if !(0.0..=max).contains(&u) {
-            return Err(CurveError::ParameterOutOfDomain {
-                name: "u",
-                value: u,
-                min: 0.0,
-                max,
-            });
-        }
-        // u is finite and in [0, segments], so the cast is exact for its integer part.
-        let k = (u.floor() as usize).min(segments - 1);
-        Ok((k, u - k as f64))
+        locate_in(self.segment_count(), u)
     }
 
     /// The curve point `Q(u) = Q_k(t)`, `(k, t) = locate(u)`, by Horner's rule.
@@ -386,65 +253,6 @@ impl UniformCubicBSpline {
         }
         let (k, t) = self.locate(u)?;
         Ok(self.segments[k].derivative(t, order))
-    }
-
-    /// `Q, Q′, Q″, Q‴` on both sides of join `j`, the knot at `u = j` where segment `j − 1`
-    /// ends and segment `j` begins (the notes' knot `t_{j+3}`, where `Q_{j+2}` meets
-    /// `Q_{j+3}`). For a closed curve join 0 is where the last segment `n − 1` meets segment 0.
-    ///
-    /// This makes the continuity conditions checkable with numbers. With the two segments'
-    /// control points `P_{j−1} … P_{j+2}` (left) and `P_j … P_{j+3}` (right), indices mod `n`
-    /// when closed, both sides give
-    ///
-    /// ```text
-    /// Q  = (P_j + 4P_{j+1} + P_{j+2}) / 6
-    /// Q′ = (P_{j+2} − P_j) / 2
-    /// Q″ = P_j − 2P_{j+1} + P_{j+2}
-    /// ```
-    ///
-    /// (equal up to rounding), while `Q‴ = 6a = −P_k + 3P_{k+1} − 3P_{k+2} + P_{k+3}` of segment
-    /// `k` differs: the right value minus the left one is
-    /// `P_{j−1} − 4P_j + 6P_{j+1} − 4P_{j+2} + P_{j+3}` (see
-    /// [`JoinDerivatives::third_derivative_jump`]), zero only where the five points are
-    /// samples of a cubic.
-    ///
-    /// # Errors
-    /// [`CurveError::JoinOutOfRange`] unless `1 ≤ j < segment_count()` (open; an open curve with
-    /// one segment has no join) or `j < segment_count()` (closed).
-    ///
-    /// ```
-    /// use bspline_core::{Point, UniformCubicBSpline};
-    /// let pts = [(0.0, 0.0), (1.0, 2.0), (3.0, 2.0), (4.0, 0.0), (6.0, 1.0)];
-    /// let curve = UniformCubicBSpline::new(pts.map(|(x, y)| Point::new(x, y)).to_vec(), false)?;
-    /// let d = curve.join_derivatives(1)?; // the knot t₄ between Q₃ and Q₄
-    /// assert_eq!((d.left_segment, d.right_segment), (0, 1));
-    /// for r in 0..3 {
-    ///     assert!((d.left[r] - d.right[r]).max_abs() < 1e-12);
-    /// }
-    /// // P0 − 4P1 + 6P2 − 4P3 + P4 = (0 − 4 + 18 − 16 + 6, 0 − 8 + 12 − 0 + 1)
-    /// assert_eq!(d.third_derivative_jump(), Point::new(4.0, 5.0));
-    /// assert!(curve.join_derivatives(0).is_err()); // u = 0 is an end, not a join
-    /// # Ok::<(), bspline_core::CurveError>(())
-    /// ```
-    pub fn join_derivatives(&self, j: usize) -> Result<JoinDerivatives, CurveError> {
-        let segments = self.segment_count();
-        let first = if self.closed { 0 } else { 1 };
-        if j < first || j >= segments {
-            return Err(CurveError::JoinOutOfRange {
-                index: j,
-                segments,
-                closed: self.closed,
-            });
-        }
-        let left_segment = (j + segments - 1) % segments;
-        let at = |k: usize, t: f64| [0, 1, 2, 3].map(|r| self.segments[k].derivative(t, r));
-        Ok(JoinDerivatives {
-            join: j,
-            left_segment,
-            right_segment: j,
-            left: at(left_segment, 1.0),
-            right: at(j, 0.0),
-        })
     }
 
     /// The signed curvature `κ = (x'y'' − y'x'') / |Q'|³` at `u` (positive where the curve turns
@@ -545,145 +353,13 @@ impl UniformCubicBSpline {
         self.check_segment_index(k)?;
         Ok(convex_hull_of_four(&self.control_points(k)))
     }
-
-    /// The weight `N_i(u)` of `P_i` in `Q(u)`: the sum of the blending weights of the slots of
-    /// the segment at `u` that hold `P_i` (a closed 3-point curve uses one point twice in every
-    /// segment), 0 if the segment does not use `P_i`. `Σ_i N_i(u) = 1` and `N_i(u) ≥ 0`.
-    ///
-    /// # Errors
-    /// [`CurveError::IndexOutOfRange`] (`name: "i"`), then as [`locate`](Self::locate).
-    pub fn basis_weight(&self, i: usize, u: f64) -> Result<f64, CurveError> {
-        self.check_point_index(i)?;
-        let w = self.weights_at(u)?;
-        Ok(w.indices
-            .iter()
-            .zip(w.weights)
-            .filter(|(&index, _)| index == i)
-            .map(|(_, weight)| weight)
-            .sum())
-    }
-
-    /// The segment, local parameter, control-point indices and blending weights at `u`, so that
-    /// `Q(u) = Σ_j weights[j] · P_{indices[j]}`.
-    ///
-    /// # Errors
-    /// As [`locate`](Self::locate).
-    pub fn weights_at(&self, u: f64) -> Result<SegmentWeights, CurveError> {
-        let (k, t) = self.locate(u)?;
-        Ok(SegmentWeights {
-            segment: k,
-            t,
-            indices: self.indices(k),
-            weights: blending_functions(t),
-        })
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sampling::{SampleMethod, MAX_SAMPLE_POINTS};
-
-    #[test]
-    fn basis_functions_sum_to_one_and_span_at_most_four_segments() {
-        for closed in [false, true] {
-            let points: Vec<Point> = (0..7)
-                .map(|i| Point::new(i as f64, (i * i % 5) as f64))
-                .collect();
-            let curve = UniformCubicBSpline::new(points, closed).expect("valid curve");
-            let per = 8;
-            let bases: Vec<Vec<f64>> = (0..curve.point_count())
-                .map(|i| curve.basis_function(i, per).expect("valid index and count"))
-                .collect();
-            let total = curve.segment_count() * per + 1;
-            for j in 0..total {
-                let sum: f64 = bases.iter().map(|b| b[j]).sum();
-                assert!(
-                    (sum - 1.0).abs() < 1e-12,
-                    "closed {closed}, j {j}: sum {sum}"
-                );
-            }
-            for (i, b) in bases.iter().enumerate() {
-                let nonzero = b.iter().filter(|&&w| w > 0.0).count();
-                assert!(nonzero <= 4 * per + 1, "closed {closed}: N_{i} is too wide");
-                assert!(b.iter().all(|&w| w >= 0.0));
-            }
-        }
-        let curve = UniformCubicBSpline::new(vec![Point::ZERO; 4], false).expect("valid curve");
-        assert!(matches!(
-            curve.basis_function(4, 8),
-            Err(CurveError::IndexOutOfRange { .. })
-        ));
-    }
-
-    #[test]
-    fn curvature_comb_teeth_follow_the_normal_and_stay_finite() {
-        // A circle-like closed curve: every tooth points the same way round (inwards, for a
-        // counter-clockwise square of points in a y-up frame, κ > 0 and the normal points left).
-        let square = vec![
-            Point::new(0.0, 0.0),
-            Point::new(1.0, 0.0),
-            Point::new(1.0, 1.0),
-            Point::new(0.0, 1.0),
-        ];
-        let curve = UniformCubicBSpline::new(square, true).expect("valid curve");
-        let comb = curve.curvature_comb(8, 0.1).expect("valid sample count");
-        assert_eq!(comb.len(), 4 * 8 + 1);
-        for (j, (base, tip)) in comb.iter().enumerate() {
-            let u = (j as f64 / 8.0).min(4.0);
-            let kappa = curve.curvature_at(u).expect("in domain");
-            assert!(kappa > 0.0, "u = {u}: kappa = {kappa}");
-            let centre = Point::new(0.5, 0.5);
-            assert!(
-                tip.distance(centre) < base.distance(centre),
-                "u = {u}: the tooth {base:?} -> {tip:?} should point inwards"
-            );
-            assert!((tip.distance(*base) - 0.1 * kappa).abs() < 1e-12);
-        }
-        // An enormous scale gives no tooth rather than an infinite one.
-        let huge = curve.curvature_comb(4, 1e308).expect("valid sample count");
-        assert!(huge.iter().all(|(b, t)| b.is_finite() && t.is_finite()));
-        assert!(matches!(
-            curve.curvature_comb(0, 1.0),
-            Err(CurveError::InvalidSampleCount { .. })
-        ));
-    }
-    use crate::test_util::{assert_close, max_diff, point, points, scale_of, EVAL_REL};
-    use crate::{de_boor, hull_contains};
-    use proptest::prelude::*;
-
-    fn curve(points: Vec<Point>, closed: bool) -> UniformCubicBSpline {
-        match UniformCubicBSpline::new(points.clone(), closed) {
-            Ok(c) => c,
-            Err(e) => panic!("new({points:?}, {closed}) failed: {e}"),
-        }
-    }
-
-    fn ok<T: std::fmt::Debug>(r: Result<T, CurveError>, context: &str) -> T {
-        match r {
-            Ok(v) => v,
-            Err(e) => panic!("{context}: unexpected error {e}"),
-        }
-    }
-
-    /// Random control polygons: (points, closed), at least 4 points open, 3 closed.
-    fn polygon() -> impl Strategy<Value = (Vec<Point>, bool)> {
-        any::<bool>().prop_flat_map(|closed| (points(if closed { 3 } else { 4 }, 10), Just(closed)))
-    }
-
-    fn sample_us(c: &UniformCubicBSpline, per_segment: usize) -> Vec<f64> {
-        let n = c.segment_count() * per_segment;
-        (0..=n).map(|j| j as f64 / per_segment as f64).collect()
-    }
-
-    fn square() -> Vec<Point> {
-        vec![
-            Point::new(0.0, 0.0),
-            Point::new(1.0, 0.0),
-            Point::new(1.0, 1.0),
-            Point::new(0.0, 1.0),
-        ]
-    }
+    use crate::test_util::{assert_close, curve, ok, sample_us, square};
+    use crate::{Axis, MAX_ABS_COORDINATE};
 
     #[test]
     fn construction_errors() {
@@ -828,41 +504,6 @@ mod tests {
     }
 
     #[test]
-    fn sample_counts_and_errors() {
-        let c = curve(square(), false);
-        for method in [SampleMethod::Direct, SampleMethod::ForwardDifferences] {
-            let s = ok(c.sample(5, method), "sample");
-            assert_eq!(s.len(), 6);
-            assert_eq!(s[0], ok(c.point_at(0.0), "start"));
-            assert_eq!(s[5], ok(c.segment(0), "segment").eval(1.0));
-            assert_eq!(
-                c.sample(0, method),
-                Err(CurveError::InvalidSampleCount {
-                    value: 0,
-                    max: MAX_SAMPLE_POINTS
-                })
-            );
-            assert!(c.sample(MAX_SAMPLE_POINTS, method).is_err());
-            assert!(c.sample(usize::MAX, method).is_err());
-        }
-        let closed = curve(square(), true);
-        // 3 segments · 1 333 333 + 1 = MAX_SAMPLE_POINTS exactly.
-        let triangle = curve(square()[..3].to_vec(), true);
-        let per = (MAX_SAMPLE_POINTS - 1) / 3;
-        let s = triangle.sample(per, SampleMethod::ForwardDifferences);
-        assert!(
-            matches!(&s, Ok(s) if s.len() == MAX_SAMPLE_POINTS),
-            "per = {per}"
-        );
-        assert!(triangle.sample(per + 1, SampleMethod::Direct).is_err());
-        for method in [SampleMethod::Direct, SampleMethod::ForwardDifferences] {
-            let s = ok(closed.sample(7, method), "closed sample");
-            assert_eq!(s.len(), 29);
-            assert_eq!(s[0], s[28], "closed: last == first exactly");
-        }
-    }
-
-    #[test]
     fn to_bezier_shape() {
         let c = curve(square(), true);
         let b = c.to_bezier();
@@ -947,496 +588,18 @@ mod tests {
         assert_eq!(ok(cusp.curvature_at(0.0), "cusp"), 0.0);
     }
 
+    /// Reloading a slot with a curve of a few more segments (open → closed) grows the cached
+    /// coefficients to exactly that size: pushing one by one doubled the capacity, and the wasm
+    /// core's four slots of the largest curves took 566 MB of memory instead of 322 MB.
     #[test]
-    fn basis_weights_of_a_closed_three_point_curve() {
-        let c = curve(
-            vec![
-                Point::new(0.0, 0.0),
-                Point::new(1.0, 0.0),
-                Point::new(0.0, 1.0),
-            ],
-            true,
-        );
-        let w = ok(c.weights_at(0.5), "weights");
-        assert_eq!(w.indices, [0, 1, 2, 0]);
-        assert_eq!(
-            ok(c.basis_weight(0, 0.5), "w0"),
-            w.weights[0] + w.weights[3]
-        );
-        assert_eq!(ok(c.basis_weight(0, 0.0), "w0"), 1.0 / 6.0);
-        assert_eq!(ok(c.segments_affected_by(1), "affected"), vec![0, 1, 2]);
-    }
-
-    /// Cox–de Boor recursion for `N_{j,4}(x)`, knots `t_m = m`: an independent basis.
-    fn cox_de_boor(j: f64, order: u32, x: f64) -> f64 {
-        if order == 1 {
-            return if (j..j + 1.0).contains(&x) { 1.0 } else { 0.0 };
-        }
-        let w = f64::from(order - 1);
-        (x - j) / w * cox_de_boor(j, order - 1, x)
-            + (j + f64::from(order) - x) / w * cox_de_boor(j + 1.0, order - 1, x)
-    }
-
-    #[test]
-    fn basis_weight_is_the_cardinal_b_spline() {
-        let c = curve(
-            (0..7).map(|i| Point::new(f64::from(i), 0.0)).collect(),
-            false,
-        );
-        for s in 0..80 {
-            let u = f64::from(s) / 20.0;
-            let mut sum = 0.0;
-            for i in 0..7 {
-                let w = ok(c.basis_weight(i, u), "weight");
-                let expected = cox_de_boor(i as f64, 4, u + 3.0);
-                assert!(
-                    (w - expected).abs() <= 1e-14,
-                    "i = {i}, u = {u}: {w} vs {expected}"
-                );
-                assert!(w >= 0.0);
-                sum += w;
-            }
-            assert!((sum - 1.0).abs() <= 1e-14, "u = {u}: {sum}");
-        }
-    }
-
-    /// Checks that every output is finite.
-    fn assert_all_finite(c: &UniformCubicBSpline, context: &str) {
-        for method in [SampleMethod::Direct, SampleMethod::ForwardDifferences] {
-            let s = ok(c.sample(16, method), context);
-            assert!(
-                s.iter().all(|p| p.is_finite()),
-                "{context}: sample {method:?}"
-            );
-        }
-        for u in sample_us(c, 8) {
-            assert!(ok(c.point_at(u), context).is_finite(), "{context}: u = {u}");
-            for order in 1..=3 {
-                let d = ok(c.derivative_at(u, order), context);
-                assert!(d.is_finite(), "{context}: u = {u}, order {order}: {d:?}");
-            }
-            let k = ok(c.curvature_at(u), context);
-            assert!(k.is_finite(), "{context}: curvature at {u} = {k}");
-            let d = ok(de_boor(c.points(), c.is_closed(), u), context);
-            assert!(d.is_finite(), "{context}: de Boor at {u}");
-        }
-        assert!(
-            c.to_bezier().iter().all(|p| p.is_finite()),
-            "{context}: to_bezier"
-        );
-        for k in 0..c.segment_count() {
-            let h = ok(c.segment_hull(k), context);
-            assert!(
-                !h.is_empty() && h.iter().all(|p| p.is_finite()),
-                "{context}: hull {k}"
-            );
-            let q = c.segments()[k].eval(0.5);
-            assert!(
-                hull_contains(&h, q, 1e-9 * scale_of(c.points())),
-                "{context}: hull {k} misses {q:?}"
-            );
-        }
-    }
-
-    #[test]
-    fn extreme_inputs_give_finite_outputs() {
-        let m = MAX_ABS_COORDINATE;
-        let alternating: Vec<Point> = (0..7)
-            .map(|i| {
-                if i % 2 == 0 {
-                    Point::new(m, -m)
-                } else {
-                    Point::new(-m, m)
-                }
-            })
-            .collect();
-        let corners = vec![
-            Point::new(m, m),
-            Point::new(-m, m),
-            Point::new(-m, -m),
-            Point::new(m, -m),
-            Point::new(m, m),
-        ];
-        let offset: Vec<Point> = square()
-            .iter()
-            .map(|&p| Point::new(1e9 + p.x * 1e-3, 1e9 - p.y * 1e-3))
-            .collect();
-        let tiny: Vec<Point> = square().iter().map(|&p| p * 1e-9).collect();
-        let subnormal: Vec<Point> = square().iter().map(|&p| p * 1e-310).collect();
-        let repeated = vec![Point::new(-2.5, 7.0); 4];
-        for (name, pts) in [
-            ("alternating ±MAX", alternating),
-            ("corners ±MAX", corners),
-            ("offset 1e9", offset),
-            ("scale 1e-9", tiny),
-            ("subnormal", subnormal),
-            ("repeated", repeated),
-        ] {
-            for closed in [false, true] {
-                let c = curve(pts.clone(), closed);
-                assert_all_finite(&c, &format!("{name}, closed = {closed}"));
-            }
-        }
-    }
-
-    /// Curvature is invariant under translation and scales as 1/s: check with a 1e9 offset and
-    /// a 1e-9 scale (the offset costs about 1e9·ε/1e-3 ≈ 1e-4 relative accuracy).
-    #[test]
-    fn curvature_under_offset_and_tiny_scale() {
-        let base: Vec<Point> = vec![
-            Point::new(0.0, 0.0),
-            Point::new(1.0, 2.0),
-            Point::new(3.0, 2.5),
-            Point::new(4.0, 0.0),
-            Point::new(6.0, 1.0),
-        ];
-        let c = curve(base.clone(), false);
-        let shifted = curve(
-            base.iter().map(|&p| p + Point::new(1e9, -1e9)).collect(),
-            false,
-        );
-        let small = curve(base.iter().map(|&p| p * 1e-9).collect(), false);
-        for u in sample_us(&c, 8) {
-            let k = ok(c.curvature_at(u), "base");
-            let ks = ok(shifted.curvature_at(u), "shifted");
-            let kt = ok(small.curvature_at(u), "small");
-            assert!(
-                (ks - k).abs() <= 1e-5 * k.abs().max(1.0),
-                "u = {u}: {ks} vs {k}"
-            );
-            assert!(
-                (kt * 1e-9 - k).abs() <= 1e-9 * k.abs().max(1.0),
-                "u = {u}: {kt} vs {k}"
-            );
-        }
-    }
-
-    proptest! {
-        /// C0, C1, C2 at every join (the wrap join included when closed); the third derivative
-        /// jumps by P_k − 4P_{k+1} + 6P_{k+2} − 4P_{k+3} + P_{k+4}.
-        #[test]
-        fn joins_are_c2((pts, closed) in polygon()) {
-            let c = curve(pts.clone(), closed);
-            let n = pts.len();
-            let segs = c.segments();
-            let joins = if closed { segs.len() } else { segs.len() - 1 };
-            let tol = EVAL_REL * scale_of(&pts);
-            for k in 0..joins {
-                let (left, right) = (segs[k], segs[(k + 1) % segs.len()]);
-                for order in 0..=2 {
-                    assert_close(left.derivative(1.0, order), right.derivative(0.0, order), tol,
-                        &format!("points = {pts:?}, closed = {closed}, join {k}, order {order}"));
-                }
-                let p = |j: usize| pts[(k + j) % n];
-                let jump = p(0) - p(1) * 4.0 + p(2) * 6.0 - p(3) * 4.0 + p(4);
-                assert_close(right.derivative(0.0, 3) - left.derivative(1.0, 3), jump, 8.0 * tol,
-                    &format!("points = {pts:?}, closed = {closed}, join {k}, third derivative"));
-            }
-        }
-
-        /// `join_derivatives(j)` at every join: both sides agree in Q, Q′, Q″ (to a relative
-        /// tolerance) with the closed forms (P_j + 4P_{j+1} + P_{j+2})/6, (P_{j+2} − P_j)/2 and
-        /// P_j − 2P_{j+1} + P_{j+2}; Q‴ jumps by P_{j−1} − 4P_j + 6P_{j+1} − 4P_{j+2} + P_{j+3};
-        /// the right side is what `derivative_at(j, ·)` reports (a knot belongs to the segment
-        /// that starts there).
-        #[test]
-        fn join_derivatives_are_c2_with_the_closed_forms((pts, closed) in polygon()) {
-            let c = curve(pts.clone(), closed);
-            let n = pts.len();
-            let segments = c.segment_count();
-            let tol = EVAL_REL * scale_of(&pts);
-            let first = if closed { 0 } else { 1 };
-            for j in first..segments {
-                let ctx = |what: &str| format!("points = {pts:?}, closed = {closed}, join {j}, {what}");
-                let d = ok(c.join_derivatives(j), &ctx("join_derivatives"));
-                prop_assert_eq!(d.join, j);
-                prop_assert_eq!(d.right_segment, j);
-                prop_assert_eq!(d.left_segment, (j + segments - 1) % segments);
-                // P(i) = P_{j+i}, indices mod n (i = −1 … 3).
-                let p = |i: isize| pts[(j as isize + i).rem_euclid(n as isize) as usize];
-                let expected = [
-                    (p(0) + p(1) * 4.0 + p(2)) * (1.0 / 6.0),
-                    (p(2) - p(0)) * 0.5,
-                    p(0) - p(1) * 2.0 + p(2),
-                ];
-                for (r, e) in expected.into_iter().enumerate() {
-                    assert_close(d.left[r], d.right[r], 4.0 * tol, &ctx(&format!("C{r}")));
-                    assert_close(d.right[r], e, 4.0 * tol, &ctx(&format!("closed form of order {r}")));
-                }
-                let jump = p(-1) - p(0) * 4.0 + p(1) * 6.0 - p(2) * 4.0 + p(3);
-                assert_close(d.third_derivative_jump(), jump, 16.0 * tol, &ctx("third derivative jump"));
-                for r in 1..=3u32 {
-                    let at = ok(c.derivative_at(j as f64, r), &ctx("derivative_at"));
-                    prop_assert_eq!(at, d.right[r as usize]);
-                }
-                prop_assert_eq!(ok(c.point_at(j as f64), &ctx("point_at")), d.right[0]);
-            }
-        }
-
-        #[test]
-        fn derivatives_match_finite_differences((pts, closed) in polygon(), frac in 0.0..=1.0f64) {
-            const H: f64 = 1e-5;
-            const FD_REL: f64 = 1e-7; // relative to the coordinate scale
-            let c = curve(pts.clone(), closed);
-            let (_, max) = c.domain();
-            // Stay away from the ends and evaluate symmetric differences inside the domain;
-            // across a knot orders 1 and 2 are still fine (C2), order 3 is not compared there.
-            let u = H + frac * (max - 2.0 * H);
-            for order in 1..=3u32 {
-                let f = |v: f64| if order == 1 { c.point_at(v) } else { c.derivative_at(v, order - 1) };
-                let (a, b) = (ok(f(u + H), "u+h"), ok(f(u - H), "u-h"));
-                let fd = (a - b) * (0.5 / H);
-                let d = ok(c.derivative_at(u, order), "d");
-                let crosses_knot = (u + H).floor() != (u - H).floor();
-                if order == 3 && crosses_knot {
-                    continue;
-                }
-                assert_close(fd, d, FD_REL * scale_of(&pts), &format!("points = {pts:?}, closed = {closed}, u = {u}, order {order}"));
-            }
-        }
-
-        #[test]
-        fn curve_lies_in_each_segments_hull((pts, closed) in polygon(), t in 0.0..=1.0f64) {
-            let c = curve(pts.clone(), closed);
-            for k in 0..c.segment_count() {
-                let hull = ok(c.segment_hull(k), "hull");
-                let q = c.segments()[k].eval(t);
-                prop_assert!(hull_contains(&hull, q, EVAL_REL * scale_of(&pts)),
-                    "points = {:?}, closed = {}, k = {}, t = {}: {:?} outside {:?}", pts, closed, k, t, q, hull);
-            }
-        }
-
-        #[test]
-        fn affine_invariance(
-            (pts, closed) in polygon(),
-            m in prop::array::uniform4(-3.0..3.0f64),
-            shift in point(),
-            frac in 0.0..=1.0f64,
-        ) {
-            let map = |p: Point| Point::new(m[0] * p.x + m[1] * p.y + shift.x, m[2] * p.x + m[3] * p.y + shift.y);
-            let c = curve(pts.clone(), closed);
-            let mapped = curve(pts.iter().map(|&p| map(p)).collect(), closed);
-            let u = frac * c.domain().1;
-            let a = map(ok(c.point_at(u), "point"));
-            let b = ok(mapped.point_at(u), "mapped point");
-            assert_close(a, b, 10.0 * EVAL_REL * scale_of(&pts), &format!("points = {pts:?}, closed = {closed}, m = {m:?}, shift = {shift:?}, u = {u}"));
-        }
-
-        #[test]
-        fn sampling_methods_agree_with_point_at((pts, closed) in polygon(), per_segment in 1usize..40) {
-            // Forward differences: error ~ per_segment · ε relative to the coefficient scale.
-            const SAMPLE_REL: f64 = 1e-12;
-            let c = curve(pts.clone(), closed);
-            let direct = ok(c.sample(per_segment, SampleMethod::Direct), "direct");
-            let fd = ok(c.sample(per_segment, SampleMethod::ForwardDifferences), "fd");
-            prop_assert_eq!(direct.len(), c.segment_count() * per_segment + 1);
-            prop_assert_eq!(fd.len(), direct.len());
-            let tol = SAMPLE_REL * scale_of(&pts);
-            for (j, (a, b)) in direct.iter().zip(&fd).enumerate() {
-                let u = j as f64 / per_segment as f64;
-                let ctx = format!("points = {pts:?}, closed = {closed}, per_segment = {per_segment}, j = {j}");
-                assert_close(*a, *b, tol, &ctx);
-                assert_close(*a, ok(c.point_at(u), "point_at"), tol, &ctx);
-            }
-            if closed {
-                prop_assert_eq!(direct[0], direct[direct.len() - 1]);
-                prop_assert_eq!(fd[0], fd[fd.len() - 1]);
-            }
-        }
-
-        #[test]
-        fn bezier_form_equals_direct_evaluation((pts, closed) in polygon(), t in 0.0..=1.0f64) {
-            let c = curve(pts.clone(), closed);
-            let b = c.to_bezier();
-            prop_assert_eq!(b.len(), 3 * c.segment_count() + 1);
-            if closed {
-                prop_assert_eq!(b[0], b[b.len() - 1]);
-            }
-            for k in 0..c.segment_count() {
-                let bez = crate::CubicBez { p0: b[3 * k], p1: b[3 * k + 1], p2: b[3 * k + 2], p3: b[3 * k + 3] };
-                assert_close(bez.eval(t), c.segments()[k].eval(t), EVAL_REL * scale_of(&pts),
-                    &format!("points = {pts:?}, closed = {closed}, k = {k}, t = {t}"));
-            }
-        }
-
-        #[test]
-        fn weights_reproduce_the_curve((pts, closed) in polygon(), frac in 0.0..=1.0f64) {
-            let c = curve(pts.clone(), closed);
-            let u = frac * c.domain().1;
-            let w = ok(c.weights_at(u), "weights");
-            let mut q = Point::ZERO;
-            for j in 0..4 {
-                q += pts[w.indices[j]] * w.weights[j];
-            }
-            let ctx = format!("points = {pts:?}, closed = {closed}, u = {u}");
-            assert_close(q, ok(c.point_at(u), "point_at"), EVAL_REL * scale_of(&pts), &ctx);
-            let total: f64 = (0..pts.len()).map(|i| ok(c.basis_weight(i, u), "weight")).sum();
-            prop_assert!((total - 1.0).abs() <= 1e-14, "{}: sum = {}", ctx, total);
-        }
-
-        /// Notes: "reproduce a control point three times; the curve will then go through that
-        /// point" — at u = j when P_j = P_{j+1} = P_{j+2}.
-        #[test]
-        fn triplicated_point_is_interpolated(mut pts in points(6, 10), x in point(), j_frac in 0.0..1.0f64, closed: bool) {
-            let n = pts.len();
-            let j = if closed { (j_frac * n as f64) as usize % n } else { (j_frac * (n - 3) as f64) as usize };
-            for d in 0..3 {
-                pts[(j + d) % n] = x;
-            }
-            let c = curve(pts.clone(), closed);
-            let q = ok(c.point_at(j as f64), "point_at");
-            assert_close(q, x, EVAL_REL * scale_of(&pts), &format!("points = {pts:?}, closed = {closed}, j = {j}"));
-            if j > 0 {
-                // The segment ending there reaches it too.
-                let q = c.segments()[j - 1].eval(1.0);
-                assert_close(q, x, EVAL_REL * scale_of(&pts), &format!("points = {pts:?}, closed = {closed}, j = {j} (from the left)"));
-            }
-        }
-
-        #[test]
-        fn moving_a_point_changes_exactly_the_affected_segments(
-            (pts, closed) in polygon(),
-            i_frac in 0.0..1.0f64,
-            delta in point(),
-        ) {
-            prop_assume!(delta.max_abs() > 1e-3);
-            let mut c = curve(pts.clone(), closed);
-            let i = ((i_frac * pts.len() as f64) as usize).min(pts.len() - 1);
-            let affected = ok(c.segments_affected_by(i), "affected");
-            prop_assert!(!affected.is_empty() && affected.len() <= 4, "{:?}", affected);
-            prop_assert!(affected.windows(2).all(|w| w[0] < w[1]), "{:?}", affected);
-            for &k in &affected {
-                prop_assert!(ok(c.segment_point_indices(k), "indices").contains(&i));
-            }
-            let before = c.clone();
-            let moved = pts[i] + delta;
-            ok(c.set_point(i, moved), "set_point");
-            for k in 0..c.segment_count() {
-                let changed = c.segments()[k] != before.segments()[k];
-                prop_assert_eq!(changed, affected.contains(&k), "i = {}, k = {}, affected = {:?}, points = {:?}", i, k, affected, pts);
-            }
-            // The incremental update equals a fresh build.
-            let mut expected = pts.clone();
-            expected[i] = moved;
-            prop_assert_eq!(&c, &curve(expected, closed));
-        }
-
-        #[test]
-        fn set_point_with_bad_input_changes_nothing((pts, closed) in polygon(), i_frac in 0.0..1.0f64) {
-            let mut c = curve(pts.clone(), closed);
-            let before = c.clone();
-            let n = pts.len();
-            let i = ((i_frac * n as f64) as usize).min(n - 1);
-            let bad = [
-                (i, Point::new(f64::NAN, 0.0)),
-                (i, Point::new(0.0, f64::INFINITY)),
-                (i, Point::new(2e300, 0.0)),
-                (i, Point::new(0.0, -1e301)),
-                (n, Point::ZERO),
-                (usize::MAX, Point::ZERO),
-            ];
-            for (index, p) in bad {
-                let r = c.set_point(index, p);
-                prop_assert!(r.is_err(), "set_point({}, {:?}) accepted", index, p);
-                prop_assert_eq!(&c, &before);
-            }
-            let r = c.set_point(i, Point::new(0.0, f64::NAN));
-            prop_assert_eq!(r, Err(CurveError::NonFiniteCoordinate { index: i, axis: Axis::Y }));
-        }
-    }
-
-    /// Regression (proptest `joins_are_c2`, shrunk): the expected third-derivative jump was
-    /// first written with the wrong sign. Only P_4 non-zero: Q_1''' − Q_0''' = +P_4.
-    #[test]
-    fn third_derivative_jump_sign_regression() {
-        let p4 = Point::new(0.0, -86.49934581704419);
-        let c = curve(
-            vec![Point::ZERO, Point::ZERO, Point::ZERO, Point::ZERO, p4],
-            false,
-        );
-        let jump = c.segments()[1].derivative(0.0, 3) - c.segments()[0].derivative(1.0, 3);
-        assert_close(jump, p4, 1e-12, "jump");
-    }
-
-    #[test]
-    fn join_derivatives_index_range_and_wrap() {
-        let seven: Vec<Point> = [
-            (0.0, 0.0),
-            (1.0, 3.0),
-            (3.0, 4.0),
-            (5.0, 1.0),
-            (7.0, 0.0),
-            (8.0, 3.0),
-            (10.0, 2.0),
-        ]
-        .map(|(x, y)| Point::new(x, y))
-        .to_vec();
-        let open = curve(seven.clone(), false);
-        assert_eq!(open.segment_count(), 4);
-        for j in [0, 4, 5, usize::MAX] {
-            assert_eq!(
-                open.join_derivatives(j),
-                Err(CurveError::JoinOutOfRange {
-                    index: j,
-                    segments: 4,
-                    closed: false
-                }),
-                "open, j = {j}"
-            );
-        }
-        assert!(open.join_derivatives(3).is_ok());
-        // One segment: no interior join at all.
-        let single = curve(square(), false);
-        assert!(matches!(
-            single.join_derivatives(1),
-            Err(CurveError::JoinOutOfRange { segments: 1, .. })
-        ));
-        // Closed: join 0 is the wrap, from the last segment into the first.
-        let closed = curve(seven.clone(), true);
-        let d = ok(closed.join_derivatives(0), "closed join 0");
-        assert_eq!((d.left_segment, d.right_segment), (6, 0));
-        assert_eq!(d.left[1], closed.segments()[6].derivative(1.0, 1));
-        assert_eq!(d.right[2], closed.segments()[0].derivative(0.0, 2));
-        assert!(closed.join_derivatives(6).is_ok());
-        assert_eq!(
-            closed.join_derivatives(7).map_err(|e| e.kind()),
-            Err(crate::ErrorKind::Range)
-        );
-        // A cubic's samples as control points: the third derivative does not jump.
-        let cubic: Vec<Point> = (0..6)
-            .map(|i| {
-                let x = f64::from(i);
-                Point::new(x, x * x * x - 2.0 * x)
-            })
-            .collect();
-        let c = curve(cubic, false);
-        for j in 1..c.segment_count() {
-            let jump = ok(c.join_derivatives(j), "cubic").third_derivative_jump();
-            assert_close(jump, Point::new(0.0, 0.0), 1e-12, "cubic samples");
-        }
-    }
-
-    /// The notes' brute-force loop `for (t = 0; t <= 1; t += 0.05)` accumulates rounding:
-    /// after 20 steps t = 1.0000000000000002 > 1, so the segment's end point is never drawn.
-    /// `sample` uses t = i/n and appends Q_last(1) explicitly.
-    #[test]
-    fn notes_brute_force_loop_misses_the_end_point() {
-        let mut t = 0.0f64;
-        let mut drawn = 0;
-        while t <= 1.0 {
-            drawn += 1;
-            t += 0.05;
-        }
-        assert_eq!(drawn, 20, "the loop draws t = 0, 0.05, ..., 0.95 only");
-        let c = curve(square(), false);
-        let s = ok(c.sample(20, SampleMethod::Direct), "sample");
-        assert_eq!(s.len(), 21);
-        assert_eq!(s[20], c.segments()[0].eval(1.0));
-    }
-
-    #[test]
-    fn max_diff_helper_is_symmetric() {
-        let (a, b) = (Point::new(1.0, -2.0), Point::new(0.5, 3.0));
-        assert_eq!(max_diff(a, b), max_diff(b, a));
+    fn reload_grows_to_the_exact_size() {
+        let coords: Vec<f64> = (0..2000).map(|i| f64::from(i % 97)).collect();
+        let mut c = ok(UniformCubicBSpline::from_flat(&coords, false), "open");
+        assert_eq!(c.segments.capacity(), 997);
+        ok(c.reload(&coords, true), "closed");
+        assert_eq!(c.segments.len(), 1000);
+        assert_eq!(c.segments.capacity(), 1000);
+        ok(c.reload(&coords[..400], false), "smaller");
+        assert_eq!(c.segments.capacity(), 1000, "the allocation is kept");
     }
 }

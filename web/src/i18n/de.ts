@@ -133,6 +133,8 @@ export const de: Readonly<Record<StringKey, string>> = {
     "Der Link zum Teilen ist in der Zwischenablage: Er enthält die Punkte und die Einstellungen.",
   "demo.share.manual": "Kopieren Sie den Link zum Teilen aus dem Bereich „Export & Import“.",
   "demo.shareLink": "Link zum Teilen",
+  "demo.api": "API-Referenz",
+  "demo.attributes": "Die Attribute des Elements <bspline-demo>, mit Live-Beispielen",
   "demo.footer":
     "Folgt dem Vorlesungsskript „Uniform cubic B-splines“ (nach Foley & van Dam). Die Kurvenmathematik läuft in Rust, kompiliert zu WebAssembly.",
   "demo.failed": "Die Demo konnte nicht starten: {detail}",

@@ -132,6 +132,8 @@ export const en = {
   "demo.share.copied": "The share link is on the clipboard: it holds the points and the settings.",
   "demo.share.manual": "Copy the share link from the Export & import panel.",
   "demo.shareLink": "Share link",
+  "demo.api": "API reference",
+  "demo.attributes": "The attributes of the <bspline-demo> element, with live examples",
   "demo.footer":
     "Follows the lecture notes “Uniform cubic B-splines” (after Foley & van Dam). The curve maths runs in Rust compiled to WebAssembly.",
   "demo.failed": "The demo could not start: {detail}",

@@ -80,7 +80,12 @@ describe("the string tables", () => {
     for (const key of named) expect(keys(en), key).toContain(key);
     // The markup's text is the English table's (so that the page reads the same before and after).
     for (const m of html.matchAll(/data-i18n="([^"]+)"[^>]*>([^<]*)</g)) {
-      const text = m[2].replace(/\s+/g, " ").trim().replace(/&amp;/g, "&");
+      const text = m[2]
+        .replace(/\s+/g, " ")
+        .trim()
+        .replace(/&lt;/g, "<")
+        .replace(/&gt;/g, ">")
+        .replace(/&amp;/g, "&");
       if (text) expect(en[m[1] as StringKey], m[1]).toBe(text);
     }
   });
