@@ -103,7 +103,7 @@ export function attributesPage(table) {
   </head>
   <body>
     <header>
-      <p class="course">bspline-lab · reference</p>
+      <p class="course"><a href="index.html">bspline-lab</a> · reference · <a href="api/index.html">API</a></p>
       <h1>Attributes of <code>&lt;bspline-demo&gt;</code></h1>
       <p class="lede">
         Every attribute of the figure element, from the one table the element itself is built

@@ -112,6 +112,14 @@ const elementCanvasesDrawn = (page: Page) =>
     }),
   );
 
+/** Per element figure: how many paths its print copy (the vector stand-in for the canvas) has. */
+const printCopies = (page: Page) =>
+  page.evaluate(() =>
+    [...document.querySelectorAll("bspline-demo")].map(
+      (el) => el.shadowRoot?.querySelectorAll("svg.bspline-figure__print path").length ?? 0,
+    ),
+  );
+
 async function axeViolations(page: Page): Promise<string[]> {
   const results = await new AxeBuilder({ page }).analyze();
   return results.violations.map(
@@ -319,6 +327,13 @@ describe("print and slides", () => {
     expect(drawnBefore.filter(Boolean).length).toBeLessThan(drawnBefore.length); // lazy
     await page.emulateMedia({ media: "print" });
     await expect.poll(() => elementCanvasesDrawn(page).then((d) => d.every(Boolean))).toBe(true);
+    // On paper each figure is its vector copy (drawn after its curve, see above).
+    await expect
+      .poll(() => printCopies(page).then((n) => n.every((paths) => paths > 4)))
+      .toBe(true);
+    await expect(
+      page.locator("bspline-demo").first().locator("canvas.bspline-figure__canvas").isVisible(),
+    ).resolves.toBe(false);
     // Light on paper, also for a reader in dark mode.
     const background = await page.evaluate(() => {
       const canvas = document
@@ -330,6 +345,9 @@ describe("print and slides", () => {
     await page.screenshot({ path: join(SHOTS, "course-print.png"), fullPage: true });
     const pdf = await page.pdf({ format: "A4" });
     expect(pdf.byteLength).toBeGreaterThan(50_000);
+    // Back on screen: the canvases again, no copies.
+    await page.emulateMedia({ media: "screen" });
+    await expect.poll(() => printCopies(page).then((n) => n.every((p) => p === 0))).toBe(true);
     expect(errors).toEqual([]);
     await context.close();
   });
@@ -343,6 +361,9 @@ describe("print and slides", () => {
       return [...(c.getContext("2d")?.getImageData(2, 2, 1, 1).data ?? [])];
     });
     expect(pixel.slice(0, 3)).toEqual([255, 255, 255]);
+    await expect(page.locator("#figure-host svg.bspline-figure__print").isVisible()).resolves.toBe(
+      true,
+    );
     for (const hidden of [".toolbar", ".top-actions", ".lesson-nav", ".player-row"]) {
       await expect(page.locator(hidden).first().isVisible(), hidden).resolves.toBe(false);
     }

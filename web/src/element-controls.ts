@@ -125,9 +125,11 @@ export class ElementControls {
     this.#updatePlayback();
   }
 
-  /** Draws the blending panel at once (before printing). */
+  /** Re-reads the panel's colours and draws it at once (before and after printing). */
   drawNow(): void {
-    this.#panel?.draw();
+    if (!this.#panel) return;
+    this.#panel.theme = this.#panelTheme();
+    this.#panel.draw();
   }
 
   /** Stops the animation until the next {@link update} (the element left the page, maybe for a move). */
@@ -196,8 +198,11 @@ export class ElementControls {
 
   #panelTheme(): PanelTheme {
     const source = this.#host.figure()?.root ?? this.#host.element;
+    // On paper: the light colours, whatever the screen's scheme.
     const dark =
-      typeof matchMedia === "function" && matchMedia("(prefers-color-scheme: dark)").matches;
+      typeof matchMedia === "function" &&
+      matchMedia("(prefers-color-scheme: dark)").matches &&
+      !matchMedia("print").matches;
     const theme = readTheme(getComputedStyle(source), dark);
     const p = theme.palette;
     return {

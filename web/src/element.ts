@@ -345,7 +345,7 @@ export class BSplineDemoElement extends Base {
     const phase = this.#life.phase;
     if (printing && (phase === "waiting" || phase === "idle")) void this.#load();
     this.#figure?.refreshTheme();
-    this.#figure?.drawNow();
+    this.#figure?.setPrinting(printing);
     this.#chrome.drawNow();
   }
 
@@ -370,7 +370,7 @@ export class BSplineDemoElement extends Base {
     this.#life.resolve();
     this.#updateChrome();
     if (this.#printing) {
-      this.#figure?.drawNow();
+      this.#figure?.setPrinting(true);
       this.#chrome.drawNow();
     }
   }

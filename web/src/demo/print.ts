@@ -3,7 +3,8 @@
  * and the panels that explain it; here the page switches to the light theme while it prints and
  * draws the figure and the plots at once (a printout is paper: light, and drawn before the
  * browser lays out the pages). Two signals, because browsers differ: `beforeprint`/`afterprint`
- * and the `print` media query (what print emulation in tests changes).
+ * and the `print` media query (what print emulation in tests changes). On paper the figure is
+ * its vector copy (`Figure.setPrinting`), sharp at any resolution.
  * @module
  */
 import type { DemoApp } from "./app.js";
@@ -15,7 +16,7 @@ export function mountPrint(app: DemoApp, redrawPanels: () => void): void {
   let printing = false;
   const redraw = () => {
     app.figure.refreshTheme();
-    app.figure.drawNow();
+    app.figure.setPrinting(printing);
     app.showParameter();
     redrawPanels();
   };

@@ -65,6 +65,28 @@ export function figureToSVG(source: ExportSource): string {
   return svg.toString(source.title);
 }
 
+/** The class of the print copy (styles.ts shows it, and hides the canvas, in print only). */
+export const PRINT_COPY_CLASS = "bspline-figure__print";
+
+/**
+ * Puts `svg` (an SVG document from {@link figureToSVG}) into `root` as its print copy, replacing
+ * an earlier one; `undefined` removes it. Parsed as XML and imported: no markup is injected as
+ * HTML, and the SVG uses presentation attributes only, so a strict CSP allows it.
+ */
+export function showPrintCopy(root: HTMLElement, svg: string | undefined): void {
+  root.querySelector(`:scope > .${PRINT_COPY_CLASS}`)?.remove();
+  if (svg === undefined) return;
+  const doc = root.ownerDocument;
+  const parsed = new DOMParser().parseFromString(svg, "image/svg+xml").documentElement;
+  if (parsed.nodeName !== "svg") return;
+  const copy = doc.importNode(parsed, true) as unknown as SVGSVGElement;
+  copy.classList.add(PRINT_COPY_CLASS);
+  copy.setAttribute("aria-hidden", "true");
+  copy.removeAttribute("width");
+  copy.removeAttribute("height");
+  root.prepend(copy);
+}
+
 /** The figure as a PNG at `scale` × the design size, drawn on a canvas of `doc`. */
 export function figureToPNG(source: ExportSource, doc: Document, scale: number): Promise<Blob> {
   if (typeof scale !== "number" || !Number.isFinite(scale) || scale <= 0 || scale > 16) {

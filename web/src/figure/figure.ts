@@ -17,7 +17,7 @@ import {
 } from "../model.js";
 import { checkIndex, copyPoints, type PointsArg, readPoints } from "./document.js";
 import { focusAfterDelete } from "./edits.js";
-import { type ExportOptions, figureToPNG, figureToSVG } from "./export.js";
+import { type ExportOptions, figureToPNG, figureToSVG, showPrintCopy } from "./export.js";
 import { readOverlay } from "./overlay.js";
 import { FigureParts } from "./parts.js";
 import type { FigureOptions, MessageOptions, OverlayPath, Selection } from "./types.js";
@@ -316,6 +316,18 @@ export class Figure extends EventTarget {
   /** Draws now instead of on the next animation frame (before printing, say). */
   drawNow(): void {
     if (!this.#p.destroyed) this.#p.view.draw();
+  }
+
+  /**
+   * Prepares the figure for printing (`true`, on `beforeprint`) or back for the screen (`false`):
+   * while printing, a vector copy of the figure (its SVG export in the light theme) stands in for
+   * the canvas, so the paper gets sharp lines at any resolution. Calling it again while printing
+   * redraws the copy (after the core has loaded, say).
+   */
+  setPrinting(printing: boolean): void {
+    if (this.#p.destroyed) return;
+    this.#p.view.draw();
+    showPrintCopy(this.root, printing ? this.toSVG({ background: "light" }) : undefined);
   }
 
   /**

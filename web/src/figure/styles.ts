@@ -134,6 +134,7 @@ export const FIGURE_CSS = `
   clip-path: inset(50%);
   white-space: nowrap;
 }
+.bspline-figure__print { display: none; }
 @media print {
   .bspline-figure {
     --bspline-fig-background: var(--bspline-print-background, #ffffff);
@@ -146,8 +147,11 @@ export const FIGURE_CSS = `
     break-inside: avoid;
     print-color-adjust: exact;
   }
-  /* The canvas is as wide as the printed column (its screen width is set in px). */
+  /* The canvas is as wide as the printed column (its screen width is set in px); while a vector
+     copy stands in for it (Figure.setPrinting), only the copy is printed. */
   .bspline-figure__canvas { width: 100% !important; height: auto !important; }
+  .bspline-figure__print { display: block; width: 100%; height: auto; }
+  .bspline-figure__print ~ .bspline-figure__canvas { display: none; }
   .bspline-figure__handles, .bspline-figure__message, .bspline-figure__hint { display: none; }
 }
 @media (forced-colors: active) {
