@@ -156,7 +156,9 @@ function mountPanels(app: DemoApp): Panels {
 function listen(app: DemoApp, { toolbar, selection }: Panels): void {
   const { figure, player } = app;
   figure.addEventListener("edit", () => {
+    // What was said (a link copied, an import done) was about the figure before this edit.
     byId("message").textContent = "";
+    byId("io-message").textContent = "";
     app.refreshAll();
     app.save();
   });

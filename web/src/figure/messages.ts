@@ -52,6 +52,15 @@ export class MessageArea {
     );
   }
 
+  /**
+   * The figure changed: a fading message (said about the figure as it was) ends, unless it is
+   * `keep`; a lasting prompt stays (its mode still holds).
+   */
+  withdrawFading(keep = ""): void {
+    if (this.#timer === undefined || this.element.textContent === keep) return;
+    this.show("", "info", false);
+  }
+
   /** Ends the transient message if it is `text` (it no longer describes the figure). */
   withdraw(text: string): void {
     if (this.#transient && this.element.textContent === text) this.show("", "info", false);

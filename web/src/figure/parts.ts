@@ -260,6 +260,8 @@ export class FigureParts {
       "aria-label",
       figureDescription(points.length, segmentCount, closed, this.#t),
     );
+    // Messages describe the figure as it is: what was said about it before this change ends.
+    this.messages.withdrawFading(this.#selectionText);
     this.#refreshSelectionText();
     this.view.requestRedraw();
   }
