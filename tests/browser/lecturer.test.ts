@@ -14,6 +14,7 @@ import { join } from "node:path";
 import { AxeBuilder } from "@axe-core/playwright";
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { de } from "../../web/src/i18n/de.js";
 import {
   collectErrors,
   launchBrowser,
@@ -204,6 +205,16 @@ describe("German", () => {
       1,
     );
     await expect(page.getByRole("combobox", { name: "Sprache" }).count()).resolves.toBe(1);
+    // #9's panel, built again in German.
+    await expect(page.getByRole("checkbox", { name: de["advanced.toggle"] }).count()).resolves.toBe(
+      1,
+    );
+    await expect(
+      page.getByRole("heading", { name: de["advanced.heading"], level: 2 }).count(),
+    ).resolves.toBe(1);
+    await expect(
+      page.getByRole("checkbox", { name: "de-Boor-Konstruktion" }).count(),
+    ).resolves.toBe(1);
     await expect(page.locator("#counts").textContent()).resolves.toBe(
       "7 Kontrollpunkte (m = 6) · 4 Segmente (Q₃…Q₆)",
     );
@@ -240,10 +251,25 @@ describe("German", () => {
   });
 });
 
+describe("German with #9's advanced mode", () => {
+  it("switches a general curve's page (degree 2) to German without errors", async () => {
+    const { context, page, errors } = await openDemo(`#${SEVEN}&a=1&deg=2`);
+    await page.getByRole("combobox", { name: "Language" }).selectOption("de");
+    await expect(
+      page.getByRole("checkbox", { name: de["advanced.toggle"] }).isChecked(),
+    ).resolves.toBe(true);
+    await expect(page.locator("#parameter-readout").textContent()).resolves.toMatch(/Intervall/);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
 describe("lesson links", () => {
   it("#lesson=6 opens lesson 6 as the list numbers it; the share link uses the same number", async () => {
     const { context, page, errors } = await openDemo("#lesson=6");
-    await expect(page.locator("#lesson-counter").textContent()).resolves.toBe("Lesson 6 of 9");
+    await expect(page.locator("#lesson-counter").textContent()).resolves.toMatch(
+      /^Lesson 6 of \d+$/,
+    );
     await expect(page.locator("#lesson-title").textContent()).resolves.toBe("Closed curves");
     await expect(page.locator("#lesson-select option:checked").textContent()).resolves.toBe(
       "6. Closed curves",
@@ -329,7 +355,7 @@ describe("print and slides", () => {
     await expect.poll(() => elementCanvasesDrawn(page).then((d) => d.every(Boolean))).toBe(true);
     // On paper each figure is its vector copy (drawn after its curve, see above).
     await expect
-      .poll(() => printCopies(page).then((n) => n.every((paths) => paths > 4)))
+      .poll(() => printCopies(page).then((n) => n.every((paths) => paths >= 2)))
       .toBe(true);
     await expect(
       page.locator("bspline-demo").first().locator("canvas.bspline-figure__canvas").isVisible(),

@@ -7,6 +7,8 @@
  * @module
  */
 import type { ExportOptions } from "../figure/index.js";
+import { readSplineFields, splineFields } from "./advanced/io.js";
+import { say } from "./advanced/strings.js";
 import type { DemoApp } from "./app.js";
 import { byId } from "./dom.js";
 import { download, parsePointsJSON, pointsToJSON } from "./io.js";
@@ -43,7 +45,7 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
     }
   });
   byId("export-json").addEventListener("click", () => {
-    const json = pointsToJSON(figure.points, figure.closed);
+    const json = pointsToJSON(figure.points, figure.closed, splineFields(figure.spline));
     download(new Blob([json], { type: "application/json" }), "bspline-points.json");
   });
   const importText = (text: string, source: string) => {
@@ -54,14 +56,21 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
       return;
     }
     const { points, closed } = result.value;
+    // Degree, knots, weights (#9): a malformed field, or settings the core rejects, are ignored.
+    const { spline, problems } = readSplineFields(JSON.parse(text));
     figure.batch("import", () => {
-      figure.setPoints(points, { record: true });
       if (closed !== undefined && closed !== figure.closed)
         figure.setClosed(closed, { record: true });
+      if (!figure.setSpline(spline, { points })) {
+        problems.push(say("advanced.state.rejected"));
+        figure.setSpline(null, { points });
+      }
     });
     options.onImported();
     ioMessage.dataset.kind = "ok";
     ioMessage.textContent = t.plural("demo.import.done", points.length, { source });
+    if (problems.length)
+      ioMessage.textContent += ` ${say("advanced.io.ignored", { problems: problems.join(" ") })}`;
   };
   byId("import-button").addEventListener("click", () => {
     importText(byId<HTMLTextAreaElement>("import-text").value, t("demo.import.pasted"));

@@ -10,13 +10,17 @@
  */
 import "./demo.css";
 import { adoptFigureStyles, Figure, historyShortcut } from "../figure/index.js";
+import { buildCurve, minimumPointsFor, readSpline } from "../figure/spline.js";
 import { init } from "../index.js";
 import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model.js";
 import { browserScheduler, Player } from "../player.js";
+import { type AdvancedPanel, mountAdvancedPanel } from "./advanced/panel.js";
+import { checkSpline } from "./advanced/state.js";
+import { say } from "./advanced/strings.js";
 import { mountAffinePanel } from "./affine-panel.js";
 import type { DemoApp } from "./app.js";
 import { findLesson, readLink } from "./deep-link.js";
-import { byId, isTextField } from "./dom.js";
+import { byId, h, isTextField } from "./dom.js";
 import { mountGlossary } from "./glossary.js";
 import { mountIoPanel } from "./io-panel.js";
 import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
@@ -41,6 +45,7 @@ interface Panels {
   layers: LayersPanel;
   affine: { refresh(): void };
   lessons: LessonPanel;
+  advanced: AdvancedPanel;
   /** The language changed: everything the panels wrote themselves. */
   relabel(): void;
 }
@@ -55,9 +60,26 @@ function createFigure(state: DemoState): Figure {
     layers: state.layers,
     sampleStep: state.sampleStep,
     sampleMethod: state.sampleMethod,
+    spline: state.spline,
     label: t("demo.figureLabel"),
     locale: t.locale,
   });
+}
+
+/** Settings from a link or a session that the core rejects are dropped, and said (#9). */
+function checkInitialSpline(state: DemoState, problems: string[]): void {
+  state.spline = checkSpline(
+    state.points,
+    state.closed,
+    state.spline,
+    (points, closed, s) => {
+      const settings = readSpline(s);
+      // Too few points for the curve is not an error: the figure says how many to add.
+      if (points.length < minimumPointsFor(closed, settings)) return { free() {} };
+      return buildCurve(points, closed, settings);
+    },
+    problems,
+  );
 }
 
 /** The app the panels share; its refreshes reach the panels through `panels()`. */
@@ -92,14 +114,24 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       player.setDomain(figure.segmentCount);
       p.parameter.refresh();
       p.toolbar.refresh();
-      p.selection.refresh();
+      p.advanced.refresh();
+      // The panels of the notes' uniform cubic curve hide while the curve is another (#9).
+      if (!p.advanced.general()) {
+        p.selection.refresh();
+        p.affine.refresh();
+      } else figure.setOverlay(null);
       p.layers.refreshDifference();
-      p.affine.refresh();
       app.showParameter();
     },
     showParameter: () => {
-      panels().selection.refreshJoin();
-      panels().parameter.show();
+      const p = panels();
+      if (p.advanced.general()) {
+        p.advanced.showParameter();
+        return;
+      }
+      p.selection.refreshJoin();
+      p.parameter.show();
+      p.advanced.showParameter();
     },
     syncControls: () => panels().layers.sync(),
   };
@@ -118,11 +150,18 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
     parameter: player.playing ? undefined : player.u,
     lesson,
     locale: t.locale,
+    advanced: advancedOn(),
+    spline: figure.spline,
   };
 }
 
-function mountPanels(app: DemoApp): Panels {
+/** Whether advanced mode is on (set once the panel is mounted). */
+let advancedOn = () => false;
+
+function mountPanels(app: DemoApp, state: DemoState): Panels {
   const lessons = mountLessonPanel(app);
+  const advanced = mountAdvancedPanel(app, state.advanced === true);
+  advancedOn = () => panels.advanced.enabled;
   const panels: Panels = {
     toolbar: mountToolbar(app),
     parameter: mountParameterPanel(app),
@@ -130,12 +169,17 @@ function mountPanels(app: DemoApp): Panels {
     layers: mountLayersPanel(app),
     affine: mountAffinePanel(app.figure),
     lessons,
+    advanced,
     relabel() {
       app.figure.label = t("demo.figureLabel");
       lessons.relabel();
       panels.layers.relabel();
       panels.parameter.relabel();
       mountGlossary(byId("glossary-body"));
+      // The advanced panel writes its text when it is built: build it again, in the new language.
+      const enabled = panels.advanced.enabled;
+      byId("advanced-panel").replaceWith(h("div", { id: "advanced-host" }));
+      panels.advanced = mountAdvancedPanel(app, enabled);
       app.refreshAll();
     },
   };
@@ -153,7 +197,8 @@ function mountPanels(app: DemoApp): Panels {
 }
 
 /** The figure's events refresh the panels; the undo shortcut works from anywhere on the page. */
-function listen(app: DemoApp, { toolbar, selection }: Panels): void {
+function listen(app: DemoApp, panels: Panels): void {
+  const { toolbar, selection } = panels;
   const { figure, player } = app;
   figure.addEventListener("edit", () => {
     // What was said (a link copied, an import done) was about the figure before this edit.
@@ -164,7 +209,8 @@ function listen(app: DemoApp, { toolbar, selection }: Panels): void {
   });
   figure.addEventListener("selectionchange", () => {
     toolbar.refreshButtons();
-    selection.refresh();
+    if (!panels.advanced.general()) selection.refresh();
+    panels.advanced.refreshSelection();
     toolbar.refreshSelection();
   });
   figure.addEventListener("historychange", () => toolbar.refreshButtons());
@@ -230,19 +276,21 @@ async function main(): Promise<void> {
   await init();
   adoptFigureStyles(document);
 
-  const { state, fresh } = start;
+  const { state, fresh, problems } = start;
+  checkInitialSpline(state, problems);
   const reducedMotion =
     globalThis.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
   const figure = createFigure(state);
   let panels: Panels | undefined;
   const app = createApp(figure, state, () => panels as Panels);
-  panels = mountPanels(app);
+  panels = mountPanels(app, state);
   listen(app, panels);
   const { affine, lessons } = panels;
   redrawForTheme = () => {
     figure.refreshTheme();
     app.showParameter();
-    affine.refresh();
+    if (panels?.advanced.general()) panels.advanced.refresh();
+    else affine.refresh();
   };
 
   app.syncControls();
@@ -267,6 +315,9 @@ async function main(): Promise<void> {
   if (!reducedMotion && state.parameter === undefined) app.player.play();
   else app.showParameter();
 
+  if (problems.length) {
+    byId("message").textContent = say("advanced.state.ignored", { problems: problems.join(" ") });
+  }
   Object.assign(globalThis, {
     bsplineDemo: { figure, player: app.player, state: () => currentState(app) },
   });

@@ -18,7 +18,7 @@ export interface ParameterPanel {
   refresh(): void;
   /** After u or the curve changed: readout, weights, plots. */
   show(): void;
-  /** The language changed: Play/Pause, the step sizes, the speed, the readout. */
+  /** The language changed: Play/Pause, the step sizes, the speed (the readout: `show`). */
   relabel(): void;
 }
 
@@ -168,7 +168,7 @@ export function mountParameterPanel(app: DemoApp): ParameterPanel {
     relabelSteps(stepSelect);
     speedOutput.textContent = fmt(player.speed, 2);
     playButton.textContent = t(player.playing ? "demo.pause" : "demo.play");
-    show();
+    // The readout and the weights follow with the app's showParameter (which knows the curve).
   };
   relabel();
   return {

@@ -22,15 +22,17 @@ export function storage(): Storage | undefined {
   }
 }
 
-/** The saved session, if any. */
-function savedState(): DemoState | undefined {
+/** The saved session, if any (what it had that advanced mode could not read goes to `problems`). */
+function savedState(problems: string[]): DemoState | undefined {
   const store = storage();
   try {
     const saved = store?.getItem(STORAGE_KEY);
-    if (saved) return decodeState(saved);
+    if (saved) return decodeState(saved, undefined, problems);
     const old = store?.getItem(OLD_STORAGE_KEY);
     if (old) {
-      return decodeState(old, undefined, (v) => (/^\d+$/.test(v) ? Number(v) : undefined));
+      return decodeState(old, undefined, problems, (v) =>
+        /^\d+$/.test(v) ? Number(v) : undefined,
+      );
     }
   } catch {
     /* storage disabled */
@@ -45,26 +47,32 @@ export interface Start {
   fresh: boolean;
   /** A lesson link: the lesson to open (index), or the value that names none. */
   lessonLink?: { index: number } | { bad: string };
+  /** What the link or the saved session had that could not be read (advanced mode's fields). */
+  problems: string[];
 }
 
 /** The state to start from (see the module's comment). */
 export function initialState(hash = location.hash): Start {
+  const problems: string[] = [];
   const link = readLink(hash);
-  const saved = savedState();
   if (link.points) {
-    const state = decodeState(hash, undefined, (v) => findLesson(v));
-    if (state.locale === undefined && saved?.locale) state.locale = saved.locale;
+    const state = decodeState(hash, undefined, problems, (v) => findLesson(v));
+    const saved = state.locale === undefined ? savedState([]) : undefined;
+    if (saved?.locale) state.locale = saved.locale;
     const bad = link.lesson !== undefined && state.lesson === undefined;
-    return { state, fresh: false, lessonLink: bad ? { bad: link.lesson as string } : undefined };
+    const lessonLink = bad ? { bad: link.lesson as string } : undefined;
+    return { state, fresh: false, lessonLink, problems };
   }
+  const saved = savedState(problems);
   const base = saved ?? defaultState();
   if (link.lang !== undefined && isLocale(link.lang)) base.locale = link.lang;
-  if (link.lesson === undefined) return { state: base, fresh: !saved };
+  if (link.lesson === undefined) return { state: base, fresh: !saved, problems };
   const index = findLesson(link.lesson);
   return {
     state: base,
     fresh: !saved,
     lessonLink: index === undefined ? { bad: link.lesson } : { index },
+    problems,
   };
 }
 

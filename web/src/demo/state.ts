@@ -7,7 +7,8 @@
  * enabled layers · `d=0.05` sample step δ · `m=fd|bf` sampling method · `s=0.5` animation speed
  * (segments per second) · `u=1.25` parameter (only written while paused) · `lesson=3` the open
  * lesson, numbered from 1 as the lesson list shows it (a link may also name it, see
- * deep-link.ts) · `lang=de` the page's language (not written for English).
+ * deep-link.ts) · `lang=de` the page's language (not written for English) · advanced mode's `a`,
+ * `deg`, `k`, `w`, `ip` (see advanced/state.ts).
  * @module
  */
 import { isLocale, type Locale } from "../i18n/index.js";
@@ -20,8 +21,9 @@ import {
   type SampleMethod,
   type WorldPoint,
 } from "../model.js";
+import { type AdvancedState, encodeAdvanced, readAdvancedKey } from "./advanced/state.js";
 
-export interface DemoState {
+export interface DemoState extends AdvancedState {
   points: WorldPoint[];
   closed: boolean;
   layers: Layers;
@@ -58,7 +60,8 @@ export const SAMPLE_STEP_RANGE = { min: 0.01, max: 0.5 } as const;
 export const SPEED_RANGE = { min: 0.05, max: 4 } as const;
 /** Coordinates beyond this are rejected when decoding (a link or import is not trusted). */
 export const MAX_COORDINATE = 100_000;
-export const MAX_POINTS = 500;
+/** The most points a link or an import may hold (the figures stay interactive up to here). */
+export const MAX_POINTS = 10_000;
 
 /** A fresh deep copy of the defaults. */
 export function defaultState(): DemoState {
@@ -70,6 +73,11 @@ export function cloneState(s: DemoState): DemoState {
     ...s,
     points: s.points.map((p) => ({ x: p.x, y: p.y })),
     layers: { ...s.layers },
+    spline: s.spline && {
+      ...s.spline,
+      knots: s.spline.knots && [...s.spline.knots],
+      weights: s.spline.weights && [...s.spline.weights],
+    },
   };
 }
 
@@ -89,6 +97,7 @@ export function encodeState(s: DemoState): string {
   parts.push(`m=${s.sampleMethod === "forward-differences" ? "fd" : "bf"}`);
   parts.push(`s=${round(s.speed, 2)}`);
   if (s.parameter !== undefined) parts.push(`u=${round(s.parameter, 3)}`);
+  parts.push(...encodeAdvanced(s));
   if (s.lesson !== undefined) parts.push(`lesson=${s.lesson + 1}`);
   if (s.locale !== undefined && s.locale !== "en") parts.push(`lang=${s.locale}`);
   return parts.join("&");
@@ -124,12 +133,14 @@ export function lessonNumber(value: string): number | undefined {
 
 /**
  * Reads a hash (with or without `#`) over `base`: keys that are missing or malformed keep the
- * base's value, so a damaged link still opens (with defaults where it is broken). `lesson` is
- * read by `findLesson` (by default a number from 1).
+ * base's value, so a damaged link still opens (with defaults where it is broken). Advanced
+ * mode's malformed fields are also named in `problems`, for the page to show. `lesson` is read by
+ * `findLesson` (by default a number from 1).
  */
 export function decodeState(
   hash: string,
   base: DemoState = DEFAULT_STATE,
+  problems: string[] = [],
   findLesson: (value: string) => number | undefined = lessonNumber,
 ): DemoState {
   const s = cloneState(base);
@@ -189,6 +200,8 @@ export function decodeState(
       case "lang":
         if (isLocale(value)) s.locale = value;
         break;
+      default:
+        readAdvancedKey(key, value, s, problems);
     }
   }
   return s;

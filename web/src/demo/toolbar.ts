@@ -87,7 +87,14 @@ export function mountToolbar(app: DemoApp): Toolbar {
     counts.textContent = parts.join(" · ");
     counts.dataset.segments = String(segs);
   };
+  let listed = "";
   const refreshSegments = () => {
+    const key = `${figure.segmentCount}/${t.locale}`; // the "none" entry is in the page's language
+    if (listed === key) {
+      refreshSelection();
+      return;
+    }
+    listed = key;
     const options = [h("option", { value: "", text: t("demo.segment.none") })];
     for (let k = 0; k < figure.segmentCount; k++)
       options.push(h("option", { value: String(k), text: segmentLabel(k) }));

@@ -21,7 +21,10 @@ import type { OverlayPath, Selection } from "./types.js";
 const MAX_SAMPLES_PER_SEGMENT = 10000;
 
 export interface DisplayEvents {
+  /** Something drawn changed. */
   redraw(): void;
+  /** Only u changed (what hangs on the current point is drawn again). */
+  redrawCurrent(): void;
   selectionChanged(selection: Selection): void;
   parameterChanged(u: number): void;
 }
@@ -41,6 +44,7 @@ export class DisplayState {
   #selection: Selection = null;
   #parameter = 0;
   #overlay: OverlayPath[] | null = null;
+  #deBoorLevels = Number.POSITIVE_INFINITY;
 
   constructor(extent: () => Extent, events: DisplayEvents) {
     this.#extent = extent;
@@ -59,9 +63,21 @@ export class DisplayState {
     }
     this.#events.redraw();
   }
-  /** Whether Q(u) is drawn (the weights or derivatives layer is on). */
+  /** Whether Q(u) is drawn (the weights, derivatives or de Boor layer is on). */
   get showsCurrentPoint(): boolean {
-    return this.#layers.weights || this.#layers.derivatives;
+    return this.#layers.weights || this.#layers.derivatives || this.#layers.deBoor;
+  }
+
+  /** Levels of the de Boor construction drawn: 0 (the control points of Q(u)) … the degree
+   * (Q(u)); Infinity: all. */
+  get deBoorLevels(): number {
+    return this.#deBoorLevels;
+  }
+  set deBoorLevels(levels: number) {
+    if (typeof levels !== "number" || Number.isNaN(levels) || levels < 0)
+      throw new RangeError(`deBoorLevels must be a number ≥ 0, got ${String(levels)}`);
+    this.#deBoorLevels = levels === Infinity ? levels : Math.floor(levels);
+    this.#events.redraw();
   }
 
   get sampleStep(): number {
@@ -125,7 +141,7 @@ export class DisplayState {
     const clamped = Math.min(Math.max(Number.isFinite(u) ? u : 0, 0), this.#extent().segments);
     if (clamped === this.#parameter) return;
     this.#parameter = clamped;
-    if (this.showsCurrentPoint) this.#events.redraw();
+    if (this.showsCurrentPoint) this.#events.redrawCurrent();
     this.#events.parameterChanged(clamped);
   }
 

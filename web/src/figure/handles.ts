@@ -7,10 +7,22 @@
 import { type Translator, translator } from "../i18n/index.js";
 import type { WorldPoint } from "../model.js";
 import { handleName } from "./labels.js";
+import { dataHandleName } from "./spline-labels.js";
 import type { Selection } from "./types.js";
 import type { Viewport } from "./viewport.js";
 
 export const HANDLE_CLASS = "bspline-figure__handle";
+
+/** A handle of a point off the canvas stays this far (CSS px) outside it: focusable, not shown. */
+const OFF_CANVAS = 1000;
+
+/** Puts a handle over its point (a point far off the canvas: just outside it). */
+function place(b: HTMLElement, p: WorldPoint, viewport: Viewport): void {
+  const s = viewport.toScreen(p);
+  const x = Math.min(viewport.cssWidth + OFF_CANVAS, Math.max(-OFF_CANVAS, s.x));
+  const y = Math.min(viewport.cssHeight + OFF_CANVAS, Math.max(-OFF_CANVAS, s.y));
+  b.style.transform = `translate(${x.toFixed(2)}px, ${y.toFixed(2)}px) translate(-50%, -50%)`;
+}
 
 /** The focused element of the document or shadow root that `node` is in. */
 export function activeElementOf(node: Node): Element | null {
@@ -59,7 +71,8 @@ export class PointHandles {
   }
 
   /**
-   * One handle per point with its name and pressed state, positioned. Handles of removed points
+   * One handle per point with its name and pressed state, positioned (`data`: the points are an
+   * interpolation's data points D₀…, not control points). Handles of removed points
    * go; if one of them had the focus, it moves to the last handle (or `fallback`, the figure).
    */
   sync(
@@ -67,6 +80,7 @@ export class PointHandles {
     selection: Selection,
     viewport: Viewport,
     fallback: HTMLElement,
+    data = false,
   ): void {
     const active = activeElementOf(fallback);
     const n = points.length;
@@ -78,7 +92,7 @@ export class PointHandles {
       if (hadFocus) (n > 0 ? this.#buttons[n - 1] : fallback).focus({ preventScroll: true });
     }
     this.#buttons.forEach((b, i) => {
-      const name = handleName(i, points[i], this.t);
+      const name = data ? dataHandleName(i, points[i], this.t) : handleName(i, points[i], this.t);
       if (b.getAttribute("aria-label") !== name) b.setAttribute("aria-label", name);
     });
     this.press(selection);
@@ -95,9 +109,17 @@ export class PointHandles {
   /** Moves every handle over its point. */
   position(points: readonly WorldPoint[], viewport: Viewport): void {
     this.#buttons.forEach((b, i) => {
-      const s = viewport.toScreen(points[i]);
-      b.style.transform = `translate(${s.x.toFixed(2)}px, ${s.y.toFixed(2)}px) translate(-50%, -50%)`;
+      place(b, points[i], viewport);
     });
+  }
+
+  /** Updates the handle of the one point that moved: its name and its place. */
+  moved(i: number, points: readonly WorldPoint[], viewport: Viewport): void {
+    const b = this.#buttons[i];
+    if (!b || !points[i]) return;
+    const name = handleName(i, points[i], this.t);
+    if (b.getAttribute("aria-label") !== name) b.setAttribute("aria-label", name);
+    place(b, points[i], viewport);
   }
 
   #add(): void {

@@ -21,10 +21,13 @@ import { Interaction } from "./interaction.js";
 import { figureDescription, pointsNeededHint, selectionMessage } from "./labels.js";
 import { MessageArea } from "./messages.js";
 import type { RenderState } from "./render.js";
+import { spanGeometry } from "./spans.js";
+import { copySpline, isGeneralCurve, type SplineSettings } from "./spline.js";
+import { spanSelectionMessage, splineDescription } from "./spline-labels.js";
 import { adoptFigureStyles } from "./styles.js";
 import { LIGHT_THEME } from "./theme.js";
 import type { EditDetail, Selection } from "./types.js";
-import { FigureView } from "./view.js";
+import { FigureView, LAYERED_POINTS } from "./view.js";
 import type { Viewport } from "./viewport.js";
 
 /** A figure's options, checked (see `FigureOptions`). */
@@ -40,6 +43,7 @@ export interface FigureConfig {
   layers?: Partial<Layers>;
   sampleStep?: number;
   sampleMethod?: SampleMethod;
+  spline?: SplineSettings;
 }
 
 export class FigureParts {
@@ -76,11 +80,12 @@ export class FigureParts {
       () => ({ points: this.doc.points.length, segments: this.doc.segmentCount }),
       {
         // The display is configured before the view exists: nothing to redraw yet.
-        redraw: () => this.view?.requestRedraw(),
+        redraw: () => this.view?.invalidate(),
+        redrawCurrent: () => this.view?.requestRedraw(),
         selectionChanged: (sel) => {
           this.#refreshSelectionText();
           this.handles.press(sel);
-          this.view.requestRedraw();
+          this.view.invalidate();
           this.emit("selectionchange", sel ? { ...sel } : null);
         },
         parameterChanged: (u) => this.emit("parameterchange", { u }),
@@ -109,14 +114,14 @@ export class FigureParts {
       (e) => this.reportError(e),
     );
     this.doc = new PointDocument(config.closed, {
-      applied: () => this.#onApplied(),
+      applied: (moved) => this.#onApplied(moved),
       remapped: (remap) => this.display.remap(remap),
       historyChanged: () => this.emit("historychange", undefined),
       edited: (type, kind) => this.#emitEdit(type, kind),
       failed: (e) => this.reportError(e),
     });
     this.input = new Interaction(this);
-    this.doc.reset(config.points, config.closed);
+    this.doc.reset(config.points, config.closed, config.spline);
     this.#listen();
     this.view.readTheme();
     this.layout();
@@ -166,10 +171,18 @@ export class FigureParts {
     this.display.select(sel);
     const now = this.display.selection;
     if (!now || (before && before.kind === now.kind && before.index === now.index)) return;
-    const text = selectionMessage(now, this.doc.curve, this.#t);
+    const text = this.#describeSelection(now);
     if (!text) return;
     this.showMessage(text);
     this.#selectionText = text;
+  }
+
+  /** What a selection shows, for the live region (the notes' curve, or a general one). */
+  #describeSelection(sel: NonNullable<Selection>): string {
+    const { curve, spline } = this.doc;
+    return isGeneralCurve(curve) || spline.interpolate
+      ? spanSelectionMessage(sel, curve && spanGeometry(curve), spline, this.#t)
+      : selectionMessage(sel, curve, this.#t);
   }
 
   /**
@@ -183,7 +196,7 @@ export class FigureParts {
       return;
     }
     const sel = this.display.selection;
-    const text = sel ? selectionMessage(sel, this.doc.curve, this.#t) : "";
+    const text = sel ? this.#describeSelection(sel) : "";
     if (text === shown) return;
     this.messages.withdraw(shown);
     this.#selectionText = "";
@@ -213,6 +226,8 @@ export class FigureParts {
       points,
       closed,
       curve: doc.curve,
+      spline: doc.spline,
+      deBoorLevels: display.deBoorLevels,
       layers: display.layers,
       selection: options.clean ? null : display.selection,
       parameter: display.parameter,
@@ -250,26 +265,57 @@ export class FigureParts {
   }
 
   /** After every change of the document: keep selection and u valid, update handles and text. */
-  #onApplied(): void {
+  #onApplied(moved?: number): void {
     this.input.invalidate();
     this.display.revalidate();
-    const { points, closed, segmentCount } = this.doc;
-    this.handles.sync(points, this.display.selection, this.view.viewport, this.root);
-    this.hint.textContent = pointsNeededHint(points.length, closed, this.#t);
+    const { points, closed, segmentCount, spline, curve } = this.doc;
+    if (moved !== undefined && !spline.interpolate) {
+      this.handles.moved(moved, points, this.view.viewport);
+    } else {
+      this.handles.sync(
+        points,
+        this.display.selection,
+        this.view.viewport,
+        this.root,
+        spline.interpolate,
+      );
+    }
+    this.hint.textContent = curve ? "" : pointsNeededHint(points.length, closed, this.#t);
     this.canvas.setAttribute(
       "aria-label",
-      figureDescription(points.length, segmentCount, closed, this.#t),
+      isGeneralCurve(curve) || spline.interpolate
+        ? splineDescription(points.length, segmentCount, closed, spline, this.#t)
+        : figureDescription(points.length, segmentCount, closed, this.#t),
     );
     // Messages describe the figure as it is: what was said about it before this change ends.
     this.messages.withdrawFading(this.#selectionText);
     this.#refreshSelectionText();
-    this.view.requestRedraw();
+    this.view.layered = points.length > LAYERED_POINTS;
+    // A move of the hot point is drawn by the dynamic pass: the kept bitmap still holds.
+    if (moved === undefined || moved !== this.view.hot?.point) this.view.invalidate();
+    else this.view.requestRedraw();
+  }
+
+  /** P_i is being moved: its segments are drawn every frame, the rest is kept (big figures).
+   * Only for the uniform cubic curve: a general curve or an interpolation redraws whole. */
+  heat(i: number): void {
+    if (!this.view.layered || this.view.hot?.point === i) return;
+    const curve = this.doc.curve;
+    if (!curve || isGeneralCurve(curve) || this.doc.spline.interpolate) return;
+    const segments = new Set(curve.segmentsAffectedBy(i));
+    this.view.setHot({ point: i, segments });
+  }
+
+  /** No point is being moved any more: the whole figure is drawn again. */
+  cool(): void {
+    if (this.view.hot) this.view.setHot(undefined);
   }
 
   #emitEdit(type: "edit" | "input", kind: string): void {
     const detail: EditDetail = {
       points: copyPoints(this.doc.points),
       closed: this.doc.closed,
+      spline: copySpline(this.doc.spline),
       kind,
     };
     this.emit(type, detail);

@@ -13,13 +13,22 @@ import { bezierCurveLayer, bezierPointsLayer } from "./layers/bezier.js";
 import { combLayer } from "./layers/comb.js";
 import { currentPointLayer } from "./layers/current-point.js";
 import { curveLayer, knotsLayer } from "./layers/curve.js";
+import { deBoorLayer } from "./layers/de-boor.js";
 import { Frame, type Layer } from "./layers/frame.js";
+import {
+  generalBezierPointsLayer,
+  generalCurveLayer,
+  generalKnotsLayer,
+} from "./layers/general-curve.js";
 import { hullsLayer } from "./layers/hulls.js";
+import { interpolationLayer } from "./layers/interpolation.js";
 import { labelsLayer } from "./layers/labels.js";
+import { notesLayer } from "./layers/notes.js";
 import { overlayLayer } from "./layers/overlay.js";
 import { insertGhostLayer, pointsLayer } from "./layers/points.js";
 import { polygonLayer } from "./layers/polygon.js";
 import { samplesLayer } from "./layers/samples.js";
+import type { SplineSettings } from "./spline.js";
 import type { Theme } from "./theme.js";
 import type { OverlayPath, Selection } from "./types.js";
 import type { Viewport } from "./viewport.js";
@@ -33,6 +42,19 @@ export type Hover =
   | { kind: "parameter" }
   | null;
 
+/** What a moved point touches: the point and the (≤ 4) segments it shapes. */
+export interface Hot {
+  point?: number;
+  segments: ReadonlySet<number>;
+}
+
+/**
+ * Part of a figure, for drawing a big figure in two passes: `static` is everything the hot
+ * point does not touch, without the current point and the pointer feedback (drawn once and
+ * kept as a bitmap); `dynamic` is the rest, drawn over that bitmap each frame.
+ */
+export type RenderPart = { kind: "static"; hot: Hot } | { kind: "dynamic"; hot: Hot };
+
 /** Everything {@link renderFigure} draws. */
 export interface RenderState {
   viewport: Viewport;
@@ -40,9 +62,14 @@ export interface RenderState {
   closed: boolean;
   /** The live curve, or undefined while there are too few points. */
   curve?: BSplineCurve;
+  /** Degree, knots, weights, interpolation (absent: the notes' uniform cubic curve). */
+  spline?: SplineSettings;
+  /** Levels of the de Boor construction drawn (default all). */
+  deBoorLevels?: number;
   layers: Layers;
   selection: Selection;
-  /** Current parameter u ∈ [0, segmentCount] (derivatives and weights layers). */
+  /** The figure's parameter s ∈ [0, segmentCount] (derivatives, weights, de Boor layers): the
+   * curve's u for the uniform cubic curve, else mapped span by span (`spans.ts`). */
   parameter: number;
   samplesPerSegment: number;
   sampleMethod: SampleMethod;
@@ -55,6 +82,8 @@ export interface RenderState {
   t?: Translator;
   /** No background fill (a transparent export). */
   transparent?: boolean;
+  /** Draw only this part (default: the whole figure). */
+  part?: RenderPart;
 }
 
 /** The layers, bottom to top. Labels come last: they are placed around everything drawn. */
@@ -62,16 +91,22 @@ export const RENDER_LAYERS: readonly Layer[] = Object.freeze([
   hullsLayer,
   bezierCurveLayer,
   polygonLayer,
+  interpolationLayer,
   curveLayer,
+  generalCurveLayer,
   combLayer,
   samplesLayer,
   overlayLayer,
   knotsLayer,
+  generalKnotsLayer,
   bezierPointsLayer,
+  generalBezierPointsLayer,
+  deBoorLayer,
   currentPointLayer,
   insertGhostLayer,
   pointsLayer,
   labelsLayer,
+  notesLayer,
 ]);
 
 /** Draws the whole figure. Does not touch the context's transform; callers set dpr scaling. */
@@ -83,7 +118,7 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
   ctx.setLineDash([]);
   ctx.lineCap = "round";
   ctx.lineJoin = "round";
-  if (!state.transparent) {
+  if (frame.drawsStatic && !state.transparent) {
     ctx.fillStyle = theme.background;
     ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
   }

@@ -5,6 +5,7 @@
  * (`html`) may be missing: the lesson panel then shows the English text marked `lang="en"`.
  * @module
  */
+import { de } from "./de.js";
 import type { Locale } from "./index.js";
 
 /** One lesson's texts in one language. */
@@ -30,6 +31,13 @@ export const LESSONS_DE: Readonly<Record<string, LessonTranslation>> = {
   interpolation: { title: "Interpolation erzwingen" },
   properties: { title: "Eigenschaften uniformer B-Splines" },
   bezier: { title: "Bézier- und B-Spline-Kurven im Vergleich" },
+  "exact-circle": {
+    title: "Jenseits des Skripts: ein exakter Kreis",
+    // #9 writes this lesson from the string tables: its German is there.
+    html: ["circle1", "circle2", "circle3"]
+      .map((k) => `<p>${de[`advanced.lesson.${k}` as keyof typeof de]}</p>`)
+      .join("\n"),
+  },
 };
 
 const TABLES: Partial<Record<Locale, Readonly<Record<string, LessonTranslation>>>> = {

@@ -57,12 +57,14 @@ describe("lesson links", () => {
     const text = encodeState(s);
     expect(text).toContain("lesson=6");
     expect(text).toContain("lang=de");
-    const back = decodeState(text, undefined, (v) => findLesson(v));
+    const back = decodeState(text, undefined, [], (v) => findLesson(v));
     expect(back.lesson).toBe(5);
     expect(back.locale).toBe("de");
     s.locale = "en";
     expect(encodeState(s)).not.toContain("lang=");
-    expect(decodeState("#lesson=closed-curves", undefined, (v) => findLesson(v)).lesson).toBe(5);
+    expect(decodeState("#lesson=closed-curves", undefined, [], (v) => findLesson(v)).lesson).toBe(
+      5,
+    );
     expect(decodeState("#lesson=0").lesson).toBeUndefined();
     expect(decodeState("#lang=xx").locale).toBeUndefined();
   });

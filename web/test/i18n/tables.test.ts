@@ -45,6 +45,9 @@ describe("the string tables", () => {
     const same = (keys(en) as StringKey[]).filter((k) => de[k] === en[k]);
     expect(same.sort()).toEqual(
       [
+        "advanced.degree.option", // "{degree}"
+        "advanced.interp.heading", // "Interpolation"
+        "advanced.preset.uniform", // "Uniform"
         "demo.export.background.transparent", // "Transparent"
         "demo.matrix.segment", // "Segment {segment}"
         "demo.segment", // "Segment"

@@ -4,10 +4,12 @@
  * points on screen), each computed at most once per frame.
  * @module
  */
+import type { BSplineCurve } from "../../curve.js";
 import type { Layers, ScreenPoint, WorldPoint } from "../../model.js";
 import type { DrawingContext } from "../context.js";
 import { fontSizeOf } from "../placement.js";
 import type { RenderState } from "../render.js";
+import { type SpanGeometry, spanGeometry } from "../spans.js";
 import type { Theme } from "../theme.js";
 import type { Viewport } from "../viewport.js";
 import { RENDER_SIZES } from "./sizes.js";
@@ -28,7 +30,8 @@ export interface Arrow {
 
 /** The current point Q(u) and what hangs on it (weights and derivatives layers). */
 export interface CurrentPoint {
-  /** u clamped to [0, segmentCount]. */
+  /** The curve's u at the figure's parameter (for the uniform cubic curve, the parameter
+   * clamped to [0, segmentCount]). */
   u: number;
   q: ScreenPoint;
   weights?: { segment: number; t: number; indices: number[]; weights: number[] };
@@ -54,6 +57,23 @@ export interface Layer {
   draw(frame: Frame): void;
 }
 
+/** `curve.deBoorPoints(u)`, or undefined where the core lacks it (the standalone element). */
+function deBoorOrUndefined(curve: BSplineCurve, u: number): [number, number][][] | undefined {
+  try {
+    return curve.deBoorPoints(u);
+  } catch {
+    return undefined;
+  }
+}
+
+/** A general curve sampled span by span (what its curve, knot and label layers share). */
+export interface GeneralSamples {
+  spans: SpanGeometry;
+  /** Points per span: span k runs from point k·perSpan to (k + 1)·perSpan. */
+  perSpan: number;
+  samples: Float64Array;
+}
+
 /** The render state of one draw and what is derived from it. */
 export class Frame {
   readonly ctx: DrawingContext;
@@ -67,7 +87,19 @@ export class Frame {
   readonly emphasised: ReadonlySet<number> | undefined;
   /** The control points of a selected segment (ringed). */
   readonly selectedSegmentPoints: readonly number[];
+  /** What layers over their budget say instead of drawing (shown at the top left). */
+  readonly notes: string[] = [];
+  /** The curve's spans (any curve), when there is a curve. */
+  readonly spans: SpanGeometry | undefined;
+  /** Whether the curve is a general one (other degree, knots or weights): the uniform cubic
+   * members of BSplineCurve throw on it. */
+  readonly general: boolean;
+  /** Whether the points are an interpolation's data (the curve has control points of its own). */
+  readonly interpolate: boolean;
   #bezier: Float64Array | undefined | null = null;
+  #generalSamples: GeneralSamples | undefined | null = null;
+  #deBoor: { levels: [number, number][][]; last: number } | undefined | null = null;
+  #curvePoints: ScreenPoint[] | undefined;
   #current: CurrentPoint | undefined | null = null;
   #screenPoints: ScreenPoint[] | undefined;
   #flatPoints: Float64Array | undefined;
@@ -81,16 +113,68 @@ export class Frame {
     const { curve, selection, points } = state;
     this.segmentCount = curve ? curve.segmentCount : 0;
     this.fontSize = labelFontSize(theme.font, this.vp.cssWidth);
+    this.spans = curve ? spanGeometry(curve) : undefined;
+    this.general = this.spans?.general ?? false;
+    this.interpolate = state.spline?.interpolate ?? false;
+    const spans = this.spans;
     let emphasised: Set<number> | undefined;
     let selectedSegmentPoints: number[] = [];
-    if (curve && selection?.kind === "point" && selection.index < points.length) {
-      emphasised = new Set(curve.segmentsAffectedBy(selection.index));
-    } else if (curve && selection?.kind === "segment" && selection.index < this.segmentCount) {
+    if (curve && spans && selection?.kind === "point" && selection.index < points.length) {
+      // An interpolation's data point moves the whole curve: nothing to emphasise.
+      if (!this.interpolate) emphasised = new Set(spans.affectedBy(selection.index));
+    } else if (
+      curve &&
+      spans &&
+      selection?.kind === "segment" &&
+      selection.index < this.segmentCount
+    ) {
       emphasised = new Set([selection.index]);
-      selectedSegmentPoints = curve.segmentPointIndices(selection.index);
+      if (!this.interpolate) selectedSegmentPoints = spans.pointsOf(selection.index);
     }
     this.emphasised = emphasised;
     this.selectedSegmentPoints = selectedSegmentPoints;
+  }
+
+  /** A layer's note: what it did not draw and why ("Labels hidden: 10,000 points"). */
+  note(text: string): void {
+    this.notes.push(text);
+  }
+
+  /** Whether the parts that never change with u or the pointer are drawn (not a dynamic pass). */
+  get drawsStatic(): boolean {
+    return this.state.part?.kind !== "dynamic";
+  }
+  /** Whether the current point and the pointer feedback are drawn (not a static pass). */
+  get drawsDynamic(): boolean {
+    return this.state.part?.kind !== "static";
+  }
+  /** Whether segment k (its stroke, hull, samples, comb teeth, Bézier points) is drawn. */
+  showsSegment(k: number): boolean {
+    const part = this.state.part;
+    return !part || part.hot.segments.has(k) === (part.kind === "dynamic");
+  }
+  /** Whether control point i is drawn. */
+  showsPoint(i: number): boolean {
+    const part = this.state.part;
+    return !part || (part.hot.point === i) === (part.kind === "dynamic");
+  }
+  /** Whether the polygon edge from P_j to the next point is drawn. */
+  showsEdge(j: number): boolean {
+    const part = this.state.part;
+    if (!part) return true;
+    const n = this.state.points.length;
+    const hot = part.hot.point;
+    const touched = hot !== undefined && (j === hot || (j + 1) % n === hot);
+    return touched === (part.kind === "dynamic");
+  }
+  /** Whether knot k (where segment k − 1 meets segment k) is drawn. */
+  showsKnot(k: number): boolean {
+    const part = this.state.part;
+    if (!part) return true;
+    const n = this.segmentCount;
+    const hot = part.hot.segments;
+    const touched = hot.has(k) || hot.has(this.state.closed ? (k - 1 + n) % n : k - 1);
+    return touched === (part.kind === "dynamic");
   }
 
   /** World → screen. */
@@ -109,11 +193,67 @@ export class Frame {
       const { curve } = this.state;
       const { layers } = this;
       this.#bezier =
-        curve && (layers.curve || layers.bezierPoints || layers.knots)
+        curve && !this.general && (layers.curve || layers.bezierPoints || layers.knots)
           ? curve.toBezier()
           : undefined;
     }
     return this.#bezier;
+  }
+
+  /** A general curve's samples per span, when a layer that needs them is on. */
+  get generalSamples(): GeneralSamples | undefined {
+    if (this.#generalSamples === null) {
+      const { curve } = this.state;
+      const { layers, spans } = this;
+      const needed = layers.curve || layers.knots || layers.labels;
+      if (curve && spans && this.general && needed && spans.count > 0) {
+        const perSpan = RENDER_SIZES.generalSamplesPerSpan;
+        this.#generalSamples = { spans, perSpan, samples: curve.sample(perSpan) };
+      } else {
+        this.#generalSamples = undefined;
+      }
+    }
+    return this.#generalSamples;
+  }
+
+  /** de Boor's triangle at Q(u) and the last level drawn, while the de Boor layer is on. */
+  get deBoor(): { levels: [number, number][][]; last: number } | undefined {
+    if (this.#deBoor === null) {
+      const { curve } = this.state;
+      const { spans } = this;
+      // The standalone element's core has the uniform cubic curve only: no de Boor triangle.
+      const levels =
+        curve && spans && this.layers.deBoor && this.segmentCount > 0
+          ? deBoorOrUndefined(curve, spans.uAt(this.state.parameter))
+          : undefined;
+      if (levels) {
+        const last = Math.min(
+          levels.length - 1,
+          this.state.deBoorLevels ?? Number.POSITIVE_INFINITY,
+        );
+        this.#deBoor = { levels, last };
+      } else {
+        this.#deBoor = undefined;
+      }
+    }
+    return this.#deBoor;
+  }
+
+  /** The curve's own control points on screen: the points, or an interpolation's control
+   * points (which are not the figure's points). */
+  get curvePoints(): readonly ScreenPoint[] {
+    if (!this.#curvePoints) {
+      const { curve } = this.state;
+      if (this.interpolate && curve) {
+        const flat = curve.getPoints();
+        this.#curvePoints = [];
+        for (let j = 0; j < flat.length / 2; j++)
+          this.#curvePoints.push(this.flatToScreen(flat, j));
+      } else {
+        this.#curvePoints = [...this.screenPoints];
+      }
+    }
+    return this.#curvePoints;
   }
 
   /** Knots drawn (segment joins): segmentCount open + 1, closed segmentCount; 0 with the layer off. */
@@ -149,39 +289,38 @@ export class Frame {
   }
 
   #computeCurrent(): CurrentPoint | undefined {
-    const { curve, points } = this.state;
-    const { layers, theme } = this;
-    if (!curve || !(layers.weights || layers.derivatives) || this.segmentCount === 0) {
+    const { curve } = this.state;
+    const { layers, theme, spans } = this;
+    if (!curve || !spans || !(layers.weights || layers.derivatives) || this.segmentCount === 0) {
       return undefined;
     }
-    const u = Math.min(Math.max(this.state.parameter, 0), this.segmentCount);
+    const u = spans.uAt(this.state.parameter);
     const [wx, wy] = curve.pointAt(u);
     const q = this.toScreen({ x: wx, y: wy });
-    const weights = layers.weights ? curve.weightsAt(u) : undefined;
+    // Q(t) as the weighted sum of four points is the notes' uniform cubic curve's.
+    const weights = layers.weights && !this.general ? curve.weightsAt(u) : undefined;
     const weightLines: WeightLine[] = [];
     if (weights) {
+      const own = this.curvePoints;
       weights.indices.forEach((index, j) => {
         const weight = weights.weights[j];
-        weightLines.push({ p: this.toScreen(points[index]), weight, width: 0.5 + 10 * weight });
+        weightLines.push({ p: own[index], weight, width: 0.5 + 10 * weight });
       });
     }
     const arrows: Arrow[] = [];
     if (layers.derivatives) {
       const f = RENDER_SIZES.derivativeScale;
-      const d1 = curve.derivativeAt(u, 1);
-      const d2 = curve.derivativeAt(u, 2);
-      arrows.push(
-        {
-          tip: this.toScreen({ x: wx + f * d1[0], y: wy + f * d1[1] }),
-          label: "Q′(u) × ⅓",
-          colour: theme.derivative1,
-        },
-        {
-          tip: this.toScreen({ x: wx + f * d2[0], y: wy + f * d2[1] }),
-          label: "Q″(u) × ⅓",
-          colour: theme.derivative2,
-        },
-      );
+      const labels = ["Q′(u) × ⅓", "Q″(u) × ⅓"];
+      const colours = [theme.derivative1, theme.derivative2];
+      // A curve of degree p has derivatives of orders ≤ p only (degree 1: no Q″).
+      for (let order = 1; order <= Math.min(2, spans.degree); order++) {
+        const d = curve.derivativeAt(u, order);
+        arrows.push({
+          tip: this.toScreen({ x: wx + f * d[0], y: wy + f * d[1] }),
+          label: labels[order - 1],
+          colour: colours[order - 1],
+        });
+      }
     }
     return { u, q, weights, weightLines, arrows };
   }

@@ -16,8 +16,11 @@ import {
   textHeight,
   textWidth,
 } from "../placement.js";
+import { knotGroupLabel } from "../spans.js";
+import { dataPointLabel } from "../spline-labels.js";
 import { drawCaption } from "./caption.js";
 import { type Frame, type Layer, segmentColor } from "./frame.js";
+import { generalKnotEnds } from "./general-curve.js";
 import {
   awayFromPolyline,
   blockPolyline,
@@ -30,7 +33,7 @@ import {
   type Vector,
 } from "./label-geometry.js";
 import { overlayColor } from "./overlay.js";
-import { RENDER_SIZES } from "./sizes.js";
+import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
 
 /** The figure's strings (numbers in its language); English when the state names none. */
 const textOf = (f: Frame) => f.state.t ?? translator("en");
@@ -53,6 +56,24 @@ export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
   return groups;
 }
 
+/** Whether every point, segment and knot can be labelled (the points on screen fit the budget). */
+function labelsFit(f: Frame): boolean {
+  const budget = Math.floor((f.vp.cssWidth * f.vp.cssHeight) / RENDER_BUDGET.labelAreaPerPoint);
+  if (f.screenPoints.length <= budget) return true;
+  let visible = 0;
+  for (const p of f.screenPoints) if (f.vp.showsScreenPoint(p)) visible++;
+  if (visible <= budget) return true;
+  f.note(
+    `Labels: only P₀ and the last point (${count(visible)} points, room for ${count(budget)})`,
+  );
+  return false;
+}
+
+/** The first and the last point, each alone (the labels of a figure too big to label whole). */
+function endGroups(n: number): number[][] {
+  return n > 1 ? [[0], [n - 1]] : n === 1 ? [[0]] : [];
+}
+
 /** The placer of one frame and the labels placed so far. */
 class LabelLayout {
   readonly frame: Frame;
@@ -61,20 +82,30 @@ class LabelLayout {
   readonly labels: { placed: PlacedLabel; colour: string; alpha: number }[] = [];
   /** The curve on screen (what point labels turn away from); empty without the curve layer. */
   curveScreen: ScreenPoint[] = [];
+  /** Whether there is room to label every point, segment and knot (else only the ends). */
+  readonly full: boolean;
+  /** The canvas size (CSS px). */
+  readonly bounds: { w: number; h: number };
 
   constructor(frame: Frame) {
     this.frame = frame;
     const { vp } = frame;
     this.placer = new LabelPlacer(frame.fontSize, { x: 0, y: 0, w: vp.cssWidth, h: vp.cssHeight });
     this.lineHeight = textHeight(frame.fontSize);
+    this.full = !frame.layers.labels || labelsFit(frame);
+    this.bounds = { w: vp.cssWidth, h: vp.cssHeight };
   }
 
   width(text: string): number {
     return textWidth(text, this.frame.fontSize);
   }
 
+  /** Places a label (see `LabelPlacer.place`); one whose anchor is off the canvas is left out. */
   put(text: string, candidates: Candidate[], colour: string, alpha = 1, force = false): void {
-    const placed = this.placer.place(text, candidates, force);
+    const vp = this.frame.vp;
+    const near = candidates.filter((c) => vp.showsScreenPoint(c, this.width(text)));
+    if (near.length === 0) return;
+    const placed = this.placer.place(text, near, force);
     if (placed) this.labels.push({ placed, colour, alpha });
   }
 
@@ -98,24 +129,37 @@ function blockScene(l: LabelLayout): void {
     const p = f.flatToScreen(bezier, 3 * k);
     placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 1);
   }
-  if (curve && f.layers.curve && f.segmentCount > 0) {
+  const general = f.generalSamples;
+  for (let e = 0; general && e < generalKnotEnds(f); e++) {
+    const p = f.flatToScreen(general.samples, e * general.perSpan);
+    placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 4);
+  }
+  if (curve && f.layers.curve && f.segmentCount > 0 && l.full && f.drawsStatic) {
     const samples = curve.sample(RENDER_SIZES.labelCurveSamples);
     l.curveScreen = screenPolyline(samples, (p) => f.toScreen(p));
-    blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1);
+    blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1, l.bounds);
   }
-  for (const path of overlay ?? []) {
+  for (const path of (f.drawsStatic && overlay) || []) {
     const line = screenPolyline(path.points, (p) => f.toScreen(p));
     const width = path.width ?? RENDER_SIZES.overlayWidth;
-    if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5));
+    if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5), l.bounds);
   }
-  const current = f.current;
+  const construction = f.drawsDynamic ? f.deBoor : undefined;
+  for (let r = 0; construction && r <= construction.last; r++) {
+    const level = construction.levels[r].map(([x, y]) => f.toScreen({ x, y }));
+    if (level.length > 1) blockPolyline(placer, level, 3, l.bounds);
+    for (const p of level) placer.blockDisc(p.x, p.y, RENDER_SIZES.deBoorPointRadius + 2);
+  }
+  const current = f.drawsDynamic ? f.current : undefined;
   if (current) {
-    for (const line of current.weightLines) blockPolyline(placer, [line.p, current.q], line.width);
-    for (const a of current.arrows) blockPolyline(placer, [current.q, a.tip], 3);
+    for (const line of current.weightLines)
+      blockPolyline(placer, [line.p, current.q], line.width, l.bounds);
+    for (const a of current.arrows) blockPolyline(placer, [current.q, a.tip], 3, l.bounds);
     placer.blockDisc(current.q.x, current.q.y, 8);
   }
   const { points, closed, hint } = f.state;
-  const hintText = hint ?? (curve ? "" : pointsNeededHint(points.length, closed, textOf(f)));
+  const hintText =
+    hint ?? (curve || !f.drawsStatic ? "" : pointsNeededHint(points.length, closed, textOf(f)));
   if (hintText) {
     const room = Math.max(1, f.vp.cssWidth - 30);
     const width = l.width(hintText) + 12;
@@ -151,9 +195,10 @@ function placePointLabels(l: LabelLayout): void {
   if (!f.layers.labels) return;
   const screen = f.screenPoints;
   const centroid = centroidOf(screen);
-  for (const group of coincidentGroups(f.state.points)) {
+  const groups = l.full ? coincidentGroups(f.state.points) : endGroups(screen.length);
+  for (const group of groups) {
     const p = screen[group[0]];
-    const text = group.map(pointLabel).join(" = ");
+    const text = group.map(f.interpolate ? dataPointLabel : pointLabel).join(" = ");
     const d = l.curveScreen.length ? awayFromPolyline(p, l.curveScreen) : sub(p, centroid);
     l.put(text, l.rings(p, d, text, RENDER_SIZES.pointRadius + 3), f.theme.text, 1, true);
   }
@@ -225,13 +270,17 @@ function placeOverlayLabels(l: LabelLayout): void {
 function placeSegmentLabels(l: LabelLayout): void {
   const f = l.frame;
   const { curve } = f.state;
-  if (!curve || !f.layers.curve || !f.layers.labels || f.segmentCount === 0) return;
+  if (!curve || !f.layers.curve || !f.layers.labels || f.segmentCount === 0 || !l.full) return;
   const quarters = curve.sample(4); // u = 0, ¼, ½, …
   const gap = RENDER_SIZES.labelGap;
+  const { spans } = f;
   for (let k = 0; k < f.segmentCount; k++) {
-    const text = segmentLabel(k);
+    // A general curve's span k is Q_i after its last point P_i (the notes' name for degree 3).
+    const general = f.general && spans;
+    const text = general ? spans.label(k) : segmentLabel(k);
     const w = l.width(text);
-    const inner = centroidOf(curve.segmentPointIndices(k).map((i) => f.screenPoints[i]));
+    const own = general ? spans.pointsOf(k) : curve.segmentPointIndices(k);
+    const inner = centroidOf(own.map((i) => f.curvePoints[i]));
     const candidates: Candidate[] = [];
     for (const j of [2, 1, 3]) {
       const a = f.flatToScreen(quarters, 4 * k + j - 1);
@@ -248,11 +297,30 @@ function placeSegmentLabels(l: LabelLayout): void {
   }
 }
 
+/** A general curve's knot labels at the span ends ("t₂ = t₃" for a repeated knot). */
+function placeGeneralKnotLabels(l: LabelLayout): void {
+  const f = l.frame;
+  const g = f.generalSamples;
+  if (!f.layers.labels || !g) return;
+  for (let e = 0; e < generalKnotEnds(f); e++) {
+    const p = f.flatToScreen(g.samples, e * g.perSpan);
+    const text = knotGroupLabel(g.spans.knotsAt(e));
+    const near = nearestIndex(p, f.screenPoints);
+    const d = near >= 0 ? sub(p, f.screenPoints[near]) : { x: 1, y: 1 };
+    const gap = RENDER_SIZES.knotRadius + 4;
+    l.put(text, candidatesAround(p, d.x, d.y, l.width(text), l.lineHeight, gap), f.theme.text, 0.8);
+  }
+}
+
 /** Knot labels t₃…, away from the nearest control point. */
 function placeKnotLabels(l: LabelLayout): void {
   const f = l.frame;
+  if (f.general) {
+    placeGeneralKnotLabels(l);
+    return;
+  }
   const { bezier } = f;
-  if (!f.layers.labels || f.knotCount === 0 || !bezier) return;
+  if (!f.layers.labels || f.knotCount === 0 || !bezier || !l.full) return;
   for (let k = 0; k < f.knotCount; k++) {
     const p = f.flatToScreen(bezier, 3 * k);
     const text = knotLabel(k);
@@ -268,13 +336,18 @@ export const labelsLayer: Layer = {
   draw(f) {
     const l = new LabelLayout(f);
     blockScene(l);
-    placeCaption(l);
-    placePointLabels(l);
-    placeCurrentLabels(l);
-    placeWeightLabels(l);
-    placeOverlayLabels(l);
-    placeSegmentLabels(l);
-    placeKnotLabels(l);
+    // In this order: what is placed first gets the best place.
+    if (f.drawsDynamic) placeCaption(l);
+    if (f.drawsStatic) placePointLabels(l);
+    if (f.drawsDynamic) {
+      placeCurrentLabels(l);
+      placeWeightLabels(l);
+    }
+    if (f.drawsStatic) {
+      placeOverlayLabels(l);
+      placeSegmentLabels(l);
+      placeKnotLabels(l);
+    }
     const { ctx } = f;
     ctx.textAlign = "center";
     ctx.textBaseline = "middle";
@@ -284,7 +357,7 @@ export const labelsLayer: Layer = {
       ctx.fillText(placed.text, placed.x, placed.y);
     }
     ctx.globalAlpha = 1;
-    if (f.state.hint) {
+    if (f.state.hint && f.drawsStatic) {
       ctx.fillStyle = f.theme.text;
       ctx.textAlign = "left";
       ctx.textBaseline = "top";
