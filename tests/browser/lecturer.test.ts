@@ -14,7 +14,9 @@ import { join } from "node:path";
 import { AxeBuilder } from "@axe-core/playwright";
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { LESSONS } from "../../web/src/demo/lessons.js";
 import { de } from "../../web/src/i18n/de.js";
+import { lessonText } from "../../web/src/i18n/lessons.js";
 import {
   collectErrors,
   launchBrowser,
@@ -223,13 +225,20 @@ describe("German", () => {
       /^u = 1,500 · Segment Q₄ · lokales t = 0,500 · Q\(u\) = \(\d+,\d; \d+,\d\)$/,
     );
     await expect(page.locator("title").textContent()).resolves.toContain("interaktiv");
-    // The untranslated lesson prose is marked as English; its title is German.
+    // The lesson in German: its title, and its text while the translation is of the current
+    // English text (else the English, marked lang="en").
     await page.getByRole("button", { name: "Nächste →" }).click();
     await expect(page.locator("#lesson-title").textContent()).resolves.toBe(
       "Die Straklatte und lokale Kontrolle",
     );
     await expect(page.locator("#lesson-title").getAttribute("lang")).resolves.toBeNull();
-    await expect(page.locator("#lesson-body").getAttribute("lang")).resolves.toBe("en");
+    const fresh = lessonText("de", LESSONS[0].id, LESSONS[0].html)?.html;
+    await expect(page.locator("#lesson-body").getAttribute("lang")).resolves.toBe(
+      fresh ? null : "en",
+    );
+    if (fresh) {
+      await expect(page.locator("#lesson-body").textContent()).resolves.toContain("Straklatte");
+    }
     // A selection message in German, under the canvas (never over it).
     await page.getByRole("button", { name: /^Kontrollpunkt P3 bei/ }).click();
     const message = page.locator(".bspline-figure__message");

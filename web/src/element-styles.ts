@@ -26,12 +26,8 @@ export const ELEMENT_CSS = `
 }
 .stage[data-state="ready"] { background: none; }
 .message {
-  position: absolute;
-  z-index: 3;
-  left: 8px;
-  right: 8px;
-  bottom: 8px;
-  margin: 0;
+  /* Under the figure, never over it (it says what the figure cannot show). */
+  margin: 4px 0 0;
   padding: 4px 8px;
   border-radius: 4px;
   border: 1px solid var(--bspline-accent, #D55E00);

@@ -3,9 +3,9 @@
  * trusted markup from lessons.ts) and its optional variant; or "Your figure" for a figure that
  * comes from a link, a saved session or an import. Loading a lesson is one undo step.
  *
- * Titles and variant labels are translated (i18n/lessons-de.ts); a lesson's prose that has no
- * translation is shown in English and marked `lang="en"`, so that a screen reader reads it in
- * English on a German page.
+ * Titles, variant labels and texts are translated (i18n/lessons.ts); a lesson's text that has no
+ * translation (or only one of an older English text) is shown in English and marked `lang="en"`,
+ * so that a screen reader reads it in English on a German page.
  * @module
  */
 
@@ -153,7 +153,7 @@ function localized(lesson: Lesson): {
   lang?: string;
   htmlLang?: string;
 } {
-  const own = lessonText(t.locale, lesson.id);
+  const own = lessonText(t.locale, lesson.id, lesson.html);
   const english = t.locale === "en";
   return {
     title: own?.title ?? lesson.title,

@@ -1,8 +1,13 @@
 /**
  * Translations of the demo's lesson texts, by lesson id (the English texts are in
  * web/src/demo/lessons.ts, next to each lesson's figure). Titles and variant labels are UI: the
- * lesson list shows them, so every lesson has a German title (a unit test checks it). The prose
- * (`html`) may be missing: the lesson panel then shows the English text marked `lang="en"`.
+ * lesson list shows them, so every lesson has a German title (a unit test checks it).
+ *
+ * A translated text (`html`) names the English text it translates by its fingerprint (`source`,
+ * {@link fingerprint} of the English `html`): when the English text changes, the translation is
+ * stale and the lesson panel shows the English text instead, marked `lang="en"`, until someone
+ * translates it again (then updates `source`; the unit test prints the new fingerprint). A
+ * translation without `source` follows its English by construction (built from the same tables).
  * @module
  */
 import { de } from "./de.js";
@@ -15,22 +20,147 @@ export interface LessonTranslation {
   readonly variant?: string;
   /** The lesson's text (trusted static markup); absent: English. */
   readonly html?: string;
+  /** The fingerprint of the English text `html` translates. */
+  readonly source?: string;
+}
+
+/** FNV-1a (32 bits, hex) of a text: which English text a translation was made from. */
+export function fingerprint(text: string): string {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < text.length; i++) {
+    h ^= text.charCodeAt(i);
+    h = Math.imul(h, 0x01000193) >>> 0;
+  }
+  return h.toString(16).padStart(8, "0");
 }
 
 /** German lesson texts by lesson id. */
 export const LESSONS_DE: Readonly<Record<string, LessonTranslation>> = {
-  draftsman: { title: "Die Straklatte und lokale Kontrolle" },
-  segments: { title: "Segmente, Knoten und die vier Punkte eines Segments" },
-  matrix: { title: "Die Basismatrix, hergeleitet aus den Stetigkeitsbedingungen" },
-  blending: { title: "Blending-Funktionen" },
-  plotting: { title: "Zeichnen: Brute Force und Vorwärtsdifferenzen" },
+  draftsman: {
+    title: "Die Straklatte und lokale Kontrolle",
+    source: "eff693e0",
+    html: `<p>Eine Straklatte ist ein dünner, biegsamer Streifen, den Gewichte auf der Zeichnung in Form biegen. Sanft
+gebogen, legt sie sich zu einer Kurve, deren Steigung <em>und</em> Krümmung sich ohne Sprünge ändern: Stetigkeit
+der zweiten Ableitung (C²).</p>
+<p>B-Spline-Kurven ahmen diese Glätte mit Stücken kubischer Polynome nach und bieten, was der Metallstreifen nicht
+kann: <strong>lokale Kontrolle</strong>. <strong>P₄</strong> ist ausgewählt: Die hervorgehobenen Segmente sind die
+einzigen, die er ändern kann. Ziehen Sie ihn (oder drücken Sie auf ihm die Pfeiltasten) und sehen Sie, wie der Rest
+der Kurve stillhält.</p>`,
+  },
+  segments: {
+    title: "Segmente, Knoten und die vier Punkte eines Segments",
+    source: "2a9daece",
+    html: `<p>Mit m + 1 Kontrollpunkten P₀…P<sub>m</sub> besteht die Kurve aus m − 2 kubischen Segmenten, benannt
+Q₃…Q<sub>m</sub> nach ihrem letzten Kontrollpunkt. Das Segment Q<sub>i</sub> hängt von genau vier Punkten ab,
+P<sub>i−3</sub>, P<sub>i−2</sub>, P<sub>i−1</sub>, P<sub>i</sub>, und läuft von t<sub>i</sub> bis
+t<sub>i+1</sub>.</p>
+<p>Wo Q<sub>i</sub> endet, beginnt Q<sub>i+1</sub>: Diese Verbindungsstelle ist ein <strong>Knoten</strong> (auf der
+Kurve markiert). Das erste Segment Q₃ ist ausgewählt; seine vier Kontrollpunkte und ihre konvexe Hülle sind zu
+sehen, und der Matrixbereich zeigt seine Koeffizienten. Jeder Punkt beeinflusst höchstens vier Segmente; jedes
+Segment wird von nur vier Punkten beeinflusst.</p>`,
+  },
+  matrix: {
+    title: "Die Basismatrix, hergeleitet aus den Stetigkeitsbedingungen",
+    source: "7b56735c",
+    html: `<p>Im uniformen Fall ist t<sub>i+1</sub> = t<sub>i</sub> + 1, also ist jedes Segment
+Q<sub>i</sub>(t) = a t³ + b t² + c t + d mit dem lokalen t = t − t<sub>i</sub> ∈ [0, 1]. Vier Bedingungen an den
+Enden des Segments legen a, b, c fest (Q′ = 3a t² + 2b t + c, Q″ = 6a t + 2b):</p>
+<ol class="conditions">
+<li>Q′(0) = (P<sub>i−1</sub> − P<sub>i−3</sub>)/2 &nbsp;⇒&nbsp; c = (P<sub>i−1</sub> − P<sub>i−3</sub>)/2</li>
+<li>Q′(1) = (P<sub>i</sub> − P<sub>i−2</sub>)/2 &nbsp;⇒&nbsp; 3a + 2b + c = (P<sub>i</sub> − P<sub>i−2</sub>)/2</li>
+<li>Q″(0) = (P<sub>i−1</sub> − P<sub>i−2</sub>) − (P<sub>i−2</sub> − P<sub>i−3</sub>) &nbsp;⇒&nbsp; 2b = P<sub>i−3</sub> − 2P<sub>i−2</sub> + P<sub>i−1</sub></li>
+<li>Q″(1) = (P<sub>i</sub> − P<sub>i−1</sub>) − (P<sub>i−1</sub> − P<sub>i−2</sub>) &nbsp;⇒&nbsp; 6a + 2b = P<sub>i−2</sub> − 2P<sub>i−1</sub> + P<sub>i</sub></li>
+</ol>
+<p>Aufgelöst: a = (−P<sub>i−3</sub> + 3P<sub>i−2</sub> − 3P<sub>i−1</sub> + P<sub>i</sub>)/6,
+b = (3P<sub>i−3</sub> − 6P<sub>i−2</sub> + 3P<sub>i−1</sub>)/6, c = (−3P<sub>i−3</sub> + 3P<sub>i−1</sub>)/6.
+Keine der Bedingungen enthält d; die Wahl Q(0) = (P<sub>i−3</sub> + 4P<sub>i−2</sub> + P<sub>i−1</sub>)/6
+ergibt d = (P<sub>i−3</sub> + 4P<sub>i−2</sub> + P<sub>i−1</sub>)/6, also lautet die letzte Zeile von
+M<sub>BS</sub> [1 4 1 0].</p>
+<p class="typo"><strong>Druckfehler im Skript:</strong> Die Matrix dort hat die letzte Zeile [−1 4 1 0]; richtig ist
+[1 4 1 0] (das d oben). Der Wortlaut der Bedingungen 3 und 4 verwechselt außerdem die Punkte („P<sub>i−2</sub> −
+P<sub>i</sub>“) und die Reihenfolge der Differenz; die hier angegebenen Gleichungen (wie die Zeilen
+„Condition 3/4“ des Skripts selbst) sind die richtigen.</p>
+<p>Der Matrixbereich zeigt [a b c d]ᵀ = M<sub>BS</sub> · [P<sub>i−3</sub> … P<sub>i</sub>]ᵀ für das ausgewählte
+Segment mit den konkreten Zahlen; ziehen Sie einen Punkt und sehen Sie, wie sie sich ändern.</p>`,
+  },
+  blending: {
+    title: "Blending-Funktionen",
+    source: "b7ac5521",
+    html: `<p>Ausmultipliziert schreibt [t³ t² t 1] · M<sub>BS</sub> das Segment als gewichtete Summe seiner vier
+Punkte, Q<sub>i</sub>(t) = B<sub>i−3</sub>(t)P<sub>i−3</sub> + B<sub>i−2</sub>(t)P<sub>i−2</sub> +
+B<sub>i−1</sub>(t)P<sub>i−1</sub> + B<sub>i</sub>(t)P<sub>i</sub>, mit</p>
+<ul class="formulas">
+<li>B<sub>i−3</sub>(t) = (1 − t)³/6</li>
+<li>B<sub>i−2</sub>(t) = (3t³ − 6t² + 4)/6</li>
+<li>B<sub>i−1</sub>(t) = (−3t³ + 3t² + 3t + 1)/6</li>
+<li>B<sub>i</sub>(t) = t³/6</li>
+</ul>
+<p class="typo"><strong>Druckfehler im Skript:</strong> Dort steht B<sub>i−1</sub> mit −3t; richtig ist +3t (sonst
+ergäben die vier zusammen nicht 1).</p>
+<p>Die Gewichte sind nie negativ und ergeben zusammen immer 1. Drücken Sie <strong>Abspielen</strong>: Der Punkt
+Q(t) wandert die Kurve entlang, und der Bereich zeigt die vier Gewichte; im unteren Diagramm ist das Gewicht jedes
+Kontrollpunkts über der ganzen Kurve ein Hügel von vier Segmenten Breite.</p>`,
+  },
+  plotting: {
+    title: "Zeichnen: Brute Force und Vorwärtsdifferenzen",
+    source: "ba58ccbc",
+    html: `<p>Das Zeichnen mit Brute Force wertet x = a<sub>x</sub>t³ + b<sub>x</sub>t² + c<sub>x</sub>t + d<sub>x</sub>
+(und y) in jedem Segment bei t = 0, δ, 2δ, … aus und verbindet die Punkte durch Strecken. Zu sehen sind die
+Abtastpunkte für δ = 0,1; ändern Sie δ mit dem Schieberegler.</p>
+<p><strong>Vorwärtsdifferenzen</strong> liefern dieselben Punkte mit drei Additionen pro Koordinate und Schritt:
+Nachdem f(0) und seine ersten drei Differenzen einmal pro Segment berechnet sind, rechnet jeder Schritt f += Δf,
+Δf += Δ²f, Δ²f += Δ³f. Wechseln Sie das Verfahren im Bereich „Ebenen“: Der größte Abstand zwischen den beiden
+Punktmengen wird angezeigt (nur Rundungsfehler).</p>`,
+  },
   closed: {
     title: "Geschlossene Kurven",
     variant: "Dieselbe Schleife zeigen: 4 Punkte mit „Geschlossene Kurve“",
+    source: "1be3c6cb",
+    html: `<p>Um die Kurve zu schließen, legt man die letzten drei Kontrollpunkte auf die ersten drei:
+P<sub>m−2</sub> = P₀, P<sub>m−1</sub> = P₁, P<sub>m</sub> = P₂. Das ist das Beispiel des Skripts mit m = 6: sieben
+Punkte P₀…P₆, von denen P₄, P₅, P₆ auf P₀, P₁, P₂ liegen, sodass die vier Segmente Q₃…Q₆ eine Schleife bilden.</p>
+<p>Das Kästchen <strong>Geschlossene Kurve</strong> leistet dasselbe ohne die Kopien: Die Punktindizes laufen
+ringsum (mod n), n Punkte ergeben also n Segmente. Die Schaltfläche unten zeigt es an den vier verschiedenen
+Punkten: dieselbe Schleife, jetzt als vier Segmente Q₃…Q₆ einer geschlossenen Kurve.</p>`,
   },
-  interpolation: { title: "Interpolation erzwingen" },
-  properties: { title: "Eigenschaften uniformer B-Splines" },
-  bezier: { title: "Bézier- und B-Spline-Kurven im Vergleich" },
+  interpolation: {
+    title: "Interpolation erzwingen",
+    source: "86fd48cb",
+    html: `<p>Eine B-Spline-Kurve approximiert ihre Kontrollpunkte; sie geht normalerweise nicht durch sie hindurch.
+Wiederholt man einen Punkt dreimal, geht die Kurve durch ihn: hier P₃ = P₄ = P₅. Im Knoten, wo Q₅ auf Q₆ trifft,
+fallen die Gewichte (1, 4, 1)/6 alle auf diesen einen Punkt, also erreicht ihn die Kurve; die beiden Segmente
+daneben werden zu Strecken, und die Tangente verschwindet dort, sodass die Kurve eine Ecke machen kann.</p>
+<p>Wählen Sie einen beliebigen Punkt aus und drücken Sie <strong>Punkt verdreifachen</strong>, um es auszuprobieren
+(ein Schritt, der sich rückgängig machen lässt); <strong>Enden klemmen</strong> verdreifacht den ersten und den
+letzten Punkt, sodass die Kurve in P₀ beginnt und in P<sub>m</sub> endet.</p>`,
+  },
+  properties: {
+    title: "Eigenschaften uniformer B-Splines",
+    source: "398a1fd7",
+    html: `<ol class="properties">
+<li><strong>Lokale Kontrolle</strong>: Jedes Segment hängt von nur vier Punkten ab (wählen Sie einen Punkt aus, um zu
+sehen, welche Segmente er bewegt).</li>
+<li><strong>Approximiert, interpoliert nicht</strong> die Kontrollpunkte, außer verdreifachten.</li>
+<li><strong>Konvexe Hülle</strong>: Jedes Segment liegt in der konvexen Hülle seiner vier Punkte (gezeigt für das
+ausgewählte Segment).</li>
+<li><strong>Affine Invarianz</strong>: Die Punkte transformieren heißt die Kurve transformieren; probieren Sie den
+Bereich „Affine Invarianz“, dort bleibt die größte Abweichung auf Rundungsniveau.</li>
+<li><strong>Sehr glatt</strong>: überall C²; der Krümmungskamm (eingeschaltet) ändert sich an den Knoten ohne
+Sprünge.</li>
+<li><strong>Mehr Rechenaufwand</strong> als die „gleichwertige“ Bézier-Kurve: Jedes Segment braucht sein eigenes
+Matrixprodukt, und jeder Punkt wird von vier Segmenten verwendet.</li>
+</ol>`,
+  },
+  bezier: {
+    title: "Bézier- und B-Spline-Kurven im Vergleich",
+    source: "82192c69",
+    html: `<p>Eine einzige Bézier-Kurve desselben Polygons (gestrichelt) ist ein Polynom vom Grad n − 1: Sie interpoliert
+die Endpunkte, aber jeder Punkt bewegt die ganze Kurve, und der Grad wächst mit der Zahl der Punkte. Der B-Spline
+bleibt kubisch und lokal.</p>
+<p>Jedes B-Spline-Segment <em>ist</em> eine kubische Bézier-Kurve: Seine Bézier-Kontrollpunkte sind zu sehen
+(Verbindungspunkte in den Knoten, innere auf den Dritteln der Polygonkanten). Ziehen Sie einen Punkt und vergleichen
+Sie, wie viel sich von jeder Kurve bewegt.</p>`,
+  },
   "exact-circle": {
     title: "Jenseits des Skripts: ein exakter Kreis",
     // #9 writes this lesson from the string tables: its German is there.
@@ -44,7 +174,18 @@ const TABLES: Partial<Record<Locale, Readonly<Record<string, LessonTranslation>>
   de: LESSONS_DE,
 };
 
-/** The texts of lesson `id` in `locale`, or undefined (English: the lesson's own). */
-export function lessonText(locale: Locale, id: string): LessonTranslation | undefined {
-  return TABLES[locale]?.[id];
+/**
+ * The texts of lesson `id` in `locale`, or undefined (English: the lesson's own). `html` is left
+ * out when it translates another English text than `english` (stale).
+ */
+export function lessonText(
+  locale: Locale,
+  id: string,
+  english?: string,
+): LessonTranslation | undefined {
+  const entry = TABLES[locale]?.[id];
+  if (!entry?.html || entry.source === undefined || english === undefined) return entry;
+  if (fingerprint(english) === entry.source) return entry;
+  const { html: _stale, ...rest } = entry;
+  return rest;
 }

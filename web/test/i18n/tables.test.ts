@@ -13,7 +13,7 @@ import {
   type StringKey,
   translator,
 } from "../../src/i18n/index.js";
-import { LESSONS_DE } from "../../src/i18n/lessons.js";
+import { fingerprint, LESSONS_DE, lessonText } from "../../src/i18n/lessons.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
 import { LAYERS } from "../../src/model.js";
 
@@ -90,6 +90,38 @@ describe("the string tables", () => {
         .replace(/&gt;/g, ">")
         .replace(/&amp;/g, "&");
       if (text) expect(en[m[1] as StringKey], m[1]).toBe(text);
+    }
+  });
+});
+
+describe("lesson texts", () => {
+  it("show a translation only while it translates the current English text", () => {
+    const fresh = LESSONS.filter((l) => lessonText("de", l.id, l.html)?.html);
+    // Stale ones (the English changed since) fall back to English; print what to update.
+    const stale = LESSONS.filter((l) => LESSONS_DE[l.id]?.html && !fresh.includes(l));
+    for (const l of stale) {
+      console.info(
+        `i18n/lessons.ts: "${l.id}" translates an older English text (now ${fingerprint(l.html)})`,
+      );
+    }
+    const lesson = LESSONS[0];
+    const changed = `${lesson.html}<p>A new paragraph.</p>`;
+    const entry = LESSONS_DE[lesson.id];
+    if (entry?.source) {
+      expect(lessonText("de", lesson.id, changed)?.html).toBeUndefined();
+      expect(lessonText("de", lesson.id, changed)?.title).toBe(entry.title);
+    }
+    expect(lessonText("en", lesson.id, lesson.html)).toBeUndefined();
+  });
+
+  it("keep the markup of the English text: the same formulas, tags and numbers", () => {
+    for (const lesson of LESSONS) {
+      const de = lessonText("de", lesson.id, lesson.html)?.html;
+      if (!de) continue;
+      const tags = (html: string) => [...html.matchAll(/<(\w+)/g)].map((m) => m[1]).join(" ");
+      expect(tags(de), lesson.id).toBe(tags(lesson.html));
+      const subs = (html: string) => [...html.matchAll(/<sub>([^<]*)<\/sub>/g)].map((m) => m[1]);
+      expect(subs(de), lesson.id).toEqual(subs(lesson.html));
     }
   });
 });
