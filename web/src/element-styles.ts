@@ -26,12 +26,8 @@ export const ELEMENT_CSS = `
 }
 .stage[data-state="ready"] { background: none; }
 .message {
-  position: absolute;
-  z-index: 3;
-  left: 8px;
-  right: 8px;
-  bottom: 8px;
-  margin: 0;
+  /* Under the figure, never over it (it says what the figure cannot show). */
+  margin: 4px 0 0;
   padding: 4px 8px;
   border-radius: 4px;
   border: 1px solid var(--bspline-accent, #D55E00);
@@ -82,4 +78,9 @@ export const ELEMENT_CSS = `
   height: 120px;
 }
 .caption { margin: 6px 0 0; font-size: 0.92em; line-height: 1.4; }
+@media print {
+  :host { break-inside: avoid; color: #000; }
+  .controls, .message { display: none !important; }
+  .stage { background: #fff; }
+}
 `;

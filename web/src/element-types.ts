@@ -39,8 +39,9 @@ export interface BSplineDemoEventMap extends HTMLElementEventMap {
 
 /**
  * The attributes `<bspline-demo>` observes: `points`, `closed`, `lesson`, `layers`, `blending`,
- * `controls`, `autoplay`, `speed`, `readonly`, `width`, `height`, `caption`. Each has a typed
- * property of the same name (`readonly` is `readOnly`; `points` is an array of `[x, y]` pairs).
+ * `controls`, `autoplay`, `speed`, `readonly`, `width`, `height`, `caption`, `lang`. Each has a
+ * typed property of the same name (`readonly` is `readOnly`; `points` is an array of `[x, y]`
+ * pairs; `lang` is HTML's own).
  */
 export type BSplineDemoAttributeName =
   | "points"
@@ -54,7 +55,8 @@ export type BSplineDemoAttributeName =
   | "readonly"
   | "width"
   | "height"
-  | "caption";
+  | "caption"
+  | "lang";
 
 /** Compiles only while the list above is the element's own table (`ATTRIBUTE_TABLE`). */
 type SameAsTable = [AttributeName, BSplineDemoAttributeName] extends [

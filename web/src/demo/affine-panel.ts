@@ -19,6 +19,7 @@ import {
 } from "./affine.js";
 import { byId, fmtSmall, setDisabled } from "./dom.js";
 import { fitAfter } from "./fit.js";
+import { t } from "./locale.js";
 
 export const AFFINE_SAMPLES_PER_SEGMENT = 16;
 
@@ -90,7 +91,7 @@ export function affineOverlay(cmp: AffineComparison, closed: boolean): OverlayPa
       color: "--bspline-accent",
       width: 2,
       dash: [6, 5],
-      label: "moved curve = curve of the moved points",
+      label: t("demo.affine.overlay"),
     },
   ];
 }
@@ -126,7 +127,7 @@ export function mountAffinePanel(
   const refresh = () => {
     const c = controls();
     keys.forEach((k, j) => {
-      outputs[j].textContent = String(c[k]);
+      outputs[j].textContent = t.short(c[k]);
     });
     const identity = isIdentity(c);
     const cmp = compareAffine(figure.points, figure.closed, c);
@@ -134,10 +135,10 @@ export function mountAffinePanel(
     overlay.set(cmp && !identity ? affineOverlay(cmp, figure.closed) : null);
     panel.classList.toggle("previewing", Boolean(cmp && !identity));
     deviation.textContent = !cmp
-      ? "Add points to get a curve."
+      ? t("demo.affine.noCurve")
       : identity
-        ? "Move a slider: the figure previews the map until you apply or reset it."
-        : `Previewed on the figure. Wide line: the curve of the transformed points. Dashed: the original curve's samples, transformed. Largest deviation: ${fmtSmall(cmp.deviation)} px (rounding only).`;
+        ? t("demo.affine.idle")
+        : t("demo.affine.preview", { d: fmtSmall(cmp.deviation) });
     setDisabled(apply, !cmp || identity);
     setDisabled(reset, identity);
   };

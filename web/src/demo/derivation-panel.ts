@@ -214,6 +214,8 @@ export function mountDerivationPanel(
   app: DemoApp,
   shiftChannel: OverlayChannel,
   weightsChannel: OverlayChannel,
+  /** Ends the panel's figure listeners (the panel is built again in another language). */
+  signal?: AbortSignal,
 ): DerivationPanel {
   const { figure } = app;
   setHeading("derivation-heading", say("derivation.heading"));
@@ -276,18 +278,30 @@ export function mountDerivationPanel(
     });
     if (m.role === 1 && m.ratio === "4/6") app.activity("pulled-4-6");
   };
-  figure.addEventListener("input", () => {
-    measurePull();
-    draw();
-  });
-  figure.addEventListener("edit", (e) => {
-    if ((e as CustomEvent<{ kind: string }>).detail?.kind === "move") measurePull();
-    settle();
-  });
-  figure.addEventListener("selectionchange", () => {
-    settle();
-    refresh();
-  });
+  figure.addEventListener(
+    "input",
+    () => {
+      measurePull();
+      draw();
+    },
+    { signal },
+  );
+  figure.addEventListener(
+    "edit",
+    (e) => {
+      if ((e as CustomEvent<{ kind: string }>).detail?.kind === "move") measurePull();
+      settle();
+    },
+    { signal },
+  );
+  figure.addEventListener(
+    "selectionchange",
+    () => {
+      settle();
+      refresh();
+    },
+    { signal },
+  );
   settle();
   return { refresh };
 }

@@ -47,6 +47,8 @@ export interface ExercisePanel {
   refresh(): void;
   /** Runs the checkers of the open lesson's exercises that are not done. */
   check(): void;
+  /** The language changed: the heading and the exercises again, in the new one. */
+  relabel(): void;
   /** Something the reader did in a panel (see `DemoApp.activity`). */
   activity(name: string): void;
 }
@@ -221,8 +223,11 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
   const progress = byId("exercises-progress");
   const announce = byId("exercises-status");
   const reset = byId<HTMLButtonElement>("exercises-reset");
-  byId("exercises-heading").textContent = say("exercises.heading");
-  reset.textContent = say("exercises.reset");
+  const label = () => {
+    byId("exercises-heading").textContent = say("exercises.heading");
+    reset.textContent = say("exercises.reset");
+  };
+  label();
   const done = loadProgress(storage());
   const allTotal = Object.values(EXERCISES).reduce((n, l) => n + l.length, 0);
   const session = new ExerciseSession();
@@ -294,6 +299,10 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
       check();
     },
     check,
+    relabel() {
+      label();
+      render();
+    },
     activity(name) {
       session.activities.add(name);
       check();

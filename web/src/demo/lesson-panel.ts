@@ -5,14 +5,20 @@
  * it brings back the lesson before (its text, layers and selection) with its figure. Under the
  * text a note says when the figure is no longer the lesson's own, so the text never describes a
  * figure that is not there.
+ *
+ * Titles, variant labels and texts are translated (i18n/lessons.ts); a lesson's text that has no
+ * translation (or only one of an older English text) is shown in English and marked `lang="en"`,
+ * so that a screen reader reads it in English on a German page.
  * @module
  */
+
+import { lessonText } from "../i18n/lessons.js";
 import type { DemoApp } from "./app.js";
 import { openLinkedPanels } from "./collapsible.js";
 import { byId, h, setDisabled } from "./dom.js";
 import { renderFormulas } from "./formulas.js";
-import { LESSONS, type LessonConfig } from "./lessons.js";
-import { say } from "./say.js";
+import { LESSONS, type Lesson, type LessonConfig } from "./lessons.js";
+import { t } from "./locale.js";
 
 export interface LessonPanel {
   /** Shows the open lesson (or "Your figure"). */
@@ -24,6 +30,8 @@ export interface LessonPanel {
    * (a first visit: nothing to undo).
    */
   apply(i: number, variant?: boolean, record?: boolean): void;
+  /** The language changed: the list and the open lesson again. */
+  relabel(): void;
 }
 
 /** Whether the figure shows exactly `c`'s points (and closed). */
@@ -72,8 +80,8 @@ export function lessonNote(app: DemoApp): string {
     (lesson.variant !== undefined && showsConfig(app.figure, lesson.variant.config));
   if (own) return "";
   return app.figure.segmentCount === 0
-    ? say("lesson.tooFew", { count: app.figure.points.length })
-    : say("lesson.changed");
+    ? t("lesson.tooFew", { count: app.figure.points.length })
+    : t("lesson.changed");
 }
 
 /**
@@ -119,22 +127,29 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
   const note = byId("lesson-note");
   const title = byId("lesson-title");
   const section = byId("lesson-section");
-  select.replaceChildren(
-    h("option", { value: "", text: "Your figure (no lesson)", disabled: true }),
-    ...LESSONS.map((l, i) => h("option", { value: String(i), text: `${i + 1}. ${l.title}` })),
-  );
+  const fillList = () =>
+    select.replaceChildren(
+      h("option", { value: "", text: t("demo.lesson.ownOption"), disabled: true }),
+      ...LESSONS.map((l, i) => {
+        const text = localized(l);
+        return h("option", {
+          value: String(i),
+          text: `${i + 1}. ${text.title}`,
+          lang: text.lang,
+        });
+      }),
+    );
+  fillList();
 
   const renderOwnFigure = () => {
-    counter.textContent = `${LESSONS.length} lessons`;
-    title.textContent = "Your figure";
+    counter.textContent = t.plural("demo.lesson.count", LESSONS.length);
+    title.textContent = t("demo.lesson.own");
+    title.removeAttribute("lang");
     section.textContent = "";
+    body.removeAttribute("lang");
     body.replaceChildren(
-      h("p", {
-        text: "This figure is not one of the lessons: it comes from a shared link, a saved session or an import.",
-      }),
-      h("p", {
-        text: "Choose a lesson in the list or press Next to start with lesson 1. Loading a lesson replaces these points; Undo brings them back.",
-      }),
+      h("p", { text: t("demo.lesson.own.where") }),
+      h("p", { text: t("demo.lesson.own.how") }),
     );
     select.value = "";
     setDisabled(reload, true);
@@ -150,15 +165,27 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
       return;
     }
     const lesson = LESSONS[i];
-    counter.textContent = `Lesson ${i + 1} of ${LESSONS.length}`;
-    title.textContent = lesson.title;
-    section.textContent = `Notes: ${lesson.notesSection}`;
+    const text = localized(lesson);
+    counter.textContent = t("demo.lesson.counter", { n: i + 1, count: LESSONS.length });
+    setText(title, text.title, text.lang);
+    // The notes are English: their section names stay as printed.
+    section.replaceChildren(
+      t("demo.lesson.notes"),
+      " ",
+      h("span", { lang: "en", text: lesson.notesSection }),
+    );
     // Static, trusted markup written for the demo (see lessons.ts).
-    body.innerHTML = lesson.html;
+    body.innerHTML = text.html;
+    setLang(body, text.htmlLang);
     renderFormulas(body); // the lesson's <div data-formula="…"> as MathML
     openLinkedPanels(body); // the panels the text points to are open
     if (lesson.variant) {
-      const button = h("button", { type: "button", class: "variant", text: lesson.variant.label });
+      const button = h("button", {
+        type: "button",
+        class: "variant",
+        text: text.variant ?? lesson.variant.label,
+        lang: text.variant ? undefined : "en",
+      });
       button.addEventListener("click", () => apply(i, true));
       body.append(button);
     }
@@ -187,5 +214,43 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
   next.addEventListener("click", () => apply(app.lesson === undefined ? 0 : app.lesson + 1));
   reload.addEventListener("click", () => apply(app.lesson ?? 0));
   select.addEventListener("change", () => apply(Number(select.value)));
-  return { render, apply, refresh };
+  return {
+    render,
+    apply,
+    refresh,
+    relabel() {
+      fillList();
+      render();
+    },
+  };
+}
+
+/** A lesson's texts in the page's language, and which of them stayed English. */
+function localized(lesson: Lesson): {
+  title: string;
+  html: string;
+  variant?: string;
+  /** `"en"` where the title has no translation (for the `lang` attribute), else undefined. */
+  lang?: string;
+  htmlLang?: string;
+} {
+  const own = lessonText(t.locale, lesson.id, lesson.html);
+  const english = t.locale === "en";
+  return {
+    title: own?.title ?? lesson.title,
+    html: own?.html ?? lesson.html,
+    variant: english ? lesson.variant?.label : own?.variant,
+    lang: english || own?.title ? undefined : "en",
+    htmlLang: english || own?.html ? undefined : "en",
+  };
+}
+
+function setLang(el: HTMLElement, lang: string | undefined): void {
+  if (lang) el.lang = lang;
+  else el.removeAttribute("lang");
+}
+
+function setText(el: HTMLElement, text: string, lang: string | undefined): void {
+  el.textContent = text;
+  setLang(el, lang);
 }

@@ -2,7 +2,10 @@
  * The teaching demo page: creates the shared {@link Figure} and the parameter {@link Player},
  * mounts each panel on them and connects their refreshes. Every panel lives in its own module
  * (toolbar, parameter, selection, layers, affine, lessons, export/import, theme, glossary,
- * sticky stage); points and settings are kept in the URL hash and localStorage (persistence.ts).
+ * sticky stage, and the #11 panels: plotting, forward differences, speed, derivation, exercises);
+ * points and settings are kept in the URL hash and localStorage (persistence.ts); the language
+ * menu relabels the page (locale.ts); lesson links open a lesson (links.ts); printing draws every
+ * figure in the light theme (print.ts); on a phone the lesson text sits under the figure (phone.ts).
  * @module
  */
 import "./demo.css";
@@ -20,16 +23,20 @@ import { type BruteForcePanel, mountBruteForcePanel } from "./brute-force-panel.
 import { mountCollapsibles } from "./collapsible.js";
 import { type DerivationPanel, mountDerivationPanel } from "./derivation-panel.js";
 import { type DifferencesPanel, mountDifferencesPanel } from "./differences-panel.js";
-import { byId, isTextField } from "./dom.js";
+import { byId, h, isTextField } from "./dom.js";
 import { type ExercisePanel, mountExercisePanel } from "./exercise-panel.js";
 import { renderFormulas } from "./formulas.js";
 import { mountGlossary } from "./glossary.js";
 import { mountIoPanel } from "./io-panel.js";
 import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
 import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
+import { followLessonLink, listenToLinks } from "./links.js";
+import { mountLanguageSelect, setLocale, t } from "./locale.js";
 import { Overlays } from "./overlays.js";
 import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
 import { initialState, Persistence, storage } from "./persistence.js";
+import { mountPhoneLayout } from "./phone.js";
+import { mountPrint } from "./print.js";
 import { mountSelectionPanel, type SelectionPanel } from "./selection-panel.js";
 import { mountSpeedPanel } from "./speed-panel.js";
 import { mountStickyStage } from "./stage.js";
@@ -52,6 +59,8 @@ interface Panels {
   advanced: AdvancedPanel;
   /** The figure's one overlay, shared by the panels that draw on it. */
   overlays: Overlays;
+  /** The language changed: everything the panels wrote themselves. */
+  relabel(): void;
 }
 
 function createFigure(state: DemoState): Figure {
@@ -65,7 +74,8 @@ function createFigure(state: DemoState): Figure {
     sampleStep: state.sampleStep,
     sampleMethod: state.sampleMethod,
     spline: state.spline,
-    label: "B-spline curve editor",
+    label: t("demo.figureLabel"),
+    locale: t.locale,
   });
 }
 
@@ -95,7 +105,7 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       app.showParameter();
     },
     onPlayingChange: (playing) => {
-      playButton.textContent = playing ? "Pause" : "Play";
+      playButton.textContent = t(playing ? "demo.pause" : "demo.play");
       if (playing && !figure.layers.weights) {
         figure.setLayers({ weights: true });
         app.syncControls();
@@ -105,6 +115,7 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
   });
   player.speed = state.speed;
   const persistence = new Persistence(() => currentState(app));
+  addEventListener("pagehide", () => persistence.flush());
   const app: DemoApp = {
     figure,
     player,
@@ -169,6 +180,7 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
     parameter: player.playing ? undefined : player.u,
     lesson,
     selection: figure.selection,
+    locale: t.locale,
     advanced: advancedOn(),
     spline: figure.spline,
   };
@@ -181,8 +193,19 @@ function mountPanels(app: DemoApp, state: DemoState): Panels {
   mountCollapsibles(document); // before the panels fill them
   const lessons = mountLessonPanel(app);
   const advanced = mountAdvancedPanel(app, state.advanced === true);
-  advancedOn = () => advanced.enabled;
+  advancedOn = () => panels.advanced.enabled;
   const overlays = new Overlays(app.figure);
+  let uniformPanels = new AbortController();
+  const mountUniformPanels = () => ({
+    bruteForce: mountBruteForcePanel(app, overlays.channel("notes-loop")),
+    differences: mountDifferencesPanel(app),
+    derivation: mountDerivationPanel(
+      app,
+      overlays.channel("shifted-d"),
+      overlays.channel("knot-weights"),
+      uniformPanels.signal,
+    ),
+  });
   const panels: Panels = {
     toolbar: mountToolbar(app),
     parameter: mountParameterPanel(app),
@@ -190,16 +213,28 @@ function mountPanels(app: DemoApp, state: DemoState): Panels {
     layers: mountLayersPanel(app),
     affine: mountAffinePanel(app.figure, overlays.channel("affine")),
     lessons,
-    bruteForce: mountBruteForcePanel(app, overlays.channel("notes-loop")),
-    differences: mountDifferencesPanel(app),
-    derivation: mountDerivationPanel(
-      app,
-      overlays.channel("shifted-d"),
-      overlays.channel("knot-weights"),
-    ),
+    ...mountUniformPanels(),
     exercises: mountExercisePanel(app),
     advanced,
     overlays,
+    relabel() {
+      app.figure.label = t("demo.figureLabel");
+      lessons.relabel();
+      panels.layers.relabel();
+      panels.parameter.relabel();
+      panels.exercises.relabel();
+      mountGlossary(byId("glossary-body"));
+      // These panels write their text when they are built: build them again, in the new language.
+      uniformPanels.abort();
+      uniformPanels = new AbortController();
+      Object.assign(panels, mountUniformPanels());
+      mountSpeedPanel(app);
+      const enabled = panels.advanced.enabled;
+      byId("advanced-panel").replaceWith(h("div", { id: "advanced-host" }));
+      panels.advanced = mountAdvancedPanel(app, enabled);
+      renderFormulas(document);
+      app.refreshAll();
+    },
   };
   mountIoPanel(app, {
     onImported: () => {
@@ -217,19 +252,22 @@ function mountPanels(app: DemoApp, state: DemoState): Panels {
 }
 
 /** The figure's events refresh the panels; the undo shortcut works from anywhere on the page. */
-function listen(app: DemoApp, { toolbar, selection, advanced, differences }: Panels): void {
+function listen(app: DemoApp, panels: Panels): void {
+  const { toolbar, selection } = panels;
   const { figure, player } = app;
   figure.addEventListener("edit", () => {
+    // What was said (a link copied, an import done) was about the figure before this edit.
     byId("message").textContent = "";
+    byId("io-message").textContent = "";
     app.refreshAll();
     app.save();
   });
   figure.addEventListener("selectionchange", () => {
     toolbar.refreshButtons();
-    if (!advanced.general()) selection.refresh();
-    advanced.refreshSelection();
+    if (!panels.advanced.general()) selection.refresh();
+    panels.advanced.refreshSelection();
     toolbar.refreshSelection();
-    if (!advanced.general()) differences.refresh();
+    if (!panels.advanced.general()) panels.differences.refresh();
     app.save();
   });
   figure.addEventListener("historychange", () => toolbar.refreshButtons());
@@ -251,11 +289,13 @@ function listen(app: DemoApp, { toolbar, selection, advanced, differences }: Pan
 
 async function main(): Promise<void> {
   let redrawForTheme = () => {};
+  const start = initialState();
+  setLocale(start.state.locale ?? "en");
   mountThemeSelect(byId<HTMLSelectElement>("theme-select"), storage(), () => redrawForTheme());
   await init();
   adoptFigureStyles(document);
 
-  const { state, fresh, problems } = initialState();
+  const { state, fresh, problems } = start;
   checkInitialSpline(state, problems);
   const reducedMotion =
     globalThis.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
@@ -273,8 +313,19 @@ async function main(): Promise<void> {
   };
 
   app.syncControls();
+  mountLanguageSelect(byId<HTMLSelectElement>("language-select"), (locale) => {
+    setLocale(locale);
+    figure.locale = locale;
+    panels?.relabel();
+    app.save();
+  });
+  mountPhoneLayout();
+  mountPrint(app, () => affine.refresh());
+  listenToLinks(app, lessons);
   figure.fitToView(); // a saved or linked figure with points outside the design area
-  if (fresh) {
+  if (followLessonLink(lessons, start)) {
+    // the linked lesson is open
+  } else if (fresh) {
     lessons.apply(0, false, false);
   } else {
     if (state.selection) figure.select(state.selection);
@@ -296,6 +347,6 @@ async function main(): Promise<void> {
 
 main().catch((e: unknown) => {
   const el = document.getElementById("figure-fallback") ?? document.getElementById("message");
-  if (el) el.textContent = `The demo could not start: ${(e as Error).message}`;
+  if (el) el.textContent = t("demo.failed", { detail: (e as Error).message });
   console.error(e);
 });

@@ -11,6 +11,7 @@ import type { WorldPoint } from "../model.js";
 import { subscript } from "../model.js";
 import { fmt, h } from "./dom.js";
 import { matrixEquation, matrixEquationWithNumbers } from "./formulas.js";
+import { t } from "./locale.js";
 import { fenced, math, mi, mn, mo, mrow, msub, msup, num, sum } from "./mathml.js";
 
 export { basisMatrixTimesSix } from "./formulas.js";
@@ -55,6 +56,7 @@ function equationFor(eq: AxisEquation, pointIndices: readonly number[]): Element
   const m = matrixEquationWithNumbers(eq.axis, eq.coefficients, eq.inputs, pointIndices);
   const fixed = m.querySelectorAll("mtable")[1]?.querySelectorAll("mtr")[3]?.querySelector("mtd");
   fixed?.classList.add("fixed");
+  fixed?.setAttribute("title", t("demo.matrix.typoCell"));
   return m;
 }
 
@@ -66,19 +68,11 @@ export function renderSelectionPanel(
 ): void {
   host.replaceChildren();
   if (!curve || curve.segmentCount === 0) {
-    host.append(
-      h("p", {
-        text: "Add control points to get a curve (4 for an open curve, 3 for a closed one).",
-      }),
-    );
+    host.append(h("p", { text: t("demo.matrix.noCurve") }));
     return;
   }
   if (!selection) {
-    host.append(
-      h("p", {
-        text: "Select a segment (click it, or choose it above) to see its matrix equation with the actual numbers; select a control point to see which segments it affects.",
-      }),
-    );
+    host.append(h("p", { text: t("demo.matrix.none") }));
     return;
   }
   if (selection.kind === "point") {
@@ -87,12 +81,14 @@ export function renderSelectionPanel(
     if (!p) return;
     const segs = curve.segmentsAffectedBy(i);
     host.append(
-      h("p", {}, h("strong", { text: `P${subscript(i)} = (${fmt(p.x, 1)}, ${fmt(p.y, 1)})` })),
+      h("p", {}, h("strong", { text: `P${subscript(i)} = ${t.pair(p.x, p.y, 1)}` })),
       h("p", {
         text:
           segs.length === 0
-            ? "This point affects no segment yet."
-            : `Local control: it affects only ${segs.length} segment${segs.length === 1 ? "" : "s"}: ${segs.map((k) => `Q${subscript(k + 3)}`).join(", ")} (highlighted). A point affects at most 4 segments.`,
+            ? t("demo.matrix.pointNone")
+            : t.plural("demo.matrix.point", segs.length, {
+                segments: segs.map((k) => `Q${subscript(k + 3)}`).join(", "),
+              }),
       }),
     );
     return;
@@ -107,16 +103,19 @@ export function renderSelectionPanel(
     h(
       "p",
       {},
-      h("strong", { text: `Segment ${label}` }),
-      ` (i = ${k + 3}) is determined by Pᵢ₋₃…Pᵢ = ${names.join(", ")}${curve.closed ? " (indices mod n)" : ""}; it stays inside their convex hull (shaded).`,
+      h("strong", { text: t("demo.matrix.segment", { segment: label }) }),
+      t(curve.closed ? "demo.matrix.segment.closed" : "demo.matrix.segment.open", {
+        i: k + 3,
+        points: names.join(", "),
+      }),
     ),
-    h("p", { class: "eq-caption", text: "The matrix equation of the notes, for x and for y:" }),
+    h("p", { class: "eq-caption", text: t("demo.matrix.caption") }),
     h("div", { class: "equation" }, matrixEquation()),
     ...eqs.map((eq) => h("div", { class: "equation" }, equationFor(eq, indices))),
     ...eqs.map((eq) => h("div", { class: "poly" }, polynomial(eq, k))),
     h("p", {
       class: "typo",
-      text: "The highlighted 1 in the last row: the notes print −1 there, a typo. d = (Pᵢ₋₃ + 4Pᵢ₋₂ + Pᵢ₋₁)/6.",
+      text: t("demo.matrix.typo"),
     }),
   );
 }

@@ -9,7 +9,7 @@ import { subscript } from "../model.js";
 import type { DemoApp } from "./app.js";
 import { byId, h, setDisabled } from "./dom.js";
 import { fitByHand } from "./fit.js";
-import { say } from "./say.js";
+import { t } from "./locale.js";
 
 export interface Toolbar {
   /** After an edit: counts, segment chooser and buttons. */
@@ -20,10 +20,15 @@ export interface Toolbar {
   refreshSelection(): void;
 }
 
-/** The counts line: "7 control points (m = 6) · 4 segments (Q₃…Q₆)". */
+/** The counts line: "7 control points (m = 6) · 4 segments (Q₃…Q₆)", in the page's language. */
 function countsText(n: number, segs: number, closed: boolean): string {
   const range = segs > 0 ? ` (Q${subscript(3)}…Q${subscript(segs + 2)})` : "";
-  return `${n} control point${n === 1 ? "" : "s"}${n > 0 ? ` (m = ${n - 1})` : ""} · ${segs} segment${segs === 1 ? "" : "s"}${range}${closed ? " · closed" : ""}`;
+  const parts = [
+    `${t.plural("count.points", n)}${n > 0 ? ` (m = ${n - 1})` : ""}`,
+    `${t.plural("count.segments", segs)}${range}`,
+  ];
+  if (closed) parts.push(t("demo.counts.closed"));
+  return parts.join(" · ");
 }
 
 /** The edit buttons act on the figure (those for a point on the selected one). */
@@ -52,7 +57,7 @@ function listenButtons(app: DemoApp, b: ReturnType<typeof buttons>): void {
   b.closedBox.addEventListener("change", () =>
     figure.setClosed(b.closedBox.checked, { record: true }),
   );
-  b.fit.textContent = say("view.fit");
+  b.fit.textContent = t("view.fit");
   b.fit.addEventListener("click", () => {
     byId("message").textContent = fitByHand(figure);
   });
@@ -96,15 +101,18 @@ export function mountToolbar(app: DemoApp): Toolbar {
     setDisabled(b.clamp, figure.points.length < 2 || figure.closed);
     b.closedBox.checked = figure.closed;
   };
-  let listed = -1;
+  let listed = "";
   const refreshSegments = () => {
-    if (listed !== figure.segmentCount) {
-      listed = figure.segmentCount;
-      const options = [h("option", { value: "", text: "none" })];
-      for (let k = 0; k < figure.segmentCount; k++)
-        options.push(h("option", { value: String(k), text: segmentLabel(k) }));
-      segmentSelect.replaceChildren(...options);
+    const key = `${figure.segmentCount}/${t.locale}`; // the "none" entry is in the page's language
+    if (listed === key) {
+      refreshSelection();
+      return;
     }
+    listed = key;
+    const options = [h("option", { value: "", text: t("demo.segment.none") })];
+    for (let k = 0; k < figure.segmentCount; k++)
+      options.push(h("option", { value: String(k), text: segmentLabel(k) }));
+    segmentSelect.replaceChildren(...options);
     refreshSelection();
   };
   return {

@@ -15,8 +15,10 @@ export interface FigureElements {
   handleLayer: HTMLElement;
   hint: HTMLElement;
   message: HTMLElement;
-  /** The keyboard help the handles point to (`aria-describedby`). */
+  /** The keyboard help the handles point to (its text follows the figure's language). */
   help: HTMLElement;
+  /** The id of the keyboard help (the handles' `aria-describedby`). */
+  descriptionId: string;
 }
 
 /** Creates a figure's elements and appends the wrapper to `host`. */
@@ -48,5 +50,5 @@ export function buildFigureElements(
 
   root.append(canvas, handleLayer, hint, message, help);
   host.append(root);
-  return { root, canvas, handleLayer, hint, message, help };
+  return { root, canvas, handleLayer, hint, message, help, descriptionId };
 }

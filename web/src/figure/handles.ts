@@ -4,6 +4,7 @@
  * carry the keyboard focus and the pointer presses on points.
  * @module
  */
+import { type Translator, translator } from "../i18n/index.js";
 import type { WorldPoint } from "../model.js";
 import { handleName } from "./labels.js";
 import { dataHandleName } from "./spline-labels.js";
@@ -31,10 +32,6 @@ export function activeElementOf(node: Node): Element | null {
 /** Figures with more points than this get one roving handle instead of one per point. */
 export const HANDLE_BUDGET = 2000;
 
-const HELP =
-  "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes.";
-const ROVING_HELP = `${HELP} Page Up and Page Down go to the previous and the next point.`;
-
 /**
  * The handles of a figure. Up to {@link HANDLE_BUDGET} points, one button per point (Tab goes
  * from point to point). Beyond, one roving button stands for the current point (the selected
@@ -53,6 +50,8 @@ export class PointHandles {
   #current = 0;
   /** The points are an interpolation's data points D₀…, not control points. */
   #data = false;
+  /** The language of the handles' names and help (set by the figure, English by default). */
+  t: Translator = translator("en");
 
   /** @param layer the element the buttons live in; @param help the keyboard help they point to. */
   constructor(layer: HTMLElement, help: HTMLElement) {
@@ -125,7 +124,7 @@ export class PointHandles {
     const n = this.roving ? 1 : points.length;
     if (this.roving && !wasRoving && focused >= 0) this.#current = focused;
     this.#current = Math.min(this.#current, Math.max(0, points.length - 1));
-    this.#help.textContent = this.roving ? ROVING_HELP : HELP;
+    this.#help.textContent = this.t(this.roving ? "figure.helpRoving" : "figure.help");
     while (this.#buttons.length < n) this.#add();
     if (this.#buttons.length > n) {
       const removed = this.#buttons.splice(n);
@@ -183,7 +182,7 @@ export class PointHandles {
 
   #name(b: HTMLButtonElement, i: number): void {
     const p = this.#points[i];
-    const name = this.#data ? dataHandleName(i, p) : handleName(i, p);
+    const name = this.#data ? dataHandleName(i, p, this.t) : handleName(i, p, this.t);
     if (b.getAttribute("aria-label") !== name) b.setAttribute("aria-label", name);
     b.dataset.index = String(i);
   }

@@ -9,11 +9,12 @@
  *                          → history and edit events
  * @module
  */
+import { type Locale, type Translator, translator } from "../i18n/index.js";
 import type { Layers, SampleMethod, WorldPoint } from "../model.js";
 import { DisplayState } from "./display.js";
 import { copyPoints, PointDocument } from "./document.js";
 import { buildFigureElements } from "./dom.js";
-import type { ExportSource } from "./export.js";
+import { type ExportOptions, type ExportSource, isDarkColour } from "./export.js";
 import type { Figure } from "./figure.js";
 import { PointHandles } from "./handles.js";
 import { Interaction } from "./interaction.js";
@@ -24,6 +25,7 @@ import { spanGeometry } from "./spans.js";
 import { copySpline, isGeneralCurve, type SplineSettings } from "./spline.js";
 import { spanSelectionMessage, splineDescription } from "./spline-labels.js";
 import { adoptFigureStyles } from "./styles.js";
+import { LIGHT_THEME } from "./theme.js";
 import type { EditDetail, Selection } from "./types.js";
 import { FigureView, LAYERED_POINTS } from "./view.js";
 import type { Viewport } from "./viewport.js";
@@ -34,6 +36,8 @@ export interface FigureConfig {
   height: number;
   label: string;
   readOnly: boolean;
+  /** The language of the figure's text. */
+  locale: Locale;
   points: WorldPoint[];
   closed: boolean;
   layers?: Partial<Layers>;
@@ -49,6 +53,7 @@ export class FigureParts {
   readonly canvas: HTMLCanvasElement;
   readonly handleLayer: HTMLElement;
   readonly hint: HTMLElement;
+  readonly help: HTMLElement;
   readonly messages: MessageArea;
   readonly handles: PointHandles;
   readonly display: DisplayState;
@@ -59,6 +64,10 @@ export class FigureParts {
   readonly height: number;
   readonly #abort = new AbortController();
   #destroyed = false;
+  /** The figure's strings, in its language. */
+  #t: Translator;
+  /** The selection message showing, withdrawn when the selection it describes changes. */
+  #selectionText = "";
 
   /** Checks the display options (which may throw) before it touches the host. */
   constructor(figure: Figure, host: HTMLElement, config: FigureConfig) {
@@ -66,6 +75,7 @@ export class FigureParts {
     this.host = host;
     this.width = config.width;
     this.height = config.height;
+    this.#t = translator(config.locale);
     this.display = new DisplayState(
       () => ({ points: this.doc.points.length, segments: this.doc.segmentCount }),
       {
@@ -73,6 +83,7 @@ export class FigureParts {
         redraw: () => this.view?.invalidate(),
         redrawCurrent: () => this.view?.requestRedraw(),
         selectionChanged: (sel) => {
+          this.#refreshSelectionText();
           this.handles.press(sel);
           this.view.invalidate();
           this.emit("selectionchange", sel ? { ...sel } : null);
@@ -89,8 +100,11 @@ export class FigureParts {
     this.canvas = el.canvas;
     this.handleLayer = el.handleLayer;
     this.hint = el.hint;
+    this.help = el.help;
     this.messages = new MessageArea(el.message);
     this.handles = new PointHandles(el.handleLayer, el.help);
+    this.handles.t = this.#t;
+    this.help.textContent = this.#t("figure.help");
     this.adoptStyles();
     this.view = new FigureView(
       this.root,
@@ -117,6 +131,22 @@ export class FigureParts {
     return this.#destroyed;
   }
 
+  /** The figure's strings. */
+  get t(): Translator {
+    return this.#t;
+  }
+
+  /** Switches the figure's language: names, help, hint, canvas text (a transient message ends). */
+  setLocale(locale: Locale): void {
+    if (this.#destroyed || locale === this.#t.locale) return;
+    this.#t = translator(locale);
+    this.handles.t = this.#t;
+    this.help.textContent = this.#t("figure.help");
+    this.messages.show("", "info", false); // a transient message in the old language ends
+    this.#selectionText = "";
+    this.#onApplied();
+  }
+
   emit(type: string, detail: unknown): void {
     if (!this.#destroyed) this.figure.dispatchEvent(new CustomEvent(type, { detail }));
   }
@@ -130,18 +160,46 @@ export class FigureParts {
     this.showMessage(e instanceof Error ? e.message : String(e), "error");
   }
 
+  /** A message that lasts until it is replaced or ended (move mode's prompt). */
+  prompt(text: string): void {
+    if (!this.#destroyed) this.messages.show(text, "info", false, true);
+  }
+
   /** Selects because of user input and says what the selection shows in the live region. */
   userSelect(sel: Selection): void {
     const before = this.display.selection;
     this.display.select(sel);
     const now = this.display.selection;
     if (!now || (before && before.kind === now.kind && before.index === now.index)) return;
+    const text = this.#describeSelection(now);
+    if (!text) return;
+    this.showMessage(text);
+    this.#selectionText = text;
+  }
+
+  /** What a selection shows, for the live region (the notes' curve, or a general one). */
+  #describeSelection(sel: NonNullable<Selection>): string {
     const { curve, spline } = this.doc;
-    const text =
-      isGeneralCurve(curve) || spline.interpolate
-        ? spanSelectionMessage(now, curve && spanGeometry(curve), spline)
-        : selectionMessage(now, curve);
-    if (text) this.showMessage(text);
+    return isGeneralCurve(curve) || spline.interpolate
+      ? spanSelectionMessage(sel, curve && spanGeometry(curve), spline, this.#t)
+      : selectionMessage(sel, curve, this.#t);
+  }
+
+  /**
+   * A selection message describes the selection now, never a past one: when the selection or the
+   * curve changes it is rewritten (the same selection) or withdrawn (another one, or none).
+   */
+  #refreshSelectionText(): void {
+    const shown = this.#selectionText;
+    if (!shown || this.messages.current?.text !== shown) {
+      this.#selectionText = "";
+      return;
+    }
+    const sel = this.display.selection;
+    const text = sel ? this.#describeSelection(sel) : "";
+    if (text === shown) return;
+    this.messages.withdraw(shown);
+    this.#selectionText = "";
   }
 
   adoptStyles(): void {
@@ -155,8 +213,12 @@ export class FigureParts {
     if (this.view.layout()) this.handles.position(this.doc.points, this.view.viewport);
   }
 
-  /** Everything the renderer draws, for the figure's viewport or an export's. */
-  renderState(viewport: Viewport, forExport: boolean): RenderState {
+  /**
+   * Everything the renderer draws, for the figure's viewport or an export's (`clean`: without
+   * what belongs to the session, the selection and the host's overlay; `transparent`: no
+   * background).
+   */
+  renderState(viewport: Viewport, forExport: boolean, options: ExportOptions = {}): RenderState {
     const { doc, display } = this;
     const { points, closed } = doc;
     return {
@@ -167,29 +229,34 @@ export class FigureParts {
       spline: doc.spline,
       deBoorLevels: display.deBoorLevels,
       layers: display.layers,
-      selection: display.selection,
+      selection: options.clean ? null : display.selection,
       parameter: display.parameter,
       samplesPerSegment: display.samplesPerSegment,
       sampleMethod: display.sampleMethod,
       hover: forExport ? null : this.input.hover,
-      overlay: this.view.overlay,
-      hint: forExport ? pointsNeededHint(points.length, closed) || undefined : undefined,
+      overlay: options.clean ? null : this.view.overlay,
+      transparent: options.background === "transparent",
+      hint: forExport ? pointsNeededHint(points.length, closed, this.#t) || undefined : undefined,
+      t: this.#t,
     };
   }
 
-  exportSource(title: string): ExportSource {
+  exportSource(title: string, options: ExportOptions = {}): ExportSource {
+    const page = this.view.theme;
+    const light = options.background === "light" || options.background === "transparent";
     return {
       width: this.width,
       height: this.height,
       window: this.view.viewport.window,
-      theme: this.view.theme,
-      state: (vp) => this.renderState(vp, true),
+      theme: light && isDarkColour(page.background) ? LIGHT_THEME : page,
+      state: (vp) => this.renderState(vp, true, options),
       title,
     };
   }
 
   destroy(): void {
     if (this.#destroyed) return;
+    this.input.cancelMoveMode();
     this.#destroyed = true;
     this.view.destroy();
     this.messages.destroy();
@@ -214,13 +281,16 @@ export class FigureParts {
         spline.interpolate,
       );
     }
-    this.hint.textContent = curve ? "" : pointsNeededHint(points.length, closed);
+    this.hint.textContent = curve ? "" : pointsNeededHint(points.length, closed, this.#t);
     this.canvas.setAttribute(
       "aria-label",
       isGeneralCurve(curve) || spline.interpolate
-        ? splineDescription(points.length, segmentCount, closed, spline)
-        : figureDescription(points.length, segmentCount, closed),
+        ? splineDescription(points.length, segmentCount, closed, spline, this.#t)
+        : figureDescription(points.length, segmentCount, closed, this.#t),
     );
+    // Messages describe the figure as it is: what was said about it before this change ends.
+    this.messages.withdrawFading(this.#selectionText);
+    this.#refreshSelectionText();
     this.view.layered = points.length > LAYERED_POINTS;
     // A move of the hot point is drawn by the dynamic pass: the kept bitmap still holds.
     if (moved === undefined || moved !== this.view.hot?.point) this.view.invalidate();

@@ -6,6 +6,7 @@
  * @module
  */
 import type { BSplineCurve } from "../curve.js";
+import type { Translator } from "../i18n/index.js";
 import type { Layers, SampleMethod, WorldPoint } from "../model.js";
 import type { DrawingContext } from "./context.js";
 import { bezierCurveLayer, bezierPointsLayer } from "./layers/bezier.js";
@@ -78,6 +79,10 @@ export interface RenderState {
   hint?: string;
   /** The host's extra paths (world coordinates), drawn above the curve; colours as given or theme names. */
   overlay?: readonly OverlayPath[] | null;
+  /** The language of the text drawn (numbers, the hint); English if absent. */
+  t?: Translator;
+  /** No background fill (a transparent export). */
+  transparent?: boolean;
   /** Draw only this part (default: the whole figure). */
   part?: RenderPart;
 }
@@ -115,7 +120,7 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
   ctx.setLineDash([]);
   ctx.lineCap = "round";
   ctx.lineJoin = "round";
-  if (frame.drawsStatic) {
+  if (frame.drawsStatic && !state.transparent) {
     ctx.fillStyle = theme.background;
     ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
   }

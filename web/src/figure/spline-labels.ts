@@ -25,12 +25,16 @@ export function dataPointLabel(j: number): string {
 }
 
 /** The accessible name of a data point's handle: "Data point D3 at (120, 45)". */
-export function dataHandleName(j: number, p: { x: number; y: number }): string {
+export function dataHandleName(
+  j: number,
+  p: { x: number; y: number },
+  say: Say = pageSay(),
+): string {
   const r = (v: number) => {
     const x = Math.round(v);
     return Object.is(x, -0) ? 0 : x;
   };
-  return pageSay()("advanced.figure.dataHandle", {
+  return say("advanced.figure.dataHandle", {
     index: String(j),
     x: String(r(p.x)),
     y: String(r(p.y)),
@@ -43,8 +47,8 @@ export function splineDescription(
   spans: number,
   closed: boolean,
   spline: SplineSettings,
+  say: Say = pageSay(),
 ): string {
-  const say = pageSay();
   if (spline.interpolate) {
     return say(
       closed
@@ -73,8 +77,8 @@ export function spanSelectionMessage(
   selection: { kind: "point" | "segment"; index: number },
   g: SpanGeometry | undefined,
   spline: SplineSettings,
+  say: Say = pageSay(),
 ): string {
-  const say = pageSay();
   const { kind, index } = selection;
   if (kind === "point") {
     if (spline.interpolate)

@@ -29,8 +29,10 @@ export interface FigureOptions {
   sampleStep?: number;
   /** Method of the samples layer (default "direct"). */
   sampleMethod?: SampleMethod;
-  /** Accessible name of the figure region (default "B-spline figure"). */
+  /** Accessible name of the figure region (default "B-spline figure", in the figure's language). */
   label?: string;
+  /** Language of the figure's text, a BCP 47 tag (default and fallback "en"; see `Figure.locale`). */
+  locale?: string;
   /** Degree, knots, weights or interpolation (default: the notes' uniform cubic curve); see
    * `Figure.setSpline`. Settings the core rejects fall back to the default, with a message. */
   spline?: SplineOptions | null;

@@ -1,12 +1,463 @@
 /**
- * The German strings (complete: every key of `en.ts`).
+ * The German strings (complete: every key of `en.ts`, the same `{parameters}`). Terms as in
+ * German computer-graphics lectures: Kontrollpunkt, Kontrollpolygon, Segment, Knoten, konvexe
+ * Hülle, Blending-Funktion, Vorwärtsdifferenzen, Krümmungskamm.
  * @module
  */
 import type { StringKey } from "./en.js";
 
 export const de: Readonly<Record<StringKey, string>> = {
+  // ─── the language itself ──────────────────────────────────────────────────
   "language.name": "Deutsch",
-  // ── Die Studierenden-Hälfte von #11: Zeichnen, Vorwärtsdifferenzen, Tempo, Herleitung, Übungen ──
+  // "(1,5; 2)": the decimal comma needs another separator between the two numbers.
+  "number.pairSeparator": "; ",
+  "number.listSeparator": "; ",
+
+  // ─── counts ───────────────────────────────────────────────────────────────
+  "count.points.one": "{count} Kontrollpunkt",
+  "count.points.other": "{count} Kontrollpunkte",
+  "count.segments.one": "{count} Segment",
+  "count.segments.other": "{count} Segmente",
+
+  // ─── the figure (shared by the demo and the element) ──────────────────────
+  "figure.label": "B-Spline-Abbildung",
+  "figure.help":
+    "Die Pfeiltasten verschieben den Punkt um 1 (mit Umschalt um 10). Entf löscht ihn. Eingabe wählt ihn aus. Strg+Z macht rückgängig.",
+  "figure.helpRoving":
+    "Die Pfeiltasten verschieben den Punkt um 1 (mit Umschalt um 10). Entf löscht ihn. Eingabe wählt ihn aus. Strg+Z macht rückgängig. Bild auf und Bild ab gehen zum vorigen und zum nächsten Punkt.",
+  "figure.handle": "Kontrollpunkt P{index} bei {position}",
+  "figure.hint.open.one": "Noch {count} Punkt hinzufügen, dann erscheint das erste Segment Q₃",
+  "figure.hint.open.other": "Noch {count} Punkte hinzufügen, dann erscheint das erste Segment Q₃",
+  "figure.hint.closed.one": "Noch {count} Punkt hinzufügen, dann erscheint die geschlossene Kurve",
+  "figure.hint.closed.other":
+    "Noch {count} Punkte hinzufügen, dann erscheint die geschlossene Kurve",
+  "figure.description.open": "Offener uniformer kubischer B-Spline: {points}, {segments}{range}",
+  "figure.description.closed":
+    "Geschlossener uniformer kubischer B-Spline: {points}, {segments}{range}",
+  "figure.selected.point": "{point} ausgewählt.",
+  "figure.selected.pointShapes": "{point} ausgewählt: er formt {segments}.",
+  "figure.selected.segment":
+    "{segment} ausgewählt: bestimmt durch {points}, innerhalb ihrer konvexen Hülle.",
+  "figure.movePrompt": "Klicken Sie an die Stelle, an die {point} soll. Escape bricht ab.",
+  "figure.readOnly": "Diese Abbildung ist schreibgeschützt.",
+  "figure.deleteMissing": "Es gibt keinen Kontrollpunkt P{index}, der gelöscht werden könnte.",
+  "figure.clamp.closed": "Enden klemmen geht nur bei offenen Kurven.",
+  "figure.clamp.few": "Zum Klemmen der Enden braucht es mindestens 2 Punkte.",
+  "figure.clamp.done": "Die Enden sind bereits geklemmt.",
+
+  // ─── layers ───────────────────────────────────────────────────────────────
+  "layer.polygon": "Kontrollpolygon",
+  "layer.curve": "Kurve",
+  "layer.segmentColors": "Segmentfarben",
+  "layer.labels": "Beschriftungen (Pᵢ, Qᵢ, Knoten)",
+  "layer.knots": "Knoten",
+  "layer.hulls": "Konvexe Hüllen",
+  "layer.samples": "Abtastpunkte mit Schrittweite δ",
+  "layer.polyline": "Abtastpunkte, durch Linien verbunden (MoveTo/LineTo)",
+  "layer.derivatives": "Tangente Q′ und zweite Ableitung Q″",
+  "layer.comb": "Krümmungskamm",
+  "layer.bezierPoints": "Bézier-Kontrollpunkte jedes Segments",
+  "layer.bezierCurve": "Bézier-Kurve desselben Polygons",
+  "layer.weights": "Q(u) als gewichtete Summe (in der Abbildung)",
+  "layer.deBoor": "de-Boor-Konstruktion",
+
+  // ─── <bspline-demo> ───────────────────────────────────────────────────────
+  "element.play": "Abspielen",
+  "element.pause": "Anhalten",
+  "element.parameter": "Globaler Parameter u",
+  "element.parameterValue": "u = {u}, Segment {segment}, lokales t = {t}",
+  "element.readout": "u = {u} · {segment}, t = {t}",
+  "element.blendingWeights": "Blending-Funktionen bei t = {t}: {weights}",
+  "element.coreFailed": "der B-Spline-Kern konnte nicht geladen werden ({detail})",
+
+  // ─── the element's attribute messages ─────────────────────────────────────
+  "attr.points.json": "points: erwartet wird ein JSON-Array von [x, y]-Paaren ({detail})",
+  "attr.points.notArray": "erwartet wird ein Array von [x, y]-Paaren, nicht {value}",
+  "attr.points.length.one": "P{index} hat {count} Wert, erwartet wird ein [x, y]-Paar",
+  "attr.points.length.other": "P{index} hat {count} Werte, erwartet wird ein [x, y]-Paar",
+  "attr.points.notPair": "P{index} ist {value}, erwartet wird ein [x, y]-Paar",
+  "attr.coordinate.notNumber": "{where} ist {value}, erwartet wird eine Zahl",
+  "attr.coordinate.notFinite": "{where} ist {value}, erwartet wird eine endliche Zahl",
+  "attr.value.array": "ein Array",
+  "attr.value.object": "ein Objekt",
+  "attr.value.text": "der Text {text}",
+  "attr.value.type": "vom Typ {type}",
+  "attr.tooFew.open.one":
+    "points: {count} Punkt ergibt kein Segment; eine offene Kurve braucht mindestens {need}",
+  "attr.tooFew.open.other":
+    "points: {count} Punkte ergeben kein Segment; eine offene Kurve braucht mindestens {need}",
+  "attr.tooFew.closed.one":
+    "points: {count} Punkt ergibt kein Segment; eine geschlossene Kurve braucht mindestens {need}",
+  "attr.tooFew.closed.other":
+    "points: {count} Punkte ergeben kein Segment; eine geschlossene Kurve braucht mindestens {need}",
+  "attr.number.nan": "{name}: erwartet wird eine Zahl ({unit}), nicht {text}",
+  "attr.number.range": "{name}: {value} liegt außerhalb von {min}…{max} {unit}",
+  "attr.unit.pixels": "Pixel",
+  "attr.unit.speed": "Segmente pro Sekunde",
+  "attr.layers.mixed":
+    "layers: entweder eine Liste von Namen oder nur Änderungen +name/-name, nicht beides ({text})",
+  "attr.layers.unknown.one": "layers: unbekannter Name {names} (bekannt: {known})",
+  "attr.layers.unknown.other": "layers: unbekannte Namen {names} (bekannt: {known})",
+  "attr.lesson.unknown": "lesson: unbekannte Lektion {name} (bekannt: {known})",
+
+  // ─── the lesson presets' captions ─────────────────────────────────────────
+  "preset.local-control.caption":
+    "Lokale Kontrolle: P₄ formt nur Q₄…Q₇, die vier Segmente, zu denen er gehört. Wählen Sie ihn aus oder ziehen Sie ihn: Q₃ und Q₈ bewegen sich nicht.",
+  "preset.segments.caption":
+    "Sieben Punkte, vier Segmente Q₃…Q₆: Q₃ ist ausgewählt und allein durch P₀…P₃ bestimmt; die Knoten sind die Stellen, an denen die Segmente aneinanderstoßen.",
+  "preset.continuity.caption":
+    "Im Knoten t₄, wo Q₃ endet und Q₄ beginnt, haben beide Segmente dasselbe Q′ und Q″: die Bedingungen, die die Basismatrix festlegen.",
+  "preset.convex-hull.caption":
+    "Jedes Segment liegt in der konvexen Hülle seiner vier Kontrollpunkte.",
+  "preset.closed-m6.caption":
+    "Geschlossene Kurve, m = 6: P₄ = P₀, P₅ = P₁, P₆ = P₂, daher schließen sich die Segmente Q₃…Q₆ zu einer Schleife. Ziehen Sie P₄ von P₀ weg, um sie zu öffnen.",
+  "preset.triplicate.caption":
+    "P₃ = P₄ = P₅: Ein dreifach wiederholter Kontrollpunkt wird interpoliert.",
+  "preset.bezier-vs-bspline.caption":
+    "Dieselben sieben Punkte als uniformer kubischer B-Spline (vier Segmente, lokal) und als eine Bézier-Kurve vom Grad 6 (gestrichelt, global).",
+  "preset.forward-differences.caption":
+    "Abtastpunkte bei δ = 0,05, berechnet mit Vorwärtsdifferenzen: drei Additionen pro Punkt.",
+  "preset.smoothness.caption":
+    "Stetigkeit zweiter Ordnung: Der Krümmungskamm ändert sich über jeden Knoten hinweg glatt, auch wenn Sie einen Punkt ziehen.",
+  "preset.blending.caption":
+    "Q(t) = Σ B(t)·P: Die vier Blending-Funktionen gewichten die vier Kontrollpunkte eines Segments.",
+
+  // ─── the demo: page and header ────────────────────────────────────────────
+  "demo.title": "bspline-lab – uniforme kubische B-Splines, interaktiv",
+  "demo.description":
+    "Interaktive Lektionen zu uniformen kubischen B-Spline-Kurven: lokale Kontrolle, die Basismatrix, Blending-Funktionen, Vorwärtsdifferenzen, geschlossene Kurven und Interpolation.",
+  "demo.skip": "Zur Kurve springen",
+  "demo.tagline": "Uniforme kubische B-Spline-Kurven, interaktiv",
+  "demo.language": "Sprache",
+  "demo.theme": "Farbschema",
+  "demo.theme.auto": "Automatisch (System)",
+  "demo.theme.light": "Hell",
+  "demo.theme.dark": "Dunkel",
+  "demo.share": "Link zum Teilen kopieren",
+  "demo.share.copied":
+    "Der Link zum Teilen ist in der Zwischenablage: Er enthält die Punkte und die Einstellungen.",
+  "demo.share.manual": "Kopieren Sie den Link zum Teilen aus dem Bereich „Export & Import“.",
+  "demo.shareLink": "Link zum Teilen",
+  "demo.api": "API-Referenz",
+  "demo.attributes": "Die Attribute des Elements <bspline-demo>, mit Live-Beispielen",
+  "demo.footer":
+    "Folgt dem Vorlesungsskript „Uniform cubic B-splines“ (nach Foley & van Dam). Die Kurvenmathematik läuft in Rust, kompiliert zu WebAssembly.",
+  "demo.failed": "Die Demo konnte nicht starten: {detail}",
+  "demo.loading": "Der WebAssembly-Kern wird geladen …",
+  "demo.link.badLesson":
+    "Dieser Link verlangt die Lektion „{value}“, die es nicht gibt: Die Lektionen sind von 1 bis {count} nummeriert oder benannt wie in Links der Art #lesson=closed-curves. Ihre Abbildung ist unverändert.",
+
+  // ─── the demo: the stage (toolbar, figure, player) ───────────────────────
+  "demo.stage": "Kurveneditor",
+  "demo.figureLabel": "B-Spline-Kurveneditor",
+  "demo.toolbar": "Bearbeiten",
+  "demo.undo": "Rückgängig",
+  "demo.redo": "Wiederholen",
+  "demo.delete": "Punkt löschen",
+  "demo.move": "Punkt versetzen …",
+  "demo.triplicate": "Punkt verdreifachen",
+  "demo.clamp": "Enden klemmen",
+  "demo.closed": "Geschlossene Kurve",
+  "demo.help":
+    "Klicken oder tippen Sie auf eine freie Stelle, um einen Punkt anzuhängen, auf das Polygon, um einen einzufügen; ziehen Sie Punkte, um sie zu verschieben. Mit der Tastatur: mit Tab zu einem Punkt, die Pfeiltasten verschieben ihn (Umschalt: 10×), Entf löscht ihn.",
+  "demo.counts.closed": "geschlossen",
+  "demo.segment": "Segment",
+  "demo.segment.none": "keines",
+  "demo.player": "Animation des globalen Parameters u",
+  "demo.play": "Abspielen",
+  "demo.pause": "Anhalten",
+  "demo.stepBack": "◀ Zurück",
+  "demo.stepBack.label": "u um Δu zurück",
+  "demo.stepForward": "Vor ▶",
+  "demo.stepForward.label": "u um Δu vor",
+  "demo.speed": "Tempo",
+  "demo.stepSize": "Schrittweite Δu",
+  "demo.stepSize.segment": "1 (ein Segment)",
+  "demo.parameter": "Globaler Parameter u",
+  "demo.readout": "u = {u} · Segment {segment} · lokales t = {t} · Q(u) = {q}",
+  "demo.readout.value": "u = {u}, Segment {segment}, lokales t = {t}",
+  "demo.readout.none": "Noch keine Kurve: Fügen Sie Kontrollpunkte hinzu.",
+  "demo.weights": "Q(u) als gewichtete Summe",
+
+  // ─── the demo: lessons ────────────────────────────────────────────────────
+  "demo.lesson": "Lektion",
+  "demo.lesson.goto": "Zur Lektion",
+  "demo.lesson.prev": "← Vorige",
+  "demo.lesson.next": "Nächste →",
+  "demo.lesson.reset": "Abbildung dieser Lektion zurücksetzen",
+  "demo.lesson.counter": "Lektion {n} von {count}",
+  "demo.lesson.count.one": "{count} Lektion",
+  "demo.lesson.count.other": "{count} Lektionen",
+  "demo.lesson.notes": "Skript:",
+  "demo.lesson.own": "Ihre Abbildung",
+  "demo.lesson.ownOption": "Ihre Abbildung (keine Lektion)",
+  "demo.lesson.own.where":
+    "Diese Abbildung gehört zu keiner Lektion: Sie stammt aus einem geteilten Link, einer gespeicherten Sitzung oder einem Import.",
+  "demo.lesson.own.how":
+    "Wählen Sie eine Lektion in der Liste oder drücken Sie „Nächste“, um mit Lektion 1 zu beginnen. Eine Lektion ersetzt diese Punkte; „Rückgängig“ holt sie zurück.",
+
+  // ─── the demo: selection and matrix equation ─────────────────────────────
+  "demo.selection": "Auswahl & Matrixgleichung",
+  "demo.matrix.noCurve":
+    "Fügen Sie Kontrollpunkte hinzu, um eine Kurve zu erhalten (4 für eine offene, 3 für eine geschlossene Kurve).",
+  "demo.matrix.none":
+    "Wählen Sie ein Segment aus (anklicken oder oben wählen), um seine Matrixgleichung mit den konkreten Zahlen zu sehen; wählen Sie einen Kontrollpunkt aus, um zu sehen, welche Segmente er beeinflusst.",
+  "demo.matrix.pointNone": "Dieser Punkt beeinflusst noch kein Segment.",
+  "demo.matrix.point.one":
+    "Lokale Kontrolle: Er beeinflusst nur {count} Segment: {segments} (hervorgehoben). Ein Punkt beeinflusst höchstens 4 Segmente.",
+  "demo.matrix.point.other":
+    "Lokale Kontrolle: Er beeinflusst nur {count} Segmente: {segments} (hervorgehoben). Ein Punkt beeinflusst höchstens 4 Segmente.",
+  "demo.matrix.segment": "Segment {segment}",
+  "demo.matrix.segment.open":
+    " (i = {i}) ist durch Pᵢ₋₃…Pᵢ = {points} bestimmt; es bleibt innerhalb ihrer konvexen Hülle (schattiert).",
+  "demo.matrix.segment.closed":
+    " (i = {i}) ist durch Pᵢ₋₃…Pᵢ = {points} bestimmt (Indizes mod n); es bleibt innerhalb ihrer konvexen Hülle (schattiert).",
+  "demo.matrix.caption": "Die Matrixgleichung des Skripts, für x und für y:",
+  "demo.matrix.equation": "Gleichung für {axis}",
+  "demo.matrix.typoCell": "Im Skript steht hier −1; richtig ist +1 (ein Druckfehler)",
+  "demo.matrix.typo":
+    "Die hervorgehobene 1 in der letzten Zeile: Im Skript steht dort −1, ein Druckfehler. d = (Pᵢ₋₃ + 4Pᵢ₋₂ + Pᵢ₋₁)/6.",
+  "demo.join.summary":
+    "Im Knoten {knot} (u = {u}, wo {left} auf {right} trifft): Q′ links = {d1l}, rechts = {d1r}; Q″ links = {d2l}, rechts = {d2r}; Q‴ springt um {jump} (links {d3l}, rechts {d3r}).",
+  "demo.join.detail":
+    "Q = {q} auf beiden Seiten. Größter Unterschied zwischen links und rechts in Q, Q′, Q″: {difference} (nur Rundung): C²-Stetigkeit. Der Sprung von Q‴ ist {formula}.",
+  "demo.join.detail.closed":
+    "Q = {q} auf beiden Seiten. Größter Unterschied zwischen links und rechts in Q, Q′, Q″: {difference} (nur Rundung): C²-Stetigkeit. Der Sprung von Q‴ ist {formula} (Indizes mod n).",
+
+  // ─── the demo: blending functions ────────────────────────────────────────
+  "demo.blending": "Blending-Funktionen",
+  "demo.blending.local":
+    "B<sub>i−3</sub>(t) … B<sub>i</sub>(t) über einem Segment, t ∈ [0, 1]; Punkte: die Gewichte beim aktuellen t.",
+  "demo.blending.global":
+    "Die Basisfunktion jedes Kontrollpunkts über der ganzen Kurve: ein Hügel über vier Segmente. Die vier, die den aktuellen Punkt bilden, sind farbig.",
+  "demo.blending.typo":
+    'Im Skript steht <span data-formula="blending-printed">B<sub>i−1</sub> = (−3t³ + 3t² − 3t + 1)/6</span>; richtig ist <span data-formula="blending-correct">(−3t³ + 3t² + 3t + 1)/6</span> (mit −3t ergäben die vier zusammen nicht 1).',
+
+  // ─── the demo: layers and sampling ───────────────────────────────────────
+  "demo.layers": "Ebenen",
+  "demo.layers.legend": "In der Abbildung zeigen",
+  "demo.sampleStep": "Abtastschrittweite δ",
+  "demo.method": "Abtastverfahren",
+  "demo.method.direct": "Brute Force",
+  "demo.method.fd": "Vorwärtsdifferenzen",
+  "demo.difference.steps.one": "{count} Schritt pro Segment.",
+  "demo.difference.steps.other": "{count} Schritte pro Segment.",
+  "demo.difference":
+    "Größter Abstand zwischen den Punkten von Brute Force und Vorwärtsdifferenzen: {d} px.",
+
+  // ─── the demo: affine invariance ─────────────────────────────────────────
+  "demo.affine": "Affine Invarianz",
+  "demo.affine.caption":
+    "Transformieren Sie die Kontrollpunkte: Die Kurve der transformierten Punkte (breite Linie) ist die transformierte Kurve (gestrichelt).",
+  "demo.affine.rotate": "Drehen (°)",
+  "demo.affine.scaleX": "Skalieren x",
+  "demo.affine.scaleY": "Skalieren y",
+  "demo.affine.shear": "Scheren",
+  "demo.affine.jump": "Zur Vorschau in der Abbildung ↑",
+  "demo.affine.apply": "Auf die Abbildung anwenden",
+  "demo.affine.reset": "Transformation zurücksetzen",
+  "demo.affine.overlay": "bewegte Kurve = Kurve der bewegten Punkte",
+  "demo.affine.noCurve": "Fügen Sie Punkte hinzu, um eine Kurve zu erhalten.",
+  "demo.affine.idle":
+    "Bewegen Sie einen Schieberegler: Die Vorschau in der Abbildung bleibt, bis Sie die Transformation anwenden oder zurücksetzen.",
+  "demo.affine.preview":
+    "Vorschau in der Abbildung. Breite Linie: die Kurve der transformierten Punkte. Gestrichelt: die transformierten Abtastpunkte der ursprünglichen Kurve. Größte Abweichung: {d} px (nur Rundung).",
+
+  // ─── the demo: export and import ─────────────────────────────────────────
+  "demo.io": "Export & Import",
+  "demo.export.legend": "Abbildung für Folien und Handouts",
+  "demo.export.clean": "Sauber: ohne Auswahl, Hover und Vorschau",
+  "demo.export.background": "Hintergrund",
+  "demo.export.background.light": "Hell",
+  "demo.export.background.transparent": "Transparent",
+  "demo.export.background.page": "Wie auf der Seite",
+  "demo.export.scale": "PNG-Größe",
+  "demo.export.svg": "SVG herunterladen",
+  "demo.export.png": "PNG herunterladen",
+  "demo.export.json": "Punkte herunterladen (JSON)",
+  "demo.export.pngFailed": "Das PNG konnte nicht erzeugt werden: {detail}",
+  "demo.import.file": "Punkte aus einer JSON-Datei importieren",
+  "demo.import.paste": "… oder JSON einfügen",
+  "demo.import.button": "Eingefügtes JSON importieren",
+  "demo.import.pasted": "dem eingefügten Text",
+  "demo.import.failed": "Import aus {source} nicht möglich: {error}. Ihre Punkte sind unverändert.",
+  "demo.import.done.one":
+    "{count} Punkt aus {source} importiert. „Rückgängig“ holt die vorigen zurück.",
+  "demo.import.done.other":
+    "{count} Punkte aus {source} importiert. „Rückgängig“ holt die vorigen zurück.",
+  "io.json": "kein gültiges JSON ({detail})",
+  "io.closed": '"closed" muss true oder false sein',
+  "io.shape": 'erwartet wird ein Array von Punkten oder ein Objekt mit "points"',
+  "io.pointsArray": '"points" muss ein Array sein',
+  "io.tooMany": "zu viele Punkte (höchstens {max})",
+  "io.point.count": "Punkt {i} muss genau 2 Zahlen haben, hat {n}",
+  "io.point.shape": 'Punkt {i} muss [x, y] oder {"x": …, "y": …} sein',
+  "io.point.notNumber": "Punkt {i} hat eine Koordinate, die keine Zahl ist",
+  "io.point.notFinite": "Punkt {i} hat eine nicht endliche Koordinate",
+  "io.point.range": "Punkt {i} liegt außerhalb des Bereichs (|Koordinate| ≤ {max})",
+
+  // ─── the demo: glossary (trusted static markup) ──────────────────────────
+  "demo.glossary": "Glossar: Begriffe, die je nach Quelle Verschiedenes bedeuten",
+  "glossary.open.term": "Offen, geklemmt, geschlossen",
+  "glossary.open.html": `<p><strong>Hier und im Skript</strong> ist eine <em>offene</em> Kurve einfach nicht geschlossen: n Punkte
+ergeben n − 3 Segmente, und die Kurve beginnt nahe P₁ und endet nahe P<sub>n−2</sub>, nicht in den Endpunkten.</p>
+<p>In vielen Lehrbüchern (z. B. Hearn &amp; Baker, Rogers) hat ein <em>offener uniformer</em> B-Spline dagegen
+mehrfache Endknoten, beginnt also <em>doch</em> in P₀ und endet in P<sub>m</sub>; in der CAD- und NURBS-Literatur
+heißt das <em>geklemmt</em> (clamped). „Enden klemmen“ in dieser Demo erreicht die Interpolation der Enden auf die
+Art des Skripts, durch Verdreifachen der Endpunkte: Die Kurve geht durch dieselben Endpunkte, ist aber nicht
+dieselbe Kurve wie die mit geklemmten Knoten.</p>
+<p><em>Geschlossene</em> (auch <em>periodische</em>) Kurven laufen ringsum: Die Indizes werden mod n genommen,
+n Punkte ergeben n Segmente; das entspricht dem Wiederholen der ersten drei Punkte am Ende.</p>`,
+  "glossary.knot.term": "Knoten",
+  "glossary.knot.html": `<p>Das Skript nennt den <em>Verbindungspunkt</em> zweier Segmente auf der Kurve einen Knoten. In der
+allgemeinen B-Spline-Theorie ist ein Knoten ein <em>Parameterwert</em> t<sub>i</sub> (ein Eintrag des
+Knotenvektors); der Punkt Q(t<sub>i</sub>) heißt dann <em>Knotenpunkt</em>. Beide Bedeutungen sind
+gebräuchlich; diese Demo markiert die Punkte auf der Kurve und beschriftet die Parameterwerte u = 0, 1, 2, ….</p>`,
+  "glossary.segment.term": "Segment",
+  "glossary.segment.html": `<p>Ein Segment ist das Stück der Kurve zwischen zwei aufeinanderfolgenden Knoten: ein kubisches Polynom.
+Das Skript nummeriert die Segmente Q₃…Q<sub>m</sub> nach ihrem <em>letzten</em> Kontrollpunkt; andere Texte
+zählen ab 0 oder nach dem ersten Kontrollpunkt. Die API der Bibliothek zählt k ab 0: k = i − 3, Segment k
+verwendet P<sub>k</sub>…P<sub>k+3</sub>.</p>`,
+  "glossary.controlPoint.term": "Kontrollpunkt und de-Boor-Punkt",
+  "glossary.controlPoint.html": `<p>Dasselbe: die Punkte P<sub>i</sub>, die die Kurve formen. Texte der Computergrafik sagen Kontrollpunkte;
+Texte des CAGD sagen oft de-Boor-Punkte, nach Carl de Boors Auswertungsalgorithmus; das Polygon durch sie ist
+das Kontrollpolygon oder de-Boor-Polygon. Die Kontrollpunkte einer Bézier-Kurve sind etwas anderes: Jedes
+B-Spline-Segment hat seine eigenen vier Bézier-Punkte (Ebenen → Bézier-Kontrollpunkte).</p>`,
+  "glossary.uniform.term": "Uniform",
+  "glossary.uniform.html": `<p><em>Uniform</em> heißt gleichabständige Knoten: t<sub>i+1</sub> = t<sub>i</sub> + 1, daher verwendet jedes
+Segment dieselbe Matrix M<sub>BS</sub> und dieselben Blending-Funktionen. <em>Nicht-uniforme</em> B-Splines (und
+NURBS) erlauben jeden nicht fallenden Knotenvektor. Manche Bücher schreiben „uniform periodisch“ für das, was
+hier einfach „uniform“ heißt, und „offen uniform“ für uniform mit mehrfachen Endknoten (siehe Offen, geklemmt,
+geschlossen).</p>`,
+  "glossary.order.term": "Ordnung und Grad",
+  "glossary.order.html": `<p>Der Index 4 in B<sub>i,4</sub> im Skript ist die <em>Ordnung</em> (die Zahl der Koeffizienten); die Polynome
+haben den <em>Grad</em> 3. „Kubischer B-Spline“ und „B-Spline der Ordnung 4“ sind dasselbe.</p>`,
+
+  // ── #9 advanced mode: the figure's words for general curves ──────────────────
+  "advanced.figure.dataHandle": "Datenpunkt D{index} bei ({x}; {y})",
+  "advanced.figure.describe":
+    "Offener B-Spline vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
+  "advanced.figure.describeClosed":
+    "Geschlossener B-Spline vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
+  "advanced.figure.describeRational":
+    "Offener rationaler B-Spline (NURBS) vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
+  "advanced.figure.describeRationalClosed":
+    "Geschlossener rationaler B-Spline (NURBS) vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
+  "advanced.figure.describeInterpolation":
+    "Uniformer kubischer B-Spline durch {points} Datenpunkte: {spans} Segmente",
+  "advanced.figure.describeInterpolationClosed":
+    "Geschlossener uniformer kubischer B-Spline durch {points} Datenpunkte: {spans} Segmente",
+  "advanced.figure.dataSelected":
+    "{point} ausgewählt: Die Kurve geht durch ihn; wer ihn verschiebt, verschiebt jeden Kontrollpunkt.",
+  "advanced.figure.pointShapes": "{point} ausgewählt: Er formt {spans}.",
+  "advanced.figure.pointSelected": "{point} ausgewählt.",
+  "advanced.figure.spanSelected":
+    "{span} ausgewählt: bestimmt durch {points}, innerhalb ihrer konvexen Hülle.",
+  // ── #9 advanced mode: the demo's panel "Beyond the notes" ────────────────────
+  "advanced.heading": "Über das Skript hinaus",
+  "advanced.layer.deBoor": "de-Boor-Konstruktion",
+  "advanced.toggle": "Erweiterter Modus",
+  "advanced.offNote":
+    "Das Skript endet bei uniformen kubischen Kurven. Der erweiterte Modus ergänzt beliebige Grade, Knotenvektoren und Gewichte (NURBS), den Algorithmus von de Boor, das Einfügen von Knoten und die Interpolation. Die Lektionen bleiben bei der Kurve des Skripts.",
+  "advanced.intro":
+    "Ändern Sie Grad, Knoten und Gewichte der Kurve: Jede Änderung ist ein Rückgängig-Schritt. Die Abbildung färbt jedes nichtleere Knotenintervall und nennt es nach seinem letzten Kontrollpunkt P_i Q_i, wie das Skript.",
+  "advanced.degree": "Grad",
+  "advanced.degree.option": "{degree}",
+  "advanced.presets": "Knotenvektor",
+  "advanced.preset.uniform": "Uniform",
+  "advanced.preset.clamped": "Geklemmt",
+  "advanced.preset.bezier": "Bézier (n = Grad + 1)",
+  "advanced.preset.circle": "Exakter Kreis",
+  "advanced.preset.bezierCount":
+    "Eine einzelne Bézierkurve hat den Grad n − 1: Mit {points} Punkten ist das hier mehr als 7. Löschen Sie Punkte, bis es höchstens {max} sind.",
+  "advanced.preset.bezierDone":
+    "Bézier: {points} Punkte, Grad {degree}, geklemmte Knoten. Die Kurve ist die Bézierkurve des Polygons (vergleichen Sie die Ebene „Bézierkurve desselben Polygons“).",
+  "advanced.preset.circleDone":
+    "Der exakte Kreis: ein quadratischer rationaler B-Spline durch P₀ = P₈, mit dem Gewicht √½ an den Ecken. Jeder seiner Punkte ist 140 vom Mittelpunkt entfernt.",
+  "advanced.hiddenNote":
+    "Diese Kurve ist nicht die uniforme kubische Kurve ihrer Punkte aus dem Skript. Deshalb sind die Bereiche für jene Kurve (Q(t) als gewichtete Summe, Mischfunktionen, Matrixgleichung, affine Invarianz) ausgeblendet, und die Abbildung lässt die konvexen Hüllen und die gewichtete Summe weg. Rückgängig, oder Grad 3 mit uniformen Knoten und Gewichten 1, bringt sie zurück.",
+  "advanced.noCurve": "Noch keine Kurve: Fügen Sie Kontrollpunkte hinzu.",
+  "advanced.knots.heading": "Knoten und Basisfunktionen",
+  "advanced.knots.caption":
+    "Die Basisfunktionen N_{i,p} über den ganzen Knotenbereich; schattiert: der Definitionsbereich [t_p, t_n], in dem die Kurve liegt. Ziehen Sie einen Knoten, oder fokussieren Sie ihn und benutzen Sie die Pfeiltasten (Umschalt: größere Schritte), Pos1 und Ende (auf einen Nachbarn: Ein mehrfacher Knoten senkt dort die Stetigkeit).",
+  "advanced.knots.line": "Knotenvektor",
+  "advanced.knots.plot": "Basisfunktionen vom Grad {degree} über den Knoten {knots}",
+  "advanced.knots.knot": "Knoten t{index}",
+  "advanced.knots.value": "t{index} = {value}, Vielfachheit {multiplicity}",
+  "advanced.knots.vector": "t = ({knots}), Definitionsbereich [{start}; {end}]",
+  "advanced.knots.closed":
+    "Eine geschlossene Kurve hat periodische Knoten (uniform, ringsum fortgesetzt): Öffnen Sie die Kurve, um ihren Knotenvektor zu bearbeiten.",
+  "advanced.knots.interpolation":
+    "Die interpolierende Kurve ist die uniforme kubische Kurve des Skripts: Ihre Knoten sind uniform.",
+  "advanced.knots.tooFew": "Grad {degree} braucht mindestens {needed} Kontrollpunkte.",
+  "advanced.knots.rejected": "Nicht dorthin: {reason}",
+  "advanced.knots.locked": "Diese Knoten lassen sich hier nicht ändern.",
+  "advanced.knots.held":
+    "t{index} liegt zwischen zwei gleichen Nachbarn: Verschieben Sie zuerst einen von ihnen.",
+  "advanced.weights.heading": "Gewichte (NURBS)",
+  "advanced.weights.formula":
+    "Eine rationale Kurve: Q(u) = Σ wᵢ Nᵢ(u) Pᵢ / Σ wᵢ Nᵢ(u). Ein schwererer Punkt zieht die Kurve zu sich; lauter gleiche Gewichte ergeben den gewöhnlichen B-Spline.",
+  "advanced.weights.label": "Gewicht von P{index}",
+  "advanced.weights.none": "Wählen Sie einen Kontrollpunkt, um sein Gewicht einzustellen.",
+  "advanced.weights.interpolation": "Die Datenpunkte einer Interpolation haben keine Gewichte.",
+  "advanced.weights.reset": "Alle Gewichte 1",
+  "advanced.weights.wasReset": "Jedes Gewicht ist wieder 1.",
+  "advanced.weights.invalid": "Ein Gewicht muss eine positive Zahl sein.",
+  "advanced.deBoor.heading": "Der Algorithmus von de Boor",
+  "advanced.deBoor.caption":
+    "Beim aktuellen Parameter u sind die p + 1 Kontrollpunkte seines Intervalls die Stufe 0; jede weitere Stufe teilt jede Strecke der vorigen im Verhältnis α = (u − tᵢ)/(tᵢ₊ₚ₊₁₋ᵣ − tᵢ), und der letzte Punkt ist Q(u). Das Kontrollkästchen „de-Boor-Konstruktion“ (Ebenen) zeigt sie; Abspielen bewegt u entlang der Kurve.",
+  "advanced.deBoor.previous": "Vorige Stufe",
+  "advanced.deBoor.next": "Nächste Stufe",
+  "advanced.deBoor.all": "Alle Stufen",
+  "advanced.deBoor.play": "Konstruktion abspielen",
+  "advanced.deBoor.stop": "Konstruktion anhalten",
+  "advanced.deBoor.level": "Stufe {level} von {degree}: {count} Punkte {points}.",
+  "advanced.deBoor.done": "Stufe {degree} von {degree}: Q({u}) = {point}.",
+  "advanced.deBoor.layerOff": "(Schalten Sie „de-Boor-Konstruktion“ ein, um sie zu sehen.)",
+  "advanced.insert.heading": "Knoten einfügen",
+  "advanced.insert.button": "Knoten einfügen",
+  "advanced.insert.caption":
+    "Bei u = {u}, dem aktuellen Parameter: ein Kontrollpunkt und ein Knoten mehr, dieselbe Kurve (Algorithmus von Boehm).",
+  "advanced.insert.done":
+    "Knoten u = {u} eingefügt: jetzt {points} Kontrollpunkte um dieselbe Kurve. Rückgängig nimmt ihn zurück.",
+  "advanced.insert.before": "das Polygon vorher",
+  "advanced.insert.failed":
+    "Kein Knoten eingefügt: Das geht bei einer offenen Kurve aus Kontrollpunkten, und ein Knoten darf höchstens so oft vorkommen, wie der Grad angibt.",
+  "advanced.interp.heading": "Interpolation",
+  "advanced.interp.toggle": "Punkte interpolieren",
+  "advanced.interp.caption":
+    "Die Punkte werden zu Daten D₀…: Die Kurve geht durch jeden von ihnen (der uniforme kubische B-Spline mit natürlichen Enden, BSplineCurve.interpolate). Quadrate: ihre Kontrollpunkte; gepunktet: von jedem D_j zu P_{j+1}, dem Kontrollpunkt dahinter. Strichpunktiert: der Trick des Skripts, jeder Punkt verdreifacht: Auch er geht durch die Daten, verläuft aber gerade zwischen ihnen.",
+  "advanced.interp.summary":
+    "{data} Datenpunkte, {control} Kontrollpunkte. Abstand von D_j zu P_{j+1}: größter {max}, Mittel {mean}.",
+  "advanced.interp.data": "Datenpunkt",
+  "advanced.interp.control": "Kontrollpunkt",
+  "advanced.interp.distance": "Abstand",
+  "advanced.interp.tooFew":
+    "Fügen Sie Datenpunkte hinzu: Die Kurve braucht mindestens 2 (geschlossen 3).",
+  "advanced.interp.use": "Diese Kontrollpunkte übernehmen",
+  "advanced.interp.used":
+    "Die {count} Kontrollpunkte sind jetzt die Punkte der Abbildung: dieselbe Kurve, als B-Spline ihrer Kontrollpunkte.",
+  "advanced.counts":
+    "{points} Kontrollpunkte · Grad {degree} · {spans} Intervalle ({first}…{last})",
+  "advanced.countsInterpolation":
+    "{points} Datenpunkte · {control} Kontrollpunkte · {spans} Segmente",
+  "advanced.readout": "u = {u} · Intervall {span} · Q = ({x}; {y})",
+  "advanced.readoutValue": "u = {u}, Intervall {span}",
+  "advanced.state.degree": "der Grad (eine ganze Zahl von 1 bis 7, erhalten: {value})",
+  "advanced.state.knots": "die Knoten (eine Liste von Zahlen)",
+  "advanced.state.weights": "die Gewichte (eine Liste positiver Zahlen)",
+  "advanced.state.interpolate": "„interpolate“ (true oder false)",
+  "advanced.state.curve": "Grad, Knoten und Gewichte ({reason})",
+  "advanced.state.rejected": "Grad, Knoten und Gewichte (sie passen nicht zu diesen Punkten)",
+  "advanced.state.ignored": "Aus dem Link oder der gespeicherten Sitzung ignoriert: {problems}.",
+  "advanced.io.ignored": "Ignoriert: {problems}.",
+  "advanced.lesson.circle1":
+    "Keine polynomiale Kurve ist ein exakter Kreis, wohl aber eine rationale. Diese Kurve hat den Grad 2, neun Kontrollpunkte auf einem Quadrat um den Mittelpunkt (P₀ = P₈), die Knoten 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4 (ein doppelter Knoten bei jedem Viertel) und die Gewichte 1, √½, 1, √½, …: Jedes Viertel ist der Kegelschnittbogen Q(u) = (w₀N₀P₀ + w₁N₁P₁ + w₂N₂P₂)/(w₀N₀ + w₁N₁ + w₂N₂).",
+  "advanced.lesson.circle2":
+    "Jeder Punkt hat bis auf Rundung denselben Abstand vom Mittelpunkt. Ändern Sie das Gewicht einer Ecke (wählen Sie sie, dann „Gewicht von P1“ unter Über das Skript hinaus): schwerer, und der Bogen wölbt sich zur Ecke; leichter, und er flacht ab; Gewicht 1 ergibt eine gewöhnliche Parabel.",
+  "advanced.lesson.circle3":
+    "Die de-Boor-Konstruktion ist eingeschaltet: Drücken Sie Abspielen, oder gehen Sie ihre zwei Stufen schrittweise durch. An den doppelten Knoten ist die Kurve nur C¹: Ihr Krümmungskamm ist auf dem Kreis konstant.",
+  // ─── the student half of #11: plotting, forward differences, speed, derivation, exercises ───
   "plotting.heading": "Zeichnen: Brute Force, wie im Skript",
   "plotting.intro":
     "Das Skript zeichnet jedes Segment, indem es x(t) und y(t) bei t = 0, δ, 2δ, … auswertet und die Punkte mit MoveTo/LineTo verbindet. Bei grober Schrittweite sieht man die Kanten des Polygonzugs über der exakten Kurve.",
@@ -267,128 +718,4 @@ export const de: Readonly<Record<StringKey, string>> = {
     "Die Figur ist jetzt Ihre: Der Text oben beschreibt sie so, wie die Lektion sie angelegt hat, und „Die Figur dieser Lektion zurücksetzen“ stellt das wieder her.",
   "lesson.tooFew":
     "Die Figur hat jetzt {count} Punkte, zu wenige für eine Kurve (4 für eine offene, 3 für eine geschlossene): Der Text oben beschreibt die eigene Figur der Lektion. Fügen Sie Punkte hinzu oder setzen Sie die Figur der Lektion zurück.",
-  // ── #9 advanced mode: the figure's words for general curves ──────────────────
-  "advanced.figure.dataHandle": "Datenpunkt D{index} bei ({x}, {y})",
-  "advanced.figure.describe":
-    "Offener B-Spline vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
-  "advanced.figure.describeClosed":
-    "Geschlossener B-Spline vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
-  "advanced.figure.describeRational":
-    "Offener rationaler B-Spline (NURBS) vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
-  "advanced.figure.describeRationalClosed":
-    "Geschlossener rationaler B-Spline (NURBS) vom Grad {degree}: {points} Kontrollpunkte, {spans} Intervalle",
-  "advanced.figure.describeInterpolation":
-    "Uniformer kubischer B-Spline durch {points} Datenpunkte: {spans} Segmente",
-  "advanced.figure.describeInterpolationClosed":
-    "Geschlossener uniformer kubischer B-Spline durch {points} Datenpunkte: {spans} Segmente",
-  "advanced.figure.dataSelected":
-    "{point} ausgewählt: Die Kurve geht durch ihn; wer ihn verschiebt, verschiebt jeden Kontrollpunkt.",
-  "advanced.figure.pointShapes": "{point} ausgewählt: Er formt {spans}.",
-  "advanced.figure.pointSelected": "{point} ausgewählt.",
-  "advanced.figure.spanSelected":
-    "{span} ausgewählt: bestimmt durch {points}, innerhalb ihrer konvexen Hülle.",
-  // ── #9 advanced mode: the demo's panel "Beyond the notes" ────────────────────
-  "advanced.heading": "Über das Skript hinaus",
-  "advanced.layer.deBoor": "de-Boor-Konstruktion",
-  "advanced.toggle": "Erweiterter Modus",
-  "advanced.offNote":
-    "Das Skript endet bei uniformen kubischen Kurven. Der erweiterte Modus ergänzt beliebige Grade, Knotenvektoren und Gewichte (NURBS), den Algorithmus von de Boor, das Einfügen von Knoten und die Interpolation. Die Lektionen bleiben bei der Kurve des Skripts.",
-  "advanced.intro":
-    "Ändern Sie Grad, Knoten und Gewichte der Kurve: Jede Änderung ist ein Rückgängig-Schritt. Die Abbildung färbt jedes nichtleere Knotenintervall und nennt es nach seinem letzten Kontrollpunkt P_i Q_i, wie das Skript.",
-  "advanced.degree": "Grad",
-  "advanced.degree.option": "{degree}",
-  "advanced.presets": "Knotenvektor",
-  "advanced.preset.uniform": "Uniform",
-  "advanced.preset.clamped": "Geklemmt",
-  "advanced.preset.bezier": "Bézier (n = Grad + 1)",
-  "advanced.preset.circle": "Exakter Kreis",
-  "advanced.preset.bezierCount":
-    "Eine einzelne Bézierkurve hat den Grad n − 1: Mit {points} Punkten ist das hier mehr als 7. Löschen Sie Punkte, bis es höchstens {max} sind.",
-  "advanced.preset.bezierDone":
-    "Bézier: {points} Punkte, Grad {degree}, geklemmte Knoten. Die Kurve ist die Bézierkurve des Polygons (vergleichen Sie die Ebene „Bézierkurve desselben Polygons“).",
-  "advanced.preset.circleDone":
-    "Der exakte Kreis: ein quadratischer rationaler B-Spline durch P₀ = P₈, mit dem Gewicht √½ an den Ecken. Jeder seiner Punkte ist 140 vom Mittelpunkt entfernt.",
-  "advanced.hiddenNote":
-    "Diese Kurve ist nicht die uniforme kubische Kurve ihrer Punkte aus dem Skript. Deshalb sind die Bereiche für jene Kurve (Q(t) als gewichtete Summe, Mischfunktionen, Matrixgleichung, affine Invarianz) ausgeblendet, und die Abbildung lässt die konvexen Hüllen und die gewichtete Summe weg. Rückgängig, oder Grad 3 mit uniformen Knoten und Gewichten 1, bringt sie zurück.",
-  "advanced.noCurve": "Noch keine Kurve: Fügen Sie Kontrollpunkte hinzu.",
-  "advanced.knots.heading": "Knoten und Basisfunktionen",
-  "advanced.knots.caption":
-    "Die Basisfunktionen N_{i,p} über den ganzen Knotenbereich; schattiert: der Definitionsbereich [t_p, t_n], in dem die Kurve liegt. Ziehen Sie einen Knoten, oder fokussieren Sie ihn und benutzen Sie die Pfeiltasten (Umschalt: größere Schritte), Pos1 und Ende (auf einen Nachbarn: Ein mehrfacher Knoten senkt dort die Stetigkeit).",
-  "advanced.knots.line": "Knotenvektor",
-  "advanced.knots.plot": "Basisfunktionen vom Grad {degree} über den Knoten {knots}",
-  "advanced.knots.knot": "Knoten t{index}",
-  "advanced.knots.value": "t{index} = {value}, Vielfachheit {multiplicity}",
-  "advanced.knots.vector": "t = ({knots}); Definitionsbereich [{start}, {end}]",
-  "advanced.knots.closed":
-    "Eine geschlossene Kurve hat periodische Knoten (uniform, ringsum fortgesetzt): Öffnen Sie die Kurve, um ihren Knotenvektor zu bearbeiten.",
-  "advanced.knots.interpolation":
-    "Die interpolierende Kurve ist die uniforme kubische Kurve des Skripts: Ihre Knoten sind uniform.",
-  "advanced.knots.tooFew": "Grad {degree} braucht mindestens {needed} Kontrollpunkte.",
-  "advanced.knots.rejected": "Nicht dorthin: {reason}",
-  "advanced.knots.locked": "Diese Knoten lassen sich hier nicht ändern.",
-  "advanced.knots.held":
-    "t{index} liegt zwischen zwei gleichen Nachbarn: Verschieben Sie zuerst einen von ihnen.",
-  "advanced.weights.heading": "Gewichte (NURBS)",
-  "advanced.weights.formula":
-    "Eine rationale Kurve: Q(u) = Σ wᵢ Nᵢ(u) Pᵢ / Σ wᵢ Nᵢ(u). Ein schwererer Punkt zieht die Kurve zu sich; lauter gleiche Gewichte ergeben den gewöhnlichen B-Spline.",
-  "advanced.weights.label": "Gewicht von P{index}",
-  "advanced.weights.none": "Wählen Sie einen Kontrollpunkt, um sein Gewicht einzustellen.",
-  "advanced.weights.interpolation": "Die Datenpunkte einer Interpolation haben keine Gewichte.",
-  "advanced.weights.reset": "Alle Gewichte 1",
-  "advanced.weights.wasReset": "Jedes Gewicht ist wieder 1.",
-  "advanced.weights.invalid": "Ein Gewicht muss eine positive Zahl sein.",
-  "advanced.deBoor.heading": "Der Algorithmus von de Boor",
-  "advanced.deBoor.caption":
-    "Beim aktuellen Parameter u sind die p + 1 Kontrollpunkte seines Intervalls die Stufe 0; jede weitere Stufe teilt jede Strecke der vorigen im Verhältnis α = (u − tᵢ)/(tᵢ₊ₚ₊₁₋ᵣ − tᵢ), und der letzte Punkt ist Q(u). Das Kontrollkästchen „de-Boor-Konstruktion“ (Ebenen) zeigt sie; Abspielen bewegt u entlang der Kurve.",
-  "advanced.deBoor.previous": "Vorige Stufe",
-  "advanced.deBoor.next": "Nächste Stufe",
-  "advanced.deBoor.all": "Alle Stufen",
-  "advanced.deBoor.play": "Konstruktion abspielen",
-  "advanced.deBoor.stop": "Konstruktion anhalten",
-  "advanced.deBoor.level": "Stufe {level} von {degree}: {count} Punkte {points}.",
-  "advanced.deBoor.done": "Stufe {degree} von {degree}: Q({u}) = {point}.",
-  "advanced.deBoor.layerOff": "(Schalten Sie „de-Boor-Konstruktion“ ein, um sie zu sehen.)",
-  "advanced.insert.heading": "Knoten einfügen",
-  "advanced.insert.button": "Knoten einfügen",
-  "advanced.insert.caption":
-    "Bei u = {u}, dem aktuellen Parameter: ein Kontrollpunkt und ein Knoten mehr, dieselbe Kurve (Algorithmus von Boehm).",
-  "advanced.insert.done":
-    "Knoten u = {u} eingefügt: jetzt {points} Kontrollpunkte um dieselbe Kurve. Rückgängig nimmt ihn zurück.",
-  "advanced.insert.before": "das Polygon vorher",
-  "advanced.insert.failed":
-    "Kein Knoten eingefügt: Das geht bei einer offenen Kurve aus Kontrollpunkten, und ein Knoten darf höchstens so oft vorkommen, wie der Grad angibt.",
-  "advanced.interp.heading": "Interpolation",
-  "advanced.interp.toggle": "Punkte interpolieren",
-  "advanced.interp.caption":
-    "Die Punkte werden zu Daten D₀…: Die Kurve geht durch jeden von ihnen (der uniforme kubische B-Spline mit natürlichen Enden, BSplineCurve.interpolate). Quadrate: ihre Kontrollpunkte; gepunktet: von jedem D_j zu P_{j+1}, dem Kontrollpunkt dahinter. Strichpunktiert: der Trick des Skripts, jeder Punkt verdreifacht: Auch er geht durch die Daten, verläuft aber gerade zwischen ihnen.",
-  "advanced.interp.summary":
-    "{data} Datenpunkte, {control} Kontrollpunkte. Abstand von D_j zu P_{j+1}: größter {max}, Mittel {mean}.",
-  "advanced.interp.data": "Datenpunkt",
-  "advanced.interp.control": "Kontrollpunkt",
-  "advanced.interp.distance": "Abstand",
-  "advanced.interp.tooFew":
-    "Fügen Sie Datenpunkte hinzu: Die Kurve braucht mindestens 2 (geschlossen 3).",
-  "advanced.interp.use": "Diese Kontrollpunkte übernehmen",
-  "advanced.interp.used":
-    "Die {count} Kontrollpunkte sind jetzt die Punkte der Abbildung: dieselbe Kurve, als B-Spline ihrer Kontrollpunkte.",
-  "advanced.counts":
-    "{points} Kontrollpunkte · Grad {degree} · {spans} Intervalle ({first}…{last})",
-  "advanced.countsInterpolation":
-    "{points} Datenpunkte · {control} Kontrollpunkte · {spans} Segmente",
-  "advanced.readout": "u = {u} · Intervall {span} · Q = ({x}, {y})",
-  "advanced.readoutValue": "u = {u}, Intervall {span}",
-  "advanced.state.degree": "der Grad (eine ganze Zahl von 1 bis 7, erhalten: {value})",
-  "advanced.state.knots": "die Knoten (eine Liste von Zahlen)",
-  "advanced.state.weights": "die Gewichte (eine Liste positiver Zahlen)",
-  "advanced.state.interpolate": "„interpolate“ (true oder false)",
-  "advanced.state.curve": "Grad, Knoten und Gewichte ({reason})",
-  "advanced.state.rejected": "Grad, Knoten und Gewichte (sie passen nicht zu diesen Punkten)",
-  "advanced.state.ignored": "Aus dem Link oder der gespeicherten Sitzung ignoriert: {problems}.",
-  "advanced.io.ignored": "Ignoriert: {problems}.",
-  "advanced.lesson.circle1":
-    "Keine polynomiale Kurve ist ein exakter Kreis, wohl aber eine rationale. Diese Kurve hat den Grad 2, neun Kontrollpunkte auf einem Quadrat um den Mittelpunkt (P₀ = P₈), die Knoten 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4 (ein doppelter Knoten bei jedem Viertel) und die Gewichte 1, √½, 1, √½, …: Jedes Viertel ist der Kegelschnittbogen Q(u) = (w₀N₀P₀ + w₁N₁P₁ + w₂N₂P₂)/(w₀N₀ + w₁N₁ + w₂N₂).",
-  "advanced.lesson.circle2":
-    "Jeder Punkt hat bis auf Rundung denselben Abstand vom Mittelpunkt. Ändern Sie das Gewicht einer Ecke (wählen Sie sie, dann „Gewicht von P1“ unter Über das Skript hinaus): schwerer, und der Bogen wölbt sich zur Ecke; leichter, und er flacht ab; Gewicht 1 ergibt eine gewöhnliche Parabel.",
-  "advanced.lesson.circle3":
-    "Die de-Boor-Konstruktion ist eingeschaltet: Drücken Sie Abspielen, oder gehen Sie ihre zwei Stufen schrittweise durch. An den doppelten Knoten ist die Kurve nur C¹: Ihr Krümmungskamm ist auf dem Kreis konstant.",
 };

@@ -1,13 +1,456 @@
 /**
  * The English strings of the demo and the element: the default and the reference table. Every
- * user-visible string (accessible names included) has a key here; `{name}` marks a parameter.
+ * user-visible string (accessible names included) has a key here; `{name}` marks a parameter
+ * (numbers in it are formatted for the locale). A plural is two keys, `….one` and `….other`
+ * (`t.plural(key, count)`).
+ *
  * Add a key here and its translation to every other table (`de.ts`); a unit test checks that
- * the tables have the same keys and parameters.
+ * the tables have the same keys and parameters. Keep the keys flat and one block per feature,
+ * so that work on different features merges without conflicts.
  * @module
  */
 export const en = {
+  // ─── the language itself ──────────────────────────────────────────────────
   "language.name": "English",
-  // ── The student half of #11: plotting, forward differences, speed, derivation, exercises ──
+  /** Between the two numbers of a coordinate pair: "(1.5, 2)". */
+  "number.pairSeparator": ", ",
+  /** Between the numbers of a list: "0, 0.5, 1". */
+  "number.listSeparator": ", ",
+
+  // ─── counts ───────────────────────────────────────────────────────────────
+  "count.points.one": "{count} control point",
+  "count.points.other": "{count} control points",
+  "count.segments.one": "{count} segment",
+  "count.segments.other": "{count} segments",
+
+  // ─── the figure (shared by the demo and the element) ──────────────────────
+  "figure.label": "B-spline figure",
+  "figure.help":
+    "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes.",
+  "figure.helpRoving":
+    "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes. Page Up and Page Down go to the previous and the next point.",
+  "figure.handle": "Control point P{index} at {position}",
+  "figure.hint.open.one": "Add {count} more point to see the first segment Q₃",
+  "figure.hint.open.other": "Add {count} more points to see the first segment Q₃",
+  "figure.hint.closed.one": "Add {count} more point to see the closed curve",
+  "figure.hint.closed.other": "Add {count} more points to see the closed curve",
+  "figure.description.open": "Open uniform cubic B-spline: {points}, {segments}{range}",
+  "figure.description.closed": "Closed uniform cubic B-spline: {points}, {segments}{range}",
+  "figure.selected.point": "{point} selected.",
+  "figure.selected.pointShapes": "{point} selected: it shapes {segments}.",
+  "figure.selected.segment": "{segment} selected: made by {points}, inside their convex hull.",
+  "figure.movePrompt": "Click where {point} should go. Escape cancels.",
+  "figure.readOnly": "This figure is read-only.",
+  "figure.deleteMissing": "There is no control point P{index} to delete.",
+  "figure.clamp.closed": "Clamping the ends applies to open curves only.",
+  "figure.clamp.few": "Add at least 2 points before clamping the ends.",
+  "figure.clamp.done": "The ends are already clamped.",
+
+  // ─── layers (the demo's check boxes; by the keys of model.ts's LAYERS) ────
+  "layer.polygon": "Control polygon",
+  "layer.curve": "Curve",
+  "layer.segmentColors": "Segment colours",
+  "layer.labels": "Labels (Pᵢ, Qᵢ, knots)",
+  "layer.knots": "Knots",
+  "layer.hulls": "Convex hulls",
+  "layer.samples": "Sample points at step δ",
+  "layer.polyline": "Samples joined by lines (MoveTo/LineTo)",
+  "layer.derivatives": "Tangent Q′ and second derivative Q″",
+  "layer.comb": "Curvature comb",
+  "layer.bezierPoints": "Bézier control points of each segment",
+  "layer.bezierCurve": "Bézier curve of the same polygon",
+  "layer.weights": "Q(u) as a weighted sum (on the canvas)",
+  "layer.deBoor": "de Boor construction",
+
+  // ─── <bspline-demo> ───────────────────────────────────────────────────────
+  "element.play": "Play",
+  "element.pause": "Pause",
+  "element.parameter": "Global parameter u",
+  "element.parameterValue": "u = {u}, segment {segment}, local t = {t}",
+  "element.readout": "u = {u} · {segment}, t = {t}",
+  "element.blendingWeights": "Blending functions at t = {t}: {weights}",
+  "element.coreFailed": "could not load the B-spline core ({detail})",
+
+  // ─── the element's attribute messages (the attribute names stay as written) ─
+  "attr.points.json": "points: expected a JSON array of [x, y] pairs ({detail})",
+  "attr.points.notArray": "expected an array of [x, y] pairs, got {value}",
+  "attr.points.length.one": "P{index} has {count} value, expected an [x, y] pair",
+  "attr.points.length.other": "P{index} has {count} values, expected an [x, y] pair",
+  "attr.points.notPair": "P{index} is {value}, expected an [x, y] pair",
+  "attr.coordinate.notNumber": "{where} is {value}, expected a number",
+  "attr.coordinate.notFinite": "{where} is {value}, expected a finite number",
+  "attr.value.array": "an array",
+  "attr.value.object": "an object",
+  "attr.value.text": "the text {text}",
+  "attr.value.type": "a {type}",
+  "attr.tooFew.open.one":
+    "points: {count} point makes no segment; an open curve needs at least {need}",
+  "attr.tooFew.open.other":
+    "points: {count} points make no segment; an open curve needs at least {need}",
+  "attr.tooFew.closed.one":
+    "points: {count} point makes no segment; a closed curve needs at least {need}",
+  "attr.tooFew.closed.other":
+    "points: {count} points make no segment; a closed curve needs at least {need}",
+  "attr.number.nan": "{name}: expected a number of {unit}, got {text}",
+  "attr.number.range": "{name}: {value} is outside {min}…{max} {unit}",
+  "attr.unit.pixels": "pixels",
+  "attr.unit.speed": "segments per second",
+  "attr.layers.mixed":
+    "layers: use either a list of names or only +name/-name changes, not both ({text})",
+  "attr.layers.unknown.one": "layers: unknown name {names} (known: {known})",
+  "attr.layers.unknown.other": "layers: unknown names {names} (known: {known})",
+  "attr.lesson.unknown": "lesson: unknown lesson {name} (known: {known})",
+
+  // ─── the lesson presets' captions (the element's `lesson`), by preset name ─
+  "preset.local-control.caption":
+    "Local control: P₄ shapes only Q₄…Q₇, the four segments it belongs to. Select or drag it: Q₃ and Q₈ do not move.",
+  "preset.segments.caption":
+    "Seven points, four segments Q₃…Q₆: Q₃ is selected, determined by P₀…P₃ alone; the knots are where the segments meet.",
+  "preset.continuity.caption":
+    "At the knot t₄, where Q₃ ends and Q₄ begins, both segments have the same Q′ and Q″: the conditions that fix the basis matrix.",
+  "preset.convex-hull.caption":
+    "Each segment lies inside the convex hull of its four control points.",
+  "preset.closed-m6.caption":
+    "Closed curve, m = 6: P₄ = P₀, P₅ = P₁, P₆ = P₂, so the segments Q₃…Q₆ join into a loop. Drag P₄ off P₀ to open it.",
+  "preset.triplicate.caption":
+    "P₃ = P₄ = P₅: a control point repeated three times is interpolated.",
+  "preset.bezier-vs-bspline.caption":
+    "The same seven points as a uniform cubic B-spline (four segments, local) and as one Bézier curve of degree 6 (dashed, global).",
+  "preset.forward-differences.caption":
+    "Samples at δ = 0.05 computed by forward differences: three additions per point.",
+  "preset.smoothness.caption":
+    "Level-2 continuity: the curvature comb changes smoothly across every knot, even when you drag a point.",
+  "preset.blending.caption":
+    "Q(t) = Σ B(t)·P: the four blending functions weight the four control points of a segment.",
+
+  // ─── the demo: page and header ────────────────────────────────────────────
+  "demo.title": "bspline-lab — uniform cubic B-splines, interactively",
+  "demo.description":
+    "Interactive lessons on uniform cubic B-spline curves: local control, the basis matrix, blending functions, forward differences, closed curves and interpolation.",
+  "demo.skip": "Skip to the curve",
+  "demo.tagline": "Uniform cubic B-spline curves, interactively",
+  "demo.language": "Language",
+  "demo.theme": "Theme",
+  "demo.theme.auto": "Auto (system)",
+  "demo.theme.light": "Light",
+  "demo.theme.dark": "Dark",
+  "demo.share": "Copy share link",
+  "demo.share.copied": "The share link is on the clipboard: it holds the points and the settings.",
+  "demo.share.manual": "Copy the share link from the Export & import panel.",
+  "demo.shareLink": "Share link",
+  "demo.api": "API reference",
+  "demo.attributes": "The attributes of the <bspline-demo> element, with live examples",
+  "demo.footer":
+    "Follows the lecture notes “Uniform cubic B-splines” (after Foley & van Dam). The curve maths runs in Rust compiled to WebAssembly.",
+  "demo.failed": "The demo could not start: {detail}",
+  "demo.loading": "Loading the WebAssembly core…",
+  "demo.link.badLesson":
+    "This link asks for lesson “{value}”, which does not exist: lessons are numbered 1 to {count}, or named as in links such as #lesson=closed-curves. Your figure is as it was.",
+
+  // ─── the demo: the stage (toolbar, figure, player) ───────────────────────
+  "demo.stage": "Curve editor",
+  "demo.figureLabel": "B-spline curve editor",
+  "demo.toolbar": "Edit",
+  "demo.undo": "Undo",
+  "demo.redo": "Redo",
+  "demo.delete": "Delete point",
+  "demo.move": "Move point…",
+  "demo.triplicate": "Triplicate point",
+  "demo.clamp": "Clamp the ends",
+  "demo.closed": "Closed curve",
+  "demo.help":
+    "Click or tap an empty spot to add a point, click the polygon to insert one, drag points to move them. With the keyboard: Tab to a point, arrow keys move it (Shift: 10×), Delete removes it.",
+  "demo.counts.closed": "closed",
+  "demo.segment": "Segment",
+  "demo.segment.none": "none",
+  "demo.player": "Animation of the global parameter u",
+  "demo.play": "Play",
+  "demo.pause": "Pause",
+  "demo.stepBack": "◀ Back",
+  "demo.stepBack.label": "Step u back by Δu",
+  "demo.stepForward": "Forward ▶",
+  "demo.stepForward.label": "Step u forward by Δu",
+  "demo.speed": "Speed",
+  "demo.stepSize": "Step size Δu",
+  "demo.stepSize.segment": "1 (a segment)",
+  "demo.parameter": "Global parameter u",
+  "demo.readout": "u = {u} · segment {segment} · local t = {t} · Q(u) = {q}",
+  "demo.readout.value": "u = {u}, segment {segment}, local t = {t}",
+  "demo.readout.none": "No curve yet: add control points.",
+  "demo.weights": "Q(u) as a weighted sum",
+
+  // ─── the demo: lessons ────────────────────────────────────────────────────
+  "demo.lesson": "Lesson",
+  "demo.lesson.goto": "Go to lesson",
+  "demo.lesson.prev": "← Previous",
+  "demo.lesson.next": "Next →",
+  "demo.lesson.reset": "Reset this lesson's figure",
+  "demo.lesson.counter": "Lesson {n} of {count}",
+  "demo.lesson.count.one": "{count} lesson",
+  "demo.lesson.count.other": "{count} lessons",
+  "demo.lesson.notes": "Notes:",
+  "demo.lesson.own": "Your figure",
+  "demo.lesson.ownOption": "Your figure (no lesson)",
+  "demo.lesson.own.where":
+    "This figure is not one of the lessons: it comes from a shared link, a saved session or an import.",
+  "demo.lesson.own.how":
+    "Choose a lesson in the list or press Next to start with lesson 1. Loading a lesson replaces these points; Undo brings them back.",
+
+  // ─── the demo: selection and matrix equation ─────────────────────────────
+  "demo.selection": "Selection & matrix equation",
+  "demo.matrix.noCurve":
+    "Add control points to get a curve (4 for an open curve, 3 for a closed one).",
+  "demo.matrix.none":
+    "Select a segment (click it, or choose it above) to see its matrix equation with the actual numbers; select a control point to see which segments it affects.",
+  "demo.matrix.pointNone": "This point affects no segment yet.",
+  "demo.matrix.point.one":
+    "Local control: it affects only {count} segment: {segments} (highlighted). A point affects at most 4 segments.",
+  "demo.matrix.point.other":
+    "Local control: it affects only {count} segments: {segments} (highlighted). A point affects at most 4 segments.",
+  "demo.matrix.segment": "Segment {segment}",
+  "demo.matrix.segment.open":
+    " (i = {i}) is determined by Pᵢ₋₃…Pᵢ = {points}; it stays inside their convex hull (shaded).",
+  "demo.matrix.segment.closed":
+    " (i = {i}) is determined by Pᵢ₋₃…Pᵢ = {points} (indices mod n); it stays inside their convex hull (shaded).",
+  "demo.matrix.caption": "The matrix equation of the notes, for x and for y:",
+  "demo.matrix.equation": "Equation for {axis}",
+  "demo.matrix.typoCell": "The notes print −1 here; it is +1 (a typo)",
+  "demo.matrix.typo":
+    "The highlighted 1 in the last row: the notes print −1 there, a typo. d = (Pᵢ₋₃ + 4Pᵢ₋₂ + Pᵢ₋₁)/6.",
+  "demo.join.summary":
+    "At knot {knot} (u = {u}, where {left} meets {right}): Q′ left = {d1l}, right = {d1r}; Q″ left = {d2l}, right = {d2r}; Q‴ jumps by {jump} (left {d3l}, right {d3r}).",
+  "demo.join.detail":
+    "Q = {q} on both sides. Largest left/right difference in Q, Q′, Q″: {difference} (rounding only): C² continuity. The jump of Q‴ is {formula}.",
+  "demo.join.detail.closed":
+    "Q = {q} on both sides. Largest left/right difference in Q, Q′, Q″: {difference} (rounding only): C² continuity. The jump of Q‴ is {formula} (indices mod n).",
+
+  // ─── the demo: blending functions ────────────────────────────────────────
+  "demo.blending": "Blending functions",
+  "demo.blending.local":
+    "B<sub>i−3</sub>(t) … B<sub>i</sub>(t) over one segment, t ∈ [0, 1]; dots: the weights at the current t.",
+  "demo.blending.global":
+    "Each control point's basis function over the whole curve: a bump spanning four segments. The four that make the current point are coloured.",
+  "demo.blending.typo":
+    'The notes print <span data-formula="blending-printed">B<sub>i−1</sub> = (−3t³ + 3t² − 3t + 1)/6</span>; the correct function is <span data-formula="blending-correct">(−3t³ + 3t² + 3t + 1)/6</span> (with −3t the four would not sum to 1).',
+
+  // ─── the demo: layers and sampling ───────────────────────────────────────
+  "demo.layers": "Layers",
+  "demo.layers.legend": "Show on the figure",
+  "demo.sampleStep": "Sample step δ",
+  "demo.method": "Sampling method",
+  "demo.method.direct": "Brute force",
+  "demo.method.fd": "Forward differences",
+  "demo.difference.steps.one": "{count} step per segment.",
+  "demo.difference.steps.other": "{count} steps per segment.",
+  "demo.difference": "Largest distance between brute-force and forward-difference points: {d} px.",
+
+  // ─── the demo: affine invariance ─────────────────────────────────────────
+  "demo.affine": "Affine invariance",
+  "demo.affine.caption":
+    "Transform the control points: the curve of the transformed points (wide line) is the transformed curve (dashed).",
+  "demo.affine.rotate": "Rotate (°)",
+  "demo.affine.scaleX": "Scale x",
+  "demo.affine.scaleY": "Scale y",
+  "demo.affine.shear": "Shear",
+  "demo.affine.jump": "See the preview on the figure ↑",
+  "demo.affine.apply": "Apply to the figure",
+  "demo.affine.reset": "Reset transform",
+  "demo.affine.overlay": "moved curve = curve of the moved points",
+  "demo.affine.noCurve": "Add points to get a curve.",
+  "demo.affine.idle": "Move a slider: the figure previews the map until you apply or reset it.",
+  "demo.affine.preview":
+    "Previewed on the figure. Wide line: the curve of the transformed points. Dashed: the original curve's samples, transformed. Largest deviation: {d} px (rounding only).",
+
+  // ─── the demo: export and import ─────────────────────────────────────────
+  "demo.io": "Export & import",
+  "demo.export.legend": "Figure for slides and handouts",
+  "demo.export.clean": "Clean: no selection, hover or preview",
+  "demo.export.background": "Background",
+  "demo.export.background.light": "Light",
+  "demo.export.background.transparent": "Transparent",
+  "demo.export.background.page": "As on the page",
+  "demo.export.scale": "PNG size",
+  "demo.export.svg": "Download SVG",
+  "demo.export.png": "Download PNG",
+  "demo.export.json": "Download points (JSON)",
+  "demo.export.pngFailed": "Could not make the PNG: {detail}",
+  "demo.import.file": "Import points from a JSON file",
+  "demo.import.paste": "…or paste JSON",
+  "demo.import.button": "Import pasted JSON",
+  "demo.import.pasted": "the pasted text",
+  "demo.import.failed": "Could not import {source}: {error}. Your points are unchanged.",
+  "demo.import.done.one":
+    "Imported {count} point from {source}. Undo brings back the previous ones.",
+  "demo.import.done.other":
+    "Imported {count} points from {source}. Undo brings back the previous ones.",
+  "io.json": "not valid JSON ({detail})",
+  "io.closed": '"closed" must be true or false',
+  "io.shape": 'expected an array of points or an object with "points"',
+  "io.pointsArray": '"points" must be an array',
+  "io.tooMany": "too many points (at most {max})",
+  "io.point.count": "point {i} must have exactly 2 numbers, has {n}",
+  "io.point.shape": 'point {i} must be [x, y] or {"x": …, "y": …}',
+  "io.point.notNumber": "point {i} has a non-number coordinate",
+  "io.point.notFinite": "point {i} has a non-finite coordinate",
+  "io.point.range": "point {i} is out of range (|coordinate| ≤ {max})",
+
+  // ─── the demo: glossary (trusted static markup) ──────────────────────────
+  "demo.glossary": "Glossary: terms that differ between sources",
+  "glossary.open.term": "Open, clamped, closed",
+  "glossary.open.html": `<p><strong>Here and in the notes</strong>, an <em>open</em> curve is simply not closed: n points give
+n − 3 segments and the curve starts near P₁ and ends near P<sub>n−2</sub>, not at the end points.</p>
+<p>In many textbooks (e.g. Hearn &amp; Baker, Rogers) an <em>open uniform</em> B-spline instead has repeated
+end knots, so it <em>does</em> start at P₀ and end at P<sub>m</sub>; CAD and NURBS literature calls that
+<em>clamped</em>. This demo's “Clamp the ends” gets end interpolation the notes' way, by triplicating the end
+points: it passes through the same end points but is not the same curve as the clamped-knot one.</p>
+<p><em>Closed</em> (also <em>periodic</em>) curves wrap around: indices are taken mod n, n points give n
+segments, which equals repeating the first three points at the end.</p>`,
+  "glossary.knot.term": "Knot",
+  "glossary.knot.html": `<p>The notes call the <em>join point</em> of two segments on the curve a knot. In general B-spline
+theory a knot is a <em>parameter value</em> t<sub>i</sub> (an entry of the knot vector); the point
+Q(t<sub>i</sub>) is then a <em>knot point</em> or <em>joint</em>. Both meanings are used; this demo marks
+the points on the curve and labels the parameter values u = 0, 1, 2, ….</p>`,
+  "glossary.segment.term": "Segment",
+  "glossary.segment.html": `<p>A segment is the piece of the curve between two consecutive knots: one cubic polynomial. The notes
+number segments Q₃…Q<sub>m</sub> by their <em>last</em> control point; other texts number them from 0 or
+by their first control point. The library's API uses 0-based k: k = i − 3, segment k uses
+P<sub>k</sub>…P<sub>k+3</sub>.</p>`,
+  "glossary.controlPoint.term": "Control point vs de Boor point",
+  "glossary.controlPoint.html": `<p>The same thing: the points P<sub>i</sub> that shape the curve. Graphics texts say control points
+(or control vertices); CAGD texts often say de Boor points, after Carl de Boor's evaluation algorithm; the
+polygon through them is the control polygon or de Boor polygon. A Bézier curve's control points are a
+different set: each B-spline segment has its own four Bézier points (Layers → Bézier control points).</p>`,
+  "glossary.uniform.term": "Uniform",
+  "glossary.uniform.html": `<p><em>Uniform</em> means equally spaced knots: t<sub>i+1</sub> = t<sub>i</sub> + 1, so every segment
+uses the same matrix M<sub>BS</sub> and the same blending functions. <em>Non-uniform</em> B-splines (and
+NURBS) allow any non-decreasing knot vector. Some books write “uniform periodic” for what is here just
+“uniform”, and “open uniform” for uniform with repeated end knots (see Open, clamped, closed).</p>`,
+  "glossary.order.term": "Order and degree",
+  "glossary.order.html": `<p>The subscript 4 in the notes' B<sub>i,4</sub> is the <em>order</em> (number of coefficients); the
+polynomials are of <em>degree</em> 3. “Cubic B-spline” and “B-spline of order 4” are the same thing.</p>`,
+
+  // ── #9 advanced mode: the figure's words for general curves ──────────────────
+  "advanced.figure.dataHandle": "Data point D{index} at ({x}, {y})",
+  "advanced.figure.describe":
+    "Open B-spline of degree {degree}: {points} control points, {spans} spans",
+  "advanced.figure.describeClosed":
+    "Closed B-spline of degree {degree}: {points} control points, {spans} spans",
+  "advanced.figure.describeRational":
+    "Open rational B-spline (NURBS) of degree {degree}: {points} control points, {spans} spans",
+  "advanced.figure.describeRationalClosed":
+    "Closed rational B-spline (NURBS) of degree {degree}: {points} control points, {spans} spans",
+  "advanced.figure.describeInterpolation":
+    "Uniform cubic B-spline through {points} data points: {spans} segments",
+  "advanced.figure.describeInterpolationClosed":
+    "Closed uniform cubic B-spline through {points} data points: {spans} segments",
+  "advanced.figure.dataSelected":
+    "{point} selected: the curve passes through it; moving it moves every control point.",
+  "advanced.figure.pointShapes": "{point} selected: it shapes {spans}.",
+  "advanced.figure.pointSelected": "{point} selected.",
+  "advanced.figure.spanSelected": "{span} selected: made by {points}, inside their convex hull.",
+  // ── #9 advanced mode: the demo's panel "Beyond the notes" ────────────────────
+  "advanced.heading": "Beyond the notes",
+  /** The layer table's label of the de Boor layer (model.ts LAYERS), for the layer labels' conversion. */
+  "advanced.layer.deBoor": "de Boor construction",
+  "advanced.toggle": "Advanced mode",
+  "advanced.offNote":
+    "The notes stop at uniform cubic curves. Advanced mode adds any degree, knot vectors and weights (NURBS), de Boor's algorithm, knot insertion and interpolation. The lessons keep the notes' curve.",
+  "advanced.intro":
+    "Change the degree, the knots and the weights of the curve: every change is one undo step. The figure colours each non-empty knot span and names it Q_i after its last control point P_i, as the notes do.",
+  "advanced.degree": "Degree",
+  "advanced.degree.option": "{degree}",
+  "advanced.presets": "Knot vector",
+  "advanced.preset.uniform": "Uniform",
+  "advanced.preset.clamped": "Clamped",
+  "advanced.preset.bezier": "Bézier (n = degree + 1)",
+  "advanced.preset.circle": "Exact circle",
+  "advanced.preset.bezierCount":
+    "A single Bézier curve has degree n − 1: with {points} points that is more than 7 here. Delete points until there are at most {max}.",
+  "advanced.preset.bezierDone":
+    "Bézier: {points} points, degree {degree}, clamped knots. The curve is the Bézier curve of the polygon (compare the layer “Bézier curve of the same polygon”).",
+  "advanced.preset.circleDone":
+    "The exact circle: a quadratic rational B-spline through P₀ = P₈, with weight √½ at the corners. Every point of it is at distance 140 from the centre.",
+  "advanced.hiddenNote":
+    "This curve is not the notes' uniform cubic curve of its points, so the panels written for that curve (Q(t) as a weighted sum, blending functions, matrix equation, affine invariance) are hidden, and the figure leaves out the convex hulls and the weighted sum. Undo, or degree 3 with uniform knots and weights 1, brings them back.",
+  "advanced.noCurve": "No curve yet: add control points.",
+  "advanced.knots.heading": "Knots and basis functions",
+  "advanced.knots.caption":
+    "The basis functions N_{i,p} over the whole knot range; shaded: the domain [t_p, t_n], where the curve lives. Drag a knot, or focus it and use the arrow keys (Shift: larger steps), Home and End (onto a neighbour: a repeated knot lowers the continuity there).",
+  "advanced.knots.line": "Knot vector",
+  "advanced.knots.plot": "Basis functions of degree {degree} over the knots {knots}",
+  "advanced.knots.knot": "Knot t{index}",
+  "advanced.knots.value": "t{index} = {value}, multiplicity {multiplicity}",
+  "advanced.knots.vector": "t = ({knots}); domain [{start}, {end}]",
+  "advanced.knots.closed":
+    "A closed curve uses periodic knots (uniform, wrapped around): open the curve to edit its knot vector.",
+  "advanced.knots.interpolation":
+    "The interpolating curve is the notes' uniform cubic curve: its knots are uniform.",
+  "advanced.knots.tooFew": "Degree {degree} needs at least {needed} control points.",
+  "advanced.knots.rejected": "Not there: {reason}",
+  "advanced.knots.locked": "These knots cannot be changed here.",
+  "advanced.knots.held": "t{index} sits between two equal neighbours: move one of them first.",
+  "advanced.weights.heading": "Weights (NURBS)",
+  "advanced.weights.formula":
+    "A rational curve: Q(u) = Σ wᵢ Nᵢ(u) Pᵢ / Σ wᵢ Nᵢ(u). A heavier point pulls the curve towards itself; all weights equal give the ordinary B-spline.",
+  "advanced.weights.label": "Weight of P{index}",
+  "advanced.weights.none": "Select a control point to set its weight.",
+  "advanced.weights.interpolation": "An interpolation's data points have no weights.",
+  "advanced.weights.reset": "All weights 1",
+  "advanced.weights.wasReset": "Every weight is 1 again.",
+  "advanced.weights.invalid": "A weight must be a positive number.",
+  "advanced.deBoor.heading": "de Boor's algorithm",
+  "advanced.deBoor.caption":
+    "At the current parameter u, level 0 is the p + 1 control points of its span; each next level cuts every leg of the one before at the ratio α = (u − tᵢ)/(tᵢ₊ₚ₊₁₋ᵣ − tᵢ), and the last point is Q(u). The check box “de Boor construction” (Layers) shows it; Play moves u along the curve.",
+  "advanced.deBoor.previous": "Previous level",
+  "advanced.deBoor.next": "Next level",
+  "advanced.deBoor.all": "All levels",
+  "advanced.deBoor.play": "Play the construction",
+  "advanced.deBoor.stop": "Stop the construction",
+  "advanced.deBoor.level": "Level {level} of {degree}: {count} points {points}.",
+  "advanced.deBoor.done": "Level {degree} of {degree}: Q({u}) = {point}.",
+  "advanced.deBoor.layerOff": "(Turn on “de Boor construction” to see it.)",
+  "advanced.insert.heading": "Knot insertion",
+  "advanced.insert.button": "Insert knot",
+  "advanced.insert.caption":
+    "At u = {u}, the current parameter: one more control point and one more knot, the same curve (Boehm's algorithm).",
+  "advanced.insert.done":
+    "Inserted the knot u = {u}: now {points} control points around the same curve. Undo takes it back.",
+  "advanced.insert.before": "the polygon before",
+  "advanced.insert.failed":
+    "No knot inserted: it needs an open curve of control points, and a knot may be repeated at most degree times.",
+  "advanced.interp.heading": "Interpolation",
+  "advanced.interp.toggle": "Interpolate the points",
+  "advanced.interp.caption":
+    "The points become data D₀…: the curve passes through every one (the uniform cubic B-spline with natural ends, BSplineCurve.interpolate). Squares: its control points; dotted: from each D_j to P_{j+1}, the control point behind it. Dash-dotted: the notes' trick, every point triplicated: it passes through the data too, but runs straight between them.",
+  "advanced.interp.summary":
+    "{data} data points, {control} control points. Distance from D_j to P_{j+1}: largest {max}, mean {mean}.",
+  "advanced.interp.data": "Data point",
+  "advanced.interp.control": "Control point",
+  "advanced.interp.distance": "Distance",
+  "advanced.interp.tooFew": "Add data points: the curve needs at least 2 (3 when closed).",
+  "advanced.interp.use": "Use these control points",
+  "advanced.interp.used":
+    "The {count} control points are now the figure's points: the same curve, as the B-spline of its control points.",
+  "advanced.counts": "{points} control points · degree {degree} · {spans} spans ({first}…{last})",
+  "advanced.countsInterpolation":
+    "{points} data points · {control} control points · {spans} segments",
+  "advanced.readout": "u = {u} · span {span} · Q = ({x}, {y})",
+  "advanced.readoutValue": "u = {u}, span {span}",
+  "advanced.state.degree": "the degree (an integer from 1 to 7, got {value})",
+  "advanced.state.knots": "the knots (a list of numbers)",
+  "advanced.state.weights": "the weights (a list of positive numbers)",
+  "advanced.state.interpolate": "“interpolate” (true or false)",
+  "advanced.state.curve": "degree, knots and weights ({reason})",
+  "advanced.state.rejected": "degree, knots and weights (they do not fit these points)",
+  "advanced.state.ignored": "Ignored from the link or the saved session: {problems}.",
+  "advanced.io.ignored": "Ignored: {problems}.",
+  "advanced.lesson.circle1":
+    "No polynomial curve is an exact circle, but a rational one is. This curve has degree 2, nine control points on a square around the centre (P₀ = P₈), the knots 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4 (a double knot at each quarter) and the weights 1, √½, 1, √½, …: each quarter is the conic arc Q(u) = (w₀N₀P₀ + w₁N₁P₁ + w₂N₂P₂)/(w₀N₀ + w₁N₁ + w₂N₂).",
+  "advanced.lesson.circle2":
+    "Every point is at the same distance from the centre, to rounding. Change the weight of a corner (select it, then “Weight of P1” under Beyond the notes): heavier, the arc bulges towards the corner; lighter, it flattens; weight 1 gives an ordinary parabola.",
+  "advanced.lesson.circle3":
+    "The de Boor construction is on: press Play, or step through its two levels. At the double knots the curve is only C¹: its curvature comb is constant on the circle.",
+  // ─── the student half of #11: plotting, forward differences, speed, derivation, exercises ───
   "plotting.heading": "Plotting: brute force, as the notes draw it",
   "plotting.intro":
     "The notes plot each segment by evaluating x(t) and y(t) at t = 0, δ, 2δ, … and joining the points with MoveTo/LineTo. With a coarse step the facets of the polyline show over the exact curve.",
@@ -255,127 +698,6 @@ export const en = {
     "The figure is now yours: the text above describes it as the lesson set it up, and “Reset this lesson's figure” brings that back.",
   "lesson.tooFew":
     "The figure has {count} points now, too few for a curve (4 for an open curve, 3 for a closed one): the text above describes the lesson's own figure. Add points, or reset the lesson's figure.",
-  // ── #9 advanced mode: the figure's words for general curves ──────────────────
-  "advanced.figure.dataHandle": "Data point D{index} at ({x}, {y})",
-  "advanced.figure.describe":
-    "Open B-spline of degree {degree}: {points} control points, {spans} spans",
-  "advanced.figure.describeClosed":
-    "Closed B-spline of degree {degree}: {points} control points, {spans} spans",
-  "advanced.figure.describeRational":
-    "Open rational B-spline (NURBS) of degree {degree}: {points} control points, {spans} spans",
-  "advanced.figure.describeRationalClosed":
-    "Closed rational B-spline (NURBS) of degree {degree}: {points} control points, {spans} spans",
-  "advanced.figure.describeInterpolation":
-    "Uniform cubic B-spline through {points} data points: {spans} segments",
-  "advanced.figure.describeInterpolationClosed":
-    "Closed uniform cubic B-spline through {points} data points: {spans} segments",
-  "advanced.figure.dataSelected":
-    "{point} selected: the curve passes through it; moving it moves every control point.",
-  "advanced.figure.pointShapes": "{point} selected: it shapes {spans}.",
-  "advanced.figure.pointSelected": "{point} selected.",
-  "advanced.figure.spanSelected": "{span} selected: made by {points}, inside their convex hull.",
-  // ── #9 advanced mode: the demo's panel "Beyond the notes" ────────────────────
-  "advanced.heading": "Beyond the notes",
-  /** The layer table's label of the de Boor layer (model.ts LAYERS), for the layer labels' conversion. */
-  "advanced.layer.deBoor": "de Boor construction",
-  "advanced.toggle": "Advanced mode",
-  "advanced.offNote":
-    "The notes stop at uniform cubic curves. Advanced mode adds any degree, knot vectors and weights (NURBS), de Boor's algorithm, knot insertion and interpolation. The lessons keep the notes' curve.",
-  "advanced.intro":
-    "Change the degree, the knots and the weights of the curve: every change is one undo step. The figure colours each non-empty knot span and names it Q_i after its last control point P_i, as the notes do.",
-  "advanced.degree": "Degree",
-  "advanced.degree.option": "{degree}",
-  "advanced.presets": "Knot vector",
-  "advanced.preset.uniform": "Uniform",
-  "advanced.preset.clamped": "Clamped",
-  "advanced.preset.bezier": "Bézier (n = degree + 1)",
-  "advanced.preset.circle": "Exact circle",
-  "advanced.preset.bezierCount":
-    "A single Bézier curve has degree n − 1: with {points} points that is more than 7 here. Delete points until there are at most {max}.",
-  "advanced.preset.bezierDone":
-    "Bézier: {points} points, degree {degree}, clamped knots. The curve is the Bézier curve of the polygon (compare the layer “Bézier curve of the same polygon”).",
-  "advanced.preset.circleDone":
-    "The exact circle: a quadratic rational B-spline through P₀ = P₈, with weight √½ at the corners. Every point of it is at distance 140 from the centre.",
-  "advanced.hiddenNote":
-    "This curve is not the notes' uniform cubic curve of its points, so the panels written for that curve (Q(t) as a weighted sum, blending functions, matrix equation, affine invariance) are hidden, and the figure leaves out the convex hulls and the weighted sum. Undo, or degree 3 with uniform knots and weights 1, brings them back.",
-  "advanced.noCurve": "No curve yet: add control points.",
-  "advanced.knots.heading": "Knots and basis functions",
-  "advanced.knots.caption":
-    "The basis functions N_{i,p} over the whole knot range; shaded: the domain [t_p, t_n], where the curve lives. Drag a knot, or focus it and use the arrow keys (Shift: larger steps), Home and End (onto a neighbour: a repeated knot lowers the continuity there).",
-  "advanced.knots.line": "Knot vector",
-  "advanced.knots.plot": "Basis functions of degree {degree} over the knots {knots}",
-  "advanced.knots.knot": "Knot t{index}",
-  "advanced.knots.value": "t{index} = {value}, multiplicity {multiplicity}",
-  "advanced.knots.vector": "t = ({knots}); domain [{start}, {end}]",
-  "advanced.knots.closed":
-    "A closed curve uses periodic knots (uniform, wrapped around): open the curve to edit its knot vector.",
-  "advanced.knots.interpolation":
-    "The interpolating curve is the notes' uniform cubic curve: its knots are uniform.",
-  "advanced.knots.tooFew": "Degree {degree} needs at least {needed} control points.",
-  "advanced.knots.rejected": "Not there: {reason}",
-  "advanced.knots.locked": "These knots cannot be changed here.",
-  "advanced.knots.held": "t{index} sits between two equal neighbours: move one of them first.",
-  "advanced.weights.heading": "Weights (NURBS)",
-  "advanced.weights.formula":
-    "A rational curve: Q(u) = Σ wᵢ Nᵢ(u) Pᵢ / Σ wᵢ Nᵢ(u). A heavier point pulls the curve towards itself; all weights equal give the ordinary B-spline.",
-  "advanced.weights.label": "Weight of P{index}",
-  "advanced.weights.none": "Select a control point to set its weight.",
-  "advanced.weights.interpolation": "An interpolation's data points have no weights.",
-  "advanced.weights.reset": "All weights 1",
-  "advanced.weights.wasReset": "Every weight is 1 again.",
-  "advanced.weights.invalid": "A weight must be a positive number.",
-  "advanced.deBoor.heading": "de Boor's algorithm",
-  "advanced.deBoor.caption":
-    "At the current parameter u, level 0 is the p + 1 control points of its span; each next level cuts every leg of the one before at the ratio α = (u − tᵢ)/(tᵢ₊ₚ₊₁₋ᵣ − tᵢ), and the last point is Q(u). The check box “de Boor construction” (Layers) shows it; Play moves u along the curve.",
-  "advanced.deBoor.previous": "Previous level",
-  "advanced.deBoor.next": "Next level",
-  "advanced.deBoor.all": "All levels",
-  "advanced.deBoor.play": "Play the construction",
-  "advanced.deBoor.stop": "Stop the construction",
-  "advanced.deBoor.level": "Level {level} of {degree}: {count} points {points}.",
-  "advanced.deBoor.done": "Level {degree} of {degree}: Q({u}) = {point}.",
-  "advanced.deBoor.layerOff": "(Turn on “de Boor construction” to see it.)",
-  "advanced.insert.heading": "Knot insertion",
-  "advanced.insert.button": "Insert knot",
-  "advanced.insert.caption":
-    "At u = {u}, the current parameter: one more control point and one more knot, the same curve (Boehm's algorithm).",
-  "advanced.insert.done":
-    "Inserted the knot u = {u}: now {points} control points around the same curve. Undo takes it back.",
-  "advanced.insert.before": "the polygon before",
-  "advanced.insert.failed":
-    "No knot inserted: it needs an open curve of control points, and a knot may be repeated at most degree times.",
-  "advanced.interp.heading": "Interpolation",
-  "advanced.interp.toggle": "Interpolate the points",
-  "advanced.interp.caption":
-    "The points become data D₀…: the curve passes through every one (the uniform cubic B-spline with natural ends, BSplineCurve.interpolate). Squares: its control points; dotted: from each D_j to P_{j+1}, the control point behind it. Dash-dotted: the notes' trick, every point triplicated: it passes through the data too, but runs straight between them.",
-  "advanced.interp.summary":
-    "{data} data points, {control} control points. Distance from D_j to P_{j+1}: largest {max}, mean {mean}.",
-  "advanced.interp.data": "Data point",
-  "advanced.interp.control": "Control point",
-  "advanced.interp.distance": "Distance",
-  "advanced.interp.tooFew": "Add data points: the curve needs at least 2 (3 when closed).",
-  "advanced.interp.use": "Use these control points",
-  "advanced.interp.used":
-    "The {count} control points are now the figure's points: the same curve, as the B-spline of its control points.",
-  "advanced.counts": "{points} control points · degree {degree} · {spans} spans ({first}…{last})",
-  "advanced.countsInterpolation":
-    "{points} data points · {control} control points · {spans} segments",
-  "advanced.readout": "u = {u} · span {span} · Q = ({x}, {y})",
-  "advanced.readoutValue": "u = {u}, span {span}",
-  "advanced.state.degree": "the degree (an integer from 1 to 7, got {value})",
-  "advanced.state.knots": "the knots (a list of numbers)",
-  "advanced.state.weights": "the weights (a list of positive numbers)",
-  "advanced.state.interpolate": "“interpolate” (true or false)",
-  "advanced.state.curve": "degree, knots and weights ({reason})",
-  "advanced.state.rejected": "degree, knots and weights (they do not fit these points)",
-  "advanced.state.ignored": "Ignored from the link or the saved session: {problems}.",
-  "advanced.io.ignored": "Ignored: {problems}.",
-  "advanced.lesson.circle1":
-    "No polynomial curve is an exact circle, but a rational one is. This curve has degree 2, nine control points on a square around the centre (P₀ = P₈), the knots 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4 (a double knot at each quarter) and the weights 1, √½, 1, √½, …: each quarter is the conic arc Q(u) = (w₀N₀P₀ + w₁N₁P₁ + w₂N₂P₂)/(w₀N₀ + w₁N₁ + w₂N₂).",
-  "advanced.lesson.circle2":
-    "Every point is at the same distance from the centre, to rounding. Change the weight of a corner (select it, then “Weight of P1” under Beyond the notes): heavier, the arc bulges towards the corner; lighter, it flattens; weight 1 gives an ordinary parabola.",
-  "advanced.lesson.circle3":
-    "The de Boor construction is on: press Play, or step through its two levels. At the double knots the curve is only C¹: its curvature comb is constant on the circle.",
 } as const;
 
 /** The keys of the string tables. */

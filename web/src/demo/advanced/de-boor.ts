@@ -6,6 +6,7 @@
  */
 import type { DemoApp } from "../app.js";
 import { fmt, h, setDisabled } from "../dom.js";
+import { t } from "../locale.js";
 import { titledSection } from "./parts.js";
 import { say } from "./strings.js";
 
@@ -57,7 +58,7 @@ export function mountDeBoor(app: DemoApp): { element: HTMLElement; show(): void;
       return;
     }
     const levels = curve.deBoorPoints(figure.curveParameter);
-    const pts = levels[r].map(([x, y]) => `(${fmt(x, 1)}, ${fmt(y, 1)})`).join(", ");
+    const pts = levels[r].map(([x, y]) => t.pair(x, y, 1)).join(t("number.listSeparator"));
     const where = figure.layers.deBoor ? "" : ` ${say("advanced.deBoor.layerOff")}`;
     readout.textContent =
       r === p

@@ -118,7 +118,7 @@ export class KnotEditor {
     const p = model.degree;
     const n = knots.length - p - 1;
     this.#vector.textContent = say("advanced.knots.vector", {
-      knots: knots.map((t) => fmt(t, 2)).join(", "),
+      knots: knots.map((k) => fmt(k, 2)).join(say("number.listSeparator")),
       start: fmt(knots[p], 2),
       end: fmt(knots[n], 2),
     });
@@ -172,7 +172,7 @@ export class KnotEditor {
       "aria-label",
       say("advanced.knots.plot", {
         degree: String(p),
-        knots: knots.map((t) => fmt(t, 2)).join(", "),
+        knots: knots.map((k) => fmt(k, 2)).join(say("number.listSeparator")),
       }),
     );
   }
