@@ -61,56 +61,57 @@ Segment wird von nur vier Punkten beeinflusst.</p>`,
   },
   matrix: {
     title: "Die Basismatrix, hergeleitet aus den Stetigkeitsbedingungen",
-    source: "7b56735c",
-    html: `<p>Im uniformen Fall ist t<sub>i+1</sub> = t<sub>i</sub> + 1, also ist jedes Segment
-Q<sub>i</sub>(t) = a t³ + b t² + c t + d mit dem lokalen t = t − t<sub>i</sub> ∈ [0, 1]. Vier Bedingungen an den
-Enden des Segments legen a, b, c fest (Q′ = 3a t² + 2b t + c, Q″ = 6a t + 2b):</p>
-<ol class="conditions">
-<li>Q′(0) = (P<sub>i−1</sub> − P<sub>i−3</sub>)/2 &nbsp;⇒&nbsp; c = (P<sub>i−1</sub> − P<sub>i−3</sub>)/2</li>
-<li>Q′(1) = (P<sub>i</sub> − P<sub>i−2</sub>)/2 &nbsp;⇒&nbsp; 3a + 2b + c = (P<sub>i</sub> − P<sub>i−2</sub>)/2</li>
-<li>Q″(0) = (P<sub>i−1</sub> − P<sub>i−2</sub>) − (P<sub>i−2</sub> − P<sub>i−3</sub>) &nbsp;⇒&nbsp; 2b = P<sub>i−3</sub> − 2P<sub>i−2</sub> + P<sub>i−1</sub></li>
-<li>Q″(1) = (P<sub>i</sub> − P<sub>i−1</sub>) − (P<sub>i−1</sub> − P<sub>i−2</sub>) &nbsp;⇒&nbsp; 6a + 2b = P<sub>i−2</sub> − 2P<sub>i−1</sub> + P<sub>i</sub></li>
-</ol>
-<p>Aufgelöst: a = (−P<sub>i−3</sub> + 3P<sub>i−2</sub> − 3P<sub>i−1</sub> + P<sub>i</sub>)/6,
-b = (3P<sub>i−3</sub> − 6P<sub>i−2</sub> + 3P<sub>i−1</sub>)/6, c = (−3P<sub>i−3</sub> + 3P<sub>i−1</sub>)/6.
-Keine der Bedingungen enthält d; die Wahl Q(0) = (P<sub>i−3</sub> + 4P<sub>i−2</sub> + P<sub>i−1</sub>)/6
-ergibt d = (P<sub>i−3</sub> + 4P<sub>i−2</sub> + P<sub>i−1</sub>)/6, also lautet die letzte Zeile von
-M<sub>BS</sub> [1 4 1 0].</p>
+    source: "692a2449",
+    html: `<p>Im uniformen Fall ist t<sub>i+1</sub> = t<sub>i</sub> + 1, also ist jedes Segment ein kubisches Polynom im
+lokalen t = t − t<sub>i</sub> ∈ [0, 1], mit seinen ersten beiden Ableitungen:</p>
+<div class="formula" data-formula="polynomial"></div>
+<p>Vier Bedingungen an den Enden des Segments legen a, b und c fest: Die Tangenten sind die Steigungen der Sehnen
+P<sub>i−3</sub>P<sub>i−1</sub> und P<sub>i−2</sub>P<sub>i</sub>, die zweiten Ableitungen die Änderungen der Steigung
+entlang des Polygons:</p>
+<div class="formula" data-formula="conditions"></div>
+<p>Aufgelöst ergeben sie a, b und c. Keine der Bedingungen enthält d; die Wahl
+Q(0) = (P<sub>i−3</sub> + 4P<sub>i−2</sub> + P<sub>i−1</sub>)/6 ergibt d, die letzte Zeile [1 4 1 0]:</p>
+<div class="formula" data-formula="solution"></div>
+<div class="formula" data-formula="matrix-equation"></div>
 <p class="typo"><strong>Druckfehler im Skript:</strong> Die Matrix dort hat die letzte Zeile [−1 4 1 0]; richtig ist
 [1 4 1 0] (das d oben). Der Wortlaut der Bedingungen 3 und 4 verwechselt außerdem die Punkte („P<sub>i−2</sub> −
 P<sub>i</sub>“) und die Reihenfolge der Differenz; die hier angegebenen Gleichungen (wie die Zeilen
 „Condition 3/4“ des Skripts selbst) sind die richtigen.</p>
-<p>Der Matrixbereich zeigt [a b c d]ᵀ = M<sub>BS</sub> · [P<sub>i−3</sub> … P<sub>i</sub>]ᵀ für das ausgewählte
-Segment mit den konkreten Zahlen; ziehen Sie einen Punkt und sehen Sie, wie sie sich ändern.</p>`,
+<p>Sehen Sie es sich im <a href="#derivation-panel">Bereich „Woher d kommt“</a> an: Verschiebt man d, gleitet Q₄
+als Ganzes, seine Tangenten an den Enden unverändert, bis die zusätzliche Bedingung es festlegt; und im Knoten
+zieht P<sub>i−2</sub> viermal so stark wie seine Nachbarn. Der Matrixbereich zeigt die Gleichung für das
+ausgewählte Segment mit den konkreten Zahlen; ziehen Sie einen Punkt und sehen Sie, wie sie sich ändern.</p>`,
   },
   blending: {
     title: "Blending-Funktionen",
-    source: "b7ac5521",
+    source: "74a29d10",
     html: `<p>Ausmultipliziert schreibt [t³ t² t 1] · M<sub>BS</sub> das Segment als gewichtete Summe seiner vier
-Punkte, Q<sub>i</sub>(t) = B<sub>i−3</sub>(t)P<sub>i−3</sub> + B<sub>i−2</sub>(t)P<sub>i−2</sub> +
-B<sub>i−1</sub>(t)P<sub>i−1</sub> + B<sub>i</sub>(t)P<sub>i</sub>, mit</p>
-<ul class="formulas">
-<li>B<sub>i−3</sub>(t) = (1 − t)³/6</li>
-<li>B<sub>i−2</sub>(t) = (3t³ − 6t² + 4)/6</li>
-<li>B<sub>i−1</sub>(t) = (−3t³ + 3t² + 3t + 1)/6</li>
-<li>B<sub>i</sub>(t) = t³/6</li>
-</ul>
-<p class="typo"><strong>Druckfehler im Skript:</strong> Dort steht B<sub>i−1</sub> mit −3t; richtig ist +3t (sonst
-ergäben die vier zusammen nicht 1).</p>
+Punkte, mit einer Blending-Funktion pro Punkt:</p>
+<div class="formula" data-formula="blending"></div>
+<p class="typo"><strong>Druckfehler im Skript:</strong> Dort steht
+<span data-formula="blending-printed">B<sub>i−1</sub> mit −3t</span>; richtig ist
+<span data-formula="blending-correct">+3t</span> (sonst ergäben die vier zusammen nicht 1).</p>
 <p>Die Gewichte sind nie negativ und ergeben zusammen immer 1. Drücken Sie <strong>Abspielen</strong>: Der Punkt
 Q(t) wandert die Kurve entlang, und der Bereich zeigt die vier Gewichte; im unteren Diagramm ist das Gewicht jedes
 Kontrollpunkts über der ganzen Kurve ein Hügel von vier Segmenten Breite.</p>`,
   },
   plotting: {
     title: "Zeichnen: Brute Force und Vorwärtsdifferenzen",
-    source: "ba58ccbc",
-    html: `<p>Das Zeichnen mit Brute Force wertet x = a<sub>x</sub>t³ + b<sub>x</sub>t² + c<sub>x</sub>t + d<sub>x</sub>
-(und y) in jedem Segment bei t = 0, δ, 2δ, … aus und verbindet die Punkte durch Strecken. Zu sehen sind die
-Abtastpunkte für δ = 0,1; ändern Sie δ mit dem Schieberegler.</p>
-<p><strong>Vorwärtsdifferenzen</strong> liefern dieselben Punkte mit drei Additionen pro Koordinate und Schritt:
-Nachdem f(0) und seine ersten drei Differenzen einmal pro Segment berechnet sind, rechnet jeder Schritt f += Δf,
-Δf += Δ²f, Δ²f += Δ³f. Wechseln Sie das Verfahren im Bereich „Ebenen“: Der größte Abstand zwischen den beiden
-Punktmengen wird angezeigt (nur Rundungsfehler).</p>`,
+    source: "f8b6a756",
+    html: `<p>Das Brute-Force-Verfahren des Skripts wertet x = a<sub>x</sub>t³ + b<sub>x</sub>t² + c<sub>x</sub>t +
+d<sub>x</sub> (und y) in jedem Segment bei t = 0, δ, 2δ, … aus und verbindet die Punkte mit MoveTo/LineTo. Hier ist
+δ = 0,25: Der Polygonzug (dunkel) ist über der exakten Kurve sichtbar kantig. Der
+<a href="#brute-force-panel">Bereich „Zeichnen: Brute Force“</a> führt die Schleife des Skripts selbst aus,
+<code>for (t = 0; t &lt;= 1; t += δ)</code>: Mit δ = 0,05 läuft sie in Gleitkommazahlen 20-mal statt 21-mal, und der
+Knoten am Ende jedes Segments wird nie gezeichnet. Die Bibliothek zählt stattdessen t = j/n.</p>
+<p><strong>Vorwärtsdifferenzen</strong> liefern dieselben Punkte mit drei Additionen pro Koordinate und Schritt,
+nachdem f₀, Δf₀, Δ²f₀ und Δ³f einmal pro Segment berechnet sind:</p>
+<div class="formula" data-formula="difference-step"></div>
+<p>Der <a href="#differences-panel">Bereich „Vorwärtsdifferenzen, mit Zahlen“</a> leitet sie her und listet die
+ersten Schritte für das ausgewählte Segment auf, mit den Zahlen zum Nachrechnen von Hand; wechseln Sie das
+Verfahren, und der größte Abstand zwischen den beiden Punktmengen wird angezeigt (nur Rundungsfehler). Der
+<a href="#speed-panel">Bereich „Tempo: gezählt und gemessen“</a> zählt die Operationen jedes Verfahrens und misst
+sie auf Ihrem Gerät.</p>`,
   },
   closed: {
     title: "Geschlossene Kurven",
@@ -136,7 +137,7 @@ letzten Punkt, sodass die Kurve in P₀ beginnt und in P<sub>m</sub> endet.</p>`
   },
   properties: {
     title: "Eigenschaften uniformer B-Splines",
-    source: "398a1fd7",
+    source: "a6f7ebe8",
     html: `<ol class="properties">
 <li><strong>Lokale Kontrolle</strong>: Jedes Segment hängt von nur vier Punkten ab (wählen Sie einen Punkt aus, um zu
 sehen, welche Segmente er bewegt).</li>
@@ -146,7 +147,8 @@ ausgewählte Segment).</li>
 <li><strong>Affine Invarianz</strong>: Die Punkte transformieren heißt die Kurve transformieren; probieren Sie den
 Bereich „Affine Invarianz“, dort bleibt die größte Abweichung auf Rundungsniveau.</li>
 <li><strong>Sehr glatt</strong>: überall C²; der Krümmungskamm (eingeschaltet) ändert sich an den Knoten ohne
-Sprünge.</li>
+Sprünge. Seine Zähne stehen auf der Außenseite jedes Bogens, vom Krümmungsmittelpunkt abgewandt (die Konvention im
+CAD), und sind dort länger, wo sich die Kurve stärker biegt.</li>
 <li><strong>Mehr Rechenaufwand</strong> als die „gleichwertige“ Bézier-Kurve: Jedes Segment braucht sein eigenes
 Matrixprodukt, und jeder Punkt wird von vier Segmenten verwendet.</li>
 </ol>`,
