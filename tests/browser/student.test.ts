@@ -323,7 +323,7 @@ describe("the student half of #11", () => {
     await expect(count.getAttribute("data-done")).resolves.toBe("true");
     // The blending lesson: B_{i−2} = B_{i−1} at t = ½, found with the slider.
     await page.locator("#lesson-select").selectOption("3");
-    await page.getByRole("slider", { name: "Parameter t" }).fill("0.5");
+    await page.getByRole("slider", { name: "Global parameter u" }).fill("0.5");
     await expect(
       page.locator('[data-exercise="blending.equal"]').getAttribute("data-done"),
     ).resolves.toBe("true");

@@ -31,6 +31,7 @@ export const t: Translator = Object.defineProperties(
     short: { value: (v: number, digits?: number) => current.short(v, digits) },
     pair: { value: (x: number, y: number, digits?: number) => current.pair(x, y, digits) },
     int: { value: (v: number) => current.int(v) },
+    count: { value: (v: number) => current.count(v) },
     lookup: { value: (key: string, p?: Params) => current.lookup(key, p) },
   },
 );

@@ -9,7 +9,7 @@
 import type { BSplineCurve } from "../index.js";
 import type { WorldPoint } from "../model.js";
 import { subscript } from "../model.js";
-import { fmt, h } from "./dom.js";
+import { h } from "./dom.js";
 import { matrixEquation, matrixEquationWithNumbers } from "./formulas.js";
 import { t } from "./locale.js";
 import { fenced, math, mi, mn, mo, mrow, msub, msup, num, sum } from "./mathml.js";
@@ -49,6 +49,11 @@ function polynomial(eq: AxisEquation, segment: number): Element {
   }));
   const name = msub(mi("Q"), mrow(mn(String(segment + 3)), mo(","), mi(eq.axis)));
   return math("block", mrow(name, fenced("(", mi("t"), ")"), mo("="), sum(terms)));
+}
+
+/** The attributes of an equation's box: a keyboard-reachable region with a name. */
+function scrollable(label: string): Record<string, string> {
+  return { class: "equation", tabindex: "0", role: "group", "aria-label": label };
 }
 
 /** The matrix equation of one axis, with the corrected entry of the last row marked. */
@@ -110,8 +115,11 @@ export function renderSelectionPanel(
       }),
     ),
     h("p", { class: "eq-caption", text: t("demo.matrix.caption") }),
-    h("div", { class: "equation" }, matrixEquation()),
-    ...eqs.map((eq) => h("div", { class: "equation" }, equationFor(eq, indices))),
+    // Wide equations scroll sideways on a phone: each is a focusable, named region then.
+    h("div", scrollable(t("demo.matrix.general")), matrixEquation()),
+    ...eqs.map((eq) =>
+      h("div", scrollable(t("demo.matrix.equation", { axis: eq.axis })), equationFor(eq, indices)),
+    ),
     ...eqs.map((eq) => h("div", { class: "poly" }, polynomial(eq, k))),
     h("p", {
       class: "typo",

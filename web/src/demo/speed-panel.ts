@@ -13,6 +13,7 @@ import type { DemoApp } from "./app.js";
 import { setHeading } from "./collapsible.js";
 import { byId, fmt, h } from "./dom.js";
 import { countOperations, EVALUATION_METHODS, type EvaluationMethod } from "./evaluation.js";
+import { t } from "./locale.js";
 import { say } from "./say.js";
 import { measureSpeed, pageYield, SPEED_CASES, type SpeedResult } from "./speed.js";
 import { DEFAULT_POINTS } from "./state.js";
@@ -136,7 +137,7 @@ export function mountSpeedPanel(app: DemoApp): void {
           status.textContent = say("speed.progress", { done: String(done), total: String(total) });
           table.replaceChildren(
             h("caption", {
-              text: say("speed.caption", { points: result.points }),
+              text: say("speed.caption", { points: t.count(result.points) }),
             }),
             h(
               "thead",

@@ -213,6 +213,7 @@ export const de: Readonly<Record<StringKey, string>> = {
   "demo.matrix.segment.closed":
     " (i = {i}) ist durch Pᵢ₋₃…Pᵢ = {points} bestimmt (Indizes mod n); es bleibt innerhalb ihrer konvexen Hülle (schattiert).",
   "demo.matrix.caption": "Die Matrixgleichung des Skripts, für x und für y:",
+  "demo.matrix.general": "Die Matrixgleichung",
   "demo.matrix.equation": "Gleichung für {axis}",
   "demo.matrix.typoCell": "Im Skript steht hier −1; richtig ist +1 (ein Druckfehler)",
   "demo.matrix.typo":

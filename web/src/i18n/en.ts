@@ -213,6 +213,7 @@ export const en = {
   "demo.matrix.segment.closed":
     " (i = {i}) is determined by Pᵢ₋₃…Pᵢ = {points} (indices mod n); it stays inside their convex hull (shaded).",
   "demo.matrix.caption": "The matrix equation of the notes, for x and for y:",
+  "demo.matrix.general": "The matrix equation",
   "demo.matrix.equation": "Equation for {axis}",
   "demo.matrix.typoCell": "The notes print −1 here; it is +1 (a typo)",
   "demo.matrix.typo":

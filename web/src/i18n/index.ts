@@ -55,6 +55,8 @@ export interface Translator {
   pair(x: number, y: number, digits?: number): string;
   /** An integer with ASCII digits and hyphen-minus, as accessible names use them ("-12"). */
   int(value: number): string;
+  /** A count with the locale's digit grouping, for large numbers in prose: "1,000,000", "1.000.000". */
+  count(value: number): string;
   /** The text of a key that may not exist (keys made at run time, e.g. per lesson); undefined if absent. */
   lookup(key: string, params?: Params): string | undefined;
 }
@@ -88,6 +90,7 @@ function makeTranslator(locale: Locale): Translator {
   const fixed = new Map<number, Intl.NumberFormat>();
   const upTo = new Map<number, Intl.NumberFormat>();
   const rules = new Intl.PluralRules(locale);
+  const grouped = new Intl.NumberFormat(locale, { maximumFractionDigits: 0 });
   const format = (n: number) => minus(general.format(n));
   const num = (value: number, digits = 2): string => {
     if (!Number.isFinite(value)) return String(value);
@@ -135,6 +138,9 @@ function makeTranslator(locale: Locale): Translator {
     int(value: number): string {
       const r = Math.round(value);
       return String(Object.is(r, -0) ? 0 : r);
+    },
+    count(value: number): string {
+      return grouped.format(Math.round(value));
     },
     lookup,
   });
