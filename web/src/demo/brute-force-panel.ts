@@ -12,6 +12,7 @@ import type { SampleMethod } from "../model.js";
 import type { DemoApp } from "./app.js";
 import { setHeading } from "./collapsible.js";
 import { byId, h } from "./dom.js";
+import { t } from "./locale.js";
 import type { OverlayChannel } from "./overlays.js";
 import { notesLoop } from "./plotting.js";
 import { say } from "./say.js";
@@ -107,7 +108,7 @@ function buildPanel(body: HTMLElement): Controls {
   const c: Controls = {
     polyline: h("input", { type: "checkbox", id: "brute-polyline" }),
     steps: QUICK_STEPS.map((d) =>
-      h("button", { type: "button", class: "step", "data-step": String(d), text: `δ = ${d}` }),
+      h("button", { type: "button", class: "step", "data-step": String(d), text: `δ = ${t.short(d)}` }),
     ),
     method: h(
       "select",
