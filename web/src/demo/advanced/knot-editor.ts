@@ -9,60 +9,22 @@
  * @module
  */
 import { BSplineCurve, type CurveOptions } from "../../index.js";
-import { subscript } from "../../model.js";
-import { BlendingPanel } from "../blending-panel.js";
 import { fmt, h } from "../dom.js";
-import { drawPlot, type PlotSeries, plotScales } from "../plot.js";
-import { isDark } from "../theme.js";
-import { basisFunctions } from "./basis.js";
+import { plotScales } from "../plot.js";
+import { type KnotModel, KnotPlot, knotGroups, PLOT_HEIGHT } from "./knot-plot.js";
 import { say } from "./strings.js";
 
-/** Height of the knot number line under the plot (CSS px). */
-const LINE_HEIGHT = 56;
-const PLOT_HEIGHT = 170;
+export { type KnotModel, knotGroups } from "./knot-plot.js";
+
 /** Pointer values snap to this step, and onto a neighbour within this many CSS px. */
 const SNAP_STEP = 0.05;
 const SNAP_PX = 8;
-
-/** What the editor shows and edits. */
-export interface KnotModel {
-  degree: number;
-  /** The full knot vector (explicit, or the default one). */
-  knots: readonly number[];
-  /** Whether the knots can be changed (open curves of control points). */
-  editable: boolean;
-  /** The curve's u at the cursor, or undefined. */
-  u?: number;
-  /** The selected point, whose basis function is drawn strongly. */
-  selected?: number;
-}
 
 export interface KnotEditorHost {
   /** The constructor options the new knots would make, for checking them in the core. */
   optionsFor(knots: number[]): { points: [number, number][]; options: CurveOptions };
   /** Applies new knots; `session` names one drag or focus visit (one undo step). */
   apply(knots: number[], session: string): void;
-}
-
-/** Groups of equal knots: [first index, last index]. */
-export function knotGroups(knots: readonly number[]): [number, number][] {
-  const groups: [number, number][] = [];
-  knots.forEach((t, j) => {
-    const last = groups[groups.length - 1];
-    if (last && knots[last[1]] === t) last[1] = j;
-    else groups.push([j, j]);
-  });
-  return groups;
-}
-
-/** The palette of the figure (CSS `--bspline-palette`). */
-function palette(): string[] {
-  const text = getComputedStyle(document.documentElement).getPropertyValue("--bspline-palette");
-  const list = text
-    .split(",")
-    .map((c) => c.trim())
-    .filter(Boolean);
-  return list.length ? list : ["#0072b2", "#d55e00", "#009e73", "#cc79a7"];
 }
 
 export class KnotEditor {
@@ -77,13 +39,13 @@ export class KnotEditor {
   #range: [number, number] = [0, 1];
   #frozen = false;
   #session = 0;
-  #basisKey = "";
-  #basis: Float64Array[] = [];
+  readonly #plot: KnotPlot;
   #drag: { pointerId: number; group: [number, number]; index?: number; x0: number } | undefined;
 
   constructor(host: KnotEditorHost) {
     this.#host = host;
     this.#canvas = h("canvas", { class: "basis-plot", role: "img" });
+    this.#plot = new KnotPlot(this.#canvas);
     this.#line = h("div", {
       class: "knot-line",
       role: "group",
@@ -127,54 +89,7 @@ export class KnotEditor {
 
   /** Redraws the plot and the number line (after a theme or size change, or a new u). */
   draw(): void {
-    const model = this.#model;
-    const canvas = this.#canvas;
-    if (!model) return;
-    const w = Math.max(200, Math.round(canvas.clientWidth || 320));
-    const height = PLOT_HEIGHT + LINE_HEIGHT;
-    const dpr = globalThis.devicePixelRatio || 1;
-    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(height * dpr)) {
-      canvas.width = Math.round(w * dpr);
-      canvas.height = Math.round(height * dpr);
-    }
-    const ctx = canvas.getContext("2d");
-    if (!ctx) return;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const { degree: p, knots } = model;
-    const theme = BlendingPanel.theme(isDark());
-    const series = this.#series(model);
-    const [xMin, xMax] = this.#range;
-    const distinct = [...new Set(knots)];
-    const step = Math.ceil(distinct.length / Math.max(2, Math.floor(w / 48)));
-    drawPlot(ctx, {
-      width: w,
-      height: PLOT_HEIGHT,
-      xMin,
-      xMax,
-      yMax: 1,
-      series,
-      xTicks: distinct
-        .filter((_, j) => j % step === 0)
-        .map((v) => ({ value: v, label: fmt(v, 2) })),
-      yTicks: [0, 0.5, 1],
-      cursor: model.u,
-      theme,
-    });
-    const s = plotScales({ width: w, height: PLOT_HEIGHT, xMin, xMax, yMax: 1 });
-    // The domain [t_p, t_n]: where the curve lives.
-    const n = knots.length - p - 1;
-    ctx.globalAlpha = isDark() ? 0.12 : 0.08;
-    ctx.fillStyle = theme.text;
-    ctx.fillRect(s.x(knots[p]), s.y(1), s.x(knots[n]) - s.x(knots[p]), s.y(0) - s.y(1));
-    ctx.globalAlpha = 1;
-    this.#drawLine(ctx, w, s.x, theme.text, theme.background);
-    canvas.setAttribute(
-      "aria-label",
-      say("advanced.knots.plot", {
-        degree: String(p),
-        knots: knots.map((k) => fmt(k, 2)).join(say("number.listSeparator")),
-      }),
-    );
+    if (this.#model) this.#plot.draw(this.#model, this.#range);
   }
 
   /** Moves the cursor to u (the current parameter) and redraws. */
@@ -188,84 +103,6 @@ export class KnotEditor {
   say(text: string, kind: "info" | "error" = "info"): void {
     this.#status.textContent = text;
     this.#status.dataset.kind = kind;
-  }
-
-  #series(model: KnotModel): PlotSeries[] {
-    const { degree: p, knots } = model;
-    const key = `${p}|${knots.join(",")}`;
-    if (key !== this.#basisKey) {
-      try {
-        this.#basis = basisFunctions(knots, p);
-      } catch {
-        this.#basis = [];
-      }
-      this.#basisKey = key;
-    }
-    const colours = palette();
-    const series: PlotSeries[] = [];
-    const spans: [number, number][] = [];
-    for (let j = 0; j + 1 < knots.length; j++)
-      if (knots[j] < knots[j + 1]) spans.push([knots[j], knots[j + 1]]);
-    const per = (this.#basis[0]?.length ?? 0) / 2 - 1;
-    const perSpan = spans.length ? per / spans.length : 0;
-    this.#basis.forEach((samples, i) => {
-      const strong = model.selected === undefined || model.selected === i;
-      let peak = { value: -1, span: 0 };
-      const own: PlotSeries[] = [];
-      spans.forEach(([a, b], k) => {
-        const values: number[] = [];
-        for (let j = 0; j <= perSpan; j++) values.push(samples[2 * (k * perSpan + j) + 1]);
-        const top = Math.max(...values);
-        if (!(top > 1e-9)) return;
-        if (top > peak.value) peak = { value: top, span: own.length };
-        own.push({
-          values,
-          x0: a,
-          x1: b,
-          color: colours[i % colours.length],
-          width: strong ? 2.5 : 1.25,
-        });
-      });
-      if (own[peak.span]) own[peak.span].peakLabel = `N${subscript(i)}`;
-      series.push(...own);
-    });
-    return series;
-  }
-
-  #drawLine(
-    ctx: CanvasRenderingContext2D,
-    w: number,
-    x: (v: number) => number,
-    text: string,
-    background: string,
-  ): void {
-    const model = this.#model as KnotModel;
-    const y = PLOT_HEIGHT + 30;
-    ctx.fillStyle = background;
-    ctx.fillRect(0, PLOT_HEIGHT, w, LINE_HEIGHT);
-    ctx.strokeStyle = text;
-    ctx.fillStyle = text;
-    ctx.lineWidth = 1.5;
-    ctx.beginPath();
-    ctx.moveTo(x(this.#range[0]), y);
-    ctx.lineTo(x(this.#range[1]), y);
-    ctx.stroke();
-    ctx.font = "11px system-ui, sans-serif";
-    ctx.textAlign = "center";
-    ctx.textBaseline = "bottom";
-    for (const [first, last] of knotGroups(model.knots)) {
-      const m = last - first + 1;
-      const cx = x(model.knots[first]);
-      for (let r = 0; r < m; r++) {
-        ctx.beginPath();
-        ctx.moveTo(cx, y - 3 - 7 * r);
-        ctx.lineTo(cx - 5, y + 5 - 7 * r);
-        ctx.lineTo(cx + 5, y + 5 - 7 * r);
-        ctx.closePath();
-        ctx.fill();
-      }
-      if (m > 1) ctx.fillText(`×${m}`, cx, y - 6 - 7 * (m - 1));
-    }
   }
 
   #addHandle(): HTMLElement {
