@@ -15,7 +15,7 @@ import { AxeBuilder } from "@axe-core/playwright";
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { LESSONS } from "../../web/src/demo/lessons.js";
-import { de } from "../../web/src/i18n/de.js";
+import { DEMO_LOCALES } from "../../web/src/i18n/demo.js";
 import { lessonText } from "../../web/src/i18n/lessons.js";
 import {
   collectErrors,
@@ -208,11 +208,11 @@ describe("German", () => {
     );
     await expect(page.getByRole("combobox", { name: "Sprache" }).count()).resolves.toBe(1);
     // #9's panel, built again in German.
-    await expect(page.getByRole("checkbox", { name: de["advanced.toggle"] }).count()).resolves.toBe(
-      1,
-    );
     await expect(
-      page.getByRole("heading", { name: de["advanced.heading"], level: 2 }).count(),
+      page.getByRole("checkbox", { name: DEMO_LOCALES.de["advanced.toggle"] }).count(),
+    ).resolves.toBe(1);
+    await expect(
+      page.getByRole("heading", { name: DEMO_LOCALES.de["advanced.heading"], level: 2 }).count(),
     ).resolves.toBe(1);
     await expect(
       page.getByRole("checkbox", { name: "de-Boor-Konstruktion" }).count(),
@@ -265,7 +265,7 @@ describe("German with #9's advanced mode", () => {
     const { context, page, errors } = await openDemo(`#${SEVEN}&a=1&deg=2`);
     await page.getByRole("combobox", { name: "Language" }).selectOption("de");
     await expect(
-      page.getByRole("checkbox", { name: de["advanced.toggle"] }).isChecked(),
+      page.getByRole("checkbox", { name: DEMO_LOCALES.de["advanced.toggle"] }).isChecked(),
     ).resolves.toBe(true);
     await expect(page.locator("#parameter-readout").textContent()).resolves.toMatch(/Intervall/);
     expect(errors).toEqual([]);

@@ -6,7 +6,7 @@
  * progress survives a reload.
  * @module
  */
-import type { StringKey } from "../i18n/index.js";
+import type { StringKey } from "../i18n/demo.js";
 import type { DemoApp } from "./app.js";
 import { byId, h } from "./dom.js";
 import {

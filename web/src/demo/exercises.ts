@@ -12,7 +12,7 @@
  */
 import type { BSplineCurve } from "../curve.js";
 import type { Selection } from "../figure/index.js";
-import type { StringKey } from "../i18n/index.js";
+import type { StringKey } from "../i18n/demo.js";
 import type { Layers, SampleMethod, WorldPoint } from "../model.js";
 import { notesLoop } from "./plotting.js";
 

@@ -3,7 +3,7 @@
  * tables (i18n/en.ts, de.ts) as `glossary.<term>.term` / `.html`.
  * @module
  */
-import type { StringKey } from "../i18n/index.js";
+import type { StringKey } from "../i18n/demo.js";
 import { h } from "./dom.js";
 import { t } from "./locale.js";
 

@@ -5,7 +5,7 @@
  * `knots`, `weights` and `interpolate` for a curve beyond the notes (see advanced/io.ts).
  * @module
  */
-import { type Translator, translator } from "../i18n/index.js";
+import { type Translator, translator } from "../i18n/demo.js";
 import type { WorldPoint } from "../model.js";
 import { MAX_COORDINATE, MAX_POINTS } from "./state.js";
 

@@ -17,7 +17,7 @@ import {
   type StringKey,
   type Translator,
   translator,
-} from "../i18n/index.js";
+} from "../i18n/demo.js";
 
 let current: Translator = translator("en");
 

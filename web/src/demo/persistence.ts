@@ -5,7 +5,7 @@
  * starts from the defaults (and lesson 1). A link that names no lesson keeps the work and says so.
  * @module
  */
-import { isLocale } from "../i18n/index.js";
+import { isLocale } from "../i18n/demo.js";
 import { findLesson, readLink } from "./deep-link.js";
 import { type DemoState, decodeState, defaultState, encodeState } from "./state.js";
 

@@ -4,7 +4,7 @@
  * serves the whole demo: this is {@link t} from `locale.ts` under the name the panels use.
  * @module
  */
-import type { Params, StringKey } from "../i18n/index.js";
+import type { Params, StringKey } from "../i18n/demo.js";
 import { t } from "./locale.js";
 
 /** The string `key` in the demo's language, with `{name}` parameters filled in. */

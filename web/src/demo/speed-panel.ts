@@ -7,7 +7,7 @@
  * @module
  */
 
-import type { StringKey } from "../i18n/index.js";
+import type { StringKey } from "../i18n/demo.js";
 import { BSplineCurve } from "../index.js";
 import type { DemoApp } from "./app.js";
 import { setHeading } from "./collapsible.js";

@@ -12,7 +12,7 @@
  * `deg`, `k`, `w`, `ip` (see advanced/state.ts).
  * @module
  */
-import { isLocale, type Locale } from "../i18n/index.js";
+import { isLocale, type Locale } from "../i18n/demo.js";
 import { SEVEN_POINTS } from "../lessons.js";
 import {
   DEFAULT_LAYERS,

@@ -14,6 +14,10 @@
  * Keys are flat, one block per feature (`figure.…`, `element.…`, `demo.…`); a plural is a pair of
  * keys `name.one` / `name.other` (both languages here have these two categories). Visible text
  * uses the locale's numbers; JSON, links and attribute values never do.
+ *
+ * This module's {@link translator} knows the figure's and the element's strings (`en.ts`, `de.ts`),
+ * which is all `standalone.js` carries; the demo's translator (`demo.ts`, made by
+ * {@link translators}) adds the tables of the demo's own panels (`demo-en.ts`, `demo-de.ts`).
  * @module
  */
 import { de } from "./de.js";
@@ -33,20 +37,19 @@ export const LOCALE_CODES: readonly Locale[] = Object.freeze(Object.keys(LOCALES
 /** Parameters of a string: numbers are formatted for the locale (at most 2 decimals). */
 export type Params = Readonly<Record<string, string | number>>;
 
-/** The base names of plural keys: `count.points` for `count.points.one` / `count.points.other`. */
-export type PluralKey = StringKey extends infer K
-  ? K extends `${infer Base}.other`
-    ? Base
-    : never
-  : never;
+/** The base names of the plural keys among `K`: `count.points` for `count.points.one` / `….other`. */
+export type PluralOf<K extends string> = K extends `${infer Base}.other` ? Base : never;
 
-/** Looks strings up in one locale's table. */
-export interface Translator {
-  (key: StringKey, params?: Params): string;
+/** The base names of the plural keys of the figure's and the element's tables. */
+export type PluralKey = PluralOf<StringKey>;
+
+/** Looks strings up in one locale's table (keys `K`: those of `en.ts` unless said otherwise). */
+export interface Translator<K extends string = StringKey> {
+  (key: K, params?: Params): string;
   /** The locale of the table. */
   readonly locale: Locale;
   /** `key.one` or `key.other` for `count` (with `{count}` formatted), by `Intl.PluralRules`. */
-  plural(key: PluralKey, count: number, params?: Params): string;
+  plural(key: PluralOf<K>, count: number, params?: Params): string;
   /** A number with exactly `digits` decimals, a real minus sign and no "−0" ("−1,50" in German). */
   num(value: number, digits?: number): string;
   /** A number with at most `digits` decimals (no trailing zeros), a real minus sign: "0,5". */
@@ -70,8 +73,6 @@ export function isLocale(tag: unknown): tag is Locale {
   return typeof tag === "string" && Object.hasOwn(LOCALES, tag);
 }
 
-const cache = new Map<Locale, Translator>();
-
 function fill(text: string, params: Params | undefined, format: (n: number) => string): string {
   if (!params) return text;
   return text.replace(/\{(\w+)\}/g, (whole, name: string) => {
@@ -81,9 +82,12 @@ function fill(text: string, params: Params | undefined, format: (n: number) => s
   });
 }
 
-function makeTranslator(locale: Locale): Translator {
-  const table: Readonly<Record<string, string>> = LOCALES[locale];
-  const fallback: Readonly<Record<string, string>> = en;
+/** One string table per locale, each with the same keys `K`. */
+export type Tables<K extends string> = { readonly [L in Locale]: Readonly<Record<K, string>> };
+
+function makeTranslator<K extends string>(locale: Locale, tables: Tables<K>): Translator<K> {
+  const table: Readonly<Record<string, string>> = tables[locale];
+  const fallback: Readonly<Record<string, string>> = tables.en;
   const general = new Intl.NumberFormat(locale, { maximumFractionDigits: 2, useGrouping: false });
   const fixed = new Map<number, Intl.NumberFormat>();
   const upTo = new Map<number, Intl.NumberFormat>();
@@ -108,10 +112,10 @@ function makeTranslator(locale: Locale): Translator {
     const text = Object.hasOwn(table, key) ? table[key] : fallback[key];
     return text === undefined ? undefined : fill(text, params, format);
   };
-  const t = ((key: StringKey, params?: Params) => lookup(key, params) ?? key) as Translator;
+  const t = ((key: K, params?: Params) => lookup(key, params) ?? key) as Translator<K>;
   return Object.assign(t, {
     locale,
-    plural(key: PluralKey, count: number, params?: Params): string {
+    plural(key: PluralOf<K>, count: number, params?: Params): string {
       const category = rules.select(count);
       const text =
         lookup(`${key}.${category}`, { count, ...params }) ??
@@ -140,15 +144,26 @@ function makeTranslator(locale: Locale): Translator {
   });
 }
 
-/** The translator for `locale` (one per locale, cached). */
-export function translator(locale: Locale = "en"): Translator {
-  let t = cache.get(locale);
-  if (!t) {
-    t = makeTranslator(locale);
-    cache.set(locale, t);
-  }
-  return t;
+/**
+ * The lookup of translators over `tables`: `(locale) => Translator`, one per locale, made on first
+ * use and cached. A key missing from a locale's table falls back to the English one.
+ */
+export function translators<K extends string>(
+  tables: Tables<K>,
+): (locale?: Locale) => Translator<K> {
+  const cache = new Map<Locale, Translator<K>>();
+  return (locale = "en") => {
+    let t = cache.get(locale);
+    if (!t) {
+      t = makeTranslator(locale, tables);
+      cache.set(locale, t);
+    }
+    return t;
+  };
 }
+
+/** The translator of the figure's and the element's strings for `locale` (cached). */
+export const translator: (locale?: Locale) => Translator = translators(LOCALES);
 
 /** Intl writes a hyphen-minus; visible numbers get the real minus sign (U+2212). */
 function minus(text: string): string {

@@ -10,7 +10,7 @@
  * translation without `source` follows its English by construction (built from the same tables).
  * @module
  */
-import { de } from "./de.js";
+import { demoDe } from "./demo-de.js";
 import type { Locale } from "./index.js";
 
 /** One lesson's texts in one language. */
@@ -165,7 +165,7 @@ Sie, wie viel sich von jeder Kurve bewegt.</p>`,
     title: "Jenseits des Skripts: ein exakter Kreis",
     // #9 writes this lesson from the string tables: its German is there.
     html: ["circle1", "circle2", "circle3"]
-      .map((k) => `<p>${de[`advanced.lesson.${k}` as keyof typeof de]}</p>`)
+      .map((k) => `<p>${demoDe[`advanced.lesson.${k}` as keyof typeof demoDe]}</p>`)
       .join("\n"),
   },
 };

@@ -8,8 +8,7 @@ import { knotGroups } from "../../src/demo/advanced/knot-editor.js";
 import { checkSpline, encodeAdvanced } from "../../src/demo/advanced/state.js";
 import { decodeState, defaultState, encodeState } from "../../src/demo/state.js";
 import { buildCurve, readSpline } from "../../src/figure/spline.js";
-import { de } from "../../src/i18n/de.js";
-import { en } from "../../src/i18n/en.js";
+import { DEMO_LOCALES } from "../../src/i18n/demo.js";
 import { clampedKnots, init } from "../../src/node.js";
 
 beforeAll(() => init());
@@ -167,6 +166,7 @@ describe("advanced mode in JSON", () => {
 describe("the string tables", () => {
   it("have the same advanced keys and parameters in English and German", () => {
     const params = (text: string) => [...text.matchAll(/\{(\w+)\}/g)].map((m) => m[1]).sort();
+    const { en, de } = DEMO_LOCALES;
     const keys = Object.keys(en).filter((k) => k.startsWith("advanced."));
     expect(keys.length).toBeGreaterThan(80);
     for (const key of keys) {

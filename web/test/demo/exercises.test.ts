@@ -9,8 +9,7 @@ import {
 } from "../../src/demo/exercise-panel.js";
 import { EXERCISES, type ExerciseState, movedPoint, type Shape } from "../../src/demo/exercises.js";
 import { LESSONS } from "../../src/demo/lessons.js";
-import { de } from "../../src/i18n/de.js";
-import { en } from "../../src/i18n/en.js";
+import { DEMO_LOCALES } from "../../src/i18n/demo.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
 import { DEFAULT_LAYERS, type WorldPoint } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
@@ -72,6 +71,7 @@ describe("exercises", () => {
   });
 
   it("have their texts in English and German", () => {
+    const { en, de } = DEMO_LOCALES;
     for (const key of exerciseKeys()) {
       expect(en[key], key).toBeTruthy();
       expect(de[key], key).toBeTruthy();

@@ -1,7 +1,7 @@
 import { beforeAll, describe, expect, it } from "vitest";
 import { GLOSSARY_TERMS } from "../../src/demo/glossary.js";
 import { fromPreset, LESSONS } from "../../src/demo/lessons.js";
-import { en } from "../../src/i18n/en.js";
+import { DEMO_LOCALES } from "../../src/i18n/demo.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
 import { LAYER_KEYS, segmentCountFor } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
@@ -113,7 +113,7 @@ describe("lessons", () => {
   });
 
   it("the glossary covers the terms that differ between sources", () => {
-    const terms = GLOSSARY_TERMS.map((g) => en[`glossary.${g}.term`]).join(" | ");
+    const terms = GLOSSARY_TERMS.map((g) => DEMO_LOCALES.en[`glossary.${g}.term`]).join(" | ");
     for (const t of ["Open", "clamped", "closed", "Knot", "Segment", "de Boor", "Uniform"]) {
       expect(terms).toContain(t);
     }

@@ -1,48 +1,95 @@
 // The string tables (web/src/i18n/): the same keys and parameters in every language, German
-// complete, the page's markup naming only keys that exist, and the translator's formatting.
-import { readFileSync } from "node:fs";
+// complete, in each part (the figure's and the element's, en.ts/de.ts, which standalone.js
+// carries; the demo's own, demo-en.ts/demo-de.ts), the figure's part holding only what code
+// outside demo/ can name, the page's markup naming only keys that exist, and the translator's
+// formatting.
+import { readdirSync, readFileSync } from "node:fs";
+import { join } from "node:path";
 import { describe, expect, it } from "vitest";
 import { LESSONS } from "../../src/demo/lessons.js";
 import { markupKeys } from "../../src/demo/locale.js";
-import { de } from "../../src/i18n/de.js";
-import { en } from "../../src/i18n/en.js";
 import {
-  LOCALES,
-  parametersOf,
-  resolveLocale,
-  type StringKey,
-  translator,
-} from "../../src/i18n/index.js";
+  DEMO_LOCALES,
+  type StringKey as DemoStringKey,
+  translator as demoTranslator,
+} from "../../src/i18n/demo.js";
+import { demoDe } from "../../src/i18n/demo-de.js";
+import { demoEn } from "../../src/i18n/demo-en.js";
+import { en } from "../../src/i18n/en.js";
+import { LOCALES, parametersOf, resolveLocale, translator } from "../../src/i18n/index.js";
 import { fingerprint, LESSONS_DE, lessonText } from "../../src/i18n/lessons.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
 import { LAYERS } from "../../src/model.js";
 
 const keys = (table: object) => Object.keys(table).sort();
 
+/** The parts of the tables, each complete in every language on its own. */
+const PARTS: Record<string, Readonly<Record<string, Readonly<Record<string, string>>>>> = {
+  "figure and element (en.ts, de.ts)": LOCALES,
+  "demo (demo-en.ts, demo-de.ts)": { en: demoEn, de: demoDe },
+};
+
+/** The TypeScript sources outside demo/ and i18n/: what the figure, the element and embed.html run. */
+function sharedSources(): string {
+  const src = new URL("../../src/", import.meta.url).pathname;
+  const files = (readdirSync(src, { recursive: true }) as string[]).filter(
+    (f) => f.endsWith(".ts") && !/^(demo|i18n)[\\/]/.test(f),
+  );
+  return files.map((f) => readFileSync(join(src, f), "utf8")).join("\n");
+}
+
 describe("the string tables", () => {
-  it("have identical keys in every language", () => {
-    for (const [locale, table] of Object.entries(LOCALES)) {
-      expect(keys(table), locale).toEqual(keys(en));
+  for (const [part, tables] of Object.entries(PARTS)) {
+    describe(part, () => {
+      it("have identical keys in every language", () => {
+        for (const [locale, table] of Object.entries(tables)) {
+          expect(keys(table), locale).toEqual(keys(tables.en));
+        }
+      });
+
+      it("have identical {parameters} for every key", () => {
+        for (const [locale, table] of Object.entries(tables)) {
+          for (const key of keys(tables.en)) {
+            expect(parametersOf(table[key]), `${locale} ${key}`).toEqual(
+              parametersOf(tables.en[key]),
+            );
+          }
+        }
+      });
+
+      it("give every plural both forms", () => {
+        const all = keys(tables.en);
+        for (const key of all) {
+          if (key.endsWith(".one")) expect(all, key).toContain(key.replace(/one$/, "other"));
+          if (key.endsWith(".other")) expect(all, key).toContain(key.replace(/other$/, "one"));
+        }
+      });
+    });
+  }
+
+  it("put no key in both parts, and the demo's translator sees both", () => {
+    const figure = new Set(keys(en));
+    expect(keys(demoEn).filter((k) => figure.has(k))).toEqual([]);
+    for (const [locale, table] of Object.entries(DEMO_LOCALES)) {
+      expect(keys(table), locale).toEqual([...keys(en), ...keys(demoEn)].sort());
     }
   });
 
-  it("have identical {parameters} for every key", () => {
-    for (const [locale, table] of Object.entries(LOCALES)) {
-      for (const key of keys(en) as StringKey[]) {
-        expect(parametersOf(table[key]), `${locale} ${key}`).toEqual(parametersOf(en[key]));
-      }
-    }
-  });
-
-  it("give every plural both forms", () => {
-    for (const key of keys(en)) {
-      if (key.endsWith(".one")) expect(keys(en), key).toContain(key.replace(/one$/, "other"));
-      if (key.endsWith(".other")) expect(keys(en), key).toContain(key.replace(/other$/, "one"));
-    }
+  it("keep in the figure's part only keys that code outside demo/ names (standalone.js carries them)", () => {
+    // Static keys are checked by the types (StringKey); the one key made at run time outside
+    // demo/ is a lesson preset's caption (`preset.${name}.caption`, element-attributes.ts).
+    const text = sharedSources();
+    const unnamed = keys(en).filter((key) => {
+      if (/^preset\.[^.]+\.caption$/.test(key)) return false;
+      const base = key.replace(/\.(one|other)$/, "");
+      return !text.includes(`"${key}"`) && !text.includes(`"${base}"`);
+    });
+    expect(unnamed).toEqual([]);
   });
 
   it("translate German: only notation and loanwords read the same as in English", () => {
-    const same = (keys(en) as StringKey[]).filter((k) => de[k] === en[k]);
+    const { en: english, de: german } = DEMO_LOCALES;
+    const same = (keys(english) as DemoStringKey[]).filter((k) => german[k] === english[k]);
     expect(same.sort()).toEqual(
       [
         "advanced.degree.option", // "{degree}"
@@ -68,11 +115,11 @@ describe("the string tables", () => {
   });
 
   it("name every layer, lesson preset and glossary term of the page", () => {
-    for (const { key } of LAYERS) expect(keys(en)).toContain(`layer.${key}`);
+    for (const { key } of LAYERS) expect(keys(demoEn)).toContain(`layer.${key}`);
     for (const name of Object.keys(LESSON_PRESETS))
       expect(keys(en)).toContain(`preset.${name}.caption`);
     for (const [name, preset] of Object.entries(LESSON_PRESETS)) {
-      expect(en[`preset.${name}.caption` as StringKey], name).toBe(preset.caption);
+      expect((en as Record<string, string>)[`preset.${name}.caption`], name).toBe(preset.caption);
     }
   });
 
@@ -89,7 +136,8 @@ describe("the string tables", () => {
     const html = readFileSync(new URL("../../index.html", import.meta.url), "utf8");
     const named = markupKeys(html);
     expect(named.length).toBeGreaterThan(50);
-    for (const key of named) expect(keys(en), key).toContain(key);
+    const all = keys(DEMO_LOCALES.en);
+    for (const key of named) expect(all, key).toContain(key);
     // The markup's text is the English table's (so that the page reads the same before and after).
     for (const m of html.matchAll(/data-i18n="([^"]+)"[^>]*>([^<]*)</g)) {
       const text = m[2]
@@ -98,7 +146,7 @@ describe("the string tables", () => {
         .replace(/&lt;/g, "<")
         .replace(/&gt;/g, ">")
         .replace(/&amp;/g, "&");
-      if (text) expect(en[m[1] as StringKey], m[1]).toBe(text);
+      if (text) expect(DEMO_LOCALES.en[m[1] as DemoStringKey], m[1]).toBe(text);
     }
   });
 });
@@ -164,7 +212,8 @@ describe("translator", () => {
       "Kontrollpunkt P3 bei (1; 2)",
     );
     expect(de.lookup("no.such.key")).toBeUndefined();
-    expect(de("demo.lesson.counter", { n: 2, count: 9 })).toBe("Lektion 2 von 9");
+    expect(de.lookup("demo.lesson.counter")).toBeUndefined(); // the demo's own: not in the figure's
+    expect(demoTranslator("de")("demo.lesson.counter", { n: 2, count: 9 })).toBe("Lektion 2 von 9");
   });
 
   it("resolves BCP 47 tags to a supported locale", () => {

@@ -4,7 +4,7 @@
  * @module
  */
 import { isUniformCubic, readSpline } from "../../figure/spline.js";
-import type { StringKey } from "../../i18n/index.js";
+import type { StringKey } from "../../i18n/demo.js";
 import type { DemoApp } from "../app.js";
 import { h } from "../dom.js";
 import { say } from "./strings.js";

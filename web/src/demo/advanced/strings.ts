@@ -1,11 +1,12 @@
 /**
- * The advanced panel's strings: the page's string table (`i18n/`, keys `advanced.*`).
+ * The advanced panel's strings: the demo's string tables (`i18n/demo.ts`, keys `advanced.*`),
+ * in the page's language (`<html lang>`, as the figure's words for general curves).
  * @module
  */
-import { pageSay } from "../../figure/spline-labels.js";
-import type { StringKey } from "../../i18n/index.js";
+import { resolveLocale, type StringKey, translator } from "../../i18n/demo.js";
 
 /** The string `key` in the page's language, with `{name}` parameters filled in. */
 export function say(key: StringKey, params?: Readonly<Record<string, string | number>>): string {
-  return pageSay()(key, params);
+  const lang = globalThis.document?.documentElement?.lang ?? "en";
+  return translator(resolveLocale(lang))(key, params);
 }
