@@ -7,7 +7,7 @@ import {
   readmeTable,
   replaceReadmeTable,
 } from "../../../scripts/attribute-reference.mjs";
-import { ATTRIBUTE_TABLE, attributeTableMarkdown } from "../../src/element-attribute-table.js";
+import { ATTRIBUTE_REFERENCE, attributeTableMarkdown } from "../../src/element-attribute-docs.js";
 
 const readme = readFileSync(new URL("../../../README.md", import.meta.url), "utf8");
 
@@ -23,15 +23,15 @@ describe("the attribute reference", () => {
   });
 
   it("gives every attribute a section with its value, default and a live figure using it", () => {
-    const page = attributesPage(ATTRIBUTE_TABLE);
-    for (const a of ATTRIBUTE_TABLE) {
+    const page = attributesPage(ATTRIBUTE_REFERENCE);
+    for (const a of ATTRIBUTE_REFERENCE) {
       expect(a.example, a.name).toMatch(/^<bspline-demo [^>]*><\/bspline-demo>$/);
       // The example uses its attribute (as a name, not in another's value).
       expect(a.example.replace(/="[^"]*"/g, ""), a.name).toMatch(new RegExp(`\\s${a.name}\\b`));
       expect(page).toContain(`<section id="${a.name}"`);
       expect(page).toContain(a.example); // live
     }
-    expect(page.match(/<bspline-demo /g)).toHaveLength(ATTRIBUTE_TABLE.length);
+    expect(page.match(/<bspline-demo /g)).toHaveLength(ATTRIBUTE_REFERENCE.length);
     expect(page).toContain('<html lang="en">');
     expect(page).toMatch(/<main>[\s\S]*<\/main>/);
     expect(page).toMatch(/<h1>/);

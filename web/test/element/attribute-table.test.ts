@@ -1,11 +1,18 @@
-// The attribute table of <bspline-demo> (web/src/element-attribute-table.ts).
+// The attribute table of <bspline-demo> (web/src/element-attribute-table.ts) and its documentation
+// (element-attribute-docs.ts).
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { ATTRIBUTE_TABLE, attributeTableMarkdown } from "../../src/element-attribute-table.js";
+import {
+  ATTRIBUTE_DOCS,
+  ATTRIBUTE_REFERENCE,
+  attributeTableMarkdown,
+} from "../../src/element-attribute-docs.js";
+import { ATTRIBUTE_TABLE } from "../../src/element-attribute-table.js";
 
 describe("ATTRIBUTE_TABLE", () => {
-  it("gives every attribute a property, a value and a default", () => {
-    for (const a of ATTRIBUTE_TABLE) {
+  it("gives every attribute a property, a value and a default, and documents no other", () => {
+    expect(Object.keys(ATTRIBUTE_DOCS)).toEqual(ATTRIBUTE_TABLE.map((a) => a.name));
+    for (const a of ATTRIBUTE_REFERENCE) {
       expect(a.property, a.name).toMatch(/^[a-z][A-Za-z]*$/);
       expect(a.value.length, a.name).toBeGreaterThan(0);
       expect(a.default.length, a.name).toBeGreaterThan(0);
