@@ -182,7 +182,10 @@ export class PointHandles {
 
   #name(b: HTMLButtonElement, i: number): void {
     const p = this.#points[i];
-    const name = this.#data ? dataHandleName(i, p, this.t) : handleName(i, p, this.t);
+    const name =
+      (typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__) && this.#data
+        ? dataHandleName(i, p, this.t)
+        : handleName(i, p, this.t);
     if (b.getAttribute("aria-label") !== name) b.setAttribute("aria-label", name);
     b.dataset.index = String(i);
   }

@@ -180,7 +180,8 @@ export class FigureParts {
   /** What a selection shows, for the live region (the notes' curve, or a general one). */
   #describeSelection(sel: NonNullable<Selection>): string {
     const { curve, spline } = this.doc;
-    return isGeneralCurve(curve) || spline.interpolate
+    return (typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__) &&
+      (isGeneralCurve(curve) || spline.interpolate)
       ? spanSelectionMessage(sel, curve && spanGeometry(curve), spline, this.#t)
       : selectionMessage(sel, curve, this.#t);
   }
@@ -284,7 +285,8 @@ export class FigureParts {
     this.hint.textContent = curve ? "" : pointsNeededHint(points.length, closed, this.#t);
     this.canvas.setAttribute(
       "aria-label",
-      isGeneralCurve(curve) || spline.interpolate
+      (typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__) &&
+        (isGeneralCurve(curve) || spline.interpolate)
         ? splineDescription(points.length, segmentCount, closed, spline, this.#t)
         : figureDescription(points.length, segmentCount, closed, this.#t),
     );

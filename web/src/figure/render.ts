@@ -87,23 +87,30 @@ export interface RenderState {
   part?: RenderPart;
 }
 
-/** The layers, bottom to top. Labels come last: they are placed around everything drawn. */
+/**
+ * The layers, bottom to top. Labels come last: they are placed around everything drawn. Those
+ * of general curves (#9) only where the build draws them: not in standalone.js (the condition
+ * stays written out at each place, see build-flags.d.ts).
+ */
 export const RENDER_LAYERS: readonly Layer[] = Object.freeze([
   hullsLayer,
   bezierCurveLayer,
   polygonLayer,
-  interpolationLayer,
+  ...(typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__
+    ? [interpolationLayer]
+    : []),
   curveLayer,
-  generalCurveLayer,
+  ...(typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__ ? [generalCurveLayer] : []),
   combLayer,
   polylineLayer,
   samplesLayer,
   overlayLayer,
   knotsLayer,
-  generalKnotsLayer,
+  ...(typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__ ? [generalKnotsLayer] : []),
   bezierPointsLayer,
-  generalBezierPointsLayer,
-  deBoorLayer,
+  ...(typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__
+    ? [generalBezierPointsLayer, deBoorLayer]
+    : []),
   currentPointLayer,
   insertGhostLayer,
   pointsLayer,

@@ -198,7 +198,8 @@ function placePointLabels(l: LabelLayout): void {
   const groups = l.full ? coincidentGroups(f.state.points) : endGroups(screen.length);
   for (const group of groups) {
     const p = screen[group[0]];
-    const text = group.map(f.interpolate ? dataPointLabel : pointLabel).join(" = ");
+    const general = typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__;
+    const text = group.map(general && f.interpolate ? dataPointLabel : pointLabel).join(" = ");
     const d = l.curveScreen.length ? awayFromPolyline(p, l.curveScreen) : sub(p, centroid);
     l.put(text, l.rings(p, d, text, RENDER_SIZES.pointRadius + 3), f.theme.text, 1, true);
   }
