@@ -52,12 +52,15 @@ export const SIZE_BUDGETS = [
     maxGzipBytes: 40_000,
     what: "the package's core with general curves (#9)",
   },
-  // #7's goal for the standalone element is 55 KB; it is missed since #9's advanced figure layers
-  // and #11's string tables joined the shared figure (the benchmark reports the goal). This line
-  // guards against further growth until the element registers only the layers it uses.
+  // #7's goal for the standalone element is 55 KB; it is missed since #9's general curves and
+  // #11's lecturer features joined the shared figure (the benchmark reports the goal). Measured
+  // 65.8 KB once the demo's strings, the attribute documentation and the general-curve drawing
+  // left the bundle: of that, the inlined core is ~18 KB and the figure's and the element's
+  // strings in both languages ~3 KB; the rest is the figure, the element and the library's API
+  // (standalone.js exports it). This line guards against growth.
   {
     file: "dist/standalone.js",
-    maxGzipBytes: 70_000,
+    maxGzipBytes: 66_000,
     what: "the standalone element (JS with the inlined core)",
   },
 ];
