@@ -2,9 +2,12 @@
  * Where a `<bspline-demo>` is in its life: idle (not on the page), waiting (on the page, the core
  * not asked for), loading, ready (the curve is drawn) or failed. Shown to page CSS as
  * `bspline-demo:state(ready)` (custom states) and inside the shadow root as `data-state`; the
- * element's `ready` promise settles with it.
+ * element's `ready` promise settles with it. A failed load is said in the element's alert (its
+ * `role="alert"` part under the figure): the cause and what the page must allow (load-failure.ts).
  * @module
  */
+import type { Translator } from "./i18n/index.js";
+import { loadFailureMessage } from "./load-failure.js";
 
 export type Phase = "idle" | "waiting" | "loading" | "ready" | "failed";
 
@@ -13,13 +16,20 @@ export class ElementState {
   readonly ready: Promise<void>;
   readonly #internals: ElementInternals | undefined;
   readonly #stage: HTMLElement;
+  readonly #alert: HTMLElement;
+  #failure: { error: unknown } | undefined;
+  #t: Translator | undefined;
   #phase: Phase = "idle";
   #resolve!: () => void;
   #reject!: (error: unknown) => void;
 
-  constructor(internals: ElementInternals | undefined, stage: HTMLElement) {
+  /** @param alert where a failed load is said (hidden until then). */
+  constructor(internals: ElementInternals | undefined, stage: HTMLElement, alert: HTMLElement) {
     this.#internals = internals;
     this.#stage = stage;
+    this.#alert = alert;
+    alert.setAttribute("role", "alert");
+    alert.hidden = true;
     this.ready = new Promise<void>((resolve, reject) => {
       this.#resolve = resolve;
       this.#reject = reject;
@@ -50,9 +60,29 @@ export class ElementState {
     this.#resolve();
   }
 
-  /** The core failed to load: `failed`, and the promise rejects. */
-  reject(error: unknown): void {
+  /**
+   * The core failed to load: `failed`, the promise rejects, and the alert says why in `t`'s
+   * language. Returns what it said.
+   */
+  reject(error: unknown, t: Translator): string {
     this.phase = "failed";
+    this.#failure = { error };
+    this.#t = t;
     this.#reject(error);
+    return this.#say();
+  }
+
+  /** The element's language changed: the alert (if any) is said again in it. */
+  set locale(t: Translator) {
+    this.#t = t;
+    if (this.#failure) this.#say();
+  }
+
+  #say(): string {
+    if (!this.#failure || !this.#t) return "";
+    const text = loadFailureMessage(this.#failure.error, this.#t);
+    this.#alert.textContent = text;
+    this.#alert.hidden = false;
+    return text;
   }
 }

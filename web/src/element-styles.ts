@@ -80,7 +80,7 @@ export const ELEMENT_CSS = `
 .caption { margin: 6px 0 0; font-size: 0.92em; line-height: 1.4; }
 @media print {
   :host { break-inside: avoid; color: #000; }
-  .controls, .message { display: none !important; }
+  .controls, .message:not(.alert) { display: none !important; }
   .stage { background: #fff; }
 }
 `;

@@ -135,12 +135,13 @@ export class BSplineDemoElement extends Base {
     const outer = part("figure", "outer");
     const frame = part("div", "frame");
     this.#stage = part("div", "stage");
-    this.#life = new ElementState(internals, this.#stage);
+    const alert = part("p", "message alert", "message alert");
+    this.#life = new ElementState(internals, this.#stage, alert);
     const message = part("p", "message", "message");
     message.setAttribute("role", "status");
     message.hidden = true;
     this.#report = new AttributeReport(message);
-    frame.append(this.#stage, message);
+    frame.append(this.#stage, alert, message);
     this.#chrome = new ElementControls({ figure: () => this.#figure, element: this.#stage });
     this.#caption = part("figcaption", "caption", "caption");
     this.#caption.hidden = true;
@@ -292,6 +293,7 @@ export class BSplineDemoElement extends Base {
     const t = translator(locale);
     this.#t = t;
     this.#report.t = t;
+    this.#life.locale = t;
     this.#chrome.locale = t;
     const { config, errors } = resolveConfig((name) => this.getAttribute(name), t);
     this.#config = { ...this.#config, caption: config.caption };
@@ -354,11 +356,8 @@ export class BSplineDemoElement extends Base {
     try {
       await ensureCore();
     } catch (error) {
-      const detail = String((error as Error)?.message ?? error);
-      const message = this.#t("element.coreFailed", { detail });
-      console.warn(`<bspline-demo> ${message}`, this);
-      this.#life.reject(error);
-      this.#report.render(this.#figure, message);
+      // Said in the element's alert, under what it can draw without the core.
+      console.warn(`<bspline-demo> ${this.#life.reject(error, this.#t)}`, this);
       return;
     }
     if (!this.isConnected) {

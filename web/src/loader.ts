@@ -59,19 +59,63 @@ async function compile(
       : source;
     return WebAssembly.compile(bytes as BufferSource);
   }
-  const response = source instanceof Response ? source : await fetch(source);
+  const response = source instanceof Response ? source : await fetchCore(source);
+  const url = response.url || (source instanceof Response ? "" : String(source));
   if (!response.ok) {
-    throw new Error(
-      `init(): loading the WebAssembly core failed with HTTP status ${response.status}${response.url ? ` (${response.url})` : ""}`,
+    throw withUrl(
+      new Error(
+        `init(): loading the WebAssembly core failed with HTTP status ${response.status}${url ? ` (${url})` : ""}`,
+      ),
+      url,
+      response.status,
     );
   }
-  const streamable = /^application\/wasm\b/i.test(response.headers.get("Content-Type") ?? "");
-  if (streamable && typeof WebAssembly.compileStreaming === "function") {
-    return WebAssembly.compileStreaming(response);
+  try {
+    const streamable = /^application\/wasm\b/i.test(response.headers.get("Content-Type") ?? "");
+    if (streamable && typeof WebAssembly.compileStreaming === "function") {
+      return await WebAssembly.compileStreaming(response);
+    }
+    // A Response built from bytes, or served without the application/wasm MIME type, cannot be
+    // streamed: compile its bytes.
+    return await WebAssembly.compile(await response.arrayBuffer());
+  } catch (error) {
+    // Same kind of error, with the address in its message (a page that shows it says which
+    // file failed); a Content-Security-Policy refusal keeps the engine's words inside.
+    if (!url || !(error instanceof WebAssembly.CompileError)) throw error;
+    const wrapped = new WebAssembly.CompileError(
+      `init(): the WebAssembly core from ${url} did not compile: ${error.message}`,
+    );
+    Object.defineProperty(wrapped, "cause", { value: error, configurable: true, writable: true });
+    throw withUrl(wrapped, url);
   }
-  // A Response built from bytes, or served without the application/wasm MIME type, cannot be
-  // streamed: compile its bytes.
-  return WebAssembly.compile(await response.arrayBuffer());
+}
+
+/** `fetch`, whose own error (offline, blocked, a bad address) says which address failed. */
+async function fetchCore(source: string | URL): Promise<Response> {
+  try {
+    return await fetch(source);
+  } catch (error) {
+    const url = String(source);
+    const detail = error instanceof Error ? error.message : String(error);
+    throw withUrl(
+      new TypeError(`init(): fetching the WebAssembly core from ${url} failed (${detail})`, {
+        cause: error,
+      }),
+      url,
+    );
+  }
+}
+
+/**
+ * The address (and HTTP status) of a failed load, as properties a page can read to say what to
+ * allow (`url`, `status`; see load-failure.ts).
+ */
+function withUrl<E extends Error>(error: E, url: string, status?: number): E {
+  Object.defineProperty(error, "url", { value: url, configurable: true, writable: true });
+  if (status !== undefined) {
+    Object.defineProperty(error, "status", { value: status, configurable: true, writable: true });
+  }
+  return error;
 }
 
 function checkInput(

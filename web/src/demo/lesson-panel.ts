@@ -226,7 +226,7 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
 }
 
 /** A lesson's texts in the page's language, and which of them stayed English. */
-function localized(lesson: Lesson): {
+export function localized(lesson: Lesson): {
   title: string;
   html: string;
   variant?: string;

@@ -31,6 +31,7 @@ import { mountIoPanel } from "./io-panel.js";
 import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
 import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
 import { followLessonLink, listenToLinks } from "./links.js";
+import { showLoadFailure } from "./load-failed.js";
 import { mountLanguageSelect, setLocale, t } from "./locale.js";
 import { Overlays } from "./overlays.js";
 import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
@@ -292,7 +293,13 @@ async function main(): Promise<void> {
   const start = initialState();
   setLocale(start.state.locale ?? "en");
   mountThemeSelect(byId<HTMLSelectElement>("theme-select"), storage(), () => redrawForTheme());
-  await init();
+  try {
+    await init();
+  } catch (error) {
+    showLoadFailure(error, start); // says what to allow; the lessons' text stays readable
+    console.error(error);
+    return;
+  }
   adoptFigureStyles(document);
 
   const { state, fresh, problems } = start;

@@ -68,7 +68,18 @@ export const de: Readonly<Record<StringKey, string>> = {
   "element.parameterValue": "u = {u}, Segment {segment}, lokales t = {t}",
   "element.readout": "u = {u} · {segment}, t = {t}",
   "element.blendingWeights": "Blending-Funktionen bei t = {t}: {weights}",
-  "element.coreFailed": "der B-Spline-Kern konnte nicht geladen werden ({detail})",
+
+  // ─── ein fehlgeschlagenes Laden des WebAssembly-Kerns (Demo und jedes Element) ──
+  "load.csp":
+    "Der B-Spline-Kern (WebAssembly) wurde von der Content-Security-Policy dieser Seite blockiert. Um ihn zu erlauben, ergänzen Sie 'wasm-unsafe-eval' in script-src: script-src 'self' 'wasm-unsafe-eval'.",
+  "load.http":
+    "Der B-Spline-Kern konnte nicht geladen werden: {url} antwortete mit HTTP {status}. Legen Sie die .wasm-Datei unter diese Adresse (oder erlauben Sie dem Server, sie auszuliefern).",
+  "load.network":
+    "Der B-Spline-Kern konnte nicht von {url} abgerufen werden ({detail}). Prüfen Sie die Adresse; unter einer Content-Security-Policy muss connect-src sie erlauben.",
+  "load.compile":
+    "Die Datei unter {url} ist nicht der B-Spline-Kern (WebAssembly): Sie ließ sich nicht kompilieren ({detail}).",
+  "load.compile.inline": "Der B-Spline-Kern (WebAssembly) ließ sich nicht kompilieren ({detail}).",
+  "load.unknown": "Der B-Spline-Kern (WebAssembly) konnte nicht geladen werden ({detail}).",
 
   // ─── the element's attribute messages ─────────────────────────────────────
   "attr.points.json": "points: erwartet wird ein JSON-Array von [x, y]-Paaren ({detail})",

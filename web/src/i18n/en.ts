@@ -69,7 +69,18 @@ export const en = {
   "element.parameterValue": "u = {u}, segment {segment}, local t = {t}",
   "element.readout": "u = {u} · {segment}, t = {t}",
   "element.blendingWeights": "Blending functions at t = {t}: {weights}",
-  "element.coreFailed": "could not load the B-spline core ({detail})",
+
+  // ─── a failed load of the WebAssembly core (the demo and every element) ──
+  "load.csp":
+    "The B-spline core (WebAssembly) was blocked by this page's Content-Security-Policy. To allow it, add 'wasm-unsafe-eval' to script-src: script-src 'self' 'wasm-unsafe-eval'.",
+  "load.http":
+    "The B-spline core could not be loaded: {url} answered HTTP {status}. Put the .wasm file at that address (or allow the server to send it).",
+  "load.network":
+    "The B-spline core could not be fetched from {url} ({detail}). Check the address; under a Content-Security-Policy, connect-src must allow it.",
+  "load.compile":
+    "The file at {url} is not the B-spline core (WebAssembly): it did not compile ({detail}).",
+  "load.compile.inline": "The B-spline core (WebAssembly) did not compile ({detail}).",
+  "load.unknown": "The B-spline core (WebAssembly) could not be loaded ({detail}).",
 
   // ─── the element's attribute messages (the attribute names stay as written) ─
   "attr.points.json": "points: expected a JSON array of [x, y] pairs ({detail})",
