@@ -32,13 +32,14 @@ export interface StaticServer {
 
 /**
  * Serves `dir` on 127.0.0.1 at a free port. `headers(path)` may add response headers per path;
- * `routes` may map a path to an in-memory page (for test pages that are not files).
+ * `routes` may map a path to an in-memory page (for test pages that are not files), or to an
+ * error status (a missing file).
  */
 export async function serveStatic(
   dir: string,
   options: {
     headers?: (path: string) => Record<string, string>;
-    routes?: Record<string, { body: string; type?: string }>;
+    routes?: Record<string, { body: string; type?: string; status?: number }>;
   } = {},
 ): Promise<StaticServer> {
   // Big enough for the longest URL a test uses (embed.html with 10,000 points in its query).
@@ -47,7 +48,10 @@ export async function serveStatic(
     const extra = options.headers?.(path) ?? {};
     const route = options.routes?.[path];
     if (route) {
-      res.writeHead(200, { "content-type": route.type ?? TYPES[".html"], ...extra });
+      res.writeHead(route.status ?? 200, {
+        "content-type": route.type ?? TYPES[".html"],
+        ...extra,
+      });
       res.end(route.body);
       return;
     }
