@@ -65,10 +65,20 @@ export function findLesson(
   return found >= 0 ? found : undefined;
 }
 
+/** What a hash says before it is read whole. */
+export interface LinkSummary {
+  /** The raw `lesson` value. */
+  lesson?: string;
+  /** Whether the hash carries points (`p=`), and their text (undefined: unreadable). */
+  points: boolean;
+  pointsText?: string;
+  lang?: string;
+}
+
 /** The raw `lesson` value of a hash and whether the hash carries points (`p=`). */
-export function readLink(hash: string): { lesson?: string; points: boolean; lang?: string } {
+export function readLink(hash: string): LinkSummary {
   const text = hash.startsWith("#") ? hash.slice(1) : hash;
-  const out: { lesson?: string; points: boolean; lang?: string } = { points: false };
+  const out: LinkSummary = { points: false };
   for (const part of text.split("&")) {
     const eq = part.indexOf("=");
     const key = eq < 0 ? part : part.slice(0, eq);
@@ -78,8 +88,13 @@ export function readLink(hash: string): { lesson?: string; points: boolean; lang
     } catch {
       value = part.slice(eq + 1);
     }
-    if (key === "p") out.points = true;
-    else if (key === "lesson") out.lesson = value;
+    if (key === "p") {
+      out.points = true;
+      out.pointsText = undefined; // `p` without a value, or not URL-encoded text: unreadable
+      try {
+        if (eq >= 0) out.pointsText = decodeURIComponent(part.slice(eq + 1));
+      } catch {}
+    } else if (key === "lesson") out.lesson = value;
     else if (key === "lang") out.lang = value;
   }
   return out;

@@ -115,7 +115,17 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
     },
   });
   player.speed = state.speed;
-  const persistence = new Persistence(() => currentState(app));
+  let refusal = "";
+  const persistence = new Persistence(
+    () => currentState(app),
+    (problems) => {
+      // Beyond what a link holds: nothing is written, and the page says so until it fits again.
+      const message = byId("message");
+      if (problems)
+        message.textContent = refusal = t("demo.state.notSaved", { problems: problems.join("; ") });
+      else if (message.textContent === refusal) message.textContent = "";
+    },
+  );
   addEventListener("pagehide", () => persistence.flush());
   const app: DemoApp = {
     figure,

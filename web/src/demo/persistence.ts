@@ -7,7 +7,14 @@
  */
 import { isLocale } from "../i18n/index.js";
 import { findLesson, readLink } from "./deep-link.js";
-import { type DemoState, decodeState, defaultState, encodeState } from "./state.js";
+import {
+  type DemoState,
+  decodeState,
+  defaultState,
+  encodeState,
+  limitProblems,
+  parsePoints,
+} from "./state.js";
 
 const STORAGE_KEY = "bspline-lab:demo:2";
 /** Sessions saved before lessons were numbered from 1 in the saved text. */
@@ -47,7 +54,7 @@ export interface Start {
   fresh: boolean;
   /** A lesson link: the lesson to open (index), or the value that names none. */
   lessonLink?: { index: number } | { bad: string };
-  /** What the link or the saved session had that could not be read (advanced mode's fields). */
+  /** What the link or the saved session had that could not be read (each field named). */
   problems: string[];
 }
 
@@ -55,7 +62,12 @@ export interface Start {
 export function initialState(hash = location.hash): Start {
   const problems: string[] = [];
   const link = readLink(hash);
-  if (link.points) {
+  // A link whose points cannot be read is damaged: the saved work stays (the page says why).
+  const damaged =
+    link.points && (link.pointsText === undefined || parsePoints(link.pointsText) === undefined);
+  if (damaged) {
+    decodeState(hash, undefined, problems, (v) => findLesson(v)); // only what it says is wrong
+  } else if (link.points) {
     const state = decodeState(hash, undefined, problems, (v) => findLesson(v));
     const saved = state.locale === undefined ? savedState([]) : undefined;
     if (saved?.locale) state.locale = saved.locale;
@@ -63,7 +75,7 @@ export function initialState(hash = location.hash): Start {
     const lessonLink = bad ? { bad: link.lesson as string } : undefined;
     return { state, fresh: false, lessonLink, problems };
   }
-  const saved = savedState(problems);
+  const saved = savedState(damaged ? [] : problems);
   const base = saved ?? defaultState();
   if (link.lang !== undefined && isLocale(link.lang)) base.locale = link.lang;
   if (link.lesson === undefined) return { state: base, fresh: !saved, problems };
@@ -76,13 +88,23 @@ export function initialState(hash = location.hash): Start {
   };
 }
 
-/** Saving `current()`: debounced to storage and the link, or the link at once (sharing). */
+/**
+ * Saving `current()`: debounced to storage and the link, or the link at once (sharing). A state
+ * beyond what a link holds ({@link limitProblems}) is not written: the saved session and the link
+ * keep the last state that fits, and `refused` says why (then `refused(undefined)` once one fits).
+ */
 export class Persistence {
   readonly #current: () => DemoState;
+  readonly #refused: (problems: string[] | undefined) => void;
   #timer: ReturnType<typeof setTimeout> | undefined;
+  #wasRefused = false;
 
-  constructor(current: () => DemoState) {
+  constructor(
+    current: () => DemoState,
+    refused: (problems: string[] | undefined) => void = () => {},
+  ) {
     this.#current = current;
+    this.#refused = refused;
   }
 
   /** Saves within 200 ms (later calls restart the wait). */
@@ -108,7 +130,18 @@ export class Persistence {
 
   #write(): void {
     this.#timer = undefined;
-    const text = encodeState(this.#current());
+    const state = this.#current();
+    const problems = limitProblems(state);
+    if (problems.length) {
+      this.#wasRefused = true;
+      this.#refused(problems);
+      return;
+    }
+    if (this.#wasRefused) {
+      this.#wasRefused = false;
+      this.#refused(undefined);
+    }
+    const text = encodeState(state);
     try {
       storage()?.setItem(STORAGE_KEY, text);
       storage()?.removeItem(OLD_STORAGE_KEY);

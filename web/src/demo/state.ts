@@ -12,6 +12,7 @@
  * `deg`, `k`, `w`, `ip` (see advanced/state.ts).
  * @module
  */
+
 import { isLocale, type Locale } from "../i18n/index.js";
 import { SEVEN_POINTS } from "../lessons.js";
 import {
@@ -22,7 +23,13 @@ import {
   type SampleMethod,
   type WorldPoint,
 } from "../model.js";
-import { type AdvancedState, encodeAdvanced, readAdvancedKey } from "./advanced/state.js";
+import {
+  type AdvancedState,
+  encodeAdvanced,
+  readAdvancedKey,
+  splineLimitProblems,
+} from "./advanced/state.js";
+import { say } from "./advanced/strings.js";
 
 export interface DemoState extends AdvancedState {
   points: WorldPoint[];
@@ -90,15 +97,36 @@ function round(v: number, digits: number): string {
   return String(Object.is(r, -0) ? 0 : r);
 }
 
-/** The hash text (without `#`) for a state. */
+/**
+ * What of `s` is beyond the limits a link or a saved session holds (the same limits
+ * {@link decodeState} reads with): too many points, a coordinate beyond ±{@link MAX_COORDINATE},
+ * advanced mode's knots or weights out of range. The page writes no state that has any, so that
+ * it never writes what it would refuse to read; δ and the speed are clamped alike both ways.
+ */
+export function limitProblems(s: DemoState): string[] {
+  const problems: string[] = [];
+  if (s.points.length > MAX_POINTS) {
+    problems.push(say("demo.state.tooMany", { count: s.points.length, max: MAX_POINTS }));
+  }
+  // What the link holds is the rounded coordinate.
+  const inRange = (v: number) =>
+    Number.isFinite(v) && Math.abs(Number(round(v, 1))) <= MAX_COORDINATE;
+  const far = s.points.findIndex((p) => !inRange(p.x) || !inRange(p.y));
+  if (far >= 0) problems.push(say("demo.state.far", { index: far, max: MAX_COORDINATE }));
+  problems.push(...splineLimitProblems(s.spline));
+  return problems;
+}
+
+/** The hash text (without `#`) for a state (see {@link limitProblems} for what it cannot hold). */
 export function encodeState(s: DemoState): string {
   const parts: string[] = [];
   parts.push(`p=${s.points.map((p) => `${round(p.x, 1)},${round(p.y, 1)}`).join(";")}`);
   if (s.closed) parts.push("c=1");
   parts.push(`l=${LAYER_KEYS.filter((k) => s.layers[k]).join(".")}`);
-  parts.push(`d=${round(s.sampleStep, 3)}`);
+  // Clamped as decodeState clamps them, so that what is written is what is read.
+  parts.push(`d=${round(clamp(s.sampleStep, SAMPLE_STEP_RANGE.min, SAMPLE_STEP_RANGE.max), 3)}`);
   parts.push(`m=${s.sampleMethod === "forward-differences" ? "fd" : "bf"}`);
-  parts.push(`s=${round(s.speed, 2)}`);
+  parts.push(`s=${round(clamp(s.speed, SPEED_RANGE.min, SPEED_RANGE.max), 2)}`);
   if (s.parameter !== undefined) parts.push(`u=${round(s.parameter, 3)}`);
   parts.push(...encodeAdvanced(s));
   if (s.lesson !== undefined) parts.push(`lesson=${s.lesson + 1}`);
@@ -112,7 +140,8 @@ function clamp(v: number, lo: number, hi: number): number {
   return Math.min(hi, Math.max(lo, v));
 }
 
-function parsePoints(text: string): WorldPoint[] | undefined {
+/** The points of a link's `p=` value, or undefined when any is malformed or beyond a limit. */
+export function parsePoints(text: string): WorldPoint[] | undefined {
   if (text === "") return [];
   const pairs = text.split(";");
   if (pairs.length > MAX_POINTS) return undefined;
@@ -130,6 +159,8 @@ function parsePoints(text: string): WorldPoint[] | undefined {
   return out;
 }
 
+const pointsProblem = () => say("demo.state.points", { max: MAX_COORDINATE, count: MAX_POINTS });
+
 /** A lesson number from 1 → its index; anything else → undefined (the default way to read `lesson`). */
 export function lessonNumber(value: string): number | undefined {
   const n = Number(value);
@@ -138,9 +169,9 @@ export function lessonNumber(value: string): number | undefined {
 
 /**
  * Reads a hash (with or without `#`) over `base`: keys that are missing or malformed keep the
- * base's value, so a damaged link still opens (with defaults where it is broken). Advanced
- * mode's malformed fields are also named in `problems`, for the page to show. `lesson` is read by
- * `findLesson` (by default a number from 1).
+ * base's value, so a damaged link still opens (with defaults where it is broken). Each
+ * malformed field is also named in `problems`, for the page to show. `lesson` is read by
+ * `findLesson` (by default a number from 1; the page says itself when a link names no lesson).
  */
 export function decodeState(
   hash: string,
@@ -154,20 +185,28 @@ export function decodeState(
   s.selection = null;
   const text = hash.startsWith("#") ? hash.slice(1) : hash;
   if (text === "") return s;
+  const bad = (key: string, value: string) =>
+    problems.push(say("demo.state.field", { key, value: JSON.stringify(value.slice(0, 20)) }));
   for (const part of text.split("&")) {
     const eq = part.indexOf("=");
-    if (eq < 0) continue;
+    if (eq < 0) {
+      if (part === "p") problems.push(pointsProblem());
+      continue;
+    }
     const key = part.slice(0, eq);
     let value: string;
     try {
       value = decodeURIComponent(part.slice(eq + 1));
     } catch {
+      if (key === "p") problems.push(pointsProblem());
+      else problems.push(say("demo.state.encoding", { key: key.slice(0, 20) }));
       continue;
     }
     switch (key) {
       case "p": {
         const pts = parsePoints(value);
         if (pts) s.points = pts;
+        else problems.push(pointsProblem());
         break;
       }
       case "c":
@@ -180,29 +219,33 @@ export function decodeState(
       }
       case "d": {
         const d = Number(value);
-        if (value !== "" && Number.isFinite(d)) {
+        if (value.trim() !== "" && Number.isFinite(d)) {
           s.sampleStep = clamp(d, SAMPLE_STEP_RANGE.min, SAMPLE_STEP_RANGE.max);
-        }
+        } else bad(key, value);
         break;
       }
       case "m":
         if (value === "fd") s.sampleMethod = "forward-differences";
         else if (value === "bf") s.sampleMethod = "direct";
+        else bad(key, value);
         break;
       case "s": {
         const v = Number(value);
-        if (value !== "" && Number.isFinite(v))
+        if (value.trim() !== "" && Number.isFinite(v))
           s.speed = clamp(v, SPEED_RANGE.min, SPEED_RANGE.max);
+        else bad(key, value);
         break;
       }
       case "u": {
         const u = Number(value);
-        if (value !== "" && Number.isFinite(u) && u >= 0) s.parameter = u;
+        if (value.trim() !== "" && Number.isFinite(u) && u >= 0) s.parameter = u;
+        else bad(key, value);
         break;
       }
       case "sel": {
         const m = /^([ps])(\d{1,6})$/.exec(value);
         if (m) s.selection = { kind: m[1] === "p" ? "point" : "segment", index: Number(m[2]) };
+        else bad(key, value);
         break;
       }
       case "lesson":
@@ -210,6 +253,7 @@ export function decodeState(
         break;
       case "lang":
         if (isLocale(value)) s.locale = value;
+        else bad(key, value);
         break;
       default:
         readAdvancedKey(key, value, s, problems);

@@ -461,6 +461,16 @@ haben den <em>Grad</em> 3. „Kubischer B-Spline“ und „B-Spline der Ordnung 
   "advanced.state.curve": "Grad, Knoten und Gewichte ({reason})",
   "advanced.state.rejected": "Grad, Knoten und Gewichte (sie passen nicht zu diesen Punkten)",
   "advanced.state.ignored": "Aus dem Link oder der gespeicherten Sitzung ignoriert: {problems}.",
+
+  // ─── Link und gespeicherte Sitzung der Demo: was nicht gelesen, was nicht geschrieben wird ─
+  "demo.state.points":
+    "die Punkte (Paare x,y von Zahlen innerhalb ±{max}, höchstens {count}; Ihre Figur ist unverändert)",
+  "demo.state.field": "der Wert {key}={value}",
+  "demo.state.encoding": "{key}= (kein URL-kodierter Text)",
+  "demo.state.tooMany": "{count} Punkte, mehr als die {max}, die ein Link fasst",
+  "demo.state.far": "P{index} außerhalb ±{max}",
+  "demo.state.notSaved":
+    "Nicht gespeichert und nicht im Link: {problems}. Die zuletzt gespeicherte Figur bleibt erhalten; machen Sie die letzte Änderung rückgängig, um wieder zu speichern.",
   "advanced.io.ignored": "Ignoriert: {problems}.",
   "advanced.lesson.circle1":
     "Keine polynomiale Kurve ist ein exakter Kreis, wohl aber eine rationale. Diese Kurve hat den Grad 2, neun Kontrollpunkte auf einem Quadrat um den Mittelpunkt (P₀ = P₈), die Knoten 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4 (ein doppelter Knoten bei jedem Viertel) und die Gewichte 1, √½, 1, √½, …: Jedes Viertel ist der Kegelschnittbogen Q(u) = (w₀N₀P₀ + w₁N₁P₁ + w₂N₂P₂)/(w₀N₀ + w₁N₁ + w₂N₂).",

@@ -454,6 +454,16 @@ polynomials are of <em>degree</em> 3. “Cubic B-spline” and “B-spline of or
   "advanced.state.curve": "degree, knots and weights ({reason})",
   "advanced.state.rejected": "degree, knots and weights (they do not fit these points)",
   "advanced.state.ignored": "Ignored from the link or the saved session: {problems}.",
+
+  // ─── the demo's link and saved session: what is not read, what is not written ─
+  "demo.state.points":
+    "the points (pairs x,y of numbers within ±{max}, at most {count} of them; your figure is as it was)",
+  "demo.state.field": "the value {key}={value}",
+  "demo.state.encoding": "{key}= (not URL-encoded text)",
+  "demo.state.tooMany": "{count} points, more than the {max} a link holds",
+  "demo.state.far": "P{index} beyond ±{max}",
+  "demo.state.notSaved":
+    "Not saved and not in the link: {problems}. The last saved figure is kept; undo the last change to save again.",
   "advanced.io.ignored": "Ignored: {problems}.",
   "advanced.lesson.circle1":
     "No polynomial curve is an exact circle, but a rational one is. This curve has degree 2, nine control points on a square around the centre (P₀ = P₈), the knots 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4 (a double knot at each quarter) and the weights 1, √½, 1, √½, …: each quarter is the conic arc Q(u) = (w₀N₀P₀ + w₁N₁P₁ + w₂N₂P₂)/(w₀N₀ + w₁N₁ + w₂N₂).",

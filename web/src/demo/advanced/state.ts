@@ -34,8 +34,29 @@ export const UNIFORM_SPLINE: Readonly<SplineState> = Object.freeze({
 });
 export const DEGREE_RANGE = { min: 1, max: 7 } as const;
 /** More knots than this are not read (n + degree + 1 for the most points). */
-const MAX_KNOTS = MAX_POINTS + DEGREE_RANGE.max + 1;
-const MAX_ABS_KNOT = 1e6;
+export const MAX_KNOTS = MAX_POINTS + DEGREE_RANGE.max + 1;
+export const MAX_ABS_KNOT = 1e6;
+/** The weights the core accepts (MIN_WEIGHT, MAX_WEIGHT in bspline-core's bspline.rs). */
+export const WEIGHT_RANGE = { min: 1e-100, max: 1e100 } as const;
+
+const knotOk = (t: number) => Number.isFinite(t) && Math.abs(t) <= MAX_ABS_KNOT;
+const weightOk = (w: number) => w >= WEIGHT_RANGE.min && w <= WEIGHT_RANGE.max;
+
+/**
+ * What of the settings a link cannot hold (the limits {@link readAdvancedKey} reads with): the
+ * page does not write a state that has any.
+ */
+export function splineLimitProblems(sp: SplineState | undefined): string[] {
+  if (!sp) return [];
+  const problems: string[] = [];
+  if (!Number.isInteger(sp.degree) || sp.degree < DEGREE_RANGE.min || sp.degree > DEGREE_RANGE.max)
+    problems.push(say("advanced.state.degree", { value: JSON.stringify(String(sp.degree)) }));
+  if (sp.knots && (sp.knots.length > MAX_KNOTS || !sp.knots.every(knotOk)))
+    problems.push(say("advanced.state.knots"));
+  if (sp.weights && (sp.weights.length > MAX_POINTS || !sp.weights.every(weightOk)))
+    problems.push(say("advanced.state.weights"));
+  return problems;
+}
 
 /** The hash parts for advanced mode (none while it is off and the curve is the notes'). */
 export function encodeAdvanced(s: AdvancedState): string[] {
@@ -85,13 +106,13 @@ export function readAdvancedKey(
     }
     case "k": {
       const knots = numberList(value, MAX_KNOTS);
-      if (knots?.every((t) => Math.abs(t) <= MAX_ABS_KNOT)) spline().knots = knots;
+      if (knots?.every(knotOk)) spline().knots = knots;
       else problems.push(say("advanced.state.knots"));
       return true;
     }
     case "w": {
       const weights = numberList(value, MAX_POINTS);
-      if (weights?.every((w) => w > 0)) spline().weights = weights;
+      if (weights?.every(weightOk)) spline().weights = weights;
       else problems.push(say("advanced.state.weights"));
       return true;
     }
