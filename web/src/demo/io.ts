@@ -7,7 +7,7 @@
  */
 import { type Translator, translator } from "../i18n/index.js";
 import type { WorldPoint } from "../model.js";
-import { MAX_COORDINATE, MAX_POINTS } from "./state.js";
+import { MAX_COORDINATE, MAX_POINTS } from "./limits.js";
 
 export interface PointsFile {
   points: WorldPoint[];

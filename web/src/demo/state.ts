@@ -30,6 +30,7 @@ import {
   splineLimitProblems,
 } from "./advanced/state.js";
 import { say } from "./advanced/strings.js";
+import { MAX_COORDINATE, MAX_POINTS, SAMPLE_STEP_RANGE, SPEED_RANGE } from "./limits.js";
 
 export interface DemoState extends AdvancedState {
   points: WorldPoint[];
@@ -66,12 +67,12 @@ export const DEFAULT_STATE: DemoState = {
   speed: 0.5,
 };
 
-export const SAMPLE_STEP_RANGE = { min: 0.01, max: 0.5 } as const;
-export const SPEED_RANGE = { min: 0.05, max: 4 } as const;
-/** Coordinates beyond this are rejected when decoding (a link or import is not trusted). */
-export const MAX_COORDINATE = 100_000;
-/** The most points a link or an import may hold (the figures stay interactive up to here). */
-export const MAX_POINTS = 10_000;
+export {
+  MAX_COORDINATE,
+  MAX_POINTS,
+  SAMPLE_STEP_RANGE,
+  SPEED_RANGE,
+} from "./limits.js";
 
 /** A fresh deep copy of the defaults. */
 export function defaultState(): DemoState {

@@ -6,7 +6,7 @@ import { basisFunctions, extendedKnots, greville } from "../../src/demo/advanced
 import { readSplineFields, splineFields } from "../../src/demo/advanced/io.js";
 import { knotGroups } from "../../src/demo/advanced/knot-editor.js";
 import { checkSpline, encodeAdvanced } from "../../src/demo/advanced/state.js";
-import { decodeState, defaultState, encodeState } from "../../src/demo/state.js";
+import { decodeState, defaultState, encodeState, limitProblems } from "../../src/demo/state.js";
 import { buildCurve, readSpline } from "../../src/figure/spline.js";
 import { de } from "../../src/i18n/de.js";
 import { en } from "../../src/i18n/en.js";
@@ -161,6 +161,22 @@ describe("advanced mode in JSON", () => {
     });
     expect(spline).toEqual({ degree: 3, knots: null, weights: null, interpolate: false });
     expect(problems).toHaveLength(4);
+  });
+  it("imports only what a link and a saved session hold (the same limits both ways)", () => {
+    const far = readSplineFields({
+      degree: 2,
+      knots: [0, 0, 0, 1, 2, 2e6],
+      weights: [1, 1e101, 1],
+    });
+    expect(far.spline).toEqual({ degree: 2, knots: null, weights: null, interpolate: false });
+    expect(far.problems).toHaveLength(2);
+    const edge = { degree: 2, knots: [-1e6, -1e6, 0, 1, 1e6, 1e6], weights: [1e-100, 1, 1e100] };
+    const read = readSplineFields(edge);
+    expect(read.problems).toEqual([]);
+    // What was imported is written to the link and read back as it was.
+    const state = { ...defaultState(), spline: read.spline };
+    expect(limitProblems(state)).toEqual([]);
+    expect(decodeState(encodeState(state)).spline).toEqual(read.spline);
   });
 });
 

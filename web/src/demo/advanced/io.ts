@@ -5,7 +5,8 @@
  * them is the notes' curve of its points.
  * @module
  */
-import { DEGREE_RANGE, type SplineState, UNIFORM_SPLINE } from "./state.js";
+import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../limits.js";
+import { type SplineState, UNIFORM_SPLINE } from "./state.js";
 import { say } from "./strings.js";
 
 /** The fields to add to an exported file. */
@@ -42,11 +43,14 @@ export function readSplineFields(data: unknown): { spline: SplineState; problems
       );
   }
   if (o.knots !== undefined && o.knots !== null) {
-    if (isNumbers(o.knots)) spline.knots = [...o.knots];
+    // The limits of the link and the saved session, so that what is imported can be saved.
+    if (isNumbers(o.knots) && o.knots.length <= MAX_KNOTS && o.knots.every(knotOk))
+      spline.knots = [...o.knots];
     else problems.push(say("advanced.state.knots"));
   }
   if (o.weights !== undefined && o.weights !== null) {
-    if (isNumbers(o.weights) && o.weights.every((w) => w > 0)) spline.weights = [...o.weights];
+    if (isNumbers(o.weights) && o.weights.length <= MAX_POINTS && o.weights.every(weightOk))
+      spline.weights = [...o.weights];
     else problems.push(say("advanced.state.weights"));
   }
   if (o.interpolate !== undefined) {

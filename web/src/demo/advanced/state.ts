@@ -7,7 +7,7 @@
  * @module
  */
 import type { WorldPoint } from "../../model.js";
-import { MAX_POINTS } from "../state.js";
+import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../limits.js";
 import { say } from "./strings.js";
 
 /** The curve settings as the demo keeps them (`Figure.spline`'s shape). */
@@ -32,15 +32,7 @@ export const UNIFORM_SPLINE: Readonly<SplineState> = Object.freeze({
   weights: null,
   interpolate: false,
 });
-export const DEGREE_RANGE = { min: 1, max: 7 } as const;
-/** More knots than this are not read (n + degree + 1 for the most points). */
-export const MAX_KNOTS = MAX_POINTS + DEGREE_RANGE.max + 1;
-export const MAX_ABS_KNOT = 1e6;
-/** The weights the core accepts (MIN_WEIGHT, MAX_WEIGHT in bspline-core's bspline.rs). */
-export const WEIGHT_RANGE = { min: 1e-100, max: 1e100 } as const;
-
-const knotOk = (t: number) => Number.isFinite(t) && Math.abs(t) <= MAX_ABS_KNOT;
-const weightOk = (w: number) => w >= WEIGHT_RANGE.min && w <= WEIGHT_RANGE.max;
+export { DEGREE_RANGE, MAX_ABS_KNOT, MAX_KNOTS, WEIGHT_RANGE } from "../limits.js";
 
 /**
  * What of the settings a link cannot hold (the limits {@link readAdvancedKey} reads with): the
