@@ -31,6 +31,7 @@ import { mountIoPanel } from "./io-panel.js";
 import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
 import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
 import { followLessonLink, listenToLinks } from "./links.js";
+import { showLoadFailure } from "./load-failed.js";
 import { mountLanguageSelect, setLocale, t } from "./locale.js";
 import { Overlays } from "./overlays.js";
 import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
@@ -114,7 +115,17 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
     },
   });
   player.speed = state.speed;
-  const persistence = new Persistence(() => currentState(app));
+  let refusal = "";
+  const persistence = new Persistence(
+    () => currentState(app),
+    (problems) => {
+      // Beyond what a link holds: nothing is written, and the page says so until it fits again.
+      const message = byId("message");
+      if (problems)
+        message.textContent = refusal = t("demo.state.notSaved", { problems: problems.join("; ") });
+      else if (message.textContent === refusal) message.textContent = "";
+    },
+  );
   addEventListener("pagehide", () => persistence.flush());
   const app: DemoApp = {
     figure,
@@ -292,7 +303,13 @@ async function main(): Promise<void> {
   const start = initialState();
   setLocale(start.state.locale ?? "en");
   mountThemeSelect(byId<HTMLSelectElement>("theme-select"), storage(), () => redrawForTheme());
-  await init();
+  try {
+    await init();
+  } catch (error) {
+    showLoadFailure(error, start); // says what to allow; the lessons' text stays readable
+    console.error(error);
+    return;
+  }
   adoptFigureStyles(document);
 
   const { state, fresh, problems } = start;

@@ -7,7 +7,7 @@
  * @module
  */
 import type { WorldPoint } from "../../model.js";
-import { MAX_POINTS } from "../state.js";
+import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../limits.js";
 import { say } from "./strings.js";
 
 /** The curve settings as the demo keeps them (`Figure.spline`'s shape). */
@@ -32,10 +32,23 @@ export const UNIFORM_SPLINE: Readonly<SplineState> = Object.freeze({
   weights: null,
   interpolate: false,
 });
-export const DEGREE_RANGE = { min: 1, max: 7 } as const;
-/** More knots than this are not read (n + degree + 1 for the most points). */
-const MAX_KNOTS = MAX_POINTS + DEGREE_RANGE.max + 1;
-const MAX_ABS_KNOT = 1e6;
+export { DEGREE_RANGE, MAX_ABS_KNOT, MAX_KNOTS, WEIGHT_RANGE } from "../limits.js";
+
+/**
+ * What of the settings a link cannot hold (the limits {@link readAdvancedKey} reads with): the
+ * page does not write a state that has any.
+ */
+export function splineLimitProblems(sp: SplineState | undefined): string[] {
+  if (!sp) return [];
+  const problems: string[] = [];
+  if (!Number.isInteger(sp.degree) || sp.degree < DEGREE_RANGE.min || sp.degree > DEGREE_RANGE.max)
+    problems.push(say("advanced.state.degree", { value: JSON.stringify(String(sp.degree)) }));
+  if (sp.knots && (sp.knots.length > MAX_KNOTS || !sp.knots.every(knotOk)))
+    problems.push(say("advanced.state.knots"));
+  if (sp.weights && (sp.weights.length > MAX_POINTS || !sp.weights.every(weightOk)))
+    problems.push(say("advanced.state.weights"));
+  return problems;
+}
 
 /** The hash parts for advanced mode (none while it is off and the curve is the notes'). */
 export function encodeAdvanced(s: AdvancedState): string[] {
@@ -85,13 +98,13 @@ export function readAdvancedKey(
     }
     case "k": {
       const knots = numberList(value, MAX_KNOTS);
-      if (knots?.every((t) => Math.abs(t) <= MAX_ABS_KNOT)) spline().knots = knots;
+      if (knots?.every(knotOk)) spline().knots = knots;
       else problems.push(say("advanced.state.knots"));
       return true;
     }
     case "w": {
       const weights = numberList(value, MAX_POINTS);
-      if (weights?.every((w) => w > 0)) spline().weights = weights;
+      if (weights?.every(weightOk)) spline().weights = weights;
       else problems.push(say("advanced.state.weights"));
       return true;
     }
