@@ -217,6 +217,27 @@ describe("German", () => {
     await expect(
       page.getByRole("checkbox", { name: "de-Boor-Konstruktion" }).count(),
     ).resolves.toBe(1);
+    // #11's panels and the exercises, built again in German (headings, controls, numbers).
+    for (const key of [
+      "plotting.heading",
+      "differences.heading",
+      "speed.heading",
+      "derivation.heading",
+    ] as const) {
+      await expect(
+        page.getByRole("heading", { name: DEMO_LOCALES.de[key], level: 2 }).count(),
+        key,
+      ).resolves.toBe(1);
+    }
+    await expect(page.locator("#exercises-heading").textContent()).resolves.toBe(
+      DEMO_LOCALES.de["exercises.heading"],
+    );
+    await expect(
+      page.getByRole("button", { name: "δ = 0,25", includeHidden: true }).count(),
+    ).resolves.toBe(1);
+    await expect(
+      page.getByRole("button", { name: DEMO_LOCALES.de["speed.run"], includeHidden: true }).count(),
+    ).resolves.toBe(1);
     await expect(page.locator("#counts").textContent()).resolves.toBe(
       "7 Kontrollpunkte (m = 6) · 4 Segmente (Q₃…Q₆)",
     );
