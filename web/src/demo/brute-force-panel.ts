@@ -108,7 +108,12 @@ function buildPanel(body: HTMLElement): Controls {
   const c: Controls = {
     polyline: h("input", { type: "checkbox", id: "brute-polyline" }),
     steps: QUICK_STEPS.map((d) =>
-      h("button", { type: "button", class: "step", "data-step": String(d), text: `δ = ${t.short(d)}` }),
+      h("button", {
+        type: "button",
+        class: "step",
+        "data-step": String(d),
+        text: `δ = ${t.short(d)}`,
+      }),
     ),
     method: h(
       "select",
