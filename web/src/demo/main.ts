@@ -30,6 +30,7 @@ import { mountGlossary } from "./glossary.js";
 import { mountIoPanel } from "./io-panel.js";
 import { type LayersPanel, mountLayersPanel } from "./layers-panel.js";
 import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
+import { MAX_COORDINATE, MAX_POINTS } from "./limits.js";
 import { followLessonLink, listenToLinks } from "./links.js";
 import { showLoadFailure } from "./load-failed.js";
 import { mountLanguageSelect, setLocale, t } from "./locale.js";
@@ -76,6 +77,8 @@ function createFigure(state: DemoState): Figure {
     sampleMethod: state.sampleMethod,
     spline: state.spline,
     label: t("demo.figureLabel"),
+    // What the link and the saved session hold: what a user builds is restored.
+    limits: { points: MAX_POINTS, coordinate: MAX_COORDINATE },
     locale: t.locale,
   });
 }

@@ -40,6 +40,27 @@ export interface DocumentEvents {
   edited(type: "edit" | "input", kind: string): void;
   /** A library error while building the curve (the state did not change). */
   failed(error: unknown): void;
+  /** An edit went past a limit of {@link EditLimits} and was refused (the state did not change). */
+  refused(limit: keyof EditLimits, max: number): void;
+}
+
+/** What an edit may leave (see `FigureOptions.limits`); checked by every recorded edit. */
+export interface EditLimits {
+  points: number;
+  coordinate: number;
+}
+
+/** Which limit `next` is past, if any; only growth is refused (a figure loaded past a limit can shrink). */
+function pastLimit(
+  next: readonly WorldPoint[],
+  before: readonly WorldPoint[],
+  limits: EditLimits,
+): keyof EditLimits | undefined {
+  if (next.length > limits.points && next.length > before.length) return "points";
+  const far = (p: WorldPoint) =>
+    Math.abs(p.x) > limits.coordinate || Math.abs(p.y) > limits.coordinate;
+  if (next.some(far) && next.filter(far).length > before.filter(far).length) return "coordinate";
+  return undefined;
 }
 
 /** Points in either accepted shape, as the figure's constructor and `setPoints` take them. */
@@ -89,11 +110,17 @@ export class PointDocument {
   readonly #history: History;
   readonly #events: DocumentEvents;
   #batch: Batch | undefined;
+  readonly #limits: EditLimits;
 
   /** Starts with no points (call {@link load} for the first state). */
-  constructor(closed: boolean, events: DocumentEvents) {
+  constructor(
+    closed: boolean,
+    events: DocumentEvents,
+    limits: EditLimits = { points: Number.POSITIVE_INFINITY, coordinate: Number.POSITIVE_INFINITY },
+  ) {
     this.#closed = closed;
     this.#events = events;
+    this.#limits = limits;
     this.#history = new History({ points: [], closed });
   }
 
@@ -224,6 +251,11 @@ export class PointDocument {
     kind: string,
     opts: { moved?: number; coalesce?: string; remap?: Remap; spline?: SplineSettings } = {},
   ): boolean {
+    const limit = pastLimit(next, this.#points, this.#limits);
+    if (limit) {
+      this.#events.refused(limit, this.#limits[limit]);
+      return false;
+    }
     const spline = opts.spline ?? this.#adapt(next.length, closed, opts.remap);
     if (!this.apply(next, closed, opts.moved, spline)) return false;
     if (opts.remap) this.#events.remapped(opts.remap);
@@ -348,7 +380,8 @@ export class PointDocument {
   /** One step of a drag of P_i to p: applied and announced as "input", recorded by {@link endDrag}. */
   drag(i: number, p: WorldPoint): void {
     const next = [...this.#points];
-    next[i] = p;
+    const c = this.#limits.coordinate;
+    next[i] = { x: Math.max(-c, Math.min(c, p.x)), y: Math.max(-c, Math.min(c, p.y)) };
     if (this.apply(next, this.#closed, i)) this.#events.edited("input", "drag");
   }
 

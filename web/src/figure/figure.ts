@@ -15,7 +15,7 @@ import {
   type SampleMethod,
   type WorldPoint,
 } from "../model.js";
-import { checkIndex, copyPoints, type PointsArg, readPoints } from "./document.js";
+import { checkIndex, copyPoints, type EditLimits, type PointsArg, readPoints } from "./document.js";
 import { focusAfterDelete } from "./edits.js";
 import { type ExportOptions, figureToPNG, figureToSVG, showPrintCopy } from "./export.js";
 import { readOverlay } from "./overlay.js";
@@ -33,6 +33,25 @@ import { fitWindow, type Viewport, type ViewWindow } from "./viewport.js";
 
 /** The curve's settings as `Figure.spline` returns them. */
 export type SplineOptionsValue = ReturnType<typeof copySpline>;
+
+/** `options.limits`, checked: positive numbers (points: an integer); absent ones unlimited. */
+function readLimits(limits: FigureOptions["limits"]): EditLimits {
+  if (limits === undefined) return { points: Infinity, coordinate: Infinity };
+  if (limits === null || typeof limits !== "object")
+    throw new TypeError("options.limits must be an object { points?, coordinate? }");
+  const { points = Infinity, coordinate = Infinity } = limits;
+  if (
+    typeof points !== "number" ||
+    !(points >= 1) ||
+    (points !== Infinity && !Number.isInteger(points))
+  )
+    throw new RangeError(`options.limits.points must be a positive integer, got ${String(points)}`);
+  if (typeof coordinate !== "number" || !(coordinate > 0))
+    throw new RangeError(
+      `options.limits.coordinate must be a positive number, got ${String(coordinate)}`,
+    );
+  return { points, coordinate };
+}
 
 function positiveOption(v: unknown, fallback: number, name: string): number {
   if (v === undefined) return fallback;
@@ -77,6 +96,7 @@ export class Figure extends EventTarget {
       sampleStep: options.sampleStep,
       sampleMethod: options.sampleMethod,
       spline: options.spline === undefined ? undefined : readSpline(options.spline),
+      limits: readLimits(options.limits),
     });
     this.root = this.#p.root;
     this.canvas = this.#p.canvas;

@@ -16,6 +16,7 @@ export { adoptFigureStyles } from "./styles.js";
 export { readTheme, type Theme } from "./theme.js";
 export type {
   EditDetail,
+  FigureLimits,
   FigureOptions,
   MessageOptions,
   OverlayPath,

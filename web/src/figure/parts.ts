@@ -12,7 +12,7 @@
 import { type Locale, type Translator, translator } from "../i18n/index.js";
 import type { Layers, SampleMethod, WorldPoint } from "../model.js";
 import { DisplayState } from "./display.js";
-import { copyPoints, PointDocument } from "./document.js";
+import { copyPoints, type EditLimits, PointDocument } from "./document.js";
 import { buildFigureElements } from "./dom.js";
 import { type ExportOptions, type ExportSource, isDarkColour } from "./export.js";
 import type { Figure } from "./figure.js";
@@ -44,6 +44,7 @@ export interface FigureConfig {
   sampleStep?: number;
   sampleMethod?: SampleMethod;
   spline?: SplineSettings;
+  limits: EditLimits;
 }
 
 export class FigureParts {
@@ -113,13 +114,24 @@ export class FigureParts {
       (vp) => this.renderState(vp, false),
       (e) => this.reportError(e),
     );
-    this.doc = new PointDocument(config.closed, {
-      applied: (moved) => this.#onApplied(moved),
-      remapped: (remap) => this.display.remap(remap),
-      historyChanged: () => this.emit("historychange", undefined),
-      edited: (type, kind) => this.#emitEdit(type, kind),
-      failed: (e) => this.reportError(e),
-    });
+    this.doc = new PointDocument(
+      config.closed,
+      {
+        applied: (moved) => this.#onApplied(moved),
+        remapped: (remap) => this.display.remap(remap),
+        historyChanged: () => this.emit("historychange", undefined),
+        edited: (type, kind) => this.#emitEdit(type, kind),
+        failed: (e) => this.reportError(e),
+        refused: (limit, max) =>
+          this.showMessage(
+            this.#t(limit === "points" ? "figure.limit.points" : "figure.limit.coordinate", {
+              max: this.#t.count(max),
+            }),
+            "error",
+          ),
+      },
+      config.limits,
+    );
     this.input = new Interaction(this);
     this.doc.reset(config.points, config.closed, config.spline);
     this.#listen();

@@ -36,6 +36,20 @@ export interface FigureOptions {
   /** Degree, knots, weights or interpolation (default: the notes' uniform cubic curve); see
    * `Figure.setSpline`. Settings the core rejects fall back to the default, with a message. */
   spline?: SplineOptions | null;
+  /**
+   * What editing may build (default: what the library accepts). An edit past a limit is refused
+   * with a message in the figure and changes nothing; a drag stops at the coordinate limit. Hosts
+   * that save figures set these to what they can save, so that what a user builds is restored.
+   */
+  limits?: FigureLimits;
+}
+
+/** See {@link FigureOptions.limits}. */
+export interface FigureLimits {
+  /** The most control points an edit may leave (a positive integer). */
+  points?: number;
+  /** The largest |x| and |y| an edit may leave (a positive number). */
+  coordinate?: number;
 }
 
 /** The curve's settings as hosts give and get them (see `spline.ts`). */

@@ -24,6 +24,10 @@ export const de: Readonly<Record<StringKey, string>> = {
     "Die Pfeiltasten verschieben den Punkt um 1 (mit Umschalt um 10). Entf löscht ihn. Eingabe wählt ihn aus. Strg+Z macht rückgängig.",
   "figure.helpRoving":
     "Die Pfeiltasten verschieben den Punkt um 1 (mit Umschalt um 10). Entf löscht ihn. Eingabe wählt ihn aus. Strg+Z macht rückgängig. Bild auf und Bild ab gehen zum vorigen und zum nächsten Punkt.",
+  "figure.limit.points":
+    "Eine Abbildung hier fasst höchstens {max} Kontrollpunkte: Es wurde nichts hinzugefügt. Löschen Sie zuerst Punkte, oder beginnen Sie eine neue Abbildung.",
+  "figure.limit.coordinate":
+    "Punkte bleiben hier innerhalb von ±{max}: Diese Änderung brächte einen darüber hinaus, deshalb wurde sie nicht ausgeführt.",
   "figure.handle": "Kontrollpunkt P{index} bei {position}",
   "figure.hint.open.one": "Noch {count} Punkt hinzufügen, dann erscheint das erste Segment Q₃",
   "figure.hint.open.other": "Noch {count} Punkte hinzufügen, dann erscheint das erste Segment Q₃",

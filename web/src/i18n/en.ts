@@ -29,6 +29,10 @@ export const en = {
     "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes.",
   "figure.helpRoving":
     "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes. Page Up and Page Down go to the previous and the next point.",
+  "figure.limit.points":
+    "A figure here holds at most {max} control points: nothing was added. Delete points first, or start a new figure.",
+  "figure.limit.coordinate":
+    "Points stay within ±{max} here: that edit would take one beyond, so it was not made.",
   "figure.handle": "Control point P{index} at {position}",
   "figure.hint.open.one": "Add {count} more point to see the first segment Q₃",
   "figure.hint.open.other": "Add {count} more points to see the first segment Q₃",

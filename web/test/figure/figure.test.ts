@@ -263,3 +263,53 @@ describe("Figure.setOverlay", () => {
     expect(() => fig.setOverlay("x" as never)).toThrow(TypeError);
   });
 });
+
+describe("FigureOptions.limits", () => {
+  it("refuses an edit that would pass the point limit, with a message; the figure is unchanged", () => {
+    const { fig, edits } = figure({ points: six, limits: { points: 6 } });
+    fig.appendPoint({ x: 10, y: 10 });
+    fig.insertPoint(2, { x: 10, y: 10 });
+    fig.triplicatePoint(1);
+    expect(fig.points).toEqual(six);
+    expect(edits).toHaveLength(0);
+    expect(fig.canUndo).toBe(false);
+    expect(fig.message).toMatchObject({ kind: "error" });
+    expect(messageElement(fig).textContent).toBe(
+      "A figure here holds at most 6 control points: nothing was added. Delete points first, or start a new figure.",
+    );
+    // Edits that do not add points still work, and shrinking works from past the limit.
+    fig.movePoint(0, { x: 41, y: 301 });
+    expect(edits.map((e) => e.kind)).toEqual(["move"]);
+    fig.setPoints([...six, { x: 1, y: 1 }], { record: false }); // a load is not an edit
+    expect(fig.points).toHaveLength(7);
+    fig.deletePoint(6);
+    expect(fig.points).toHaveLength(6);
+  });
+
+  it("refuses an edit that would take a point past the coordinate limit", () => {
+    const { fig, edits } = figure({ limits: { coordinate: 1000 } });
+    fig.transformPoints([10, 0, 0, 10, 0, 0]);
+    fig.movePoint(2, { x: 1000.5, y: 0 });
+    expect(fig.points).toEqual(five);
+    expect(edits).toHaveLength(0);
+    expect(messageElement(fig).textContent).toBe(
+      "Points stay within ±1,000 here: that edit would take one beyond, so it was not made.",
+    );
+    fig.movePoint(2, { x: 1000, y: -1000 });
+    expect(fig.points[2]).toEqual({ x: 1000, y: -1000 });
+  });
+
+  it("are checked: positive numbers, the point limit an integer", () => {
+    for (const limits of [
+      { points: 0 },
+      { points: 2.5 },
+      { coordinate: -1 },
+      { coordinate: Number.NaN },
+    ]) {
+      expect(() => new Figure(fakeHost(640), { limits }), JSON.stringify(limits)).toThrow(
+        RangeError,
+      );
+    }
+    expect(() => new Figure(fakeHost(640), { limits: 5 as never })).toThrow(TypeError);
+  });
+});
