@@ -6,18 +6,12 @@
  * @module
  */
 import type { BSplineCurve } from "../curve.js";
-import { type Locale, resolveLocale, translator } from "../i18n/index.js";
-import {
-  type Affine,
-  DESIGN_HEIGHT,
-  DESIGN_WIDTH,
-  type Layers,
-  type SampleMethod,
-  type WorldPoint,
-} from "../model.js";
-import { checkIndex, copyPoints, type EditLimits, type PointsArg, readPoints } from "./document.js";
+import { type Locale, resolveLocale } from "../i18n/index.js";
+import type { Affine, Layers, SampleMethod, WorldPoint } from "../model.js";
+import { checkIndex, copyPoints, type PointsArg } from "./document.js";
 import { focusAfterDelete } from "./edits.js";
 import { type ExportOptions, figureToPNG, figureToSVG, showPrintCopy } from "./export.js";
+import { readFigureOptions } from "./options.js";
 import { readOverlay } from "./overlay.js";
 import { FigureParts } from "./parts.js";
 import { spanGeometry } from "./spans.js";
@@ -29,36 +23,10 @@ import type {
   Selection,
   SplineOptions,
 } from "./types.js";
-import { fitWindow, type Viewport, type ViewWindow } from "./viewport.js";
+import type { Viewport, ViewWindow } from "./viewport.js";
 
 /** The curve's settings as `Figure.spline` returns them. */
 export type SplineOptionsValue = ReturnType<typeof copySpline>;
-
-/** `options.limits`, checked: positive numbers (points: an integer); absent ones unlimited. */
-function readLimits(limits: FigureOptions["limits"]): EditLimits {
-  if (limits === undefined) return { points: Infinity, coordinate: Infinity };
-  if (limits === null || typeof limits !== "object")
-    throw new TypeError("options.limits must be an object { points?, coordinate? }");
-  const { points = Infinity, coordinate = Infinity } = limits;
-  if (
-    typeof points !== "number" ||
-    !(points >= 1) ||
-    (points !== Infinity && !Number.isInteger(points))
-  )
-    throw new RangeError(`options.limits.points must be a positive integer, got ${String(points)}`);
-  if (typeof coordinate !== "number" || !(coordinate > 0))
-    throw new RangeError(
-      `options.limits.coordinate must be a positive number, got ${String(coordinate)}`,
-    );
-  return { points, coordinate };
-}
-
-function positiveOption(v: unknown, fallback: number, name: string): number {
-  if (v === undefined) return fallback;
-  if (typeof v !== "number" || !Number.isFinite(v) || v <= 0)
-    throw new RangeError(`options.${name} must be a positive number, got ${String(v)}`);
-  return v;
-}
 
 /**
  * One interactive figure. Events (all `CustomEvent`s on the instance):
@@ -81,23 +49,10 @@ export class Figure extends EventTarget {
     super();
     if (!host || typeof host.appendChild !== "function")
       throw new TypeError("host must be an HTMLElement");
-    const locale = resolveLocale(options.locale);
-    this.#label = options.label ?? translator(locale)("figure.label");
-    this.#readOnly = options.readOnly === true;
-    this.#p = new FigureParts(this, host, {
-      width: positiveOption(options.width, DESIGN_WIDTH, "width"),
-      height: positiveOption(options.height, DESIGN_HEIGHT, "height"),
-      label: this.#label,
-      readOnly: this.#readOnly,
-      locale,
-      points: options.points ? readPoints(options.points, "options.points") : [],
-      closed: options.closed === true,
-      layers: options.layers,
-      sampleStep: options.sampleStep,
-      sampleMethod: options.sampleMethod,
-      spline: options.spline === undefined ? undefined : readSpline(options.spline),
-      limits: readLimits(options.limits),
-    });
+    const config = readFigureOptions(options);
+    this.#label = config.label;
+    this.#readOnly = config.readOnly;
+    this.#p = new FigureParts(this, host, config);
     this.root = this.#p.root;
     this.canvas = this.#p.canvas;
   }
@@ -154,17 +109,7 @@ export class Figure extends EventTarget {
    * already of multiplicity = degree there.
    */
   insertKnot(): boolean {
-    const { doc, display } = this.#p;
-    const u = this.curveParameter;
-    try {
-      if (!doc.insertKnot(u)) return false;
-    } catch (e) {
-      this.#p.reportError(e);
-      return false;
-    }
-    const curve = doc.curve;
-    if (curve) display.setParameter(spanGeometry(curve).sAt(u));
-    return true;
+    return this.#p.insertKnot(this.curveParameter);
   }
 
   /** Levels of the de Boor construction drawn (0 … degree; Infinity, the default: all). */
@@ -211,14 +156,7 @@ export class Figure extends EventTarget {
    * the window changed.
    */
   fitToView(): boolean {
-    const next = fitWindow(this.#p.doc.points, this.#p.width, this.#p.height);
-    const old = this.#p.view.viewport.window;
-    if (old.x === next.x && old.y === next.y && old.width === next.width) return false;
-    this.#p.view.setWindow(next);
-    this.#p.layout();
-    this.#p.input.invalidate();
-    this.#p.emit("viewchange", { ...next });
-    return true;
+    return this.#p.fitToView();
   }
 
   /** Accessible name of the figure region. */

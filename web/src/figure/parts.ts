@@ -28,7 +28,7 @@ import { adoptFigureStyles } from "./styles.js";
 import { LIGHT_THEME } from "./theme.js";
 import type { EditDetail, Selection } from "./types.js";
 import { FigureView, LAYERED_POINTS } from "./view.js";
-import type { Viewport } from "./viewport.js";
+import { fitWindow, type Viewport } from "./viewport.js";
 
 /** A figure's options, checked (see `FigureOptions`). */
 export interface FigureConfig {
@@ -213,6 +213,31 @@ export class FigureParts {
     if (text === shown) return;
     this.messages.withdraw(shown);
     this.#selectionText = "";
+  }
+
+  /** See `Figure.insertKnot`: the knot at the curve's parameter u; the parameter stays at its point. */
+  insertKnot(u: number): boolean {
+    try {
+      if (!this.doc.insertKnot(u)) return false;
+    } catch (e) {
+      this.reportError(e);
+      return false;
+    }
+    const curve = this.doc.curve;
+    if (curve) this.display.setParameter(spanGeometry(curve).sAt(u));
+    return true;
+  }
+
+  /** See `Figure.fitToView`. */
+  fitToView(): boolean {
+    const next = fitWindow(this.doc.points, this.width, this.height);
+    const old = this.view.viewport.window;
+    if (old.x === next.x && old.y === next.y && old.width === next.width) return false;
+    this.view.setWindow(next);
+    this.layout();
+    this.input.invalidate();
+    this.emit("viewchange", { ...next });
+    return true;
   }
 
   adoptStyles(): void {
