@@ -18,6 +18,7 @@ import {
 } from "./element-attribute-table.js";
 import { type Translator, translator } from "./i18n/index.js";
 import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "./lessons.js";
+import { MAX_FIGURE_POINTS } from "./limits.js";
 import {
   DEFAULT_LAYERS,
   DEFAULT_SAMPLE_STEP,
@@ -114,7 +115,13 @@ export function normalizePoints(value: unknown, t: Translator = EN): Vec2[] {
   if (!Array.isArray(value)) {
     throw new TypeError(t("attr.points.notArray", { value: describe(value, t) }));
   }
-  return value.map((p: unknown, i): Vec2 => {
+  // Before any element is read: a sparse array of a billion holes is refused at once.
+  if (value.length > MAX_FIGURE_POINTS) {
+    throw new RangeError(
+      t("attr.points.tooMany", { count: t.count(value.length), max: t.count(MAX_FIGURE_POINTS) }),
+    );
+  }
+  return Array.from(value, (p: unknown, i): Vec2 => {
     const index = String(i);
     if (Array.isArray(p)) {
       if (p.length !== 2) throw new TypeError(t.plural("attr.points.length", p.length, { index }));

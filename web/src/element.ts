@@ -41,6 +41,7 @@ import { observeVisibility, unobserveVisibility } from "./element-visibility.js"
 import { adoptFigureStyles, type EditDetail, Figure } from "./figure/index.js";
 import { type Translator, translator } from "./i18n/index.js";
 import { lessonPreset } from "./lessons.js";
+import { MAX_FIGURE_POINTS } from "./limits.js";
 import { segmentCountFor, type Vec2, type WorldPoint } from "./model.js";
 
 export type { BSplineDemoAttributeName, BSplineDemoEventMap } from "./element-types.js";
@@ -387,6 +388,7 @@ export class BSplineDemoElement extends Base {
       sampleStep: config.sampleStep,
       label: config.caption || this.#t("figure.label"),
       locale: this.#t.locale,
+      limits: { points: MAX_FIGURE_POINTS },
     });
     figure.addEventListener("edit", (event) => this.#onEdit(event as CustomEvent<EditDetail>));
     figure.addEventListener("parameterchange", () => {

@@ -6,12 +6,14 @@
  * @module
  */
 
+import { MAX_FIGURE_POINTS } from "../limits.js";
+
 export const SAMPLE_STEP_RANGE = { min: 0.01, max: 0.5 } as const;
 export const SPEED_RANGE = { min: 0.05, max: 4 } as const;
 /** Coordinates beyond this are not read (a link or import is not trusted) nor written. */
 export const MAX_COORDINATE = 100_000;
-/** The most points a link, a saved session or an import may hold (figures stay interactive). */
-export const MAX_POINTS = 10_000;
+/** The most points a link, a saved session or an import may hold: what a figure holds. */
+export const MAX_POINTS = MAX_FIGURE_POINTS;
 /** The degrees of advanced mode's Degree menu. */
 export const DEGREE_RANGE = { min: 1, max: 7 } as const;
 /** More knots than this are not read (n + degree + 1 for the most points). */

@@ -73,6 +73,7 @@ export const de: Readonly<Record<StringKey, string>> = {
   "attr.points.notArray": "erwartet wird ein Array von [x, y]-Paaren, nicht {value}",
   "attr.points.length.one": "P{index} hat {count} Wert, erwartet wird ein [x, y]-Paar",
   "attr.points.length.other": "P{index} hat {count} Werte, erwartet wird ein [x, y]-Paar",
+  "attr.points.tooMany": "{count} Punkte, mehr als die {max}, die eine Abbildung fasst",
   "attr.points.notPair": "P{index} ist {value}, erwartet wird ein [x, y]-Paar",
   "attr.coordinate.notNumber": "{where} ist {value}, erwartet wird eine Zahl",
   "attr.coordinate.notFinite": "{where} ist {value}, erwartet wird eine endliche Zahl",

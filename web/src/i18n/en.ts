@@ -75,6 +75,7 @@ export const en = {
   "attr.points.notArray": "expected an array of [x, y] pairs, got {value}",
   "attr.points.length.one": "P{index} has {count} value, expected an [x, y] pair",
   "attr.points.length.other": "P{index} has {count} values, expected an [x, y] pair",
+  "attr.points.tooMany": "{count} points, more than the {max} a figure holds",
   "attr.points.notPair": "P{index} is {value}, expected an [x, y] pair",
   "attr.coordinate.notNumber": "{where} is {value}, expected a number",
   "attr.coordinate.notFinite": "{where} is {value}, expected a finite number",

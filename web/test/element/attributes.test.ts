@@ -64,6 +64,22 @@ describe("parsePoints", () => {
 });
 
 describe("normalizePoints", () => {
+  it("holds up to 10,000 points (what a figure holds); more is a RangeError read before any point", () => {
+    const many = Array.from({ length: 10_000 }, (_, i): [number, number] => [i, i % 7]);
+    expect(normalizePoints(many)).toHaveLength(10_000);
+    expect(() => normalizePoints([...many, [0, 0]])).toThrow(
+      new RangeError("10,001 points, more than the 10,000 a figure holds"),
+    );
+    // A sparse array of a billion holes: refused by its length, without visiting it.
+    expect(() => normalizePoints(new Array(1e9))).toThrow(RangeError);
+    expect(parsePoints(JSON.stringify([...many, [1, 1]]))).toEqual({
+      error: "points: 10,001 points, more than the 10,000 a figure holds",
+    });
+  });
+  it("names a hole of a sparse array as the point it is", () => {
+    // biome-ignore lint/suspicious/noSparseArray: the hostile input under test
+    expect(() => normalizePoints([[0, 0], , [2, 2]])).toThrow(/P1 is undefined/);
+  });
   it("accepts pairs and {x, y} objects and copies them", () => {
     const input: [number, number][] = [[1, 2]];
     const out = normalizePoints([...input, { x: 3, y: 4 }]);
