@@ -210,7 +210,8 @@ export class BSplineDemoElement extends Base {
     try {
       points = normalizePoints(value);
     } catch (error) {
-      throw new TypeError(`<bspline-demo>.points: ${(error as Error).message}`);
+      const Kind = error instanceof RangeError ? RangeError : TypeError; // too many: a range
+      throw new Kind(`<bspline-demo>.points: ${(error as Error).message}`);
     }
     this.#points = points;
     this.#figure?.setPoints(toWorld(points), { record: false });
