@@ -113,6 +113,17 @@ export const RENDER_LAYERS: readonly Layer[] = Object.freeze([
 
 /** Draws the whole figure. Does not touch the context's transform; callers set dpr scaling. */
 export function renderFigure(ctx: DrawingContext, state: RenderState, theme: Theme): void {
+  const frame = beginFigure(ctx, state, theme);
+  for (const layer of RENDER_LAYERS) layer.draw(frame);
+  ctx.restore();
+}
+
+/**
+ * Starts a draw: saves the context, fills the background (static part) and sets the font; the
+ * caller then draws `RENDER_LAYERS` in order with the returned frame (all at once, or a few per
+ * slice of time: `view.ts` builds a big figure's static pass that way) and restores the context.
+ */
+export function beginFigure(ctx: DrawingContext, state: RenderState, theme: Theme): Frame {
   const frame = new Frame(ctx, state, theme);
   const vp = state.viewport;
   ctx.save();
@@ -125,6 +136,5 @@ export function renderFigure(ctx: DrawingContext, state: RenderState, theme: The
     ctx.fillRect(0, 0, vp.cssWidth, vp.cssHeight);
   }
   ctx.font = theme.font.replace(/(\d+(?:\.\d+)?)px/, `${frame.fontSize}px`);
-  for (const layer of RENDER_LAYERS) layer.draw(frame);
-  ctx.restore();
+  return frame;
 }

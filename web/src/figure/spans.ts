@@ -91,10 +91,28 @@ function compute(curve: BSplineCurve): SpanGeometry {
   const wrap = (j: number) => (closed ? j % n : j);
   const pointsOf = (k: number) =>
     Array.from({ length: p + 1 }, (_, r) => wrap(knotIndex[k] - p + r));
+  // Binary searches (ten thousand spans are walked every frame otherwise).
   const spanAt = (u: number) => {
-    let k = 0;
-    while (k + 1 < count && u >= ends[k + 1]) k++;
-    return k;
+    // The last k < count with k = 0 or ends[k] <= u.
+    let lo = 0;
+    let hi = count - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (u >= ends[mid]) lo = mid;
+      else hi = mid - 1;
+    }
+    return lo;
+  };
+  /** The first k with knotIndex[k] >= v. */
+  const firstIndexAtLeast = (v: number) => {
+    let lo = 0;
+    let hi = count;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (knotIndex[mid] < v) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
   };
   return {
     general,
@@ -120,9 +138,13 @@ function compute(curve: BSplineCurve): SpanGeometry {
     spanAt,
     pointsOf,
     affectedBy(i) {
-      const out: number[] = [];
-      for (let k = 0; k < count; k++) if (pointsOf(k).includes(i)) out.push(k);
-      return out;
+      // Span k holds P_j for j = knotIndex[k] − p … knotIndex[k], taken mod n when closed: the
+      // spans with knotIndex[k] ∈ [v, v + p] for v = i (and i + n, wrapped).
+      const out = new Set<number>();
+      for (const v of closed ? [i, i + n] : [i]) {
+        for (let k = firstIndexAtLeast(v); k < count && knotIndex[k] <= v + p; k++) out.add(k);
+      }
+      return [...out].sort((a, b) => a - b);
     },
     label(k) {
       return `Q${subscript(knotIndex[k])}`;

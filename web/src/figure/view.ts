@@ -5,6 +5,7 @@
  */
 import { overlayColor } from "./layers/overlay.js";
 import { type Hot, type RenderState, renderFigure } from "./render.js";
+import { StaticPass } from "./static-pass.js";
 import { DARK_THEME, LIGHT_THEME, readTheme, type Theme } from "./theme.js";
 import type { OverlayPath } from "./types.js";
 import { Viewport, type ViewWindow } from "./viewport.js";
@@ -34,12 +35,6 @@ export function resolveOverlay(
 /** Figures with more points than this draw in two passes (see `RenderPart`). */
 export const LAYERED_POINTS = 300;
 
-/** The bitmap of the static pass, and what it was drawn for. */
-interface StaticCache {
-  canvas: HTMLCanvasElement;
-  version: number;
-}
-
 export class FigureView {
   readonly #root: HTMLElement;
   readonly #canvas: HTMLCanvasElement;
@@ -60,7 +55,7 @@ export class FigureView {
   /** Bumped by every change the static pass shows. */
   #version = 0;
   #hot: Hot | undefined;
-  #cache: StaticCache | undefined;
+  readonly #static: StaticPass;
 
   /**
    * @param state the render state for a viewport (asked for at each draw)
@@ -80,6 +75,7 @@ export class FigureView {
     this.#state = state;
     this.#onError = onError;
     this.#viewport = new Viewport({ worldWidth: size.width, worldHeight: size.height });
+    this.#static = new StaticPass(root.ownerDocument);
   }
 
   get viewport(): Viewport {
@@ -102,9 +98,11 @@ export class FigureView {
 
   /** Re-reads the theme from the computed style of the figure (light/dark defaults without one), and the overlay's colours. */
   readTheme(): void {
+    const before = JSON.stringify([this.#theme, this.#overlayDrawn]);
     this.#readThemeOnly();
     this.#resolveOverlay();
-    this.#version += 1;
+    // A resize reads the theme too: the kept static pass holds while the colours are the same.
+    if (JSON.stringify([this.#theme, this.#overlayDrawn]) !== before) this.#version += 1;
   }
 
   #resolveOverlay(): void {
@@ -156,7 +154,8 @@ export class FigureView {
     }
     canvas.style.width = `${vp.cssWidth}px`;
     canvas.style.height = `${vp.cssHeight}px`;
-    this.draw();
+    // Sliced: a big figure shows its old static pass (scaled) until the new one is drawn.
+    this.draw(true);
     return old.scale !== vp.scale || old.originX !== vp.originX || old.originY !== vp.originY;
   }
 
@@ -188,18 +187,22 @@ export class FigureView {
     const raf =
       globalThis.requestAnimationFrame ??
       ((cb: FrameRequestCallback) => setTimeout(() => cb(0), 16));
-    this.#frame = raf(() => this.draw()) as number;
+    this.#frame = raf(() => this.draw(true)) as number;
   }
 
-  /** Draws now (and drops a scheduled draw). */
-  draw(): void {
+  /**
+   * Draws now (and drops a scheduled draw). `sliced` (the animation frames): a big figure's
+   * new static pass may take a few frames, showing the old one meanwhile (see `StaticPass`).
+   */
+  draw(sliced = false): void {
     this.#cancelFrame();
     if (this.#destroyed) return;
     const ctx = this.#canvas.getContext("2d");
     if (!ctx) return;
     try {
-      if (this.layered && typeof ctx.drawImage === "function") this.#drawLayered(ctx);
+      if (this.layered && typeof ctx.drawImage === "function") this.#drawLayered(ctx, sliced);
       else {
+        this.#static.clear();
         ctx.setTransform(...this.#viewport.backingTransform());
         renderFigure(ctx, this.#state(this.#viewport), this.#theme);
       }
@@ -209,39 +212,21 @@ export class FigureView {
   }
 
   /** The static pass from the kept bitmap (drawn again if anything changed), the dynamic pass over it. */
-  #drawLayered(ctx: CanvasRenderingContext2D): void {
+  #drawLayered(ctx: CanvasRenderingContext2D, sliced: boolean): void {
     const vp = this.#viewport;
     const state = this.#state(vp);
     const hot = this.#hot ?? { segments: new Set<number>() };
-    const cache = this.#staticBitmap(vp, state, hot);
+    const bitmap = this.#static.bitmap(vp, this.#version, hot, () => state, this.#theme, sliced);
+    if (this.#static.pending) this.requestRedraw();
+    if (!bitmap) return;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(cache.canvas, 0, 0);
+    ctx.drawImage(bitmap.canvas, 0, 0, vp.backingWidth, vp.backingHeight);
     ctx.setTransform(...vp.backingTransform());
+    // What the bitmap shown leaves out, the point moved now and the segment hovered.
     const hovered = state.hover?.kind === "segment" ? [state.hover.index] : [];
-    const dynamic = { point: hot.point, segments: new Set([...hot.segments, ...hovered]) };
+    const segments = new Set([...bitmap.hot.segments, ...hot.segments, ...hovered]);
+    const dynamic = { point: hot.point ?? bitmap.hot.point, segments };
     renderFigure(ctx, { ...state, part: { kind: "dynamic", hot: dynamic } }, this.#theme);
-  }
-
-  #staticBitmap(vp: Viewport, state: RenderState, hot: Hot): StaticCache {
-    const c = this.#cache;
-    if (
-      c &&
-      c.version === this.#version &&
-      c.canvas.width === vp.backingWidth &&
-      c.canvas.height === vp.backingHeight
-    )
-      return c;
-    const canvas = c?.canvas ?? this.#root.ownerDocument.createElement("canvas");
-    canvas.width = vp.backingWidth;
-    canvas.height = vp.backingHeight;
-    const ctx = canvas.getContext("2d");
-    if (ctx) {
-      ctx.setTransform(...vp.backingTransform());
-      const part = { kind: "static", hot } as const;
-      renderFigure(ctx, { ...state, hover: null, part }, this.#theme);
-    }
-    this.#cache = { canvas, version: this.#version };
-    return this.#cache;
   }
 
   /**

@@ -118,12 +118,39 @@ class LabelLayout {
   }
 }
 
+/** Farthest a dynamic pass's label (Q(u), Q′, Q″, a weight) lies from what it labels, CSS px. */
+const DYNAMIC_LABEL_REACH = 160;
+
+/**
+ * Where a dynamic pass places labels: near Q(u), the arrow tips and the weighted points. Only
+ * points there need blocking (of ten thousand points, a few), so each frame stays cheap.
+ */
+function dynamicLabelArea(f: Frame): (p: ScreenPoint) => boolean {
+  const current = f.current;
+  const anchors = current
+    ? [
+        current.q,
+        ...current.arrows.map((a) => a.tip),
+        ...current.weightLines.flatMap((w) => [w.p, mid(w.p, current.q)]),
+      ]
+    : [];
+  const r = DYNAMIC_LABEL_REACH;
+  return (p) => anchors.some((a) => Math.abs(p.x - a.x) <= r && Math.abs(p.y - a.y) <= r);
+}
+
+const mid = (a: ScreenPoint, b: ScreenPoint): ScreenPoint =>
+  ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 }) as ScreenPoint;
+
 /** Reserves what labels must not cover: points, knots, the curve, overlays, Q(u), the hint. */
 function blockScene(l: LabelLayout): void {
   const f = l.frame;
   const { placer } = l;
   const { curve, overlay } = f.state;
-  for (const p of f.screenPoints) placer.blockDisc(p.x, p.y, RENDER_SIZES.pointRadius + 2);
+  const near = f.drawsStatic ? undefined : dynamicLabelArea(f);
+  for (const p of f.screenPoints) {
+    if (near && !near(p)) continue;
+    placer.blockDisc(p.x, p.y, RENDER_SIZES.pointRadius + 2);
+  }
   const { bezier } = f;
   for (let k = 0; bezier && k < f.knotCount; k++) {
     const p = f.flatToScreen(bezier, 3 * k);
@@ -134,7 +161,7 @@ function blockScene(l: LabelLayout): void {
     const p = f.flatToScreen(general.samples, e * general.perSpan);
     placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 4);
   }
-  if (curve && f.layers.curve && f.segmentCount > 0 && l.full && f.drawsStatic) {
+  if (curve && f.layers.curve && f.layers.labels && f.segmentCount > 0 && l.full && f.drawsStatic) {
     const samples = curve.sample(RENDER_SIZES.labelCurveSamples);
     l.curveScreen = screenPolyline(samples, (p) => f.toScreen(p));
     blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1, l.bounds);

@@ -310,7 +310,7 @@ export function circle(ctx: DrawingContext, x: number, y: number, r: number): vo
 }
 
 /**
- * Fills a disc of radius r at each screen point `at(j)`, j < count, in one path: the discs off
+ * Fills a disc of radius r at each screen point `at(j)`, j < count, a few dozen to a path: the discs off
  * the canvas, and those for which `at` gives undefined, are left out.
  */
 export function fillDots(
@@ -321,13 +321,23 @@ export function fillDots(
   r: number,
   color: string,
 ): void {
-  ctx.beginPath();
+  ctx.fillStyle = color;
+  // In paths of at most DOTS_PER_PATH dots: one path of thousands of overlapping circles costs
+  // the rasterizer about twice as much as the same circles in small paths.
+  let inPath = 0;
   for (let j = 0; j < count; j++) {
     const p = at(j);
     if (!p || !vp.showsScreenPoint(p, r)) continue;
+    if (inPath === 0) ctx.beginPath();
     ctx.moveTo(p.x + r, p.y);
     ctx.arc(p.x, p.y, r, 0, 2 * Math.PI);
+    if (++inPath === DOTS_PER_PATH) {
+      ctx.fill();
+      inPath = 0;
+    }
   }
-  ctx.fillStyle = color;
-  ctx.fill();
+  if (inPath > 0) ctx.fill();
 }
+
+/** At most this many dots are filled as one path (see `fillDots`). */
+export const DOTS_PER_PATH = 64;
