@@ -76,6 +76,19 @@ function buttons() {
   };
 }
 
+/** Segments the segment menu lists at most. */
+export const LISTED_SEGMENTS = 200;
+
+/** The segments [from, to) the menu lists: all, or LISTED_SEGMENTS around the selected one. */
+export function segmentWindow(count: number, selected: number): [number, number] {
+  if (count <= LISTED_SEGMENTS) return [0, count];
+  const from = Math.min(Math.max(0, selected - LISTED_SEGMENTS / 2), count - LISTED_SEGMENTS);
+  // Whole windows, so that moving the selection by one rarely rebuilds the menu.
+  const step = LISTED_SEGMENTS / 2;
+  const start = Math.min(Math.floor(from / step) * step, count - LISTED_SEGMENTS);
+  return [start, start + LISTED_SEGMENTS];
+}
+
 export function mountToolbar(app: DemoApp): Toolbar {
   const { figure } = app;
   const b = buttons();
@@ -87,9 +100,24 @@ export function mountToolbar(app: DemoApp): Toolbar {
     figure.select(v === "" ? null : { kind: "segment", index: Number(v) });
   });
 
+  let listed = "";
+  // The segment menu lists every segment of a figure up to LISTED_SEGMENTS, else the
+  // LISTED_SEGMENTS around the selected one (ten thousand options cost a long task each time
+  // the menu is built); selecting outside them moves the window.
   const refreshSelection = () => {
     const sel = figure.selection;
-    segmentSelect.value = sel?.kind === "segment" ? String(sel.index) : "";
+    const count = figure.segmentCount;
+    const selected = sel?.kind === "segment" ? sel.index : -1;
+    const [from, to] = segmentWindow(count, selected);
+    const key = `${count}/${t.locale}/${from}`; // the "none" entry is in the page's language
+    if (listed !== key) {
+      listed = key;
+      const options = [h("option", { value: "", text: t("demo.segment.none") })];
+      for (let k = from; k < to; k++)
+        options.push(h("option", { value: String(k), text: segmentLabel(k) }));
+      segmentSelect.replaceChildren(...options);
+    }
+    segmentSelect.value = selected >= 0 ? String(selected) : "";
   };
   const refreshButtons = () => {
     setDisabled(b.undo, !figure.canUndo);
@@ -101,25 +129,11 @@ export function mountToolbar(app: DemoApp): Toolbar {
     setDisabled(b.clamp, figure.points.length < 2 || figure.closed);
     b.closedBox.checked = figure.closed;
   };
-  let listed = "";
-  const refreshSegments = () => {
-    const key = `${figure.segmentCount}/${t.locale}`; // the "none" entry is in the page's language
-    if (listed === key) {
-      refreshSelection();
-      return;
-    }
-    listed = key;
-    const options = [h("option", { value: "", text: t("demo.segment.none") })];
-    for (let k = 0; k < figure.segmentCount; k++)
-      options.push(h("option", { value: String(k), text: segmentLabel(k) }));
-    segmentSelect.replaceChildren(...options);
-    refreshSelection();
-  };
   return {
     refresh() {
       counts.textContent = countsText(figure.points.length, figure.segmentCount, figure.closed);
       counts.dataset.segments = String(figure.segmentCount);
-      refreshSegments();
+      refreshSelection();
       refreshButtons();
     },
     refreshButtons,

@@ -8,7 +8,8 @@ beforeAll(async () => {
   await init();
 });
 
-const points = (n: number) => Array.from({ length: n }, (_, i) => [i * 10, (i * 37) % 50]);
+const points = (n: number) =>
+  Array.from({ length: n }, (_, i): [number, number] => [i * 10, (i * 37) % 50]);
 
 describe("spanGeometry", () => {
   const cases: [string, () => BSplineCurve][] = [

@@ -58,16 +58,28 @@ export function drawCaption(
   const r = RENDER_SIZES.captionClearance;
   const W = vp.cssWidth;
   const H = vp.cssHeight;
+  // The caption goes along the edges only: the points further in can never be under it.
+  const sizes = layouts.map((lines) => ({
+    w: Math.max(...lines.map((l) => textWidth(l, placer.fontSize))) + 2 * pad,
+    h: lines.length * lineHeight + 2 * pad,
+  }));
+  const reachX = margin + Math.max(...sizes.map((s) => s.w)) + r;
+  const reachY = margin + Math.max(...sizes.map((s) => s.h)) + r;
+  const near = keepClear.filter(
+    (p) =>
+      p.y <= reachY ||
+      p.y >= H - reachY ||
+      ((p.x <= reachX || p.x >= W - reachX) && Math.abs(p.y - H / 2) <= reachY),
+  );
   let best: { box: Rect; right: boolean; lines: readonly string[] } | undefined;
   let bestCost = Number.POSITIVE_INFINITY;
   layouts.forEach((lines, layout) => {
-    const w = Math.max(...lines.map((l) => textWidth(l, placer.fontSize))) + 2 * pad;
-    const h = lines.length * lineHeight + 2 * pad;
+    const { w, h } = sizes[layout];
     if (w > W - 2 * margin || h > H - 2 * margin) return;
     const places = captionPlaces(W, H, w, h);
     places.forEach((c, order) => {
       const box = { x: c.x, y: c.y, w, h };
-      const clear = keepClear.every(
+      const clear = near.every(
         (p) => p.x < box.x - r || p.x > box.x + w + r || p.y < box.y - r || p.y > box.y + h + r,
       );
       if (!clear) return;

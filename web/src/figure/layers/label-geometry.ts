@@ -101,3 +101,22 @@ export function screenPolyline(
   for (let j = 0; j + 1 < flat.length; j += 2) out.push(toScreen({ x: flat[j], y: flat[j + 1] }));
   return out;
 }
+
+/** The point halfway between a and b. */
+export function midpoint(a: Vector, b: Vector): Vector {
+  return { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
+}
+
+/** A test of whether a point lies within `r` (per coordinate) of any of `anchors`. */
+export function nearAny(anchors: readonly Vector[], r: number): (p: Vector) => boolean {
+  const x0 = Math.min(...anchors.map((a) => a.x)) - r;
+  const x1 = Math.max(...anchors.map((a) => a.x)) + r;
+  const y0 = Math.min(...anchors.map((a) => a.y)) - r;
+  const y1 = Math.max(...anchors.map((a) => a.y)) + r;
+  return (p) =>
+    p.x >= x0 &&
+    p.x <= x1 &&
+    p.y >= y0 &&
+    p.y <= y1 &&
+    anchors.some((a) => Math.abs(p.x - a.x) <= r && Math.abs(p.y - a.y) <= r);
+}

@@ -25,6 +25,8 @@ import {
   awayFromPolyline,
   blockPolyline,
   centroidOf,
+  midpoint,
+  nearAny,
   nearestIndex,
   screenPolyline,
   sub,
@@ -122,24 +124,20 @@ class LabelLayout {
 const DYNAMIC_LABEL_REACH = 160;
 
 /**
- * Where a dynamic pass places labels: near Q(u), the arrow tips and the weighted points. Only
+ * Where a dynamic pass places labels: near Q(u), the arrow tips and the weight lines. Only
  * points there need blocking (of ten thousand points, a few), so each frame stays cheap.
  */
 function dynamicLabelArea(f: Frame): (p: ScreenPoint) => boolean {
-  const current = f.current;
-  const anchors = current
+  const c = f.current;
+  const anchors = c
     ? [
-        current.q,
-        ...current.arrows.map((a) => a.tip),
-        ...current.weightLines.flatMap((w) => [w.p, mid(w.p, current.q)]),
+        c.q,
+        ...c.arrows.map((a) => a.tip),
+        ...c.weightLines.flatMap((w) => [w.p, midpoint(w.p, c.q)]),
       ]
     : [];
-  const r = DYNAMIC_LABEL_REACH;
-  return (p) => anchors.some((a) => Math.abs(p.x - a.x) <= r && Math.abs(p.y - a.y) <= r);
+  return nearAny(anchors, DYNAMIC_LABEL_REACH);
 }
-
-const mid = (a: ScreenPoint, b: ScreenPoint): ScreenPoint =>
-  ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 }) as ScreenPoint;
 
 /** Reserves what labels must not cover: points, knots, the curve, overlays, Q(u), the hint. */
 function blockScene(l: LabelLayout): void {
