@@ -53,9 +53,9 @@ export class StaticPass {
 
   /**
    * The bitmap to draw under the dynamic pass for `version`: the kept one if it is current;
-   * otherwise, if `sliced` and there is an old bitmap, one more slice of the new one (and the old
-   * bitmap, to be drawn scaled to the canvas, while that is not finished); else the new one,
-   * drawn at once.
+   * otherwise, if `sliced` and there is an old bitmap (or `keepCanvas`), one more slice of the
+   * new one (and the old bitmap, to be drawn scaled to the canvas, or undefined, while that is
+   * not finished); else the new one, drawn at once.
    */
   bitmap(
     vp: Viewport,
@@ -64,6 +64,7 @@ export class StaticPass {
     state: () => RenderState,
     theme: Theme,
     sliced: boolean,
+    keepCanvas = false,
   ): StaticBitmap | undefined {
     const fits = (c: HTMLCanvasElement) =>
       c.width === vp.backingWidth && c.height === vp.backingHeight;
@@ -78,8 +79,9 @@ export class StaticPass {
       this.#build = build;
       if (!build) return front;
     }
-    // The old bitmap stands in meanwhile, scaled if the canvas was resized.
-    const showable = sliced && front !== undefined;
+    // The old bitmap stands in meanwhile, scaled if the canvas was resized; without one (the
+    // figure just grew big), what the canvas shows stays (`keepCanvas`: undefined is returned).
+    const showable = sliced && (front !== undefined || keepCanvas);
     if (!this.#run(build, showable ? SLICE_MS : Number.POSITIVE_INFINITY)) return front;
     this.#build = undefined;
     if (front) this.#spare = front.canvas;

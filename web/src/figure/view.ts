@@ -32,6 +32,22 @@ export function resolveOverlay(
   });
 }
 
+/** Whether two resolved overlays draw the same (paths with the same points, colours, labels). */
+function sameOverlay(a: readonly OverlayPath[] | null, b: readonly OverlayPath[] | null): boolean {
+  if (a === b) return true;
+  if (!a || !b || a.length !== b.length) return false;
+  return a.every((p, i) => {
+    const q = b[i];
+    const { points: pp, ...ps } = p;
+    const { points: qp, ...qs } = q;
+    return (
+      pp.length === qp.length &&
+      pp.every((v, j) => Object.is(v, qp[j])) &&
+      JSON.stringify(ps) === JSON.stringify(qs)
+    );
+  });
+}
+
 /** Figures with more points than this draw in two passes (see `RenderPart`). */
 export const LAYERED_POINTS = 300;
 
@@ -56,6 +72,8 @@ export class FigureView {
   #version = 0;
   #hot: Hot | undefined;
   readonly #static: StaticPass;
+  /** Whether the canvas shows a drawing of the figure (one made before the current state). */
+  #drawn = false;
 
   /**
    * @param state the render state for a viewport (asked for at each draw)
@@ -91,9 +109,11 @@ export class FigureView {
   }
   /** Sets the overlay to draw (validated paths) and resolves its colours. */
   setOverlay(overlay: readonly OverlayPath[] | null): void {
+    const before = this.#overlayDrawn;
     this.#overlay = overlay;
     this.#resolveOverlay();
-    this.invalidate();
+    // Panels set the same overlay (often none) on every step of a drag: the kept pass holds.
+    if (!sameOverlay(before, this.#overlayDrawn)) this.invalidate();
   }
 
   /** Re-reads the theme from the computed style of the figure (light/dark defaults without one), and the overlay's colours. */
@@ -151,6 +171,7 @@ export class FigureView {
     if (canvas.width !== vp.backingWidth || canvas.height !== vp.backingHeight) {
       canvas.width = vp.backingWidth;
       canvas.height = vp.backingHeight;
+      this.#drawn = false; // resizing clears the canvas
     }
     canvas.style.width = `${vp.cssWidth}px`;
     canvas.style.height = `${vp.cssHeight}px`;
@@ -205,6 +226,7 @@ export class FigureView {
         this.#static.clear();
         ctx.setTransform(...this.#viewport.backingTransform());
         renderFigure(ctx, this.#state(this.#viewport), this.#theme);
+        this.#drawn = true;
       }
     } catch (e) {
       this.#onError(e);
@@ -216,9 +238,20 @@ export class FigureView {
     const vp = this.#viewport;
     const state = this.#state(vp);
     const hot = this.#hot ?? { segments: new Set<number>() };
-    const bitmap = this.#static.bitmap(vp, this.#version, hot, () => state, this.#theme, sliced);
+    // A figure that has drawn before keeps its picture until the new static pass is ready.
+    const keep = this.#drawn;
+    const bitmap = this.#static.bitmap(
+      vp,
+      this.#version,
+      hot,
+      () => state,
+      this.#theme,
+      sliced,
+      keep,
+    );
     if (this.#static.pending) this.requestRedraw();
     if (!bitmap) return;
+    this.#drawn = true;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.drawImage(bitmap.canvas, 0, 0, vp.backingWidth, vp.backingHeight);
     ctx.setTransform(...vp.backingTransform());

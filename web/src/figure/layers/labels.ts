@@ -120,23 +120,30 @@ class LabelLayout {
   }
 }
 
-/** Farthest a dynamic pass's label (Q(u), Q′, Q″, a weight) lies from what it labels, CSS px. */
-const DYNAMIC_LABEL_REACH = 160;
+/** Farthest a label lies from what it labels (CSS px), for the labels placed near anchors. */
+const LABEL_REACH = 160;
 
 /**
- * Where a dynamic pass places labels: near Q(u), the arrow tips and the weight lines. Only
- * points there need blocking (of ten thousand points, a few), so each frame stays cheap.
+ * Which points labels could collide with, when only a few labels are placed: a dynamic pass's
+ * (Q(u), the arrows, the weights) and a summary's (P₀ and the last point) go near their
+ * anchors, so only the points there are blocked (of ten thousand points, a few). Undefined:
+ * every point (each may get a label, and so may an overlay path anywhere).
  */
-function dynamicLabelArea(f: Frame): (p: ScreenPoint) => boolean {
-  const c = f.current;
-  const anchors = c
-    ? [
-        c.q,
-        ...c.arrows.map((a) => a.tip),
-        ...c.weightLines.flatMap((w) => [w.p, midpoint(w.p, c.q)]),
-      ]
-    : [];
-  return nearAny(anchors, DYNAMIC_LABEL_REACH);
+function labelArea(l: LabelLayout): ((p: ScreenPoint) => boolean) | undefined {
+  const f = l.frame;
+  const statics = f.drawsStatic;
+  if (statics && ((f.layers.labels && l.full) || f.state.overlay?.some((p) => p.label)))
+    return undefined;
+  const anchors: ScreenPoint[] = [];
+  const c = f.drawsDynamic ? f.current : undefined;
+  if (c) {
+    anchors.push(c.q, ...c.arrows.map((a) => a.tip));
+    for (const w of c.weightLines) anchors.push(w.p, midpoint(w.p, c.q) as ScreenPoint);
+  }
+  const screen = f.screenPoints;
+  if (statics && f.layers.labels && screen.length > 0)
+    anchors.push(screen[0], screen[screen.length - 1]);
+  return nearAny(anchors, LABEL_REACH);
 }
 
 /** Reserves what labels must not cover: points, knots, the curve, overlays, Q(u), the hint. */
@@ -144,7 +151,7 @@ function blockScene(l: LabelLayout): void {
   const f = l.frame;
   const { placer } = l;
   const { curve, overlay } = f.state;
-  const near = f.drawsStatic ? undefined : dynamicLabelArea(f);
+  const near = labelArea(l);
   for (const p of f.screenPoints) {
     if (near && !near(p)) continue;
     placer.blockDisc(p.x, p.y, RENDER_SIZES.pointRadius + 2);
