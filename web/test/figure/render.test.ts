@@ -1,6 +1,6 @@
 import { afterEach, beforeAll, describe, expect, it } from "vitest";
 import { labelFontSize } from "../../src/figure/layers/frame.js";
-import { coincidentGroups } from "../../src/figure/layers/labels.js";
+import { coincidentGroups } from "../../src/figure/layers/label-groups.js";
 import { overlayColor } from "../../src/figure/layers/overlay.js";
 import { fontSizeOf, overlapArea, textHeight, textWidth } from "../../src/figure/placement.js";
 import { RecordingContext } from "../../src/figure/recording-context.js";

@@ -51,8 +51,12 @@ export function nearestIndex(p: Vector, ps: readonly Vector[]): number {
  * The direction from the polyline to p: from its nearest vertex, or, when p lies on the polyline,
  * its local normal (pointing up).
  */
-export function awayFromPolyline(p: Vector, line: readonly Vector[]): Vector {
-  const best = nearestIndex(p, line);
+export function awayFromPolyline(
+  p: Vector,
+  line: readonly Vector[],
+  nearest: (p: Vector) => number = (q) => nearestIndex(q, line),
+): Vector {
+  const best = nearest(p);
   const q = line[best];
   if (Math.hypot(q.x - p.x, q.y - p.y) > 2) return sub(p, q);
   const a = line[Math.max(0, best - 1)];

@@ -6,7 +6,7 @@
  * @module
  */
 import { translator } from "../../i18n/index.js";
-import type { ScreenPoint, WorldPoint } from "../../model.js";
+import type { ScreenPoint } from "../../model.js";
 import { knotLabel, pointLabel, pointsNeededHint, segmentLabel } from "../labels.js";
 import {
   type Candidate,
@@ -27,54 +27,19 @@ import {
   centroidOf,
   midpoint,
   nearAny,
-  nearestIndex,
   screenPolyline,
   sub,
   unit,
   upward,
   type Vector,
 } from "./label-geometry.js";
+import { coincidentGroups, endGroups, labelsFit } from "./label-groups.js";
+import { NearestIndex } from "./nearest.js";
 import { overlayColor } from "./overlay.js";
-import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
+import { RENDER_SIZES } from "./sizes.js";
 
 /** The figure's strings (numbers in its language); English when the state names none. */
 const textOf = (f: Frame) => f.state.t ?? translator("en");
-
-/** Groups indices of points that coincide (within 0.5 world units), in index order. */
-export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
-  const groups: number[][] = [];
-  const used = new Array<boolean>(points.length).fill(false);
-  for (let i = 0; i < points.length; i++) {
-    if (used[i]) continue;
-    const group = [i];
-    for (let j = i + 1; j < points.length; j++) {
-      if (!used[j] && Math.hypot(points[i].x - points[j].x, points[i].y - points[j].y) < 0.5) {
-        group.push(j);
-        used[j] = true;
-      }
-    }
-    groups.push(group);
-  }
-  return groups;
-}
-
-/** Whether every point, segment and knot can be labelled (the points on screen fit the budget). */
-function labelsFit(f: Frame): boolean {
-  const budget = Math.floor((f.vp.cssWidth * f.vp.cssHeight) / RENDER_BUDGET.labelAreaPerPoint);
-  if (f.screenPoints.length <= budget) return true;
-  let visible = 0;
-  for (const p of f.screenPoints) if (f.vp.showsScreenPoint(p)) visible++;
-  if (visible <= budget) return true;
-  f.note(
-    `Labels: only P₀ and the last point (${count(visible)} points, room for ${count(budget)})`,
-  );
-  return false;
-}
-
-/** The first and the last point, each alone (the labels of a figure too big to label whole). */
-function endGroups(n: number): number[][] {
-  return n > 1 ? [[0], [n - 1]] : n === 1 ? [[0]] : [];
-}
 
 /** The placer of one frame and the labels placed so far. */
 class LabelLayout {
@@ -88,6 +53,23 @@ class LabelLayout {
   readonly full: boolean;
   /** The canvas size (CSS px). */
   readonly bounds: { w: number; h: number };
+  #nearCurve: NearestIndex | undefined;
+  #nearPoint: NearestIndex | undefined;
+
+  /** The index of the curve sample nearest to p (see `curveScreen`). */
+  nearestOnCurve(p: ScreenPoint): number {
+    this.#nearCurve ??= new NearestIndex(this.curveScreen);
+    return this.#nearCurve.nearest(p);
+  }
+  /** The index of the control point nearest to p (on screen). */
+  nearestPoint(p: ScreenPoint): number {
+    this.#nearPoint ??= new NearestIndex(this.frame.screenPoints);
+    return this.#nearPoint.nearest(p);
+  }
+  /** Whether a label at p could be on the canvas (its anchor is near enough). */
+  onCanvas(p: ScreenPoint): boolean {
+    return this.frame.vp.showsScreenPoint(p, LABEL_REACH);
+  }
 
   constructor(frame: Frame) {
     this.frame = frame;
@@ -230,8 +212,11 @@ function placePointLabels(l: LabelLayout): void {
   const groups = l.full ? coincidentGroups(f.state.points) : endGroups(screen.length);
   for (const group of groups) {
     const p = screen[group[0]];
+    if (!l.onCanvas(p)) continue;
     const text = group.map(f.interpolate ? dataPointLabel : pointLabel).join(" = ");
-    const d = l.curveScreen.length ? awayFromPolyline(p, l.curveScreen) : sub(p, centroid);
+    const d = l.curveScreen.length
+      ? awayFromPolyline(p, l.curveScreen, (q) => l.nearestOnCurve(q as ScreenPoint))
+      : sub(p, centroid);
     l.put(text, l.rings(p, d, text, RENDER_SIZES.pointRadius + 3), f.theme.text, 1, true);
   }
 }
@@ -337,7 +322,8 @@ function placeGeneralKnotLabels(l: LabelLayout): void {
   for (let e = 0; e < generalKnotEnds(f); e++) {
     const p = f.flatToScreen(g.samples, e * g.perSpan);
     const text = knotGroupLabel(g.spans.knotsAt(e));
-    const near = nearestIndex(p, f.screenPoints);
+    if (!l.onCanvas(p)) continue;
+    const near = l.nearestPoint(p);
     const d = near >= 0 ? sub(p, f.screenPoints[near]) : { x: 1, y: 1 };
     const gap = RENDER_SIZES.knotRadius + 4;
     l.put(text, candidatesAround(p, d.x, d.y, l.width(text), l.lineHeight, gap), f.theme.text, 0.8);
@@ -356,7 +342,8 @@ function placeKnotLabels(l: LabelLayout): void {
   for (let k = 0; k < f.knotCount; k++) {
     const p = f.flatToScreen(bezier, 3 * k);
     const text = knotLabel(k);
-    const near = nearestIndex(p, f.screenPoints);
+    if (!l.onCanvas(p)) continue;
+    const near = l.nearestPoint(p);
     const d = near >= 0 ? sub(p, f.screenPoints[near]) : { x: 1, y: 1 };
     const gap = RENDER_SIZES.knotRadius + 3;
     l.put(text, candidatesAround(p, d.x, d.y, l.width(text), l.lineHeight, gap), f.theme.text, 0.8);
