@@ -7,12 +7,17 @@ import type { WorldPoint } from "../../model.js";
 import type { Frame } from "./frame.js";
 import { count, RENDER_BUDGET } from "./sizes.js";
 
-/** Groups indices of points that coincide (within 0.5 world units), in index order. */
-export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
+/** Groups indices of points that coincide (within 0.5 world units), in index order; `among`:
+ * only the points it accepts. */
+export function coincidentGroups(
+  points: readonly WorldPoint[],
+  among: (i: number) => boolean = () => true,
+): number[][] {
   // Cells of 0.5 units: a point within 0.5 of point i lies in one of the 3 × 3 cells around it.
   const cell = (v: number) => Math.floor(v / 0.5);
   const cells = new Map<string, number[]>();
   points.forEach((p, j) => {
+    if (!among(j)) return;
     const k = `${cell(p.x)},${cell(p.y)}`;
     const list = cells.get(k);
     if (list) list.push(j);
@@ -21,7 +26,7 @@ export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
   const groups: number[][] = [];
   const used = new Array<boolean>(points.length).fill(false);
   for (let i = 0; i < points.length; i++) {
-    if (used[i]) continue;
+    if (used[i] || !among(i)) continue;
     const p = points[i];
     const near = new Set<number>();
     for (const dx of [-1, 0, 1])

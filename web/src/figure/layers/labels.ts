@@ -209,7 +209,12 @@ function placePointLabels(l: LabelLayout): void {
   if (!f.layers.labels) return;
   const screen = f.screenPoints;
   const centroid = centroidOf(screen);
-  const groups = l.full ? coincidentGroups(f.state.points) : endGroups(screen.length);
+  // Only points near the canvas get labels (and so do the points coinciding with them, which
+  // are within 0.5 world units of them).
+  const reach = (p: ScreenPoint) => f.vp.showsScreenPoint(p, LABEL_REACH + f.vp.scale);
+  const groups = l.full
+    ? coincidentGroups(f.state.points, (i) => reach(screen[i]))
+    : endGroups(screen.length);
   for (const group of groups) {
     const p = screen[group[0]];
     if (!l.onCanvas(p)) continue;
@@ -292,6 +297,7 @@ function placeSegmentLabels(l: LabelLayout): void {
   const gap = RENDER_SIZES.labelGap;
   const { spans } = f;
   for (let k = 0; k < f.segmentCount; k++) {
+    if (!l.onCanvas(f.flatToScreen(quarters, 4 * k + 2))) continue;
     // A general curve's span k is Q_i after its last point P_i (the notes' name for degree 3).
     const general = f.general && spans;
     const text = general ? spans.label(k) : segmentLabel(k);
