@@ -166,9 +166,9 @@ export class DisplayState {
   get overlay(): readonly OverlayPath[] | null {
     return this.#overlay;
   }
+  /** Validates and keeps the overlay; the view draws it (in a big figure's dynamic pass). */
   set overlay(paths: unknown) {
     this.#overlay = readOverlay(paths);
-    this.#events.redraw();
   }
 
   #setSelection(next: Selection): void {

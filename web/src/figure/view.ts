@@ -112,17 +112,17 @@ export class FigureView {
     const before = this.#overlayDrawn;
     this.#overlay = overlay;
     this.#resolveOverlay();
-    // Panels set the same overlay (often none) on every step of a drag: the kept pass holds.
-    if (!sameOverlay(before, this.#overlayDrawn)) this.invalidate();
+    // The overlay is part of the dynamic pass (panels change it on every step of a drag).
+    if (!sameOverlay(before, this.#overlayDrawn)) this.requestRedraw();
   }
 
   /** Re-reads the theme from the computed style of the figure (light/dark defaults without one), and the overlay's colours. */
   readTheme(): void {
-    const before = JSON.stringify([this.#theme, this.#overlayDrawn]);
+    const before = JSON.stringify(this.#theme);
     this.#readThemeOnly();
     this.#resolveOverlay();
     // A resize reads the theme too: the kept static pass holds while the colours are the same.
-    if (JSON.stringify([this.#theme, this.#overlayDrawn]) !== before) this.#version += 1;
+    if (JSON.stringify(this.#theme) !== before) this.#version += 1;
   }
 
   #resolveOverlay(): void {

@@ -10,6 +10,7 @@
  * two neighbouring teeth would still cross (a sharp bend between two samples).
  * @module
  */
+import type { BSplineCurve } from "../../curve.js";
 import type { Frame, Layer } from "./frame.js";
 import { Pen, strokePath, tracePolyline } from "./path.js";
 import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
@@ -116,6 +117,9 @@ function generalUnitTeeth(f: Frame): Float64Array {
   return out;
 }
 
+/** The comb scale the last static (or whole) draw of each curve used. */
+const staticScales = new WeakMap<BSplineCurve, number>();
+
 export const combLayer: Layer = {
   name: "comb",
   draw(f) {
@@ -133,7 +137,12 @@ export const combLayer: Layer = {
     const unit = f.general
       ? generalUnitTeeth(f)
       : curve.curvatureComb(RENDER_SIZES.combSamplesPerSegment, -1);
-    const scale = combScale(unit, RENDER_SIZES.combTooth, RENDER_SIZES.combMaxTooth);
+    // One scale for the whole comb: a dynamic pass (a drag) keeps the static pass's, so the
+    // teeth it redraws match the kept ones, and it costs nothing per frame.
+    const dynamic = f.state.part?.kind === "dynamic";
+    const kept = dynamic ? staticScales.get(curve) : undefined;
+    const scale = kept ?? combScale(unit, RENDER_SIZES.combTooth, RENDER_SIZES.combMaxTooth);
+    if (!dynamic) staticScales.set(curve, scale);
     if (!(scale > 0)) return; // straight: no teeth
     const tips = new Float64Array(unit.length / 2);
     const pen = new Pen(ctx, vp);

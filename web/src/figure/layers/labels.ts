@@ -25,15 +25,20 @@ import {
   awayFromPolyline,
   blockPolyline,
   centroidOf,
-  midpoint,
-  nearAny,
   screenPolyline,
   sub,
   unit,
   upward,
   type Vector,
 } from "./label-geometry.js";
-import { coincidentGroups, endGroups, labelsFit } from "./label-groups.js";
+import {
+  coincidentGroups,
+  endGroups,
+  LABEL_REACH,
+  labelArea,
+  labelsFit,
+  OVERLAY_LABEL_AT,
+} from "./label-groups.js";
 import { NearestIndex } from "./nearest.js";
 import { overlayColor } from "./overlay.js";
 import { RENDER_SIZES } from "./sizes.js";
@@ -102,38 +107,12 @@ class LabelLayout {
   }
 }
 
-/** Farthest a label lies from what it labels (CSS px), for the labels placed near anchors. */
-const LABEL_REACH = 160;
-
-/**
- * Which points labels could collide with, when only a few labels are placed: a dynamic pass's
- * (Q(u), the arrows, the weights) and a summary's (P₀ and the last point) go near their
- * anchors, so only the points there are blocked (of ten thousand points, a few). Undefined:
- * every point (each may get a label, and so may an overlay path anywhere).
- */
-function labelArea(l: LabelLayout): ((p: ScreenPoint) => boolean) | undefined {
-  const f = l.frame;
-  const statics = f.drawsStatic;
-  if (statics && ((f.layers.labels && l.full) || f.state.overlay?.some((p) => p.label)))
-    return undefined;
-  const anchors: ScreenPoint[] = [];
-  const c = f.drawsDynamic ? f.current : undefined;
-  if (c) {
-    anchors.push(c.q, ...c.arrows.map((a) => a.tip));
-    for (const w of c.weightLines) anchors.push(w.p, midpoint(w.p, c.q) as ScreenPoint);
-  }
-  const screen = f.screenPoints;
-  if (statics && f.layers.labels && screen.length > 0)
-    anchors.push(screen[0], screen[screen.length - 1]);
-  return nearAny(anchors, LABEL_REACH);
-}
-
 /** Reserves what labels must not cover: points, knots, the curve, overlays, Q(u), the hint. */
 function blockScene(l: LabelLayout): void {
   const f = l.frame;
   const { placer } = l;
   const { curve, overlay } = f.state;
-  const near = labelArea(l);
+  const near = labelArea(f, l.full);
   for (const p of f.screenPoints) {
     if (near && !near(p)) continue;
     placer.blockDisc(p.x, p.y, RENDER_SIZES.pointRadius + 2);
@@ -153,7 +132,7 @@ function blockScene(l: LabelLayout): void {
     l.curveScreen = screenPolyline(samples, (p) => f.toScreen(p));
     blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1, l.bounds);
   }
-  for (const path of (f.drawsStatic && overlay) || []) {
+  for (const path of (f.drawsDynamic && overlay) || []) {
     const line = screenPolyline(path.points, (p) => f.toScreen(p));
     const width = path.width ?? RENDER_SIZES.overlayWidth;
     if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5), l.bounds);
@@ -276,7 +255,7 @@ function placeOverlayLabels(l: LabelLayout): void {
     if (!path.label || count === 0) continue;
     const w = l.width(path.label);
     const candidates: Candidate[] = [];
-    for (const s of [0.5, 0.3, 0.7, 0.1, 0.9]) {
+    for (const s of OVERLAY_LABEL_AT) {
       const j = Math.min(count - 1, Math.round(s * (count - 1)));
       const p = f.flatToScreen(path.points, j);
       const a = f.flatToScreen(path.points, Math.max(0, j - 1));
@@ -359,8 +338,8 @@ function placeKnotLabels(l: LabelLayout): void {
 export const labelsLayer: Layer = {
   name: "labels",
   draw(f) {
-    // A dynamic pass has labels only for the current point.
-    if (!f.drawsStatic && !f.current) return;
+    // A dynamic pass has labels only for the current point and the overlay.
+    if (!f.drawsStatic && !f.current && !f.state.overlay?.some((p) => p.label)) return;
     const l = new LabelLayout(f);
     blockScene(l);
     // In this order: what is placed first gets the best place.
@@ -369,9 +348,9 @@ export const labelsLayer: Layer = {
     if (f.drawsDynamic) {
       placeCurrentLabels(l);
       placeWeightLabels(l);
+      placeOverlayLabels(l);
     }
     if (f.drawsStatic) {
-      placeOverlayLabels(l);
       placeSegmentLabels(l);
       placeKnotLabels(l);
     }

@@ -19,10 +19,12 @@ export function overlayColor(color: string | undefined, theme: Theme): string {
   return typeof value === "string" ? value : theme.accent;
 }
 
+/** The overlay: in a big figure's dynamic pass, so that a panel can change it on every step of
+ * a drag without the static pass being drawn again. */
 export const overlayLayer: Layer = {
   name: "overlay",
   draw(f) {
-    if (!f.drawsStatic) return;
+    if (!f.drawsDynamic) return;
     for (const path of f.state.overlay ?? []) {
       if (path.points.length < 4) continue;
       strokePolyline(
