@@ -12,7 +12,7 @@
  */
 import type { BSplineCurve } from "../../curve.js";
 import type { Frame, Layer } from "./frame.js";
-import { Pen, strokePath, tracePolyline } from "./path.js";
+import { Pen, strokePath, strokeThin, tracePolyline } from "./path.js";
 import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
 
 /** Tooth j of unit teeth `[x, y, tipX, tipY, …]`: its base and direction (length |κ|). */
@@ -28,23 +28,45 @@ export function segmentsCross(
   q0: readonly number[],
   q1: readonly number[],
 ): boolean {
-  const orient = (a: readonly number[], b: readonly number[], c: readonly number[]) =>
-    Math.sign((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-  const o1 = orient(p0, p1, q0);
-  const o2 = orient(p0, p1, q1);
-  const o3 = orient(q0, q1, p0);
-  const o4 = orient(q0, q1, p1);
+  return crosses(p0[0], p0[1], p1[0], p1[1], q0[0], q0[1], q1[0], q1[1]);
+}
+
+/** `segmentsCross` on plain numbers (no arrays: it runs for every pair of teeth, many times). */
+function crosses(
+  p0x: number,
+  p0y: number,
+  p1x: number,
+  p1y: number,
+  q0x: number,
+  q0y: number,
+  q1x: number,
+  q1y: number,
+): boolean {
+  // Boxes apart: no common point (most neighbouring teeth, at once).
+  if (
+    Math.max(p0x, p1x) < Math.min(q0x, q1x) ||
+    Math.max(q0x, q1x) < Math.min(p0x, p1x) ||
+    Math.max(p0y, p1y) < Math.min(q0y, q1y) ||
+    Math.max(q0y, q1y) < Math.min(p0y, p1y)
+  )
+    return false;
+  const orient = (ax: number, ay: number, bx: number, by: number, cx: number, cy: number) =>
+    Math.sign((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+  const o1 = orient(p0x, p0y, p1x, p1y, q0x, q0y);
+  const o2 = orient(p0x, p0y, p1x, p1y, q1x, q1y);
+  const o3 = orient(q0x, q0y, q1x, q1y, p0x, p0y);
+  const o4 = orient(q0x, q0y, q1x, q1y, p1x, p1y);
   if (o1 !== o2 && o3 !== o4 && o1 !== 0 && o2 !== 0 && o3 !== 0 && o4 !== 0) return true;
-  const on = (a: readonly number[], b: readonly number[], c: readonly number[]) =>
-    Math.min(a[0], b[0]) <= c[0] &&
-    c[0] <= Math.max(a[0], b[0]) &&
-    Math.min(a[1], b[1]) <= c[1] &&
-    c[1] <= Math.max(a[1], b[1]);
+  const on = (ax: number, ay: number, bx: number, by: number, cx: number, cy: number) =>
+    Math.min(ax, bx) <= cx &&
+    cx <= Math.max(ax, bx) &&
+    Math.min(ay, by) <= cy &&
+    cy <= Math.max(ay, by);
   return (
-    (o1 === 0 && on(p0, p1, q0)) ||
-    (o2 === 0 && on(p0, p1, q1)) ||
-    (o3 === 0 && on(q0, q1, p0)) ||
-    (o4 === 0 && on(q0, q1, p1))
+    (o1 === 0 && on(p0x, p0y, p1x, p1y, q0x, q0y)) ||
+    (o2 === 0 && on(p0x, p0y, p1x, p1y, q1x, q1y)) ||
+    (o3 === 0 && on(q0x, q0y, q1x, q1y, p0x, p0y)) ||
+    (o4 === 0 && on(q0x, q0y, q1x, q1y, p1x, p1y))
   );
 }
 
@@ -52,19 +74,20 @@ export function segmentsCross(
 export function neighbouringTeethCross(unit: ArrayLike<number>, scale: number): boolean {
   const count = unit.length / 4;
   for (let j = 0; j + 1 < count; j++) {
-    const [ax, ay, adx, ady] = tooth(unit, j);
-    const [bx, by, bdx, bdy] = tooth(unit, j + 1);
+    const i = 4 * j;
+    const ax = unit[i];
+    const ay = unit[i + 1];
+    const adx = unit[i + 2] - ax;
+    const ady = unit[i + 3] - ay;
+    const bx = unit[i + 4];
+    const by = unit[i + 5];
+    const bdx = unit[i + 6] - bx;
+    const bdy = unit[i + 7] - by;
     if (Math.hypot(bx - ax, by - ay) < 1e-9) continue; // a closed curve's last sample is its first
     if (Math.hypot(adx, ady) * scale < 1e-9 || Math.hypot(bdx, bdy) * scale < 1e-9) continue;
-    if (
-      segmentsCross(
-        [ax, ay],
-        [ax + scale * adx, ay + scale * ady],
-        [bx, by],
-        [bx + scale * bdx, by + scale * bdy],
-      )
-    )
-      return true;
+    const ex = ax + scale * adx;
+    const ey = ay + scale * ady;
+    if (crosses(ax, ay, ex, ey, bx, by, bx + scale * bdx, by + scale * bdy)) return true;
   }
   return false;
 }
@@ -75,13 +98,13 @@ export function neighbouringTeethCross(unit: ArrayLike<number>, scale: number): 
  * neighbouring teeth cross. 0 for a straight curve.
  */
 export function combScale(unit: ArrayLike<number>, typical: number, longest: number): number {
-  const kappas: number[] = [];
-  for (let j = 0; j < unit.length / 4; j++) {
-    const [, , dx, dy] = tooth(unit, j);
-    kappas.push(Math.hypot(dx, dy));
+  const sorted = new Float64Array(unit.length / 4);
+  for (let j = 0; j < sorted.length; j++) {
+    const i = 4 * j;
+    sorted[j] = Math.hypot(unit[i + 2] - unit[i], unit[i + 3] - unit[i + 1]);
   }
-  if (kappas.length === 0) return 0;
-  const sorted = [...kappas].sort((a, b) => a - b);
+  if (sorted.length === 0) return 0;
+  sorted.sort();
   const p90 = sorted[Math.floor(0.9 * (sorted.length - 1))];
   const max = sorted[sorted.length - 1];
   if (!(max > 1e-12)) return 0;
@@ -162,10 +185,12 @@ export const combLayer: Layer = {
         vp.screenY(tips[2 * j + 1]),
       );
     }
-    strokePath(ctx, { color: theme.comb, width: 1, alpha: 0.7 });
+    // A long figure draws 1-px lines (as its polygon and curve): wide ones cost seconds there.
+    const stroke = f.thin ? strokeThin : strokePath;
+    stroke(ctx, { color: theme.comb, width: 1, alpha: 0.7 });
     ctx.beginPath();
     const skip = f.state.part ? (edge: number) => !f.showsSegment(segmentOf(edge)) : undefined;
     tracePolyline(ctx, vp, tips, closed && !skip, skip);
-    strokePath(ctx, { color: theme.comb, width: 1.5 });
+    stroke(ctx, { color: theme.comb, width: f.thin ? 1 : 1.5 });
   },
 };
