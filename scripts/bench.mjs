@@ -8,13 +8,14 @@
 //   npm run bench                      full run (about two minutes; builds first if dist/ is missing)
 //   node scripts/bench.mjs --quick     tiny sizes, few rounds: checks that all methods agree (CI)
 //   … --no-browser                     skip the Chromium frame-rate measurement
+//   … --browser-only                   only the Chromium measurement, printed (no docs written)
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import { cpus, loadavg } from "node:os";
 import { join } from "node:path";
 import { pathToFileURL } from "node:url";
 import { measureFrames } from "./bench/browser.mjs";
 import { measureMemory, measureSetPoint } from "./bench/library.mjs";
-import { renderChart, renderTable, workloadTitle } from "./bench/report.mjs";
+import { renderChart, renderFrames, renderTable, workloadTitle } from "./bench/report.mjs";
 import { measureSizes } from "./bench/sizes.mjs";
 import { median, pairedMedian, percentile } from "./bench/timing.mjs";
 import { CASES, runWorkload } from "./bench/workloads.mjs";
@@ -23,9 +24,20 @@ import { root, run, step } from "./toolchain.mjs";
 const quick = process.argv.includes("--quick");
 const loadBefore = loadavg()[0];
 const browser = !process.argv.includes("--no-browser");
+const browserOnly = process.argv.includes("--browser-only");
 
 if (!existsSync(join(root, "dist", "node.js"))) run("node", ["scripts/build.mjs"]);
 const load = (path) => import(pathToFileURL(join(root, "dist", path)).href);
+/** The drag measurement's settings: tiny in quick mode (CI), #8's sizes otherwise. */
+const FRAMES = quick
+  ? { root, counts: [100], ms: 300, minFrames: 2 }
+  : { root, counts: [1000, 10_000], ms: 2000 };
+if (browserOnly) {
+  step("Benchmark: dragging in headless Chromium");
+  const frames = await measureFrames(FRAMES);
+  console.log(`\n${renderFrames(frames).join("\n")}\n`);
+  process.exit(frames.cases.some((m) => m.moved !== 1) ? 1 : 0);
+}
 const { BSplineCurve, init } = await load("node.js");
 const { core } = await load("core/raw.js");
 await init();
@@ -100,9 +112,7 @@ const sizes = measureSizes(join(root, "dist"));
 let frames;
 if (browser) {
   console.log("  dragging in headless Chromium …");
-  frames = await measureFrames(
-    quick ? { root, count: 100, ms: 300, minFrames: 2 } : { root, count: 1000, ms: 2000 },
-  );
+  frames = await measureFrames(FRAMES);
 }
 
 const when = new Date().toISOString().slice(0, 10);
@@ -128,10 +138,10 @@ const disagreements = workloads.filter((w) => !w.agreement.ok);
 for (const w of disagreements) {
   console.error(`✘ methods disagree at ${workloadTitle(w)}: ${JSON.stringify(w.agreement.checks)}`);
 }
-const brokenDrags = frames ? [frames.element, frames.demo].filter((m) => m.moved !== 1) : [];
+const brokenDrags = frames ? frames.cases.filter((m) => m.moved !== 1) : [];
 for (const m of brokenDrags) {
   console.error(
-    `✘ the ${m.what} drag moved ${m.moved} points instead of 1: the frame rate measured nothing`,
+    `✘ the ${m.what} drag (${m.points} points, ${m.layers}) moved ${m.moved} points instead of 1: the frame rate measured nothing`,
   );
 }
 if (disagreements.length > 0 || brokenDrags.length > 0) process.exit(1);

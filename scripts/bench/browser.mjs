@@ -1,6 +1,8 @@
 // Frame rate while dragging: headless Chromium (Debian's, driven by playwright-core with the
-// project's launch flags), one point of a big curve dragged in circles with every layer on, the
-// requestAnimationFrame timestamps recorded in the page. Reported, never asserted.
+// project's launch flags), one point of a big curve dragged in circles, in `<bspline-demo>` and
+// in the demo, with the default layers and with every layer on; the requestAnimationFrame
+// timestamps and the long tasks (PerformanceObserver "longtask") recorded in the page, and the
+// time to the first draw. Reported, never asserted.
 import { createReadStream, existsSync, readFileSync, statSync, writeFileSync } from "node:fs";
 import { createServer } from "node:http";
 import { extname, join, normalize } from "node:path";
@@ -52,23 +54,23 @@ export function wavePoints(count) {
 }
 
 /** Writes the benchmark figure page into dist/site/examples/ and returns its path in the site. */
-function writeFigurePage(site, points) {
-  const name = `benchmark-${points.length}.html`;
+function writeFigurePage(site, points, every) {
+  const name = `benchmark-${points.length}${every ? "" : "-default"}.html`;
+  const layers = every ? `\n      layers="${ELEMENT_LAYERS}"` : "";
   const html = `<!doctype html>
 <html lang="en">
   <head>
     <meta charset="utf-8" />
     <meta name="viewport" content="width=device-width, initial-scale=1" />
-    <title>Benchmark: ${points.length} points, every layer</title>
+    <title>Benchmark: ${points.length} points, ${every ? "every layer" : "the default layers"}</title>
     <!-- Written by scripts/bench.mjs (not part of the site): the drag frame-rate figure. -->
     <script type="module" src="../standalone.js"></script>
     <style>body { margin: 16px; max-width: 960px; }</style>
   </head>
   <body>
     <bspline-demo
-      points="${JSON.stringify(points)}"
-      layers="${ELEMENT_LAYERS}"
-      caption="${points.length} control points, every layer on"
+      points="${JSON.stringify(points)}"${layers}
+      caption="${points.length} control points, ${every ? "every layer on" : "the default layers"}"
     ></bspline-demo>
   </body>
 </html>
@@ -80,6 +82,10 @@ function writeFigurePage(site, points) {
 // Records when the page first drew: the element's `ready` promise (it resolves once the figure
 // is drawn), or the demo's `data-ready` attribute. Runs before any script of the page.
 function firstDrawProbe() {
+  window.__tasks = [];
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) window.__tasks.push([e.startTime, e.duration]);
+  }).observe({ type: "longtask", buffered: true });
   const mark = () => {
     window.__firstDraw ??= performance.now();
   };
@@ -162,69 +168,64 @@ function frameStats(frames) {
 /** Points that differ between two lists of `[x, y]`. */
 const changed = (a, b) => a.filter((p, i) => p[0] !== b[i]?.[0] || p[1] !== b[i]?.[1]).length;
 
-async function measureElement(browser, url, path, count, ms, minFrames) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on("pageerror", (e) => errors.push(e.message));
-  await page.addInitScript(firstDrawProbe);
-  await page.goto(`${url}${path}`);
-  await page.waitForFunction(() => window.__firstDraw !== undefined, null, { timeout: 60_000 });
-  const firstDraw = await page.evaluate(() => window.__firstDraw);
-  const before = await page.evaluate(() => document.querySelector("bspline-demo").points);
-  const box = await page.locator("bspline-demo canvas[part=canvas]").boundingBox();
-  const k = count >> 1;
-  const s = box.width / 640;
-  const start = { x: box.x + before[k][0] * s, y: box.y + before[k][1] * s };
-  const { frames, moves } = await drag(page, start, ms, minFrames);
-  const after = await page.evaluate(() => document.querySelector("bspline-demo").points);
-  await context.close();
-  return {
-    what: "element",
-    points: before.length,
-    firstDraw,
-    moves,
-    moved: changed(after, before),
-    errors,
-    ...frameStats(frames),
-  };
+/** The longest task (ms) that started after the first draw, and the longest during the drag. */
+async function longTasks(page, firstDraw, dragStart) {
+  const tasks = await page.evaluate(() => window.__tasks);
+  const longest = (from) => Math.max(0, ...tasks.filter(([t]) => t >= from).map(([, d]) => d));
+  return { longestTask: longest(firstDraw), longestDragTask: longest(dragStart) };
 }
 
-async function measureDemo(browser, url, count, ms, minFrames) {
+/**
+ * Opens `path`, waits for the first draw, drags point k (in the middle) of the figure whose
+ * canvas `canvas` finds and whose points `points()` reads, and measures.
+ */
+async function measurePage(browser, url, path, { canvas, points, ready }, { ms, minFrames }) {
   const context = await browser.newContext({
     viewport: { width: 1280, height: 900 },
-    reducedMotion: "reduce", // the parameter animation paused, as in the element
+    reducedMotion: "reduce", // the parameter animation paused, so only the drag draws
   });
   const page = await context.newPage();
   const errors = [];
   page.on("pageerror", (e) => errors.push(e.message));
+  page.on("crash", () => errors.push("the renderer crashed"));
   await page.addInitScript(firstDrawProbe);
-  const points = wavePoints(count);
-  const hash = `#p=${points.map(([x, y]) => `${x},${y}`).join(";")}&l=${DEMO_LAYERS}`;
-  await page.goto(`${url}/index.html${hash}`);
-  await page.waitForSelector("html[data-ready='true']", { timeout: 60_000 });
+  await page.goto(`${url}${path}`);
+  await ready(page);
+  await page.waitForFunction(() => window.__firstDraw !== undefined, null, { timeout: 120_000 });
   const firstDraw = await page.evaluate(() => window.__firstDraw);
-  const statePoints = () =>
-    page.evaluate(() => window.bsplineDemo.state().points.map((p) => [p.x, p.y]));
-  const before = await statePoints();
-  const box = await page.locator(".bspline-figure__canvas").boundingBox();
+  // A moment after the first draw (what a reader takes to reach for the mouse).
+  await page.evaluate(() => new Promise((done) => setTimeout(done, 500)));
+  const before = await points(page);
+  const box = await page.locator(canvas).boundingBox();
   const k = before.length >> 1;
   const s = box.width / 640;
   const start = { x: box.x + before[k][0] * s, y: box.y + before[k][1] * s };
+  const dragStart = await page.evaluate(() => performance.now());
   const { frames, moves } = await drag(page, start, ms, minFrames);
-  const after = await statePoints();
+  const tasks = await longTasks(page, firstDraw, dragStart);
+  const after = await points(page);
   await context.close();
   return {
-    what: "demo",
     points: before.length,
-    asked: count,
     firstDraw,
     moves,
     moved: changed(after, before),
     errors,
+    ...tasks,
     ...frameStats(frames),
   };
 }
+
+const ELEMENT = {
+  canvas: "bspline-demo canvas[part=canvas]",
+  points: (page) => page.evaluate(() => document.querySelector("bspline-demo").points),
+  ready: () => Promise.resolve(),
+};
+const DEMO = {
+  canvas: ".bspline-figure__canvas",
+  points: (page) => page.evaluate(() => window.bsplineDemo.state().points.map((p) => [p.x, p.y])),
+  ready: (page) => page.waitForSelector("html[data-ready='true']", { timeout: 120_000 }),
+};
 
 /** The demo's own limit on points (`MAX_POINTS` in web/src/demo/state.ts). */
 function demoLimit(root) {
@@ -234,24 +235,42 @@ function demoLimit(root) {
 }
 
 /**
- * Measures the `<bspline-demo>` figure and the demo with `count` points (the demo at most at its
- * limit), dragging for `ms` each.
+ * Measures `<bspline-demo>` and the demo at each of `counts` points (the demo at most at its
+ * limit), with the default layers and with every layer, dragging for `ms` each.
  */
-export async function measureFrames({ root, count = 1000, ms = 2000, minFrames = 10 }) {
+export async function measureFrames({ root, counts = [1000, 10_000], ms = 2000, minFrames = 10 }) {
   const site = join(root, "dist", "site");
   const { chromium } = await import("playwright-core");
   const flags = JSON.parse(readFileSync(join(root, "scripts", "chromium-flags.json"), "utf8"));
-  const path = writeFigurePage(site, wavePoints(count));
   const server = await serve(site);
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM_PATH || "/usr/bin/chromium",
     args: flags,
   });
+  const limit = demoLimit(root);
+  const cases = [];
   try {
-    const limit = demoLimit(root);
-    const element = await measureElement(browser, server.url, path, count, ms, minFrames);
-    const demo = await measureDemo(browser, server.url, Math.min(count, limit), ms, minFrames);
-    return { element, demo, limit, page: `dist/site${path}`, version: browser.version() };
+    for (const count of counts) {
+      const points = wavePoints(count);
+      for (const every of [false, true]) {
+        const layers = every ? "every layer" : "default layers";
+        const page = writeFigurePage(site, points, every);
+        console.log(`    <bspline-demo>, ${count} points, ${layers} …`);
+        const element = await measurePage(browser, server.url, page, ELEMENT, { ms, minFrames });
+        cases.push({ what: "element", layers, page: `dist/site${page}`, ...element });
+        const n = Math.min(count, limit);
+        const hash = `#p=${wavePoints(n)
+          .map(([x, y]) => `${x},${y}`)
+          .join(";")}${every ? `&l=${DEMO_LAYERS}` : ""}`;
+        console.log(`    the demo, ${n} points, ${layers} …`);
+        const demo = await measurePage(browser, server.url, `/index.html${hash}`, DEMO, {
+          ms,
+          minFrames,
+        });
+        cases.push({ what: "demo", layers, page: "dist/site/index.html", asked: count, ...demo });
+      }
+    }
+    return { cases, limit, version: browser.version() };
   } finally {
     await browser.close();
     await server.close();

@@ -112,36 +112,40 @@ export function renderTable(r) {
       `${kB(sizes.demo.gzip)} gzipped (reported): ${sizes.demo.files.map((f) => `${f.file.replace(/^assets\//, "")} ${kB(f.gzip)}`).join(", ")}`,
     ),
   );
-  if (frames) {
-    lines.push(
-      section(
-        `Dragging one point, every layer on: headless Chromium ${frames.version}, requestAnimationFrame intervals, idle frames between long ones included (reported, not asserted)`,
-      ),
-    );
-    const f = (m, what) =>
+  if (frames) lines.push(...renderFrames(frames, cols));
+  return lines;
+}
+
+/**
+ * The rows of the drag measurement: per case (the element or the demo, a point count, the
+ * default layers or every layer) the frame intervals and rate while dragging, the longest task
+ * during the drag and after the first draw, and the time to the first draw.
+ */
+export function renderFrames(frames, cols = 3) {
+  const row = (label, cells, result = "") =>
+    `| ${label} | ${[...cells, ...Array(cols - cells.length).fill("")].join(" | ")} | ${result} |`;
+  const section = (title) => row(`**${title}**`, []);
+  const lines = [
+    section(
+      `Dragging one point in headless Chromium ${frames.version}: requestAnimationFrame intervals (idle frames between long ones included), long tasks (PerformanceObserver), time to first draw (reported, not asserted; #8's goals: no task over 100 ms after the first draw, 1,000 points at display rate, 10,000 at ≥ 20 frames/s)`,
+    ),
+  ];
+  for (const m of frames.cases) {
+    const who =
+      m.what === "element"
+        ? `\`<bspline-demo>\`, ${int(m.points)} points, ${m.layers} (\`${m.page}\`)`
+        : `the demo (\`${m.page}\`), ${int(m.points)} points, ${m.layers}${m.points < m.asked ? ` (its limit; ${int(m.asked)} asked)` : ""}`;
+    const drag =
       m.median === undefined
         ? `${m.frames} frame(s) only`
-        : `median ${ms(m.median)}, p95 ${ms(m.p95)}, max ${ms(m.max)}, ${sig(m.fps)} frames/s (${m.frames} frames, ${m.moves} moves, ${m.moved} point moved${m.errors.length ? `, page errors: ${m.errors.join("; ")}` : ""})${what}`;
+        : `median ${ms(m.median)} (${sig(1000 / m.median)} frames/s), p95 ${ms(m.p95)}, max ${ms(m.max)}, ${sig(m.fps)} frames/s overall`;
+    const tasks = `longest task ${ms(m.longestDragTask)} during the drag, ${ms(m.longestTask)} after the first draw`;
+    const extra = `${m.frames} frames, ${m.moves} moves, ${m.moved} point moved${m.errors.length ? `; page errors: ${m.errors.join("; ")}` : ""}`;
     lines.push(
       row(
-        `\`<bspline-demo>\`, ${int(frames.element.points)} points (\`${frames.page}\`)`,
+        who,
         [],
-        f(frames.element, ""),
-      ),
-      row(
-        `time to first draw of that figure`,
-        [],
-        `${ms(frames.element.firstDraw)} after navigation start (its \`ready\` promise)`,
-      ),
-      row(
-        `the demo (\`dist/site/index.html\`), ${int(frames.demo.points)} points`,
-        [],
-        f(
-          frames.demo,
-          frames.demo.points < frames.element.points
-            ? `; measured at the demo's limit of ${int(frames.limit)} points (it refuses ${int(frames.element.points)})`
-            : "",
-        ),
+        `${drag}; ${tasks}; first draw ${ms(m.firstDraw)} after navigation start (${extra})`,
       ),
     );
   }

@@ -27,7 +27,7 @@ import { spanSelectionMessage, splineDescription } from "./spline-labels.js";
 import { adoptFigureStyles } from "./styles.js";
 import { LIGHT_THEME } from "./theme.js";
 import type { EditDetail, Selection } from "./types.js";
-import { FigureView, LAYERED_POINTS } from "./view.js";
+import { FigureView } from "./view.js";
 import type { Viewport } from "./viewport.js";
 
 /** A figure's options, checked (see `FigureOptions`). */
@@ -291,7 +291,8 @@ export class FigureParts {
     // Messages describe the figure as it is: what was said about it before this change ends.
     this.messages.withdrawFading(this.#selectionText);
     this.#refreshSelectionText();
-    this.view.layered = points.length > LAYERED_POINTS;
+    const uniform = !isGeneralCurve(curve) && !spline.interpolate;
+    this.view.layered = this.view.wantsLayers(points.length, uniform);
     // A move of the hot point is drawn by the dynamic pass: the kept bitmap still holds.
     if (moved === undefined || moved !== this.view.hot?.point) this.view.invalidate();
     else this.view.requestRedraw();
@@ -300,9 +301,12 @@ export class FigureParts {
   /** P_i is being moved: its segments are drawn every frame, the rest is kept (big figures).
    * Only for the uniform cubic curve: a general curve or an interpolation redraws whole. */
   heat(i: number): void {
+    // A small figure whose drawing got slow (layers turned on) drags in two passes too.
+    const { curve, spline } = this.doc;
+    const uniform = !isGeneralCurve(curve) && !spline.interpolate;
+    this.view.layered = this.view.wantsLayers(this.doc.points.length, uniform);
     if (!this.view.layered || this.view.hot?.point === i) return;
-    const curve = this.doc.curve;
-    if (!curve || isGeneralCurve(curve) || this.doc.spline.interpolate) return;
+    if (!curve || !uniform) return;
     const segments = new Set(curve.segmentsAffectedBy(i));
     this.view.setHot({ point: i, segments });
   }

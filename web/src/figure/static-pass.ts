@@ -13,6 +13,12 @@ import type { Viewport } from "./viewport.js";
 
 /** A slice of a build stops before a layer that would take it past this (ms). */
 export const SLICE_MS = 24;
+/**
+ * After this many builds in a row were given up unfinished (the figure changes faster than a
+ * build finishes: a general curve dragged, say), the next is drawn at once, as a whole draw
+ * would be, so that the picture catches up.
+ */
+const ABANDONED_BUILDS = 3;
 
 /** A drawn static pass: its canvas, the version of the figure it shows and the hot part it leaves out. */
 export interface StaticBitmap {
@@ -41,6 +47,10 @@ export class StaticPass {
   #probe: CanvasRenderingContext2D | null | undefined;
   /** What each layer took the last time it was drawn (ms, flush included). */
   readonly #cost = new Map<string, number>();
+  /** Builds given up unfinished in a row (the figure changed again before they were done). */
+  #abandoned = 0;
+  /** What the last finished build took, all its layers (ms). */
+  lastBuildMs = 0;
 
   constructor(doc: Document) {
     this.#doc = doc;
@@ -75,15 +85,18 @@ export class StaticPass {
     }
     let build = this.#build;
     if (!build || build.version !== version || !fits(build.canvas)) {
+      if (build && build.next > 0) this.#abandoned += 1;
       build = this.#start(vp, version, hot, state(), theme);
       this.#build = build;
       if (!build) return front;
     }
     // The old bitmap stands in meanwhile, scaled if the canvas was resized; without one (the
     // figure just grew big), what the canvas shows stays (`keepCanvas`: undefined is returned).
-    const showable = sliced && (front !== undefined || keepCanvas);
+    const urgent = this.#abandoned >= ABANDONED_BUILDS;
+    const showable = sliced && !urgent && (front !== undefined || keepCanvas);
     if (!this.#run(build, showable ? SLICE_MS : Number.POSITIVE_INFINITY)) return front;
     this.#build = undefined;
+    this.#abandoned = 0;
     if (front) this.#spare = front.canvas;
     this.#front = { canvas: build.canvas, version: build.version, hot: build.hot };
     return this.#front;
@@ -134,6 +147,8 @@ export class StaticPass {
     }
     build.ctx.restore();
     if (sliced) this.#flush(build.canvas);
+    this.lastBuildMs = 0;
+    for (const layer of RENDER_LAYERS) this.lastBuildMs += this.#cost.get(layer.name) ?? 0;
     return true;
   }
 

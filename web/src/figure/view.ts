@@ -50,6 +50,11 @@ function sameOverlay(a: readonly OverlayPath[] | null, b: readonly OverlayPath[]
 
 /** Figures with more points than this draw in two passes (see `RenderPart`). */
 export const LAYERED_POINTS = 300;
+/** Smaller figures draw in two passes too while a whole draw takes longer than this (ms): a
+ * few hundred points with every layer on (labels, comb, samples) would drop frames otherwise. */
+export const LAYERED_DRAW_MS = 24;
+
+const now = () => globalThis.performance?.now() ?? Date.now();
 
 export class FigureView {
   readonly #root: HTMLElement;
@@ -74,6 +79,8 @@ export class FigureView {
   readonly #static: StaticPass;
   /** Whether the canvas shows a drawing of the figure (one made before the current state). */
   #drawn = false;
+  /** What the last whole draw took, or the last static pass (ms). */
+  #drawMs = 0;
 
   /**
    * @param state the render state for a viewport (asked for at each draw)
@@ -185,6 +192,15 @@ export class FigureView {
     this.#window = window;
   }
 
+  /**
+   * Whether a figure of `points` points should draw in two passes: a big one always, a smaller
+   * one while its drawing is slow (its last whole draw or static pass), if it is the notes'
+   * `uniform` cubic curve (whose drags redraw only the moved point's segments).
+   */
+  wantsLayers(points: number, uniform: boolean): boolean {
+    return points > LAYERED_POINTS || (uniform && this.#drawMs > LAYERED_DRAW_MS);
+  }
+
   /** The point being moved, and the segments it shapes, if any. */
   get hot(): Hot | undefined {
     return this.#hot;
@@ -225,7 +241,9 @@ export class FigureView {
       else {
         this.#static.clear();
         ctx.setTransform(...this.#viewport.backingTransform());
+        const start = now();
         renderFigure(ctx, this.#state(this.#viewport), this.#theme);
+        this.#drawMs = now() - start;
         this.#drawn = true;
       }
     } catch (e) {
@@ -250,6 +268,7 @@ export class FigureView {
       keep,
     );
     if (this.#static.pending) this.requestRedraw();
+    else this.#drawMs = this.#static.lastBuildMs;
     if (!bitmap) return;
     this.#drawn = true;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
