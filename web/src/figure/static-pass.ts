@@ -49,8 +49,9 @@ export class StaticPass {
   readonly #cost = new Map<string, number>();
   /** Builds given up unfinished in a row (the figure changed again before they were done). */
   #abandoned = 0;
-  /** What the last finished build took, all its layers (ms). */
+  /** What the last finished build took, all its layers (ms), and how many builds finished. */
   lastBuildMs = 0;
+  builds = 0;
 
   constructor(doc: Document) {
     this.#doc = doc;
@@ -147,6 +148,7 @@ export class StaticPass {
     }
     build.ctx.restore();
     if (sliced) this.#flush(build.canvas);
+    this.builds += 1;
     this.lastBuildMs = 0;
     for (const layer of RENDER_LAYERS) this.lastBuildMs += this.#cost.get(layer.name) ?? 0;
     return true;

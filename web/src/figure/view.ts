@@ -53,6 +53,8 @@ export const LAYERED_POINTS = 300;
 /** Smaller figures draw in two passes too while a whole draw takes longer than this (ms): a
  * few hundred points with every layer on (labels, comb, samples) would drop frames otherwise. */
 export const LAYERED_DRAW_MS = 24;
+/** …but only figures of at least this many points. */
+export const LAYERED_MIN_POINTS = 64;
 
 const now = () => globalThis.performance?.now() ?? Date.now();
 
@@ -79,8 +81,10 @@ export class FigureView {
   readonly #static: StaticPass;
   /** Whether the canvas shows a drawing of the figure (one made before the current state). */
   #drawn = false;
-  /** What the last whole draw took, or the last static pass (ms). */
-  #drawMs = 0;
+  /** What the last two whole draws (or static passes) took (ms). */
+  #drawMs = [0, 0];
+  /** Static passes finished when `#drawMs` was last updated. */
+  #builds = 0;
 
   /**
    * @param state the render state for a viewport (asked for at each draw)
@@ -198,7 +202,11 @@ export class FigureView {
    * `uniform` cubic curve (whose drags redraw only the moved point's segments).
    */
   wantsLayers(points: number, uniform: boolean): boolean {
-    return points > LAYERED_POINTS || (uniform && this.#drawMs > LAYERED_DRAW_MS);
+    if (points > LAYERED_POINTS) return true;
+    // The lower of the last two draws (a first draw pays for compiling the code), and never
+    // for a lesson's few points: their labels follow a dragged point only in one pass.
+    const slow = Math.min(...this.#drawMs) > LAYERED_DRAW_MS;
+    return uniform && points >= LAYERED_MIN_POINTS && slow;
   }
 
   /** The point being moved, and the segments it shapes, if any. */
@@ -243,7 +251,7 @@ export class FigureView {
         ctx.setTransform(...this.#viewport.backingTransform());
         const start = now();
         renderFigure(ctx, this.#state(this.#viewport), this.#theme);
-        this.#drawMs = now() - start;
+        this.#drawMs = [this.#drawMs[1], now() - start];
         this.#drawn = true;
       }
     } catch (e) {
@@ -268,7 +276,10 @@ export class FigureView {
       keep,
     );
     if (this.#static.pending) this.requestRedraw();
-    else this.#drawMs = this.#static.lastBuildMs;
+    else if (this.#static.builds !== this.#builds) {
+      this.#builds = this.#static.builds;
+      this.#drawMs = [this.#drawMs[1], this.#static.lastBuildMs];
+    }
     if (!bitmap) return;
     this.#drawn = true;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
