@@ -141,13 +141,13 @@ export class StaticPass {
       if (sliced && build.next > first && now() - start + expected > budget) return false;
       const t = now();
       layer.draw(build.frame);
-      // Rasterize now, not when the bitmap is first drawn (which would be one long task).
-      if (sliced) this.#flush(build.canvas);
+      // Rasterize now, not when the bitmap is first drawn (which would be one long task), and
+      // so that the cost of the layer (what the next slices plan with) includes it.
+      this.#flush(build.canvas);
       this.#cost.set(layer.name, now() - t);
       build.next += 1;
     }
     build.ctx.restore();
-    if (sliced) this.#flush(build.canvas);
     this.builds += 1;
     this.lastBuildMs = 0;
     for (const layer of RENDER_LAYERS) this.lastBuildMs += this.#cost.get(layer.name) ?? 0;
