@@ -5,6 +5,7 @@
  */
 import { overlayColor } from "./layers/overlay.js";
 import { type Hot, type RenderState, renderFigure } from "./render.js";
+import { StaticPass } from "./static-pass.js";
 import { DARK_THEME, LIGHT_THEME, readTheme, type Theme } from "./theme.js";
 import type { OverlayPath } from "./types.js";
 import { Viewport, type ViewWindow } from "./viewport.js";
@@ -31,14 +32,31 @@ export function resolveOverlay(
   });
 }
 
+/** Whether two resolved overlays draw the same (paths with the same points, colours, labels). */
+function sameOverlay(a: readonly OverlayPath[] | null, b: readonly OverlayPath[] | null): boolean {
+  if (a === b) return true;
+  if (!a || !b || a.length !== b.length) return false;
+  return a.every((p, i) => {
+    const q = b[i];
+    const { points: pp, ...ps } = p;
+    const { points: qp, ...qs } = q;
+    return (
+      pp.length === qp.length &&
+      pp.every((v, j) => Object.is(v, qp[j])) &&
+      JSON.stringify(ps) === JSON.stringify(qs)
+    );
+  });
+}
+
 /** Figures with more points than this draw in two passes (see `RenderPart`). */
 export const LAYERED_POINTS = 300;
+/** Smaller figures draw in two passes too while a whole draw takes longer than this (ms): a
+ * few hundred points with every layer on (labels, comb, samples) would drop frames otherwise. */
+export const LAYERED_DRAW_MS = 24;
+/** …but only figures of at least this many points. */
+export const LAYERED_MIN_POINTS = 64;
 
-/** The bitmap of the static pass, and what it was drawn for. */
-interface StaticCache {
-  canvas: HTMLCanvasElement;
-  version: number;
-}
+const now = () => globalThis.performance?.now() ?? Date.now();
 
 export class FigureView {
   readonly #root: HTMLElement;
@@ -60,7 +78,13 @@ export class FigureView {
   /** Bumped by every change the static pass shows. */
   #version = 0;
   #hot: Hot | undefined;
-  #cache: StaticCache | undefined;
+  readonly #static: StaticPass;
+  /** Whether the canvas shows a drawing of the figure (one made before the current state). */
+  #drawn = false;
+  /** What the last two whole draws (or static passes) took (ms). */
+  #drawMs = [0, 0];
+  /** Static passes finished when `#drawMs` was last updated. */
+  #builds = 0;
 
   /**
    * @param state the render state for a viewport (asked for at each draw)
@@ -80,6 +104,7 @@ export class FigureView {
     this.#state = state;
     this.#onError = onError;
     this.#viewport = new Viewport({ worldWidth: size.width, worldHeight: size.height });
+    this.#static = new StaticPass(root.ownerDocument);
   }
 
   get viewport(): Viewport {
@@ -95,16 +120,20 @@ export class FigureView {
   }
   /** Sets the overlay to draw (validated paths) and resolves its colours. */
   setOverlay(overlay: readonly OverlayPath[] | null): void {
+    const before = this.#overlayDrawn;
     this.#overlay = overlay;
     this.#resolveOverlay();
-    this.invalidate();
+    // The overlay is part of the dynamic pass (panels change it on every step of a drag).
+    if (!sameOverlay(before, this.#overlayDrawn)) this.requestRedraw();
   }
 
   /** Re-reads the theme from the computed style of the figure (light/dark defaults without one), and the overlay's colours. */
   readTheme(): void {
+    const before = JSON.stringify(this.#theme);
     this.#readThemeOnly();
     this.#resolveOverlay();
-    this.#version += 1;
+    // A resize reads the theme too: the kept static pass holds while the colours are the same.
+    if (JSON.stringify(this.#theme) !== before) this.#version += 1;
   }
 
   #resolveOverlay(): void {
@@ -153,16 +182,31 @@ export class FigureView {
     if (canvas.width !== vp.backingWidth || canvas.height !== vp.backingHeight) {
       canvas.width = vp.backingWidth;
       canvas.height = vp.backingHeight;
+      this.#drawn = false; // resizing clears the canvas
     }
     canvas.style.width = `${vp.cssWidth}px`;
     canvas.style.height = `${vp.cssHeight}px`;
-    this.draw();
+    // Sliced: a big figure shows its old static pass (scaled) until the new one is drawn.
+    this.draw(true);
     return old.scale !== vp.scale || old.originX !== vp.originX || old.originY !== vp.originY;
   }
 
   /** Shows another window of the world (undefined: the design area); call `layout()` after. */
   setWindow(window: ViewWindow | undefined): void {
     this.#window = window;
+  }
+
+  /**
+   * Whether a figure of `points` points should draw in two passes: a big one always, a smaller
+   * one while its drawing is slow (its last whole draw or static pass), if it is the notes'
+   * `uniform` cubic curve (whose drags redraw only the moved point's segments).
+   */
+  wantsLayers(points: number, uniform: boolean): boolean {
+    if (points > LAYERED_POINTS) return true;
+    // The lower of the last two draws (a first draw pays for compiling the code), and never
+    // for a lesson's few points: their labels follow a dragged point only in one pass.
+    const slow = Math.min(...this.#drawMs) > LAYERED_DRAW_MS;
+    return uniform && points >= LAYERED_MIN_POINTS && slow;
   }
 
   /** The point being moved, and the segments it shapes, if any. */
@@ -188,20 +232,27 @@ export class FigureView {
     const raf =
       globalThis.requestAnimationFrame ??
       ((cb: FrameRequestCallback) => setTimeout(() => cb(0), 16));
-    this.#frame = raf(() => this.draw()) as number;
+    this.#frame = raf(() => this.draw(true)) as number;
   }
 
-  /** Draws now (and drops a scheduled draw). */
-  draw(): void {
+  /**
+   * Draws now (and drops a scheduled draw). `sliced` (the animation frames): a big figure's
+   * new static pass may take a few frames, showing the old one meanwhile (see `StaticPass`).
+   */
+  draw(sliced = false): void {
     this.#cancelFrame();
     if (this.#destroyed) return;
     const ctx = this.#canvas.getContext("2d");
     if (!ctx) return;
     try {
-      if (this.layered && typeof ctx.drawImage === "function") this.#drawLayered(ctx);
+      if (this.layered && typeof ctx.drawImage === "function") this.#drawLayered(ctx, sliced);
       else {
+        this.#static.clear();
         ctx.setTransform(...this.#viewport.backingTransform());
+        const start = now();
         renderFigure(ctx, this.#state(this.#viewport), this.#theme);
+        this.#drawMs = [this.#drawMs[1], now() - start];
+        this.#drawn = true;
       }
     } catch (e) {
       this.#onError(e);
@@ -209,39 +260,36 @@ export class FigureView {
   }
 
   /** The static pass from the kept bitmap (drawn again if anything changed), the dynamic pass over it. */
-  #drawLayered(ctx: CanvasRenderingContext2D): void {
+  #drawLayered(ctx: CanvasRenderingContext2D, sliced: boolean): void {
     const vp = this.#viewport;
     const state = this.#state(vp);
     const hot = this.#hot ?? { segments: new Set<number>() };
-    const cache = this.#staticBitmap(vp, state, hot);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(cache.canvas, 0, 0);
-    ctx.setTransform(...vp.backingTransform());
-    const hovered = state.hover?.kind === "segment" ? [state.hover.index] : [];
-    const dynamic = { point: hot.point, segments: new Set([...hot.segments, ...hovered]) };
-    renderFigure(ctx, { ...state, part: { kind: "dynamic", hot: dynamic } }, this.#theme);
-  }
-
-  #staticBitmap(vp: Viewport, state: RenderState, hot: Hot): StaticCache {
-    const c = this.#cache;
-    if (
-      c &&
-      c.version === this.#version &&
-      c.canvas.width === vp.backingWidth &&
-      c.canvas.height === vp.backingHeight
-    )
-      return c;
-    const canvas = c?.canvas ?? this.#root.ownerDocument.createElement("canvas");
-    canvas.width = vp.backingWidth;
-    canvas.height = vp.backingHeight;
-    const ctx = canvas.getContext("2d");
-    if (ctx) {
-      ctx.setTransform(...vp.backingTransform());
-      const part = { kind: "static", hot } as const;
-      renderFigure(ctx, { ...state, hover: null, part }, this.#theme);
+    // A figure that has drawn before keeps its picture until the new static pass is ready.
+    const keep = this.#drawn;
+    const bitmap = this.#static.bitmap(
+      vp,
+      this.#version,
+      hot,
+      () => state,
+      this.#theme,
+      sliced,
+      keep,
+    );
+    if (this.#static.pending) this.requestRedraw();
+    else if (this.#static.builds !== this.#builds) {
+      this.#builds = this.#static.builds;
+      this.#drawMs = [this.#drawMs[1], this.#static.lastBuildMs];
     }
-    this.#cache = { canvas, version: this.#version };
-    return this.#cache;
+    if (!bitmap) return;
+    this.#drawn = true;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(bitmap.canvas, 0, 0, vp.backingWidth, vp.backingHeight);
+    ctx.setTransform(...vp.backingTransform());
+    // What the bitmap shown leaves out, the point moved now and the segment hovered.
+    const hovered = state.hover?.kind === "segment" ? [state.hover.index] : [];
+    const segments = new Set([...bitmap.hot.segments, ...hot.segments, ...hovered]);
+    const dynamic = { point: hot.point ?? bitmap.hot.point, segments };
+    renderFigure(ctx, { ...state, part: { kind: "dynamic", hot: dynamic } }, this.#theme);
   }
 
   /**

@@ -51,8 +51,12 @@ export function nearestIndex(p: Vector, ps: readonly Vector[]): number {
  * The direction from the polyline to p: from its nearest vertex, or, when p lies on the polyline,
  * its local normal (pointing up).
  */
-export function awayFromPolyline(p: Vector, line: readonly Vector[]): Vector {
-  const best = nearestIndex(p, line);
+export function awayFromPolyline(
+  p: Vector,
+  line: readonly Vector[],
+  nearest: (p: Vector) => number = (q) => nearestIndex(q, line),
+): Vector {
+  const best = nearest(p);
   const q = line[best];
   if (Math.hypot(q.x - p.x, q.y - p.y) > 2) return sub(p, q);
   const a = line[Math.max(0, best - 1)];
@@ -100,4 +104,23 @@ export function screenPolyline(
   const out: ScreenPoint[] = [];
   for (let j = 0; j + 1 < flat.length; j += 2) out.push(toScreen({ x: flat[j], y: flat[j + 1] }));
   return out;
+}
+
+/** The point halfway between a and b. */
+export function midpoint(a: Vector, b: Vector): Vector {
+  return { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
+}
+
+/** A test of whether a point lies within `r` (per coordinate) of any of `anchors`. */
+export function nearAny(anchors: readonly Vector[], r: number): (p: Vector) => boolean {
+  const x0 = Math.min(...anchors.map((a) => a.x)) - r;
+  const x1 = Math.max(...anchors.map((a) => a.x)) + r;
+  const y0 = Math.min(...anchors.map((a) => a.y)) - r;
+  const y1 = Math.max(...anchors.map((a) => a.y)) + r;
+  return (p) =>
+    p.x >= x0 &&
+    p.x <= x1 &&
+    p.y >= y0 &&
+    p.y <= y1 &&
+    anchors.some((a) => Math.abs(p.x - a.x) <= r && Math.abs(p.y - a.y) <= r);
 }

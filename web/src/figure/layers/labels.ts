@@ -6,7 +6,7 @@
  * @module
  */
 import { translator } from "../../i18n/index.js";
-import type { ScreenPoint, WorldPoint } from "../../model.js";
+import type { ScreenPoint } from "../../model.js";
 import { knotLabel, pointLabel, pointsNeededHint, segmentLabel } from "../labels.js";
 import {
   type Candidate,
@@ -25,54 +25,26 @@ import {
   awayFromPolyline,
   blockPolyline,
   centroidOf,
-  nearestIndex,
   screenPolyline,
   sub,
   unit,
   upward,
   type Vector,
 } from "./label-geometry.js";
+import {
+  coincidentGroups,
+  endGroups,
+  LABEL_REACH,
+  labelArea,
+  labelsFit,
+  OVERLAY_LABEL_AT,
+} from "./label-groups.js";
+import { NearestIndex } from "./nearest.js";
 import { overlayColor } from "./overlay.js";
-import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
+import { RENDER_SIZES } from "./sizes.js";
 
 /** The figure's strings (numbers in its language); English when the state names none. */
 const textOf = (f: Frame) => f.state.t ?? translator("en");
-
-/** Groups indices of points that coincide (within 0.5 world units), in index order. */
-export function coincidentGroups(points: readonly WorldPoint[]): number[][] {
-  const groups: number[][] = [];
-  const used = new Array<boolean>(points.length).fill(false);
-  for (let i = 0; i < points.length; i++) {
-    if (used[i]) continue;
-    const group = [i];
-    for (let j = i + 1; j < points.length; j++) {
-      if (!used[j] && Math.hypot(points[i].x - points[j].x, points[i].y - points[j].y) < 0.5) {
-        group.push(j);
-        used[j] = true;
-      }
-    }
-    groups.push(group);
-  }
-  return groups;
-}
-
-/** Whether every point, segment and knot can be labelled (the points on screen fit the budget). */
-function labelsFit(f: Frame): boolean {
-  const budget = Math.floor((f.vp.cssWidth * f.vp.cssHeight) / RENDER_BUDGET.labelAreaPerPoint);
-  if (f.screenPoints.length <= budget) return true;
-  let visible = 0;
-  for (const p of f.screenPoints) if (f.vp.showsScreenPoint(p)) visible++;
-  if (visible <= budget) return true;
-  f.note(
-    `Labels: only P₀ and the last point (${count(visible)} points, room for ${count(budget)})`,
-  );
-  return false;
-}
-
-/** The first and the last point, each alone (the labels of a figure too big to label whole). */
-function endGroups(n: number): number[][] {
-  return n > 1 ? [[0], [n - 1]] : n === 1 ? [[0]] : [];
-}
 
 /** The placer of one frame and the labels placed so far. */
 class LabelLayout {
@@ -86,6 +58,23 @@ class LabelLayout {
   readonly full: boolean;
   /** The canvas size (CSS px). */
   readonly bounds: { w: number; h: number };
+  #nearCurve: NearestIndex | undefined;
+  #nearPoint: NearestIndex | undefined;
+
+  /** The index of the curve sample nearest to p (see `curveScreen`). */
+  nearestOnCurve(p: ScreenPoint): number {
+    this.#nearCurve ??= new NearestIndex(this.curveScreen);
+    return this.#nearCurve.nearest(p);
+  }
+  /** The index of the control point nearest to p (on screen). */
+  nearestPoint(p: ScreenPoint): number {
+    this.#nearPoint ??= new NearestIndex(this.frame.screenPoints);
+    return this.#nearPoint.nearest(p);
+  }
+  /** Whether a label at p could be on the canvas (its anchor is near enough). */
+  onCanvas(p: ScreenPoint): boolean {
+    return this.frame.vp.showsScreenPoint(p, LABEL_REACH);
+  }
 
   constructor(frame: Frame) {
     this.frame = frame;
@@ -123,7 +112,11 @@ function blockScene(l: LabelLayout): void {
   const f = l.frame;
   const { placer } = l;
   const { curve, overlay } = f.state;
-  for (const p of f.screenPoints) placer.blockDisc(p.x, p.y, RENDER_SIZES.pointRadius + 2);
+  const near = labelArea(f, l.full);
+  for (const p of f.screenPoints) {
+    if (near && !near(p)) continue;
+    placer.blockDisc(p.x, p.y, RENDER_SIZES.pointRadius + 2);
+  }
   const { bezier } = f;
   for (let k = 0; bezier && k < f.knotCount; k++) {
     const p = f.flatToScreen(bezier, 3 * k);
@@ -134,12 +127,12 @@ function blockScene(l: LabelLayout): void {
     const p = f.flatToScreen(general.samples, e * general.perSpan);
     placer.blockDisc(p.x, p.y, RENDER_SIZES.knotRadius + 4);
   }
-  if (curve && f.layers.curve && f.segmentCount > 0 && l.full && f.drawsStatic) {
+  if (curve && f.layers.curve && f.layers.labels && f.segmentCount > 0 && l.full && f.drawsStatic) {
     const samples = curve.sample(RENDER_SIZES.labelCurveSamples);
     l.curveScreen = screenPolyline(samples, (p) => f.toScreen(p));
     blockPolyline(placer, l.curveScreen, RENDER_SIZES.curveWidth + 1, l.bounds);
   }
-  for (const path of (f.drawsStatic && overlay) || []) {
+  for (const path of (f.drawsDynamic && overlay) || []) {
     const line = screenPolyline(path.points, (p) => f.toScreen(p));
     const width = path.width ?? RENDER_SIZES.overlayWidth;
     if (line.length > 1) blockPolyline(placer, line, Math.max(2, width / 2 + 1.5), l.bounds);
@@ -195,12 +188,20 @@ function placePointLabels(l: LabelLayout): void {
   if (!f.layers.labels) return;
   const screen = f.screenPoints;
   const centroid = centroidOf(screen);
-  const groups = l.full ? coincidentGroups(f.state.points) : endGroups(screen.length);
+  // Only points near the canvas get labels (and so do the points coinciding with them, which
+  // are within 0.5 world units of them).
+  const reach = (p: ScreenPoint) => f.vp.showsScreenPoint(p, LABEL_REACH + f.vp.scale);
+  const groups = l.full
+    ? coincidentGroups(f.state.points, (i) => reach(screen[i]))
+    : endGroups(screen.length);
   for (const group of groups) {
     const p = screen[group[0]];
+    if (!l.onCanvas(p)) continue;
     const general = typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__;
     const text = group.map(general && f.interpolate ? dataPointLabel : pointLabel).join(" = ");
-    const d = l.curveScreen.length ? awayFromPolyline(p, l.curveScreen) : sub(p, centroid);
+    const d = l.curveScreen.length
+      ? awayFromPolyline(p, l.curveScreen, (q) => l.nearestOnCurve(q as ScreenPoint))
+      : sub(p, centroid);
     l.put(text, l.rings(p, d, text, RENDER_SIZES.pointRadius + 3), f.theme.text, 1, true);
   }
 }
@@ -255,7 +256,7 @@ function placeOverlayLabels(l: LabelLayout): void {
     if (!path.label || count === 0) continue;
     const w = l.width(path.label);
     const candidates: Candidate[] = [];
-    for (const s of [0.5, 0.3, 0.7, 0.1, 0.9]) {
+    for (const s of OVERLAY_LABEL_AT) {
       const j = Math.min(count - 1, Math.round(s * (count - 1)));
       const p = f.flatToScreen(path.points, j);
       const a = f.flatToScreen(path.points, Math.max(0, j - 1));
@@ -276,6 +277,7 @@ function placeSegmentLabels(l: LabelLayout): void {
   const gap = RENDER_SIZES.labelGap;
   const { spans } = f;
   for (let k = 0; k < f.segmentCount; k++) {
+    if (!l.onCanvas(f.flatToScreen(quarters, 4 * k + 2))) continue;
     // A general curve's span k is Q_i after its last point P_i (the notes' name for degree 3).
     const general = f.general && spans;
     const text = general ? spans.label(k) : segmentLabel(k);
@@ -306,7 +308,8 @@ function placeGeneralKnotLabels(l: LabelLayout): void {
   for (let e = 0; e < generalKnotEnds(f); e++) {
     const p = f.flatToScreen(g.samples, e * g.perSpan);
     const text = knotGroupLabel(g.spans.knotsAt(e));
-    const near = nearestIndex(p, f.screenPoints);
+    if (!l.onCanvas(p)) continue;
+    const near = l.nearestPoint(p);
     const d = near >= 0 ? sub(p, f.screenPoints[near]) : { x: 1, y: 1 };
     const gap = RENDER_SIZES.knotRadius + 4;
     l.put(text, candidatesAround(p, d.x, d.y, l.width(text), l.lineHeight, gap), f.theme.text, 0.8);
@@ -325,7 +328,8 @@ function placeKnotLabels(l: LabelLayout): void {
   for (let k = 0; k < f.knotCount; k++) {
     const p = f.flatToScreen(bezier, 3 * k);
     const text = knotLabel(k);
-    const near = nearestIndex(p, f.screenPoints);
+    if (!l.onCanvas(p)) continue;
+    const near = l.nearestPoint(p);
     const d = near >= 0 ? sub(p, f.screenPoints[near]) : { x: 1, y: 1 };
     const gap = RENDER_SIZES.knotRadius + 3;
     l.put(text, candidatesAround(p, d.x, d.y, l.width(text), l.lineHeight, gap), f.theme.text, 0.8);
@@ -335,8 +339,8 @@ function placeKnotLabels(l: LabelLayout): void {
 export const labelsLayer: Layer = {
   name: "labels",
   draw(f) {
-    // A dynamic pass has labels only for the current point.
-    if (!f.drawsStatic && !f.current) return;
+    // A dynamic pass has labels only for the current point and the overlay.
+    if (!f.drawsStatic && !f.current && !f.state.overlay?.some((p) => p.label)) return;
     const l = new LabelLayout(f);
     blockScene(l);
     // In this order: what is placed first gets the best place.
@@ -345,9 +349,9 @@ export const labelsLayer: Layer = {
     if (f.drawsDynamic) {
       placeCurrentLabels(l);
       placeWeightLabels(l);
+      placeOverlayLabels(l);
     }
     if (f.drawsStatic) {
-      placeOverlayLabels(l);
       placeSegmentLabels(l);
       placeKnotLabels(l);
     }
