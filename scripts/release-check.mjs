@@ -57,10 +57,11 @@ export const SIZE_BUDGETS = [
   // 65.8 KB once the demo's strings, the attribute documentation and the general-curve drawing
   // left the bundle: of that, the inlined core is ~18 KB and the figure's and the element's
   // strings in both languages ~3 KB; the rest is the figure, the element and the library's API
-  // (standalone.js exports it). This line guards against growth.
+  // (standalone.js exports it). #8's big-figure drawing (the static pass in slices, labels in
+  // O(n)) and the figure's edit limits brought it to 70.4 KB. This line guards against growth.
   {
     file: "dist/standalone.js",
-    maxGzipBytes: 66_000,
+    maxGzipBytes: 71_000,
     what: "the standalone element (JS with the inlined core)",
   },
 ];
