@@ -15,10 +15,23 @@ function filesUnder(dir) {
   );
 }
 
+/** The URLs an HTML page loads: script src, and stylesheet, modulepreload and preload links. */
+function loadedBy(html) {
+  const urls = [];
+  for (const [tag] of html.matchAll(/<(script|link)\b[^>]*>/g)) {
+    const src = /\bsrc="([^"]+)"/.exec(tag)?.[1];
+    const rel = /\brel="([^"]+)"/.exec(tag)?.[1] ?? "";
+    const href = /\bhref="([^"]+)"/.exec(tag)?.[1];
+    if (src) urls.push(src);
+    if (href && /\b(stylesheet|modulepreload|preload)\b/.test(rel)) urls.push(href);
+  }
+  return urls;
+}
+
 /**
- * The files of the demo's first load: `index.html`, then every file of `dist/site/` whose name
- * appears in a file already counted (script src, stylesheet and modulepreload links, chunk
- * imports, the wasm URL in the JS), restricted to HTML, JS, CSS and wasm.
+ * The files of the demo's first load: `index.html`, then every file of `dist/site/` that a file
+ * already counted loads (see {@link loadedBy} for HTML; any mention in JS and CSS: chunk imports,
+ * the wasm URL), restricted to HTML, JS, CSS and wasm.
  */
 function firstLoad(site) {
   const kinds = new Set([".html", ".js", ".css", ".wasm"]);
@@ -29,10 +42,12 @@ function firstLoad(site) {
   for (let i = 0; i < counted.length; i++) {
     if (extname(counted[i]) === ".wasm") continue;
     const text = readFileSync(counted[i], "utf8");
+    // An HTML page loads what its script and link tags name (its <a href> links are not loaded);
+    // JS and CSS load what they name (chunk imports, the wasm URL, url(…)).
+    const names = extname(counted[i]) === ".html" ? loadedBy(text) : [text];
     for (const f of candidates) {
-      if (!counted.includes(f) && text.includes(basename(f)) && basename(f) !== "index.html") {
-        counted.push(f);
-      }
+      const named = names.some((n) => n.includes(basename(f)));
+      if (!counted.includes(f) && named && basename(f) !== "index.html") counted.push(f);
     }
   }
   return counted.map((f) => {
