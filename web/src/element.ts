@@ -368,6 +368,7 @@ export class BSplineDemoElement extends Base {
     }
     if (this.#figure) this.#figure.attachCore();
     else this.#build();
+    await this.#figure?.drawn(); // `ready` means drawn: the curve is on the canvas
     this.#life.resolve();
     this.#updateChrome();
     if (this.#printing) {

@@ -362,7 +362,10 @@ async function main(): Promise<void> {
   Object.assign(globalThis, {
     bsplineDemo: { figure, player: app.player, state: () => currentState(app) },
   });
-  document.documentElement.dataset.ready = "true";
+  // Ready once the figure shows the curve (a big one takes a few frames).
+  void figure.drawn().then(() => {
+    document.documentElement.dataset.ready = "true";
+  });
 }
 
 main().catch((e: unknown) => {

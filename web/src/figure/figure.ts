@@ -379,6 +379,14 @@ export class Figure extends EventTarget {
     return figureToPNG(this.#p.exportSource(this.#label, options), this.root.ownerDocument, scale);
   }
 
+  /**
+   * Resolves once the figure shows its current state: after the next draw, and for a big figure
+   * once its picture, built over a few frames, is complete (at once if nothing is pending).
+   */
+  drawn(): Promise<void> {
+    return this.#p.view.settled();
+  }
+
   /** Draws now instead of on the next animation frame (before printing, say). */
   drawNow(): void {
     if (!this.#p.destroyed) this.#p.view.draw();

@@ -72,6 +72,7 @@ export class FigureView {
   #overlay: readonly OverlayPath[] | null = null;
   #overlayDrawn: OverlayPath[] | null = null;
   #frame = 0;
+  readonly #settledWaiters: (() => void)[] = [];
   #destroyed = false;
   /** Draw in two passes: a kept bitmap of what is static, then the rest over it each frame. */
   layered = false;
@@ -226,6 +227,25 @@ export class FigureView {
     this.requestRedraw();
   }
 
+  /**
+   * Resolves once the canvas shows the current state: no draw is scheduled and no static pass is
+   * being built (a big figure's new picture takes a few frames). At once if that is so already.
+   */
+  settled(): Promise<void> {
+    if (this.#isSettled()) return Promise.resolve();
+    return new Promise((resolve) => this.#settledWaiters.push(resolve));
+  }
+
+  #isSettled(): boolean {
+    return this.#destroyed || (this.#drawn && !this.#frame && !this.#static.pending);
+  }
+
+  #notifySettled(): void {
+    if (this.#settledWaiters.length === 0 || !this.#isSettled()) return;
+    const waiters = this.#settledWaiters.splice(0);
+    for (const resolve of waiters) resolve();
+  }
+
   /** Schedules one draw on the next animation frame (calls within a frame coalesce). */
   requestRedraw(): void {
     if (this.#frame || this.#destroyed) return;
@@ -243,7 +263,11 @@ export class FigureView {
     this.#cancelFrame();
     if (this.#destroyed) return;
     const ctx = this.#canvas.getContext("2d");
-    if (!ctx) return;
+    if (!ctx) {
+      this.#drawn = true; // nothing can be drawn: no one waits for it
+      this.#notifySettled();
+      return;
+    }
     try {
       if (this.layered && typeof ctx.drawImage === "function") this.#drawLayered(ctx, sliced);
       else {
@@ -257,6 +281,7 @@ export class FigureView {
     } catch (e) {
       this.#onError(e);
     }
+    this.#notifySettled();
   }
 
   /** The static pass from the kept bitmap (drawn again if anything changed), the dynamic pass over it. */
@@ -328,6 +353,7 @@ export class FigureView {
   destroy(): void {
     this.#destroyed = true;
     this.#cancelFrame();
+    this.#notifySettled();
   }
 
   #cancelFrame(): void {

@@ -313,3 +313,29 @@ describe("FigureOptions.limits", () => {
     expect(() => new Figure(fakeHost(640), { limits: 5 as never })).toThrow(TypeError);
   });
 });
+
+describe("Figure.drawn", () => {
+  it("resolves once the scheduled draw has run, and at once when nothing is pending", async () => {
+    const { fig } = figure();
+    vi.advanceTimersByTime(20); // whatever the construction scheduled
+    await expect(fig.drawn()).resolves.toBeUndefined();
+    fig.movePoint(0, { x: 50, y: 290 }); // schedules a draw
+    let again = false;
+    void fig.drawn().then(() => {
+      again = true;
+    });
+    await Promise.resolve();
+    expect(again).toBe(false);
+    vi.advanceTimersByTime(20);
+    await Promise.resolve();
+    expect(again).toBe(true);
+    await expect(fig.drawn()).resolves.toBeUndefined();
+  });
+
+  it("resolves for a destroyed figure (no one waits forever)", async () => {
+    const fig = new Figure(fakeHost(640), { points: five });
+    const waiting = fig.drawn();
+    fig.destroy();
+    await expect(waiting).resolves.toBeUndefined();
+  });
+});

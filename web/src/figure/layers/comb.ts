@@ -167,29 +167,38 @@ export const combLayer: Layer = {
     const scale = kept ?? combScale(unit, RENDER_SIZES.combTooth, RENDER_SIZES.combMaxTooth);
     if (!dynamic) staticScales.set(curve, scale);
     if (!(scale > 0)) return; // straight: no teeth
-    const tips = new Float64Array(unit.length / 2);
+    // Every `stride`-th tooth is drawn (and the last), so that at most about
+    // `combDrawnTeeth` are; the scale above came from all of them, so none of these cross.
+    const all = unit.length / 4;
+    const stride = Math.max(1, Math.ceil(all / RENDER_BUDGET.combDrawnTeeth));
+    const drawn: number[] = [];
+    for (let j = 0; j < all; j += stride) drawn.push(j);
+    if (drawn[drawn.length - 1] !== all - 1) drawn.push(all - 1);
+    const tips = new Float64Array(2 * drawn.length);
     const pen = new Pen(ctx, vp);
     ctx.beginPath();
     const spp = RENDER_SIZES.combSamplesPerSegment;
     const segmentOf = (tooth: number) => Math.min(Math.floor(tooth / spp), f.segmentCount - 1);
-    for (let j = 0; j < unit.length / 4; j++) {
+    drawn.forEach((j, d) => {
       const [x, y, dx, dy] = tooth(unit, j);
-      tips[2 * j] = x + scale * dx;
-      tips[2 * j + 1] = y + scale * dy;
-      if (!f.showsSegment(segmentOf(j))) continue;
+      tips[2 * d] = x + scale * dx;
+      tips[2 * d + 1] = y + scale * dy;
+      if (!f.showsSegment(segmentOf(j))) return;
       pen.down = false;
       pen.segment(
         vp.screenX(x),
         vp.screenY(y),
-        vp.screenX(tips[2 * j]),
-        vp.screenY(tips[2 * j + 1]),
+        vp.screenX(tips[2 * d]),
+        vp.screenY(tips[2 * d + 1]),
       );
-    }
+    });
     // A long figure draws 1-px lines (as its polygon and curve): wide ones cost seconds there.
     const stroke = f.thin ? strokeThin : strokePath;
     stroke(ctx, { color: theme.comb, width: 1, alpha: 0.7 });
     ctx.beginPath();
-    const skip = f.state.part ? (edge: number) => !f.showsSegment(segmentOf(edge)) : undefined;
+    const skip = f.state.part
+      ? (edge: number) => !f.showsSegment(segmentOf(drawn[edge]))
+      : undefined;
     tracePolyline(ctx, vp, tips, closed && !skip, skip);
     stroke(ctx, { color: theme.comb, width: f.thin ? 1 : 1.5 });
   },

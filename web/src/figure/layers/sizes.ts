@@ -64,6 +64,11 @@ export const RENDER_BUDGET = Object.freeze({
   /** Curvature-comb teeth. */
   combTeeth: 80_000,
   /**
+   * Curvature-comb teeth drawn: beyond this, every k-th tooth (the envelope through their tips),
+   * so that a comb denser than the pixels costs no raster time for lines no one can tell apart.
+   */
+  combDrawnTeeth: 2_000,
+  /**
    * Polygons longer than this on screen (CSS px) are drawn, with the curve, as solid 1-px lines:
    * wider and dashed lines cost time in proportion to their length (seconds for 10⁶ px).
    */
