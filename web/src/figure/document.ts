@@ -13,6 +13,7 @@ import type { BSplineCurve } from "../curve.js";
 import { isReady } from "../loader.js";
 import type { Affine, WorldPoint } from "../model.js";
 import { toFlatCoordinates } from "../points.js";
+import { type EditLimits, pastLimit } from "./edit-limits.js";
 import * as edits from "./edits.js";
 import { History, type Snapshot } from "./history.js";
 import {
@@ -42,25 +43,6 @@ export interface DocumentEvents {
   failed(error: unknown): void;
   /** An edit went past a limit of {@link EditLimits} and was refused (the state did not change). */
   refused(limit: keyof EditLimits, max: number): void;
-}
-
-/** What an edit may leave (see `FigureOptions.limits`); checked by every recorded edit. */
-export interface EditLimits {
-  points: number;
-  coordinate: number;
-}
-
-/** Which limit `next` is past, if any; only growth is refused (a figure loaded past a limit can shrink). */
-function pastLimit(
-  next: readonly WorldPoint[],
-  before: readonly WorldPoint[],
-  limits: EditLimits,
-): keyof EditLimits | undefined {
-  if (next.length > limits.points && next.length > before.length) return "points";
-  const far = (p: WorldPoint) =>
-    Math.abs(p.x) > limits.coordinate || Math.abs(p.y) > limits.coordinate;
-  if (next.some(far) && next.filter(far).length > before.filter(far).length) return "coordinate";
-  return undefined;
 }
 
 /** Points in either accepted shape, as the figure's constructor and `setPoints` take them. */

@@ -6,7 +6,8 @@
  */
 import { resolveLocale, translator } from "../i18n/index.js";
 import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model.js";
-import { type EditLimits, readPoints } from "./document.js";
+import { readPoints } from "./document.js";
+import { readLimits } from "./edit-limits.js";
 import type { FigureConfig } from "./parts.js";
 import { readSpline } from "./spline.js";
 import type { FigureOptions } from "./types.js";
@@ -28,25 +29,6 @@ export function readFigureOptions(options: FigureOptions): FigureConfig {
     spline: options.spline === undefined ? undefined : readSpline(options.spline),
     limits: readLimits(options.limits),
   };
-}
-
-/** `options.limits`, checked: positive numbers (points: an integer); absent ones unlimited. */
-function readLimits(limits: FigureOptions["limits"]): EditLimits {
-  if (limits === undefined) return { points: Infinity, coordinate: Infinity };
-  if (limits === null || typeof limits !== "object")
-    throw new TypeError("options.limits must be an object { points?, coordinate? }");
-  const { points = Infinity, coordinate = Infinity } = limits;
-  if (
-    typeof points !== "number" ||
-    !(points >= 1) ||
-    (points !== Infinity && !Number.isInteger(points))
-  )
-    throw new RangeError(`options.limits.points must be a positive integer, got ${String(points)}`);
-  if (typeof coordinate !== "number" || !(coordinate > 0))
-    throw new RangeError(
-      `options.limits.coordinate must be a positive number, got ${String(coordinate)}`,
-    );
-  return { points, coordinate };
 }
 
 function positiveOption(v: unknown, fallback: number, name: string): number {
