@@ -15,16 +15,18 @@ import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import type { Figure } from "../../web/src/figure/index.js";
 import {
   collectErrors,
+  DEFAULT_LAYERS,
   launchBrowser,
   newPage,
   ROOT,
+  SEVEN_POINTS,
   SITE,
   type StaticServer,
   serveStatic,
 } from "./harness.js";
 
-const SEVEN = "p=60,280;120,90;230,70;300,250;420,290;500,100;590,170";
-const LAYERS = "l=polygon.curve.segmentColors.labels.knots";
+const SEVEN = SEVEN_POINTS;
+const LAYERS = DEFAULT_LAYERS;
 const SHOTS = join(ROOT, "tests", ".tmp", "screenshots");
 
 let server: StaticServer;

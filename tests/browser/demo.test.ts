@@ -10,16 +10,18 @@ import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { LESSONS } from "../../web/src/demo/lessons.js";
 import type { Figure } from "../../web/src/figure/index.js";
 import {
-  collectErrors,
+  DEFAULT_LAYERS,
   launchBrowser,
   newPage,
+  openDemoPage,
+  SEVEN_POINTS,
   SITE,
   type StaticServer,
   serveStatic,
 } from "./harness.js";
 
-const SEVEN = "p=60,280;120,90;230,70;300,250;420,290;500,100;590,170";
-const LAYERS = "l=polygon.curve.segmentColors.labels.knots";
+const SEVEN = SEVEN_POINTS;
+const LAYERS = DEFAULT_LAYERS;
 
 let server: StaticServer;
 let browser: Browser;
@@ -33,15 +35,8 @@ afterAll(async () => {
   await server?.close();
 });
 
-async function open(
-  options: Parameters<Browser["newContext"]>[0] = {},
-  hash = `#${SEVEN}&${LAYERS}`,
-): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
-  const { context, page } = await newPage(browser, { reducedMotion: "reduce", ...options });
-  const errors = collectErrors(page);
-  await page.goto(`${server.url}/index.html${hash}`);
-  await page.waitForSelector("html[data-ready='true']");
-  return { page, errors, close: () => context.close() };
+function open(options: Parameters<Browser["newContext"]>[0] = {}, hash = `#${SEVEN}&${LAYERS}`) {
+  return openDemoPage(browser, server.url, hash, options);
 }
 
 // Counts are polled (expect.poll), because some edits (a file import) finish asynchronously.

@@ -106,3 +106,25 @@ export async function newPage(
   const page = await context.newPage();
   return { context, page };
 }
+
+/** The seven control points most demo tests start from, as the demo's link writes them. */
+export const SEVEN_POINTS = "p=60,280;120,90;230,70;300,250;420,290;500,100;590,170";
+/** The default layers, as the demo's link writes them. */
+export const DEFAULT_LAYERS = "l=polygon.curve.segmentColors.labels.knots";
+
+/**
+ * Opens the demo at `siteUrl` with `hash` in a fresh context (reduced motion unless `options`
+ * say otherwise) and waits until it is ready; `errors` collects its console errors.
+ */
+export async function openDemoPage(
+  browser: Browser,
+  siteUrl: string,
+  hash: string,
+  options: Parameters<Browser["newContext"]>[0] = {},
+): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
+  const { context, page } = await newPage(browser, { reducedMotion: "reduce", ...options });
+  const errors = collectErrors(page);
+  await page.goto(`${siteUrl}/index.html${hash}`);
+  await page.waitForSelector("html[data-ready='true']");
+  return { page, errors, close: () => context.close() };
+}

@@ -22,6 +22,7 @@ import {
   launchBrowser,
   newPage,
   ROOT,
+  SEVEN_POINTS,
   SITE,
   type StaticServer,
   serveStatic,
@@ -31,7 +32,7 @@ const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src
 const cspHeaders = (path: string): Record<string, string> =>
   path.endsWith(".html") || path.endsWith("/") ? { "content-security-policy": CSP } : {};
 const SHOTS = join(ROOT, "tests", ".tmp", "lecturer");
-const SEVEN = "p=60,280;120,90;230,70;300,250;420,290;500,100;590,170";
+const SEVEN = SEVEN_POINTS;
 
 const FIGURES = JSON.stringify([
   [60, 280],
