@@ -11,9 +11,19 @@
 // gaps that are not errors (a public member without a summary, an example or its errors) are listed.
 // typedoc and typescript are imported when used: on a fresh clone, build.mjs installs them first.
 import { execFileSync } from "node:child_process";
-import { cpSync, existsSync, readdirSync, rmSync, writeFileSync } from "node:fs";
-import { dirname, join } from "node:path";
+import { createHash } from "node:crypto";
+import {
+  cpSync,
+  existsSync,
+  mkdirSync,
+  readdirSync,
+  readFileSync,
+  rmSync,
+  writeFileSync,
+} from "node:fs";
+import { dirname, join, relative, sep } from "node:path";
 import { fileURLToPath } from "node:url";
+import { withSiteCsp } from "./site-csp.mjs";
 import { fail, step } from "./toolchain.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
@@ -180,6 +190,122 @@ function cargoDoc(out) {
   );
 }
 
+/** Every file under `dir` whose name ends in `extension`. */
+function filesEndingIn(dir, extension) {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((entry) => {
+    const path = join(dir, entry.name);
+    if (entry.isDirectory()) return filesEndingIn(path, extension);
+    return entry.name.endsWith(extension) ? [path] : [];
+  });
+}
+
+/**
+ * The SVG document of a CSS `url("data:image/svg+xml…")`, from what follows `svg+xml`: CSS line
+ * continuations and escapes undone, then the percent-encoding (or base64) of the data URL.
+ */
+function svgOfDataUrl(data) {
+  const comma = data.indexOf(",");
+  const payload = data
+    .slice(comma + 1)
+    .replace(/\\\r?\n/g, "")
+    .replace(/\\(.)/g, "$1");
+  const svg = data.slice(0, comma).includes("base64")
+    ? Buffer.from(payload, "base64").toString("utf8")
+    : decodeURIComponent(payload);
+  if (!/^\s*<svg[\s>][\s\S]*<\/svg>\s*$/.test(svg)) {
+    throw new Error(`a CSS data: URL that is not one SVG document: ${svg.slice(0, 80)}`);
+  }
+  return svg;
+}
+
+/**
+ * TypeDoc's filters (the settings that hide inherited or external members) add their rules to a
+ * `<style>` element of their own, which `style-src 'self'` refuses. This stands in for that
+ * element: what the filters write to its `innerHTML` goes into a constructed style sheet, which
+ * the policy allows (the element does the same, web/src/dom.ts).
+ */
+const TYPEDOC_FILTER_STYLE = 'document.head.appendChild(document.createElement("style"))';
+const FILTER_SHEET = `((sheet, text = "") => {
+  document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+  return {
+    dataset: {},
+    get innerHTML() { return text; },
+    set innerHTML(rules) { text = rules; sheet.replaceSync(rules); },
+  };
+})(new CSSStyleSheet())`;
+
+/** rustdoc's "Back" link, as a listener instead of its inline `onclick`. */
+const HISTORY_BACK = `document.addEventListener("click", (event) => {
+  if (!(event.target instanceof Element) || !event.target.closest("[data-history-back]")) return;
+  event.preventDefault();
+  history.back();
+});
+`;
+
+/**
+ * Gives every page of the reference the site's policy (scripts/site-csp.mjs), as the rest of the
+ * site has. TypeDoc and rustdoc write a few inline scripts (TypeDoc's theme before the first
+ * paint, rustdoc's font preloads and redirect pages) and one inline handler (rustdoc's "Back"
+ * link), which `script-src 'self'` forbids; TypeDoc's filters write a `<style>` (see
+ * FILTER_SHEET); their style sheets draw icons from `data:` URLs, which `default-src 'self'` forbids. Each inline script and icon becomes a file in `csp/`, named
+ * after a hash of its content (so pages that share one load one file); a script runs where it stood, as
+ * a classic script, before the parser goes on. The handler becomes a listener. Fails on any
+ * other inline handler or `javascript:` URL, so a generator update cannot break a page quietly.
+ */
+function applySiteCsp(dir) {
+  const scripts = join(dir, "csp");
+  mkdirSync(scripts, { recursive: true });
+  const fileFor = (code, extension = ".js") => {
+    const name = `${createHash("sha256").update(code).digest("hex").slice(0, 16)}${extension}`;
+    const path = join(scripts, name);
+    if (!existsSync(path)) writeFileSync(path, code);
+    return name;
+  };
+  const typedocMain = join(dir, "assets", "main.js");
+  const main = readFileSync(typedocMain, "utf8");
+  if (main.split(TYPEDOC_FILTER_STYLE).length !== 2) {
+    throw new Error(`${relative(root, typedocMain)}: TypeDoc's filter <style> is not where it was`);
+  }
+  writeFileSync(typedocMain, main.replace(TYPEDOC_FILTER_STYLE, FILTER_SHEET));
+  for (const file of filesEndingIn(dir, ".css")) {
+    const base = relative(dirname(file), scripts).split(sep).join("/");
+    const css = readFileSync(file, "utf8").replace(
+      /url\((['"])data:image\/svg\+xml([;,][\s\S]*?)\1\)/g,
+      (_, _quote, data) => `url("${base}/${fileFor(svgOfDataUrl(data), ".svg")}")`,
+    );
+    if (/url\(\s*['"]?data:/i.test(css)) {
+      throw new Error(`${relative(root, file)} has a data: URL the site's CSP forbids`);
+    }
+    writeFileSync(file, css);
+  }
+  for (const file of filesEndingIn(dir, ".html")) {
+    const base = relative(dirname(file), scripts).split(sep).join("/");
+    let html = readFileSync(file, "utf8").replace(
+      /<script>([\s\S]*?)<\/script>/g,
+      (_, code) => `<script src="${base}/${fileFor(code)}"></script>`,
+    );
+    const back = / href="javascript:void\(0\)" onclick="history\.back\(\);"/g;
+    if (back.test(html)) {
+      html = html
+        .replace(back, ' href="#" data-history-back')
+        .replace(
+          "</head>",
+          `<script defer src="${base}/${fileFor(HISTORY_BACK)}"></script></head>`,
+        );
+    }
+    const inline = /<[^>]*(\son[a-z]+=|javascript:|<script>)/i.exec(html);
+    if (inline) {
+      throw new Error(
+        `${relative(root, file)} has inline script the site's CSP forbids: ${inline[0].slice(0, 80)}`,
+      );
+    }
+    // rustdoc's redirect pages declare no charset (they are ASCII): say it, and the policy follows.
+    if (!/<meta charset/i.test(html))
+      html = html.replace(/<head>/i, '<head><meta charset="utf-8">');
+    writeFileSync(file, withSiteCsp(html));
+  }
+}
+
 /**
  * Builds dist/site/api/ (TypeDoc) and dist/site/api/rust/ (cargo doc). Also leaves out of
  * dist/site/examples/ the examples that are projects (a package.json: the Node script, the Vite
@@ -211,6 +337,7 @@ async function build() {
     list("functions and methods without @throws", gaps.throws);
   }
   cargoDoc(join(out, "rust"));
+  applySiteCsp(out);
   const examples = join(site, "examples");
   if (existsSync(examples)) {
     for (const name of readdirSync(examples)) {

@@ -6,6 +6,7 @@
 import { createReadStream, existsSync, readFileSync, statSync, writeFileSync } from "node:fs";
 import { createServer } from "node:http";
 import { extname, join, normalize } from "node:path";
+import { SITE_CSP_META } from "../site-csp.mjs";
 import { percentile } from "./timing.mjs";
 
 const TYPES = {
@@ -61,10 +62,7 @@ function writeFigurePage(site, points, every) {
 <html lang="en">
   <head>
     <meta charset="utf-8" />
-    <meta
-      http-equiv="Content-Security-Policy"
-      content="default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'"
-    />
+    ${SITE_CSP_META}
     <meta name="viewport" content="width=device-width, initial-scale=1" />
     <title>Benchmark: ${points.length} points, ${every ? "every layer" : "the default layers"}</title>
     <!-- Written by scripts/bench.mjs (not part of the site): the drag frame-rate figure. -->

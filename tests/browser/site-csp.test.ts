@@ -1,8 +1,9 @@
 /**
- * The built site under its own Content-Security-Policy (#8): every page of dist/site/ (the API
- * reference aside, see README) carries the strict policy as a <meta>, and the demo works under it
- * with no violation: drag, play, exports, import, a lesson switch, the language and advanced mode.
- * The same run under the policy as a header too (what the README tells servers to send).
+ * The built site under its own Content-Security-Policy (#8): every page of dist/site/, the API
+ * reference (TypeDoc, rustdoc) included, carries the strict policy as a <meta>, and the demo works
+ * under it with no violation: drag, play, exports, import, a lesson switch, the language and
+ * advanced mode. The same run under the policy as a header too (what the README tells servers to
+ * send). The reference's pages, its two searches and rustdoc's Back link work under it too.
  * Needs the built site: `node scripts/build.mjs`.
  */
 import { readdirSync, readFileSync } from "node:fs";
@@ -38,19 +39,17 @@ afterAll(async () => {
   await withHeader?.close();
 });
 
-/** Every HTML file of the built site, but the generated API reference (TypeDoc, rustdoc). */
+/** Every HTML file of the built site. */
 function sitePages(dir = SITE): string[] {
   return readdirSync(dir, { withFileTypes: true }).flatMap((entry) => {
     const path = join(dir, entry.name);
-    if (entry.isDirectory()) return relative(SITE, path) === "api" ? [] : sitePages(path);
+    if (entry.isDirectory()) return sitePages(path);
     return entry.name.endsWith(".html") ? [path] : [];
   });
 }
 
-/** Records `securitypolicyviolation` events from the start of the page. */
-async function openDemo(
-  server: StaticServer,
-): Promise<{ page: Page; errors: string[]; close(): Promise<void> }> {
+/** A page that records `securitypolicyviolation` events and CSP console errors from its start. */
+async function recordingPage(): Promise<{ page: Page; errors: string[]; close(): Promise<void> }> {
   const { context, page } = await newPage(browser, { acceptDownloads: true });
   const errors = collectErrors(page);
   page.on("console", (msg) => {
@@ -64,9 +63,17 @@ async function openDemo(
       w.__violations.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`),
     );
   });
+  return { page, errors, close: () => context.close() };
+}
+
+/** The demo, recording violations from the start. */
+async function openDemo(
+  server: StaticServer,
+): Promise<{ page: Page; errors: string[]; close(): Promise<void> }> {
+  const { page, errors, close } = await recordingPage();
   await page.goto(`${server.url}/index.html#lesson=1`);
   await page.waitForSelector("html[data-ready='true']");
-  return { page, errors, close: () => context.close() };
+  return { page, errors, close };
 }
 
 const violations = (page: Page) =>
@@ -142,10 +149,18 @@ async function useTheDemo(page: Page): Promise<void> {
 }
 
 describe("the built site's Content-Security-Policy", () => {
-  it("every page of dist/site/ (but the API reference) carries the strict policy as a <meta>", () => {
+  it("every page of dist/site/, the API reference's too, carries the strict policy as a <meta>", () => {
     const pages = sitePages();
     expect(pages.map((p) => relative(SITE, p))).toEqual(
-      expect.arrayContaining(["index.html", "embed.html", "attributes.html"]),
+      expect.arrayContaining([
+        "index.html",
+        "embed.html",
+        "attributes.html",
+        "api/index.html",
+        "api/classes/bspline-lab.BSplineCurve.html",
+        "api/rust/bspline_core/index.html",
+        "api/rust/help.html",
+      ]),
     );
     for (const path of pages) {
       const html = readFileSync(path, "utf8");
@@ -182,6 +197,63 @@ describe("the built site's Content-Security-Policy", () => {
     it(`the demo works under it ${name}, with no violation and no CSP error`, async () => {
       const { page, errors, close } = await openDemo(server());
       await useTheDemo(page);
+      expect(await violations(page)).toEqual([]);
+      expect(errors).toEqual([]);
+      await close();
+    });
+  }
+
+  for (const [name, server] of [
+    ["as its <meta>", () => plain],
+    ["as a header too", () => withHeader],
+  ] as const) {
+    it(`the API reference works under it ${name}: pages, both searches, rustdoc's Back link`, async () => {
+      const { page, errors, close } = await recordingPage();
+      const url = server().url;
+      // TypeDoc: a class page shows its members once its scripts have run; the search finds one.
+      await page.goto(`${url}/api/classes/bspline-lab.BSplineCurve.html`);
+      await expect.poll(() => page.locator("body").isVisible()).toBe(true);
+      await expect
+        .poll(() =>
+          page
+            .getByRole("heading", { name: /sampleInto/ })
+            .first()
+            .isVisible(),
+        )
+        .toBe(true);
+      // Its member filters (inherited, external…) write their rules into a constructed sheet.
+      await expect
+        .poll(() =>
+          page.evaluate(() =>
+            document.adoptedStyleSheets.some((sheet) =>
+              [...sheet.cssRules].some((rule) => rule.cssText.includes(".tsd-is-")),
+            ),
+          ),
+        )
+        .toBe(true);
+      await page.goto(`${url}/api/index.html`);
+      await page
+        .locator("#tsd-search-trigger, #tsd-search input, #tsd-search-field")
+        .first()
+        .click();
+      await page.keyboard.type("sampleInto");
+      await expect
+        .poll(() => page.locator("#tsd-search-results li, .results li").first().isVisible())
+        .toBe(true);
+      // rustdoc: the crate page, its search, the help page and its Back link.
+      await page.goto(`${url}/api/rust/bspline_core/index.html`);
+      await expect.poll(() => page.locator("h1").textContent()).toContain("bspline_core");
+      await page.goto(`${url}/api/rust/bspline_core/index.html?search=sample`);
+      await expect
+        .poll(() => page.locator("#search .search-results a").first().isVisible())
+        .toBe(true);
+      await page.goto(`${url}/api/rust/bspline_core/index.html`);
+      await page.goto(`${url}/api/rust/help.html`);
+      await page.locator("#back").click();
+      await expect.poll(() => page.url()).toMatch(/bspline_core\/index\.html$/);
+      // A redirect page of rustdoc's still redirects (its script is a file now).
+      await page.goto(`${url}/api/rust/bspline_core/limits/constant.MAX_POINT_COUNT.html`);
+      await expect.poll(() => page.url()).toMatch(/bspline_core\/constant\.MAX_POINT_COUNT\.html$/);
       expect(await violations(page)).toEqual([]);
       expect(errors).toEqual([]);
       await close();
