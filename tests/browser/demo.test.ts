@@ -314,6 +314,28 @@ describe("demo page", () => {
     }
   });
 
+  it("the blending plots follow their canvas's size when the window resizes, with no edit", async () => {
+    const { page, errors, close } = await open({ viewport: { width: 1280, height: 900 } });
+    // Each plot's bitmap is its CSS box × devicePixelRatio (width at least 200 CSS px).
+    const mismatched = () =>
+      page.evaluate(() =>
+        ["local-plot", "global-plot"].filter((id) => {
+          const c = document.getElementById(id) as HTMLCanvasElement;
+          const want = Math.round(Math.max(200, Math.round(c.clientWidth)) * devicePixelRatio);
+          return c.clientWidth > 0 && c.width !== want;
+        }),
+      );
+    const widths = () =>
+      page.evaluate(() => (document.getElementById("local-plot") as HTMLCanvasElement).width);
+    await expect.poll(mismatched).toEqual([]);
+    const wide = await widths();
+    await page.setViewportSize({ width: 800, height: 900 });
+    await expect.poll(mismatched).toEqual([]);
+    expect(await widths()).not.toBe(wide);
+    expect(errors).toEqual([]);
+    await close();
+  });
+
   it("the theme toggle switches the page and the figure to dark and back", async () => {
     const { page, errors, close } = await open({ colorScheme: "light" });
     const bg = () =>

@@ -9,7 +9,13 @@ import { blendingTable } from "../blending-table.js";
 import type { BSplineCurve } from "../index.js";
 import { BLENDING_FUNCTIONS, subscript } from "../model.js";
 import { t } from "./locale.js";
-import { drawPlot, type PlotSeries, type PlotTheme } from "./plot.js";
+import {
+  drawPlot,
+  type PlotSeries,
+  type PlotTheme,
+  preparePlotCanvas,
+  watchPlotSize,
+} from "./plot.js";
 
 export const LOCAL_SAMPLES = 100;
 export const BASIS_SAMPLES_PER_SEGMENT = 24;
@@ -30,9 +36,12 @@ export class BlendingPanel {
   /** Basis functions by point index, for the current curve's point count and closedness. */
   #basis = new Map<number, Float64Array>();
 
-  constructor(local: HTMLCanvasElement, global: HTMLCanvasElement) {
+  /** `redraw` draws the panel again with the current curve (after a canvas changed size). */
+  constructor(local: HTMLCanvasElement, global: HTMLCanvasElement, redraw: () => void) {
     this.#local = local;
     this.#global = global;
+    watchPlotSize(local, redraw);
+    watchPlotSize(global, redraw);
   }
 
   static theme(dark: boolean): PlotTheme {
@@ -53,28 +62,12 @@ export class BlendingPanel {
         };
   }
 
-  #prepare(
-    canvas: HTMLCanvasElement,
-  ): { ctx: CanvasRenderingContext2D; w: number; h: number } | undefined {
-    const w = Math.max(200, Math.round(canvas.clientWidth || 320));
-    const hgt = Math.round(canvas.clientHeight || 160);
-    const dpr = globalThis.devicePixelRatio || 1;
-    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(hgt * dpr)) {
-      canvas.width = Math.round(w * dpr);
-      canvas.height = Math.round(hgt * dpr);
-    }
-    const ctx = canvas.getContext("2d");
-    if (!ctx) return undefined;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    return { ctx, w, h: hgt };
-  }
-
   draw(curve: BSplineCurve | undefined, view: BlendingView, dark: boolean): void {
     const theme = BlendingPanel.theme(dark);
     const colour = (r: number) => (dark ? BLENDING_FUNCTIONS[r].dark : BLENDING_FUNCTIONS[r].light);
 
     // Local plot.
-    const local = this.#prepare(this.#local);
+    const local = preparePlotCanvas(this.#local);
     if (local) {
       const values = blendingTable(LOCAL_SAMPLES);
       const series: PlotSeries[] = values.map((v, r) => ({
@@ -104,7 +97,7 @@ export class BlendingPanel {
     }
 
     // Whole-curve plot: one bump per control point.
-    const global = this.#prepare(this.#global);
+    const global = preparePlotCanvas(this.#global);
     if (!global) return;
     const segs = curve?.segmentCount ?? 0;
     const series = curve && segs > 0 ? this.#basisSeries(curve, view, colour, theme) : [];

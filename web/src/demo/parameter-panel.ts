@@ -120,6 +120,7 @@ export function mountParameterPanel(app: DemoApp): ParameterPanel {
   const blending = new BlendingPanel(
     byId<HTMLCanvasElement>("local-plot"),
     byId<HTMLCanvasElement>("global-plot"),
+    () => app.showParameter(),
   );
   mountPlayerControls(app, input);
 
@@ -158,9 +159,6 @@ export function mountParameterPanel(app: DemoApp): ParameterPanel {
     );
     blending.draw(figure.curve, { u, at: w }, isDark());
   };
-  new ResizeObserver(() => app.showParameter()).observe(
-    byId("blending-heading").parentElement as HTMLElement,
-  );
   const stepSelect = byId<HTMLSelectElement>("step-select");
   const speedOutput = byId<HTMLOutputElement>("speed-output");
   const playButton = byId<HTMLButtonElement>("play-button");

@@ -181,3 +181,72 @@ export function drawPlot(ctx: DrawingContext, o: PlotOptions): void {
   if (o.legend) drawLegend(ctx, o);
   ctx.restore();
 }
+
+/** A plot canvas's CSS box as the observer last saw it, and what redraws the plot. */
+interface WatchedCanvas {
+  width: number;
+  height: number;
+  redraw: (() => void) | undefined;
+}
+
+const watched = new WeakMap<Element, WatchedCanvas>();
+let sizeObserver: ResizeObserver | undefined;
+
+/** Records the new boxes, then redraws each plot whose canvas changed size (once, if visible). */
+function boxesChanged(entries: ResizeObserverEntry[]): void {
+  const redraws = new Set<() => void>();
+  for (const entry of entries) {
+    const canvas = watched.get(entry.target);
+    const { width, height } = entry.contentRect;
+    if (!canvas || (width === canvas.width && height === canvas.height)) continue;
+    canvas.width = width;
+    canvas.height = height;
+    if (canvas.redraw && width > 0) redraws.add(canvas.redraw);
+  }
+  for (const redraw of redraws) redraw();
+}
+
+function watch(canvas: HTMLCanvasElement): WatchedCanvas {
+  let box = watched.get(canvas);
+  if (!box) {
+    box = { width: canvas.clientWidth, height: canvas.clientHeight, redraw: undefined };
+    watched.set(canvas, box);
+    sizeObserver ??= new ResizeObserver(boxesChanged);
+    sizeObserver.observe(canvas);
+  }
+  return box;
+}
+
+/**
+ * Keeps `canvas`'s CSS size with a ResizeObserver and calls `redraw` when it changes (not while
+ * it is hidden). The panels draw their plots each frame while a point is dragged, right after
+ * changing their text: reading `clientWidth` there would force a layout of the whole page every
+ * frame, so {@link preparePlotCanvas} reads the size kept here instead.
+ */
+export function watchPlotSize(canvas: HTMLCanvasElement, redraw: () => void): void {
+  watch(canvas).redraw = redraw;
+}
+
+/**
+ * Sizes `canvas`'s bitmap to its CSS width (at least 200, 320 while it has none) and `height`
+ * (default: its CSS height, 160 while it has none) at the device pixel ratio, and returns its
+ * context scaled to CSS pixels with that size; undefined without a 2D context. The CSS size is
+ * the one {@link watchPlotSize} keeps (read once, the first time, if nobody watches it yet).
+ */
+export function preparePlotCanvas(
+  canvas: HTMLCanvasElement,
+  height?: number,
+): { ctx: CanvasRenderingContext2D; w: number; h: number } | undefined {
+  const box = watch(canvas);
+  const w = Math.max(200, Math.round(box.width || 320));
+  const h = height ?? Math.round(box.height || 160);
+  const dpr = globalThis.devicePixelRatio || 1;
+  if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+    canvas.width = Math.round(w * dpr);
+    canvas.height = Math.round(h * dpr);
+  }
+  const ctx = canvas.getContext("2d");
+  if (!ctx) return undefined;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  return { ctx, w, h };
+}

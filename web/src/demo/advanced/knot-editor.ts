@@ -45,7 +45,7 @@ export class KnotEditor {
   constructor(host: KnotEditorHost) {
     this.#host = host;
     this.#canvas = h("canvas", { class: "basis-plot", role: "img" });
-    this.#plot = new KnotPlot(this.#canvas);
+    this.#plot = new KnotPlot(this.#canvas, () => this.draw());
     this.#line = h("div", {
       class: "knot-line",
       role: "group",

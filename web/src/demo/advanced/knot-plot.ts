@@ -8,7 +8,13 @@
 import { subscript } from "../../model.js";
 import { BlendingPanel } from "../blending-panel.js";
 import { fmt } from "../dom.js";
-import { drawPlot, type PlotSeries, plotScales } from "../plot.js";
+import {
+  drawPlot,
+  type PlotSeries,
+  plotScales,
+  preparePlotCanvas,
+  watchPlotSize,
+} from "../plot.js";
 import { isDark } from "../theme.js";
 import { basisFunctions } from "./basis.js";
 import { say } from "./strings.js";
@@ -58,23 +64,17 @@ export class KnotPlot {
   #basisKey = "";
   #basis: Float64Array[] = [];
 
-  constructor(canvas: HTMLCanvasElement) {
+  /** `redraw` draws the plot again with the current model (after the canvas changed size). */
+  constructor(canvas: HTMLCanvasElement, redraw: () => void) {
     this.#canvas = canvas;
+    watchPlotSize(canvas, redraw);
   }
 
   /** Draws `model` over the knot range `range` (the plot, then the number line). */
   draw(model: KnotModel, range: readonly [number, number]): void {
-    const canvas = this.#canvas;
-    const w = Math.max(200, Math.round(canvas.clientWidth || 320));
-    const height = PLOT_HEIGHT + LINE_HEIGHT;
-    const dpr = globalThis.devicePixelRatio || 1;
-    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(height * dpr)) {
-      canvas.width = Math.round(w * dpr);
-      canvas.height = Math.round(height * dpr);
-    }
-    const ctx = canvas.getContext("2d");
-    if (!ctx) return;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const prepared = preparePlotCanvas(this.#canvas, PLOT_HEIGHT + LINE_HEIGHT);
+    if (!prepared) return;
+    const { ctx, w } = prepared;
     const { degree: p, knots } = model;
     const theme = BlendingPanel.theme(isDark());
     const series = this.#series(model);
@@ -103,7 +103,7 @@ export class KnotPlot {
     ctx.fillRect(s.x(knots[p]), s.y(1), s.x(knots[n]) - s.x(knots[p]), s.y(0) - s.y(1));
     ctx.globalAlpha = 1;
     this.#drawLine(ctx, model, range, w, s.x, theme.text, theme.background);
-    canvas.setAttribute(
+    this.#canvas.setAttribute(
       "aria-label",
       say("advanced.knots.plot", {
         degree: String(p),

@@ -338,8 +338,5 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
   body.hidden = !on;
   offNote.hidden = on;
   toggleBox.checked = on;
-  new ResizeObserver(() => {
-    if (on && !editor.element.hidden) editor.draw();
-  }).observe(section);
   return panel;
 }
