@@ -162,6 +162,11 @@ export class BlendingPanel {
   #t: Translator;
   #frame = 0;
   #resize: ResizeObserver | undefined;
+  /**
+   * The canvas's CSS size as the observer last reported it: the panel draws whenever the cursor
+   * moves, and reading `clientWidth` then would force a layout of the page each time.
+   */
+  #cssSize: { width: number; height: number } | undefined;
 
   constructor(canvas: HTMLCanvasElement, theme: PanelTheme, t: Translator = translator("en")) {
     this.canvas = canvas;
@@ -169,7 +174,11 @@ export class BlendingPanel {
     this.#t = t;
     canvas.setAttribute("role", "img");
     if (typeof ResizeObserver !== "undefined") {
-      this.#resize = new ResizeObserver(() => this.requestDraw());
+      this.#resize = new ResizeObserver((entries) => {
+        const { width, height } = entries[entries.length - 1].contentRect;
+        this.#cssSize = { width, height };
+        this.requestDraw();
+      });
       this.#resize.observe(canvas);
     }
     this.requestDraw();
@@ -204,8 +213,10 @@ export class BlendingPanel {
   /** Draws now. */
   draw(): void {
     const { canvas } = this;
-    const cssWidth = canvas.clientWidth;
-    const cssHeight = canvas.clientHeight;
+    const { width: cssWidth, height: cssHeight } = this.#cssSize ?? {
+      width: canvas.clientWidth,
+      height: canvas.clientHeight,
+    };
     if (cssWidth === 0 || cssHeight === 0) return;
     const dpr = globalThis.devicePixelRatio || 1;
     const w = Math.round(cssWidth * dpr);
