@@ -5,7 +5,14 @@
  * remove it; on the roving handle of a big figure Page Up / Page Down go to the neighbours.
  * @module
  */
+import { HANDLE_CLASS } from "./handles.js";
 import type { InteractionHost } from "./interaction.js";
+
+/** The move mode as the keys see it (interaction.ts keeps it). */
+interface MoveModeKeys {
+  readonly inMoveMode: boolean;
+  cancelMoveMode(): void;
+}
 
 /** Arrow keys move a point by one world unit (×10 with Shift). */
 const ARROW_STEPS: Readonly<Record<string, readonly [number, number]>> = {
@@ -27,12 +34,26 @@ export function historyShortcut(e: KeyboardEvent): "undo" | "redo" | undefined {
   return undefined;
 }
 
+/**
+ * Adds the figure's key listeners, removed when `signal` aborts: the keys, and a handle losing
+ * the focus ends its run of arrow-key moves (the next press is a new undo step).
+ */
+export function listenKeys(host: InteractionHost, mode: MoveModeKeys, signal: AbortSignal): void {
+  const { root, doc } = host;
+  root.addEventListener("keydown", (e) => handleKey(e, host, mode), { signal });
+  root.addEventListener(
+    "focusout",
+    (e) => {
+      if (!(e.target as Element).classList?.contains(HANDLE_CLASS)) return;
+      doc.breakCoalescing();
+      host.cool();
+    },
+    { signal },
+  );
+}
+
 /** Handles a key press in the figure. */
-export function handleKey(
-  e: KeyboardEvent,
-  host: InteractionHost,
-  mode: { readonly inMoveMode: boolean; cancelMoveMode(): void },
-): void {
+function handleKey(e: KeyboardEvent, host: InteractionHost, mode: MoveModeKeys): void {
   const { figure, doc, handles } = host;
   const shortcut = historyShortcut(e);
   if (shortcut) {
