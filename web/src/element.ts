@@ -22,8 +22,6 @@
  * - CSP-safe: constructable style sheets only, `textContent` only.
  * @module
  */
-import { ensureCore } from "./core-source.js";
-import { adoptSheet, constructedSheet, element } from "./dom.js";
 import {
   ATTRIBUTE_TABLE,
   ATTRIBUTES,
@@ -31,18 +29,10 @@ import {
   type AttributeName,
 } from "./element-attribute-table.js";
 import { type ElementConfig, normalizePoints, resolveConfig } from "./element-attributes.js";
-import { ElementControls } from "./element-controls.js";
+import { ElementFigure } from "./element-figure.js";
 import { localeOf, observeLanguage, unobserveLanguage } from "./element-language.js";
-import { observePrint, unobservePrint } from "./element-print.js";
-import { AttributeReport } from "./element-report.js";
-import { ElementState } from "./element-state.js";
-import { ELEMENT_CSS } from "./element-styles.js";
-import { observeVisibility, unobserveVisibility } from "./element-visibility.js";
-import { adoptFigureStyles, type EditDetail, Figure } from "./figure/index.js";
 import { type Translator, translator } from "./i18n/index.js";
-import { lessonPreset } from "./lessons.js";
-import { MAX_FIGURE_POINTS } from "./limits.js";
-import { segmentCountFor, type Vec2, type WorldPoint } from "./model.js";
+import type { Vec2 } from "./model.js";
 
 export type { BSplineDemoAttributeName, BSplineDemoEventMap } from "./element-types.js";
 /** The tag name. */
@@ -53,11 +43,6 @@ export interface BSplineDemoChangeDetail {
   points: Vec2[];
   closed: boolean;
 }
-
-const toWorld = (points: readonly Vec2[]): WorldPoint[] => points.map(([x, y]) => ({ x, y }));
-const toPairs = (points: readonly WorldPoint[]): Vec2[] => points.map((p) => [p.x, p.y]);
-const part = <K extends keyof HTMLElementTagNameMap>(tag: K, className: string, name?: string) =>
-  element(document, tag, className, name);
 
 // Where there is no DOM (Node, SSR), importing this module defines nothing and throws nothing.
 const Base: typeof HTMLElement =
@@ -107,48 +92,23 @@ export class BSplineDemoElement extends Base {
     }
   }
 
-  readonly #root: ShadowRoot;
-  readonly #stage: HTMLDivElement;
-  readonly #report: AttributeReport;
-  readonly #chrome: ElementControls;
-  readonly #caption: HTMLElement;
-
+  /** The shadow root's parts, the figure and its life (element-figure.ts). */
+  readonly #figure: ElementFigure;
   #config: ElementConfig;
-  #points: Vec2[] = [];
-  #closed = false;
-  #figure: Figure | undefined;
-  #visible = false;
   #reflecting = false;
-  readonly #life: ElementState;
   /** The language of the element's text (resolved from `lang` when connected). */
   #t: Translator = translator("en");
-  /** Printing: every figure is drawn, on screen or not. */
-  #printing = false;
 
   constructor() {
     super();
     const internals =
       typeof this.attachInternals === "function" ? this.attachInternals() : undefined;
-    this.#root = this.attachShadow({ mode: "open" });
-    adoptFigureStyles(this.#root);
-    adoptSheet(this.#root, constructedSheet(ELEMENT_CSS));
-
-    const outer = part("figure", "outer");
-    const frame = part("div", "frame");
-    this.#stage = part("div", "stage");
-    const alert = part("p", "message alert", "message alert");
-    this.#life = new ElementState(internals, this.#stage, alert);
-    const message = part("p", "message", "message");
-    message.setAttribute("role", "status");
-    message.hidden = true;
-    this.#report = new AttributeReport(message);
-    frame.append(this.#stage, alert, message);
-    this.#chrome = new ElementControls({ figure: () => this.#figure, element: this.#stage });
-    this.#caption = part("figcaption", "caption", "caption");
-    this.#caption.hidden = true;
-    outer.append(frame, this.#chrome.below, this.#caption);
-    this.#root.append(outer);
-
+    this.#figure = new ElementFigure(this.attachShadow({ mode: "open" }), internals, {
+      element: this,
+      config: () => this.#config,
+      t: () => this.#t,
+      edited: (detail, closedChanged) => this.#onEdit(detail, closedChanged),
+    });
     this.#config = resolveConfig((name) => this.getAttribute(name), this.#t).config;
     this.#sync(null);
   }
@@ -158,38 +118,17 @@ export class BSplineDemoElement extends Base {
   connectedCallback(): void {
     observeLanguage(this, () => this.#updateLocale());
     this.#updateLocale();
-    observePrint(this, (printing) => this.#onPrint(printing));
-    this.#queueReport();
-    if (this.#life.phase === "idle") this.#life.phase = "waiting";
-    // The canvas, the polygon and the point handles exist at once (they need no WebAssembly);
-    // the curve comes when the core is loaded, which waits until the figure is near the viewport.
-    if (!this.#figure) this.#build();
-    observeVisibility(this, (visible) => this.#onVisible(visible));
+    this.#figure.connect();
   }
 
   disconnectedCallback(): void {
-    this.#chrome.pause();
+    this.#figure.pause();
     // A move in the DOM (disconnect then connect in one task) keeps the figure.
     queueMicrotask(() => {
       if (this.isConnected) return;
-      unobserveVisibility(this);
       unobserveLanguage(this);
-      unobservePrint(this);
-      this.#visible = false;
-      this.#teardown();
+      this.#figure.disconnect();
     });
-  }
-
-  /** Removed from the page: free the figure (and its curve); connecting again rebuilds it. */
-  #teardown(): void {
-    if (!this.#figure) return;
-    this.#points = this.points;
-    this.#closed = this.closed;
-    this.#figure.destroy();
-    this.#figure = undefined;
-    this.#chrome.destroyPanel();
-    this.#life.phase = "idle";
-    this.#updateChrome();
   }
 
   attributeChangedCallback(name: string, oldValue: string | null, value: string | null): void {
@@ -202,8 +141,7 @@ export class BSplineDemoElement extends Base {
 
   /** The control points as `[x, y]` pairs in design pixels (a copy). Setting re-renders. */
   get points(): Vec2[] {
-    if (this.#figure) return toPairs(this.#figure.points);
-    return this.#points.map(([x, y]): Vec2 => [x, y]);
+    return this.#figure.points;
   }
   set points(value: readonly (readonly [number, number] | { x: number; y: number })[]) {
     let points: Vec2[];
@@ -213,32 +151,29 @@ export class BSplineDemoElement extends Base {
       const Kind = error instanceof RangeError ? RangeError : TypeError; // too many: a range
       throw new Kind(`<bspline-demo>.points: ${(error as Error).message}`);
     }
-    this.#points = points;
-    this.#figure?.setPoints(toWorld(points), { record: false });
-    this.#afterPointsChange();
+    this.#figure.setPoints(points);
+    this.#figure.pointsChanged();
   }
 
   /** Closed curve (reflects the `closed` attribute). */
   get closed(): boolean {
-    return this.#figure ? this.#figure.closed : this.#closed;
+    return this.#figure.closed;
   }
   set closed(value: boolean) {
     const closed = Boolean(value);
-    this.#closed = closed;
-    this.#figure?.setClosed(closed, { record: false });
+    this.#figure.setClosed(closed);
     this.#reflect(() => this.toggleAttribute("closed", closed));
-    this.#afterPointsChange();
+    this.#figure.pointsChanged();
   }
 
   /** Number of segments: open n − 3, closed n, 0 with too few points. Read-only. */
   get segmentCount(): number {
-    // A count, not maths: right before the core has loaded too.
-    return segmentCountFor(this.points.length, this.closed);
+    return this.#figure.segmentCount;
   }
 
   /** Resolves when the figure is drawn (after it first scrolled near the viewport). */
   get ready(): Promise<void> {
-    return this.#life.ready;
+    return this.#figure.ready;
   }
 
   #reflect(change: () => void): void {
@@ -259,33 +194,12 @@ export class BSplineDemoElement extends Base {
     const all = changed === null;
     this.#config = config;
     const fromAttributes = all || changed === "points" || changed === "lesson";
-    if (fromAttributes) this.#report.errors = errors;
-    else
-      this.#report.keep(changed, config, errors, {
-        count: this.points.length,
-        closed: this.closed,
-      });
-    if (fromAttributes) {
-      this.#points = config.points.map(([x, y]): Vec2 => [x, y]);
-      this.#closed = config.closed;
-      if (this.#figure) {
-        this.#figure.setClosed(config.closed, { record: false });
-        this.#figure.setPoints(toWorld(this.#points), { record: false });
-      }
-    } else if (changed === "closed") {
-      this.#closed = config.closed;
-      this.#figure?.setClosed(config.closed, { record: false });
-    }
-
-    const resized = previous.width !== config.width || previous.height !== config.height;
-    this.#stage.style.aspectRatio = `${config.width} / ${config.height}`;
-    if (this.#figure && resized) this.#rebuild();
-    else if (this.#figure) this.#applyOptions();
-
-    this.#caption.textContent = config.caption;
-    this.#caption.hidden = config.caption === "";
-    this.#updateChrome();
-    this.#queueReport();
+    const report = this.#figure.report;
+    if (fromAttributes) report.errors = errors;
+    else report.keep(changed, config, errors, { count: this.points.length, closed: this.closed });
+    if (fromAttributes) this.#figure.reset(config.points, config.closed);
+    else if (changed === "closed") this.#figure.setClosed(config.closed);
+    this.#figure.update(previous.width !== config.width || previous.height !== config.height);
   }
 
   /** Follows the language of `lang` (the element's or an ancestor's): names, messages, numbers. */
@@ -294,149 +208,15 @@ export class BSplineDemoElement extends Base {
     if (locale === this.#t.locale) return;
     const t = translator(locale);
     this.#t = t;
-    this.#report.t = t;
-    this.#life.locale = t;
-    this.#chrome.locale = t;
     const { config, errors } = resolveConfig((name) => this.getAttribute(name), t);
     this.#config = { ...this.#config, caption: config.caption };
-    this.#report.relocalize(errors, { count: this.points.length, closed: this.closed });
-    this.#caption.textContent = config.caption;
-    this.#caption.hidden = config.caption === "";
-    if (this.#figure) {
-      this.#figure.locale = locale;
-      this.#figure.label = config.caption || t("figure.label");
-      this.#report.render(this.#figure);
-    } else {
-      this.#report.render(undefined);
-    }
+    this.#figure.relocalize(t, errors);
   }
 
-  #queueReport(): void {
-    this.#report.queue(this, () => this.#figure);
-  }
-
-  #afterPointsChange(): void {
-    // A programmatic or user change replaces what the points attribute said.
-    this.#report.dropPoints();
-    this.#report.render(this.#figure);
-    this.#updateChrome();
-  }
-
-  /** Shows or hides the controls and the blending panel, updates their ranges, plays or not. */
-  #updateChrome(): void {
-    const { controls, autoplay, blending, speed } = this.#config;
-    const ready = this.#life.phase === "ready";
-    const visible = this.#visible;
-    const segments = this.segmentCount;
-    this.#chrome.update({ controls, autoplay, blending, speed, ready, visible, segments });
-  }
-
-  // ─── the figure ─────────────────────────────────────────────────────────────
-
-  #onVisible(visible: boolean): void {
-    this.#visible = visible;
-    const phase = this.#life.phase;
-    if (visible && (phase === "waiting" || phase === "idle")) void this.#load();
-    this.#updateChrome();
-  }
-
-  /**
-   * Printing starts (or ends): a figure that never came near the viewport loads the core now, and
-   * every figure is drawn at once with the print theme, so the printout has every curve.
-   */
-  #onPrint(printing: boolean): void {
-    this.#printing = printing;
-    const phase = this.#life.phase;
-    if (printing && (phase === "waiting" || phase === "idle")) void this.#load();
-    this.#figure?.refreshTheme();
-    this.#figure?.setPrinting(printing);
-    this.#chrome.drawNow();
-  }
-
-  async #load(): Promise<void> {
-    this.#life.phase = "loading";
-    try {
-      await ensureCore();
-    } catch (error) {
-      // Said in the element's alert, under what it can draw without the core.
-      console.warn(`<bspline-demo> ${this.#life.reject(error, this.#t)}`, this);
-      return;
-    }
-    if (!this.isConnected) {
-      this.#life.phase = "idle"; // removed while loading: build when connected again
-      return;
-    }
-    if (this.#figure) this.#figure.attachCore();
-    else this.#build();
-    await this.#figure?.drawn(); // `ready` means drawn: the curve is on the canvas
-    this.#life.resolve();
-    this.#updateChrome();
-    if (this.#printing) {
-      this.#figure?.setPrinting(true);
-      this.#chrome.drawNow();
-    }
-  }
-
-  #build(): void {
-    const config = this.#config;
-    const figure = new Figure(this.#stage, {
-      width: config.width,
-      height: config.height,
-      points: toWorld(this.#points),
-      closed: this.#closed,
-      layers: config.layers,
-      readOnly: config.readOnly,
-      sampleMethod: config.sampleMethod,
-      sampleStep: config.sampleStep,
-      label: config.caption || this.#t("figure.label"),
-      locale: this.#t.locale,
-      limits: { points: MAX_FIGURE_POINTS },
-    });
-    figure.addEventListener("edit", (event) => this.#onEdit(event as CustomEvent<EditDetail>));
-    figure.addEventListener("parameterchange", () => {
-      if (Math.abs(figure.parameter - this.#chrome.u) > 1e-9) this.#chrome.setU(figure.parameter);
-    });
-    this.#figure = figure;
-    this.#updateChrome();
-    // The lesson's selection and cursor belong to its points: not when `points` replaces them.
-    const lesson = config.lesson ? lessonPreset(config.lesson) : undefined;
-    if (lesson && !this.hasAttribute("points")) {
-      if (lesson.selection) figure.select(lesson.selection);
-      if (lesson.parameter !== undefined && this.#chrome.u === 0)
-        this.#chrome.setU(lesson.parameter);
-    }
-    if (this.#chrome.u > 0) figure.setParameter(this.#chrome.u);
-    this.#report.render(figure); // what was said before the figure existed moves into it
-  }
-
-  /** The design size changed: a new Figure with the current points. */
-  #rebuild(): void {
-    const points = this.points;
-    const closed = this.closed;
-    this.#figure?.destroy();
-    this.#figure = undefined;
-    this.#points = points;
-    this.#closed = closed;
-    this.#build();
-  }
-
-  #applyOptions(): void {
-    const figure = this.#figure;
-    if (!figure) return;
-    figure.setLayers(this.#config.layers);
-    figure.readOnly = this.#config.readOnly;
-    figure.label = this.#config.caption || this.#t("figure.label");
-  }
-
-  #onEdit(event: CustomEvent<EditDetail>): void {
-    const { points, closed } = event.detail;
-    this.#points = toPairs(points);
-    if (closed !== this.#closed) {
-      this.#closed = closed;
-      this.#reflect(() => this.toggleAttribute("closed", closed));
-    }
-    this.#afterPointsChange();
-    const detail: BSplineDemoChangeDetail = { points: toPairs(points), closed };
+  /** The reader edited the figure: `closed` reflected, the report and controls, `change`. */
+  #onEdit(detail: BSplineDemoChangeDetail, closedChanged: boolean): void {
+    if (closedChanged) this.#reflect(() => this.toggleAttribute("closed", detail.closed));
+    this.#figure.pointsChanged();
     this.dispatchEvent(new CustomEvent("change", { bubbles: true, composed: true, detail }));
   }
 }
