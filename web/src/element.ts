@@ -1,6 +1,6 @@
 /**
  * `<bspline-demo>`: a live B-spline figure for a plain HTML page. A thin custom element around the
- * figure layer's {@link Figure} (the same drawing and interaction code as the demo), in an open
+ * figure layer's `Figure` (the same drawing and interaction code as the demo), in an open
  * shadow root.
  *
  * ```html
