@@ -1,13 +1,14 @@
 /**
  * What {@link BSplineCurve} does for curves of any degree, knots and weights: reading those
  * options, and the operations that only general curves have (de Boor's triangle, knot
- * insertion, Bézier segments).
+ * insertion, Bézier segments), and interpolation.
  * @module
  */
 import { checkNumber, checkOptions, describeType, toNumberList } from "./arguments.js";
-import type { Core } from "./core/raw.js";
+import { type Core, core } from "./core/raw.js";
 import type { GeneralData } from "./core/residency.js";
 import type { BezierSegments, CurveOptions, Vec2 } from "./curve-types.js";
+import { type PointsInput, toFlatCoordinates } from "./points.js";
 
 /** The curve options, read once: `general` is set unless the curve is the notes' uniform cubic
  * curve (degree 3, default knots, no weights), which has a faster path and more members. */
@@ -86,10 +87,20 @@ export function bezierSegments(c: Core): BezierSegments {
   };
 }
 
-/** The control points of the uniform cubic curve through `data` (interleaved). */
-export function interpolatingPoints(c: Core, data: Float64Array, closed: boolean): Float64Array {
+/** `BSplineCurve.interpolate`'s work: its options read, and the control points of the uniform
+ * cubic curve through `data` (interleaved), as constructor arguments. */
+export function interpolation(
+  data: PointsInput,
+  options: unknown,
+): { coords: Float64Array; options: { closed: boolean } } {
+  const closed = checkOptions<{ closed?: unknown }>(options, "{ closed: true }").closed ?? false;
+  if (typeof closed !== "boolean") {
+    throw new TypeError(`options.closed must be a boolean, got ${describeType(closed)}`);
+  }
+  const c = core();
+  const flat = toFlatCoordinates(data, "data");
   const raw = c.requireGeneral("interpolate");
-  c.writeInput(data);
-  c.check(raw.bs_interpolate(data.length, closed ? 1 : 0));
-  return c.copyOut(c.result[0], c.result[1]);
+  c.writeInput(flat);
+  c.check(raw.bs_interpolate(flat.length, closed ? 1 : 0));
+  return { coords: c.copyOut(c.result[0], c.result[1]), options: { closed } };
 }

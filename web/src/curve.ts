@@ -8,28 +8,21 @@
  * runs over [0, segmentCount]; in segment k the local parameter is t = u − k ∈ [0, 1].
  * @module
  */
-import { checkNumber, checkOptions, describeType } from "./arguments.js";
-import type { Core } from "./core/raw.js";
-import { core } from "./core/raw.js";
-import { bind, type CurveRecord, changedInCore, newCurveId, release } from "./core/residency.js";
-import { isFloat64Array, streamCounted, streamInto, typedLength } from "./core/stream.js";
-import {
-  bezierSegments,
-  deBoorTriangle,
-  insertKnot,
-  interpolatingPoints,
-  readCurveOptions,
-} from "./curve-general.js";
+import { checkNumber } from "./arguments.js";
+import { type CurveRecord, release } from "./core/residency.js";
+import { bezierSegments, deBoorTriangle, insertKnot, interpolation } from "./curve-general.js";
+import * as queries from "./curve-queries.js";
+import { coreOf, live, loadCurve, setPoint } from "./curve-record.js";
+import * as sampling from "./curve-sampling.js";
 import type {
   BezierSegments,
   CurveOptions,
   JoinDerivatives,
-  JoinSide,
   SampleOptions,
   Vec2,
   WeightsAtParameter,
 } from "./curve-types.js";
-import { type PointsInput, toFlatCoordinates } from "./points.js";
+import type { PointsInput } from "./points.js";
 
 export type {
   BezierSegments,
@@ -47,27 +40,6 @@ export {
   blendingFunctions,
   sampleBezierOfPolygon,
 } from "./functions.js";
-
-const METHOD_CODES: Readonly<Record<"direct" | "forward-differences", number>> = {
-  direct: 0,
-  "forward-differences": 1,
-};
-
-function methodCode(options: unknown): number {
-  const method =
-    checkOptions<{ method?: unknown }>(options, '{ method: "forward-differences" }').method ??
-    "direct";
-  if (method !== "direct" && method !== "forward-differences") {
-    throw new RangeError(
-      `options.method must be "direct" or "forward-differences", got ${typeof method === "string" ? JSON.stringify(method.slice(0, 40)) : describeType(method)}`,
-    );
-  }
-  return METHOD_CODES[method];
-}
-
-function pointAt(r: Float64Array, at: number): Vec2 {
-  return [r[at], r[at + 1]];
-}
 
 /**
  * A uniform cubic B-spline curve (open or closed) whose maths runs in WebAssembly.
@@ -100,19 +72,9 @@ export class BSplineCurve {
    *   1 000 000.
    */
   constructor(points: PointsInput, options: CurveOptions = {}) {
-    const { closed, general } = readCurveOptions(options);
-    const record: CurveRecord = {
-      id: newCurveId(),
-      version: 0,
-      coords: toFlatCoordinates(points),
-      closed,
-      general,
-    };
-    const c = bind(record); // the core validates the points, degree, knots and weights here
-    c.check(c.raw.bs_info());
-    const r = c.result;
-    this.#segmentCount = r[1];
-    this.#domain = [r[2], r[3]];
+    const { record, segmentCount, domain } = loadCurve(points, options);
+    this.#segmentCount = segmentCount;
+    this.#domain = domain;
     this.#record = record;
   }
 
@@ -131,33 +93,12 @@ export class BSplineCurve {
    * ```
    */
   static interpolate(data: PointsInput, options: { closed?: boolean } = {}): BSplineCurve {
-    const closed = checkOptions<{ closed?: unknown }>(options, "{ closed: true }").closed ?? false;
-    if (typeof closed !== "boolean") {
-      throw new TypeError(`options.closed must be a boolean, got ${describeType(closed)}`);
-    }
-    const coords = interpolatingPoints(core(), toFlatCoordinates(data, "data"), closed);
-    return new BSplineCurve(coords, { closed });
+    const args = interpolation(data, options);
+    return new BSplineCurve(args.coords, args.options);
   }
 
   get #live(): CurveRecord {
-    if (!this.#record) throw new Error("this BSplineCurve was freed; create a new one");
-    return this.#record;
-  }
-
-  /** Binds this curve in the core and returns the core. */
-  #core(): Core {
-    return bind(this.#live);
-  }
-
-  /** Binds this curve, which must be the notes' uniform cubic curve, for `member`. */
-  #uniform(member: string): Core {
-    const record = this.#live;
-    if (record.general) {
-      throw new RangeError(
-        `${member} is defined for the uniform cubic curve (degree 3, default knots, no weights); this curve has degree ${record.general.degree}${record.general.knots ? " and knots" : ""}${record.general.weights ? " and weights" : ""}`,
-      );
-    }
-    return bind(record);
+    return live(this.#record);
   }
 
   /** n, the number of control points. */
@@ -213,7 +154,7 @@ export class BSplineCurve {
    */
   deBoorPoints(u: number): Vec2[][] {
     checkNumber(u, "u");
-    return deBoorTriangle(this.#core(), u);
+    return deBoorTriangle(coreOf(this.#record), u);
   }
 
   /**
@@ -230,7 +171,7 @@ export class BSplineCurve {
    */
   withKnotInserted(u: number): BSplineCurve {
     checkNumber(u, "u");
-    const { coords, options } = insertKnot(this.#core(), u);
+    const { coords, options } = insertKnot(coreOf(this.#record), u);
     return new BSplineCurve(coords, options);
   }
 
@@ -240,7 +181,7 @@ export class BSplineCurve {
    * ```
    */
   toBezierSegments(): BezierSegments {
-    return bezierSegments(this.#core());
+    return bezierSegments(coreOf(this.#record));
   }
 
   /** A copy of the control points, interleaved `[x0, y0, x1, y1, …]`. */
@@ -259,10 +200,7 @@ export class BSplineCurve {
    * ```
    */
   pointAt(u: number): Vec2 {
-    checkNumber(u, "u");
-    const c = this.#core();
-    c.check(c.raw.bs_point_at(u));
-    return pointAt(c.result, 0);
+    return queries.pointAt(this.#record, u);
   }
 
   /**
@@ -276,11 +214,7 @@ export class BSplineCurve {
    * ```
    */
   derivativeAt(u: number, order = 1): Vec2 {
-    checkNumber(u, "u");
-    checkNumber(order, "order");
-    const c = this.#core();
-    c.check(c.raw.bs_derivative_at(u, order));
-    return pointAt(c.result, 0);
+    return queries.derivativeAt(this.#record, u, order);
   }
 
   /**
@@ -297,35 +231,13 @@ export class BSplineCurve {
    * ```
    */
   joinDerivatives(j: number): JoinDerivatives {
-    checkNumber(j, "j");
-    const c = this.#uniform("joinDerivatives");
-    c.check(c.raw.bs_join(j));
-    // The record's fields: [left segment, right segment, left Q Q′ Q″ Q‴, right Q Q′ Q″ Q‴].
-    const r = c.result;
-    const side = (segment: number, at: number): JoinSide => ({
-      segment,
-      point: pointAt(r, at),
-      d1: pointAt(r, at + 2),
-      d2: pointAt(r, at + 4),
-      d3: pointAt(r, at + 6),
-    });
-    const left = side(r[0], 2);
-    const right = side(r[1], 10);
-    return {
-      join: j,
-      left,
-      right,
-      thirdDerivativeJump: [right.d3[0] - left.d3[0], right.d3[1] - left.d3[1]],
-    };
+    return queries.joinDerivatives(this.#record, j);
   }
 
   /** Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes). * @throws TypeError if u is not a number; RangeError for u outside the domain.
    */
   curvatureAt(u: number): number {
-    checkNumber(u, "u");
-    const c = this.#core();
-    c.check(c.raw.bs_curvature_at(u));
-    return c.result[0];
+    return queries.curvatureAt(this.#record, u);
   }
 
   /**
@@ -338,28 +250,18 @@ export class BSplineCurve {
    * ```
    */
   segmentCoefficients(k: number): Float64Array {
-    checkNumber(k, "k");
-    const c = this.#uniform("segmentCoefficients");
-    c.check(c.raw.bs_segment_coefficients(k));
-    return c.result.slice(0, 8);
+    return queries.segmentCoefficients(this.#record, k);
   }
 
   /** The coefficients of every segment, 8 numbers per segment as in {@link segmentCoefficients}. */
   allCoefficients(): Float64Array {
-    const c = this.#uniform("allCoefficients");
-    const out = new Float64Array(8 * this.#segmentCount);
-    streamInto(c, out, 8, (first) => c.raw.bs_coefficients(first));
-    return out;
+    return sampling.allCoefficients(this.#record, this.#segmentCount);
   }
 
   /** The indices of the four control points of segment k (mod n when closed). * @throws RangeError if k is not an integer in `[0, segmentCount)`.
    */
   segmentPointIndices(k: number): [number, number, number, number] {
-    checkNumber(k, "k");
-    const c = this.#uniform("segmentPointIndices");
-    c.check(c.raw.bs_segment_indices(k));
-    const r = c.result;
-    return [r[0], r[1], r[2], r[3]];
+    return queries.segmentPointIndices(this.#record, k);
   }
 
   /**
@@ -374,13 +276,7 @@ export class BSplineCurve {
    * ```
    */
   sample(samplesPerSegment: number, options: SampleOptions = {}): Float64Array {
-    checkNumber(samplesPerSegment, "samplesPerSegment");
-    const method = methodCode(options);
-    const c = this.#core();
-    c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
-    const out = new Float64Array(2 * c.result[0]);
-    streamInto(c, out, 2, () => c.raw.bs_sample_next());
-    return out;
+    return sampling.sample(this.#record, samplesPerSegment, options);
   }
 
   /**
@@ -402,22 +298,7 @@ export class BSplineCurve {
     samplesPerSegment: number,
     options: SampleOptions = {},
   ): Float64Array {
-    if (!isFloat64Array(out)) {
-      throw new TypeError(`out must be a Float64Array, got ${describeType(out)}`);
-    }
-    checkNumber(samplesPerSegment, "samplesPerSegment");
-    const method = methodCode(options);
-    const c = this.#core();
-    c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
-    const needed = 2 * c.result[0];
-    const length = typedLength(out);
-    if (length < needed) {
-      throw new RangeError(
-        `out has ${length} entries; ${needed} are needed (2 × (segmentCount × samplesPerSegment + 1))`,
-      );
-    }
-    streamInto(c, out, 2, () => c.raw.bs_sample_next());
-    return out;
+    return sampling.sampleInto(this.#record, out, samplesPerSegment, options);
   }
 
   /**
@@ -430,10 +311,7 @@ export class BSplineCurve {
    * ```
    */
   toBezier(): Float64Array {
-    const c = this.#uniform("toBezier");
-    const out = new Float64Array(2 * (3 * this.#segmentCount + 1));
-    streamInto(c, out, 2, (first) => c.raw.bs_bezier(first));
-    return out;
+    return sampling.toBezier(this.#record, this.#segmentCount);
   }
 
   /** The segments (0-based, ascending) that control point i influences: at most 4 (local control). * @throws RangeError if i is not an integer in `[0, pointCount)`.
@@ -443,11 +321,7 @@ export class BSplineCurve {
    * ```
    */
   segmentsAffectedBy(i: number): number[] {
-    checkNumber(i, "i");
-    const c = this.#uniform("segmentsAffectedBy");
-    c.check(c.raw.bs_segments_affected_by(i));
-    const r = c.result;
-    return Array.from(r.subarray(1, 1 + r[0]));
+    return queries.segmentsAffectedBy(this.#record, i);
   }
 
   /**
@@ -461,43 +335,19 @@ export class BSplineCurve {
    * ```
    */
   setPoint(i: number, x: number, y: number): void {
-    checkNumber(i, "i");
-    checkNumber(x, "x");
-    checkNumber(y, "y");
-    const record = this.#live;
-    const c = bind(record);
-    if (record.general) {
-      // The core reloads a general curve on its next use; here it only checks the move.
-      const raw = c.requireGeneral("setPoint");
-      c.check(raw.bs_check_point(i, x, y, record.coords.length / 2));
-      record.coords[2 * i] = x;
-      record.coords[2 * i + 1] = y;
-      record.version++;
-      return;
-    }
-    c.check(c.raw.bs_set_point(i, x, y));
-    record.coords[2 * i] = x;
-    record.coords[2 * i + 1] = y;
-    changedInCore(record);
+    setPoint(this.#record, i, x, y);
   }
 
   /** The convex hull of segment k's four control points, interleaved, counter-clockwise (y up). * @throws RangeError if k is not an integer in `[0, segmentCount)`.
    */
   segmentHull(k: number): Float64Array {
-    checkNumber(k, "k");
-    const c = this.#uniform("segmentHull");
-    c.check(c.raw.bs_segment_hull(k));
-    const r = c.result;
-    return r.slice(1, 1 + 2 * r[0]);
+    return queries.segmentHull(this.#record, k);
   }
 
   /** The basis function N_i(u) of control point i at u = j / samplesPerSegment over the domain. * @throws RangeError for an index that is not a point's or a bad sample count.
    */
   basisFunction(i: number, samplesPerSegment: number): Float64Array {
-    checkNumber(i, "i");
-    checkNumber(samplesPerSegment, "samplesPerSegment");
-    const c = this.#uniform("basisFunction");
-    return streamCounted(c, 1, (first) => c.raw.bs_basis(i, samplesPerSegment, first));
+    return sampling.basisFunction(this.#record, i, samplesPerSegment);
   }
 
   /** Which four points make Q(u) and with what weights. * @throws RangeError for u outside the domain.
@@ -507,16 +357,7 @@ export class BSplineCurve {
    * ```
    */
   weightsAt(u: number): WeightsAtParameter {
-    checkNumber(u, "u");
-    const c = this.#uniform("weightsAt");
-    c.check(c.raw.bs_weights_at(u));
-    const w = c.result;
-    return {
-      segment: w[0],
-      t: w[1],
-      indices: [w[2], w[3], w[4], w[5]],
-      weights: [w[6], w[7], w[8], w[9]],
-    };
+    return queries.weightsAt(this.#record, u);
   }
 
   /**
@@ -525,10 +366,7 @@ export class BSplineCurve {
    * @throws RangeError for a bad sample count or a scale that is not finite.
    */
   curvatureComb(samplesPerSegment: number, scale: number): Float64Array {
-    checkNumber(samplesPerSegment, "samplesPerSegment");
-    checkNumber(scale, "scale");
-    const c = this.#uniform("curvatureComb");
-    return streamCounted(c, 4, (first) => c.raw.bs_comb(samplesPerSegment, scale, first));
+    return sampling.curvatureComb(this.#record, samplesPerSegment, scale);
   }
 
   /**
