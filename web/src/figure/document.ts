@@ -12,7 +12,14 @@
 import type { BSplineCurve } from "../curve.js";
 import { isReady } from "../loader.js";
 import type { Affine, WorldPoint } from "../model.js";
-import { toFlatCoordinates } from "../points.js";
+import {
+  checkIndex,
+  copyPoints,
+  type PointsArg,
+  readAffine,
+  readPoint,
+  readPoints,
+} from "./arguments.js";
 import { type EditLimits, pastLimit } from "./edit-limits.js";
 import * as edits from "./edits.js";
 import { History, type Snapshot } from "./history.js";
@@ -43,39 +50,6 @@ export interface DocumentEvents {
   failed(error: unknown): void;
   /** An edit went past a limit of {@link EditLimits} and was refused (the state did not change). */
   refused(limit: keyof EditLimits, max: number): void;
-}
-
-/** Points in either accepted shape, as the figure's constructor and `setPoints` take them. */
-export type PointsArg =
-  | WorldPoint[]
-  | [number, number][]
-  | readonly (WorldPoint | readonly [number, number])[];
-
-/** Reads points in either accepted shape, validating them with the library's parser. */
-export function readPoints(points: PointsArg, name = "points"): WorldPoint[] {
-  if (!Array.isArray(points)) throw new TypeError(`${name} must be an array of {x, y} or [x, y]`);
-  const flat = toFlatCoordinates(points, name);
-  const out: WorldPoint[] = [];
-  for (let i = 0; i < flat.length; i += 2) out.push({ x: flat[i], y: flat[i + 1] });
-  return out;
-}
-
-/** One point, validated like a list of one. */
-export function readPoint(p: WorldPoint, name: string): WorldPoint {
-  return readPoints([p], name)[0];
-}
-
-export function copyPoints(points: readonly WorldPoint[]): WorldPoint[] {
-  return points.map((p) => ({ x: p.x, y: p.y }));
-}
-
-/** An integer index in [0, n), else a TypeError / RangeError naming it. */
-export function checkIndex(i: unknown, n: number, name: string): number {
-  if (typeof i !== "number" || !Number.isInteger(i))
-    throw new TypeError(`${name} must be an integer, got ${String(i)}`);
-  if (i < 0 || i >= n)
-    throw new RangeError(`${name} = ${i} is out of range: there are ${n} control points`);
-  return i;
 }
 
 /** An open `batch`: its label and nesting depth. */
@@ -201,10 +175,12 @@ export class PointDocument {
     if (!this.#curve && isReady()) this.apply(this.#points, this.#closed);
   }
 
-  /** Loads (points, closed, spline) as a new document: no edit event, history cleared. */
+  /** Loads (points, closed, spline) as a new document: no edit event, history cleared (and
+   * reported). */
   load(next: WorldPoint[], closed: boolean, spline = this.#adapt(next.length, closed)): boolean {
     if (!this.apply(next, closed, undefined, spline)) return false;
     this.#history.reset(this.#snapshot());
+    this.#events.historyChanged();
     return true;
   }
 
@@ -217,12 +193,6 @@ export class PointDocument {
     )
       this.apply([], closed, undefined, UNIFORM_CUBIC);
     this.#history.reset(this.#snapshot());
-  }
-
-  /** Forgets undo and redo (after a {@link load}), and says so. */
-  resetHistory(): void {
-    this.#history.reset(this.#snapshot());
-    this.#events.historyChanged();
   }
 
   /** An undoable edit: apply, remap indices, record, announce (once per batch inside one).
@@ -272,27 +242,7 @@ export class PointDocument {
   insertKnot(u: number): boolean {
     const curve = this.#curve;
     if (!curve || this.#closed || this.#spline.interpolate) return false;
-    const finer = curve.withKnotInserted(u);
-    const flat = finer.getPoints();
-    const next: WorldPoint[] = [];
-    for (let j = 0; j < flat.length; j += 2) next.push({ x: flat[j], y: flat[j + 1] });
-    const knots = finer.knots;
-    const weights = finer.weights;
-    const spline: SplineSettings = Object.freeze({
-      degree: finer.degree,
-      knots: knots ? Object.freeze(Array.from(knots)) : null,
-      weights: weights ? Object.freeze(Array.from(weights)) : null,
-      interpolate: false,
-    });
-    finer.free();
-    // Boehm keeps P_0 … P_{k−p} and shifts P_k … by one; the p − 1 between are new.
-    const old = this.#points;
-    const same = (a: WorldPoint | undefined, b: WorldPoint) => !!a && a.x === b.x && a.y === b.y;
-    const remap: Remap = (i) => {
-      if (same(next[i], old[i])) return i;
-      if (same(next[i + 1], old[i])) return i + 1;
-      return undefined;
-    };
+    const { next, remap, spline } = edits.insertKnot(curve, u, this.#points);
     return this.edit(next, false, "insert-knot", { spline, remap });
   }
 
@@ -347,14 +297,7 @@ export class PointDocument {
   }
 
   transform(m: Affine): boolean {
-    if (
-      !Array.isArray(m) ||
-      m.length !== 6 ||
-      !m.every((v) => typeof v === "number" && Number.isFinite(v))
-    ) {
-      throw new TypeError("m must be 6 finite numbers [a, b, c, d, e, f]");
-    }
-    const { next } = edits.transformPoints(this.#points, m);
+    const { next } = edits.transformPoints(this.#points, readAffine(m));
     readPoints(next, "transformed points");
     return this.edit(next, this.#closed, "transform");
   }

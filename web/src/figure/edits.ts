@@ -1,10 +1,13 @@
 /**
  * The edits of a control-point list as pure functions: each returns the new list and how the
- * indices moved (to keep a selection on the same point), or why nothing was done.
+ * indices moved (to keep a selection on the same point), or why nothing was done. Knot
+ * insertion asks the curve for its finer control points (and frees the curve it made).
  * @module
  */
+import type { BSplineCurve } from "../curve.js";
 import type { Affine, WorldPoint } from "../model.js";
 import type { Remap } from "./document.js";
+import type { SplineSettings } from "./spline.js";
 
 /** An edit's outcome: the points after it and how old indices map to new ones. */
 export interface EditResult {
@@ -111,6 +114,39 @@ export function clampEnds(
 export function transformPoints(points: readonly WorldPoint[], m: Affine): EditResult {
   const [a, b, c, d, e, f] = m;
   return { next: points.map((p) => ({ x: a * p.x + c * p.y + e, y: b * p.x + d * p.y + f })) };
+}
+
+/**
+ * The knot u inserted into `curve` (Boehm's algorithm, `BSplineCurve.withKnotInserted`): one
+ * more control point around the same curve, with the settings that make it.
+ * @throws RangeError from the core (u outside the domain, a knot already of multiplicity p).
+ */
+export function insertKnot(
+  curve: BSplineCurve,
+  u: number,
+  points: readonly WorldPoint[],
+): EditResult & { spline: SplineSettings } {
+  const finer = curve.withKnotInserted(u);
+  const flat = finer.getPoints();
+  const next: WorldPoint[] = [];
+  for (let j = 0; j < flat.length; j += 2) next.push({ x: flat[j], y: flat[j + 1] });
+  const knots = finer.knots;
+  const weights = finer.weights;
+  const spline: SplineSettings = Object.freeze({
+    degree: finer.degree,
+    knots: knots ? Object.freeze(Array.from(knots)) : null,
+    weights: weights ? Object.freeze(Array.from(weights)) : null,
+    interpolate: false,
+  });
+  finer.free();
+  // Boehm keeps P_0 … P_{k−p} and shifts P_k … by one; the p − 1 between are new.
+  const same = (a: WorldPoint | undefined, b: WorldPoint) => !!a && a.x === b.x && a.y === b.y;
+  const remap: Remap = (i) => {
+    if (same(next[i], points[i])) return i;
+    if (same(next[i + 1], points[i])) return i + 1;
+    return undefined;
+  };
+  return { next, remap, spline };
 }
 
 /** The handle that gets the focus after P_`deleted` is deleted, from the one that had it (`count` points left). */

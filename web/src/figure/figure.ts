@@ -8,7 +8,7 @@
 import type { BSplineCurve } from "../curve.js";
 import { type Locale, resolveLocale } from "../i18n/index.js";
 import type { Affine, Layers, SampleMethod, WorldPoint } from "../model.js";
-import { checkIndex, copyPoints, type PointsArg } from "./document.js";
+import { checkIndex, copyPoints, type PointsArg } from "./arguments.js";
 import { focusAfterDelete } from "./edits.js";
 import { type ExportOptions, figureToPNG, figureToSVG, showPrintCopy } from "./export.js";
 import { readFigureOptions } from "./options.js";
@@ -86,14 +86,8 @@ export class Figure extends EventTarget {
     opts: { record?: boolean; coalesce?: string; points?: PointsArg } = {},
   ): boolean {
     const next = readSpline(spline, this.#p.doc.spline);
-    const record = opts.record !== false;
-    const done = this.#p.doc.setSpline(next, {
-      record,
-      coalesce: opts.coalesce,
-      points: opts.points,
-    });
-    if (done && !record) this.#p.emit("historychange", undefined);
-    return done;
+    const { coalesce, points } = opts;
+    return this.#p.doc.setSpline(next, { record: opts.record !== false, coalesce, points });
   }
 
   /** The curve's own parameter u (in its domain) at the figure's parameter (see `spans.ts`). */
@@ -262,15 +256,12 @@ export class Figure extends EventTarget {
 
   /** Replaces the points. `record: false` loads them as a new document: no edit event, history cleared. */
   setPoints(points: PointsArg, opts: { record?: boolean } = {}): void {
-    const record = opts.record !== false;
-    if (this.#p.doc.setPoints(points, record) && !record) this.#p.emit("historychange", undefined);
+    this.#p.doc.setPoints(points, opts.record !== false);
   }
 
   /** Opens or closes the curve. `record: false`: no edit event, history cleared. */
   setClosed(closed: boolean, opts: { record?: boolean } = {}): void {
-    const record = opts.record !== false;
-    if (this.#p.doc.setClosed(Boolean(closed), record) && !record)
-      this.#p.emit("historychange", undefined);
+    this.#p.doc.setClosed(Boolean(closed), opts.record !== false);
   }
 
   /** Appends P_{m+1} = p. */

@@ -6,7 +6,7 @@
  */
 import { resolveLocale, translator } from "../i18n/index.js";
 import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model.js";
-import { readPoints } from "./document.js";
+import { readPoints } from "./arguments.js";
 import { readLimits } from "./edit-limits.js";
 import type { FigureConfig } from "./parts.js";
 import { readSpline } from "./spline.js";

@@ -11,8 +11,9 @@
  */
 import { type Locale, type Translator, translator } from "../i18n/index.js";
 import type { Layers, SampleMethod, WorldPoint } from "../model.js";
+import { copyPoints } from "./arguments.js";
 import { DisplayState } from "./display.js";
-import { copyPoints, PointDocument } from "./document.js";
+import { PointDocument } from "./document.js";
 import { buildFigureElements } from "./dom.js";
 import type { EditLimits } from "./edit-limits.js";
 import { type ExportOptions, type ExportSource, isDarkColour } from "./export.js";
