@@ -9,8 +9,8 @@ import type { BSplineCurve } from "../curve.js";
 import { type Locale, resolveLocale } from "../i18n/index.js";
 import type { Affine, Layers, SampleMethod, WorldPoint } from "../model.js";
 import { checkIndex, copyPoints, type PointsArg } from "./arguments.js";
-import { focusAfterDelete } from "./edits.js";
-import { type ExportOptions, figureToPNG, figureToSVG, showPrintCopy } from "./export.js";
+import * as commands from "./commands.js";
+import { type ExportOptions, figureToPNG, figureToSVG } from "./export.js";
 import { readFigureOptions } from "./options.js";
 import { readOverlay } from "./overlay.js";
 import { FigureParts } from "./parts.js";
@@ -58,7 +58,6 @@ export class Figure extends EventTarget {
   }
 
   // ---------------------------------------------------------------- state
-
   /** A copy of the control points. */
   get points(): WorldPoint[] {
     return copyPoints(this.#p.doc.points);
@@ -113,7 +112,6 @@ export class Figure extends EventTarget {
   set deBoorLevels(levels: number) {
     this.#p.display.deBoorLevels = levels;
   }
-
   /** Number of curve segments (0 while there are too few points). */
   get segmentCount(): number {
     return this.#p.doc.segmentCount;
@@ -137,7 +135,6 @@ export class Figure extends EventTarget {
   get viewWindow(): ViewWindow {
     return { ...this.#p.view.viewport.window };
   }
-
   /** How many control points lie outside the window shown. */
   get pointsOutOfView(): number {
     const vp = this.#p.view.viewport;
@@ -207,7 +204,6 @@ export class Figure extends EventTarget {
   get maxSampleDifference(): number {
     return this.#p.doc.maxSampleDifference(this.samplesPerSegment);
   }
-
   /** The current parameter u ∈ [0, segmentCount] (weights and derivatives layers). */
   get parameter(): number {
     return this.#p.display.parameter;
@@ -218,7 +214,6 @@ export class Figure extends EventTarget {
       throw new TypeError(`u must be a number, got ${String(u)}`);
     this.#p.display.setParameter(u);
   }
-
   get selection(): Selection {
     const sel = this.#p.display.selection;
     return sel ? { ...sel } : null;
@@ -227,20 +222,13 @@ export class Figure extends EventTarget {
   select(sel: Selection): void {
     this.#p.display.select(sel);
   }
-
   get readOnly(): boolean {
     return this.#readOnly;
   }
   set readOnly(value: boolean) {
     this.#readOnly = Boolean(value);
-    if (this.#readOnly) {
-      this.root.dataset.readOnly = "";
-      this.#p.input.lock();
-    } else {
-      delete this.root.dataset.readOnly;
-    }
+    commands.showReadOnly(this.#p, this.#readOnly);
   }
-
   get canUndo(): boolean {
     return this.#p.doc.canUndo;
   }
@@ -253,56 +241,37 @@ export class Figure extends EventTarget {
   }
 
   // ---------------------------------------------------------------- edits
-
   /** Replaces the points. `record: false` loads them as a new document: no edit event, history cleared. */
   setPoints(points: PointsArg, opts: { record?: boolean } = {}): void {
     this.#p.doc.setPoints(points, opts.record !== false);
   }
-
   /** Opens or closes the curve. `record: false`: no edit event, history cleared. */
   setClosed(closed: boolean, opts: { record?: boolean } = {}): void {
     this.#p.doc.setClosed(Boolean(closed), opts.record !== false);
   }
-
   /** Appends P_{m+1} = p. */
   appendPoint(p: WorldPoint): void {
     this.#p.doc.append(p);
   }
-
   /** Inserts p before index (0 … n; n appends). */
   insertPoint(index: number, p: WorldPoint): void {
     this.#p.doc.insert(index, p);
   }
-
-  /** Moves P_i to p. */
   movePoint(i: number, p: WorldPoint): void {
     this.#p.doc.move(i, p);
   }
-
   /** Removes P_i. Never throws: a bad index or a library error is shown with showMessage. */
   deletePoint(i: number): void {
-    const n = this.#p.doc.points.length;
-    if (!Number.isInteger(i) || i < 0 || i >= n) {
-      this.showMessage(this.#p.t("figure.deleteMissing", { index: String(i) }), "error");
-      return;
-    }
-    const { handles } = this.#p;
-    const focused = handles.focusedIndex(this.root);
-    if (this.#p.doc.remove(i) && focused !== undefined)
-      handles.focus(focusAfterDelete(focused, i, n - 1), this.root);
+    commands.deletePoint(this.#p, i);
   }
-
   /** Makes P_i a triple point (two copies inserted after it), so the curve passes through it. */
   triplicatePoint(i: number): void {
     this.#p.doc.triplicate(i);
   }
-
   /** Triplicates the first and last points (open curves) so the curve starts at P₀ and ends at P_m. */
   clampEnds(): void {
-    const why = this.#p.doc.clampEnds();
-    if (why) this.showMessage(this.#p.t(why), "info");
+    commands.clampEnds(this.#p);
   }
-
   /** Applies x' = a x + c y + e, y' = b x + d y + f to every point (about the world origin). */
   transformPoints(m: Affine): void {
     this.#p.doc.transform(m);
@@ -318,8 +287,6 @@ export class Figure extends EventTarget {
   batch(label: string, fn: () => void): void {
     this.#p.doc.batch(label, fn);
   }
-
-  /** Whether a `batch` is running. */
   get inBatch(): boolean {
     return this.#p.doc.inBatch;
   }
@@ -333,12 +300,10 @@ export class Figure extends EventTarget {
     this.#p.display.overlay = paths;
     this.#p.view.setOverlay(this.#p.display.overlay);
   }
-
   /** A copy of the overlay paths, or null. */
   get overlay(): OverlayPath[] | null {
     return readOverlay(this.#p.display.overlay);
   }
-
   /** Undoes the last edit; false if there was nothing to undo. */
   undo(): boolean {
     return this.#p.doc.travel("undo", this.#p.input.dragging);
@@ -351,12 +316,10 @@ export class Figure extends EventTarget {
   /** Single-pointer alternative to dragging: the next click on the canvas moves P_i there (Escape cancels). */
   beginMoveMode(i: number): void {
     checkIndex(i, this.#p.doc.points.length, "i");
-    if (this.#readOnly) this.showMessage(this.#p.t("figure.readOnly"), "info");
-    else this.#p.input.beginMoveMode(i);
+    commands.beginMoveMode(this.#p, i, this.#readOnly);
   }
 
   // ---------------------------------------------------------------- output
-
   /**
    * The figure as an SVG document (the same renderer, drawing onto an SVG-building context).
    * `options`: a clean figure for slides (no selection or overlay), light or transparent.
@@ -364,7 +327,6 @@ export class Figure extends EventTarget {
   toSVG(options: ExportOptions = {}): string {
     return figureToSVG(this.#p.exportSource(this.#label, options));
   }
-
   /** The figure as a PNG at `scale` × the design size (default 2); `options` as for {@link toSVG}. */
   toPNGBlob(scale = 2, options: ExportOptions = {}): Promise<Blob> {
     return figureToPNG(this.#p.exportSource(this.#label, options), this.root.ownerDocument, scale);
@@ -377,7 +339,6 @@ export class Figure extends EventTarget {
   drawn(): Promise<void> {
     return this.#p.view.settled();
   }
-
   /** Draws now instead of on the next animation frame (before printing, say). */
   drawNow(): void {
     if (!this.#p.destroyed) this.#p.view.draw();
@@ -390,9 +351,7 @@ export class Figure extends EventTarget {
    * redraws the copy (after the core has loaded, say).
    */
   setPrinting(printing: boolean): void {
-    if (this.#p.destroyed) return;
-    this.#p.view.draw();
-    showPrintCopy(this.root, printing ? this.toSVG({ background: "light" }) : undefined);
+    commands.setPrinting(this.#p, this, printing);
   }
 
   /**
@@ -405,12 +364,10 @@ export class Figure extends EventTarget {
   showMessage(text: string, kind: "info" | "error" = "info", options: MessageOptions = {}): void {
     this.#p.showMessage(String(text ?? ""), kind, Boolean(options?.sticky));
   }
-
   /** Clears the message area: the sticky message and any transient one. */
   clearMessage(): void {
     if (!this.#p.destroyed) this.#p.messages.clear();
   }
-
   /** What the message area shows now (`sticky`: it is the sticky message), or null. */
   get message(): { text: string; kind: "info" | "error"; sticky: boolean } | null {
     return this.#p.messages.current;
@@ -420,7 +377,6 @@ export class Figure extends EventTarget {
   requestRedraw(): void {
     this.#p.view.invalidate();
   }
-
   /** Re-reads the theme from CSS (call after changing `--bspline-*` properties or overlay colours). */
   refreshTheme(): void {
     this.#p.view.readTheme();

@@ -1,0 +1,53 @@
+/**
+ * What some of the {@link Figure}'s members do beyond one part's call: the ones that answer in the
+ * message area instead of throwing (deleting a missing point, clamping ends that cannot be
+ * clamped, move mode while read-only), where the focus goes after a deletion, what read-only
+ * changes on the page, and the vector copy shown while printing.
+ * @module
+ */
+import { focusAfterDelete } from "./edits.js";
+import { showPrintCopy } from "./export.js";
+import type { Figure } from "./figure.js";
+import type { FigureParts } from "./parts.js";
+
+/** `Figure.deletePoint`: never throws; the focus stays on a handle next to the deleted one. */
+export function deletePoint(p: FigureParts, i: number): void {
+  const n = p.doc.points.length;
+  if (!Number.isInteger(i) || i < 0 || i >= n) {
+    p.figure.showMessage(p.t("figure.deleteMissing", { index: String(i) }), "error");
+    return;
+  }
+  const { handles } = p;
+  const focused = handles.focusedIndex(p.root);
+  if (p.doc.remove(i) && focused !== undefined)
+    handles.focus(focusAfterDelete(focused, i, n - 1), p.root);
+}
+
+/** `Figure.clampEnds`: why not, as a message. */
+export function clampEnds(p: FigureParts): void {
+  const why = p.doc.clampEnds();
+  if (why) p.figure.showMessage(p.t(why), "info");
+}
+
+/** `Figure.beginMoveMode` after its index check: a message instead while read-only. */
+export function beginMoveMode(p: FigureParts, i: number, readOnly: boolean): void {
+  if (readOnly) p.figure.showMessage(p.t("figure.readOnly"), "info");
+  else p.input.beginMoveMode(i);
+}
+
+/** What `Figure.readOnly` changes: the root's `data-read-only`, and a lock on the input. */
+export function showReadOnly(p: FigureParts, readOnly: boolean): void {
+  if (readOnly) {
+    p.root.dataset.readOnly = "";
+    p.input.lock();
+  } else {
+    delete p.root.dataset.readOnly;
+  }
+}
+
+/** `Figure.setPrinting`: draws, then shows (or removes) the vector copy of `figure`. */
+export function setPrinting(p: FigureParts, figure: Figure, printing: boolean): void {
+  if (p.destroyed) return;
+  p.view.draw();
+  showPrintCopy(p.root, printing ? figure.toSVG({ background: "light" }) : undefined);
+}
