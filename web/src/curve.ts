@@ -175,7 +175,9 @@ export class BSplineCurve {
     return new BSplineCurve(coords, options);
   }
 
-  /** Every curve as Bézier segments (by knot insertion): one per non-empty knot span. * @example
+  /**
+   * Every curve as Bézier segments (by knot insertion): one per non-empty knot span.
+   * @example
    * ```ts
    * const { degree, count, points } = curve.toBezierSegments(); // count × (degree + 1) points
    * ```
@@ -234,7 +236,9 @@ export class BSplineCurve {
     return queries.joinDerivatives(this.#record, j);
   }
 
-  /** Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes). * @throws TypeError if u is not a number; RangeError for u outside the domain.
+  /**
+   * Signed curvature κ(u) = (x′y″ − y′x″) / |Q′|³ (0 where Q′ vanishes).
+   * @throws TypeError if u is not a number; RangeError for u outside the domain.
    */
   curvatureAt(u: number): number {
     return queries.curvatureAt(this.#record, u);
@@ -258,7 +262,9 @@ export class BSplineCurve {
     return sampling.allCoefficients(this.#record, this.#segmentCount);
   }
 
-  /** The indices of the four control points of segment k (mod n when closed). * @throws RangeError if k is not an integer in `[0, segmentCount)`.
+  /**
+   * The indices of the four control points of segment k (mod n when closed).
+   * @throws RangeError if k is not an integer in `[0, segmentCount)`.
    */
   segmentPointIndices(k: number): [number, number, number, number] {
     return queries.segmentPointIndices(this.#record, k);
@@ -314,7 +320,9 @@ export class BSplineCurve {
     return sampling.toBezier(this.#record, this.#segmentCount);
   }
 
-  /** The segments (0-based, ascending) that control point i influences: at most 4 (local control). * @throws RangeError if i is not an integer in `[0, pointCount)`.
+  /**
+   * The segments (0-based, ascending) that control point i influences: at most 4 (local control).
+   * @throws RangeError if i is not an integer in `[0, pointCount)`.
    * @example
    * ```ts
    * curve.segmentsAffectedBy(2); // [0, 1] for five points: P2 shapes Q3 and Q4 only
@@ -338,19 +346,25 @@ export class BSplineCurve {
     setPoint(this.#record, i, x, y);
   }
 
-  /** The convex hull of segment k's four control points, interleaved, counter-clockwise (y up). * @throws RangeError if k is not an integer in `[0, segmentCount)`.
+  /**
+   * The convex hull of segment k's four control points, interleaved, counter-clockwise (y up).
+   * @throws RangeError if k is not an integer in `[0, segmentCount)`.
    */
   segmentHull(k: number): Float64Array {
     return queries.segmentHull(this.#record, k);
   }
 
-  /** The basis function N_i(u) of control point i at u = j / samplesPerSegment over the domain. * @throws RangeError for an index that is not a point's or a bad sample count.
+  /**
+   * The basis function N_i(u) of control point i at u = j / samplesPerSegment over the domain.
+   * @throws RangeError for an index that is not a point's or a bad sample count.
    */
   basisFunction(i: number, samplesPerSegment: number): Float64Array {
     return sampling.basisFunction(this.#record, i, samplesPerSegment);
   }
 
-  /** Which four points make Q(u) and with what weights. * @throws RangeError for u outside the domain.
+  /**
+   * Which four points make Q(u) and with what weights.
+   * @throws RangeError for u outside the domain.
    * @example
    * ```ts
    * curve.weightsAt(0.5).weights; // [1/48, 23/48, 23/48, 1/48]

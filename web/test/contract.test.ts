@@ -823,6 +823,7 @@ describe("sample", () => {
     }
   });
 
+  // Millions of samples: about 1 s alone, ten on a loaded shared machine (no timing is asserted).
   it("forward differences stay exact to rounding with many steps far from the origin", () => {
     for (const [offset, spread] of [
       [1e12, 1e3],
@@ -851,7 +852,7 @@ describe("sample", () => {
       expectError(() => curve.sample(per + 1), RangeError, /samplesPerSegment/);
       curve.free();
     }
-  });
+  }, 60_000);
 });
 
 describe("setPoint", () => {
