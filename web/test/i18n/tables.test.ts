@@ -1,8 +1,8 @@
 // The string tables (web/src/i18n/): the same keys and parameters in every language, German
 // complete, in each part (the figure's and the element's, en.ts/de.ts, which standalone.js
-// carries; the demo's own, demo-en.ts/demo-de.ts), the figure's part holding only what code
-// outside demo/ can name, the page's markup naming only keys that exist, and the translator's
-// formatting.
+// carries; the demo's own, in parts by feature, demo-en-*.ts/demo-de-*.ts), the figure's part
+// holding only what code outside demo/ can name, the page's markup naming only keys that exist,
+// and the translator's formatting.
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
@@ -13,8 +13,8 @@ import {
   type StringKey as DemoStringKey,
   translator as demoTranslator,
 } from "../../src/i18n/demo.js";
-import { demoDe } from "../../src/i18n/demo-de.js";
-import { demoEn } from "../../src/i18n/demo-en.js";
+import { DEMO_DE_PARTS, demoDe } from "../../src/i18n/demo-de.js";
+import { DEMO_EN_PARTS, demoEn } from "../../src/i18n/demo-en.js";
 import { en } from "../../src/i18n/en.js";
 import { LOCALES, parametersOf, resolveLocale, translator } from "../../src/i18n/index.js";
 import { fingerprint, LESSONS_DE, lessonText } from "../../src/i18n/lessons.js";
@@ -26,7 +26,13 @@ const keys = (table: object) => Object.keys(table).sort();
 /** The parts of the tables, each complete in every language on its own. */
 const PARTS: Record<string, Readonly<Record<string, Readonly<Record<string, string>>>>> = {
   "figure and element (en.ts, de.ts)": LOCALES,
-  "demo (demo-en.ts, demo-de.ts)": { en: demoEn, de: demoDe },
+  ...Object.fromEntries(
+    Object.entries(DEMO_EN_PARTS).map(([name, table]) => [
+      `demo's ${name} (demo-en-${name}.ts, demo-de-${name}.ts)`,
+      { en: table, de: DEMO_DE_PARTS[name as keyof typeof DEMO_EN_PARTS] },
+    ]),
+  ),
+  "demo, joined (demo-en.ts, demo-de.ts)": { en: demoEn, de: demoDe },
 };
 
 /** The TypeScript sources outside demo/ and i18n/: what the figure, the element and embed.html run. */
@@ -67,9 +73,11 @@ describe("the string tables", () => {
     });
   }
 
-  it("put no key in both parts, and the demo's translator sees both", () => {
+  it("put no key in two parts, and the demo's translator sees them all", () => {
     const figure = new Set(keys(en));
     expect(keys(demoEn).filter((k) => figure.has(k))).toEqual([]);
+    const parts = Object.values(DEMO_EN_PARTS).map(keys);
+    expect(parts.flat().sort()).toEqual(keys(demoEn)); // the union, no key twice
     for (const [locale, table] of Object.entries(DEMO_LOCALES)) {
       expect(keys(table), locale).toEqual([...keys(en), ...keys(demoEn)].sort());
     }
