@@ -1,6 +1,8 @@
 /**
- * The German strings of one part of the demo's own panels (the student half of #11: the panels on plotting (brute force), forward differences, speed, the derivation of d, and the exercises): every key of
- * `demo-en-classroom.ts`, with the same `{parameters}`. One of the parts `demo-de.ts` joins.
+ * The German strings of one part of the demo's own panels (the student half of #11: the panels on
+ * plotting (brute force), forward differences, speed, the derivation of d, and the exercises):
+ * every key of `demo-en-classroom.ts`, with the same `{parameters}`. One of the parts `demo-de.ts`
+ * joins.
  * @module
  */
 import type { DemoClassroomKey } from "./demo-en-classroom.js";

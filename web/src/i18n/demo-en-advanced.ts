@@ -1,6 +1,8 @@
 /**
- * The English strings of one part of the demo's own panels: #9, advanced mode: the panel “Beyond the notes” (general degree, knot vectors, weights, de Boor, knot insertion, interpolation) and the exact-circle lesson. One of the
- * parts `demo-en.ts` joins into `demoEn`; `demo-de-advanced.ts` has the same keys in German.
+ * The English strings of one part of the demo's own panels: #9, advanced mode: the panel “Beyond
+ * the notes” (general degree, knot vectors, weights, de Boor, knot insertion, interpolation) and
+ * the exact-circle lesson. One of the parts `demo-en.ts` joins into `demoEn`;
+ * `demo-de-advanced.ts` has the same keys in German.
  * @module
  */
 export const demoEnAdvanced = {

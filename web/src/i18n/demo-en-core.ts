@@ -1,5 +1,7 @@
 /**
- * The English strings of one part of the demo's own panels: the page and its header, the stage, the lessons, the selection and matrix, blending, layers and sampling, affine invariance, export and import, the glossary, the link's and the saved session's messages, the view. One of the
+ * The English strings of one part of the demo's own panels: the page and its header, the stage,
+ * the lessons, the selection and matrix, blending, layers and sampling, affine invariance, export
+ * and import, the glossary, the link's and the saved session's messages, the view. One of the
  * parts `demo-en.ts` joins into `demoEn`; `demo-de-core.ts` has the same keys in German.
  * @module
  */
