@@ -15,7 +15,8 @@ import { AxeBuilder } from "@axe-core/playwright";
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { LESSONS } from "../../web/src/demo/lessons.js";
-import { DEMO_LOCALES } from "../../web/src/i18n/demo.js";
+import { loadLocale } from "../../web/src/i18n/demo.js";
+import { demoDe } from "../../web/src/i18n/demo-de.js";
 import { lessonText } from "../../web/src/i18n/lessons.js";
 import {
   collectErrors,
@@ -210,10 +211,10 @@ describe("German", () => {
     await expect(page.getByRole("combobox", { name: "Sprache" }).count()).resolves.toBe(1);
     // #9's panel, built again in German.
     await expect(
-      page.getByRole("checkbox", { name: DEMO_LOCALES.de["advanced.toggle"] }).count(),
+      page.getByRole("checkbox", { name: demoDe["advanced.toggle"] }).count(),
     ).resolves.toBe(1);
     await expect(
-      page.getByRole("heading", { name: DEMO_LOCALES.de["advanced.heading"], level: 2 }).count(),
+      page.getByRole("heading", { name: demoDe["advanced.heading"], level: 2 }).count(),
     ).resolves.toBe(1);
     await expect(
       page.getByRole("checkbox", { name: "de-Boor-Konstruktion" }).count(),
@@ -226,18 +227,18 @@ describe("German", () => {
       "derivation.heading",
     ] as const) {
       await expect(
-        page.getByRole("heading", { name: DEMO_LOCALES.de[key], level: 2 }).count(),
+        page.getByRole("heading", { name: demoDe[key], level: 2 }).count(),
         key,
       ).resolves.toBe(1);
     }
     await expect(page.locator("#exercises-heading").textContent()).resolves.toBe(
-      DEMO_LOCALES.de["exercises.heading"],
+      demoDe["exercises.heading"],
     );
     await expect(
       page.getByRole("button", { name: "δ = 0,25", includeHidden: true }).count(),
     ).resolves.toBe(1);
     await expect(
-      page.getByRole("button", { name: DEMO_LOCALES.de["speed.run"], includeHidden: true }).count(),
+      page.getByRole("button", { name: demoDe["speed.run"], includeHidden: true }).count(),
     ).resolves.toBe(1);
     await expect(page.locator("#counts").textContent()).resolves.toBe(
       "7 Kontrollpunkte (m = 6) · 4 Segmente (Q₃…Q₆)",
@@ -254,6 +255,7 @@ describe("German", () => {
       "Die Straklatte und lokale Kontrolle",
     );
     await expect(page.locator("#lesson-title").getAttribute("lang")).resolves.toBeNull();
+    await loadLocale("de"); // the German lesson texts, here in Node too
     const fresh = lessonText("de", LESSONS[0].id, LESSONS[0].html)?.html;
     await expect(page.locator("#lesson-body").getAttribute("lang")).resolves.toBe(
       fresh ? null : "en",
@@ -287,7 +289,7 @@ describe("German with #9's advanced mode", () => {
     const { context, page, errors } = await openDemo(`#${SEVEN}&a=1&deg=2`);
     await page.getByRole("combobox", { name: "Language" }).selectOption("de");
     await expect(
-      page.getByRole("checkbox", { name: DEMO_LOCALES.de["advanced.toggle"] }).isChecked(),
+      page.getByRole("checkbox", { name: demoDe["advanced.toggle"] }).isChecked(),
     ).resolves.toBe(true);
     await expect(page.locator("#parameter-readout").textContent()).resolves.toMatch(/Intervall/);
     expect(errors).toEqual([]);

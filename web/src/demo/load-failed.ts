@@ -13,7 +13,7 @@ import { renderFormulas } from "./formulas.js";
 import { mountGlossary } from "./glossary.js";
 import { localized } from "./lesson-panel.js";
 import { LESSONS } from "./lessons.js";
-import { mountLanguageSelect, setLocale, t } from "./locale.js";
+import { mountLanguageSelect, t } from "./locale.js";
 import type { Start } from "./persistence.js";
 
 /** Shows the failure and a text-only page; `start` names the lesson to show first. */
@@ -36,9 +36,8 @@ export function showLoadFailure(error: unknown, start: Start): void {
     renderFormulas(document);
   };
   mountCollapsibles(document);
-  mountLanguageSelect(byId<HTMLSelectElement>("language-select"), (locale) => {
-    setLocale(locale);
-    render();
+  mountLanguageSelect(byId<HTMLSelectElement>("language-select"), render, (message) => {
+    byId("message").textContent = message;
   });
   render();
   document.documentElement.dataset.ready = "failed";

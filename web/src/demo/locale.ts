@@ -6,12 +6,18 @@
  * Markup hooks: `data-i18n="key"` sets the text, `data-i18n-html="key"` trusted markup from the
  * table, `data-i18n-label` the `aria-label`, `data-i18n-title` the `title`, `data-i18n-placeholder`
  * the placeholder, `data-i18n-content` a `<meta>`'s content.
+ *
+ * A language other than English is loaded when it is first chosen (`loadLocale`, a chunk of its
+ * own): the menu waits for it, then switches; the start of the page loads the saved or linked
+ * language before its first render (main.ts).
  * @module
  */
 import {
   isLocale,
+  LANGUAGE_NAMES,
   LOCALE_CODES,
   type Locale,
+  loadLocale,
   type Params,
   type PluralKey,
   type StringKey,
@@ -64,26 +70,71 @@ export function markupKeys(html: string): string[] {
   return [...html.matchAll(/data-i18n(?:-[a-z]+)?="([^"]+)"/g)].map((m) => m[1]);
 }
 
-/** Switches the demo's language: the page's `lang`, its static text; then `rerender`. */
+/**
+ * Switches the demo's language: the page's `lang`, its static text; then `rerender`. A language
+ * whose table is not loaded yet ({@link useLocale} loads it) stays English.
+ */
 export function setLocale(locale: Locale): void {
   current = translator(locale);
-  document.documentElement.lang = locale;
+  document.documentElement.lang = current.locale;
   localizeStatic();
 }
 
-/** The language menu: lists the locales in their own names; `changed` after a choice. */
-export function mountLanguageSelect(select: HTMLSelectElement, changed: (l: Locale) => void): void {
+/**
+ * Loads `locale`'s tables if need be, then switches to it ({@link setLocale}). When they do not
+ * load, the language stays as it is and the promise resolves to what the page should say.
+ */
+export async function useLocale(locale: Locale): Promise<string | undefined> {
+  try {
+    await loadLocale(locale);
+  } catch (error) {
+    return notLoaded(error);
+  }
+  setLocale(locale);
+  return undefined;
+}
+
+/** What the page says when a language's tables did not load (in the current language). */
+function notLoaded(error: unknown): string {
+  console.error(error);
+  const detail = error instanceof Error ? error.message : String(error);
+  return t("demo.language.failed", { detail });
+}
+
+/**
+ * The language menu: lists the locales in their own names. A choice loads the language's tables
+ * if need be, switches to it and then calls `changed`; when they do not load, the menu goes back
+ * to the current language and `failed` gets what to say.
+ */
+export function mountLanguageSelect(
+  select: HTMLSelectElement,
+  changed: (l: Locale) => void,
+  failed: (message: string) => void,
+): void {
   select.replaceChildren(
     ...LOCALE_CODES.map((code) => {
       const option = document.createElement("option");
       option.value = code;
       option.lang = code;
-      option.textContent = translator(code)("language.name");
+      option.textContent = LANGUAGE_NAMES[code];
       return option;
     }),
   );
   select.value = t.locale;
   select.addEventListener("change", () => {
-    if (isLocale(select.value)) changed(select.value);
+    const locale = select.value;
+    if (!isLocale(locale)) return;
+    void loadLocale(locale).then(
+      () => {
+        // A later choice wins over one whose table arrived after it.
+        if (select.value !== locale || t.locale === locale) return;
+        setLocale(locale);
+        changed(locale);
+      },
+      (error: unknown) => {
+        if (select.value === locale) select.value = t.locale;
+        failed(notLoaded(error));
+      },
+    );
   });
 }

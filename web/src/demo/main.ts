@@ -33,7 +33,7 @@ import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
 import { MAX_COORDINATE, MAX_POINTS } from "./limits.js";
 import { followLessonLink, listenToLinks } from "./links.js";
 import { showLoadFailure } from "./load-failed.js";
-import { mountLanguageSelect, setLocale, t } from "./locale.js";
+import { mountLanguageSelect, t, useLocale } from "./locale.js";
 import { Overlays } from "./overlays.js";
 import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
 import { initialState, Persistence, storage } from "./persistence.js";
@@ -304,13 +304,21 @@ function listen(app: DemoApp, panels: Panels): void {
 async function main(): Promise<void> {
   let redrawForTheme = () => {};
   const start = initialState();
-  setLocale(start.state.locale ?? "en");
+  // The core and the saved or linked language's tables load at the same time; the page's first
+  // render is in that language (English, with a message, if its tables did not load).
+  const core = Promise.resolve()
+    .then(() => init())
+    .then(
+      () => ({ ok: true as const }),
+      (error: unknown) => ({ ok: false as const, error }),
+    );
+  const languageFailed = await useLocale(start.state.locale ?? "en");
   mountThemeSelect(byId<HTMLSelectElement>("theme-select"), storage(), () => redrawForTheme());
-  try {
-    await init();
-  } catch (error) {
-    showLoadFailure(error, start); // says what to allow; the lessons' text stays readable
-    console.error(error);
+  const loaded = await core;
+  if (!loaded.ok) {
+    showLoadFailure(loaded.error, start); // says what to allow; the lessons' text stays readable
+    if (languageFailed) byId("message").textContent = languageFailed;
+    console.error(loaded.error);
     return;
   }
   adoptFigureStyles(document);
@@ -333,12 +341,17 @@ async function main(): Promise<void> {
   };
 
   app.syncControls();
-  mountLanguageSelect(byId<HTMLSelectElement>("language-select"), (locale) => {
-    setLocale(locale);
-    figure.locale = locale;
-    panels?.relabel();
-    app.save();
-  });
+  mountLanguageSelect(
+    byId<HTMLSelectElement>("language-select"),
+    (locale) => {
+      figure.locale = locale;
+      panels?.relabel();
+      app.save();
+    },
+    (message) => {
+      byId("message").textContent = message;
+    },
+  );
   mountPhoneLayout();
   mountPrint(app, () => affine.refresh());
   listenToLinks(app, lessons);
@@ -356,9 +369,11 @@ async function main(): Promise<void> {
   if (!reducedMotion && state.parameter === undefined) app.player.play();
   else app.showParameter();
 
-  if (problems.length) {
-    byId("message").textContent = say("advanced.state.ignored", { problems: problems.join(" ") });
-  }
+  const said = [
+    problems.length ? say("advanced.state.ignored", { problems: problems.join(" ") }) : "",
+    languageFailed ?? "",
+  ];
+  if (said.some(Boolean)) byId("message").textContent = said.filter(Boolean).join(" ");
   Object.assign(globalThis, {
     bsplineDemo: { figure, player: app.player, state: () => currentState(app) },
   });

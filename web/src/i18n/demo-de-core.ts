@@ -9,8 +9,9 @@ import type { DemoCoreKey } from "./demo-en-core.js";
 
 export const demoDeCore: Readonly<Record<DemoCoreKey, string>> = {
   // ─── the language itself ──────────────────────────────────────────────────
-  "language.name": "Deutsch",
   "number.listSeparator": "; ",
+  "demo.language.failed":
+    "Die deutschen Texte wurden nicht geladen ({detail}), die Seite bleibt deshalb englisch. Laden Sie die Seite neu, um es noch einmal zu versuchen.",
 
   // ─── layers ───────────────────────────────────────────────────────────────
   "layer.polygon": "Kontrollpolygon",

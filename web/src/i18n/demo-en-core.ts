@@ -6,10 +6,14 @@
  * @module
  */
 export const demoEnCore = {
-  // ─── the language itself: its name in the demo's language menu, a list's separator ─
-  "language.name": "English",
+  // ─── the language itself: a list's separator, a language that did not load ─
+  // (The menu names each language in its own words: LANGUAGE_NAMES in demo.ts, known before
+  // the language's table is loaded.)
   /** Between the numbers of a list: "0, 0.5, 1". */
   "number.listSeparator": ", ",
+  /** The German table is a chunk of its own (i18n/demo.ts loadLocale), which can fail to load. */
+  "demo.language.failed":
+    "The German texts did not load ({detail}), so the page stays in English. Reload the page to try again.",
 
   // ─── layers (the demo's check boxes; by the keys of model.ts's LAYERS) ────
   "layer.polygon": "Control polygon",

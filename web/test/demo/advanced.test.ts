@@ -8,8 +8,8 @@ import { knotGroups } from "../../src/demo/advanced/knot-editor.js";
 import { checkSpline, encodeAdvanced } from "../../src/demo/advanced/state.js";
 import { decodeState, defaultState, encodeState, limitProblems } from "../../src/demo/state.js";
 import { buildCurve, readSpline } from "../../src/figure/spline.js";
-import { DEMO_LOCALES } from "../../src/i18n/demo.js";
 import { clampedKnots, init } from "../../src/node.js";
+import { DEMO_LOCALES } from "../i18n/demo-tables.js";
 
 beforeAll(() => init());
 

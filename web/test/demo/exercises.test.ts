@@ -9,10 +9,10 @@ import {
 } from "../../src/demo/exercise-panel.js";
 import { EXERCISES, type ExerciseState, movedPoint, type Shape } from "../../src/demo/exercises.js";
 import { LESSONS } from "../../src/demo/lessons.js";
-import { DEMO_LOCALES } from "../../src/i18n/demo.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
 import { DEFAULT_LAYERS, type WorldPoint } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
+import { DEMO_LOCALES } from "../i18n/demo-tables.js";
 
 beforeAll(() => init());
 

@@ -1,10 +1,10 @@
 import { beforeAll, describe, expect, it } from "vitest";
 import { GLOSSARY_TERMS } from "../../src/demo/glossary.js";
 import { fromPreset, LESSONS } from "../../src/demo/lessons.js";
-import { DEMO_LOCALES } from "../../src/i18n/demo.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
 import { LAYER_KEYS, segmentCountFor } from "../../src/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
+import { DEMO_LOCALES } from "../i18n/demo-tables.js";
 import { expectValidCanvas } from "../lesson-canvas.js";
 
 beforeAll(() => init());

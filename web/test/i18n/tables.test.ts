@@ -5,21 +5,25 @@
 // and the translator's formatting.
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
-import { describe, expect, it } from "vitest";
+import { beforeAll, describe, expect, it } from "vitest";
 import { LESSONS } from "../../src/demo/lessons.js";
 import { markupKeys } from "../../src/demo/locale.js";
 import {
-  DEMO_LOCALES,
   type StringKey as DemoStringKey,
+  demoTable,
   translator as demoTranslator,
+  isLoaded,
+  loadLocale,
 } from "../../src/i18n/demo.js";
 import { DEMO_DE_PARTS, demoDe } from "../../src/i18n/demo-de.js";
 import { DEMO_EN_PARTS, demoEn } from "../../src/i18n/demo-en.js";
 import { en } from "../../src/i18n/en.js";
 import { LOCALES, parametersOf, resolveLocale, translator } from "../../src/i18n/index.js";
-import { fingerprint, LESSONS_DE, lessonText } from "../../src/i18n/lessons.js";
+import { fingerprint, lessonText } from "../../src/i18n/lessons.js";
+import { LESSONS_DE } from "../../src/i18n/lessons-de.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
 import { LAYERS } from "../../src/model.js";
+import { DEMO_LOCALES } from "./demo-tables.js";
 
 const keys = (table: object) => Object.keys(table).sort();
 
@@ -43,6 +47,22 @@ function sharedSources(): string {
   );
   return files.map((f) => readFileSync(join(src, f), "utf8")).join("\n");
 }
+
+describe("loading German on demand (i18n/demo.ts)", () => {
+  it("gives the English translator until it is loaded, then the whole German table and the lesson texts", async () => {
+    // Nothing this file imports loads it (the page's script does not either).
+    expect(isLoaded("de")).toBe(false);
+    expect(demoTranslator("de").locale).toBe("en");
+    expect(demoTranslator("de")("demo.lesson.counter", { n: 2, count: 9 })).toBe("Lesson 2 of 9");
+    expect(lessonText("de", LESSONS[0].id)).toBeUndefined();
+    await Promise.all([loadLocale("de"), loadLocale("de")]); // one load
+    expect(isLoaded("de")).toBe(true);
+    expect(demoTable("de")).toEqual(DEMO_LOCALES.de);
+    expect(demoTable("en")).toEqual(DEMO_LOCALES.en);
+    expect(demoTranslator("de").locale).toBe("de");
+    expect(lessonText("de", LESSONS[0].id)?.title).toBe(LESSONS_DE[LESSONS[0].id].title);
+  });
+});
 
 describe("the string tables", () => {
   for (const [part, tables] of Object.entries(PARTS)) {
@@ -160,6 +180,8 @@ describe("the string tables", () => {
 });
 
 describe("lesson texts", () => {
+  beforeAll(() => loadLocale("de"));
+
   it("show a translation only while it translates the current English text", () => {
     const fresh = LESSONS.filter((l) => lessonText("de", l.id, l.html)?.html);
     // Stale ones (the English changed since) fall back to English; print what to update.
@@ -192,6 +214,7 @@ describe("lesson texts", () => {
 });
 
 describe("translator", () => {
+  beforeAll(() => loadLocale("de"));
   const en = translator("en");
   const de = translator("de");
 
