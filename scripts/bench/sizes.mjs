@@ -31,7 +31,8 @@ function loadedBy(html) {
 /**
  * The files of the demo's first load: `index.html`, then every file of `dist/site/` that a file
  * already counted loads (see {@link loadedBy} for HTML; any mention in JS and CSS: chunk imports,
- * the wasm URL), restricted to HTML, JS, CSS and wasm.
+ * the wasm URL), restricted to HTML, JS, CSS and wasm. A chunk that JS names only in a dynamic
+ * `import("…")` is loaded on demand, not at first (the German demo table), and is not counted.
  */
 function firstLoad(site) {
   const kinds = new Set([".html", ".js", ".css", ".wasm"]);
@@ -44,7 +45,7 @@ function firstLoad(site) {
     const text = readFileSync(counted[i], "utf8");
     // An HTML page loads what its script and link tags name (its <a href> links are not loaded);
     // JS and CSS load what they name (chunk imports, the wasm URL, url(…)).
-    const names = extname(counted[i]) === ".html" ? loadedBy(text) : [text];
+    const names = extname(counted[i]) === ".html" ? loadedBy(text) : [withoutDynamicImports(text)];
     for (const f of candidates) {
       const named = names.some((n) => n.includes(basename(f)));
       if (!counted.includes(f) && named && basename(f) !== "index.html") counted.push(f);
@@ -54,6 +55,16 @@ function firstLoad(site) {
     const bytes = readFileSync(f);
     return { file: relative(site, f), raw: bytes.length, gzip: gz(bytes) };
   });
+}
+
+/**
+ * `js` without the specifiers of its dynamic imports (`import("./x.js")`, with any quotes), so
+ * that the chunks it loads on demand are not taken for what it loads at once. (A dynamic chunk
+ * with imports of its own would also be named in Vite's preload list, `__vite__mapDeps`; the
+ * German table has none.)
+ */
+function withoutDynamicImports(js) {
+  return js.replace(/\bimport\(\s*(["'`])[^"'`]*\1\s*\)/g, "import()");
 }
 
 /** Measures the built files under `dist`. */
