@@ -9,7 +9,7 @@
  *
  * Screenshots for a person to look at: tests/.tmp/lecturer/*.png. Build first: `node scripts/build.mjs`.
  */
-import { mkdirSync } from "node:fs";
+import { mkdirSync, readdirSync } from "node:fs";
 import { join } from "node:path";
 import { AxeBuilder } from "@axe-core/playwright";
 import type { Browser, Page } from "playwright-core";
@@ -193,7 +193,7 @@ describe("German", () => {
   it("the demo's language menu switches everything, keeps the choice, and numbers read German", async () => {
     const { context, page, errors } = await openDemo();
     await page.getByRole("combobox", { name: "Language" }).selectOption("de");
-    await expect(page.locator("html").getAttribute("lang")).resolves.toBe("de");
+    await page.waitForSelector("html[lang='de']"); // once the German table has loaded
     // Accessible names: the handles, the toolbar, the parameter controls, the layers.
     await expect(
       page.getByRole("button", { name: "Kontrollpunkt P2 bei (230; 70)" }).count(),
@@ -284,10 +284,108 @@ describe("German", () => {
   });
 });
 
+describe("German, loaded when needed", () => {
+  /** The German demo table's chunk of the build (i18n/demo-de-lazy.ts). */
+  const GERMAN_CHUNK = readdirSync(join(SITE, "assets")).find((f) =>
+    /^demo-de-lazy-.*\.js$/.test(f),
+  );
+  /** A new page that notes every URL it requests. */
+  async function watched() {
+    const { context, page } = await newPage(browser, { reducedMotion: "reduce" });
+    const errors = collectErrors(page);
+    const requested: string[] = [];
+    page.on("request", (request) => requested.push(request.url()));
+    const german = () => requested.filter((url) => url.endsWith(`/assets/${GERMAN_CHUNK}`));
+    return { context, page, errors, requested, german };
+  }
+
+  it("an English visitor does not download the German table; the menu loads it, then switches", async () => {
+    expect(GERMAN_CHUNK, "dist/site/assets/demo-de-lazy-*.js").toBeDefined();
+    const { context, page, errors, requested, german } = await watched();
+    await page.goto(`${server.url}/index.html#${SEVEN}`);
+    await page.waitForSelector("html[data-ready='true']");
+    await page.waitForLoadState("networkidle");
+    expect(requested.some((url) => /\/assets\/index-[^/]*\.js$/.test(url))).toBe(true);
+    expect(german()).toEqual([]);
+    // Nor does the page preload it.
+    await expect(
+      page.locator(`link[href*="${GERMAN_CHUNK}"], script[src*="${GERMAN_CHUNK}"]`).count(),
+    ).resolves.toBe(0);
+    await expect(
+      page.getByRole("heading", { name: demoDe["plotting.heading"], level: 2 }).count(),
+    ).resolves.toBe(0);
+    await page.getByRole("combobox", { name: "Language" }).selectOption("de");
+    await page.waitForSelector("html[lang='de']");
+    expect(german()).toHaveLength(1);
+    await expect(
+      page.getByRole("heading", { name: demoDe["plotting.heading"], level: 2 }).count(),
+    ).resolves.toBe(1);
+    await expect(page.getByRole("button", { name: "Rückgängig" }).count()).resolves.toBe(1);
+    // Back to English and to German again: loaded once.
+    await page.getByRole("combobox", { name: "Sprache" }).selectOption("en");
+    await page.waitForSelector("html[lang='en']");
+    await page.getByRole("combobox", { name: "Language" }).selectOption("de");
+    await page.waitForSelector("html[lang='de']");
+    expect(german()).toHaveLength(1);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it("a link that asks for German shows German at the first render", async () => {
+    const { context, page, errors, german } = await watched();
+    // Every value the page's lang takes, from the start (the markup says "en").
+    await page.addInitScript(() => {
+      const seen: (string | null)[] = [];
+      Object.assign(globalThis, { langSeen: seen });
+      // Before the markup is parsed: the whole document, the root element's changes only.
+      new MutationObserver((records) => {
+        for (const r of records) {
+          if (r.target === document.documentElement) seen.push(document.documentElement.lang);
+        }
+      }).observe(document, { attributes: true, attributeFilter: ["lang"], subtree: true });
+    });
+    await page.goto(`${server.url}/index.html#${SEVEN}&lang=de`);
+    await page.waitForSelector("html[data-ready='true']");
+    await expect(
+      page.evaluate(() => (globalThis as unknown as { langSeen: string[] }).langSeen),
+    ).resolves.toEqual(["de"]);
+    expect(german()).toHaveLength(1);
+    await expect(
+      page.getByRole("heading", { name: demoDe["plotting.heading"], level: 2 }).count(),
+    ).resolves.toBe(1);
+    await expect(page.getByRole("combobox", { name: "Sprache" }).inputValue()).resolves.toBe("de");
+    await expect(page.getByRole("button", { name: "Rückgängig" }).count()).resolves.toBe(1);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it("when the German table does not load, the page says so and stays English", async () => {
+    const { context, page, errors } = await watched();
+    await page.route(`**/assets/${GERMAN_CHUNK}`, (route) => route.abort());
+    await page.goto(`${server.url}/index.html#${SEVEN}`);
+    await page.waitForSelector("html[data-ready='true']");
+    const menu = page.getByRole("combobox", { name: "Language" });
+    await menu.selectOption("de");
+    const message = page.locator("#message");
+    await expect.poll(() => message.textContent()).toMatch(/^The German texts did not load/);
+    await expect(message.isVisible()).resolves.toBe(true);
+    await expect(menu.inputValue()).resolves.toBe("en");
+    await expect(page.locator("html").getAttribute("lang")).resolves.toBe("en");
+    await expect(page.getByRole("button", { name: "Undo" }).count()).resolves.toBe(1);
+    // Only the failed load was reported (the console error of the demo, the failed request).
+    expect(
+      errors.every((e) => /demo-de-lazy|dynamically imported module|Failed to load/.test(e)),
+      errors.join("\n"),
+    ).toBe(true);
+    await context.close();
+  });
+});
+
 describe("German with #9's advanced mode", () => {
   it("switches a general curve's page (degree 2) to German without errors", async () => {
     const { context, page, errors } = await openDemo(`#${SEVEN}&a=1&deg=2`);
     await page.getByRole("combobox", { name: "Language" }).selectOption("de");
+    await page.waitForSelector("html[lang='de']");
     await expect(
       page.getByRole("checkbox", { name: demoDe["advanced.toggle"] }).isChecked(),
     ).resolves.toBe(true);
