@@ -1,32 +1,42 @@
 // The string tables (web/src/i18n/): the same keys and parameters in every language, German
 // complete, in each part (the figure's and the element's, en.ts/de.ts, which standalone.js
-// carries; the demo's own, demo-en.ts/demo-de.ts), the figure's part holding only what code
-// outside demo/ can name, the page's markup naming only keys that exist, and the translator's
-// formatting.
+// carries; the demo's own, in parts by feature, demo-en-*.ts/demo-de-*.ts), the figure's part
+// holding only what code outside demo/ can name, the page's markup naming only keys that exist,
+// and the translator's formatting.
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
-import { describe, expect, it } from "vitest";
+import { beforeAll, describe, expect, it } from "vitest";
 import { LESSONS } from "../../src/demo/lessons.js";
 import { markupKeys } from "../../src/demo/locale.js";
 import {
-  DEMO_LOCALES,
   type StringKey as DemoStringKey,
+  demoTable,
   translator as demoTranslator,
+  isLoaded,
+  loadLocale,
 } from "../../src/i18n/demo.js";
-import { demoDe } from "../../src/i18n/demo-de.js";
-import { demoEn } from "../../src/i18n/demo-en.js";
+import { DEMO_DE_PARTS, demoDe } from "../../src/i18n/demo-de.js";
+import { DEMO_EN_PARTS, demoEn } from "../../src/i18n/demo-en.js";
 import { en } from "../../src/i18n/en.js";
 import { LOCALES, parametersOf, resolveLocale, translator } from "../../src/i18n/index.js";
-import { fingerprint, LESSONS_DE, lessonText } from "../../src/i18n/lessons.js";
+import { fingerprint, lessonText } from "../../src/i18n/lessons.js";
+import { LESSONS_DE } from "../../src/i18n/lessons-de.js";
 import { LESSON_PRESETS } from "../../src/lessons.js";
 import { LAYERS } from "../../src/model.js";
+import { DEMO_LOCALES } from "./demo-tables.js";
 
 const keys = (table: object) => Object.keys(table).sort();
 
 /** The parts of the tables, each complete in every language on its own. */
 const PARTS: Record<string, Readonly<Record<string, Readonly<Record<string, string>>>>> = {
   "figure and element (en.ts, de.ts)": LOCALES,
-  "demo (demo-en.ts, demo-de.ts)": { en: demoEn, de: demoDe },
+  ...Object.fromEntries(
+    Object.entries(DEMO_EN_PARTS).map(([name, table]) => [
+      `demo's ${name} (demo-en-${name}.ts, demo-de-${name}.ts)`,
+      { en: table, de: DEMO_DE_PARTS[name as keyof typeof DEMO_EN_PARTS] },
+    ]),
+  ),
+  "demo, joined (demo-en.ts, demo-de.ts)": { en: demoEn, de: demoDe },
 };
 
 /** The TypeScript sources outside demo/ and i18n/: what the figure, the element and embed.html run. */
@@ -37,6 +47,22 @@ function sharedSources(): string {
   );
   return files.map((f) => readFileSync(join(src, f), "utf8")).join("\n");
 }
+
+describe("loading German on demand (i18n/demo.ts)", () => {
+  it("gives the English translator until it is loaded, then the whole German table and the lesson texts", async () => {
+    // Nothing this file imports loads it (the page's script does not either).
+    expect(isLoaded("de")).toBe(false);
+    expect(demoTranslator("de").locale).toBe("en");
+    expect(demoTranslator("de")("demo.lesson.counter", { n: 2, count: 9 })).toBe("Lesson 2 of 9");
+    expect(lessonText("de", LESSONS[0].id)).toBeUndefined();
+    await Promise.all([loadLocale("de"), loadLocale("de")]); // one load
+    expect(isLoaded("de")).toBe(true);
+    expect(demoTable("de")).toEqual(DEMO_LOCALES.de);
+    expect(demoTable("en")).toEqual(DEMO_LOCALES.en);
+    expect(demoTranslator("de").locale).toBe("de");
+    expect(lessonText("de", LESSONS[0].id)?.title).toBe(LESSONS_DE[LESSONS[0].id].title);
+  });
+});
 
 describe("the string tables", () => {
   for (const [part, tables] of Object.entries(PARTS)) {
@@ -67,9 +93,11 @@ describe("the string tables", () => {
     });
   }
 
-  it("put no key in both parts, and the demo's translator sees both", () => {
+  it("put no key in two parts, and the demo's translator sees them all", () => {
     const figure = new Set(keys(en));
     expect(keys(demoEn).filter((k) => figure.has(k))).toEqual([]);
+    const parts = Object.values(DEMO_EN_PARTS).map(keys);
+    expect(parts.flat().sort()).toEqual(keys(demoEn)); // the union, no key twice
     for (const [locale, table] of Object.entries(DEMO_LOCALES)) {
       expect(keys(table), locale).toEqual([...keys(en), ...keys(demoEn)].sort());
     }
@@ -152,6 +180,8 @@ describe("the string tables", () => {
 });
 
 describe("lesson texts", () => {
+  beforeAll(() => loadLocale("de"));
+
   it("show a translation only while it translates the current English text", () => {
     const fresh = LESSONS.filter((l) => lessonText("de", l.id, l.html)?.html);
     // Stale ones (the English changed since) fall back to English; print what to update.
@@ -184,6 +214,7 @@ describe("lesson texts", () => {
 });
 
 describe("translator", () => {
+  beforeAll(() => loadLocale("de"));
   const en = translator("en");
   const de = translator("de");
 
