@@ -58,10 +58,12 @@ export const SIZE_BUDGETS = [
   // left the bundle: of that, the inlined core is ~18 KB and the figure's and the element's
   // strings in both languages ~3 KB; the rest is the figure, the element and the library's API
   // (standalone.js exports it). #8's big-figure drawing (the static pass in slices, labels in
-  // O(n)) and the figure's edit limits brought it to 70.4 KB. This line guards against growth.
+  // O(n)) and the figure's edit limits brought it to 70.4 KB; splitting the big modules along
+  // their seams (curve.ts, the figure's document and pointer input, the element's figure) cost
+  // 0.4 KB of module boundaries: 70.9 KB. This line guards against growth.
   {
     file: "dist/standalone.js",
-    maxGzipBytes: 71_000,
+    maxGzipBytes: 71_500,
     what: "the standalone element (JS with the inlined core)",
   },
 ];

@@ -5,7 +5,7 @@
  *
  * ```ts
  * const t = translator("de");
- * t("language.name");                        // "Deutsch"
+ * t("figure.label");                         // "B-Spline-Abbildung"
  * t.plural("count.points", 3);               // "3 Kontrollpunkte"
  * t.num(-0.5, 2);                            // "−0,50"
  * t.pair(1.5, 2, 1);                         // "(1,5; 2,0)"
