@@ -6,6 +6,7 @@
  * @module
  */
 import { checkNumber, checkOptions, describeType } from "./arguments.js";
+import type { Core } from "./core/raw.js";
 import type { CurveRecord } from "./core/residency.js";
 import { isFloat64Array, streamCounted, streamInto, typedLength } from "./core/stream.js";
 import { coreOf, uniformCore } from "./curve-record.js";
@@ -28,16 +29,29 @@ function methodCode(options: unknown): number {
   return METHOD_CODES[method];
 }
 
+/**
+ * Checks the arguments of a sampling and starts it in the core; returns the core, whose
+ * `result[0]` is then the number of points the sampling writes.
+ */
+function beginSampling(
+  record: CurveRecord | undefined,
+  samplesPerSegment: number,
+  options: SampleOptions,
+): Core {
+  checkNumber(samplesPerSegment, "samplesPerSegment");
+  const method = methodCode(options);
+  const c = coreOf(record);
+  c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
+  return c;
+}
+
 /** `BSplineCurve.sample`. */
 export function sample(
   record: CurveRecord | undefined,
   samplesPerSegment: number,
   options: SampleOptions,
 ): Float64Array {
-  checkNumber(samplesPerSegment, "samplesPerSegment");
-  const method = methodCode(options);
-  const c = coreOf(record);
-  c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
+  const c = beginSampling(record, samplesPerSegment, options);
   const out = new Float64Array(2 * c.result[0]);
   streamInto(c, out, 2, () => c.raw.bs_sample_next());
   return out;
@@ -53,10 +67,7 @@ export function sampleInto(
   if (!isFloat64Array(out)) {
     throw new TypeError(`out must be a Float64Array, got ${describeType(out)}`);
   }
-  checkNumber(samplesPerSegment, "samplesPerSegment");
-  const method = methodCode(options);
-  const c = coreOf(record);
-  c.check(c.raw.bs_sample_begin(samplesPerSegment, method));
+  const c = beginSampling(record, samplesPerSegment, options);
   const needed = 2 * c.result[0];
   const length = typedLength(out);
   if (length < needed) {
