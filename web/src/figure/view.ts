@@ -289,8 +289,9 @@ export class FigureView {
     const vp = this.#viewport;
     const state = this.#state(vp);
     const hot = this.#hot ?? { segments: new Set<number>() };
-    // A figure that has drawn before keeps its picture until the new static pass is ready.
-    const keep = this.#drawn;
+    // The canvas keeps what it shows until the new static pass is ready: the old picture, or
+    // nothing yet for a big figure's first one, which is built in slices too (so that no first
+    // draw of ten thousand points is one long task; `drawn()` resolves when it is shown).
     const bitmap = this.#static.bitmap(
       vp,
       this.#version,
@@ -298,7 +299,7 @@ export class FigureView {
       () => state,
       this.#theme,
       sliced,
-      keep,
+      true,
     );
     if (this.#static.pending) this.requestRedraw();
     else if (this.#static.builds !== this.#builds) {
