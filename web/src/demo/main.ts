@@ -8,7 +8,11 @@
  * figure in the light theme (print.ts); on a phone the lesson text sits under the figure (phone.ts).
  * @module
  */
+// The page's style sheets, in cascade order.
 import "./demo.css";
+import "./demo-panels.css";
+import "./demo-classroom.css";
+import "./demo-modes.css";
 import { adoptFigureStyles, Figure, historyShortcut } from "../figure/index.js";
 import { buildCurve, minimumPointsFor, readSpline } from "../figure/spline.js";
 import { init } from "../index.js";
