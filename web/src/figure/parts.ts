@@ -154,8 +154,7 @@ export class FigureParts {
   setLocale(locale: Locale): void {
     if (this.#destroyed || locale === this.#t.locale) return;
     this.#t = translator(locale);
-    this.handles.t = this.#t;
-    this.help.textContent = this.#t("figure.help");
+    this.handles.t = this.#t; // their sync, from #onApplied below, writes the keyboard help
     this.messages.show("", "info", false); // a transient message in the old language ends
     this.#selectionText = "";
     this.#onApplied();
