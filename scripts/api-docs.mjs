@@ -203,7 +203,7 @@ function filesEndingIn(dir, extension) {
  * The SVG document of a CSS `url("data:image/svg+xml…")`, from what follows `svg+xml`: CSS line
  * continuations and escapes undone, then the percent-encoding (or base64) of the data URL.
  */
-function svgOfDataUrl(data) {
+export function svgOfDataUrl(data) {
   const comma = data.indexOf(",");
   const payload = data
     .slice(comma + 1)
@@ -233,6 +233,26 @@ const FILTER_SHEET = `((sheet, text = "") => {
     set innerHTML(rules) { text = rules; sheet.replaceSync(rules); },
   };
 })(new CSSStyleSheet())`;
+
+/**
+ * The first thing in `html` that the site's policy would refuse, or undefined: a script without
+ * `src` that would run (a data block such as rustdoc's `type="text/json"` does not), an inline
+ * handler, a `javascript:` URL, a `style` attribute or element, a `data:` URL in `src`/`href`.
+ * (Text in a page cannot match: its `<` is escaped.)
+ */
+export function refusedByPolicy(html) {
+  for (const script of html.matchAll(/<script\b([^>]*)>/gi)) {
+    const attributes = script[1];
+    if (/\ssrc\s*=/i.test(attributes)) continue;
+    const type = /\stype\s*=\s*["']?([^"'\s>]+)/i.exec(attributes)?.[1].toLowerCase();
+    if (type === undefined || /^(module|text\/javascript|application\/javascript)$/.test(type)) {
+      return script[0];
+    }
+  }
+  const tag =
+    /<[^>]*(?:\son[a-z]+\s*=|javascript:|\sstyle\s*=|\s(?:src|href)\s*=\s*["']?\s*data:)[^>]*>|<style\b/i;
+  return tag.exec(html)?.[0];
+}
 
 /** rustdoc's "Back" link, as a listener instead of its inline `onclick`. */
 const HISTORY_BACK = `document.addEventListener("click", (event) => {
@@ -293,10 +313,10 @@ function applySiteCsp(dir) {
           `<script defer src="${base}/${fileFor(HISTORY_BACK)}"></script></head>`,
         );
     }
-    const inline = /<[^>]*(\son[a-z]+=|javascript:|<script>)/i.exec(html);
-    if (inline) {
+    const refused = refusedByPolicy(html);
+    if (refused) {
       throw new Error(
-        `${relative(root, file)} has inline script the site's CSP forbids: ${inline[0].slice(0, 80)}`,
+        `${relative(root, file)} has what the site's CSP refuses: ${refused.slice(0, 100)}`,
       );
     }
     // rustdoc's redirect pages declare no charset (they are ASCII): say it, and the policy follows.

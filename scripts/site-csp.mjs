@@ -1,6 +1,9 @@
-// The Content-Security-Policy of the built site, in one place: Vite's pages (vite.config.ts), the
-// attribute reference, the benchmark's figure pages and the API reference (scripts/api-docs.mjs)
-// all carry it as a <meta>. It is what the README tells course pages and servers to use.
+// The Content-Security-Policy of the built site, in one place for the build: Vite's pages
+// (vite.config.ts), the attribute reference, the benchmark's figure pages and the API reference
+// (scripts/api-docs.mjs) get it as a <meta> from here. It is what the README tells course pages
+// and servers to use. The example pages a lecturer copies (web/embed.html, web/examples/*.html)
+// spell it out themselves, so that a copied page works alone; tests/browser/site-csp.test.ts
+// checks that every built page carries exactly this policy.
 
 /**
  * The policy: the demo, the element and the references need nothing beyond it (their favicon,

@@ -379,6 +379,30 @@ describe("German, loaded when needed", () => {
     ).toBe(true);
     await context.close();
   });
+
+  it("a German link whose table does not load starts English, says so, and keeps asking for German", async () => {
+    const { context, page, errors } = await watched();
+    await page.route(`**/assets/${GERMAN_CHUNK}`, (route) => route.abort());
+    await page.goto(`${server.url}/index.html#${SEVEN}&lang=de`);
+    await page.waitForSelector("html[data-ready='true']");
+    await expect
+      .poll(() => page.locator("#message").textContent())
+      .toMatch(/^The German texts did not load/);
+    await expect(page.locator("html").getAttribute("lang")).resolves.toBe("en");
+    // An edit saves the state: the link and the session still ask for German, so that a reload
+    // tries again.
+    await page.getByRole("button", { name: /^Control point P2 / }).focus();
+    await page.keyboard.press("ArrowRight");
+    await expect
+      .poll(() => page.evaluate(() => Object.values({ ...localStorage }).join(" ")))
+      .toContain("lang=de");
+    expect(page.url()).toContain("lang=de");
+    expect(
+      errors.every((e) => /demo-de-lazy|dynamically imported module|Failed to load/.test(e)),
+      errors.join("\n"),
+    ).toBe(true);
+    await context.close();
+  });
 });
 
 describe("German with #9's advanced mode", () => {

@@ -211,6 +211,9 @@ describe("the built site's Content-Security-Policy", () => {
       const { page, errors, close } = await recordingPage();
       const url = server().url;
       // TypeDoc: a class page shows its members once its scripts have run; the search finds one.
+      // Each page records its own violations: collect them before leaving it.
+      const seen: string[] = [];
+      const collect = async () => seen.push(...(await violations(page)));
       await page.goto(`${url}/api/classes/bspline-lab.BSplineCurve.html`);
       await expect.poll(() => page.locator("body").isVisible()).toBe(true);
       await expect
@@ -231,6 +234,7 @@ describe("the built site's Content-Security-Policy", () => {
           ),
         )
         .toBe(true);
+      await collect();
       await page.goto(`${url}/api/index.html`);
       await page
         .locator("#tsd-search-trigger, #tsd-search input, #tsd-search-field")
@@ -241,20 +245,26 @@ describe("the built site's Content-Security-Policy", () => {
         .poll(() => page.locator("#tsd-search-results li, .results li").first().isVisible())
         .toBe(true);
       // rustdoc: the crate page, its search, the help page and its Back link.
+      await collect();
       await page.goto(`${url}/api/rust/bspline_core/index.html`);
       await expect.poll(() => page.locator("h1").textContent()).toContain("bspline_core");
+      await collect();
       await page.goto(`${url}/api/rust/bspline_core/index.html?search=sample`);
       await expect
         .poll(() => page.locator("#search .search-results a").first().isVisible())
         .toBe(true);
+      await collect();
       await page.goto(`${url}/api/rust/bspline_core/index.html`);
+      await collect();
       await page.goto(`${url}/api/rust/help.html`);
       await page.locator("#back").click();
       await expect.poll(() => page.url()).toMatch(/bspline_core\/index\.html$/);
       // A redirect page of rustdoc's still redirects (its script is a file now).
+      await collect();
       await page.goto(`${url}/api/rust/bspline_core/limits/constant.MAX_POINT_COUNT.html`);
       await expect.poll(() => page.url()).toMatch(/bspline_core\/constant\.MAX_POINT_COUNT\.html$/);
-      expect(await violations(page)).toEqual([]);
+      await collect();
+      expect(seen).toEqual([]);
       expect(errors).toEqual([]);
       await close();
     });

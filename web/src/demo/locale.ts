@@ -26,6 +26,36 @@ import {
 } from "../i18n/demo.js";
 
 let current: Translator = translator("en");
+/**
+ * The language the reader asked for: the link's or the saved session's at the start, then the
+ * menu's last choice that loaded. The page saves this one, so that a language whose tables did
+ * not load (the page shows English meanwhile) is still asked for after a reload.
+ */
+let asked: Locale = "en";
+
+/** The language the link and the saved session record (see `asked`). */
+export function askedLocale(): Locale {
+  return asked;
+}
+
+/** How long the start of the page waits for a language's tables before it shows English. */
+const START_LOAD_MS = 10_000;
+
+function withinTime<T>(work: Promise<T>, ms: number): Promise<T> {
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no answer within ${ms / 1000} s`)), ms);
+    work.then(
+      (value) => {
+        clearTimeout(timer);
+        resolve(value);
+      },
+      (error: unknown) => {
+        clearTimeout(timer);
+        reject(error);
+      },
+    );
+  });
+}
 
 /** The current translator, as one object the panels import once. */
 export const t: Translator = Object.defineProperties(
@@ -81,12 +111,14 @@ export function setLocale(locale: Locale): void {
 }
 
 /**
- * Loads `locale`'s tables if need be, then switches to it ({@link setLocale}). When they do not
- * load, the language stays as it is and the promise resolves to what the page should say.
+ * The start of the page: records `locale` as the one asked for, loads its tables if need be
+ * (waiting at most START_LOAD_MS) and switches to it ({@link setLocale}). When they do not load,
+ * the page stays English and the promise resolves to what the page should say.
  */
 export async function useLocale(locale: Locale): Promise<string | undefined> {
+  asked = locale;
   try {
-    await loadLocale(locale);
+    await withinTime(loadLocale(locale), START_LOAD_MS);
   } catch (error) {
     return notLoaded(error);
   }
@@ -128,6 +160,7 @@ export function mountLanguageSelect(
       () => {
         // A later choice wins over one whose table arrived after it.
         if (select.value !== locale || t.locale === locale) return;
+        asked = locale;
         setLocale(locale);
         changed(locale);
       },

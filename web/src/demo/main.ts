@@ -37,7 +37,7 @@ import { type LessonPanel, mountLessonPanel } from "./lesson-panel.js";
 import { MAX_COORDINATE, MAX_POINTS } from "./limits.js";
 import { followLessonLink, listenToLinks } from "./links.js";
 import { showLoadFailure } from "./load-failed.js";
-import { mountLanguageSelect, t, useLocale } from "./locale.js";
+import { askedLocale, mountLanguageSelect, t, useLocale } from "./locale.js";
 import { Overlays } from "./overlays.js";
 import { mountParameterPanel, type ParameterPanel } from "./parameter-panel.js";
 import { initialState, Persistence, storage } from "./persistence.js";
@@ -198,7 +198,7 @@ function currentState({ figure, player, lesson }: DemoApp): DemoState {
     parameter: player.playing ? undefined : player.u,
     lesson,
     selection: figure.selection,
-    locale: t.locale,
+    locale: askedLocale(), // what the reader asked for, also while its tables did not load
     advanced: advancedOn(),
     spline: figure.spline,
   };

@@ -1,5 +1,5 @@
 /**
- * Printing the demo: the print stylesheet (demo.css, `@media print`) keeps the figure, the lesson
+ * Printing the demo: the print stylesheet (demo-modes.css, `@media print`) keeps the figure, the lesson
  * and the panels that explain it; here the page switches to the light theme while it prints and
  * draws the figure and the plots at once (a printout is paper: light, and drawn before the
  * browser lays out the pages). Two signals, because browsers differ: `beforeprint`/`afterprint`

@@ -257,6 +257,7 @@ export class Figure extends EventTarget {
   insertPoint(index: number, p: WorldPoint): void {
     this.#p.doc.insert(index, p);
   }
+  /** Moves P_i to p (one undo step). */
   movePoint(i: number, p: WorldPoint): void {
     this.#p.doc.move(i, p);
   }
@@ -287,6 +288,7 @@ export class Figure extends EventTarget {
   batch(label: string, fn: () => void): void {
     this.#p.doc.batch(label, fn);
   }
+  /** Whether a {@link batch} is running (its edits become one undo step). */
   get inBatch(): boolean {
     return this.#p.doc.inBatch;
   }

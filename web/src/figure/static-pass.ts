@@ -64,9 +64,9 @@ export class StaticPass {
 
   /**
    * The bitmap to draw under the dynamic pass for `version`: the kept one if it is current;
-   * otherwise, if `sliced` and there is an old bitmap (or `keepCanvas`), one more slice of the
-   * new one (and the old bitmap, to be drawn scaled to the canvas, or undefined, while that is
-   * not finished); else the new one, drawn at once.
+   * otherwise, if `sliced`, one more slice of the new one, and while that is not finished the old
+   * bitmap (to be drawn scaled to the canvas) or, before the first one, undefined (the canvas
+   * keeps what it shows); else the new one, drawn at once.
    */
   bitmap(
     vp: Viewport,
@@ -75,7 +75,6 @@ export class StaticPass {
     state: () => RenderState,
     theme: Theme,
     sliced: boolean,
-    keepCanvas = false,
   ): StaticBitmap | undefined {
     const fits = (c: HTMLCanvasElement) =>
       c.width === vp.backingWidth && c.height === vp.backingHeight;
@@ -92,10 +91,9 @@ export class StaticPass {
       if (!build) return front;
     }
     // The old bitmap stands in meanwhile, scaled if the canvas was resized; without one (the
-    // figure just grew big), what the canvas shows stays (`keepCanvas`: undefined is returned).
-    const urgent = this.#abandoned >= ABANDONED_BUILDS;
-    const showable = sliced && !urgent && (front !== undefined || keepCanvas);
-    if (!this.#run(build, showable ? SLICE_MS : Number.POSITIVE_INFINITY)) return front;
+    // first picture, or the figure just grew big), what the canvas shows stays.
+    const inSlices = sliced && this.#abandoned < ABANDONED_BUILDS;
+    if (!this.#run(build, inSlices ? SLICE_MS : Number.POSITIVE_INFINITY)) return front;
     this.#build = undefined;
     this.#abandoned = 0;
     if (front) this.#spare = front.canvas;

@@ -257,7 +257,8 @@ export class FigureView {
 
   /**
    * Draws now (and drops a scheduled draw). `sliced` (the animation frames): a big figure's
-   * new static pass may take a few frames, showing the old one meanwhile (see `StaticPass`).
+   * new static pass may take a few frames, showing the old one meanwhile, or for its first
+   * picture what the canvas shows (see `StaticPass`); unsliced, it is drawn at once.
    */
   draw(sliced = false): void {
     this.#cancelFrame();
@@ -292,15 +293,7 @@ export class FigureView {
     // The canvas keeps what it shows until the new static pass is ready: the old picture, or
     // nothing yet for a big figure's first one, which is built in slices too (so that no first
     // draw of ten thousand points is one long task; `drawn()` resolves when it is shown).
-    const bitmap = this.#static.bitmap(
-      vp,
-      this.#version,
-      hot,
-      () => state,
-      this.#theme,
-      sliced,
-      true,
-    );
+    const bitmap = this.#static.bitmap(vp, this.#version, hot, () => state, this.#theme, sliced);
     if (this.#static.pending) this.requestRedraw();
     else if (this.#static.builds !== this.#builds) {
       this.#builds = this.#static.builds;

@@ -68,8 +68,9 @@ export function isLoaded(locale: Locale): boolean {
 
 /**
  * Loads `locale`'s demo table and lesson texts, if they are not here yet; resolves once
- * {@link translator} translates into `locale`. Rejects when the chunk did not load (a later call
- * tries again).
+ * {@link translator} translates into `locale`. Rejects when the chunk did not load; a later call
+ * asks again, but browsers keep a failed module import for the page's life, so only a reload
+ * (which the page's message suggests) really fetches it again.
  */
 export function loadLocale(locale: Locale): Promise<void> {
   if (locale === "en" || isLoaded(locale)) return Promise.resolve();

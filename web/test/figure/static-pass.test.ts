@@ -56,8 +56,8 @@ const recorded = (canvas: HTMLCanvasElement) =>
 describe("StaticPass", () => {
   it("draws a change in slices, the old bitmap meanwhile, and ends with what one draw gives", () => {
     const { pass, vp, state, curve } = setUp();
-    const first = pass.bitmap(vp, 1, hot, () => state, LIGHT_THEME, true);
-    expect(first?.version).toBe(1); // nothing to show meanwhile: at once
+    const first = pass.bitmap(vp, 1, hot, () => state, LIGHT_THEME, false);
+    expect(first?.version).toBe(1); // asked at once (the first picture's slices: next test)
     slowClock(10);
     const shown: number[] = [];
     for (let frame = 0; frame < 50 && shown.at(-1) !== 2; frame++) {
@@ -79,9 +79,27 @@ describe("StaticPass", () => {
     curve.free();
   });
 
+  it("builds the first picture in slices too, showing nothing meanwhile, unless asked at once", () => {
+    const { pass, vp, state, curve } = setUp();
+    slowClock(10);
+    const shown: (number | undefined)[] = [];
+    for (let frame = 0; frame < 50 && shown.at(-1) !== 1; frame++) {
+      shown.push(pass.bitmap(vp, 1, hot, () => state, LIGHT_THEME, true)?.version);
+    }
+    expect(shown.length).toBeGreaterThan(1);
+    expect(shown.slice(0, -1).every((v) => v === undefined)).toBe(true);
+    expect(shown.at(-1)).toBe(1);
+    const other = setUp();
+    expect(
+      other.pass.bitmap(other.vp, 1, hot, () => other.state, LIGHT_THEME, false)?.version,
+    ).toBe(1);
+    curve.free();
+    other.curve.free();
+  });
+
   it("draws at once when asked (drawNow, print) and after three builds given up in a row", () => {
     const { pass, vp, state, curve } = setUp();
-    pass.bitmap(vp, 1, hot, () => state, LIGHT_THEME, true);
+    pass.bitmap(vp, 1, hot, () => state, LIGHT_THEME, false);
     slowClock(10);
     expect(pass.bitmap(vp, 2, hot, () => state, LIGHT_THEME, false)?.version).toBe(2);
     // The figure changes at every frame: three builds start and are given up, the fourth is whole.
