@@ -1,0 +1,102 @@
+/**
+ * Shared by the lecturer-*.test.ts parts (the lecturer's half of issue #11 in Chromium): the part's
+ * server and browser, the strict CSP and the test pages the server adds, the screenshot folder,
+ * opening the demo, and reading figures, print copies and axe's violations.
+ */
+import { join } from "node:path";
+import { AxeBuilder } from "@axe-core/playwright";
+import type { Browser, Page } from "playwright-core";
+import { collectErrors, newPage, ROOT, SEVEN_POINTS, type StaticServer } from "./harness.js";
+
+/** The server and browser of the running part, set by its beforeAll. */
+export const site = {} as { server: StaticServer; browser: Browser };
+
+const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
+export const cspHeaders = (path: string): Record<string, string> =>
+  path.endsWith(".html") || path.endsWith("/") ? { "content-security-policy": CSP } : {};
+export const SHOTS = join(ROOT, "tests", ".tmp", "lecturer");
+export const SEVEN = SEVEN_POINTS;
+
+const FIGURES = JSON.stringify([
+  [60, 280],
+  [140, 80],
+  [300, 70],
+  [360, 280],
+  [500, 290],
+  [590, 100],
+]);
+export const ROUTES = {
+  "/favicon.ico": { type: "image/x-icon", body: "" },
+  // Small figures, all in view at once (they load lazily otherwise).
+  "/t/small.css": {
+    type: "text/css",
+    body: "bspline-demo { display: inline-block; width: 380px; vertical-align: top; margin: 4px; }",
+  },
+  "/t/lang.html": {
+    body: `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>lang</title>
+<link rel="stylesheet" href="/t/small.css">
+<script type="module" src="/standalone.js"></script></head><body><main>
+<div id="section" lang="de-AT">
+  <bspline-demo id="inherit" points='${FIGURES}' controls></bspline-demo>
+</div>
+<bspline-demo id="own" lang="de" points='[[10,10],[50,50]]' layers="+nonsense"></bspline-demo>
+<bspline-demo id="english" points='${FIGURES}'></bspline-demo>
+</main></body></html>`,
+  },
+};
+
+export type Options = Parameters<Browser["newContext"]>[0];
+
+export async function openDemo(hash = `#${SEVEN}`, options: Options = {}) {
+  const { context, page } = await newPage(site.browser, { reducedMotion: "reduce", ...options });
+  const errors = collectErrors(page);
+  await page.goto(`${site.server.url}/index.html${hash}`);
+  await page.waitForSelector("html[data-ready='true']");
+  return { context, page, errors };
+}
+
+/** What the demo's figure shows now. */
+export const figureState = (page: Page) =>
+  page.evaluate(() => {
+    const demo = (globalThis as unknown as { bsplineDemo: { state(): unknown } }).bsplineDemo;
+    return demo.state() as { points: { x: number; y: number }[]; lesson?: number };
+  });
+
+/** Whether every canvas of the element figures on the page has painted something but background. */
+export const elementCanvasesDrawn = (page: Page) =>
+  page.evaluate(() =>
+    [...document.querySelectorAll("bspline-demo")].map((el) => {
+      const canvas = el.shadowRoot?.querySelector("canvas.bspline-figure__canvas") as
+        | HTMLCanvasElement
+        | undefined;
+      const ctx = canvas?.getContext("2d");
+      if (!canvas || !ctx || canvas.width === 0) return false;
+      const { data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
+      const [r0, g0, b0] = data;
+      let differ = 0;
+      for (let i = 0; i < data.length; i += 16) {
+        if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 60)
+          differ++;
+      }
+      // Drawn: many pixels differ from the background, and the figure has its curve (ready).
+      return (
+        differ > 200 &&
+        el.shadowRoot?.querySelector<HTMLElement>(".stage")?.dataset.state === "ready"
+      );
+    }),
+  );
+
+/** Per element figure: how many paths its print copy (the vector stand-in for the canvas) has. */
+export const printCopies = (page: Page) =>
+  page.evaluate(() =>
+    [...document.querySelectorAll("bspline-demo")].map(
+      (el) => el.shadowRoot?.querySelectorAll("svg.bspline-figure__print path").length ?? 0,
+    ),
+  );
+
+export async function axeViolations(page: Page): Promise<string[]> {
+  const results = await new AxeBuilder({ page }).analyze();
+  return results.violations.map(
+    (v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`,
+  );
+}
