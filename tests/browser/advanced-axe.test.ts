@@ -1,0 +1,68 @@
+/**
+ * The demo's advanced mode (#9) in Chromium: axe, and screenshots (light, dark, phone) in
+ * tests/.tmp/ for a person to look at.
+ * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build.
+ */
+import { mkdirSync } from "node:fs";
+import { join } from "node:path";
+import AxeBuilder from "@axe-core/playwright";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { handle, LAYERS, open, SEVEN, SHOTS, site } from "./advanced-helpers.js";
+import { launchBrowser, SITE, serveStatic } from "./harness.js";
+
+beforeAll(async () => {
+  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
+  site.browser = await launchBrowser();
+  mkdirSync(SHOTS, { recursive: true });
+});
+afterAll(async () => {
+  await site.browser?.close();
+  await site.server?.close();
+});
+
+describe("advanced mode", () => {
+  it("has no serious or critical axe violations; screenshots light, dark and on a phone", async () => {
+    for (const colorScheme of ["light", "dark"] as const) {
+      const { page, errors, close } = await open(
+        `#${SEVEN}&${LAYERS}.deBoor&a=1&deg=2&k=0,0,0,1,2,2,4,5,5,5&u=2.4`,
+        {
+          colorScheme,
+        },
+      );
+      await handle(page, 3).click();
+      const results = await new AxeBuilder({ page }).analyze();
+      const bad = results.violations.filter(
+        (v) => v.impact === "serious" || v.impact === "critical",
+      );
+      expect(
+        bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`),
+        colorScheme,
+      ).toEqual([]);
+      await page.screenshot({ path: join(SHOTS, `advanced-${colorScheme}.png`) });
+      await page
+        .locator("#advanced-panel")
+        .screenshot({ path: join(SHOTS, `advanced-panel-${colorScheme}.png`) });
+      expect(errors).toEqual([]);
+      await close();
+    }
+    const { page, errors, close } = await open(
+      `#${SEVEN}&${LAYERS}&a=1&deg=2&k=0,0,0,1,2,3,4,5,5,5`,
+      {
+        viewport: { width: 390, height: 844 },
+        hasTouch: true,
+        isMobile: true,
+        deviceScaleFactor: 2,
+      },
+    );
+    const overflow = await page.evaluate(
+      () => document.documentElement.scrollWidth - window.innerWidth,
+    );
+    expect(overflow).toBeLessThanOrEqual(0);
+    await page.screenshot({ path: join(SHOTS, "advanced-phone.png") });
+    await page
+      .locator("#advanced-panel")
+      .screenshot({ path: join(SHOTS, "advanced-panel-phone.png") });
+    expect(errors).toEqual([]);
+    await close();
+  });
+});
