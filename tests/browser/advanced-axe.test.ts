@@ -1,24 +1,9 @@
-/**
- * The demo's advanced mode (#9) in Chromium: axe, and screenshots (light, dark, phone) in
- * tests/.tmp/ for a person to look at.
- * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build.
- */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import AxeBuilder from "@axe-core/playwright";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { handle, LAYERS, open, SEVEN, SHOTS, site } from "./advanced-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import { handle, LAYERS, open, SEVEN, SHOTS, startSite } from "./advanced-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("advanced mode", () => {
   it("has no serious or critical axe violations; screenshots light, dark and on a phone", async () => {

@@ -1,12 +1,5 @@
-/**
- * The demo's advanced mode (#9) in Chromium: the "de Boor construction" check box, "Weight of P3",
- * interpolation through the data and the "Exact circle" (every sample at distance r from the
- * centre, read through the page).
- * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build.
- */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import {
   expectSameShape,
   handle,
@@ -17,21 +10,12 @@ import {
   SEVEN,
   SHOTS,
   shape,
-  site,
   spline,
+  startSite,
   undo,
 } from "./advanced-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("advanced mode", () => {
   it("the de Boor construction check box draws the levels, step by step or playing", async () => {

@@ -1,22 +1,7 @@
-/**
- * The demo's advanced mode (#9) in Chromium: off by default (the lessons keep the notes' curve),
- * and the "Degree" select.
- * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build.
- */
-import { mkdirSync } from "node:fs";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { LAYERS, onFigure, open, SEVEN, SHOTS, site, spline, undo } from "./advanced-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import { LAYERS, onFigure, open, SEVEN, spline, startSite, undo } from "./advanced-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("advanced mode", () => {
   it("is off by default and the lessons keep the notes' curve; on, the Degree select offers 1 to 7", async () => {

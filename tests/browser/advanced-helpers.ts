@@ -1,8 +1,3 @@
-/**
- * Shared by the advanced-*.test.ts parts (the demo's advanced mode, #9, in Chromium): the part's
- * server and browser, opening the demo in advanced mode, the screenshot folder, and reading the
- * figure (its spline, points and curve).
- */
 import { join } from "node:path";
 import type { Browser, Page } from "playwright-core";
 import { expect } from "vitest";
@@ -10,14 +5,18 @@ import type { Figure } from "../../web/src/figure/index.js";
 import {
   collectErrors,
   DEFAULT_LAYERS,
+  handle,
   newPage,
   ROOT,
   SEVEN_POINTS,
-  type StaticServer,
+  SITE,
+  serveStatic,
+  startTestSite,
+  type TestSite,
 } from "./harness.js";
 
 /** The server and browser of the running part, set by its beforeAll. */
-export const site = {} as { server: StaticServer; browser: Browser };
+export const site = {} as TestSite;
 
 export const SEVEN = SEVEN_POINTS;
 export const LAYERS = DEFAULT_LAYERS;
@@ -59,8 +58,6 @@ export const shape = (page: Page, n = 40) =>
     },
     n,
   );
-export const handle = (page: Page, i: number) =>
-  page.getByRole("button", { name: new RegExp(`^Control point P${i} `) });
 export const undo = (page: Page) => page.getByRole("button", { name: "Undo" }).click();
 
 export function expectSameShape(a: [number, number][], b: [number, number][], tol = 1e-7): void {
@@ -69,3 +66,14 @@ export function expectSameShape(a: [number, number][], b: [number, number][], to
     expect(Math.hypot(x - b[j][0], y - b[j][1]), `sample ${j}`).toBeLessThan(tol);
   });
 }
+
+/**
+ * Starts the part's server and browser before its tests and stops them after: each
+ * advanced-*.test.ts part calls it once, at its top.
+ */
+export function startSite(): void {
+  startTestSite(site, () => serveStatic(process.env.DEMO_SITE || SITE), SHOTS);
+}
+
+/** Shared with the other browser tests (harness.ts). */
+export { handle };

@@ -1,31 +1,15 @@
-/**
- * The demo's advanced mode (#9) in Chromium: the link and the session (bad fields ignored with a
- * message) and JSON import.
- * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build.
- */
-import { mkdirSync } from "node:fs";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import {
   handle,
   onFigure,
   open,
   pointCount,
   SEVEN,
-  SHOTS,
-  site,
   spline,
+  startSite,
 } from "./advanced-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("advanced mode", () => {
   it("keeps degree, knots, weights and the mode in the link and across a reload", async () => {

@@ -1,21 +1,7 @@
-/**
- * The demo's advanced mode (#9) in Chromium: keyboard-only use.
- * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build.
- */
-import { mkdirSync } from "node:fs";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { LAYERS, open, pointCount, SEVEN, SHOTS, site, spline } from "./advanced-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import { LAYERS, open, pointCount, SEVEN, spline, startSite } from "./advanced-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("advanced mode", () => {
   it("keyboard only: Advanced mode, Degree, a preset, a knot, a point's weight, Insert knot, Ctrl+Z", async () => {

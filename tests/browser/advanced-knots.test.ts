@@ -1,11 +1,5 @@
-/**
- * The demo's advanced mode (#9) in Chromium: a knot dragged with the pointer and the keyboard, and
- * "Insert knot" (the same curve, one more point).
- * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build.
- */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import {
   expectSameShape,
   onFigure,
@@ -13,21 +7,12 @@ import {
   pointCount,
   SHOTS,
   shape,
-  site,
   spline,
+  startSite,
   undo,
 } from "./advanced-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("advanced mode", () => {
   it("drags a knot with the pointer and moves one with the keyboard, each one undo step", async () => {

@@ -3,19 +3,11 @@
  * keyboard, insert and delete, undo/redo, closed curves and triplication.
  * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build of the site.
  */
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import type { Figure } from "../../web/src/figure/index.js";
-import { coords, handle, handles, open, screenOf, segments, site } from "./demo-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
+import { coords, handle, handles, open, screenOf, segments, startSite } from "./demo-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("demo page", () => {
   it("works with touch on a phone: a tap appends a point, a finger drag moves one", async () => {

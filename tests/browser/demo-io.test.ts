@@ -3,18 +3,19 @@
  * bad and too small imports, the state across a reload and in the link.
  * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build of the site.
  */
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { coords, handle, handles, open, screenOf, segments, site } from "./demo-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import {
+  coords,
+  handle,
+  handles,
+  open,
+  screenOf,
+  segments,
+  site,
+  startSite,
+} from "./demo-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("demo page", () => {
   it("exports SVG, PNG and JSON, and the JSON imports again", async () => {

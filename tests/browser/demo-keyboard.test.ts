@@ -3,20 +3,12 @@
  * page order, a visible focus everywhere, no focus trap.
  * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build of the site.
  */
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import { LESSONS } from "../../web/src/demo/lessons.js";
 import type { Figure } from "../../web/src/figure/index.js";
-import { coords, handle, handles, open, segments, site } from "./demo-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
+import { coords, handle, handles, open, segments, startSite } from "./demo-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("demo page", () => {
   it("works keyboard-only: select a point with Enter, Shift+Tab back to Triplicate point, Enter", async () => {

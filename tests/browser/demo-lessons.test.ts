@@ -3,19 +3,11 @@
  * link without a lesson, Previous/Next.
  * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build of the site.
  */
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import { LESSONS } from "../../web/src/demo/lessons.js";
-import { coords, handles, open, segments, site } from "./demo-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
+import { coords, handles, open, segments, startSite } from "./demo-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("demo page", () => {
   it("a first visit opens lesson 1 with nothing to undo", async () => {

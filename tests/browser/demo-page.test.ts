@@ -4,18 +4,11 @@
  * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build of the site.
  */
 import AxeBuilder from "@axe-core/playwright";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { handles, open, segments, site } from "./demo-helpers.js";
-import { launchBrowser, newPage, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import { handles, open, segments, site, startSite } from "./demo-helpers.js";
+import { newPage } from "./harness.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("demo page", () => {
   it("loads with the figure, the closed checkbox, Play and the global parameter u slider, without errors", async () => {

@@ -3,19 +3,11 @@
  * invariance, the blending plots, the matrix equation and the join at a knot.
  * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build of the site.
  */
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import type { Figure } from "../../web/src/figure/index.js";
-import { coords, handle, open, screenOf, site } from "./demo-helpers.js";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
+import { coords, handle, open, screenOf, startSite } from "./demo-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("demo page", () => {
   it("affine invariance: previewed on the figure, deviation is rounding noise, Apply is one undo step", async () => {

@@ -3,27 +3,14 @@
  *
  * Needs the built site: `node scripts/build.mjs`.
  */
-import { existsSync, mkdirSync } from "node:fs";
+import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import { AxeBuilder } from "@axe-core/playwright";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { cspHeaders, env, open, ROUTES, violations } from "./element-helpers.js";
-import { launchBrowser, ROOT, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import { env, open, startSite, violations } from "./element-helpers.js";
+import { ROOT } from "./harness.js";
 
-beforeAll(async () => {
-  if (!existsSync(join(SITE, "standalone.js")) || !existsSync(join(ROOT, "dist", "element.js"))) {
-    throw new Error("dist/ is not built: run `node scripts/build.mjs` first");
-  }
-  env.site = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  env.dist = await serveStatic(join(ROOT, "dist"), { headers: cspHeaders, routes: ROUTES });
-  env.browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await env.browser?.close();
-  await env.site?.close();
-  await env.dist?.close();
-});
+startSite();
 
 describe("the course page (examples/course.html)", () => {
   it("loads every figure under its CSP, without errors; screenshot in tests/.tmp/screenshots/course.png", async () => {

@@ -1,29 +1,7 @@
-/**
- * <bspline-demo> in a real browser (issue #4): the standalone bundle under a strict CSP: several
- * figures with hostile attributes, reported as text and nothing injected, and the too-few message.
- *
- * Needs the built site: `node scripts/build.mjs`.
- */
-import { existsSync } from "node:fs";
-import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { cspHeaders, env, open, ROUTES, violations } from "./element-helpers.js";
-import { launchBrowser, ROOT, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import { open, startSite, violations } from "./element-helpers.js";
 
-beforeAll(async () => {
-  if (!existsSync(join(SITE, "standalone.js")) || !existsSync(join(ROOT, "dist", "element.js"))) {
-    throw new Error("dist/ is not built: run `node scripts/build.mjs` first");
-  }
-  env.site = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  env.dist = await serveStatic(join(ROOT, "dist"), { headers: cspHeaders, routes: ROUTES });
-  env.browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await env.browser?.close();
-  await env.site?.close();
-  await env.dist?.close();
-});
+startSite();
 
 describe("<bspline-demo> from standalone.js under a strict CSP", () => {
   it("draws the good figures, reports bad attributes as text, and injects nothing", async () => {

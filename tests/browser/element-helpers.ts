@@ -3,15 +3,23 @@
  * browser and servers, the strict CSP and the test pages they add, and a page that records
  * warnings, CSP violations, dialogs, requests and change events.
  */
+import { existsSync } from "node:fs";
+import { join } from "node:path";
 import type { Browser, Page } from "playwright-core";
-import { collectErrors, newPage, type StaticServer } from "./harness.js";
+import { afterAll, beforeAll } from "vitest";
+import {
+  collectErrors,
+  cspHeaders,
+  launchBrowser,
+  newPage,
+  ROOT,
+  SITE,
+  type StaticServer,
+  serveStatic,
+} from "./harness.js";
 
 /** The browser and the servers (dist/site/ and dist/) of the running part, set by its beforeAll. */
 export const env = {} as { browser: Browser; site: StaticServer; dist: StaticServer };
-
-const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
-export const cspHeaders = (path: string): Record<string, string> =>
-  path.endsWith(".html") || path.endsWith("/") ? { "content-security-policy": CSP } : {};
 
 const page = (body: string, script = "/standalone.js"): { body: string } => ({
   body: `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>test</title>
@@ -125,3 +133,27 @@ export const changes = (page: Page) =>
       detail: { points: [number, number][]; closed: boolean };
     }[]
   >;
+
+/**
+ * Starts the part's server and browser before its tests and stops them after: each
+ * element-*.test.ts part calls it once, at its top.
+ */
+export function startSite(): void {
+  beforeAll(async () => {
+    if (!existsSync(join(SITE, "standalone.js")) || !existsSync(join(ROOT, "dist", "element.js"))) {
+      throw new Error("dist/ is not built: run `node scripts/build.mjs` first");
+    }
+    env.site = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
+    env.dist = await serveStatic(join(ROOT, "dist"), { headers: cspHeaders, routes: ROUTES });
+    env.browser = await launchBrowser();
+  });
+
+  afterAll(async () => {
+    await env.browser?.close();
+    await env.site?.close();
+    await env.dist?.close();
+  });
+}
+
+/** Shared with the other browser tests (harness.ts). */
+export { cspHeaders };

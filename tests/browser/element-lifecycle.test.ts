@@ -1,29 +1,7 @@
-/**
- * <bspline-demo> in a real browser (issue #4): removing and re-adding a figure, lazy loading (the
- * core compiled once, when a figure scrolls near) and autoplay with and without reduced motion.
- *
- * Needs the built site: `node scripts/build.mjs`.
- */
-import { existsSync } from "node:fs";
-import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { cspHeaders, env, open, ROUTES, violations } from "./element-helpers.js";
-import { launchBrowser, ROOT, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import { env, open, startSite, violations } from "./element-helpers.js";
 
-beforeAll(async () => {
-  if (!existsSync(join(SITE, "standalone.js")) || !existsSync(join(ROOT, "dist", "element.js"))) {
-    throw new Error("dist/ is not built: run `node scripts/build.mjs` first");
-  }
-  env.site = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  env.dist = await serveStatic(join(ROOT, "dist"), { headers: cspHeaders, routes: ROUTES });
-  env.browser = await launchBrowser();
-});
-
-afterAll(async () => {
-  await env.browser?.close();
-  await env.site?.close();
-  await env.dist?.close();
-});
+startSite();
 
 describe("<bspline-demo> from standalone.js under a strict CSP", () => {
   it("frees its figure when removed and rebuilds it, with the same points, when added again", async () => {

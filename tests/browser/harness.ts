@@ -2,12 +2,13 @@
  * Shared set-up of the browser tests: a static file server over dist/site/ (optionally with extra
  * response headers such as a Content-Security-Policy) and Debian's Chromium driven by playwright-core.
  */
-import { createReadStream, existsSync, statSync } from "node:fs";
+import { createReadStream, existsSync, mkdirSync, statSync } from "node:fs";
 import { createServer, type Server } from "node:http";
 import type { AddressInfo } from "node:net";
 import { extname, join, normalize, resolve } from "node:path";
 import { type Browser, type BrowserContext, chromium, type Page } from "playwright-core";
 // The launch flags that work on these machines (shared with scripts/screenshots.mjs).
+import { afterAll, beforeAll } from "vitest";
 import CHROMIUM_FLAGS from "../../scripts/chromium-flags.json" with { type: "json" };
 
 export const ROOT = resolve(import.meta.dirname, "../..");
@@ -127,4 +128,53 @@ export async function openDemoPage(
   await page.goto(`${siteUrl}/index.html${hash}`);
   await page.waitForSelector("html[data-ready='true']");
   return { page, errors, close: () => context.close() };
+}
+
+/** The strict policy the tests' servers send as a header with every page (README, the CSP). */
+export const STRICT_CSP =
+  "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
+/** `serveStatic`'s headers: the strict policy on every HTML page. */
+export const cspHeaders = (path: string): Record<string, string> =>
+  path.endsWith(".html") || path.endsWith("/") ? { "content-security-policy": STRICT_CSP } : {};
+
+/** The figure's handle of control point P_i (its accessible name starts "Control point P<i> "). */
+export const handle = (page: Page, i: number) =>
+  page.getByRole("button", { name: new RegExp(`^Control point P${i} `) });
+
+/** Screen position of a world point on the figure's canvas (the design window, 640 wide). */
+export async function screenOf(
+  page: Page,
+  x: number,
+  y: number,
+): Promise<{ x: number; y: number }> {
+  const box = await page.locator(".bspline-figure__canvas").boundingBox();
+  if (!box) throw new Error("no canvas");
+  const s = box.width / 640;
+  return { x: box.x + x * s, y: box.y + y * s };
+}
+
+/** The server and browser of a running test file (filled in by {@link startTestSite}). */
+export interface TestSite {
+  server: StaticServer;
+  browser: Browser;
+}
+
+/**
+ * Before the file's tests: `serve()` starts its static server and a browser is launched into
+ * `site` (and `shots`, if given, is made for its screenshots); after them both are closed.
+ */
+export function startTestSite(
+  site: TestSite,
+  serve: () => Promise<StaticServer>,
+  shots?: string,
+): void {
+  beforeAll(async () => {
+    if (shots) mkdirSync(shots, { recursive: true });
+    site.server = await serve();
+    site.browser = await launchBrowser();
+  });
+  afterAll(async () => {
+    await site.browser?.close();
+    await site.server?.close();
+  });
 }

@@ -1,31 +1,9 @@
-/**
- * The lecturer's half of issue #11 in Chromium: the attribute reference page under its CSP.
- *
- * Screenshots for a person to look at: tests/.tmp/lecturer/*.png. Build first:
- * `node scripts/build.mjs`.
- */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { collectErrors, launchBrowser, newPage, SITE, serveStatic } from "./harness.js";
-import {
-  axeViolations,
-  cspHeaders,
-  elementCanvasesDrawn,
-  ROUTES,
-  SHOTS,
-  site,
-} from "./lecturer-helpers.js";
+import { describe, expect, it } from "vitest";
+import { collectErrors, newPage } from "./harness.js";
+import { axeViolations, elementCanvasesDrawn, SHOTS, site, startSite } from "./lecturer-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("the attribute reference page", () => {
   it("loads under its CSP with a live figure per attribute, every one drawn", async () => {

@@ -1,33 +1,9 @@
-/**
- * The lecturer's half of issue #11 in Chromium: axe with every rule on the demo (light, dark), the
- * course page, the embed page and the reference page.
- *
- * Screenshots for a person to look at: tests/.tmp/lecturer/*.png. Build first:
- * `node scripts/build.mjs`.
- */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { collectErrors, launchBrowser, newPage, SITE, serveStatic } from "./harness.js";
-import {
-  axeViolations,
-  cspHeaders,
-  openDemo,
-  ROUTES,
-  SEVEN,
-  SHOTS,
-  site,
-} from "./lecturer-helpers.js";
+import { describe, expect, it } from "vitest";
+import { collectErrors, newPage } from "./harness.js";
+import { axeViolations, openDemo, SEVEN, SHOTS, site, startSite } from "./lecturer-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("axe: every rule", () => {
   it("0 violations on the demo, light and dark, with a segment selected (German: see the language test)", async () => {

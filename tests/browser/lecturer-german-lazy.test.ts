@@ -3,22 +3,14 @@
  * menu or a German link), and a load that fails.
  * Build first: `node scripts/build.mjs`.
  */
-import { mkdirSync, readdirSync } from "node:fs";
+import { readdirSync } from "node:fs";
 import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import { demoDe } from "../../web/src/i18n/demo-de.js";
-import { collectErrors, launchBrowser, newPage, SITE, serveStatic } from "./harness.js";
-import { cspHeaders, ROUTES, SEVEN, SHOTS, site } from "./lecturer-helpers.js";
+import { collectErrors, newPage, SITE } from "./harness.js";
+import { SEVEN, site, startSite } from "./lecturer-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("German, loaded when needed", () => {
   /** The German demo table's chunk of the build (i18n/demo-de-lazy.ts). */

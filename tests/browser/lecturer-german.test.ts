@@ -1,38 +1,13 @@
-/**
- * The lecturer's half of issue #11 in Chromium: German through `lang` (the element's and an
- * ancestor's, followed when it changes) and through the demo's language menu (accessible names
- * included, numbers in German notation), also on #9's advanced mode.
- *
- * Screenshots for a person to look at: tests/.tmp/lecturer/*.png. Build first:
- * `node scripts/build.mjs`.
- */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import { LESSONS } from "../../web/src/demo/lessons.js";
 import { loadLocale } from "../../web/src/i18n/demo.js";
 import { demoDe } from "../../web/src/i18n/demo-de.js";
 import { lessonText } from "../../web/src/i18n/lessons.js";
-import { collectErrors, launchBrowser, newPage, SITE, serveStatic } from "./harness.js";
-import {
-  axeViolations,
-  cspHeaders,
-  openDemo,
-  ROUTES,
-  SEVEN,
-  SHOTS,
-  site,
-} from "./lecturer-helpers.js";
+import { collectErrors, newPage } from "./harness.js";
+import { axeViolations, openDemo, SEVEN, SHOTS, site, startSite } from "./lecturer-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("German", () => {
   it("the element follows its own lang and the nearest ancestor's, and follows changes", async () => {

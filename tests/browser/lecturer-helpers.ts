@@ -1,19 +1,21 @@
-/**
- * Shared by the lecturer-*.test.ts parts (the lecturer's half of issue #11 in Chromium): the part's
- * server and browser, the strict CSP and the test pages the server adds, the screenshot folder,
- * opening the demo, and reading figures, print copies and axe's violations.
- */
 import { join } from "node:path";
 import { AxeBuilder } from "@axe-core/playwright";
 import type { Browser, Page } from "playwright-core";
-import { collectErrors, newPage, ROOT, SEVEN_POINTS, type StaticServer } from "./harness.js";
+import {
+  collectErrors,
+  cspHeaders,
+  newPage,
+  ROOT,
+  SEVEN_POINTS,
+  SITE,
+  serveStatic,
+  startTestSite,
+  type TestSite,
+} from "./harness.js";
 
 /** The server and browser of the running part, set by its beforeAll. */
-export const site = {} as { server: StaticServer; browser: Browser };
+export const site = {} as TestSite;
 
-const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
-export const cspHeaders = (path: string): Record<string, string> =>
-  path.endsWith(".html") || path.endsWith("/") ? { "content-security-policy": CSP } : {};
 export const SHOTS = join(ROOT, "tests", ".tmp", "lecturer");
 export const SEVEN = SEVEN_POINTS;
 
@@ -100,3 +102,14 @@ export async function axeViolations(page: Page): Promise<string[]> {
     (v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`,
   );
 }
+
+/**
+ * Starts the part's server and browser before its tests and stops them after: each
+ * lecturer-*.test.ts part calls it once, at its top.
+ */
+export function startSite(): void {
+  startTestSite(site, () => serveStatic(SITE, { headers: cspHeaders, routes: ROUTES }), SHOTS);
+}
+
+/** Shared with the other browser tests (harness.ts). */
+export { cspHeaders };

@@ -1,30 +1,7 @@
-/**
- * The lecturer's half of issue #11 in Chromium: lesson links by number and by name (a bad one keeps
- * the work and says so).
- * Build first: `node scripts/build.mjs`.
- */
-import { mkdirSync } from "node:fs";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
-import {
-  cspHeaders,
-  figureState,
-  openDemo,
-  ROUTES,
-  SEVEN,
-  SHOTS,
-  site,
-} from "./lecturer-helpers.js";
+import { describe, expect, it } from "vitest";
+import { figureState, openDemo, SEVEN, site, startSite } from "./lecturer-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("lesson links", () => {
   it("#lesson=6 opens lesson 6 as the list numbers it; the share link uses the same number", async () => {

@@ -1,22 +1,7 @@
-/**
- * The lecturer's half of issue #11 in Chromium: the names of the parameter controls, and status
- * messages that never outlive what they describe nor cover the figure.
- * Build first: `node scripts/build.mjs`.
- */
-import { mkdirSync } from "node:fs";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
-import { cspHeaders, openDemo, ROUTES, SHOTS, site } from "./lecturer-helpers.js";
+import { describe, expect, it } from "vitest";
+import { openDemo, startSite } from "./lecturer-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("names and status messages", () => {
   it("the parameter is the global u with segment and local t; the step controls have distinct names", async () => {

@@ -1,33 +1,9 @@
-/**
- * The lecturer's half of issue #11 in Chromium: the phone layout (390 × 844).
- *
- * Screenshots for a person to look at: tests/.tmp/lecturer/*.png. Build first:
- * `node scripts/build.mjs`.
- */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
-import {
-  axeViolations,
-  cspHeaders,
-  type Options,
-  openDemo,
-  ROUTES,
-  SHOTS,
-  site,
-} from "./lecturer-helpers.js";
+import { describe, expect, it } from "vitest";
+import { axeViolations, type Options, openDemo, SHOTS, startSite } from "./lecturer-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("phone (390 × 844)", () => {
   const phone: Options = {

@@ -1,34 +1,17 @@
-/**
- * The lecturer's half of issue #11 in Chromium: printing (every figure drawn, the light theme) and
- * clean exports for slides.
- *
- * Screenshots for a person to look at: tests/.tmp/lecturer/*.png. Build first:
- * `node scripts/build.mjs`.
- */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { collectErrors, launchBrowser, newPage, SITE, serveStatic } from "./harness.js";
+import { describe, expect, it } from "vitest";
+import { collectErrors, newPage } from "./harness.js";
 import {
-  cspHeaders,
   elementCanvasesDrawn,
   openDemo,
   printCopies,
-  ROUTES,
   SEVEN,
   SHOTS,
   site,
+  startSite,
 } from "./lecturer-helpers.js";
 
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-  site.browser = await launchBrowser();
-  mkdirSync(SHOTS, { recursive: true });
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("print and slides", () => {
   it("the course page prints every figure drawn, also those never scrolled to", async () => {

@@ -1,22 +1,7 @@
-/**
- * The student half of #11 in Chromium, on the built site: the editing rules, and a page that never
- * contradicts itself.
- * Screenshots go to tests/.tmp/student-*.png. Build first: node scripts/build.mjs.
- */
-import { mkdirSync } from "node:fs";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
-import { handle, onFigure, open, SHOTS, screenOf, shot, site } from "./student-helpers.js";
+import { describe, expect, it } from "vitest";
+import { handle, onFigure, open, screenOf, shot, startSite } from "./student-helpers.js";
 
-beforeAll(async () => {
-  mkdirSync(SHOTS, { recursive: true });
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("the student half of #11", () => {
   it("editing does what a person means: nearer the polygon inserts, near an open curve's start prepends", async () => {

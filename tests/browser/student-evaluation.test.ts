@@ -1,23 +1,7 @@
-/**
- * The student half of #11 in Chromium, on the built site: brute force as the notes draw it (and the
- * notes' float loop), forward differences with numbers, and the speed panel (counted and measured
- * without blocking the page).
- * Screenshots go to tests/.tmp/student-*.png. Build first: node scripts/build.mjs.
- */
-import { mkdirSync } from "node:fs";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
-import { onFigure, open, parse, SHOTS, shot, site, unfold } from "./student-helpers.js";
+import { describe, expect, it } from "vitest";
+import { onFigure, open, parse, shot, startSite, unfold } from "./student-helpers.js";
 
-beforeAll(async () => {
-  mkdirSync(SHOTS, { recursive: true });
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("the student half of #11", () => {
   it("brute force as the notes draw it: a faceted polyline, and the notes' loop losing the knots", async () => {

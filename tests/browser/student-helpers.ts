@@ -1,15 +1,21 @@
-/**
- * Shared by the student-*.test.ts parts (the student half of #11 in Chromium): the part's server
- * and browser, opening the demo, running code on its figure, screen positions, folded panels,
- * the demo's numbers, and screenshots in tests/.tmp/student-*.png.
- */
 import { join } from "node:path";
 import type { Browser, Page } from "playwright-core";
 import type { Figure } from "../../web/src/figure/index.js";
-import { DEFAULT_LAYERS, openDemoPage, ROOT, SEVEN_POINTS, type StaticServer } from "./harness.js";
+import {
+  DEFAULT_LAYERS,
+  handle,
+  openDemoPage,
+  ROOT,
+  SEVEN_POINTS,
+  SITE,
+  screenOf,
+  serveStatic,
+  startTestSite,
+  type TestSite,
+} from "./harness.js";
 
 /** The server and browser of the running part, set by its beforeAll. */
-export const site = {} as { server: StaticServer; browser: Browser };
+export const site = {} as TestSite;
 
 export const SEVEN = SEVEN_POINTS;
 export const LAYERS = DEFAULT_LAYERS;
@@ -38,21 +44,6 @@ export function onFigure<T, A = undefined>(
   );
 }
 
-export const handle = (page: Page, i: number) =>
-  page.getByRole("button", { name: new RegExp(`^Control point P${i} `) });
-
-/** Screen position of a world point on the figure's canvas (the design window). */
-export async function screenOf(
-  page: Page,
-  x: number,
-  y: number,
-): Promise<{ x: number; y: number }> {
-  const box = await page.locator(".bspline-figure__canvas").boundingBox();
-  if (!box) throw new Error("no canvas");
-  const s = box.width / 640;
-  return { x: box.x + x * s, y: box.y + y * s };
-}
-
 /** Opens a folded panel (its heading is the button). */
 export async function unfold(page: Page, id: string): Promise<void> {
   const button = page.locator(`#${id} > h2 > button.fold`);
@@ -67,3 +58,14 @@ export async function shot(page: Page, name: string, selector?: string): Promise
   if (selector) await page.locator(selector).first().screenshot({ path });
   else await page.screenshot({ path, fullPage: false });
 }
+
+/**
+ * Starts the part's server and browser before its tests and stops them after: each
+ * student-*.test.ts part calls it once, at its top.
+ */
+export function startSite(): void {
+  startTestSite(site, () => serveStatic(process.env.DEMO_SITE || SITE), SHOTS);
+}
+
+/** Shared with the other browser tests (harness.ts). */
+export { handle, screenOf };

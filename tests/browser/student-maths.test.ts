@@ -1,23 +1,8 @@
-/**
- * The student half of #11 in Chromium, on the built site: the derivation (d shifted and pinned, the
- * 1, 4, 1 weights), exercises that check themselves (kept across a reload) and MathML formulas.
- * Screenshots go to tests/.tmp/student-*.png. Build first: node scripts/build.mjs.
- */
-import { mkdirSync } from "node:fs";
 import AxeBuilder from "@axe-core/playwright";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
-import { handle, onFigure, open, SHOTS, shot, site, unfold } from "./student-helpers.js";
+import { describe, expect, it } from "vitest";
+import { handle, onFigure, open, shot, startSite, unfold } from "./student-helpers.js";
 
-beforeAll(async () => {
-  mkdirSync(SHOTS, { recursive: true });
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("the student half of #11", () => {
   it("the derivation: shifting d slides the segment with its end tangents, pinning joins it; P_{i−2} pulls 4/6", async () => {

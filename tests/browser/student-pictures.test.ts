@@ -1,22 +1,7 @@
-/**
- * The student half of #11 in Chromium, on the built site: the comb in the CAD convention and the
- * layer colours, and Fit to view.
- * Screenshots go to tests/.tmp/student-*.png. Build first: node scripts/build.mjs.
- */
-import { mkdirSync } from "node:fs";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { launchBrowser, SITE, serveStatic } from "./harness.js";
-import { handle, LAYERS, onFigure, open, SEVEN, SHOTS, shot, site } from "./student-helpers.js";
+import { describe, expect, it } from "vitest";
+import { handle, LAYERS, onFigure, open, SEVEN, shot, startSite } from "./student-helpers.js";
 
-beforeAll(async () => {
-  mkdirSync(SHOTS, { recursive: true });
-  site.server = await serveStatic(process.env.DEMO_SITE || SITE);
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startSite();
 
 describe("the student half of #11", () => {
   it("pictures that don't mislead: an outward comb, layer colours no segment has, hulls in their segment's colour", async () => {

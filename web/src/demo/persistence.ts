@@ -98,6 +98,12 @@ export class Persistence {
   readonly #refused: (problems: string[] | undefined) => void;
   #timer: ReturnType<typeof setTimeout> | undefined;
   #wasRefused = false;
+  /**
+   * The hash as this page last wrote it, or found it at the start. A different one means the
+   * reader changed it (an in-page lesson link, the address bar) since: the `hashchange` this
+   * queued must still find their link, so the pending save leaves the link alone this time.
+   */
+  #written = globalThis.location?.hash ?? "";
 
   constructor(
     current: () => DemoState,
@@ -148,6 +154,11 @@ export class Persistence {
     } catch {
       /* storage full or disabled: the link still works */
     }
+    if (location.hash !== this.#written) {
+      this.#written = location.hash; // the hashchange handler opens the link, then saves again
+      return;
+    }
     history.replaceState(null, "", `#${text}`);
+    this.#written = location.hash;
   }
 }

@@ -130,6 +130,30 @@ function write(s: DemoState, refused: (p: string[] | undefined) => void = () => 
 }
 
 describe("the demo's link and saved session", () => {
+  it("leaves a link the reader put in the hash while a save was pending to the hashchange handler", () => {
+    const s: DemoState = {
+      ...defaultState(),
+      points: [
+        { x: 10, y: 20 },
+        { x: 30, y: 40 },
+        { x: 50, y: 60 },
+        { x: 70, y: 80 },
+      ],
+    };
+    const persistence = new Persistence(() => s);
+    persistence.save();
+    persistence.flush();
+    const written = hash;
+    expect(written).toMatch(/^#p=/);
+    persistence.save();
+    hash = "#lesson=closed-curves"; // the reader's link, its hashchange not handled yet
+    persistence.flush();
+    expect(hash).toBe("#lesson=closed-curves");
+    expect(store.get(KEY)).toBe(written.slice(1)); // the session is saved all the same
+    persistence.save(); // what the handler does after opening the lesson
+    persistence.flush();
+    expect(hash).toBe(written);
+  });
   const seed = Number(process.env.FUZZ_SEED ?? 20261215);
   const sizes = [0, 2, 3, 4, 7, 12, 50, 500, 501, 1200, MAX_POINTS];
 
