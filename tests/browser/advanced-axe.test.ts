@@ -1,7 +1,7 @@
 import { join } from "node:path";
-import AxeBuilder from "@axe-core/playwright";
 import { describe, expect, it } from "vitest";
 import { handle, LAYERS, open, SEVEN, SHOTS, startSite } from "./advanced-helpers.js";
+import { axeViolations } from "./harness.js";
 
 startSite();
 
@@ -15,14 +15,7 @@ describe("advanced mode", () => {
         },
       );
       await handle(page, 3).click();
-      const results = await new AxeBuilder({ page }).analyze();
-      const bad = results.violations.filter(
-        (v) => v.impact === "serious" || v.impact === "critical",
-      );
-      expect(
-        bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`),
-        colorScheme,
-      ).toEqual([]);
+      expect(await axeViolations(page, { seriousOnly: true }), colorScheme).toEqual([]);
       await page.screenshot({ path: join(SHOTS, `advanced-${colorScheme}.png`) });
       await page
         .locator("#advanced-panel")

@@ -1,12 +1,6 @@
-/**
- * The teaching demo page (dist/site/index.html) in Chromium: loading without errors, the favicon,
- * the theme toggle, axe (light and dark) and the phone layout.
- * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build of the site.
- */
-import AxeBuilder from "@axe-core/playwright";
 import { describe, expect, it } from "vitest";
 import { handles, open, segments, site, startSite } from "./demo-helpers.js";
-import { newPage } from "./harness.js";
+import { axeViolations, newPage } from "./harness.js";
 
 startSite();
 
@@ -72,14 +66,7 @@ describe("demo page", () => {
     for (const colorScheme of ["light", "dark"] as const) {
       const { page, errors, close } = await open({ colorScheme });
       await page.getByRole("combobox", { name: "Segment" }).selectOption({ label: "Q₄" });
-      const results = await new AxeBuilder({ page }).analyze();
-      const bad = results.violations.filter(
-        (v) => v.impact === "serious" || v.impact === "critical",
-      );
-      expect(
-        bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`),
-        colorScheme,
-      ).toEqual([]);
+      expect(await axeViolations(page, { seriousOnly: true }), colorScheme).toEqual([]);
       expect(errors).toEqual([]);
       await close();
     }

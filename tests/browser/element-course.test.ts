@@ -5,10 +5,9 @@
  */
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { AxeBuilder } from "@axe-core/playwright";
 import { describe, expect, it } from "vitest";
 import { env, open, startSite, violations } from "./element-helpers.js";
-import { ROOT } from "./harness.js";
+import { axeViolations, ROOT } from "./harness.js";
 
 startSite();
 
@@ -62,8 +61,7 @@ describe("the course page (examples/course.html)", () => {
     expect(warnings).toEqual([]);
     expect(errors).toEqual([]);
     expect(await violations(page)).toEqual([]);
-    const axe = await new AxeBuilder({ page }).analyze();
-    expect(axe.violations.map((v) => `${v.id}: ${v.nodes[0]?.target}`)).toEqual([]);
+    expect(await axeViolations(page)).toEqual([]);
     await context.close();
   });
 });

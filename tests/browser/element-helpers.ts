@@ -14,6 +14,7 @@ import {
   newPage,
   ROOT,
   SITE,
+  SIX_POINTS_JSON,
   type StaticServer,
   serveStatic,
 } from "./harness.js";
@@ -27,14 +28,7 @@ const page = (body: string, script = "/standalone.js"): { body: string } => ({
 <script type="module" src="${script}"></script></head><body>${body}</body></html>`,
 });
 
-const SIX = JSON.stringify([
-  [60, 280],
-  [140, 80],
-  [300, 70],
-  [360, 280],
-  [500, 290],
-  [590, 100],
-]);
+const SIX = SIX_POINTS_JSON;
 
 export const ROUTES = {
   "/favicon.ico": { type: "image/x-icon", body: "" },

@@ -6,6 +6,7 @@ import { createReadStream, existsSync, mkdirSync, statSync } from "node:fs";
 import { createServer, type Server } from "node:http";
 import type { AddressInfo } from "node:net";
 import { extname, join, normalize, resolve } from "node:path";
+import { AxeBuilder } from "@axe-core/playwright";
 import { type Browser, type BrowserContext, chromium, type Page } from "playwright-core";
 // The launch flags that work on these machines (shared with scripts/screenshots.mjs).
 import { afterAll, beforeAll } from "vitest";
@@ -178,3 +179,24 @@ export function startTestSite(
     await site.server?.close();
   });
 }
+
+/**
+ * axe-core's violations on the page, one "id (impact): targets" line each; `seriousOnly` keeps
+ * only the serious and critical ones.
+ */
+export async function axeViolations(page: Page, { seriousOnly = false } = {}): Promise<string[]> {
+  const { violations } = await new AxeBuilder({ page }).analyze();
+  return violations
+    .filter((v) => !seriousOnly || v.impact === "serious" || v.impact === "critical")
+    .map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`);
+}
+
+/** Six control points as a `points` attribute value (JSON), for the element's test pages. */
+export const SIX_POINTS_JSON = JSON.stringify([
+  [60, 280],
+  [140, 80],
+  [300, 70],
+  [360, 280],
+  [500, 290],
+  [590, 100],
+]);

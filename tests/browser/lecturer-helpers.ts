@@ -1,13 +1,14 @@
 import { join } from "node:path";
-import { AxeBuilder } from "@axe-core/playwright";
 import type { Browser, Page } from "playwright-core";
 import {
+  axeViolations,
   collectErrors,
   cspHeaders,
   newPage,
   ROOT,
   SEVEN_POINTS,
   SITE,
+  SIX_POINTS_JSON,
   serveStatic,
   startTestSite,
   type TestSite,
@@ -19,14 +20,7 @@ export const site = {} as TestSite;
 export const SHOTS = join(ROOT, "tests", ".tmp", "lecturer");
 export const SEVEN = SEVEN_POINTS;
 
-const FIGURES = JSON.stringify([
-  [60, 280],
-  [140, 80],
-  [300, 70],
-  [360, 280],
-  [500, 290],
-  [590, 100],
-]);
+const FIGURES = SIX_POINTS_JSON;
 export const ROUTES = {
   "/favicon.ico": { type: "image/x-icon", body: "" },
   // Small figures, all in view at once (they load lazily otherwise).
@@ -96,13 +90,6 @@ export const printCopies = (page: Page) =>
     ),
   );
 
-export async function axeViolations(page: Page): Promise<string[]> {
-  const results = await new AxeBuilder({ page }).analyze();
-  return results.violations.map(
-    (v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`,
-  );
-}
-
 /**
  * Starts the part's server and browser before its tests and stops them after: each
  * lecturer-*.test.ts part calls it once, at its top.
@@ -112,4 +99,4 @@ export function startSite(): void {
 }
 
 /** Shared with the other browser tests (harness.ts). */
-export { cspHeaders };
+export { axeViolations, cspHeaders };

@@ -233,19 +233,28 @@ function demoRound({ frames, moves }: { frames: number; moves: number }): Promis
   })();
 }
 
+/** One warm-up round, a sample, then ROUNDS rounds with a sample after each. */
+async function measureRounds(
+  round: () => Promise<unknown>,
+  measure: () => Promise<Sample>,
+): Promise<{ base: Sample; samples: Sample[] }> {
+  await round(); // warm-up
+  const base = await measure();
+  const samples: Sample[] = [];
+  for (let r = 0; r < ROUNDS; r++) {
+    await round();
+    samples.push(await measure());
+  }
+  return { base, samples };
+}
+
 describe("a long session", () => {
   it("the demo: frames, edits, undo, lessons, layers, languages and themes leave nothing behind", async () => {
     const { context, page, cdp, errors } = await open("/index.html");
     await page.waitForSelector("html[data-ready='true']");
     const round = () =>
       page.evaluate(demoRound, { frames: FRAMES_PER_ROUND, moves: MOVES_PER_ROUND });
-    await round(); // warm-up
-    const base = await sample(page, cdp);
-    const samples: Sample[] = [];
-    for (let r = 0; r < ROUNDS; r++) {
-      await round();
-      samples.push(await sample(page, cdp));
-    }
+    const { base, samples } = await measureRounds(round, () => sample(page, cdp));
     await context.close();
     expect(errors).toEqual([]);
     expectNoGrowth("demo", base, samples);
@@ -255,13 +264,7 @@ describe("a long session", () => {
     const { context, page, cdp, errors } = await open("/t/long.html");
     await page.evaluate(() => customElements.whenDefined("bspline-demo"));
     const round = () => page.evaluate(elementRound, 12);
-    await round(); // warm-up
-    const base = await sample(page, cdp);
-    const samples: Sample[] = [];
-    for (let r = 0; r < ROUNDS; r++) {
-      await round();
-      samples.push(await sample(page, cdp));
-    }
+    const { base, samples } = await measureRounds(round, () => sample(page, cdp));
     await context.close();
     expect(errors).toEqual([]);
     expectNoGrowth("elements", base, samples);

@@ -1,5 +1,5 @@
-import AxeBuilder from "@axe-core/playwright";
 import { describe, expect, it } from "vitest";
+import { axeViolations } from "./harness.js";
 import { handle, onFigure, open, shot, startSite, unfold } from "./student-helpers.js";
 
 startSite();
@@ -138,13 +138,7 @@ describe("the student half of #11", () => {
       await expect(page.getByRole("math", { name: "Matrix equation for y" }).count()).resolves.toBe(
         1,
       );
-      const results = await new AxeBuilder({ page }).analyze();
-      expect(
-        results.violations.map(
-          (v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`,
-        ),
-        colorScheme,
-      ).toEqual([]);
+      expect(await axeViolations(page), colorScheme).toEqual([]);
       if (colorScheme === "light") {
         await shot(page, "mathml-lesson", ".panel.lesson");
         await shot(page, "mathml-matrix", ".panel.selection");

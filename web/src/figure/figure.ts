@@ -140,7 +140,6 @@ export class Figure extends EventTarget {
     const vp = this.#p.view.viewport;
     return this.#p.doc.points.filter((p) => !vp.contains(p)).length;
   }
-
   /**
    * Shows every control point: the design area when they all lie in it, else a window around
    * them with the design's aspect ratio (drags are then kept inside that window). Returns whether
