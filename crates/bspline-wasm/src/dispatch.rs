@@ -4,11 +4,12 @@ use crate::session::{
     on_resident, status, with_session, with_session_or, write_point, Cursor, Failure, Resident,
 };
 use bspline_core::{index_from_f64, SampleMethod};
+use wasm_bindgen::prelude::wasm_bindgen;
 
 /// `result` = `[kind (0 uniform cubic, 1 general), segment count, domain start, domain end,
 /// degree, control points held]`.
-#[no_mangle]
-pub extern "C" fn bs_info() -> i32 {
+#[wasm_bindgen]
+pub fn bs_info() -> i32 {
     on_resident(|resident, r| {
         let info = match resident {
             Resident::Uniform(c) => {
@@ -42,8 +43,8 @@ pub extern "C" fn bs_info() -> i32 {
 }
 
 /// `result[0]` = the number of segments of the current curve.
-#[no_mangle]
-pub extern "C" fn bs_segment_count() -> i32 {
+#[wasm_bindgen]
+pub fn bs_segment_count() -> i32 {
     on_resident(|resident, r| {
         r[0] = match resident {
             Resident::Uniform(c) => c.segment_count(),
@@ -55,8 +56,8 @@ pub extern "C" fn bs_segment_count() -> i32 {
 }
 
 /// `result[0..2]` = the curve point at u.
-#[no_mangle]
-pub extern "C" fn bs_point_at(u: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_point_at(u: f64) -> i32 {
     on_resident(|resident, r| {
         let p = match resident {
             Resident::Uniform(c) => c.point_at(u)?,
@@ -70,8 +71,8 @@ pub extern "C" fn bs_point_at(u: f64) -> i32 {
 
 /// `result[0..2]` = the derivative of the given order at u (1–3 for the uniform cubic curve,
 /// 0 to the degree for a general one).
-#[no_mangle]
-pub extern "C" fn bs_derivative_at(u: f64, order: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_derivative_at(u: f64, order: f64) -> i32 {
     on_resident(|resident, r| {
         let order = u32::try_from(index_from_f64("order", order)?).unwrap_or(u32::MAX);
         let p = match resident {
@@ -85,8 +86,8 @@ pub extern "C" fn bs_derivative_at(u: f64, order: f64) -> i32 {
 }
 
 /// `result[0]` = the signed curvature at u.
-#[no_mangle]
-pub extern "C" fn bs_curvature_at(u: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_curvature_at(u: f64) -> i32 {
     on_resident(|resident, r| {
         r[0] = match resident {
             Resident::Uniform(c) => c.curvature_at(u)?,
@@ -99,8 +100,8 @@ pub extern "C" fn bs_curvature_at(u: f64) -> i32 {
 
 /// Starts sampling the current curve (`method` 0 direct, 1 forward differences; general
 /// curves are evaluated by de Boor's algorithm either way); `result[0]` = the number of points.
-#[no_mangle]
-pub extern "C" fn bs_sample_begin(per_segment: f64, method: u32) -> i32 {
+#[wasm_bindgen]
+pub fn bs_sample_begin(per_segment: f64, method: u32) -> i32 {
     with_session(|s| {
         let current = s.current;
         status(s, |s| {
@@ -137,8 +138,8 @@ pub extern "C" fn bs_sample_begin(per_segment: f64, method: u32) -> i32 {
 }
 
 /// Writes the next points of the sampling into staging; returns how many (0 when done).
-#[no_mangle]
-pub extern "C" fn bs_sample_next() -> usize {
+#[wasm_bindgen]
+pub fn bs_sample_next() -> usize {
     with_session_or(0, |s| {
         let (slot, staging) = (&s.slots[s.current], &mut s.staging);
         match (slot, &mut s.cursor) {

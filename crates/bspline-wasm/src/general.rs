@@ -7,6 +7,7 @@ use bspline_core::{
     clamped_knots, de_boor_triangle_len, index_from_f64, periodic_knots, uniform_knots_from_zero,
     BSpline, CurveError, Point, UniformCubicBSpline,
 };
+use wasm_bindgen::prelude::wasm_bindgen;
 
 /// The current curve as a general one (the uniform cubic curve with its default knots).
 fn as_general(resident: &Resident) -> Result<std::borrow::Cow<'_, BSpline>, CurveError> {
@@ -18,8 +19,8 @@ fn as_general(resident: &Resident) -> Result<std::borrow::Cow<'_, BSpline>, Curv
 
 /// The de Boor triangle at u into staging, level by level (see
 /// `bspline_core::bspline_de_boor_triangle`); `result` = `[span, degree, points]`.
-#[no_mangle]
-pub extern "C" fn bs_de_boor(u: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_de_boor(u: f64) -> i32 {
     with_session(|s| {
         let current = s.current;
         status(s, |s| {
@@ -75,8 +76,8 @@ fn write_curve(output: &mut Vec<f64>, result: &mut [f64], curve: &BSpline) {
 }
 
 /// The current curve with the knot u inserted once, into the output area (see `write_curve`).
-#[no_mangle]
-pub extern "C" fn bs_insert_knot(u: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_insert_knot(u: f64) -> i32 {
     with_session(|s| {
         let current = s.current;
         status(s, |s| {
@@ -91,8 +92,8 @@ pub extern "C" fn bs_insert_knot(u: f64) -> i32 {
 /// The current curve as Bézier segments, one per non-empty span, into the output area: every
 /// segment's `degree + 1` points (interleaved), then, for a rational curve, their weights;
 /// `result` = `[address, segments, degree, rational]`.
-#[no_mangle]
-pub extern "C" fn bs_bezier_segments() -> i32 {
+#[wasm_bindgen]
+pub fn bs_bezier_segments() -> i32 {
     with_session(|s| {
         let current = s.current;
         status(s, |s| {
@@ -119,8 +120,8 @@ pub extern "C" fn bs_bezier_segments() -> i32 {
 /// A knot vector for `n` control points into the output area: `kind` 0 uniform (domain
 /// `[0, n − degree]`), 1 clamped, 2 periodic (for the `n + degree` wrapped points of a closed
 /// curve); `result` = `[address, length]`.
-#[no_mangle]
-pub extern "C" fn bs_knot_vector(kind: u32, n: f64, degree: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_knot_vector(kind: u32, n: f64, degree: f64) -> i32 {
     with_session(|s| {
         status(s, |s| {
             let n = index_from_f64("n", n)?;
@@ -139,8 +140,8 @@ pub extern "C" fn bs_knot_vector(kind: u32, n: f64, degree: f64) -> i32 {
 
 /// Checks that `(x, y)` may become control point `i` of a curve of `n` points (the checks of
 /// `set_point`), for curves whose points JavaScript updates itself.
-#[no_mangle]
-pub extern "C" fn bs_check_point(i: f64, x: f64, y: f64, n: usize) -> i32 {
+#[wasm_bindgen]
+pub fn bs_check_point(i: f64, x: f64, y: f64, n: usize) -> i32 {
     with_session(|s| {
         status(s, |_| {
             let i = index_from_f64("i", i)?;
@@ -154,8 +155,8 @@ pub extern "C" fn bs_check_point(i: f64, x: f64, y: f64, n: usize) -> i32 {
 /// default uniform knots of [`BSpline::with_default_knots`]) and, if `weighted`, the
 /// `weights_len` weights (one per point). `closed` wraps the points (and weights); it cannot be combined with knots.
 /// On error the slot is emptied.
-#[no_mangle]
-pub extern "C" fn bs_load_general(
+#[wasm_bindgen]
+pub fn bs_load_general(
     slot: usize,
     coords_len: usize,
     degree: f64,
@@ -202,8 +203,8 @@ pub extern "C" fn bs_load_general(
 
 /// The control points of the uniform cubic curve through the `len / 2` data points in the
 /// input area, into the output area; `result` = `[address, length]`.
-#[no_mangle]
-pub extern "C" fn bs_interpolate(len: usize, closed: u32) -> i32 {
+#[wasm_bindgen]
+pub fn bs_interpolate(len: usize, closed: u32) -> i32 {
     with_session(|s| {
         status(s, |s| {
             let data = s.input.get(..len).unwrap_or(&[]);

@@ -26,6 +26,8 @@
 //! lint, and for one `unsafe` block: declaring the single-threaded global allocator.
 #![allow(unsafe_code)]
 
+use wasm_bindgen::prelude::wasm_bindgen;
+
 mod dispatch;
 #[cfg(feature = "general")]
 mod general;
@@ -54,15 +56,15 @@ pub const RESULT_LEN: usize = 32;
 pub const ABI_VERSION: u32 = 1;
 
 /// The interface version, [`ABI_VERSION`].
-#[no_mangle]
-pub extern "C" fn bs_abi_version() -> u32 {
+#[wasm_bindgen]
+pub fn bs_abi_version() -> u32 {
     ABI_VERSION
 }
 
 /// The address of the result area ([`RESULT_LEN`] numbers). The first call of this or
 /// [`bs_staging`] allocates the staging area: JavaScript calls both before any other.
-#[no_mangle]
-pub extern "C" fn bs_result() -> usize {
+#[wasm_bindgen]
+pub fn bs_result() -> usize {
     with_session_or(0, |s| {
         ensure_staging(s);
         s.result.as_ptr() as usize
@@ -70,8 +72,8 @@ pub extern "C" fn bs_result() -> usize {
 }
 
 /// The address of the staging area ([`STAGING_LEN`] numbers).
-#[no_mangle]
-pub extern "C" fn bs_staging() -> usize {
+#[wasm_bindgen]
+pub fn bs_staging() -> usize {
     with_session_or(0, |s| {
         ensure_staging(s);
         s.staging.as_ptr() as usize
@@ -79,16 +81,16 @@ pub extern "C" fn bs_staging() -> usize {
 }
 
 /// The size of the staging area, [`STAGING_LEN`].
-#[no_mangle]
-pub extern "C" fn bs_staging_len() -> usize {
+#[wasm_bindgen]
+pub fn bs_staging_len() -> usize {
     STAGING_LEN
 }
 
 /// Makes the input area hold `len` numbers and returns its address, or 0 if `len` exceeds what
 /// any curve accepts or the memory cannot grow (with the error record in `result`). The area
 /// shrinks again when a much smaller input follows, so a huge curve leaves no lasting cost.
-#[no_mangle]
-pub extern "C" fn bs_input(len: usize) -> usize {
+#[wasm_bindgen]
+pub fn bs_input(len: usize) -> usize {
     with_session_or(0, |s| {
         let code = status(s, |s| {
             if len > 2 * (MAX_POINT_COUNT + 1) {
@@ -118,8 +120,8 @@ pub extern "C" fn bs_input(len: usize) -> usize {
 
 /// Loads the curve of the first `len` input numbers (interleaved coordinates) into `slot` and
 /// makes it current. On error the slot is emptied.
-#[no_mangle]
-pub extern "C" fn bs_load(slot: usize, len: usize, closed: u32) -> i32 {
+#[wasm_bindgen]
+pub fn bs_load(slot: usize, len: usize, closed: u32) -> i32 {
     with_session(|s| {
         let slot = slot.min(SLOTS - 1);
         s.current = slot;
@@ -142,8 +144,8 @@ pub extern "C" fn bs_load(slot: usize, len: usize, closed: u32) -> i32 {
 }
 
 /// Makes `slot` current; 0 if it holds a curve, 16 (no curve) otherwise.
-#[no_mangle]
-pub extern "C" fn bs_select(slot: usize) -> i32 {
+#[wasm_bindgen]
+pub fn bs_select(slot: usize) -> i32 {
     with_session(|s| {
         s.current = slot.min(SLOTS - 1);
         s.cursor = None;
@@ -156,8 +158,8 @@ pub extern "C" fn bs_select(slot: usize) -> i32 {
 }
 
 /// Empties `slot` (its memory is released).
-#[no_mangle]
-pub extern "C" fn bs_release(slot: usize) {
+#[wasm_bindgen]
+pub fn bs_release(slot: usize) {
     with_session_or((), |s| {
         if let Some(entry) = s.slots.get_mut(slot) {
             *entry = None;

@@ -7,11 +7,12 @@ use bspline_core::{
     bezier_of_polygon_into, checked_blending_derivatives, index_from_f64, CurveError,
     UniformCubicBSpline, BASIS_MATRIX,
 };
+use wasm_bindgen::prelude::wasm_bindgen;
 
 /// Join j: `result` = `[left segment, right segment, left Q, Q′, Q″, Q‴ (x, y each), right Q,
 /// Q′, Q″, Q‴]` (18 numbers).
-#[no_mangle]
-pub extern "C" fn bs_join(j: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_join(j: f64) -> i32 {
     on_curve(|c, r| {
         let d = c.join_derivatives(index_from_f64("j", j)?)?;
         r[0] = d.left_segment as f64;
@@ -25,8 +26,8 @@ pub extern "C" fn bs_join(j: f64) -> i32 {
 }
 
 /// `result[0..8]` = `[ax, bx, cx, dx, ay, by, cy, dy]` of segment k.
-#[no_mangle]
-pub extern "C" fn bs_segment_coefficients(k: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_segment_coefficients(k: f64) -> i32 {
     on_curve(|c, r| {
         let s = c.segment(index_from_f64("k", k)?)?;
         r[..4].copy_from_slice(&s.x);
@@ -36,8 +37,8 @@ pub extern "C" fn bs_segment_coefficients(k: f64) -> i32 {
 }
 
 /// `result[0..4]` = the control-point indices of segment k.
-#[no_mangle]
-pub extern "C" fn bs_segment_indices(k: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_segment_indices(k: f64) -> i32 {
     on_curve(|c, r| {
         let indices = c.segment_point_indices(index_from_f64("k", k)?)?;
         for (slot, i) in r.iter_mut().zip(indices) {
@@ -48,8 +49,8 @@ pub extern "C" fn bs_segment_indices(k: f64) -> i32 {
 }
 
 /// `result[0]` = count, `result[1..]` = the segments that control point i affects.
-#[no_mangle]
-pub extern "C" fn bs_segments_affected_by(i: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_segments_affected_by(i: f64) -> i32 {
     on_curve(|c, r| {
         let set = c.affected_segments(index_from_f64("i", i)?)?;
         let segments = set.as_slice();
@@ -62,8 +63,8 @@ pub extern "C" fn bs_segments_affected_by(i: f64) -> i32 {
 }
 
 /// `result[0]` = count, `result[1..]` = the hull of segment k, interleaved.
-#[no_mangle]
-pub extern "C" fn bs_segment_hull(k: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_segment_hull(k: f64) -> i32 {
     on_curve(|c, r| {
         let hull = c.segment_hull(index_from_f64("k", k)?)?;
         r[0] = hull.len() as f64;
@@ -75,8 +76,8 @@ pub extern "C" fn bs_segment_hull(k: f64) -> i32 {
 }
 
 /// `result` = `[segment, t, i0, i1, i2, i3, w0, w1, w2, w3]` at u.
-#[no_mangle]
-pub extern "C" fn bs_weights_at(u: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_weights_at(u: f64) -> i32 {
     on_curve(|c, r| {
         let w = c.weights_at(u)?;
         r[0] = w.segment as f64;
@@ -90,8 +91,8 @@ pub extern "C" fn bs_weights_at(u: f64) -> i32 {
 }
 
 /// Moves control point i of the current curve to (x, y).
-#[no_mangle]
-pub extern "C" fn bs_set_point(i: f64, x: f64, y: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_set_point(i: f64, x: f64, y: f64) -> i32 {
     with_session(|s| {
         let current = s.current;
         s.cursor = None;
@@ -108,8 +109,8 @@ pub extern "C" fn bs_set_point(i: f64, x: f64, y: f64) -> i32 {
 }
 
 /// Writes the coefficients of segments `first…` into staging (8 numbers each); returns how many.
-#[no_mangle]
-pub extern "C" fn bs_coefficients(first: usize) -> usize {
+#[wasm_bindgen]
+pub fn bs_coefficients(first: usize) -> usize {
     with_session_or(0, |s| match &s.slots[s.current] {
         Some(Resident::Uniform(curve)) => curve.coefficients_into(first, &mut s.staging),
         #[allow(unreachable_patterns)]
@@ -118,8 +119,8 @@ pub extern "C" fn bs_coefficients(first: usize) -> usize {
 }
 
 /// Writes Bézier points `first…` into staging; returns how many.
-#[no_mangle]
-pub extern "C" fn bs_bezier(first: usize) -> usize {
+#[wasm_bindgen]
+pub fn bs_bezier(first: usize) -> usize {
     with_session_or(0, |s| match &s.slots[s.current] {
         Some(Resident::Uniform(curve)) => curve.to_bezier_into(first, &mut s.staging),
         #[allow(unreachable_patterns)]
@@ -151,8 +152,8 @@ fn window(
 
 /// Writes comb teeth `first…` (4 numbers each) into staging; `result[0]` = how many,
 /// `result[1]` = the total.
-#[no_mangle]
-pub extern "C" fn bs_comb(per_segment: f64, scale: f64, first: usize) -> i32 {
+#[wasm_bindgen]
+pub fn bs_comb(per_segment: f64, scale: f64, first: usize) -> i32 {
     window(|curve, staging| {
         let per = index_from_f64("samplesPerSegment", per_segment)?;
         let count = curve.curvature_comb_into(per, scale, first, staging)?;
@@ -162,8 +163,8 @@ pub extern "C" fn bs_comb(per_segment: f64, scale: f64, first: usize) -> i32 {
 
 /// Writes basis-function values `first…` of point i into staging; `result[0]` = how many,
 /// `result[1]` = the total.
-#[no_mangle]
-pub extern "C" fn bs_basis(i: f64, per_segment: f64, first: usize) -> i32 {
+#[wasm_bindgen]
+pub fn bs_basis(i: f64, per_segment: f64, first: usize) -> i32 {
     window(|curve, staging| {
         let i = index_from_f64("i", i)?;
         let per = index_from_f64("samplesPerSegment", per_segment)?;
@@ -173,8 +174,8 @@ pub extern "C" fn bs_basis(i: f64, per_segment: f64, first: usize) -> i32 {
 }
 
 /// `result[0..4]` = the blending functions' derivatives of the given order (0–3) at t.
-#[no_mangle]
-pub extern "C" fn bs_blending(t: f64, order: f64) -> i32 {
+#[wasm_bindgen]
+pub fn bs_blending(t: f64, order: f64) -> i32 {
     with_session(|s| {
         status(s, |s| {
             let w = checked_blending_derivatives(t, index_from_f64("order", order)?)?;
@@ -186,8 +187,8 @@ pub extern "C" fn bs_blending(t: f64, order: f64) -> i32 {
 
 /// Samples `first…` of the single Bézier curve of the polygon in the first `len` input numbers
 /// into staging; `result[0]` = how many, `result[1]` = the total (`samples + 1`).
-#[no_mangle]
-pub extern "C" fn bs_polygon_bezier(len: usize, samples: f64, first: usize) -> i32 {
+#[wasm_bindgen]
+pub fn bs_polygon_bezier(len: usize, samples: f64, first: usize) -> i32 {
     with_session(|s| {
         status(s, |s| {
             let Session {
@@ -216,8 +217,8 @@ pub extern "C" fn bs_polygon_bezier(len: usize, samples: f64, first: usize) -> i
 }
 
 /// `result[0..16]` = M_BS row by row, the 1/6 factor included.
-#[no_mangle]
-pub extern "C" fn bs_basis_matrix() {
+#[wasm_bindgen]
+pub fn bs_basis_matrix() {
     with_session_or((), |s| {
         for (slot, v) in s.result.iter_mut().zip(BASIS_MATRIX.iter().flatten()) {
             *slot = *v;
