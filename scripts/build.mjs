@@ -5,10 +5,13 @@ import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs"
 import { join } from "node:path";
 import { gzipSync } from "node:zlib";
 import { buildApiDocs } from "./api-docs.mjs";
+import { writeCoreTables } from "./core-tables.mjs";
 import {
+  CUBIC_GLUE_NAME,
   CUBIC_WASM_FILE_NAME,
   ensureNodeModules,
-  ensureRustToolchain,
+  ensureWasmTools,
+  PACKAGE_GLUE_NAME,
   root,
   run,
   step,
@@ -18,65 +21,66 @@ import {
 const wasmOnly = process.argv.includes("--wasm");
 
 ensureNodeModules();
-ensureRustToolchain();
+ensureWasmTools();
 
 const wasmDir = join(root, "web", "src", "wasm");
 rmSync(wasmDir, { recursive: true, force: true });
 mkdirSync(wasmDir, { recursive: true });
-const compiled = (profile) =>
-  join(root, "target", "wasm32-unknown-unknown", profile, "bspline_wasm.wasm");
 
 /**
- * Builds the core into `out`: the package's module with general curves at opt-level 3 (the
- * sampling throughput of #7), or the uniform cubic module for the standalone element at
- * opt-level s and wasm-opt -Oz (its size, within the element's budget).
+ * Builds one module of crates/bspline-wasm with wasm-pack (cargo, wasm-bindgen, then wasm-opt
+ * with the flags of the crate's `[package.metadata.wasm-pack.profile.*]`) and copies its `.wasm`,
+ * its glue and the glue's declarations into web/src/wasm/ as `wasmName`, `<glue>.js` and
+ * `<glue>.d.ts`: the package's module with general curves (`--release`, opt-level 3: the sampling
+ * throughput), or the uniform cubic module for the standalone element (`--profile release-small`,
+ * opt-level s and wasm-opt -Oz: its size).
+ *
+ * Both are built under the same `--out-name`, because wasm-bindgen names the modules' imports
+ * after it (`./bspline_wasm_bg.js`): so the package's glue also instantiates the cubic module
+ * (`bspline-lab/wasm-cubic`), while the standalone element carries the cubic module's own glue.
  */
-function buildCore(features, out) {
-  const profile = features ? "release" : "release-small";
-  run("cargo", [
+function buildCore({ glue, wasmName, general }) {
+  const outDir = join(root, "target", "wasm-pack", glue);
+  rmSync(outDir, { recursive: true, force: true });
+  run("wasm-pack", [
+    "--quiet",
     "build",
-    "--profile",
-    profile,
-    "--package",
-    "bspline-wasm",
+    join(root, "crates", "bspline-wasm"),
     "--target",
-    "wasm32-unknown-unknown",
-    ...(features ? [] : ["--no-default-features"]),
+    "web",
+    "--no-pack",
+    "--out-dir",
+    outDir,
+    "--out-name",
+    PACKAGE_GLUE_NAME,
+    ...(general ? ["--release"] : ["--profile", "release-small"]),
+    ...(general ? [] : ["--", "--no-default-features"]),
   ]);
-  // The features are those the Rust target emits (SIMD among them, see .cargo/config.toml), all
-  // in every current browser and Node 20.
-  run("wasm-opt", [
-    // The small module: -Oz until nothing changes (--converge), a few hundred bytes less.
-    ...(features ? ["-O3"] : ["-Oz", "--converge"]),
-    "--enable-simd",
-    "--enable-bulk-memory",
-    "--enable-nontrapping-float-to-int",
-    "--enable-sign-ext",
-    "--enable-mutable-globals",
-    "--enable-multivalue",
-    "--enable-reference-types",
-    "--strip-debug",
-    "--strip-producers",
-    // The target_features section only tells linkers which features were enabled; engines
-    // ignore it.
-    "--strip-target-features",
-    compiled(profile),
-    "-o",
-    out,
-  ]);
+  cpSync(join(outDir, `${PACKAGE_GLUE_NAME}_bg.wasm`), join(wasmDir, wasmName));
+  const js = readFileSync(join(outDir, `${PACKAGE_GLUE_NAME}.js`), "utf8");
+  writeFileSync(
+    join(wasmDir, `${glue}.js`),
+    js.replace(`@ts-self-types="./${PACKAGE_GLUE_NAME}.d.ts"`, `@ts-self-types="./${glue}.d.ts"`),
+  );
+  cpSync(join(outDir, `${PACKAGE_GLUE_NAME}.d.ts`), join(wasmDir, `${glue}.d.ts`));
+  return join(wasmDir, wasmName);
 }
 
-step("Compiling the Rust core to WebAssembly (cargo, wasm-opt): the package's module");
-const wasmFile = join(wasmDir, WASM_FILE_NAME);
-buildCore(true, wasmFile);
+step("Compiling the Rust core to WebAssembly (wasm-pack): the package's module");
+const wasmFile = buildCore({ glue: PACKAGE_GLUE_NAME, wasmName: WASM_FILE_NAME, general: true });
 step("… and the uniform cubic module that the standalone element inlines");
-const cubicFile = join(wasmDir, CUBIC_WASM_FILE_NAME);
-buildCore(false, cubicFile);
+const cubicFile = buildCore({
+  glue: CUBIC_GLUE_NAME,
+  wasmName: CUBIC_WASM_FILE_NAME,
+  general: false,
+});
+
+const generated = join(root, "web", "src", "generated");
+mkdirSync(generated, { recursive: true });
+await writeCoreTables(wasmFile, cubicFile, join(generated, "core-abi.ts"));
 
 // The standalone build embeds the wasm bytes, gzip-compressed and base64-encoded, so that it
 // needs no second request (and no bundler configuration); DecompressionStream inflates them.
-const generated = join(root, "web", "src", "generated");
-mkdirSync(generated, { recursive: true });
 const wasmBytes = readFileSync(cubicFile);
 const gzipped = gzipSync(wasmBytes, { level: 9, memLevel: 9 });
 writeFileSync(
@@ -99,6 +103,18 @@ run("tsc", ["-p", "web/tsconfig.build.json"]);
 mkdirSync(join(dist, "wasm"), { recursive: true });
 cpSync(wasmFile, join(dist, "wasm", WASM_FILE_NAME));
 cpSync(cubicFile, join(dist, "wasm", CUBIC_WASM_FILE_NAME));
+// The glue ships minified, with its generated declarations beside it.
+for (const name of [PACKAGE_GLUE_NAME, CUBIC_GLUE_NAME]) {
+  run("esbuild", [
+    join(wasmDir, `${name}.js`),
+    "--format=esm",
+    "--target=es2022",
+    "--minify",
+    "--legal-comments=none",
+    `--outfile=${join(dist, "wasm", `${name}.js`)}`,
+  ]);
+  cpSync(join(wasmDir, `${name}.d.ts`), join(dist, "wasm", `${name}.d.ts`));
+}
 
 step("Bundling dist/standalone.js (one file, wasm inlined)");
 run("esbuild", [

@@ -60,10 +60,12 @@ export const SIZE_BUDGETS = [
   // (standalone.js exports it). #8's big-figure drawing (the static pass in slices, labels in
   // O(n)) and the figure's edit limits brought it to 70.4 KB; splitting the big modules along
   // their seams (curve.ts, the figure's document and pointer input, the element's figure) cost
-  // 0.4 KB of module boundaries: 70.9 KB. This line guards against growth.
+  // 0.4 KB of module boundaries: 70.9 KB. The wasm-bindgen boundary (the cubic module's glue, its
+  // externref table and start function, the generated export list and the transactional check)
+  // added 1.6 KB: 72.5 KB. The boundary issue allows 2 KB over 70.9; this line guards growth.
   {
     file: "dist/standalone.js",
-    maxGzipBytes: 71_500,
+    maxGzipBytes: 72_900,
     what: "the standalone element (JS with the inlined core)",
   },
 ];

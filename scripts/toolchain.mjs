@@ -1,7 +1,7 @@
 // Finds or installs every tool the build and the tests need, so that a fresh machine needs only
 // cargo (rustup) and node. Plain Node built-ins only: this runs before `npm ci`.
 import { execFileSync, spawnSync } from "node:child_process";
-import { existsSync, statSync } from "node:fs";
+import { existsSync, readFileSync, statSync } from "node:fs";
 import { delimiter, dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -11,6 +11,10 @@ export const WASM_FILE_NAME = "bspline_wasm_bg.wasm";
 /** The uniform cubic module (no general curves): the standalone element inlines it, and the
  * package ships it as `bspline-lab/wasm-cubic` for hosts that only need the notes' curve. */
 export const CUBIC_WASM_FILE_NAME = "bspline_cubic.wasm";
+/** The wasm-bindgen glue of each module (`--out-name`): `web/src/wasm/<name>.js` and `.d.ts`. One
+ * glue belongs to one module, and keeps the first instance it is given. */
+export const PACKAGE_GLUE_NAME = "bspline_wasm";
+export const CUBIC_GLUE_NAME = "bspline_cubic";
 export const CHROMIUM = process.env.CHROMIUM_PATH || "/usr/bin/chromium";
 
 // npm scripts put node_modules/.bin on PATH; make sure direct `node scripts/x.mjs` runs do too
@@ -56,7 +60,10 @@ function checkNode() {
   }
 }
 
-/** Rust and its wasm32 target (wasm-opt comes from the npm package binaryen). */
+/**
+ * Rust with the wasm32 target: `rust-toolchain.toml` names the target, and rustup installs it
+ * with the toolchain. Checked here only to say what is wrong when rustup is missing or too old.
+ */
 export function ensureRustToolchain() {
   checkNode();
   if (!output("cargo", ["--version"])) {
@@ -64,6 +71,8 @@ export function ensureRustToolchain() {
       "cargo was not found. Install Rust with rustup (https://rustup.rs), then run this command again.",
     );
   }
+  // `rustup show active-toolchain` installs what rust-toolchain.toml names, targets included.
+  output("rustup", ["show", "active-toolchain"]);
   const targets = output("rustup", ["target", "list", "--installed"]);
   if (targets === undefined) {
     fail(
@@ -71,9 +80,44 @@ export function ensureRustToolchain() {
     );
   }
   if (!targets.split("\n").includes("wasm32-unknown-unknown")) {
-    step("Installing the Rust target wasm32-unknown-unknown");
-    run("rustup", ["target", "add", "wasm32-unknown-unknown"]);
+    fail(
+      "rustup did not install the wasm32-unknown-unknown target that rust-toolchain.toml names " +
+        "(rustup 1.28 or newer does): run `rustup target add wasm32-unknown-unknown`.",
+    );
   }
+}
+
+/** The wasm-bindgen version that crates/bspline-wasm pins (`wasm-bindgen = "=X"`). */
+export function wasmBindgenVersion() {
+  const manifest = readFileSync(join(root, "crates", "bspline-wasm", "Cargo.toml"), "utf8");
+  const pinned = /^wasm-bindgen\s*=\s*\{[^}]*version\s*=\s*"=([0-9.]+)"/m.exec(manifest);
+  if (!pinned) fail("crates/bspline-wasm/Cargo.toml must pin wasm-bindgen exactly (=X.Y.Z)");
+  return pinned[1];
+}
+
+/** The wasm-pack version the build uses (installed from crates.io; npm's wasm-pack downloads a
+ * binary at install time, which fails on machines that only reach package registries). */
+export const WASM_PACK_VERSION = "0.15.1";
+
+/** `cargo install`s `crate` at `version` unless `command --version` already prints it. */
+function ensureCargoTool(command, crate, version) {
+  const found = output(command, ["--version"]);
+  if (found?.split(/\s+/).includes(version)) return;
+  step(
+    `Installing ${crate} ${version} from crates.io (cargo install; a few minutes, once per machine)` +
+      (found ? ` (found ${found})` : ""),
+  );
+  const started = Date.now();
+  run("cargo", ["install", crate, "--version", version]);
+  console.log(`${crate} ${version} installed in ${Math.round((Date.now() - started) / 1000)} s`);
+}
+
+/** wasm-pack and the wasm-bindgen CLI of the pinned version (wasm-pack would otherwise install
+ * the CLI itself on every build that finds none on PATH). */
+export function ensureWasmTools() {
+  ensureRustToolchain();
+  ensureCargoTool("wasm-bindgen", "wasm-bindgen-cli", wasmBindgenVersion());
+  ensureCargoTool("wasm-pack", "wasm-pack", WASM_PACK_VERSION);
 }
 
 /** `npm ci` when node_modules is missing or older than package-lock.json. */

@@ -12,7 +12,12 @@ import { init } from "./index.js";
 /** Loads the core; must be idempotent (the library's `init()` and `initWith()` are). */
 export type CoreLoader = () => Promise<void>;
 
-let loader: CoreLoader = () => init();
+/** The package's core by default. The standalone bundle (`__BSPLINE_GENERAL__` false: its core is
+ * the uniform cubic one) always sets its own, so the package's loader and glue stay out of it. */
+let loader: CoreLoader =
+  typeof __BSPLINE_GENERAL__ === "undefined" || __BSPLINE_GENERAL__
+    ? () => init()
+    : () => Promise.reject(new Error("bspline-lab: no core loader was set"));
 
 /** Replaces how the core is loaded (the standalone bundle inlines the bytes). */
 export function setCoreLoader(next: CoreLoader): void {

@@ -9,6 +9,7 @@
  * @module
  */
 import { initWith, type WasmInput } from "./loader.js";
+import glue from "./wasm/bspline_wasm.js";
 
 export * from "./api.js";
 
@@ -20,5 +21,5 @@ export * from "./api.js";
  *   it yourself.
  */
 export function init(input?: WasmInput): Promise<void> {
-  return initWith(input, () => new URL("./wasm/bspline_wasm_bg.wasm", import.meta.url));
+  return initWith(input, () => new URL("./wasm/bspline_wasm_bg.wasm", import.meta.url), glue);
 }

@@ -8,7 +8,7 @@
  * `init()` starts afresh.
  * @module
  */
-import { hasCore, installCore, instantiateCore } from "./core/raw.js";
+import { type CoreGlue, hasCore, installCore, instantiateCore } from "./core/raw.js";
 
 /** Anything `init()` accepts to locate or provide the compiled core. */
 export type WasmInput =
@@ -27,12 +27,14 @@ export function isReady(): boolean {
 }
 
 /**
- * Instantiates the core from `input`, or from `defaultInput()` when `input` is undefined.
+ * Instantiates the core from `input`, or from `defaultInput()` when `input` is undefined, through
+ * the entry point's wasm-bindgen `glue` (the package's or the uniform cubic module's).
  * Idempotent: later calls return the first call's promise; after a failure the next call retries.
  */
 export function initWith(
   input: WasmInput | undefined,
   defaultInput: () => WasmInput | Promise<WasmInput>,
+  glue: CoreGlue,
 ): Promise<void> {
   if (loading) return loading;
   loading = (async () => {
@@ -40,7 +42,7 @@ export function initWith(
     checkInput(given, true);
     const source = await given;
     checkInput(source, false);
-    installCore(await instantiateCore(await compile(source)));
+    installCore(await instantiateCore(await compile(source), glue));
   })();
   loading.catch(() => {
     loading = undefined;

@@ -5,6 +5,7 @@
  */
 import { readFile } from "node:fs/promises";
 import { initWith, type WasmInput } from "./loader.js";
+import glue from "./wasm/bspline_wasm.js";
 
 export * from "./api.js";
 
@@ -20,14 +21,14 @@ export function init(input?: WasmInput): Promise<void> {
   // null means "no argument" here as in the browser entry (whose default is then fetched); Node's
   // fetch cannot read the default file: URL, so read it from disk.
   if (input === undefined || input === null) {
-    return initWith(undefined, () => readFile(bundledWasm()));
+    return initWith(undefined, () => readFile(bundledWasm()), glue);
   }
   if (input instanceof URL && input.protocol === "file:") {
-    return initWith(undefined, () => readFile(input));
+    return initWith(undefined, () => readFile(input), glue);
   }
   if (typeof input === "string" && !/^(https?|data|blob):/i.test(input)) {
     const location = input.startsWith("file:") ? new URL(input) : input;
-    return initWith(undefined, () => readFile(location));
+    return initWith(undefined, () => readFile(location), glue);
   }
-  return initWith(input, bundledWasm);
+  return initWith(input, bundledWasm, glue);
 }

@@ -8,12 +8,13 @@
  */
 
 import { typedArrayName, typedLength } from "./core/stream.js";
+import { CORE_LIMITS } from "./generated/core-abi.js";
 import { MAX_POINT_COUNT } from "./limits.js";
 
 /** Largest accepted coordinate magnitude. Every output of the core (points, derivatives up to
  * order 3, Bézier points, coefficients) is a combination of the inputs with weights of total size
  * below 100, so inputs up to 1e300 can never overflow to Infinity. */
-export const MAX_ABS_COORDINATE = 1e300;
+export const MAX_ABS_COORDINATE = CORE_LIMITS.maxAbsCoordinate;
 
 /** A point as a pair. */
 export type PointTuple = readonly [number, number];

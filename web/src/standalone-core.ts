@@ -8,6 +8,7 @@
 import { setCoreLoader } from "./core-source.js";
 import { WASM_GZIP_BASE64 } from "./generated/wasm-inline.js";
 import { initWith, type WasmInput } from "./loader.js";
+import glue from "./wasm/bspline_cubic.js";
 
 /** Decodes base64 without `fetch`. */
 export function decodeBase64(text: string): Uint8Array {
@@ -26,7 +27,7 @@ async function inlineBytes(): Promise<ArrayBuffer> {
 
 /** Loads the core: from `input` if given, else from the inlined bytes. Idempotent. */
 export function init(input?: WasmInput): Promise<void> {
-  return initWith(input, inlineBytes);
+  return initWith(input, inlineBytes, glue);
 }
 
 /** Makes `<bspline-demo>` load the core from the inlined bytes. */

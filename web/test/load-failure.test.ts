@@ -6,15 +6,20 @@ import { describe, expect, it } from "vitest";
 import { translator } from "../src/i18n/index.js";
 import { classifyLoadFailure, loadFailureMessage } from "../src/load-failure.js";
 import { initWith } from "../src/loader.js";
+import glue from "../src/wasm/bspline_wasm.js";
 
 const en = translator("en");
 const de = translator("de");
 
 async function failure(input: Parameters<typeof initWith>[0]): Promise<unknown> {
   try {
-    await initWith(input, () => {
-      throw new Error("no default in this test");
-    });
+    await initWith(
+      input,
+      () => {
+        throw new Error("no default in this test");
+      },
+      glue,
+    );
   } catch (error) {
     return error;
   }

@@ -32,6 +32,10 @@ mod dispatch;
 #[cfg(feature = "general")]
 mod general;
 mod session;
+// Read at build time from the package module only (scripts/core-tables.mjs): the standalone
+// element's module stays without them.
+#[cfg(feature = "general")]
+mod tables;
 mod uniform;
 
 use bspline_core::{CurveError, UniformCubicBSpline, MAX_POINT_COUNT};

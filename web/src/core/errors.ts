@@ -5,6 +5,7 @@
  * (so the `.wasm` carries no float-to-string code).
  * @module
  */
+import { CORE_LIMITS } from "../generated/core-abi.js";
 
 /** The argument names of the core's name codes, in the order of `NAMES` in the crate. */
 const NAMES = [
@@ -25,7 +26,7 @@ const NAMES = [
   "n",
 ];
 
-const MAX_DEGREE = 32;
+const { maxAbsCoordinate, maxDegree, minWeight, maxWeight } = CORE_LIMITS;
 
 const AXES = ["x", "y"];
 
@@ -65,7 +66,7 @@ const MESSAGES: Readonly<Record<number, Words>> = {
   2: (n) => `points must be a flat array [x0, y0, x1, y1, ...] of even length, got length ${n[0]}`,
   3: (n) => `points[${n[0]}].${AXES[n[1]]} is not a finite number`,
   4: (n) =>
-    `points[${n[0]}].${AXES[n[1]]} = ${n[2]} exceeds the largest accepted magnitude ${1e300}`,
+    `points[${n[0]}].${AXES[n[1]]} = ${n[2]} exceeds the largest accepted magnitude ${maxAbsCoordinate}`,
   5: (n) => outOfDomain(NAMES[n[0]] ?? "?", n[1], n[2], n[3]),
   6: (n) =>
     NAMES[n[0]] === "k"
@@ -82,11 +83,12 @@ const MESSAGES: Readonly<Record<number, Words>> = {
   14: (n) =>
     `sampleBezierOfPolygon: points² × (samples + 1) = ${n[0]} exceeds ${n[1]} (de Casteljau is O(n²) per sample)`,
   15: (n) => `not enough memory for ${n[0]} bytes`,
+  16: () => "bspline-lab: internal error 16 (the core was asked about a curve it does not hold)",
   17: (n) =>
     n[0] === 0
       ? "degree must be at least 1, got 0"
-      : n[0] > MAX_DEGREE
-        ? `degree = ${n[0]} exceeds the largest supported degree ${MAX_DEGREE}`
+      : n[0] > maxDegree
+        ? `degree = ${n[0]} exceeds the largest supported degree ${maxDegree}`
         : `a curve of degree ${n[0]} needs at least ${n[0] + 1} control points, got ${n[1]}`,
   18: (n) =>
     `knots must have n + degree + 1 = ${n[1] + n[2] + 1} entries (n = ${n[1]} control points, degree ${n[2]}), got ${n[0]}`,
@@ -94,7 +96,7 @@ const MESSAGES: Readonly<Record<number, Words>> = {
     `a knot vector of degree ${n[1]} needs at least 2 * degree + 2 = ${2 * n[1] + 2} knots, got ${n[0]}`,
   20: (n) =>
     Number.isFinite(n[1])
-      ? `knots[${n[0]}] = ${n[1]} exceeds the largest accepted magnitude ${1e300}`
+      ? `knots[${n[0]}] = ${n[1]} exceeds the largest accepted magnitude ${maxAbsCoordinate}`
       : `knots[${n[0]}] = ${n[1]} is not a finite number`,
   21: (n) =>
     `knots[${n[0]}] = ${n[1]} is less than knots[${n[0] - 1}] = ${n[2]}: knots must be non-decreasing`,
@@ -107,7 +109,7 @@ const MESSAGES: Readonly<Record<number, Words>> = {
       ? `weights[${n[0]}] = ${n[1]} is not a finite number`
       : n[1] <= 0
         ? `weights[${n[0]}] = ${n[1]} must be positive`
-        : `weights[${n[0]}] = ${n[1]} is outside the accepted range [${1e-100}, ${1e100}]`,
+        : `weights[${n[0]}] = ${n[1]} is outside the accepted range [${minWeight}, ${maxWeight}]`,
   26: (n) => `order must be between 0 and the degree ${n[1]}, got ${n[0]}`,
   27: (n) => `the derivative of order ${n[0]} at u = ${n[1]} is too large to represent`,
   28: (n) =>
@@ -116,8 +118,16 @@ const MESSAGES: Readonly<Record<number, Words>> = {
   30: (n) =>
     `${n[1] === 3 ? "a closed interpolating curve needs" : "an interpolating curve needs"} at least ${n[1]} data points, got ${n[0]}`,
   31: (n) =>
-    `the interpolating curve's control point ${n[0]} would have ${AXES[n[1]]} = ${n[2]}, beyond the largest accepted magnitude ${1e300} (data coordinates up to ${1.25e299} always fit)`,
+    `the interpolating curve's control point ${n[0]} would have ${AXES[n[1]]} = ${n[2]}, beyond the largest accepted magnitude ${maxAbsCoordinate} (data coordinates up to ${maxAbsCoordinate / 8} always fit)`,
+  254: () =>
+    "bspline-lab: internal error 254 (an operation of the uniform cubic curve was called on a general one)",
+  255: () => "bspline-lab: internal error 255 (the core was called while it was busy)",
 };
+
+/** Whether the status `code` has its wording here (a unit test checks every code of the core). */
+export function hasWording(code: number): boolean {
+  return Object.hasOwn(MESSAGES, code);
+}
 
 /** Kind codes of the record (`ErrorKind` in the core). */
 const TYPE_KIND = 0;
@@ -125,9 +135,8 @@ const TYPE_KIND = 0;
 /** The error for a non-zero status; `record` is the result area after the failed call. */
 export function coreError(code: number, record: Float64Array): Error {
   const words = MESSAGES[code];
-  if (!words) {
-    return new Error(`bspline-lab: internal error ${code} (the core was called out of order)`);
-  }
+  if (!words) return new Error(`bspline-lab: internal error ${code} (unknown status)`);
   const message = words(record.subarray(1, 5));
+  if (code === 16 || code >= 254) return new Error(message);
   return record[5] === TYPE_KIND ? new TypeError(message) : new RangeError(message);
 }

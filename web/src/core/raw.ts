@@ -8,107 +8,29 @@
  * re-created whenever `memory.buffer` changed, and no view is ever handed to a caller.
  * @module
  */
+import { ABI_VERSION, CORE_EXPORTS, GENERAL_EXPORTS } from "../generated/core-abi.js";
+import type { InitOutput as CubicExports } from "../wasm/bspline_cubic.js";
+import type { InitOutput as PackageExports } from "../wasm/bspline_wasm.js";
 import { coreError } from "./errors.js";
 
-/** The exports of the core module; numbers in, status codes and numbers out. */
-export interface RawExports {
-  readonly memory: WebAssembly.Memory;
-  bs_abi_version(): number;
-  bs_result(): number;
-  bs_staging(): number;
-  bs_staging_len(): number;
-  bs_input(len: number): number;
-  bs_load(slot: number, len: number, closed: number): number;
-  bs_select(slot: number): number;
-  bs_release(slot: number): void;
-  bs_segment_count(): number;
-  bs_point_at(u: number): number;
-  bs_derivative_at(u: number, order: number): number;
-  bs_join(j: number): number;
-  bs_curvature_at(u: number): number;
-  bs_segment_coefficients(k: number): number;
-  bs_segment_indices(k: number): number;
-  bs_segments_affected_by(i: number): number;
-  bs_segment_hull(k: number): number;
-  bs_weights_at(u: number): number;
-  bs_set_point(i: number, x: number, y: number): number;
-  bs_sample_begin(perSegment: number, method: number): number;
-  bs_sample_next(): number;
-  bs_coefficients(first: number): number;
-  bs_bezier(first: number): number;
-  bs_comb(perSegment: number, scale: number, first: number): number;
-  bs_basis(i: number, perSegment: number, first: number): number;
-  bs_blending(t: number, order: number): number;
-  bs_polygon_bezier(len: number, samples: number, first: number): number;
-  bs_basis_matrix(): void;
-  bs_info(): number;
-}
+/**
+ * The exports every core module has (numbers in, status codes and numbers out): the uniform
+ * cubic module's, as wasm-bindgen declares them in its generated `.d.ts`.
+ */
+export type RawExports = CubicExports;
 
 /** The exports of general curves (any degree, knots, weights): in the package's module, not in
- * the standalone element's. */
-export interface RawGeneralExports {
-  bs_load_general(
-    slot: number,
-    coordsLength: number,
-    degree: number,
-    knotsLength: number,
-    weighted: number,
-    weightsLength: number,
-    closed: number,
-  ): number;
-  bs_de_boor(u: number): number;
-  bs_insert_knot(u: number): number;
-  bs_bezier_segments(): number;
-  bs_interpolate(length: number, closed: number): number;
-  bs_knot_vector(kind: number, n: number, degree: number): number;
-  bs_check_point(i: number, x: number, y: number, n: number): number;
-}
+ * the standalone element's. Generated too: the package module's beyond the cubic one's. */
+export type RawGeneralExports = Omit<PackageExports, keyof CubicExports>;
 
-const GENERAL: readonly (keyof RawGeneralExports)[] = [
-  "bs_load_general",
-  "bs_de_boor",
-  "bs_insert_knot",
-  "bs_bezier_segments",
-  "bs_interpolate",
-  "bs_knot_vector",
-  "bs_check_point",
-];
+/**
+ * A module's wasm-bindgen glue: its default export instantiates a compiled module and returns the
+ * instance's exports. The glue keeps the first instance it finishes for good, so it is only ever
+ * handed a module that {@link instantiateCore} has proved to be the core.
+ */
+export type CoreGlue = (options: { module_or_path: WebAssembly.Module }) => Promise<RawExports>;
 
-/** The interface version this module speaks (`ABI_VERSION` in the crate). */
-export const ABI_VERSION = 1;
-
-const REQUIRED: readonly (keyof RawExports)[] = [
-  "memory",
-  "bs_abi_version",
-  "bs_result",
-  "bs_staging",
-  "bs_staging_len",
-  "bs_input",
-  "bs_load",
-  "bs_select",
-  "bs_release",
-  "bs_segment_count",
-  "bs_point_at",
-  "bs_derivative_at",
-  "bs_join",
-  "bs_curvature_at",
-  "bs_segment_coefficients",
-  "bs_segment_indices",
-  "bs_segments_affected_by",
-  "bs_segment_hull",
-  "bs_weights_at",
-  "bs_set_point",
-  "bs_sample_begin",
-  "bs_sample_next",
-  "bs_coefficients",
-  "bs_bezier",
-  "bs_comb",
-  "bs_basis",
-  "bs_blending",
-  "bs_polygon_bezier",
-  "bs_basis_matrix",
-  "bs_info",
-];
+export { ABI_VERSION };
 
 /** The instantiated core with fresh views of its areas. */
 export class Core {
@@ -122,8 +44,8 @@ export class Core {
 
   constructor(raw: RawExports) {
     this.raw = raw;
-    const all = raw as unknown as Partial<RawGeneralExports>;
-    this.general = GENERAL.every((name) => typeof all[name] === "function")
+    const all = raw as unknown as Partial<Record<string, unknown>>;
+    this.general = GENERAL_EXPORTS.every((name) => typeof all[name] === "function")
       ? (raw as unknown as RawGeneralExports)
       : undefined;
     this.stagingLength = raw.bs_staging_len();
@@ -188,25 +110,45 @@ export class Core {
 }
 
 /**
- * Instantiates the core from compiled code and checks that it is the module this package speaks
- * to (its exports and interface version), so that a wrong module is refused before it is used.
+ * Instantiates the core from compiled code through its wasm-bindgen glue, after checking that it
+ * is the module this package speaks to: its exports (the names come from the built modules, see
+ * scripts/core-tables.mjs) and its interface version, read from an instance of its own that the
+ * glue never sees. A wrong module is refused before the glue keeps it, so `init()` can be retried.
  */
-export async function instantiateCore(module: WebAssembly.Module): Promise<Core> {
-  const instance = await WebAssembly.instantiate(module, {});
-  const raw = instance.exports as unknown as RawExports;
-  const missing = REQUIRED.filter((name) => !(name in instance.exports));
+export async function instantiateCore(module: WebAssembly.Module, glue: CoreGlue): Promise<Core> {
+  const exported = new Set(WebAssembly.Module.exports(module).map((e) => e.name));
+  const missing = CORE_EXPORTS.filter((name) => !exported.has(name));
   if (missing.length > 0) {
     throw new TypeError(
       `init(input): this WebAssembly module is not the bspline-lab core (it lacks ${missing.slice(0, 3).join(", ")})`,
     );
   }
-  const version = raw.bs_abi_version();
+  const version = (await probe(module)).bs_abi_version();
   if (version !== ABI_VERSION) {
     throw new TypeError(
       `init(input): this bspline-lab core speaks version ${version} of the interface, this package version ${ABI_VERSION}`,
     );
   }
-  return new Core(raw);
+  return new Core(await glue({ module_or_path: module }));
+}
+
+/**
+ * An instance of `module` outside any glue, to ask its interface version: each import it declares
+ * gets a function that does nothing (asking the version calls none of them).
+ */
+async function probe(module: WebAssembly.Module): Promise<Pick<RawExports, "bs_abi_version">> {
+  const imports: Record<string, Record<string, () => void>> = {};
+  for (const { module: from, name, kind } of WebAssembly.Module.imports(module)) {
+    if (kind !== "function") {
+      throw new TypeError(
+        `init(input): this WebAssembly module is not the bspline-lab core (it imports a ${kind})`,
+      );
+    }
+    imports[from] ??= {};
+    imports[from][name] = () => {};
+  }
+  const instance = await WebAssembly.instantiate(module, imports);
+  return instance.exports as unknown as Pick<RawExports, "bs_abi_version">;
 }
 
 let current: Core | undefined;

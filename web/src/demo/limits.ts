@@ -6,6 +6,7 @@
  * @module
  */
 
+import { CORE_LIMITS } from "../generated/core-abi.js";
 import { MAX_FIGURE_POINTS } from "../limits.js";
 
 export const SAMPLE_STEP_RANGE = { min: 0.01, max: 0.5 } as const;
@@ -19,8 +20,8 @@ export const DEGREE_RANGE = { min: 1, max: 7 } as const;
 /** More knots than this are not read (n + degree + 1 for the most points). */
 export const MAX_KNOTS = MAX_POINTS + DEGREE_RANGE.max + 1;
 export const MAX_ABS_KNOT = 1e6;
-/** The weights the core accepts (MIN_WEIGHT, MAX_WEIGHT in bspline-core's bspline.rs). */
-export const WEIGHT_RANGE = { min: 1e-100, max: 1e100 } as const;
+/** The weights the core accepts (generated from the core's MIN_WEIGHT and MAX_WEIGHT). */
+export const WEIGHT_RANGE = { min: CORE_LIMITS.minWeight, max: CORE_LIMITS.maxWeight } as const;
 
 /** A knot a link holds (and an import accepts). */
 export const knotOk = (t: number): boolean => Number.isFinite(t) && Math.abs(t) <= MAX_ABS_KNOT;
