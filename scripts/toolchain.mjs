@@ -71,8 +71,9 @@ export function ensureRustToolchain() {
       "cargo was not found. Install Rust with rustup (https://rustup.rs), then run this command again.",
     );
   }
-  // `rustup show active-toolchain` installs what rust-toolchain.toml names, targets included.
-  output("rustup", ["show", "active-toolchain"]);
+  // With no arguments, `rustup toolchain install` (rustup ≥ 1.28) installs what
+  // rust-toolchain.toml names, its targets and components included; instant when all are there.
+  output("rustup", ["toolchain", "install"]);
   const targets = output("rustup", ["target", "list", "--installed"]);
   if (targets === undefined) {
     fail(
