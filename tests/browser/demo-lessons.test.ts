@@ -4,7 +4,7 @@
  * Build first: `node scripts/build.mjs`. DEMO_SITE=<dir> tests another build of the site.
  */
 import { describe, expect, it } from "vitest";
-import { LESSONS } from "../../web/src/demo/lessons.js";
+import { LESSONS } from "../../web/src/demo/page/course.js";
 import { coords, handles, open, segments, startSite } from "./demo-helpers.js";
 
 startSite();

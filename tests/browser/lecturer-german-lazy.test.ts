@@ -6,7 +6,7 @@
 import { readdirSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
-import { demoDe } from "../../web/src/i18n/demo-de.js";
+import { demoDe } from "../../web/src/i18n/de/demo.js";
 import { collectErrors, newPage, SITE } from "./harness.js";
 import { SEVEN, site, startSite } from "./lecturer-helpers.js";
 

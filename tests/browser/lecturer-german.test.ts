@@ -1,9 +1,9 @@
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
-import { LESSONS } from "../../web/src/demo/lessons.js";
-import { loadLocale } from "../../web/src/i18n/demo.js";
-import { demoDe } from "../../web/src/i18n/demo-de.js";
-import { lessonText } from "../../web/src/i18n/lessons.js";
+import { LESSONS } from "../../web/src/demo/page/course.js";
+import { demoDe } from "../../web/src/i18n/de/demo.js";
+import { loadLocale } from "../../web/src/i18n/demo-translator.js";
+import { lessonText } from "../../web/src/i18n/lesson-texts.js";
 import { collectErrors, newPage } from "./harness.js";
 import { axeViolations, openDemo, SEVEN, SHOTS, site, startSite } from "./lecturer-helpers.js";
 

@@ -10,7 +10,7 @@ import { join } from "node:path";
 import { gzipSync } from "node:zlib";
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { LESSONS } from "../../web/src/demo/lessons.js";
+import { LESSONS } from "../../web/src/demo/page/course.js";
 import { launchBrowser, newPage, ROOT, SITE, type StaticServer, serveStatic } from "./harness.js";
 
 const STRICT = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";

@@ -4,6 +4,7 @@
  * @module
  */
 
+export { isReady, type WasmInput } from "./core/loader.js";
 export type {
   BezierSegments,
   CurveOptions,
@@ -13,20 +14,19 @@ export type {
   SampleOptions,
   Vec2,
   WeightsAtParameter,
-} from "./curve.js";
+} from "./curve/bspline-curve.js";
 export {
   BASIS_MATRIX,
   BSplineCurve,
   blendingDerivatives,
   blendingFunctions,
   sampleBezierOfPolygon,
-} from "./curve.js";
-export { clampedKnots, periodicKnots, uniformKnots } from "./knots.js";
-export { MAX_POINT_COUNT } from "./limits.js";
-export { isReady, type WasmInput } from "./loader.js";
+} from "./curve/bspline-curve.js";
+export { clampedKnots, periodicKnots, uniformKnots } from "./curve/knots.js";
+export { MAX_POINT_COUNT } from "./curve/limits.js";
 export {
   MAX_ABS_COORDINATE,
   type PointObject,
   type PointsInput,
   type PointTuple,
-} from "./points.js";
+} from "./curve/points.js";

@@ -8,7 +8,7 @@
  * ```
  * @module
  */
-import { initWith, type WasmInput } from "./loader.js";
+import { initWith, type WasmInput } from "./core/loader.js";
 
 export * from "./api.js";
 

@@ -4,7 +4,7 @@
  * @module
  */
 import { readFile } from "node:fs/promises";
-import { initWith, type WasmInput } from "./loader.js";
+import { initWith, type WasmInput } from "./core/loader.js";
 
 export * from "./api.js";
 

@@ -12,9 +12,9 @@
  * @module
  */
 // Explicit calls rather than bare side-effect imports: package.json's `sideEffects` would let a
-// bundler drop `import "./element.js"`.
-import { BSplineDemoElement, defineBSplineDemo } from "./element.js";
-import { init, useInlinedCore } from "./standalone-core.js";
+// bundler drop `import "./element/element.js"`.
+import { BSplineDemoElement, defineBSplineDemo } from "./element/element.js";
+import { init, useInlinedCore } from "./element/inlined-core.js";
 
 useInlinedCore();
 defineBSplineDemo();

@@ -4,7 +4,7 @@
  * @module
  */
 import type { Figure } from "../figure/index.js";
-import type { Player } from "../player.js";
+import type { Player } from "../model/player.js";
 
 export interface DemoApp {
   readonly figure: Figure;

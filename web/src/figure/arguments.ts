@@ -4,8 +4,9 @@
  * an index of a control point and an affine map; and copies of points.
  * @module
  */
-import type { Affine, WorldPoint } from "../model.js";
-import { toFlatCoordinates } from "../points.js";
+
+import { toFlatCoordinates } from "../curve/points.js";
+import type { Affine, WorldPoint } from "../model/model.js";
 
 /** Points in either accepted shape, as the figure's constructor and `setPoints` take them. */
 export type PointsArg =

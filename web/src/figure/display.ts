@@ -13,7 +13,7 @@ import {
   LAYER_KEYS,
   type Layers,
   type SampleMethod,
-} from "../model.js";
+} from "../model/model.js";
 import { readOverlay } from "./overlay.js";
 import type { OverlayPath, Selection } from "./types.js";
 

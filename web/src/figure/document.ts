@@ -9,9 +9,10 @@
  * edit either applies completely or, on a library error, changes nothing and reports it.
  * @module
  */
-import type { BSplineCurve } from "../curve.js";
-import { isReady } from "../loader.js";
-import type { Affine, WorldPoint } from "../model.js";
+
+import { isReady } from "../core/loader.js";
+import type { BSplineCurve } from "../curve/bspline-curve.js";
+import type { Affine, WorldPoint } from "../model/model.js";
 import {
   checkIndex,
   copyPoints,

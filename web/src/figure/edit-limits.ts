@@ -4,7 +4,7 @@
  * limit is refused, so a figure loaded past one can still be repaired.
  * @module
  */
-import type { WorldPoint } from "../model.js";
+import type { WorldPoint } from "../model/model.js";
 import type { FigureOptions } from "./types.js";
 
 /** What an edit may leave (see `FigureOptions.limits`); checked by every recorded edit. */

@@ -4,8 +4,8 @@
  * insertion asks the curve for its finer control points (and frees the curve it made).
  * @module
  */
-import type { BSplineCurve } from "../curve.js";
-import type { Affine, WorldPoint } from "../model.js";
+import type { BSplineCurve } from "../curve/bspline-curve.js";
+import type { Affine, WorldPoint } from "../model/model.js";
 import type { Remap } from "./document.js";
 import type { SplineSettings } from "./spline.js";
 

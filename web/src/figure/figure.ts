@@ -5,9 +5,9 @@
  * the message area, the view (canvas, theme, redraws) and the exports.
  * @module
  */
-import type { BSplineCurve } from "../curve.js";
+import type { BSplineCurve } from "../curve/bspline-curve.js";
 import { type Locale, resolveLocale } from "../i18n/index.js";
-import type { Affine, Layers, SampleMethod, WorldPoint } from "../model.js";
+import type { Affine, Layers, SampleMethod, WorldPoint } from "../model/model.js";
 import { checkIndex, copyPoints, type PointsArg } from "./arguments.js";
 import * as commands from "./commands.js";
 import { type ExportOptions, figureToPNG, figureToSVG } from "./export.js";

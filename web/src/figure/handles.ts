@@ -5,7 +5,7 @@
  * @module
  */
 import { type Translator, translator } from "../i18n/index.js";
-import type { WorldPoint } from "../model.js";
+import type { WorldPoint } from "../model/model.js";
 import { handleName } from "./labels.js";
 import { dataHandleName } from "./spline-labels.js";
 import type { Selection } from "./types.js";

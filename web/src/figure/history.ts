@@ -7,7 +7,7 @@
  * present entry instead of adding one, until {@link History.breakCoalescing} or another commit.
  * @module
  */
-import type { WorldPoint } from "../model.js";
+import type { WorldPoint } from "../model/model.js";
 import { type SplineSettings, sameSpline, UNIFORM_CUBIC } from "./spline.js";
 
 /** One undoable state. */

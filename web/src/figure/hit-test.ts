@@ -4,7 +4,7 @@
  * The curve is tested against the library's samples (`BSplineCurve.sample`), segment by segment.
  * @module
  */
-import type { WorldPoint } from "../model.js";
+import type { WorldPoint } from "../model/model.js";
 
 /** Hit radius in CSS pixels by pointer type: bigger for touch than for a mouse. */
 export const HIT_RADIUS = Object.freeze({ mouse: 10, pen: 14, touch: 22 });

@@ -5,9 +5,9 @@
  * @module
  */
 
-import type { BSplineCurve } from "../curve.js";
+import type { BSplineCurve } from "../curve/bspline-curve.js";
 import { type Translator, translator } from "../i18n/index.js";
-import { minimumPoints, subscript } from "../model.js";
+import { minimumPoints, subscript } from "../model/model.js";
 
 export { subscript };
 

@@ -5,7 +5,7 @@
  * @module
  */
 import { resolveLocale, translator } from "../i18n/index.js";
-import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model.js";
+import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model/model.js";
 import { readPoints } from "./arguments.js";
 import { readLimits } from "./edit-limits.js";
 import type { FigureConfig } from "./parts.js";

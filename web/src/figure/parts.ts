@@ -10,12 +10,12 @@
  * @module
  */
 import { type Locale, type Translator, translator } from "../i18n/index.js";
-import type { Layers, SampleMethod, WorldPoint } from "../model.js";
+import type { Layers, SampleMethod, WorldPoint } from "../model/model.js";
 import { copyPoints } from "./arguments.js";
 import { DisplayState } from "./display.js";
 import { PointDocument } from "./document.js";
-import { buildFigureElements } from "./dom.js";
 import type { EditLimits } from "./edit-limits.js";
+import { buildFigureElements } from "./elements.js";
 import { type ExportOptions, type ExportSource, isDarkColour } from "./export.js";
 import type { Figure } from "./figure.js";
 import { PointHandles } from "./handles.js";

@@ -6,8 +6,8 @@
  * the renderer.
  * @module
  */
-import type { BSplineCurve } from "../curve.js";
-import { screenPoint, type WorldPoint } from "../model.js";
+import type { BSplineCurve } from "../curve/bspline-curve.js";
+import { screenPoint, type WorldPoint } from "../model/model.js";
 import { newPointIndex } from "./edits.js";
 import { type Hit, hitRadiusFor, hitTest, nearestCurveSegment } from "./hit-test.js";
 import type { InteractionHost } from "./interaction.js";

@@ -14,8 +14,8 @@
  * knots never change). The knot vector's layout is the library's documented one.
  * @module
  */
-import type { BSplineCurve } from "../curve.js";
-import { subscript } from "../model.js";
+import type { BSplineCurve } from "../curve/bspline-curve.js";
+import { subscript } from "../model/model.js";
 
 export interface SpanGeometry {
   /** False for the notes' uniform cubic curve. */

@@ -5,7 +5,7 @@
  * @module
  */
 import { resolveLocale, type StringKey, translator } from "../i18n/index.js";
-import { subscript } from "../model.js";
+import { subscript } from "../model/model.js";
 import type { SpanGeometry } from "./spans.js";
 import type { SplineSettings } from "./spline.js";
 

@@ -8,10 +8,11 @@
  * default, with the fast path and every uniform-cubic member of `BSplineCurve`.
  * @module
  */
-import { BSplineCurve, type CurveOptions } from "../curve.js";
-import { clampedKnots } from "../knots.js";
-import { isReady } from "../loader.js";
-import { minimumPoints, type WorldPoint } from "../model.js";
+
+import { isReady } from "../core/loader.js";
+import { BSplineCurve, type CurveOptions } from "../curve/bspline-curve.js";
+import { clampedKnots } from "../curve/knots.js";
+import { minimumPoints, type WorldPoint } from "../model/model.js";
 
 /** The curve options of a figure, immutable (a change makes a new object). */
 export interface SplineSettings {

@@ -163,7 +163,7 @@ export const FIGURE_CSS = `
 }
 `;
 
-import { adoptSheet, constructedSheet } from "../dom.js";
+import { adoptSheet, constructedSheet } from "./csp-dom.js";
 
 /**
  * The layer's CSS: the constructable `CSSStyleSheet` in a browser, the CSS text where

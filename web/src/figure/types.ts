@@ -3,7 +3,7 @@
  * @module
  */
 
-import type { Layers, SampleMethod, WorldPoint } from "../model.js";
+import type { Layers, SampleMethod, WorldPoint } from "../model/model.js";
 
 /** What is selected: a control point, a segment (0-based, the notes' Q_{index+3}) or nothing. */
 export type Selection =

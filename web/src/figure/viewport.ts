@@ -12,7 +12,7 @@ import {
   type ScreenPoint,
   screenPoint,
   type WorldPoint,
-} from "../model.js";
+} from "../model/model.js";
 
 /** Parameters of a {@link Viewport}. */
 export interface ViewportInit {

@@ -20,10 +20,10 @@
  * {@link translators}) adds the tables of the demo's own panels (`demo-en.ts`, `demo-de.ts`).
  * @module
  */
-import { de } from "./de.js";
-import { en, type StringKey } from "./en.js";
+import { de } from "./de/strings.js";
+import { en, type StringKey } from "./en/strings.js";
 
-export type { StringKey } from "./en.js";
+export type { StringKey } from "./en/strings.js";
 
 /** The languages with a complete table, in the order the language menu lists them. */
 export const LOCALES = { en, de } as const;

@@ -7,7 +7,7 @@ import {
   readmeTable,
   replaceReadmeTable,
 } from "../../../scripts/attribute-reference.mjs";
-import { ATTRIBUTE_REFERENCE, attributeTableMarkdown } from "../../src/element-attribute-docs.js";
+import { ATTRIBUTE_REFERENCE, attributeTableMarkdown } from "../../src/element/attribute-docs.js";
 
 const readme = readFileSync(new URL("../../../README.md", import.meta.url), "utf8");
 

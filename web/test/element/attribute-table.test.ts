@@ -6,8 +6,8 @@ import {
   ATTRIBUTE_DOCS,
   ATTRIBUTE_REFERENCE,
   attributeTableMarkdown,
-} from "../../src/element-attribute-docs.js";
-import { ATTRIBUTE_TABLE } from "../../src/element-attribute-table.js";
+} from "../../src/element/attribute-docs.js";
+import { ATTRIBUTE_TABLE } from "../../src/element/attribute-table.js";
 
 describe("ATTRIBUTE_TABLE", () => {
   it("gives every attribute a property, a value and a default, and documents no other", () => {

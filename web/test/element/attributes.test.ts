@@ -1,6 +1,6 @@
 // Attribute parsing of <bspline-demo> (web/src/element-attributes.ts): pure, no DOM, no wasm.
 import { describe, expect, it } from "vitest";
-import { ATTRIBUTES, type AttributeName } from "../../src/element-attribute-table.js";
+import { ATTRIBUTES, type AttributeName } from "../../src/element/attribute-table.js";
 import {
   attributesFromQuery,
   LAYER_NAMES,
@@ -11,9 +11,9 @@ import {
   parsePoints,
   resolveConfig,
   tooFewPointsMessage,
-} from "../../src/element-attributes.js";
-import { LESSON_PRESETS as LESSONS } from "../../src/lessons.js";
-import { DEFAULT_LAYERS } from "../../src/model.js";
+} from "../../src/element/attributes.js";
+import { LESSON_PRESETS as LESSONS } from "../../src/lessons/catalogue.js";
+import { DEFAULT_LAYERS } from "../../src/model/model.js";
 
 const attrs =
   (values: Partial<Record<AttributeName, string>>) =>

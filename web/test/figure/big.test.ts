@@ -5,7 +5,7 @@ import { RecordingContext } from "../../src/figure/recording-context.js";
 import { renderFigure } from "../../src/figure/render.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { Viewport } from "../../src/figure/viewport.js";
-import { DEFAULT_LAYERS, type WorldPoint } from "../../src/model.js";
+import { DEFAULT_LAYERS, type WorldPoint } from "../../src/model/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
 import { fakeHost } from "./fake-dom.js";
 

@@ -9,8 +9,8 @@ import { RecordingContext } from "../../src/figure/recording-context.js";
 import { renderFigure } from "../../src/figure/render.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { Viewport } from "../../src/figure/viewport.js";
-import { LESSON_PRESETS } from "../../src/lessons.js";
-import { DEFAULT_LAYERS, type WorldPoint } from "../../src/model.js";
+import { LESSON_PRESETS } from "../../src/lessons/catalogue.js";
+import { DEFAULT_LAYERS, type WorldPoint } from "../../src/model/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
 
 beforeAll(() => init());

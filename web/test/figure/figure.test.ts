@@ -1,7 +1,7 @@
 import { afterEach, beforeAll, beforeEach, describe, expect, it, vi } from "vitest";
 import { Figure } from "../../src/figure/figure.js";
 import type { EditDetail } from "../../src/figure/types.js";
-import type { WorldPoint } from "../../src/model.js";
+import type { WorldPoint } from "../../src/model/model.js";
 import { init } from "../../src/node.js";
 import { type FakeCanvasContext, fakeHost } from "./fake-dom.js";
 

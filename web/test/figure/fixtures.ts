@@ -1,5 +1,5 @@
 /** Small figures shared by the figure tests. */
-import type { WorldPoint } from "../../src/model.js";
+import type { WorldPoint } from "../../src/model/model.js";
 
 /** Six points in a zigzag: three segments Q₃…Q₅ of an open curve. */
 export const SIX: readonly WorldPoint[] = Object.freeze([

@@ -16,7 +16,7 @@ import {
 import { DARK_THEME, LIGHT_THEME } from "../../src/figure/theme.js";
 import type { EditDetail } from "../../src/figure/types.js";
 import { Viewport } from "../../src/figure/viewport.js";
-import { LAYER_KEYS, type Layers, type WorldPoint } from "../../src/model.js";
+import { LAYER_KEYS, type Layers, type WorldPoint } from "../../src/model/model.js";
 import { BSplineCurve, clampedKnots, init } from "../../src/node.js";
 import { fakeHost } from "./fake-dom.js";
 import { SIX } from "./fixtures.js";

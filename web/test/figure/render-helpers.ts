@@ -4,7 +4,7 @@ import { RecordingContext } from "../../src/figure/recording-context.js";
 import { type RenderState, renderFigure } from "../../src/figure/render.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { Viewport } from "../../src/figure/viewport.js";
-import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/model.js";
+import { DEFAULT_LAYERS, type Layers, type WorldPoint } from "../../src/model/model.js";
 import { BSplineCurve } from "../../src/node.js";
 import { SIX } from "./fixtures.js";
 

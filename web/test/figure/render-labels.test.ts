@@ -5,8 +5,8 @@ import { labelFontSize } from "../../src/figure/layers/frame.js";
 import { fontSizeOf, overlapArea, textHeight, textWidth } from "../../src/figure/placement.js";
 import type { RecordingContext } from "../../src/figure/recording-context.js";
 import { Viewport } from "../../src/figure/viewport.js";
-import { LESSON_PRESETS, SEVEN_POINTS } from "../../src/lessons.js";
-import type { WorldPoint } from "../../src/model.js";
+import { LESSON_PRESETS, SEVEN_POINTS } from "../../src/lessons/catalogue.js";
+import type { WorldPoint } from "../../src/model/model.js";
 import { init } from "../../src/node.js";
 import { curveOf, draw, freeCurves, six, state } from "./render-helpers.js";
 

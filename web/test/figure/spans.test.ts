@@ -1,6 +1,6 @@
 // The spans' binary searches against a walk over every span (open, closed, general knots).
 import { beforeAll, describe, expect, it } from "vitest";
-import { BSplineCurve } from "../../src/curve.js";
+import { BSplineCurve } from "../../src/curve/bspline-curve.js";
 import { spanGeometry } from "../../src/figure/spans.js";
 import { init } from "../../src/node.js";
 

@@ -5,7 +5,7 @@ import { RENDER_LAYERS, type RenderState, renderFigure } from "../../src/figure/
 import { SLICE_MS, StaticPass } from "../../src/figure/static-pass.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { Viewport } from "../../src/figure/viewport.js";
-import { DEFAULT_LAYERS } from "../../src/model.js";
+import { DEFAULT_LAYERS } from "../../src/model/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
 import { FakeCanvasContext, fakeHost } from "./fake-dom.js";
 

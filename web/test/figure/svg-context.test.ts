@@ -3,7 +3,7 @@ import { renderFigure } from "../../src/figure/render.js";
 import { escapeXml, SvgContext } from "../../src/figure/svg-context.js";
 import { LIGHT_THEME } from "../../src/figure/theme.js";
 import { Viewport } from "../../src/figure/viewport.js";
-import { DEFAULT_LAYERS } from "../../src/model.js";
+import { DEFAULT_LAYERS } from "../../src/model/model.js";
 import { BSplineCurve, init } from "../../src/node.js";
 import { SIX } from "./fixtures.js";
 

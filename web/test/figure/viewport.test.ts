@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { designWindow, fitWindow, Viewport } from "../../src/figure/viewport.js";
-import { screenPoint } from "../../src/model.js";
+import { screenPoint } from "../../src/model/model.js";
 
 describe("Viewport", () => {
   it("defaults to scale 1 at the design size", () => {

@@ -1,11 +1,12 @@
 // Every language's whole demo table (the figure's keys and the demo's own), built from the
 // sources at once, for the unit tests: the demo itself loads the German one on demand
 // (i18n/demo.ts loadLocale), which the tables' test checks gives the same.
-import { de } from "../../src/i18n/de.js";
-import type { DemoTable, Locale } from "../../src/i18n/demo.js";
-import { demoDe } from "../../src/i18n/demo-de.js";
-import { demoEn } from "../../src/i18n/demo-en.js";
-import { en } from "../../src/i18n/en.js";
+
+import { demoDe } from "../../src/i18n/de/demo.js";
+import { de } from "../../src/i18n/de/strings.js";
+import type { DemoTable, Locale } from "../../src/i18n/demo-translator.js";
+import { demoEn } from "../../src/i18n/en/demo.js";
+import { en } from "../../src/i18n/en/strings.js";
 
 export const DEMO_LOCALES: { readonly [L in Locale]: DemoTable } = {
   en: { ...en, ...demoEn },

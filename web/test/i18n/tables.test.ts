@@ -6,23 +6,23 @@
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { beforeAll, describe, expect, it } from "vitest";
-import { LESSONS } from "../../src/demo/lessons.js";
-import { markupKeys } from "../../src/demo/locale.js";
+import { LESSONS } from "../../src/demo/page/course.js";
+import { markupKeys } from "../../src/demo/page/locale.js";
+import { DEMO_DE_PARTS, demoDe } from "../../src/i18n/de/demo.js";
+import { LESSONS_DE } from "../../src/i18n/de/lesson-translations.js";
 import {
   type StringKey as DemoStringKey,
   demoTable,
   translator as demoTranslator,
   isLoaded,
   loadLocale,
-} from "../../src/i18n/demo.js";
-import { DEMO_DE_PARTS, demoDe } from "../../src/i18n/demo-de.js";
-import { DEMO_EN_PARTS, demoEn } from "../../src/i18n/demo-en.js";
-import { en } from "../../src/i18n/en.js";
+} from "../../src/i18n/demo-translator.js";
+import { DEMO_EN_PARTS, demoEn } from "../../src/i18n/en/demo.js";
+import { en } from "../../src/i18n/en/strings.js";
 import { LOCALES, parametersOf, resolveLocale, translator } from "../../src/i18n/index.js";
-import { fingerprint, lessonText } from "../../src/i18n/lessons.js";
-import { LESSONS_DE } from "../../src/i18n/lessons-de.js";
-import { LESSON_PRESETS } from "../../src/lessons.js";
-import { LAYERS } from "../../src/model.js";
+import { fingerprint, lessonText } from "../../src/i18n/lesson-texts.js";
+import { LESSON_PRESETS } from "../../src/lessons/catalogue.js";
+import { LAYERS } from "../../src/model/model.js";
 import { DEMO_LOCALES } from "./demo-tables.js";
 
 const keys = (table: object) => Object.keys(table).sort();

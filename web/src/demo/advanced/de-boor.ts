@@ -5,8 +5,8 @@
  * @module
  */
 import type { DemoApp } from "../app.js";
-import { fmt, h, setDisabled } from "../dom.js";
-import { t } from "../locale.js";
+import { t } from "../page/locale.js";
+import { fmt, h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
 import { say } from "./strings.js";
 

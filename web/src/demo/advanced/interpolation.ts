@@ -5,9 +5,9 @@
  * point). "Use these control points" keeps the same curve as a B-spline of its control points.
  * @module
  */
-import { subscript } from "../../model.js";
+import { subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
-import { fmt, h, setDisabled } from "../dom.js";
+import { fmt, h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
 import { say } from "./strings.js";
 

@@ -5,7 +5,7 @@
  * them is the notes' curve of its points.
  * @module
  */
-import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../limits.js";
+import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../page/state-limits.js";
 import { type SplineState, UNIFORM_SPLINE } from "./state.js";
 import { say } from "./strings.js";
 

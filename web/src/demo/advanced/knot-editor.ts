@@ -9,8 +9,8 @@
  * @module
  */
 import { BSplineCurve, type CurveOptions } from "../../index.js";
-import { fmt, h } from "../dom.js";
-import { plotScales } from "../plot.js";
+import { plotScales } from "../maths/plot.js";
+import { fmt, h } from "../panels/markup.js";
 import { type KnotModel, KnotPlot, knotGroups, PLOT_HEIGHT } from "./knot-plot.js";
 import { say } from "./strings.js";
 

@@ -5,17 +5,17 @@
  * (knot-editor.ts) owns the handles, the keyboard and the pointer.
  * @module
  */
-import { subscript } from "../../model.js";
-import { BlendingPanel } from "../blending-panel.js";
-import { fmt } from "../dom.js";
+import { subscript } from "../../model/model.js";
 import {
   drawPlot,
   type PlotSeries,
   plotScales,
   preparePlotCanvas,
   watchPlotSize,
-} from "../plot.js";
-import { isDark } from "../theme.js";
+} from "../maths/plot.js";
+import { isDark } from "../page/theme.js";
+import { BlendingPanel } from "../panels/blending-panel.js";
+import { fmt } from "../panels/markup.js";
 import { basisFunctions } from "./basis.js";
 import { say } from "./strings.js";
 

@@ -4,9 +4,9 @@
  * @module
  */
 import { isUniformCubic, readSpline } from "../../figure/spline.js";
-import type { StringKey } from "../../i18n/demo.js";
+import type { StringKey } from "../../i18n/demo-translator.js";
 import type { DemoApp } from "../app.js";
-import { h } from "../dom.js";
+import { h } from "../panels/markup.js";
 import { say } from "./strings.js";
 
 let sections = 0;

@@ -6,8 +6,8 @@
  * say, checked once at start-up by {@link checkSpline}.
  * @module
  */
-import type { WorldPoint } from "../../model.js";
-import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../limits.js";
+import type { WorldPoint } from "../../model/model.js";
+import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../page/state-limits.js";
 import { say } from "./strings.js";
 
 /** The curve settings as the demo keeps them (`Figure.spline`'s shape). */
@@ -32,7 +32,7 @@ export const UNIFORM_SPLINE: Readonly<SplineState> = Object.freeze({
   weights: null,
   interpolate: false,
 });
-export { DEGREE_RANGE, MAX_ABS_KNOT, MAX_KNOTS, WEIGHT_RANGE } from "../limits.js";
+export { DEGREE_RANGE, MAX_ABS_KNOT, MAX_KNOTS, WEIGHT_RANGE } from "../page/state-limits.js";
 
 /**
  * What of the settings a link cannot hold (the limits {@link readAdvancedKey} reads with): the

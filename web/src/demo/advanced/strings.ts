@@ -3,7 +3,7 @@
  * in the page's language (`<html lang>`, as the figure's words for general curves).
  * @module
  */
-import { resolveLocale, type StringKey, translator } from "../../i18n/demo.js";
+import { resolveLocale, type StringKey, translator } from "../../i18n/demo-translator.js";
 
 /** The string `key` in the page's language, with `{name}` parameters filled in. */
 export function say(key: StringKey, params?: Readonly<Record<string, string | number>>): string {

@@ -5,7 +5,7 @@
  * @module
  */
 import type { DemoApp } from "../app.js";
-import { h, setDisabled } from "../dom.js";
+import { h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
 import { say } from "./strings.js";
 

@@ -3,9 +3,10 @@
  * B-spline), and each segment's own Bézier control points with their handle lines.
  * @module
  */
-import { sampleBezierOfPolygon } from "../../curve.js";
-import { isReady } from "../../loader.js";
-import type { WorldPoint } from "../../model.js";
+
+import { isReady } from "../../core/loader.js";
+import { sampleBezierOfPolygon } from "../../curve/bspline-curve.js";
+import type { WorldPoint } from "../../model/model.js";
 import type { Layer } from "./frame.js";
 import { Pen, strokePolyline } from "./path.js";
 import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";

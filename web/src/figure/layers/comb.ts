@@ -10,7 +10,7 @@
  * two neighbouring teeth would still cross (a sharp bend between two samples).
  * @module
  */
-import type { BSplineCurve } from "../../curve.js";
+import type { BSplineCurve } from "../../curve/bspline-curve.js";
 import type { Frame, Layer } from "./frame.js";
 import { Pen, strokePath, strokeThin, tracePolyline } from "./path.js";
 import { count, RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";

@@ -3,7 +3,7 @@
  * (width ∝ weight), the scaled derivative arrows Q′(u) and Q″(u), and the draggable marker.
  * @module
  */
-import type { ScreenPoint } from "../../model.js";
+import type { ScreenPoint } from "../../model/model.js";
 import type { DrawingContext } from "../context.js";
 import type { Layer } from "./frame.js";
 import { outlinedDisc, Pen } from "./path.js";

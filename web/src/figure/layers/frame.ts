@@ -4,15 +4,15 @@
  * points on screen), each computed at most once per frame.
  * @module
  */
-import type { BSplineCurve } from "../../curve.js";
-import type { Layers, ScreenPoint, WorldPoint } from "../../model.js";
+import type { BSplineCurve } from "../../curve/bspline-curve.js";
+import type { Layers, ScreenPoint, WorldPoint } from "../../model/model.js";
 import type { DrawingContext } from "../context.js";
 import { fontSizeOf } from "../placement.js";
-import type { RenderState } from "../render.js";
 import { type SpanGeometry, spanGeometry } from "../spans.js";
 import type { Theme } from "../theme.js";
 import type { Viewport } from "../viewport.js";
 import { RENDER_BUDGET, RENDER_SIZES } from "./sizes.js";
+import type { RenderState } from "./types.js";
 
 /** One weight line of the weights layer: from a control point to Q(u), width ∝ its weight. */
 export interface WeightLine {

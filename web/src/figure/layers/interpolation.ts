@@ -7,7 +7,7 @@
  * passes through the data but is straight between them (dash-dotted).
  * @module
  */
-import { BSplineCurve } from "../../curve.js";
+import { BSplineCurve } from "../../curve/bspline-curve.js";
 import type { Layer } from "./frame.js";
 import { strokePath, tracePolyline } from "./path.js";
 import { RENDER_SIZES } from "./sizes.js";

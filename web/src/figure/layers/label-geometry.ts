@@ -2,7 +2,7 @@
  * Small vector helpers of the label layout, in screen coordinates.
  * @module
  */
-import type { ScreenPoint } from "../../model.js";
+import type { ScreenPoint } from "../../model/model.js";
 import type { LabelPlacer } from "../placement.js";
 import { clipSegment } from "./path.js";
 

@@ -4,7 +4,7 @@
  * must keep clear of.
  * @module
  */
-import type { ScreenPoint, WorldPoint } from "../../model.js";
+import type { ScreenPoint, WorldPoint } from "../../model/model.js";
 import type { Frame } from "./frame.js";
 import { midpoint, nearAny } from "./label-geometry.js";
 import { count, RENDER_BUDGET } from "./sizes.js";

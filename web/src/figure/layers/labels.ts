@@ -6,7 +6,7 @@
  * @module
  */
 import { translator } from "../../i18n/index.js";
-import type { ScreenPoint } from "../../model.js";
+import type { ScreenPoint } from "../../model/model.js";
 import { knotLabel, pointLabel, pointsNeededHint, segmentLabel } from "../labels.js";
 import {
   type Candidate,

@@ -1,0 +1,61 @@
+/**
+ * Points never get lost out of view: "Fit to view" (the toolbar), and fitting by itself after an
+ * import or an affine map that leaves the view, with a warning when imported coordinates are far
+ * outside the figure. The window is the figure's (`Figure.fitToView`); this module words it.
+ * @module
+ */
+import type { Figure } from "../../figure/index.js";
+import type { WorldPoint } from "../../model/model.js";
+import { fmt } from "../panels/markup.js";
+import { say } from "../panels/say.js";
+
+/** Coordinates more than this many design sizes outside the figure are "far outside". */
+export const FAR_OUTSIDE = 2;
+
+/** The point farthest outside the design area, if it is far outside (see {@link FAR_OUTSIDE}). */
+export function farOutside(
+  points: readonly WorldPoint[],
+  width: number,
+  height: number,
+): WorldPoint | undefined {
+  let worst: WorldPoint | undefined;
+  let worstBy = 0;
+  for (const p of points) {
+    const by = Math.max(
+      -p.x / width,
+      (p.x - width) / width,
+      -p.y / height,
+      (p.y - height) / height,
+    );
+    if (by > FAR_OUTSIDE && by > worstBy) {
+      worst = p;
+      worstBy = by;
+    }
+  }
+  return worst;
+}
+
+/** "Fit to view" by the reader: what the view shows now. */
+export function fitByHand(figure: Figure): string {
+  figure.fitToView();
+  const w = figure.viewWindow;
+  return w.x === 0 && w.y === 0 && w.width === figure.width
+    ? say("view.design")
+    : say("view.all", { count: figure.points.length });
+}
+
+/**
+ * After an import or an affine map: fits the view if points left it and says so ("" when
+ * nothing was out of view); `imported` adds the far-outside warning.
+ */
+export function fitAfter(figure: Figure, imported: boolean): string {
+  if (figure.pointsOutOfView === 0) return "";
+  figure.fitToView();
+  const far = imported ? farOutside(figure.points, figure.width, figure.height) : undefined;
+  if (far)
+    return say("view.far", {
+      where: `(${fmt(far.x, 0)}, ${fmt(far.y, 0)})`,
+      size: `${figure.width} × ${figure.height}`,
+    });
+  return say(imported ? "view.importFitted" : "view.affineFitted");
+}

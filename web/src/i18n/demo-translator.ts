@@ -1,0 +1,98 @@
+/**
+ * The demo's strings: the figure's and the element's tables (`en.ts`, `de.ts`) together with
+ * those of the demo's own panels (`demo-en.ts`, `demo-de.ts`), and their translator. Code under
+ * `demo/` imports from here; the figure and the element import from `index.ts`, so that the
+ * standalone element does not carry the demo's text.
+ *
+ * English is always here. Another language's demo table (and its lesson texts) is a chunk of its
+ * own, loaded by {@link loadLocale} when the demo first shows that language; until then
+ * {@link translator} gives the English translator for it. Once loaded, the translator is
+ * synchronous as before.
+ * @module
+ */
+import { de } from "./de/strings.js";
+import { type DemoStringKey, demoEn } from "./en/demo.js";
+import { en, type StringKey as FigureStringKey } from "./en/strings.js";
+import {
+  type Locale,
+  type PluralOf,
+  type Tables,
+  type Translator as TranslatorOf,
+  translators,
+} from "./index.js";
+import { addLessonTexts } from "./lesson-texts.js";
+
+export type { Locale, Params } from "./index.js";
+export { isLocale, LOCALE_CODES, resolveLocale } from "./index.js";
+
+/** Every key of the demo: the figure's and the element's, and the demo panels' own. */
+export type StringKey = FigureStringKey | DemoStringKey;
+
+/** The base names of the demo's plural keys. */
+export type PluralKey = PluralOf<StringKey>;
+
+/** A translator that knows every key of the demo. */
+export type Translator = TranslatorOf<StringKey>;
+
+/** One locale's whole table (the figure's keys and the demo's own, no key in both). */
+export type DemoTable = Readonly<Record<StringKey, string>>;
+
+/** Each language in its own name, for the language menu (known before its table is loaded). */
+export const LANGUAGE_NAMES: { readonly [L in Locale]: string } = {
+  en: "English",
+  de: "Deutsch",
+};
+
+/**
+ * The tables loaded so far: English from the start, the others once {@link loadLocale} has
+ * loaded them. {@link translators} reads a locale's table when it first makes its translator,
+ * which {@link translator} asks for only once the table is here.
+ */
+const TABLES: Partial<Record<Locale, DemoTable>> = { en: { ...en, ...demoEn } };
+
+/** How each locale but English is loaded: a dynamic import, a chunk of the build. */
+const LOADERS: { readonly [L in Exclude<Locale, "en">]: () => Promise<void> } = {
+  de: async () => {
+    const { demoDe, LESSONS_DE } = await import("./de/lazy.js");
+    TABLES.de = { ...de, ...demoDe };
+    addLessonTexts("de", LESSONS_DE);
+  },
+};
+
+const loading = new Map<Locale, Promise<void>>();
+
+/** Whether `locale`'s tables are here (English always is). */
+export function isLoaded(locale: Locale): boolean {
+  return TABLES[locale] !== undefined;
+}
+
+/**
+ * Loads `locale`'s demo table and lesson texts, if they are not here yet; resolves once
+ * {@link translator} translates into `locale`. Rejects when the chunk did not load; a later call
+ * asks again, but browsers keep a failed module import for the page's life, so only a reload
+ * (which the page's message suggests) really fetches it again.
+ */
+export function loadLocale(locale: Locale): Promise<void> {
+  if (locale === "en" || isLoaded(locale)) return Promise.resolve();
+  let pending = loading.get(locale);
+  if (!pending) {
+    pending = LOADERS[locale]().finally(() => loading.delete(locale));
+    loading.set(locale, pending);
+  }
+  return pending;
+}
+
+/** `locale`'s whole table, once loaded (else undefined). */
+export function demoTable(locale: Locale): DemoTable | undefined {
+  return TABLES[locale];
+}
+
+const cached = translators(TABLES as Tables<StringKey>);
+
+/**
+ * The demo's translator for `locale` (cached); the English one while `locale`'s table is not
+ * loaded yet ({@link loadLocale}).
+ */
+export function translator(locale: Locale = "en"): Translator {
+  return cached(isLoaded(locale) ? locale : "en");
+}
