@@ -24,4 +24,34 @@
  */
 // The entry of `bspline-lab/element` (dist/element.js): the element lives in element/, by layer.
 // Importing this module defines `<bspline-demo>` (package.json's `sideEffects` names both files).
+import type { BSplineDemoEventMap } from "./element/types.js";
+
 export * from "./element/element.js";
+
+// The element's typed `change` listener. Here rather than in element/types.ts, which the element
+// imports: an augmentation of the element's module is an import of it (and would close a cycle).
+// The standalone entry imports this module, so its types have the listener too.
+declare module "./element/element.js" {
+  interface BSplineDemoElement {
+    addEventListener<K extends keyof BSplineDemoEventMap>(
+      type: K,
+      listener: (this: BSplineDemoElement, event: BSplineDemoEventMap[K]) => unknown,
+      options?: boolean | AddEventListenerOptions,
+    ): void;
+    addEventListener(
+      type: string,
+      listener: EventListenerOrEventListenerObject,
+      options?: boolean | AddEventListenerOptions,
+    ): void;
+    removeEventListener<K extends keyof BSplineDemoEventMap>(
+      type: K,
+      listener: (this: BSplineDemoElement, event: BSplineDemoEventMap[K]) => unknown,
+      options?: boolean | EventListenerOptions,
+    ): void;
+    removeEventListener(
+      type: string,
+      listener: EventListenerOrEventListenerObject,
+      options?: boolean | EventListenerOptions,
+    ): void;
+  }
+}

@@ -12,9 +12,10 @@
  * @module
  */
 // Explicit calls rather than bare side-effect imports: package.json's `sideEffects` would let a
-// bundler drop `import "./element/element.js"`.
-import { BSplineDemoElement, defineBSplineDemo } from "./element/element.js";
+// bundler drop `import "./element.js"`.
+
 import { init, useInlinedCore } from "./element/inlined-core.js";
+import { BSplineDemoElement, defineBSplineDemo } from "./element.js";
 
 useInlinedCore();
 defineBSplineDemo();

@@ -1,14 +1,13 @@
 /**
- * The types of {@link BSplineCurve}'s arguments and results.
+ * The types of `BSplineCurve`'s arguments and results.
  * @module
  */
-import type { BSplineCurve } from "./bspline-curve.js";
 import type { clampedKnots, periodicKnots, uniformKnots } from "./knots.js";
 
 /** A point in the plane as returned by the API. */
 export type Vec2 = [x: number, y: number];
 
-/** Options of the {@link BSplineCurve} constructor. */
+/** Options of the `BSplineCurve` constructor. */
 export interface CurveOptions {
   /** Closed curves wrap around: n points give n segments (default `false`: n − degree
    * segments). */
@@ -26,7 +25,7 @@ export interface CurveOptions {
   weights?: ArrayLike<number>;
 }
 
-/** The Bézier form of any curve ({@link BSplineCurve.toBezierSegments}): one segment per
+/** The Bézier form of any curve (`BSplineCurve.toBezierSegments`): one segment per
  * non-empty knot span, each of `degree + 1` control points. */
 export interface BezierSegments {
   degree: number;
@@ -38,10 +37,10 @@ export interface BezierSegments {
   weights: Float64Array | null;
 }
 
-/** How {@link BSplineCurve.sample} evaluates. */
+/** How `BSplineCurve.sample` evaluates. */
 export type SampleMethod = "direct" | "forward-differences";
 
-/** Options of {@link BSplineCurve.sample} and {@link BSplineCurve.sampleInto}. */
+/** Options of `BSplineCurve.sample` and `BSplineCurve.sampleInto`. */
 export interface SampleOptions {
   /** `"direct"` (Horner's rule at each t, the notes' brute force) or `"forward-differences"`
    * (3 additions per coordinate per step after a setup per segment, summed relative to the
@@ -72,7 +71,7 @@ export interface JoinSide {
   d3: Vec2;
 }
 
-/** Both sides of a join of two segments, from {@link BSplineCurve.joinDerivatives}. */
+/** Both sides of a join of two segments, from `BSplineCurve.joinDerivatives`. */
 export interface JoinDerivatives {
   /** The join index j = the parameter u of the knot (the notes' knot t_{j+3}). */
   join: number;

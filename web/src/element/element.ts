@@ -16,15 +16,15 @@ import { type ElementConfig, normalizePoints, resolveConfig } from "./attributes
 import { ElementFigure } from "./figure-host.js";
 import { localeOf, observeLanguage, unobserveLanguage } from "./language.js";
 
-export type { BSplineDemoAttributeName, BSplineDemoEventMap } from "./types.js";
+import type { BSplineDemoChangeDetail } from "./types.js";
+
+export type {
+  BSplineDemoAttributeName,
+  BSplineDemoChangeDetail,
+  BSplineDemoEventMap,
+} from "./types.js";
 /** The tag name. */
 export const TAG_NAME = "bspline-demo";
-
-/** `detail` of the `change` event. */
-export interface BSplineDemoChangeDetail {
-  points: Vec2[];
-  closed: boolean;
-}
 
 // Where there is no DOM (Node, SSR), importing this module defines nothing and throws nothing.
 const Base: typeof HTMLElement =

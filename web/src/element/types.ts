@@ -18,8 +18,14 @@
  * @module
  */
 
+import type { Vec2 } from "../model/model.js";
 import type { AttributeName } from "./attribute-table.js";
-import type { BSplineDemoChangeDetail } from "./element.js";
+
+/** `detail` of the `change` event. */
+export interface BSplineDemoChangeDetail {
+  points: Vec2[];
+  closed: boolean;
+}
 
 /**
  * The events of `<bspline-demo>`: those of every HTML element, with `change` carrying its detail.
@@ -67,28 +73,3 @@ type SameAsTable = [AttributeName, BSplineDemoAttributeName] extends [
   ? true
   : never;
 true satisfies SameAsTable;
-
-declare module "./element.js" {
-  interface BSplineDemoElement {
-    addEventListener<K extends keyof BSplineDemoEventMap>(
-      type: K,
-      listener: (this: BSplineDemoElement, event: BSplineDemoEventMap[K]) => unknown,
-      options?: boolean | AddEventListenerOptions,
-    ): void;
-    addEventListener(
-      type: string,
-      listener: EventListenerOrEventListenerObject,
-      options?: boolean | AddEventListenerOptions,
-    ): void;
-    removeEventListener<K extends keyof BSplineDemoEventMap>(
-      type: K,
-      listener: (this: BSplineDemoElement, event: BSplineDemoEventMap[K]) => unknown,
-      options?: boolean | EventListenerOptions,
-    ): void;
-    removeEventListener(
-      type: string,
-      listener: EventListenerOrEventListenerObject,
-      options?: boolean | EventListenerOptions,
-    ): void;
-  }
-}

@@ -1,5 +1,5 @@
 /**
- * What some of the {@link Figure}'s members do beyond one part's call: the ones that answer in the
+ * What some of the `Figure`'s members do beyond one part's call: the ones that answer in the
  * message area instead of throwing (deleting a missing point, clamping ends that cannot be
  * clamped, move mode while read-only), where the focus goes after a deletion, what read-only
  * changes on the page, and the vector copy shown while printing.
@@ -7,7 +7,7 @@
  */
 import { focusAfterDelete } from "./edits.js";
 import { showPrintCopy } from "./export.js";
-import type { Figure } from "./figure.js";
+import type { FigureCallbacks } from "./hosts.js";
 import type { FigureParts } from "./parts.js";
 
 /** `Figure.deletePoint`: never throws; the focus stays on a handle next to the deleted one. */
@@ -46,7 +46,7 @@ export function showReadOnly(p: FigureParts, readOnly: boolean): void {
 }
 
 /** `Figure.setPrinting`: draws, then shows (or removes) the vector copy of `figure`. */
-export function setPrinting(p: FigureParts, figure: Figure, printing: boolean): void {
+export function setPrinting(p: FigureParts, figure: FigureCallbacks, printing: boolean): void {
   if (p.destroyed) return;
   p.view.draw();
   showPrintCopy(p.root, printing ? figure.toSVG({ background: "light" }) : undefined);

@@ -22,6 +22,7 @@ import {
   readPoints,
 } from "./arguments.js";
 import { type EditLimits, pastLimit } from "./edit-limits.js";
+import type { Remap } from "./edits.js";
 import * as edits from "./edits.js";
 import { History, type Snapshot } from "./history.js";
 import {
@@ -31,9 +32,6 @@ import {
   type SplineSettings,
   UNIFORM_CUBIC,
 } from "./spline.js";
-
-/** How indices of points moved in an edit: old index → new index, or undefined (deleted). */
-export type Remap = (index: number) => number | undefined;
 
 /** What the document tells its owner. */
 export interface DocumentEvents {

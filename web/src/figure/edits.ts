@@ -6,8 +6,10 @@
  */
 import type { BSplineCurve } from "../curve/bspline-curve.js";
 import type { Affine, WorldPoint } from "../model/model.js";
-import type { Remap } from "./document.js";
 import type { SplineSettings } from "./spline.js";
+
+/** How indices of points moved in an edit: old index → new index, or undefined (deleted). */
+export type Remap = (index: number) => number | undefined;
 
 /** An edit's outcome: the points after it and how old indices map to new ones. */
 export interface EditResult {

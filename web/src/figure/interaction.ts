@@ -4,39 +4,11 @@
  * moves the point there, Escape cancels it.
  * @module
  */
-import type { Translator } from "../i18n/index.js";
-import type { DisplayState } from "./display.js";
-import type { PointDocument } from "./document.js";
-import type { Figure } from "./figure.js";
-import type { PointHandles } from "./handles.js";
+import type { InteractionHost } from "./hosts.js";
 import { listenKeys } from "./keyboard.js";
 import { pointLabel } from "./labels.js";
 import { PointerInput } from "./pointer.js";
 import type { Hover } from "./render.js";
-import type { Selection } from "./types.js";
-import type { Viewport } from "./viewport.js";
-
-/** What the interaction reads from and does to its figure: its public API and some parts. */
-export interface InteractionHost {
-  readonly figure: Figure;
-  readonly root: HTMLElement;
-  readonly canvas: HTMLCanvasElement;
-  readonly handleLayer: HTMLElement;
-  readonly handles: PointHandles;
-  readonly doc: PointDocument;
-  readonly display: DisplayState;
-  /** The figure's strings. */
-  readonly t: Translator;
-  readonly view: { readonly viewport: Viewport; requestRedraw(): void };
-  /** Selects because of user input and says what the selection shows. */
-  userSelect(sel: Selection): void;
-  /** Shows a message that lasts until it is replaced or ended. */
-  prompt(text: string): void;
-  reportError(e: unknown): void;
-  /** P_i is being moved (big figures redraw only what it touches), and when it no longer is. */
-  heat(i: number): void;
-  cool(): void;
-}
 
 export class Interaction {
   readonly #host: InteractionHost;

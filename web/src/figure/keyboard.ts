@@ -6,7 +6,7 @@
  * @module
  */
 import { HANDLE_CLASS } from "./handles.js";
-import type { InteractionHost } from "./interaction.js";
+import type { InteractionHost } from "./hosts.js";
 
 /** The move mode as the keys see it (interaction.ts keeps it). */
 interface MoveModeKeys {

@@ -8,7 +8,7 @@ import { resolveLocale, translator } from "../i18n/index.js";
 import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model/model.js";
 import { readPoints } from "./arguments.js";
 import { readLimits } from "./edit-limits.js";
-import type { FigureConfig } from "./parts.js";
+import type { FigureConfig } from "./hosts.js";
 import { readSpline } from "./spline.js";
 import type { FigureOptions } from "./types.js";
 

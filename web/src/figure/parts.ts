@@ -10,21 +10,19 @@
  * @module
  */
 import { type Locale, type Translator, translator } from "../i18n/index.js";
-import type { Layers, SampleMethod, WorldPoint } from "../model/model.js";
 import { copyPoints } from "./arguments.js";
 import { DisplayState } from "./display.js";
 import { PointDocument } from "./document.js";
-import type { EditLimits } from "./edit-limits.js";
 import { buildFigureElements } from "./elements.js";
 import { type ExportOptions, type ExportSource, isDarkColour } from "./export.js";
-import type { Figure } from "./figure.js";
 import { PointHandles } from "./handles.js";
+import type { FigureCallbacks, FigureConfig } from "./hosts.js";
 import { Interaction } from "./interaction.js";
 import { figureDescription, pointsNeededHint, selectionMessage } from "./labels.js";
 import { MessageArea } from "./messages.js";
 import type { RenderState } from "./render.js";
 import { spanGeometry } from "./spans.js";
-import { copySpline, isGeneralCurve, type SplineSettings } from "./spline.js";
+import { copySpline, isGeneralCurve } from "./spline.js";
 import { spanSelectionMessage, splineDescription } from "./spline-labels.js";
 import { adoptFigureStyles } from "./styles.js";
 import { LIGHT_THEME } from "./theme.js";
@@ -32,25 +30,8 @@ import type { EditDetail, Selection } from "./types.js";
 import { FigureView } from "./view.js";
 import { fitWindow, type Viewport } from "./viewport.js";
 
-/** A figure's options, checked (see `FigureOptions`). */
-export interface FigureConfig {
-  width: number;
-  height: number;
-  label: string;
-  readOnly: boolean;
-  /** The language of the figure's text. */
-  locale: Locale;
-  points: WorldPoint[];
-  closed: boolean;
-  layers?: Partial<Layers>;
-  sampleStep?: number;
-  sampleMethod?: SampleMethod;
-  spline?: SplineSettings;
-  limits: EditLimits;
-}
-
 export class FigureParts {
-  readonly figure: Figure;
+  readonly figure: FigureCallbacks;
   readonly host: HTMLElement;
   readonly root: HTMLElement;
   readonly canvas: HTMLCanvasElement;
@@ -73,7 +54,7 @@ export class FigureParts {
   #selectionText = "";
 
   /** Checks the display options (which may throw) before it touches the host. */
-  constructor(figure: Figure, host: HTMLElement, config: FigureConfig) {
+  constructor(figure: FigureCallbacks, host: HTMLElement, config: FigureConfig) {
     this.figure = figure;
     this.host = host;
     this.width = config.width;

@@ -10,7 +10,7 @@ import type { BSplineCurve } from "../curve/bspline-curve.js";
 import { screenPoint, type WorldPoint } from "../model/model.js";
 import { newPointIndex } from "./edits.js";
 import { type Hit, hitRadiusFor, hitTest, nearestCurveSegment } from "./hit-test.js";
-import type { InteractionHost } from "./interaction.js";
+import type { InteractionHost } from "./hosts.js";
 import type { Hover } from "./render.js";
 import { spanGeometry } from "./spans.js";
 
