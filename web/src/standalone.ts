@@ -13,8 +13,9 @@
  */
 // Explicit calls rather than bare side-effect imports: package.json's `sideEffects` would let a
 // bundler drop `import "./element.js"`.
+
+import { init, useInlinedCore } from "./element/inlined-core.js";
 import { BSplineDemoElement, defineBSplineDemo } from "./element.js";
-import { init, useInlinedCore } from "./standalone-core.js";
 
 useInlinedCore();
 defineBSplineDemo();

@@ -9,9 +9,10 @@
  * edit either applies completely or, on a library error, changes nothing and reports it.
  * @module
  */
-import type { BSplineCurve } from "../curve.js";
-import { isReady } from "../loader.js";
-import type { Affine, WorldPoint } from "../model.js";
+
+import { isReady } from "../core/loader.js";
+import type { BSplineCurve } from "../curve/bspline-curve.js";
+import type { Affine, WorldPoint } from "../model/model.js";
 import {
   checkIndex,
   copyPoints,
@@ -21,6 +22,7 @@ import {
   readPoints,
 } from "./arguments.js";
 import { type EditLimits, pastLimit } from "./edit-limits.js";
+import type { Remap } from "./edits.js";
 import * as edits from "./edits.js";
 import { History, type Snapshot } from "./history.js";
 import {
@@ -30,9 +32,6 @@ import {
   type SplineSettings,
   UNIFORM_CUBIC,
 } from "./spline.js";
-
-/** How indices of points moved in an edit: old index → new index, or undefined (deleted). */
-export type Remap = (index: number) => number | undefined;
 
 /** What the document tells its owner. */
 export interface DocumentEvents {
