@@ -97,12 +97,12 @@ pub(crate) fn validate_flat(coords: &[f64]) -> Result<(), CurveError> {
         .try_for_each(|(index, c)| validate_point(index, Point::new(c[0], c[1])))
 }
 
-/// `ParameterOutOfDomain` (named `name`) unless `min ≤ value ≤ max` (NaN is outside).
+/// `ParameterOutOfDomain` (named `name`) unless `min ≤ value ≤ max` (NaN and infinities
+/// beyond the bounds are outside): the one check of every parameter, whatever its domain.
 pub(crate) fn check_parameter(
     name: &'static str,
     value: f64,
-    min: f64,
-    max: f64,
+    (min, max): (f64, f64),
 ) -> Result<(), CurveError> {
     if (min..=max).contains(&value) {
         Ok(())
@@ -122,7 +122,7 @@ pub(crate) fn check_parameter(
 /// # Errors
 /// `ParameterOutOfDomain` (`name: "u"`) unless `u ∈ [0, segments]`.
 pub(crate) fn locate_in(segments: usize, u: f64) -> Result<(usize, f64), CurveError> {
-    check_parameter("u", u, 0.0, segments as f64)?;
+    check_parameter("u", u, (0.0, segments as f64))?;
     // u is finite and in [0, segments], so the cast is exact for its integer part.
     let k = (u.floor() as usize).min(segments - 1);
     Ok((k, u - k as f64))

@@ -88,6 +88,11 @@ impl Neg for Point {
     }
 }
 
+/// Relative tolerance for a stationary point in curvature (of [`UniformCubicBSpline::curvature_at`](crate::UniformCubicBSpline::curvature_at)
+/// and [`BSpline::curvature_at`](crate::BSpline::curvature_at)): the
+/// speed `|C'|` counts as zero when `|C'| ≤ CURVATURE_SPEED_TOLERANCE_REL · max(|C'|∞, |C''|∞)`.
+pub const CURVATURE_SPEED_TOLERANCE_REL: f64 = 1e-12;
+
 /// The signed curvature `κ = (x′y″ − y′x″) / |C′|³` from the first and second derivatives,
 /// computed on both divided by their largest coordinate so that no product overflows; 0 where
 /// the speed is (near) zero, `|C′| ≤ CURVATURE_SPEED_TOLERANCE_REL · max(|C′|∞, |C″|∞)` (the
@@ -100,7 +105,7 @@ pub(crate) fn curvature_of(d1: Point, d2: Point) -> f64 {
     let e1 = Point::new(d1.x / scale, d1.y / scale);
     let e2 = Point::new(d2.x / scale, d2.y / scale);
     let speed = e1.x.hypot(e1.y);
-    if speed <= crate::CURVATURE_SPEED_TOLERANCE_REL {
+    if speed <= CURVATURE_SPEED_TOLERANCE_REL {
         return 0.0;
     }
     let kappa = (e1.x * e2.y - e1.y * e2.x) / (speed * speed * speed) / scale;
@@ -109,12 +114,6 @@ pub(crate) fn curvature_of(d1: Point, d2: Point) -> f64 {
     } else {
         0.0
     }
-}
-
-/// `ParameterOutOfDomain` (`name: "t"`) unless `t ∈ [0, 1]` (the parameter of one segment or
-/// of a Bézier curve).
-pub(crate) fn check_unit_parameter(t: f64) -> Result<(), crate::CurveError> {
-    crate::limits::check_parameter("t", t, 0.0, 1.0)
 }
 
 /// `v` limited to `[lo, hi]` (NaN stays NaN), like `f64::clamp` but without its panic for

@@ -1,14 +1,51 @@
 //! General B-splines and interpolation against scipy (fixtures written by
-//! `scripts/fixtures/generate_scipy_fixtures.py`, read with a tiny JSON reader; no Python at
-//! test time).
+//! `scripts/fixtures/generate_scipy_fixtures.py`, read with `serde_json`; no Python at test
+//! time).
 
 mod common;
 
-use bspline_core::{
-    bspline_derivative_at, bspline_insert_knot_into, bspline_point_at, interpolate_uniform_cubic,
-    nonzero_basis, BSpline, Point,
-};
-use common::{fixture, Json};
+use bspline_core::{interpolate_uniform_cubic, nonzero_basis, BSpline, Point};
+use common::fixture;
+use serde::Deserialize;
+
+/// A fixture file: what generated it, and its cases.
+#[derive(Deserialize)]
+struct Fixture<Case> {
+    cases: Vec<Case>,
+}
+
+/// A curve of `scipy_bspline.json` with scipy's values at the parameters `u`.
+#[derive(Deserialize)]
+struct BSplineCase {
+    #[serde(flatten)]
+    curve: Curve,
+    u: Vec<f64>,
+    point: Vec<f64>,
+    d1: Vec<f64>,
+    basis_first: Vec<usize>,
+    basis: Vec<f64>,
+    insert: Option<Insertion>,
+}
+
+/// One knot insertion by scipy: the knot and the resulting curve.
+#[derive(Deserialize)]
+struct Insertion {
+    u: f64,
+    knots: Vec<f64>,
+    coords: Vec<f64>,
+    weights: Option<Vec<f64>>,
+}
+
+/// A case of `scipy_interpolation.json`: data points and scipy's spline at `u`.
+#[derive(Deserialize)]
+struct InterpolationCase {
+    name: String,
+    closed: bool,
+    data: Vec<f64>,
+    u: Vec<f64>,
+    point: Vec<f64>,
+    d1: Vec<f64>,
+}
 
 /// Points, relative to the coordinate scale `max(1, max |P|)`: both sides are a few dozen
 /// roundings away from the exact value.
@@ -41,6 +78,7 @@ fn ok<T>(r: Result<T, bspline_core::CurveError>, ctx: &str) -> T {
     r.unwrap_or_else(|e| panic!("{ctx}: {e}"))
 }
 
+#[derive(Deserialize)]
 struct Curve {
     name: String,
     degree: usize,
@@ -50,16 +88,6 @@ struct Curve {
 }
 
 impl Curve {
-    fn from(case: &Json) -> Curve {
-        Curve {
-            name: case.get("name").str().to_string(),
-            degree: case.get("degree").usize(),
-            knots: case.get("knots").f64s(),
-            coords: case.get("coords").f64s(),
-            weights: case.opt("weights").map(Json::f64s),
-        }
-    }
-
     fn context(&self) -> String {
         format!(
             "{}: degree {}, knots = {:?}, coords = {:?}, weights = {:?}",
@@ -85,25 +113,21 @@ impl Curve {
 
 #[test]
 fn points_derivatives_and_basis_match_scipy() {
-    let doc = fixture("scipy_bspline.json");
-    let cases = doc.get("cases").array();
+    let doc: Fixture<BSplineCase> = fixture("scipy_bspline.json");
+    let cases = doc.cases;
     assert!(cases.len() >= 50, "only {} fixture curves", cases.len());
     let (mut worst_point, mut worst_d1, mut worst_basis) = (0.0f64, 0.0f64, 0.0f64);
     let mut checked = 0;
-    for case in cases {
-        let c = Curve::from(case);
+    for case in &cases {
+        let c = &case.curve;
         let ctx = c.context();
         let p = c.degree;
-        let w = c.weights.as_deref();
         let owned = ok(
             BSpline::new(p, c.knots.clone(), c.coords.clone(), c.weights.clone()),
             &ctx,
         );
-        let us = case.get("u").f64s();
-        let points = case.get("point").f64s();
-        let d1 = case.get("d1").f64s();
-        let first = case.get("basis_first").usizes();
-        let basis = case.get("basis").f64s();
+        let (us, points, d1) = (&case.u, &case.point, &case.d1);
+        let (first, basis) = (&case.basis_first, &case.basis);
         let (ps, ds) = (
             POINT_REL * scale(&c.coords),
             DERIVATIVE_REL * c.derivative_scale(),
@@ -111,21 +135,20 @@ fn points_derivatives_and_basis_match_scipy() {
         let mut values = vec![0.0; p + 1];
         for (j, &u) in us.iter().enumerate() {
             let at = format!("{ctx}, u = {u}");
-            let q = ok(bspline_point_at(p, &c.knots, &c.coords, w, u), &at);
-            assert_eq!(Ok(q), owned.point_at(u), "{at}");
-            let e = diff(q, point(&points, j));
+            let q = ok(owned.point_at(u), &at);
+            let e = diff(q, point(points, j));
             assert!(
                 e <= ps,
                 "{at}: point {q:?} vs scipy {:?} ({e:e})",
-                point(&points, j)
+                point(points, j)
             );
             worst_point = worst_point.max(e / ps);
-            let d = ok(bspline_derivative_at(p, &c.knots, &c.coords, w, u, 1), &at);
-            let e = diff(d, point(&d1, j));
+            let d = ok(owned.derivative_at(u, 1), &at);
+            let e = diff(d, point(d1, j));
             assert!(
                 e <= ds,
                 "{at}: C' {d:?} vs scipy {:?} ({e:e})",
-                point(&d1, j)
+                point(d1, j)
             );
             worst_d1 = worst_d1.max(e / ds);
             let f = ok(nonzero_basis(p, &c.knots, u, &mut values), &at);
@@ -151,48 +174,44 @@ fn points_derivatives_and_basis_match_scipy() {
 
 #[test]
 fn knot_insertion_matches_scipy() {
-    let doc = fixture("scipy_bspline.json");
+    let doc: Fixture<BSplineCase> = fixture("scipy_bspline.json");
     let mut checked = 0;
-    for case in doc.get("cases").array() {
-        let Some(ins) = case.opt("insert") else {
+    for case in &doc.cases {
+        let Some(ins) = &case.insert else {
             continue;
         };
-        let c = Curve::from(case);
-        let u = ins.get("u").f64();
+        let c = &case.curve;
+        let u = ins.u;
         let ctx = format!("{}, inserting u = {u}", c.context());
         let n = c.coords.len() / 2;
-        let p = c.degree;
-        let mut knots = vec![0.0; n + p + 2];
-        let mut coords = vec![0.0; 2 * (n + 1)];
-        let mut weights = vec![0.0; n + 1];
-        ok(
-            bspline_insert_knot_into(
-                p,
-                &c.knots,
-                &c.coords,
-                c.weights.as_deref(),
-                u,
-                &mut knots,
-                &mut coords,
-                Some(&mut weights),
+        let curve = ok(
+            BSpline::new(
+                c.degree,
+                c.knots.clone(),
+                c.coords.clone(),
+                c.weights.clone(),
             ),
             &ctx,
         );
-        assert_eq!(knots, ins.get("knots").f64s(), "{ctx}: knots");
-        let expected = ins.get("coords").f64s();
+        let inserted = ok(curve.insert_knot(u), &ctx);
+        let (knots, coords) = (inserted.knots(), inserted.coords());
+        let ones = vec![1.0; n + 1];
+        let weights = inserted.weights().unwrap_or(&ones);
+        assert_eq!(knots, ins.knots, "{ctx}: knots");
+        let expected = &ins.coords;
         // scipy inserts into (w x, w y, w) and divides afterwards; a little more rounding.
         let tol = 4.0 * POINT_REL * scale(&c.coords);
         for i in 0..=n {
-            let e = diff(point(&coords, i), point(&expected, i));
+            let e = diff(point(coords, i), point(expected, i));
             assert!(
                 e <= tol,
                 "{ctx}: Q_{i} = {:?} vs scipy {:?}",
-                point(&coords, i),
-                point(&expected, i)
+                point(coords, i),
+                point(expected, i)
             );
         }
-        if let Some(expected) = ins.opt("weights").map(Json::f64s) {
-            for (i, (a, b)) in weights.iter().zip(&expected).enumerate() {
+        if let Some(expected) = &ins.weights {
+            for (i, (a, b)) in weights.iter().zip(expected).enumerate() {
                 assert!(
                     (a - b).abs() <= 1e-14 * b,
                     "{ctx}: w_{i} = {a} vs scipy {b}"
@@ -208,34 +227,31 @@ fn knot_insertion_matches_scipy() {
 
 #[test]
 fn interpolation_matches_scipy_natural_and_periodic_splines() {
-    let doc = fixture("scipy_interpolation.json");
-    let cases = doc.get("cases").array();
+    let doc: Fixture<InterpolationCase> = fixture("scipy_interpolation.json");
+    let cases = doc.cases;
     let mut worst = 0.0f64;
-    for case in cases {
-        let name = case.get("name").str();
-        let closed = case.get("closed").bool();
-        let data = case.get("data").f64s();
-        let pts: Vec<Point> = (0..data.len() / 2).map(|j| point(&data, j)).collect();
+    for case in &cases {
+        let (name, closed, data) = (&case.name, case.closed, &case.data);
+        let pts: Vec<Point> = (0..data.len() / 2).map(|j| point(data, j)).collect();
         let ctx = format!("{name}: data = {data:?}, closed = {closed}");
         let curve = ok(interpolate_uniform_cubic(&pts, closed), &ctx);
-        let us = case.get("u").f64s();
-        let (points, d1) = (case.get("point").f64s(), case.get("d1").f64s());
-        let tol = INTERPOLATION_REL * scale(&data);
+        let (us, points, d1) = (&case.u, &case.point, &case.d1);
+        let tol = INTERPOLATION_REL * scale(data);
         for (j, &u) in us.iter().enumerate() {
             let at = format!("{ctx}, u = {u}");
             let q = ok(curve.point_at(u), &at);
-            let e = diff(q, point(&points, j));
+            let e = diff(q, point(points, j));
             assert!(
                 e <= tol,
                 "{at}: {q:?} vs scipy {:?} ({e:e})",
-                point(&points, j)
+                point(points, j)
             );
             let d = ok(curve.derivative_at(u, 1), &at);
-            let e2 = diff(d, point(&d1, j));
+            let e2 = diff(d, point(d1, j));
             assert!(
                 e2 <= tol,
                 "{at}: Q' {d:?} vs scipy {:?} ({e2:e})",
-                point(&d1, j)
+                point(d1, j)
             );
             worst = worst.max(e.max(e2) / tol);
         }
@@ -244,4 +260,14 @@ fn interpolation_matches_scipy_natural_and_periodic_splines() {
         "{} interpolation cases; worst error / tolerance {worst:.3}",
         cases.len()
     );
+}
+
+/// The fixtures' numbers are Python's shortest round-trip `repr`: they must come back as the
+/// same `f64` (exact knot comparisons above depend on it).
+#[test]
+fn fixture_numbers_read_back_exactly() {
+    let v: Vec<f64> =
+        serde_json::from_str("[0.1, -2.5e-3, 5e-324, 1.7976931348623157e308, -4.122]")
+            .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(v, [0.1, -2.5e-3, 5e-324, f64::MAX, -4.122]);
 }

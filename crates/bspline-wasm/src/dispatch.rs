@@ -1,9 +1,10 @@
-//! The exports that serve every kind of curve, dispatching on the resident's kind.
+//! The exports that serve every kind of curve: each calls through the resident's
+//! [`Curve`](bspline_core::Curve), once per call (a sampling window is one call, not one per
+//! point).
 
-use crate::session::{
-    on_resident, status, with_session, with_session_or, write_point, Cursor, Failure, Resident,
-};
-use bspline_core::{index_from_f64, SampleMethod};
+use crate::index::index_from_f64;
+use crate::session::{on_resident, status, with_session, with_session_or, write_point, Failure};
+use bspline_core::SampleMethod;
 use wasm_bindgen::prelude::wasm_bindgen;
 
 /// `result` = `[kind (0 uniform cubic, 1 general), segment count, domain start, domain end,
@@ -11,33 +12,16 @@ use wasm_bindgen::prelude::wasm_bindgen;
 #[wasm_bindgen]
 pub fn bs_info() -> i32 {
     on_resident(|resident, r| {
-        let info = match resident {
-            Resident::Uniform(c) => {
-                let (a, b) = c.domain();
-                [
-                    0.0,
-                    c.segment_count() as f64,
-                    a,
-                    b,
-                    3.0,
-                    c.point_count() as f64,
-                ]
-            }
-            #[cfg(feature = "general")]
-            Resident::General(c) => {
-                let (a, b) = c.domain();
-                let segments = c.segment_count() as f64;
-                [
-                    1.0,
-                    segments,
-                    a,
-                    b,
-                    c.degree() as f64,
-                    c.point_count() as f64,
-                ]
-            }
-        };
-        r[..6].copy_from_slice(&info);
+        let c = resident.curve();
+        let (a, b) = c.domain();
+        r[..6].copy_from_slice(&[
+            resident.kind(),
+            c.segment_count() as f64,
+            a,
+            b,
+            c.degree() as f64,
+            c.point_count() as f64,
+        ]);
         Ok(())
     })
 }
@@ -46,11 +30,7 @@ pub fn bs_info() -> i32 {
 #[wasm_bindgen]
 pub fn bs_segment_count() -> i32 {
     on_resident(|resident, r| {
-        r[0] = match resident {
-            Resident::Uniform(c) => c.segment_count(),
-            #[cfg(feature = "general")]
-            Resident::General(c) => c.segment_count(),
-        } as f64;
+        r[0] = resident.curve().segment_count() as f64;
         Ok(())
     })
 }
@@ -59,12 +39,7 @@ pub fn bs_segment_count() -> i32 {
 #[wasm_bindgen]
 pub fn bs_point_at(u: f64) -> i32 {
     on_resident(|resident, r| {
-        let p = match resident {
-            Resident::Uniform(c) => c.point_at(u)?,
-            #[cfg(feature = "general")]
-            Resident::General(c) => c.point_at(u)?,
-        };
-        write_point(r, 0, p);
+        write_point(r, 0, resident.curve().point_at(u)?);
         Ok(())
     })
 }
@@ -75,12 +50,7 @@ pub fn bs_point_at(u: f64) -> i32 {
 pub fn bs_derivative_at(u: f64, order: f64) -> i32 {
     on_resident(|resident, r| {
         let order = u32::try_from(index_from_f64("order", order)?).unwrap_or(u32::MAX);
-        let p = match resident {
-            Resident::Uniform(c) => c.derivative_at(u, order)?,
-            #[cfg(feature = "general")]
-            Resident::General(c) => c.derivative_at(u, order)?,
-        };
-        write_point(r, 0, p);
+        write_point(r, 0, resident.curve().derivative_at(u, order)?);
         Ok(())
     })
 }
@@ -89,11 +59,7 @@ pub fn bs_derivative_at(u: f64, order: f64) -> i32 {
 #[wasm_bindgen]
 pub fn bs_curvature_at(u: f64) -> i32 {
     on_resident(|resident, r| {
-        r[0] = match resident {
-            Resident::Uniform(c) => c.curvature_at(u)?,
-            #[cfg(feature = "general")]
-            Resident::General(c) => c.curvature_at(u)?,
-        };
+        r[0] = resident.curve().curvature_at(u)?;
         Ok(())
     })
 }
@@ -106,31 +72,14 @@ pub fn bs_sample_begin(per_segment: f64, method: u32) -> i32 {
         let current = s.current;
         status(s, |s| {
             let per_segment = index_from_f64("samplesPerSegment", per_segment)?;
-            let (cursor, total) = match &s.slots[current] {
-                Some(Resident::Uniform(curve)) => {
-                    let method = if method == 1 {
-                        SampleMethod::ForwardDifferences
-                    } else {
-                        SampleMethod::Direct
-                    };
-                    let cursor = curve.sample_cursor(per_segment, method)?;
-                    let total = cursor.total();
-                    (Cursor::Uniform(cursor), total)
-                }
-                #[cfg(feature = "general")]
-                Some(Resident::General(curve)) => {
-                    let total = curve.sample_total(per_segment)?;
-                    (
-                        Cursor::General {
-                            per_segment,
-                            next: 0,
-                        },
-                        total,
-                    )
-                }
-                None => return Err(Failure::NoCurve),
+            let method = if method == 1 {
+                SampleMethod::ForwardDifferences
+            } else {
+                SampleMethod::Direct
             };
-            s.result[0] = total as f64;
+            let resident = s.slots[current].as_ref().ok_or(Failure::NoCurve)?;
+            let cursor = resident.curve().sample_cursor(per_segment, method)?;
+            s.result[0] = cursor.total() as f64;
             s.cursor = Some(cursor);
             Ok(())
         })
@@ -140,21 +89,8 @@ pub fn bs_sample_begin(per_segment: f64, method: u32) -> i32 {
 /// Writes the next points of the sampling into staging; returns how many (0 when done).
 #[wasm_bindgen]
 pub fn bs_sample_next() -> usize {
-    with_session_or(0, |s| {
-        let (slot, staging) = (&s.slots[s.current], &mut s.staging);
-        match (slot, &mut s.cursor) {
-            (Some(Resident::Uniform(curve)), Some(Cursor::Uniform(cursor))) => {
-                curve.sample_next(cursor, staging)
-            }
-            #[cfg(feature = "general")]
-            (Some(Resident::General(curve)), Some(Cursor::General { per_segment, next })) => {
-                let written = curve
-                    .sample_spans_into(*per_segment, *next, staging)
-                    .unwrap_or(0);
-                *next += written;
-                written
-            }
-            _ => 0,
-        }
+    with_session_or(0, |s| match (&s.slots[s.current], &mut s.cursor) {
+        (Some(resident), Some(cursor)) => resident.curve().sample_next(cursor, &mut s.staging),
+        _ => 0,
     })
 }

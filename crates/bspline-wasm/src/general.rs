@@ -2,10 +2,11 @@
 //! insertion, Bézier segments, knot vectors. Built with the `general` feature (the package's
 //! module); the standalone element's module leaves them out.
 
+use crate::index::index_from_f64;
 use crate::session::{status, with_session, write_point, Failure, Resident};
 use bspline_core::{
-    clamped_knots, de_boor_triangle_len, index_from_f64, periodic_knots, uniform_knots_from_zero,
-    BSpline, CurveError, Point, UniformCubicBSpline,
+    clamped_knots, de_boor_triangle_len, periodic_knots, uniform_knots_from_zero, BSpline,
+    CurveError, Point, UniformCubicBSpline,
 };
 use wasm_bindgen::prelude::wasm_bindgen;
 
@@ -18,7 +19,7 @@ fn as_general(resident: &Resident) -> Result<std::borrow::Cow<'_, BSpline>, Curv
 }
 
 /// The de Boor triangle at u into staging, level by level (see
-/// `bspline_core::bspline_de_boor_triangle`); `result` = `[span, degree, points]`.
+/// [`BSpline::de_boor_triangle`]); `result` = `[span, degree, points]`.
 #[wasm_bindgen]
 pub fn bs_de_boor(u: f64) -> i32 {
     with_session(|s| {

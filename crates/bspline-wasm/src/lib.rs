@@ -20,7 +20,8 @@
 //! ## Calls
 //! Fallible exports return a status: 0 for success, otherwise an error code (see
 //! `error_record`), with the details in `result`. Numbers that are indices or counts arrive as
-//! `f64` and are converted by the core's [`index_from_f64`](bspline_core::index_from_f64), which names the argument.
+//! `f64` and are converted here (`index::index_from_f64`: non-negative integers up to
+//! `u32::MAX`), naming the argument in the error.
 //!
 //! The crate allows `unsafe_code` because `#[no_mangle]` (exporting a symbol) is flagged by that
 //! lint, and for one `unsafe` block: declaring the single-threaded global allocator.
@@ -31,6 +32,7 @@ use wasm_bindgen::prelude::wasm_bindgen;
 mod dispatch;
 #[cfg(feature = "general")]
 mod general;
+mod index;
 mod session;
 mod uniform;
 

@@ -3,7 +3,7 @@
 use crate::{RESULT_LEN, SLOTS, STAGING_LEN};
 #[cfg(feature = "general")]
 use bspline_core::BSpline;
-use bspline_core::{Axis, CurveError, ErrorKind, SampleCursor, UniformCubicBSpline};
+use bspline_core::{Axis, Curve, CurveError, ErrorKind, SampleCursor, UniformCubicBSpline};
 use std::cell::RefCell;
 
 /// A curve the core holds: the notes' uniform cubic curve (with cached coefficients), or a
@@ -14,14 +14,24 @@ pub(crate) enum Resident {
     General(BSpline),
 }
 
-/// Where a sampling stands.
-pub(crate) enum Cursor {
-    Uniform(SampleCursor),
-    #[cfg(feature = "general")]
-    General {
-        per_segment: usize,
-        next: usize,
-    },
+impl Resident {
+    /// The curve, whatever its kind: the exports that serve both kinds call through this.
+    pub(crate) fn curve(&self) -> &dyn Curve {
+        match self {
+            Resident::Uniform(c) => c,
+            #[cfg(feature = "general")]
+            Resident::General(c) => c,
+        }
+    }
+
+    /// 0 for the uniform cubic curve, 1 for a general one (the first number of `bs_info`).
+    pub(crate) fn kind(&self) -> f64 {
+        match self {
+            Resident::Uniform(_) => 0.0,
+            #[cfg(feature = "general")]
+            Resident::General(_) => 1.0,
+        }
+    }
 }
 
 pub(crate) struct Session {
@@ -31,7 +41,8 @@ pub(crate) struct Session {
     pub(crate) input: Vec<f64>,
     pub(crate) staging: Vec<f64>,
     pub(crate) result: [f64; RESULT_LEN],
-    pub(crate) cursor: Option<Cursor>,
+    /// The sampling under way on the current slot (reset whenever the slot changes).
+    pub(crate) cursor: Option<SampleCursor>,
     /// Results whose size depends on the curve (knot insertion, Bézier segments, interpolation):
     /// JavaScript copies them out at once, through a view that does not outlive the call.
     #[cfg(feature = "general")]

@@ -1,11 +1,12 @@
 //! The exports of the uniform cubic curve (the notes' curve, with cached coefficients).
 
+use crate::index::index_from_f64;
 use crate::session::{
     on_curve, status, with_session, with_session_or, write_point, Failure, Resident, Session,
 };
 use bspline_core::{
-    bezier_of_polygon_into, checked_blending_derivatives, index_from_f64, CurveError,
-    UniformCubicBSpline, BASIS_MATRIX,
+    bezier_of_polygon_into, checked_blending_derivatives, CurveError, UniformCubicBSpline,
+    BASIS_MATRIX,
 };
 use wasm_bindgen::prelude::wasm_bindgen;
 

@@ -1,7 +1,7 @@
 //! Proptest strategies for general B-spline curves: degrees 1 to 7, uniform, clamped and
 //! arbitrary non-uniform knot vectors (with repeated interior knots), optional weights.
 
-use crate::knots::validate_knots;
+use super::knots::validate_knots;
 use proptest::prelude::*;
 
 /// The highest degree the strategies generate.

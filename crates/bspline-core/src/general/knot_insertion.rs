@@ -13,10 +13,9 @@
 //! (rational curves: the same on `(w x, w y, w)`). Raising every knot of the domain to
 //! multiplicity `p` leaves one Bézier curve per non-empty span.
 
-use crate::bspline::{combine, Spline, Weighted};
-use crate::bspline_basis::check_len;
-use crate::knots::{check_parameter, knot_multiplicity, validate_knot_vector, Side, MAX_DEGREE};
-use crate::BSpline;
+use super::de_boor::{combine, Spline, Weighted};
+use super::knots::{knot_multiplicity, validate_knot_vector, Side, MAX_DEGREE};
+use crate::limits::check_parameter;
 use crate::{CurveError, Point};
 
 /// Writes the knot-inserted curve of a validated `spline` (no checks).
@@ -53,9 +52,9 @@ fn insert(
     s
 }
 
-/// Checks `u` and the multiplicity rule of [`bspline_insert_knot_into`].
+/// Checks `u` and the multiplicity rule of [`BSpline::insert_knot`](crate::BSpline::insert_knot).
 fn check_insertion(spline: &Spline<'_>, u: f64) -> Result<(), CurveError> {
-    check_parameter(u, spline.domain())?;
+    check_parameter("u", u, spline.domain())?;
     let multiplicity = knot_multiplicity(spline.knots, u);
     if multiplicity >= spline.degree {
         return Err(CurveError::InsertionMultiplicity {
@@ -67,62 +66,8 @@ fn check_insertion(spline: &Spline<'_>, u: f64) -> Result<(), CurveError> {
     Ok(())
 }
 
-/// Inserts the knot `u` once (Boehm's algorithm, see the module documentation): the same
-/// curve, with `n + 1` control points into `coords_out` (`2(n + 1)` coordinates),
-/// `n + degree + 2` knots into `knots_out`, and `n + 1` weights into `weights_out` (all 1 for
-/// a non-rational curve). Returns the span `s` of `u`; the new knot is `knots_out[s + 1]` and
-/// only the control points `s − p + 1 … s` are new (`Q_i = P_i` before them and `P_{i−1}`
-/// after).
-///
-/// `u` may be any parameter of the domain `[t_p, t_n]` whose multiplicity stays at most the
-/// degree (multiplicity `p` already makes the curve pass through a control point there: at a
-/// clamped end, or an interior knot inserted `p` times).
-///
-/// # Errors
-/// As [`validate_bspline`](crate::validate_bspline);
-/// [`CurveError::ParameterOutOfDomain`] (`name: "u"`) unless `u ∈ [t_p, t_n]`;
-/// [`CurveError::InsertionMultiplicity`] if `u` already is a knot of multiplicity `≥ degree`;
-/// [`CurveError::BufferLength`] for an output of the wrong length (`weights_out` must be
-/// given, with `n + 1` entries, when the curve has weights).
-///
-/// ```
-/// use bspline_core::{bspline_insert_knot_into, bspline_point_at};
-/// let knots = [0.0, 0.0, 0.0, 1.0, 1.0, 1.0];
-/// let coords = [0.0, 0.0, 1.0, 2.0, 2.0, 0.0];
-/// let (mut k, mut c) = ([0.0; 7], [0.0; 8]);
-/// bspline_insert_knot_into(2, &knots, &coords, None, 0.5, &mut k, &mut c, None)?;
-/// assert_eq!(k, [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]);
-/// assert_eq!(c, [0.0, 0.0, 0.5, 1.0, 1.5, 1.0, 2.0, 0.0]);
-/// let (a, b) = (bspline_point_at(2, &knots, &coords, None, 0.3)?, bspline_point_at(2, &k, &c, None, 0.3)?);
-/// assert!(a.distance(b) < 1e-15);
-/// # Ok::<(), bspline_core::CurveError>(())
-/// ```
-#[allow(clippy::too_many_arguments)] // positional slices, one per array of the boundary
-pub fn bspline_insert_knot_into(
-    degree: usize,
-    knots: &[f64],
-    coords: &[f64],
-    weights: Option<&[f64]>,
-    u: f64,
-    knots_out: &mut [f64],
-    coords_out: &mut [f64],
-    weights_out: Option<&mut [f64]>,
-) -> Result<usize, CurveError> {
-    let spline = Spline::new(degree, knots, coords, weights)?;
-    check_insertion(&spline, u)?;
-    let n = spline.n;
-    check_len("knots_out", knots_out.len(), n + degree + 2)?;
-    check_len("coords_out", coords_out.len(), 2 * (n + 1))?;
-    match (&weights_out, spline.rational()) {
-        (Some(w), _) => check_len("weights_out", w.len(), n + 1)?,
-        (None, true) => check_len("weights_out", 0, n + 1)?,
-        (None, false) => {}
-    }
-    Ok(insert(&spline, u, knots_out, coords_out, weights_out))
-}
-
-/// The non-empty knot spans of the domain: the number of Bézier segments of
-/// [`bspline_bezier_segments_into`], equal to the number of distinct knot values in
+/// The number of non-empty knot spans of the domain: the number of Bézier segments of
+/// [`BSpline::bezier_segments`](crate::BSpline::bezier_segments), equal to the number of distinct knot values in
 /// `[t_p, t_n]` minus one.
 ///
 /// # Errors
@@ -133,7 +78,8 @@ pub fn bezier_segment_count(degree: usize, knots: &[f64]) -> Result<usize, Curve
     Ok(nonempty_spans(degree, n, knots).count())
 }
 
-fn nonempty_spans<'a>(
+/// The spans `s` (`degree ≤ s < n`) with `t_s < t_{s+1}`, in order.
+pub(super) fn nonempty_spans<'a>(
     degree: usize,
     n: usize,
     knots: &'a [f64],
@@ -152,66 +98,8 @@ fn bezier_of_span(spline: &Spline<'_>, s: usize, mut put: impl FnMut(usize, Weig
     }
 }
 
-/// The curve as Bézier segments: for each non-empty knot span `[t_s, t_{s+1}]` of the domain, in
-/// order, the `degree + 1` control points of the Bézier curve (rational: with its weights)
-/// `B(τ) = C(t_s + τ (t_{s+1} − t_s))`, `τ ∈ [0, 1]`; segment `k` occupies points
-/// `k(p + 1) … k(p + 1) + p` of `coords_out` and entries `k(p + 1) …` of `weights_out` (all 1
-/// for a non-rational curve). Neighbouring segments share their end point (up to rounding)
-/// wherever the curve is continuous. Returns the number of segments,
-/// [`bezier_segment_count`].
-///
-/// These are the control points that inserting every knot of the domain until it has
-/// multiplicity `degree` produces; they are computed span by span as blossom values
-/// `b_j = C[t_s^{p−j}, t_{s+1}^j]` (the de Boor triangle with `p − j` levels at `t_s` and `j`
-/// at `t_{s+1}`, which is what those insertions amount to), `O(p³)` per span, no allocation.
-///
-/// # Errors
-/// As [`validate_bspline`](crate::validate_bspline), and [`CurveError::BufferLength`] unless
-/// `coords_out.len() == 2·S·(p + 1)` and `weights_out` (required when the curve has weights)
-/// has `S·(p + 1)` entries, `S` = [`bezier_segment_count`].
-///
-/// ```
-/// use bspline_core::bspline_bezier_segments_into;
-/// // A uniform quadratic with 3 points has one span, [2, 3]: its Bézier points are the
-/// // midpoints of the polygon's legs around the middle point.
-/// let knots = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0];
-/// let coords = [0.0, 0.0, 2.0, 2.0, 4.0, 0.0];
-/// let mut out = [0.0; 6];
-/// assert_eq!(bspline_bezier_segments_into(2, &knots, &coords, None, &mut out, None)?, 1);
-/// assert_eq!(out, [1.0, 1.0, 2.0, 2.0, 3.0, 1.0]);
-/// # Ok::<(), bspline_core::CurveError>(())
-/// ```
-pub fn bspline_bezier_segments_into(
-    degree: usize,
-    knots: &[f64],
-    coords: &[f64],
-    weights: Option<&[f64]>,
-    coords_out: &mut [f64],
-    mut weights_out: Option<&mut [f64]>,
-) -> Result<usize, CurveError> {
-    let spline = Spline::new(degree, knots, coords, weights)?;
-    let segments = nonempty_spans(degree, spline.n, knots).count();
-    let len = segments * (degree + 1);
-    check_len("coords_out", coords_out.len(), 2 * len)?;
-    match (&weights_out, spline.rational()) {
-        (Some(w), _) => check_len("weights_out", w.len(), len)?,
-        (None, true) => check_len("weights_out", 0, len)?,
-        (None, false) => {}
-    }
-    for (k, s) in nonempty_spans(degree, spline.n, knots).enumerate() {
-        bezier_of_span(&spline, s, |j, (point, w)| {
-            let i = k * (degree + 1) + j;
-            coords_out[2 * i] = point.x;
-            coords_out[2 * i + 1] = point.y;
-            if let Some(out) = weights_out.as_deref_mut() {
-                out[i] = w;
-            }
-        });
-    }
-    Ok(segments)
-}
-
-/// One Bézier segment of a [`BSpline`], from [`BSpline::bezier_segments`]: the (rational)
+/// One Bézier segment of a [`BSpline`](crate::BSpline), from
+/// [`BSpline::bezier_segments`](crate::BSpline::bezier_segments): the (rational)
 /// Bézier curve of degree `p`
 ///
 /// ```text
@@ -249,12 +137,12 @@ impl BezierSegment {
     }
 
     /// `B(τ)` by de Casteljau's algorithm (rational: on the projected points, as the de Boor
-    /// steps of [`bspline_point_at`](crate::bspline_point_at)).
+    /// steps of [`BSpline::point_at`](crate::BSpline::point_at)).
     ///
     /// # Errors
     /// [`CurveError::ParameterOutOfDomain`] (`name: "t"`) unless `τ ∈ [0, 1]`.
     pub fn eval(&self, t: f64) -> Result<Point, CurveError> {
-        crate::point::check_unit_parameter(t)?;
+        crate::limits::check_parameter("t", t, (0.0, 1.0))?;
         let rational = self.weights.is_some();
         let mut d = [(Point::ZERO, 1.0); MAX_DEGREE + 1];
         let p = self.degree();
@@ -270,56 +158,55 @@ impl BezierSegment {
     }
 }
 
-impl BSpline {
-    /// The same curve with the knot `u` inserted once, as [`bspline_insert_knot_into`]:
-    /// `n + 1` control points, `n + degree + 2` knots (and weights if the curve has them).
-    ///
-    /// # Errors
-    /// [`CurveError::ParameterOutOfDomain`] unless `u ∈ [t_p, t_n]`;
-    /// [`CurveError::InsertionMultiplicity`] if `u` already has multiplicity `≥ degree`.
-    pub fn insert_knot(&self, u: f64) -> Result<BSpline, CurveError> {
-        let spline = self.spline();
-        check_insertion(&spline, u)?;
-        let n = spline.n;
-        let mut knots = vec![0.0; n + self.degree() + 2];
-        let mut coords = vec![0.0; 2 * (n + 1)];
-        let mut weights = self.weights().map(|_| vec![0.0; n + 1]);
-        insert(&spline, u, &mut knots, &mut coords, weights.as_deref_mut());
-        // The result satisfies every check again (same shape, one more knot of multiplicity
-        // ≤ degree, weights convex combinations of valid weights).
-        BSpline::new(self.degree(), knots, coords, weights)
-    }
+/// The knots, control points and weights of the validated `spline` with `u` inserted once
+/// (see the module documentation).
+///
+/// # Errors
+/// [`CurveError::ParameterOutOfDomain`] unless `u ∈ [t_p, t_n]`;
+/// [`CurveError::InsertionMultiplicity`] if `u` already has multiplicity `≥ degree`.
+#[allow(clippy::type_complexity)] // the three arrays of a curve
+pub(super) fn inserted(
+    spline: &Spline<'_>,
+    u: f64,
+) -> Result<(Vec<f64>, Vec<f64>, Option<Vec<f64>>), CurveError> {
+    check_insertion(spline, u)?;
+    let n = spline.n;
+    let mut knots = vec![0.0; n + spline.degree + 2];
+    let mut coords = vec![0.0; 2 * (n + 1)];
+    let mut weights = spline.weights.map(|_| vec![0.0; n + 1]);
+    insert(spline, u, &mut knots, &mut coords, weights.as_deref_mut());
+    Ok((knots, coords, weights))
+}
 
-    /// The curve as Bézier segments, one per non-empty knot span of the domain, in order (see
-    /// [`bspline_bezier_segments_into`]).
-    pub fn bezier_segments(&self) -> Vec<BezierSegment> {
-        let spline = self.spline();
-        let p = self.degree();
-        nonempty_spans(p, spline.n, self.knots())
-            .map(|s| {
-                let mut points = vec![Point::ZERO; p + 1];
-                let mut weights = vec![1.0; p + 1];
-                bezier_of_span(&spline, s, |j, (point, w)| {
-                    points[j] = point;
-                    weights[j] = w;
-                });
-                BezierSegment {
-                    start: self.knots()[s],
-                    end: self.knots()[s + 1],
-                    points,
-                    weights: spline.rational().then_some(weights),
-                }
-            })
-            .collect()
-    }
+/// The Bézier segments of the validated `spline`, one per non-empty knot span of the domain, in
+/// order: for span `s`, `b_j = blossom(t_s, …, t_s, t_{s+1}, …, t_{s+1})` (`p − j` times
+/// `t_s`), which is what inserting every knot of the domain up to multiplicity `p` amounts to.
+pub(super) fn bezier_segments(spline: &Spline<'_>) -> Vec<BezierSegment> {
+    let p = spline.degree;
+    nonempty_spans(p, spline.n, spline.knots)
+        .map(|s| {
+            let mut points = vec![Point::ZERO; p + 1];
+            let mut weights = vec![1.0; p + 1];
+            bezier_of_span(spline, s, |j, (point, w)| {
+                points[j] = point;
+                weights[j] = w;
+            });
+            BezierSegment {
+                start: spline.knots[s],
+                end: spline.knots[s + 1],
+                points,
+                weights: spline.rational().then_some(weights),
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::distinct_knots;
-    use crate::test_splines::{spline, KnotKind, TestSpline};
+    use crate::general::test_splines::{spline, KnotKind, TestSpline};
     use crate::test_util::assert_close;
+    use crate::{distinct_knots, BSpline};
     use proptest::prelude::*;
 
     /// Relative tolerance (relative to the coordinate scale) for points of the same curve
@@ -362,19 +249,18 @@ mod tests {
     fn errors() {
         let knots = [0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0];
         let coords = [0.0, 0.0, 1.0, 2.0, 2.0, 0.0, 3.0, 1.0];
-        let (mut k, mut c, mut w) = ([0.0; 8], [0.0; 10], [0.0; 5]);
-        let insert = |u, k: &mut [f64], c: &mut [f64], w: Option<&mut [f64]>, weights| {
-            bspline_insert_knot_into(2, &knots, &coords, weights, u, k, c, w)
-        };
-        assert_eq!(insert(0.5, &mut k, &mut c, None, None), Ok(2));
-        assert_eq!(insert(1.0, &mut k, &mut c, Some(&mut w), None), Ok(3));
-        assert_eq!(w, [1.0; 5]);
-        assert_eq!(insert(1.0, &mut k, &mut c, None, None), Ok(3));
-        assert_eq!(k, [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 2.0]);
+        let curve = build(&TestSpline {
+            degree: 2,
+            knots: knots.to_vec(),
+            coords: coords.to_vec(),
+            weights: None,
+        });
+        let once = ok(curve.insert_knot(1.0), "insert");
+        assert_eq!(once.knots(), [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 2.0]);
+        assert_eq!(once.weights(), None);
+        assert_eq!(ok(curve.insert_knot(0.5), "insert").knots()[3], 0.5);
         // Multiplicity 2 = degree now: once more is refused; so are the clamped ends.
-        let mut k2 = [0.0; 9];
-        let mut c2 = [0.0; 12];
-        let e = bspline_insert_knot_into(2, &k, &c, None, 1.0, &mut k2, &mut c2, None);
+        let e = once.insert_knot(1.0);
         assert_eq!(
             e,
             Err(CurveError::InsertionMultiplicity {
@@ -393,7 +279,7 @@ mod tests {
         );
         for u in [0.0, 2.0] {
             assert!(matches!(
-                insert(u, &mut k, &mut c, None, None),
+                curve.insert_knot(u),
                 Err(CurveError::InsertionMultiplicity {
                     multiplicity: 3,
                     ..
@@ -401,51 +287,19 @@ mod tests {
             ));
         }
         assert!(matches!(
-            insert(2.5, &mut k, &mut c, None, None),
+            curve.insert_knot(2.5),
             Err(CurveError::ParameterOutOfDomain { .. })
         ));
-        assert_eq!(
-            insert(0.5, &mut k[..7], &mut c, None, None),
-            Err(CurveError::BufferLength {
-                name: "knots_out",
-                len: 7,
-                expected: 8
-            })
-        );
-        assert_eq!(
-            insert(0.5, &mut k, &mut c[..9], None, None),
-            Err(CurveError::BufferLength {
-                name: "coords_out",
-                len: 9,
-                expected: 10
-            })
-        );
-        let weights = [1.0, 2.0, 1.0, 1.0];
-        assert_eq!(
-            insert(0.5, &mut k, &mut c, None, Some(&weights)),
-            Err(CurveError::BufferLength {
-                name: "weights_out",
-                len: 0,
-                expected: 5
-            })
-        );
-        let mut out = [0.0; 11];
-        assert_eq!(bezier_segment_count(2, &knots), Ok(2));
-        assert_eq!(
-            bspline_bezier_segments_into(2, &knots, &coords, None, &mut out, None),
-            Err(CurveError::BufferLength {
-                name: "coords_out",
-                len: 11,
-                expected: 12
-            })
-        );
-        let seg = build(&TestSpline {
+        let weighted = build(&TestSpline {
             degree: 2,
             knots: knots.to_vec(),
             coords: coords.to_vec(),
-            weights: None,
-        })
-        .bezier_segments();
+            weights: Some(vec![1.0, 2.0, 1.0, 1.0]),
+        });
+        let inserted = ok(weighted.insert_knot(0.5), "insert");
+        assert_eq!(inserted.weights().map(<[f64]>::len), Some(5));
+        assert_eq!(bezier_segment_count(2, &knots), Ok(2));
+        let seg = curve.bezier_segments();
         assert_eq!(seg.len(), 2);
         assert_eq!(seg[1].span(), (1.0, 2.0));
         assert_eq!(seg[0].degree(), 2);
@@ -453,8 +307,8 @@ mod tests {
     }
 
     proptest! {
-        /// Inserting a knot keeps the shape: n + 1 points, one more knot, the same curve; the
-        /// slice function and the struct method agree.
+        /// Inserting a knot keeps the shape: n + 1 points, one more knot (after the span of u),
+        /// the same curve.
         #[test]
         fn shape_unchanged_by_knot_insertion(s in spline(KnotKind::Any, true), rational: bool, frac in 0.0..=1.0f64, on_knot: bool, knot_index in 0usize..64) {
             let s = if rational { s } else { TestSpline { weights: None, ..s } };
@@ -475,14 +329,10 @@ mod tests {
             prop_assert_eq!(crate::knot_multiplicity(inserted.knots(), u), m + 1);
             prop_assert!(inserted.knots().windows(2).all(|w| w[0] <= w[1]));
             assert_same_shape(&c, &inserted, SHAPE_REL * s.scale(), &ctx);
-            let mut k = vec![0.0; n + p + 2];
-            let mut xy = vec![0.0; 2 * (n + 1)];
-            let mut w = vec![0.0; n + 1];
-            let span = bspline_insert_knot_into(p, &s.knots, &s.coords, s.weights.as_deref(), u, &mut k, &mut xy, Some(&mut w));
-            prop_assert_eq!(span, c.find_span(u));
-            prop_assert_eq!(&k[..], inserted.knots());
-            prop_assert_eq!(&xy[..], inserted.coords());
-            prop_assert_eq!(Some(&w[..]), inserted.weights().or(Some(&[1.0; 64][..n + 1])));
+            let span = ok(c.find_span(u), &ctx);
+            prop_assert_eq!(inserted.knots()[span + 1], u);
+            prop_assert_eq!(&inserted.knots()[..=span], &s.knots[..=span]);
+            prop_assert_eq!(&inserted.knots()[span + 2..], &s.knots[span + 1..]);
         }
 
         /// Inserting u until it has multiplicity p makes the curve pass through a control point
@@ -524,19 +374,6 @@ mod tests {
                 let speed = ok(c.derivative_limit(u, 1, side), "speed").max_abs();
                 let param_tol = PARAMETER_ULPS * f64::EPSILON * (lo.abs() + hi.abs()) * speed;
                 assert_close(q, expected, tol + param_tol, &format!("{s:?}, segment {k}, tau = {tau}"));
-            }
-            // The flat form holds the same points and weights.
-            let len = segments.len() * (p + 1);
-            let mut xy = vec![0.0; 2 * len];
-            let mut w = vec![0.0; len];
-            let w_in = s.weights.as_deref();
-            prop_assert_eq!(bspline_bezier_segments_into(p, &s.knots, &s.coords, w_in, &mut xy, Some(&mut w)), Ok(segments.len()));
-            for (k, seg) in segments.iter().enumerate() {
-                for (j, q) in seg.points().iter().enumerate() {
-                    let i = k * (p + 1) + j;
-                    prop_assert_eq!(Point::new(xy[2 * i], xy[2 * i + 1]), *q);
-                    prop_assert_eq!(w[i], seg.weights().map_or(1.0, |ws| ws[j]));
-                }
             }
             // Literal knot insertion: every knot value of the domain to multiplicity p.
             let mut refined = c.clone();

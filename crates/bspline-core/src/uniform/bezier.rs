@@ -79,7 +79,7 @@ pub fn bezier_of_polygon(points: &[Point], t: f64) -> Result<Point, CurveError> 
         });
     }
     validate_coordinates(points)?;
-    crate::point::check_unit_parameter(t)?;
+    crate::limits::check_parameter("t", t, (0.0, 1.0))?;
     let mut work = points.to_vec();
     for len in (1..work.len()).rev() {
         for k in 0..len {

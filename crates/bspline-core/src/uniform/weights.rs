@@ -1,7 +1,7 @@
 //! Which control points make up the curve at one parameter, and with what weights: the basis
 //! functions `N_i(u)` of the curve, evaluated one parameter at a time.
 
-use crate::basis::blending_functions;
+use super::basis::blending_functions;
 use crate::error::CurveError;
 use crate::UniformCubicBSpline;
 

@@ -115,7 +115,7 @@ pub fn convex_hull(points: &[Point]) -> Vec<Point> {
 /// would add kilobytes to the wasm module for four elements).
 pub(crate) fn convex_hull_of_four(points: &[Point; 4]) -> Vec<Point> {
     hull_with_sort(points, |pts, compare| {
-        crate::small_sort::sort_small_by(pts, compare);
+        super::small_sort::sort_small_by(pts, compare);
     })
 }
 

@@ -41,7 +41,7 @@
 //! tridiagonal `(1, 4, 1)` with its corner diagonal entries changed to `4 − γ = 8` and
 //! `4 − 1/γ = 4.25`; then `X = y − (v·y)/(1 + v·z) z` with `T y = 6D` and `T z = u`.
 
-use crate::curve::validate_point;
+use crate::limits::validate_point;
 use crate::{CurveError, Point, UniformCubicBSpline, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
 
 /// The largest data coordinate magnitude for which interpolation never fails for size,

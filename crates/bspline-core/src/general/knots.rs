@@ -13,6 +13,7 @@
 //! the `p + 1` non-zero functions `N_{s−p,p} … N_{s,p}`, so a point of the curve depends on
 //! `P_{s−p} … P_s` only. A knot of multiplicity `m` makes the curve `C^{p−m}` there.
 
+use crate::limits::check_parameter;
 use crate::{CurveError, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
 
 /// The largest supported degree, `32`.
@@ -171,6 +172,26 @@ pub fn uniform_knots(n: usize, degree: usize) -> Result<Vec<f64>, CurveError> {
     Ok((0..n + degree + 1).map(|j| j as f64).collect())
 }
 
+/// The knots `t_j = j − degree`, `j = 0 … n + degree`: uniform, with the domain
+/// `[t_p, t_n] = [0, n − degree]`, so that a curve of any degree is parametrised like the
+/// uniform cubic one (`u ∈ [0, segment count]`).
+///
+/// # Errors
+/// As [`uniform_knots`].
+///
+/// ```
+/// use bspline_core::uniform_knots_from_zero;
+/// assert_eq!(uniform_knots_from_zero(4, 2)?, vec![-2.0, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0]);
+/// # Ok::<(), bspline_core::CurveError>(())
+/// ```
+pub fn uniform_knots_from_zero(n: usize, degree: usize) -> Result<Vec<f64>, CurveError> {
+    let mut knots = uniform_knots(n, degree)?;
+    for t in &mut knots {
+        *t -= degree as f64;
+    }
+    Ok(knots)
+}
+
 /// The clamped knot vector: `degree + 1` equal knots at each end, uniform inside,
 ///
 /// ```text
@@ -303,19 +324,6 @@ pub(crate) fn domain_of(degree: usize, n: usize, knots: &[f64]) -> (f64, f64) {
     (knots[degree], knots[n])
 }
 
-/// `ParameterOutOfDomain` unless `u ∈ [min, max]` (NaN and infinities are outside).
-pub(crate) fn check_parameter(u: f64, (min, max): (f64, f64)) -> Result<(), CurveError> {
-    if !(min..=max).contains(&u) {
-        return Err(CurveError::ParameterOutOfDomain {
-            name: "u",
-            value: u,
-            min,
-            max,
-        });
-    }
-    Ok(())
-}
-
 /// The span of `u ∈ [t_p, t_n]` for validated knots (no checks): see [`find_span`].
 pub(crate) fn span_of(degree: usize, n: usize, knots: &[f64], u: f64, side: Side) -> usize {
     let inner = &knots[degree..=n];
@@ -370,7 +378,7 @@ pub fn find_span_on_side(
     side: Side,
 ) -> Result<usize, CurveError> {
     let n = validate_knot_vector(degree, knots)?;
-    check_parameter(u, domain_of(degree, n, knots))?;
+    check_parameter("u", u, domain_of(degree, n, knots))?;
     Ok(span_of(degree, n, knots, u, side))
 }
 

@@ -12,16 +12,17 @@
 //! outside `[t_i, t_{i+p+1}]` (local support); on the domain `[t_p, t_n]` the basis functions
 //! are non-negative and sum to one (partition of unity).
 
-use crate::knots::{check_parameter, domain_of, span_of, validate_knot_vector, Side, MAX_DEGREE};
+use super::knots::{domain_of, span_of, validate_knot_vector, Side, MAX_DEGREE};
+use crate::limits::check_parameter;
 use crate::CurveError;
 
 /// A stack buffer for `degree + 1` values.
-pub(crate) type Row = [f64; MAX_DEGREE + 1];
+pub(super) type Row = [f64; MAX_DEGREE + 1];
 
 /// `N_{s−q,q}(u) … N_{s,q}(u)` into `out[0..=q]`, by the triangular scheme (the NURBS Book's
 /// A2.2): no zero denominators when the span `s` is non-empty, and all values are convex
 /// combinations, `≥ 0`, for `u ∈ [t_s, t_{s+1}]`. Needs `q ≤ s` and `s + q < knots.len()`.
-pub(crate) fn basis_in_span(knots: &[f64], s: usize, u: f64, q: usize, out: &mut Row) {
+pub(super) fn basis_in_span(knots: &[f64], s: usize, u: f64, q: usize, out: &mut Row) {
     let mut left: Row = [0.0; MAX_DEGREE + 1];
     let mut right: Row = [0.0; MAX_DEGREE + 1];
     out[0] = 1.0;
@@ -43,7 +44,7 @@ pub(crate) fn basis_in_span(knots: &[f64], s: usize, u: f64, q: usize, out: &mut
 /// the values of degree `p − order` raised `order` times by
 /// `N^{(k)}_{i,q} = q (N^{(k−1)}_{i,q−1}/(t_{i+q} − t_i) − N^{(k−1)}_{i+1,q−1}/(t_{i+q+1} − t_{i+1}))`
 /// (denominators inside a non-empty span are positive; a term outside the row is zero).
-pub(crate) fn basis_derivatives_in_span(
+pub(super) fn basis_derivatives_in_span(
     knots: &[f64],
     p: usize,
     s: usize,
@@ -73,7 +74,7 @@ pub(crate) fn basis_derivatives_in_span(
 }
 
 /// `BufferLength` unless `out.len() == expected`.
-pub(crate) fn check_len(name: &'static str, len: usize, expected: usize) -> Result<(), CurveError> {
+fn check_len(name: &'static str, len: usize, expected: usize) -> Result<(), CurveError> {
     if len != expected {
         return Err(CurveError::BufferLength {
             name,
@@ -132,7 +133,7 @@ pub fn nonzero_basis_derivatives(
     if order as usize > degree {
         return Err(CurveError::DerivativeOrderAboveDegree { order, degree });
     }
-    check_parameter(u, domain_of(degree, n, knots))?;
+    check_parameter("u", u, domain_of(degree, n, knots))?;
     check_len("out", out.len(), degree + 1)?;
     let s = span_of(degree, n, knots, u, Side::Right);
     let mut row: Row = [0.0; MAX_DEGREE + 1];
@@ -180,7 +181,7 @@ pub fn basis_function_value(
         });
     }
     let last = knots[knots.len() - 1];
-    check_parameter(u, (knots[0], last))?;
+    check_parameter("u", u, (knots[0], last))?;
     // The index j of the degree-0 function that is 1 at u.
     let j = if u == knots[n] {
         span_of(degree, n, knots, u, Side::Right)
@@ -217,7 +218,7 @@ pub fn basis_function_value(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_splines::{knot_vector, KnotKind};
+    use crate::general::test_splines::{knot_vector, KnotKind};
     use proptest::prelude::*;
 
     /// Absolute tolerance for basis values (order one, a few dozen roundings).
