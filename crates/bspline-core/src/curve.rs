@@ -1,4 +1,4 @@
-//! [`Curve`], what both kinds of curve offer: the notes' [`UniformCubicBSpline`] and the general
+//! [`Curve`], what both kinds of curve offer: the notes' [`UniformCubicBSpline`](crate::UniformCubicBSpline) and the general
 //! [`BSpline`](crate::BSpline).
 //!
 //! A caller that serves either kind (the wasm bindings hold both in one slot) goes through
@@ -6,14 +6,12 @@
 //! samples), so a dynamic call costs once per operation, never per sampled point.
 
 use crate::sampling::{SampleCursor, SampleMethod};
-#[allow(unused_imports)] // named by the documentation
-use crate::UniformCubicBSpline;
 use crate::{CurveError, Point};
 
 /// A B-spline curve in the plane on the parameter domain [`domain`](Curve::domain), made of
 /// [`segment_count`](Curve::segment_count) polynomial (or rational) segments.
 ///
-/// Every method is the inherent method of the same name of [`UniformCubicBSpline`] and
+/// Every method is the inherent method of the same name of [`UniformCubicBSpline`](crate::UniformCubicBSpline) and
 /// [`BSpline`](crate::BSpline), which document the details (and need no import of the trait).
 ///
 /// ```

@@ -27,6 +27,7 @@
 //!
 //! All fallible operations return [`CurveError`]; nothing panics on user input.
 
+mod checks;
 mod curve;
 mod error;
 mod general;
@@ -38,11 +39,15 @@ mod uniform;
 #[cfg(test)]
 mod test_util;
 
+pub use crate::checks::check_point;
 pub use crate::curve::Curve;
 pub use crate::error::{Axis, CurveError, ErrorKind};
-pub use crate::limits::{check_point, minimum_points, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
+pub use crate::limits::{
+    minimum_points, MAX_ABS_COORDINATE, MAX_ABS_INTERPOLATION_DATA, MAX_DEGREE, MAX_POINT_COUNT,
+    MAX_SAMPLE_POINTS, MAX_WEIGHT, MIN_WEIGHT,
+};
 pub use crate::point::{Point, CURVATURE_SPEED_TOLERANCE_REL};
-pub use crate::sampling::{SampleCursor, SampleMethod, MAX_SAMPLE_POINTS};
+pub use crate::sampling::{SampleCursor, SampleMethod};
 
 // The notes' uniform cubic curve.
 pub use crate::uniform::{
@@ -50,7 +55,7 @@ pub use crate::uniform::{
     checked_blending_derivatives, convex_hull, de_boor, hull_contains, interpolate_uniform_cubic,
     interpolate_uniform_cubic_into, interpolation_point_count, interpolation_scratch_len, CubicBez,
     CubicSegment, ForwardDifferences, JoinDerivatives, SegmentSet, SegmentWeights,
-    UniformCubicBSpline, BASIS_MATRIX, MAX_ABS_INTERPOLATION_DATA, MAX_BEZIER_POLYGON_WORK,
+    UniformCubicBSpline, BASIS_MATRIX, MAX_BEZIER_POLYGON_WORK,
 };
 
 // General B-splines: any degree, knot vectors, weights (NURBS), knot insertion, Bézier
@@ -59,6 +64,5 @@ pub use crate::general::{
     basis_function_value, bezier_segment_count, clamped_knots, closed_control_points,
     de_boor_triangle_len, distinct_knots, find_span, find_span_on_side, knot_multiplicity,
     nonzero_basis, nonzero_basis_derivatives, periodic_knots, uniform_knots,
-    uniform_knots_from_zero, validate_knots, BSpline, BezierSegment, Side, MAX_DEGREE, MAX_WEIGHT,
-    MIN_WEIGHT,
+    uniform_knots_from_zero, validate_knots, BSpline, BezierSegment, Side,
 };

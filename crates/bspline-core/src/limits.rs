@@ -1,8 +1,5 @@
-//! What the core accepts: the limits on points and coordinates, and the checks that enforce
-//! them for every kind of input (curves, Bézier polygons, de Boor, parameters).
-
-use crate::error::{Axis, CurveError};
-use crate::point::Point;
+//! What the core accepts: every limit on its inputs, in one place (the checks that enforce them
+//! are in `checks.rs`; the wasm bindings hand these values to JavaScript).
 
 /// The largest accepted coordinate magnitude, `1e300`.
 ///
@@ -34,96 +31,35 @@ pub const fn minimum_points(closed: bool) -> usize {
     }
 }
 
-/// `TooFewPoints` unless `count ≥ minimum_points(closed)`; `TooManyPoints` beyond
-/// [`MAX_POINT_COUNT`].
-pub(crate) fn validate_count(count: usize, closed: bool) -> Result<(), CurveError> {
-    let minimum = minimum_points(closed);
-    if count < minimum {
-        return Err(CurveError::TooFewPoints { count, minimum });
-    }
-    if count > MAX_POINT_COUNT {
-        return Err(CurveError::TooManyPoints {
-            count,
-            max: MAX_POINT_COUNT,
-        });
-    }
-    Ok(())
-}
-
-/// `NonFiniteCoordinate` / `CoordinateTooLarge` for the first bad coordinate of point `index`.
-pub(crate) fn validate_point(index: usize, p: Point) -> Result<(), CurveError> {
-    for (axis, value) in [(Axis::X, p.x), (Axis::Y, p.y)] {
-        if !value.is_finite() {
-            return Err(CurveError::NonFiniteCoordinate { index, axis });
-        }
-        if value.abs() > MAX_ABS_COORDINATE {
-            return Err(CurveError::CoordinateTooLarge { index, axis, value });
-        }
-    }
-    Ok(())
-}
-
-/// The checks of [`UniformCubicBSpline::set_point`](crate::UniformCubicBSpline::set_point) for moving control point `i` of a curve of
-/// `n` points to `p`, for callers that keep the points themselves.
+/// The largest supported degree, `32`.
 ///
-/// # Errors
-/// [`CurveError::IndexOutOfRange`] (`name: "i"`) if `i ≥ n`, then
-/// [`CurveError::NonFiniteCoordinate`] / [`CurveError::CoordinateTooLarge`] (with `index: i`).
-pub fn check_point(i: usize, n: usize, p: Point) -> Result<(), CurveError> {
-    if i >= n {
-        return Err(CurveError::IndexOutOfRange {
-            name: "i",
-            index: i,
-            len: n,
-        });
-    }
-    validate_point(i, p)
-}
+/// Evaluation keeps its working arrays (`degree + 1` entries) on the stack, so no call
+/// allocates; 32 is far above what a drawing needs (the demo offers 1 to 7).
+pub const MAX_DEGREE: usize = 32;
 
-/// [`validate_point`] for every point, in order.
-pub(crate) fn validate_coordinates(points: &[Point]) -> Result<(), CurveError> {
-    points
-        .iter()
-        .enumerate()
-        .try_for_each(|(index, &p)| validate_point(index, p))
-}
-
-/// [`validate_point`] for every point of interleaved coordinates `[x0, y0, …]` (a trailing odd
-/// coordinate is ignored: the caller checks the length first).
-pub(crate) fn validate_flat(coords: &[f64]) -> Result<(), CurveError> {
-    coords
-        .chunks_exact(2)
-        .enumerate()
-        .try_for_each(|(index, c)| validate_point(index, Point::new(c[0], c[1])))
-}
-
-/// `ParameterOutOfDomain` (named `name`) unless `min ≤ value ≤ max` (NaN and infinities
-/// beyond the bounds are outside): the one check of every parameter, whatever its domain.
-pub(crate) fn check_parameter(
-    name: &'static str,
-    value: f64,
-    (min, max): (f64, f64),
-) -> Result<(), CurveError> {
-    if (min..=max).contains(&value) {
-        Ok(())
-    } else {
-        Err(CurveError::ParameterOutOfDomain {
-            name,
-            value,
-            min,
-            max,
-        })
-    }
-}
-
-/// The segment and local parameter of `u` among `segments ≥ 1` unit segments:
-/// `k = min(⌊u⌋, segments − 1)`, `t = u − k`.
+/// The smallest accepted weight, `1e-100`.
 ///
-/// # Errors
-/// `ParameterOutOfDomain` (`name: "u"`) unless `u ∈ [0, segments]`.
-pub(crate) fn locate_in(segments: usize, u: f64) -> Result<(usize, f64), CurveError> {
-    check_parameter("u", u, (0.0, segments as f64))?;
-    // u is finite and in [0, segments], so the cast is exact for its integer part.
-    let k = (u.floor() as usize).min(segments - 1);
-    Ok((k, u - k as f64))
-}
+/// A rational curve depends only on the ratios of its weights (scaling all of them changes
+/// nothing), so any weights can be rescaled into `[MIN_WEIGHT, MAX_WEIGHT]`. The bounds keep
+/// every ratio below `1e200`, so that derivatives (computed with weights divided by the largest
+/// weight of the span) never divide by an underflowed weight.
+pub const MIN_WEIGHT: f64 = 1e-100;
+
+/// The largest accepted weight, `1e100` (see [`MIN_WEIGHT`]).
+pub const MAX_WEIGHT: f64 = 1e100;
+
+/// The largest data coordinate magnitude for which interpolation never fails for size,
+/// `MAX_ABS_COORDINATE / 8 = 1.25e299`.
+///
+/// The systems are strictly diagonally dominant with margin 2 (`4 − 1 − 1`), so
+/// `‖A⁻¹‖∞ ≤ 1/2` and the solved control points are at most `4 · max|D|` (open: right-hand
+/// sides up to `8 max|D|`), the end points `P_0 = 2D_0 − P_2` at most `6 · max|D|`. Data up to
+/// this bound therefore give control points within
+/// [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE); larger data (still accepted up to
+/// `MAX_ABS_COORDINATE`) fail with [`CurveError::InterpolatedPointTooLarge`](crate::CurveError::InterpolatedPointTooLarge) only if a
+/// control point actually exceeds it.
+pub const MAX_ABS_INTERPOLATION_DATA: f64 = MAX_ABS_COORDINATE / 8.0;
+
+/// The largest number of entries of one sampling (`segment_count · per_segment + 1`), for
+/// points, comb teeth and basis functions alike: 4 000 000 points = 64 MB of `f64` coordinates.
+pub const MAX_SAMPLE_POINTS: usize = 4_000_000;

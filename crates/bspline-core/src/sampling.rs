@@ -2,12 +2,9 @@
 //! segment, `segment_count · per_segment + 1` points in all (at most [`MAX_SAMPLE_POINTS`]), and
 //! [`SampleCursor`], which streams them window by window.
 
+use crate::limits::MAX_SAMPLE_POINTS;
 use crate::uniform::ForwardDifferences;
 use crate::CurveError;
-
-/// The largest number of entries of one sampling (`segment_count · per_segment + 1`), for
-/// points, comb teeth and basis functions alike: 4 000 000 points = 64 MB of `f64` coordinates.
-pub const MAX_SAMPLE_POINTS: usize = 4_000_000;
 
 /// How [`UniformCubicBSpline::sample`](crate::UniformCubicBSpline::sample) evaluates each segment.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -48,14 +48,7 @@ use session::{ensure_staging, status, with_session, with_session_or, Resident, N
 static ALLOCATOR: lol_alloc::AssumeSingleThreaded<lol_alloc::FreeListAllocator> =
     unsafe { lol_alloc::AssumeSingleThreaded::new(lol_alloc::FreeListAllocator::new()) };
 
-/// The number of resident curve slots.
-pub const SLOTS: usize = 4;
-/// The size of the staging area in numbers (32 KiB: stays in the L1 cache while it is copied).
-pub const STAGING_LEN: usize = 4096;
-/// The size of the result area in numbers.
-pub const RESULT_LEN: usize = 32;
-/// The version of this interface; `raw.ts` refuses a module of another version.
-pub const ABI_VERSION: u32 = 1;
+pub use session::{ABI_VERSION, RESULT_LEN, SLOTS, STAGING_LEN};
 
 /// The interface version, [`ABI_VERSION`].
 #[wasm_bindgen]

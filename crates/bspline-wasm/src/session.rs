@@ -1,10 +1,18 @@
 //! The state the core keeps between calls, and how a call reports its outcome.
 
-use crate::{RESULT_LEN, SLOTS, STAGING_LEN};
 #[cfg(feature = "general")]
 use bspline_core::BSpline;
 use bspline_core::{Axis, Curve, CurveError, ErrorKind, SampleCursor, UniformCubicBSpline};
 use std::cell::RefCell;
+
+/// The number of resident curve slots.
+pub const SLOTS: usize = 4;
+/// The size of the staging area in numbers (32 KiB: stays in the L1 cache while it is copied).
+pub const STAGING_LEN: usize = 4096;
+/// The size of the result area in numbers.
+pub const RESULT_LEN: usize = 32;
+/// The version of this interface; `raw.ts` refuses a module of another version.
+pub const ABI_VERSION: u32 = 1;
 
 /// A curve the core holds: the notes' uniform cubic curve (with cached coefficients), or a
 /// general one (any degree, knots, weights).

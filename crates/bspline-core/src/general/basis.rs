@@ -12,8 +12,9 @@
 //! outside `[t_i, t_{i+p+1}]` (local support); on the domain `[t_p, t_n]` the basis functions
 //! are non-negative and sum to one (partition of unity).
 
-use super::knots::{domain_of, span_of, validate_knot_vector, Side, MAX_DEGREE};
-use crate::limits::check_parameter;
+use super::knots::{domain_of, span_of, validate_knot_vector, Side};
+use crate::checks::check_parameter;
+use crate::limits::MAX_DEGREE;
 use crate::CurveError;
 
 /// A stack buffer for `degree + 1` values.

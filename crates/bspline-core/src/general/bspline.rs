@@ -16,21 +16,11 @@ use super::knots::{
     check_degree, clamped_knots, closed_control_points, periodic_knots, uniform_knots,
     uniform_knots_from_zero, validate_knots, Side,
 };
+use crate::checks::{check_parameter, validate_point};
 use crate::curve::Curve;
-use crate::limits::{check_parameter, validate_point};
+use crate::limits::{MAX_WEIGHT, MIN_WEIGHT};
 use crate::sampling::{sample_total, SampleCursor, SampleMethod};
 use crate::{CurveError, Point, UniformCubicBSpline, MAX_POINT_COUNT};
-
-/// The smallest accepted weight, `1e-100`.
-///
-/// A rational curve depends only on the ratios of its weights (scaling all of them changes
-/// nothing), so any weights can be rescaled into `[MIN_WEIGHT, MAX_WEIGHT]`. The bounds keep
-/// every ratio below `1e200`, so that derivatives (computed with weights divided by the largest
-/// weight of the span) never divide by an underflowed weight.
-pub const MIN_WEIGHT: f64 = 1e-100;
-
-/// The largest accepted weight, `1e100` (see [`MIN_WEIGHT`]).
-pub const MAX_WEIGHT: f64 = 1e100;
 
 /// A general B-spline curve that owns its data: degree `p`, knots `t_0 … t_{n+p}`, control
 /// points `P_0 … P_{n−1}` (flat coordinates) and optional weights, validated once by the

@@ -13,8 +13,9 @@
 //! formed (no overflow) and every intermediate point lies in the convex hull of the input.
 
 use super::basis::{basis_derivatives_in_span, Row};
-use super::knots::{domain_of, span_of, Side, MAX_DEGREE};
-use crate::limits::check_parameter;
+use super::knots::{domain_of, span_of, Side};
+use crate::checks::check_parameter;
+use crate::limits::MAX_DEGREE;
 use crate::{CurveError, Point};
 
 /// The borrowed data of one curve that [`BSpline::new`](crate::BSpline::new) validated: what

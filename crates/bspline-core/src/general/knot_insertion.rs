@@ -14,8 +14,9 @@
 //! multiplicity `p` leaves one Bézier curve per non-empty span.
 
 use super::de_boor::{combine, Spline, Weighted};
-use super::knots::{knot_multiplicity, validate_knot_vector, Side, MAX_DEGREE};
-use crate::limits::check_parameter;
+use super::knots::{knot_multiplicity, validate_knot_vector, Side};
+use crate::checks::check_parameter;
+use crate::limits::MAX_DEGREE;
 use crate::{CurveError, Point};
 
 /// Writes the knot-inserted curve of a validated `spline` (no checks).
@@ -142,7 +143,7 @@ impl BezierSegment {
     /// # Errors
     /// [`CurveError::ParameterOutOfDomain`] (`name: "t"`) unless `τ ∈ [0, 1]`.
     pub fn eval(&self, t: f64) -> Result<Point, CurveError> {
-        crate::limits::check_parameter("t", t, (0.0, 1.0))?;
+        crate::checks::check_parameter("t", t, (0.0, 1.0))?;
         let rational = self.weights.is_some();
         let mut d = [(Point::ZERO, 1.0); MAX_DEGREE + 1];
         let p = self.degree();

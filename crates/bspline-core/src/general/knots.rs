@@ -13,14 +13,9 @@
 //! the `p + 1` non-zero functions `N_{s−p,p} … N_{s,p}`, so a point of the curve depends on
 //! `P_{s−p} … P_s` only. A knot of multiplicity `m` makes the curve `C^{p−m}` there.
 
-use crate::limits::check_parameter;
+use crate::checks::check_parameter;
+use crate::limits::MAX_DEGREE;
 use crate::{CurveError, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
-
-/// The largest supported degree, `32`.
-///
-/// Evaluation keeps its working arrays (`degree + 1` entries) on the stack, so no call
-/// allocates; 32 is far above what a drawing needs (the demo offers 1 to 7).
-pub const MAX_DEGREE: usize = 32;
 
 /// Which one-sided limit to take at a knot, where a curve of degree `p` with a knot of
 /// multiplicity `m` has only `p − m` continuous derivatives.

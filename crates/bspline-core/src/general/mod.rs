@@ -11,10 +11,10 @@ mod knots;
 pub(crate) mod test_splines;
 
 pub use self::basis::{basis_function_value, nonzero_basis, nonzero_basis_derivatives};
-pub use self::bspline::{de_boor_triangle_len, BSpline, MAX_WEIGHT, MIN_WEIGHT};
+pub use self::bspline::{de_boor_triangle_len, BSpline};
 pub use self::knot_insertion::{bezier_segment_count, BezierSegment};
 pub use self::knots::{
     clamped_knots, closed_control_points, distinct_knots, find_span, find_span_on_side,
     knot_multiplicity, periodic_knots, uniform_knots, uniform_knots_from_zero, validate_knots,
-    Side, MAX_DEGREE,
+    Side,
 };

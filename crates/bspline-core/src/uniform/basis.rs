@@ -96,7 +96,7 @@ pub fn blending_derivatives(t: f64, order: u32) -> [f64; 4] {
 /// [`CurveError::ParameterOutOfDomain`] (`name: "t"`) for `t` outside `[0, 1]` or not finite;
 /// [`CurveError::InvalidBlendingOrder`] for `order > 3`.
 pub fn checked_blending_derivatives(t: f64, order: usize) -> Result<[f64; 4], CurveError> {
-    crate::limits::check_parameter("t", t, (0.0, 1.0))?;
+    crate::checks::check_parameter("t", t, (0.0, 1.0))?;
     match u32::try_from(order) {
         Ok(order) if order <= 3 => Ok(blending_derivatives(t, order)),
         _ => Err(CurveError::InvalidBlendingOrder { order }),

@@ -1,6 +1,6 @@
 //! Cubic Bézier form of a B-spline segment, and de Casteljau evaluation.
 
-use crate::limits::{validate_coordinates, validate_flat};
+use crate::checks::{validate_coordinates, validate_flat};
 use crate::{CurveError, Point};
 
 /// A cubic Bézier curve `B(t) = (1−t)³p0 + 3(1−t)²t p1 + 3(1−t)t² p2 + t³p3`, `t ∈ [0, 1]`.
@@ -79,7 +79,7 @@ pub fn bezier_of_polygon(points: &[Point], t: f64) -> Result<Point, CurveError> 
         });
     }
     validate_coordinates(points)?;
-    crate::limits::check_parameter("t", t, (0.0, 1.0))?;
+    crate::checks::check_parameter("t", t, (0.0, 1.0))?;
     let mut work = points.to_vec();
     for len in (1..work.len()).rev() {
         for k in 0..len {

@@ -3,10 +3,10 @@
 use super::bezier::CubicBez;
 use super::hull::convex_hull_of_four;
 use super::segment::CubicSegment;
+use crate::checks::{locate_in, validate_flat};
+use crate::checks::{validate_coordinates, validate_count, validate_point};
 use crate::curve::Curve;
 use crate::error::CurveError;
-use crate::limits::{locate_in, validate_flat};
-use crate::limits::{validate_coordinates, validate_count, validate_point};
 use crate::point::Point;
 use crate::sampling::{SampleCursor, SampleMethod};
 

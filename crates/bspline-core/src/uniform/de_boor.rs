@@ -1,6 +1,6 @@
 //! De Boor's algorithm for the uniform cubic B-spline: an independent reference evaluator.
 
-use crate::limits::{locate_in, validate_coordinates, validate_count};
+use crate::checks::{locate_in, validate_coordinates, validate_count};
 use crate::{CurveError, Point};
 
 /// Evaluates the uniform cubic B-spline with knots `t_j = j` at `u` by de Boor's algorithm

@@ -41,20 +41,8 @@
 //! tridiagonal `(1, 4, 1)` with its corner diagonal entries changed to `4 − γ = 8` and
 //! `4 − 1/γ = 4.25`; then `X = y − (v·y)/(1 + v·z) z` with `T y = 6D` and `T z = u`.
 
-use crate::limits::validate_point;
+use crate::checks::validate_point;
 use crate::{CurveError, Point, UniformCubicBSpline, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
-
-/// The largest data coordinate magnitude for which interpolation never fails for size,
-/// `MAX_ABS_COORDINATE / 8 = 1.25e299`.
-///
-/// The systems are strictly diagonally dominant with margin 2 (`4 − 1 − 1`), so
-/// `‖A⁻¹‖∞ ≤ 1/2` and the solved control points are at most `4 · max|D|` (open: right-hand
-/// sides up to `8 max|D|`), the end points `P_0 = 2D_0 − P_2` at most `6 · max|D|`. Data up to
-/// this bound therefore give control points within
-/// [`MAX_ABS_COORDINATE`](crate::MAX_ABS_COORDINATE); larger data (still accepted up to
-/// `MAX_ABS_COORDINATE`) fail with [`CurveError::InterpolatedPointTooLarge`] only if a
-/// control point actually exceeds it.
-pub const MAX_ABS_INTERPOLATION_DATA: f64 = MAX_ABS_COORDINATE / 8.0;
 
 /// The number of control points of the interpolating curve through `data_points` points:
 /// `n + 2` when open, `n` when closed.
@@ -213,7 +201,7 @@ fn solve_closed(data: &[f64], out: &mut [f64], scratch: &mut [f64]) {
 /// - [`CurveError::BufferLength`] unless `out.len() == 2 · interpolation_point_count(n, closed)`
 ///   and `scratch.len() == interpolation_scratch_len(n, closed)`;
 /// - [`CurveError::InterpolatedPointTooLarge`] if a control point would exceed
-///   [`MAX_ABS_COORDINATE`] (only possible for data beyond [`MAX_ABS_INTERPOLATION_DATA`];
+///   [`MAX_ABS_COORDINATE`] (only possible for data beyond [`MAX_ABS_INTERPOLATION_DATA`](crate::MAX_ABS_INTERPOLATION_DATA);
 ///   `out` then holds the oversized result).
 ///
 /// ```
@@ -315,6 +303,7 @@ pub fn interpolate_uniform_cubic(
 mod tests {
     use super::*;
     use crate::test_util::{assert_close, points, scale_of};
+    use crate::MAX_ABS_INTERPOLATION_DATA;
     use crate::{Axis, ErrorKind};
     use proptest::prelude::*;
 

@@ -28,7 +28,7 @@ pub use self::forward_diff::ForwardDifferences;
 pub use self::hull::{convex_hull, hull_contains};
 pub use self::interpolate::{
     interpolate_uniform_cubic, interpolate_uniform_cubic_into, interpolation_point_count,
-    interpolation_scratch_len, MAX_ABS_INTERPOLATION_DATA,
+    interpolation_scratch_len,
 };
 pub use self::join::JoinDerivatives;
 pub use self::segment::CubicSegment;

@@ -9,8 +9,8 @@
 
 use super::forward_diff::ForwardDifferences;
 use super::segment::CubicSegment;
+use crate::checks::check_parameter;
 use crate::error::CurveError;
-use crate::limits::check_parameter;
 use crate::point::Point;
 use crate::sampling::{sample_total, SampleCursor, SampleMethod};
 use crate::UniformCubicBSpline;
