@@ -9,8 +9,9 @@ use std::cell::RefCell;
 pub const SLOTS: usize = 4;
 /// The size of the staging area in numbers (32 KiB: stays in the L1 cache while it is copied).
 pub const STAGING_LEN: usize = 4096;
-/// The size of the result area in numbers.
-pub const RESULT_LEN: usize = 32;
+/// The size of the result area in numbers (the longest record, [`bs_error_codes`](crate::bs_error_codes)'s,
+/// has 34).
+pub const RESULT_LEN: usize = 64;
 /// The version of this interface; `raw.ts` refuses a module of another version.
 pub const ABI_VERSION: u32 = 1;
 
@@ -91,7 +92,8 @@ pub(crate) fn with_session(f: impl FnOnce(&mut Session) -> i32) -> i32 {
     with_session_or(BUSY, f)
 }
 
-/// The name codes of the arguments that errors name (`raw.ts` has the same table).
+/// The name codes of the arguments that errors name (`web/src/core/errors.ts` has the same
+/// table, checked by a test).
 const NAMES: [&str; 15] = [
     "u",
     "t",
@@ -132,7 +134,7 @@ fn axis_code(axis: Axis) -> f64 {
 /// [bytes], 16 no curve loaded in the slot (a bug of the caller), 17–31 the general-curve
 /// errors in the order of `CurveError` (see `web/src/core/errors.ts`), 254 an operation of the
 /// uniform cubic curve on a general one, 255 a re-entrant call.
-fn error_record(error: &CurveError) -> (i32, [f64; 4]) {
+pub(crate) fn error_record(error: &CurveError) -> (i32, [f64; 4]) {
     use CurveError as E;
     let u = |v: usize| v as f64;
     match *error {
@@ -218,6 +220,22 @@ pub(crate) const NO_CURVE: i32 = 16;
 #[cfg(feature = "general")]
 pub(crate) const NOT_UNIFORM: i32 = 254;
 
+/// The codes of [`error_record`], one per variant of `CurveError`, ascending (a test checks
+/// that every variant's code is here and nothing else is).
+pub(crate) const CURVE_ERROR_CODES: [i32; 30] = [
+    1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27,
+    28, 29, 30, 31,
+];
+
+/// The statuses of the bindings' own failures, ascending: every status a call can return is 0,
+/// one of [`CURVE_ERROR_CODES`] or one of these.
+#[cfg(feature = "general")]
+pub(crate) const BINDING_CODES: [i32; 3] = [NO_CURVE, NOT_UNIFORM, BUSY];
+/// The statuses of the bindings' own failures, ascending: every status a call can return is 0,
+/// one of [`CURVE_ERROR_CODES`] or one of these.
+#[cfg(not(feature = "general"))]
+pub(crate) const BINDING_CODES: [i32; 2] = [NO_CURVE, BUSY];
+
 /// Why a call failed: the core refused its arguments, or the slot holds no curve.
 pub(crate) enum Failure {
     Curve(CurveError),
@@ -287,5 +305,212 @@ pub(crate) fn write_point(result: &mut [f64], at: usize, p: bspline_core::Point)
 pub(crate) fn ensure_staging(session: &mut Session) {
     if session.staging.len() != STAGING_LEN {
         session.staging.resize(STAGING_LEN, 0.0);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use bspline_core::CurveError as E;
+
+    /// One error of every variant of `CurveError`.
+    fn one_of_each() -> Vec<CurveError> {
+        let all = vec![
+            E::TooFewPoints {
+                count: 1,
+                minimum: 4,
+            },
+            E::OddCoordinateCount { len: 3 },
+            E::NonFiniteCoordinate {
+                index: 0,
+                axis: Axis::X,
+            },
+            E::CoordinateTooLarge {
+                index: 0,
+                axis: Axis::Y,
+                value: 1e301,
+            },
+            E::ParameterOutOfDomain {
+                name: "u",
+                value: 2.0,
+                min: 0.0,
+                max: 1.0,
+            },
+            E::IndexOutOfRange {
+                name: "i",
+                index: 9,
+                len: 4,
+            },
+            E::InvalidSampleCount { value: 0, max: 1 },
+            E::InvalidDerivativeOrder { order: 4 },
+            E::JoinOutOfRange {
+                index: 9,
+                segments: 1,
+                closed: false,
+            },
+            E::TooManyPoints { count: 9, max: 1 },
+            E::NotAnIndex {
+                name: "i",
+                value: 0.5,
+            },
+            E::InvalidBlendingOrder { order: 4 },
+            E::InvalidPolygonSampleCount { value: 0, max: 1 },
+            E::PolygonTooLarge {
+                work: 2.0,
+                max: 1.0,
+            },
+            E::OutOfMemory { bytes: 8 },
+            E::InvalidDegree {
+                degree: 0,
+                point_count: 4,
+            },
+            E::KnotCount {
+                len: 1,
+                point_count: 4,
+                degree: 3,
+            },
+            E::TooFewKnots { len: 1, degree: 3 },
+            E::InvalidKnot {
+                index: 0,
+                value: f64::NAN,
+            },
+            E::DecreasingKnots {
+                index: 1,
+                value: 0.0,
+                previous: 1.0,
+            },
+            E::KnotMultiplicityTooHigh {
+                index: 0,
+                value: 0.0,
+                degree: 1,
+            },
+            E::EmptyDomain {
+                degree: 1,
+                point_count: 2,
+                value: 0.0,
+            },
+            E::WeightCount {
+                len: 1,
+                point_count: 2,
+            },
+            E::InvalidWeight {
+                index: 0,
+                value: 0.0,
+            },
+            E::DerivativeOrderAboveDegree {
+                order: 4,
+                degree: 3,
+            },
+            E::DerivativeOverflow { order: 1, u: 0.0 },
+            E::InsertionMultiplicity {
+                u: 0.0,
+                multiplicity: 3,
+                degree: 3,
+            },
+            E::BufferLength {
+                name: "out",
+                len: 1,
+                expected: 2,
+            },
+            E::TooFewDataPoints {
+                count: 1,
+                minimum: 2,
+            },
+            E::InterpolatedPointTooLarge {
+                index: 0,
+                axis: Axis::X,
+                value: 1e301,
+            },
+        ];
+        // A new variant fails to compile here (no wildcard): give it an example above, a code in
+        // `error_record` and in `CURVE_ERROR_CODES`.
+        for e in &all {
+            match e {
+                E::TooFewPoints { .. }
+                | E::OddCoordinateCount { .. }
+                | E::NonFiniteCoordinate { .. }
+                | E::CoordinateTooLarge { .. }
+                | E::ParameterOutOfDomain { .. }
+                | E::IndexOutOfRange { .. }
+                | E::InvalidSampleCount { .. }
+                | E::InvalidDerivativeOrder { .. }
+                | E::JoinOutOfRange { .. }
+                | E::TooManyPoints { .. }
+                | E::NotAnIndex { .. }
+                | E::InvalidBlendingOrder { .. }
+                | E::InvalidPolygonSampleCount { .. }
+                | E::PolygonTooLarge { .. }
+                | E::OutOfMemory { .. }
+                | E::InvalidDegree { .. }
+                | E::KnotCount { .. }
+                | E::TooFewKnots { .. }
+                | E::InvalidKnot { .. }
+                | E::DecreasingKnots { .. }
+                | E::KnotMultiplicityTooHigh { .. }
+                | E::EmptyDomain { .. }
+                | E::WeightCount { .. }
+                | E::InvalidWeight { .. }
+                | E::DerivativeOrderAboveDegree { .. }
+                | E::DerivativeOverflow { .. }
+                | E::InsertionMultiplicity { .. }
+                | E::BufferLength { .. }
+                | E::TooFewDataPoints { .. }
+                | E::InterpolatedPointTooLarge { .. } => {}
+            }
+        }
+        all
+    }
+
+    #[test]
+    fn every_variant_has_its_own_listed_code() {
+        let mut codes: Vec<i32> = one_of_each().iter().map(|e| error_record(e).0).collect();
+        codes.sort_unstable();
+        // One code per variant, and exactly the listed ones.
+        assert_eq!(codes, CURVE_ERROR_CODES);
+        for code in BINDING_CODES {
+            assert!(!CURVE_ERROR_CODES.contains(&code), "{code}");
+        }
+        assert!(BINDING_CODES.windows(2).all(|w| w[0] < w[1]));
+        assert!(1 + CURVE_ERROR_CODES.len() + BINDING_CODES.len() <= RESULT_LEN);
+    }
+
+    /// The argument names of `web/src/core/errors.ts` (its `NAMES` array, in order).
+    fn typescript_names() -> Vec<String> {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../web/src/core/errors.ts");
+        let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let start = text
+            .find("const NAMES = [")
+            .unwrap_or_else(|| panic!("{path}: no `const NAMES = [`"));
+        let body = &text[start + "const NAMES = [".len()..];
+        let body = &body[..body
+            .find(']')
+            .unwrap_or_else(|| panic!("{path}: unclosed NAMES"))];
+        body.split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .map(|s| {
+                s.strip_prefix('"')
+                    .and_then(|s| s.strip_suffix('"'))
+                    .unwrap_or_else(|| panic!("{path}: NAMES entry {s} is not a \"string\""))
+                    .to_string()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_name_table_is_the_typescript_one() {
+        assert_eq!(
+            typescript_names(),
+            NAMES,
+            "NAMES of session.rs and errors.ts differ"
+        );
+    }
+
+    #[test]
+    fn names_code_their_position() {
+        for (code, name) in NAMES.iter().enumerate() {
+            assert_eq!(name_code(name), code as f64);
+        }
+        assert_eq!(name_code("unknown"), NAMES.len() as f64);
     }
 }
