@@ -1,17 +1,19 @@
-//! Uniform cubic B-spline curves in the plane: the basis matrix and blending functions,
-//! segment evaluation (Horner, forward differences, Bézier form, de Boor), convex hulls, and a
-//! validated curve type with cached coefficients.
+//! B-spline curves in the plane: the notes' uniform cubic curve ([`UniformCubicBSpline`]: the
+//! basis matrix and blending functions, segment evaluation by Horner, forward differences, the
+//! Bézier form and de Boor, convex hulls, interpolation) and the general curve ([`BSpline`]:
+//! any degree, knot vector and weights, knot insertion, Bézier segments), both behind the
+//! [`Curve`] trait.
 //!
-//! A segment with control points `P_{i−3}, P_{i−2}, P_{i−1}, P_i` is
+//! A segment of the uniform cubic curve with control points `P_{i−3}, P_{i−2}, P_{i−1}, P_i` is
 //!
 //! ```text
 //! Q_i(t) = ⅙[(1−t)³ P_{i−3} + (3t³−6t²+4) P_{i−2} + (−3t³+3t²+3t+1) P_{i−1} + t³ P_i],  t ∈ [0, 1]
 //!        = a t³ + b t² + c t + d,   [a b c d]ᵀ = M_BS · [P_{i−3} P_{i−2} P_{i−1} P_i]ᵀ
 //! ```
 //!
-//! Neighbouring segments join with C² continuity. The curve type [`UniformCubicBSpline`]
-//! numbers its segments from 0 (the notes' `Q_3`) and uses the parameter
-//! `u ∈ [0, segment_count]`.
+//! Neighbouring segments join with C² continuity. [`UniformCubicBSpline`] numbers its segments
+//! from 0 (the notes' `Q_3`) and uses the parameter `u ∈ [0, segment_count]`; a general curve
+//! built with [`BSpline::with_default_knots`] is parametrised the same way.
 //!
 //! ```
 //! use bspline_core::{Point, SampleMethod, UniformCubicBSpline};
@@ -25,7 +27,24 @@
 //! # Ok::<(), bspline_core::CurveError>(())
 //! ```
 //!
-//! All fallible operations return [`CurveError`]; nothing panics on user input.
+//! All fallible operations return [`CurveError`]; nothing panics on user input. Every limit on
+//! the inputs ([`MAX_ABS_COORDINATE`], [`MAX_POINT_COUNT`], [`MAX_DEGREE`], [`MIN_WEIGHT`] …
+//! [`MAX_WEIGHT`], [`MAX_SAMPLE_POINTS`], …) is a constant of this crate.
+//!
+//! ## Layout
+//! Every module is private; the public items are re-exported here, flat.
+//! - At the top level, what both curves share: `point` ([`Point`], curvature), `error`
+//!   ([`CurveError`] and its messages), `limits` (every limit), `checks` (the checks that
+//!   enforce them, among them the one parameter check), `curve` (the [`Curve`] trait) and
+//!   `sampling` ([`SampleCursor`], [`SampleMethod`]).
+//! - `uniform/`: the uniform cubic curve and what only it uses (`curve`, `segment`,
+//!   `forward_diff`, `basis` (the basis matrix), `join`, `hull`, `bezier`, `weights`, `de_boor`
+//!   (the reference evaluator), `interpolate`, `sampling`).
+//! - `general/`: the general curve (`bspline`, the one [`BSpline`] type) and what only it uses
+//!   (`basis` (the functions `N_{i,p}`), `knots`, `de_boor` (de Boor's algorithm and the
+//!   derivatives on validated data), `knot_insertion`).
+//!
+//! No module imports one that imports it (`tests/module_graph.rs` checks the graph).
 
 mod checks;
 mod curve;

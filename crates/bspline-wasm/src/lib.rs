@@ -7,24 +7,36 @@
 //! - Every curve's data belongs to JavaScript (a `Float64Array` per curve), so dropping a curve
 //!   leaves nothing behind here and `free()` is optional.
 //! - The core computes on *resident* copies: [`SLOTS`] curve slots, each a
-//!   [`UniformCubicBSpline`] with cached coefficients or a general [`BSpline`](bspline_core::BSpline). JavaScript tracks which curve (and which
-//!   version of it) a slot holds and reloads a slot when needed: an LRU cache, bounded by
+//!   [`UniformCubicBSpline`] with cached coefficients or a general
+//!   [`BSpline`](bspline_core::BSpline). JavaScript tracks which curve (and which version of
+//!   it) a slot holds and reloads a slot when needed: an LRU cache, bounded by
 //!   `SLOTS × MAX_POINT_COUNT` points, not a per-curve allocation.
 //! - Three fixed areas cross the boundary, their addresses exported: `input` (coordinates that
 //!   JavaScript writes before [`bs_load`], grown on request by [`bs_input`]), `staging`
 //!   ([`STAGING_LEN`] numbers: bulk outputs stream through it window by window and JavaScript
-//!   copies each window out with one `set()`), and `result` (small records, and the error record).
+//!   copies each window out with one `set()`), and `result` ([`RESULT_LEN`] numbers: small
+//!   records, and the error record).
 //!   A view of wasm memory is invalid after the memory grows, which only [`bs_input`] and
 //!   [`bs_load`] can cause: JavaScript re-creates its views after them.
 //!
 //! ## Calls
 //! Fallible exports return a status: 0 for success, otherwise an error code (see
-//! `error_record`), with the details in `result`. Numbers that are indices or counts arrive as
-//! `f64` and are converted here (`index::index_from_f64`: non-negative integers up to
-//! `u32::MAX`), naming the argument in the error.
+//! `error_record` in `session.rs`; [`bs_error_codes`] lists every code), with the details in
+//! `result`. Numbers that are indices or counts arrive as `f64` and are converted here
+//! (`index::index_from_f64`: non-negative integers up to `u32::MAX`), naming the argument in
+//! the error. [`bs_limits`] hands JavaScript the core's limits, so it states none itself.
 //!
-//! The crate allows `unsafe_code` because `#[no_mangle]` (exporting a symbol) is flagged by that
-//! lint, and for one `unsafe` block: declaring the single-threaded global allocator.
+//! ## Layout
+//! - `lib.rs`: the session's areas, loading and selecting slots, limits and codes;
+//! - `dispatch.rs`: the exports that serve both kinds of curve, through
+//!   [`Curve`](bspline_core::Curve) (one dynamic call per export call);
+//! - `uniform.rs`: the exports of the uniform cubic curve only; `general.rs` (the `general`
+//!   feature): those of general curves;
+//! - `session.rs`: the state between calls, the error records and codes; `index.rs`: numbers
+//!   as indices.
+//!
+//! The crate allows `unsafe_code` for the exported symbols that `#[wasm_bindgen]` generates
+//! and for one `unsafe` block: declaring the single-threaded global allocator.
 #![allow(unsafe_code)]
 
 use wasm_bindgen::prelude::wasm_bindgen;

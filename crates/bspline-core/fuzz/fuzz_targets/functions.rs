@@ -1,12 +1,12 @@
 //! The free functions that take user data, with hostile arguments: the Bézier curve of a
-//! polygon, de Boor, indices from `f64`, the checked blending derivatives, convex hulls and
+//! polygon, de Boor, the checked blending derivatives, convex hulls and
 //! forward differences. Never a panic, every `Ok` result finite.
 #![no_main]
 
 use bspline_core::{
     bezier_of_polygon, bezier_of_polygon_into, blending_functions, checked_blending_derivatives,
-    convex_hull, de_boor, hull_contains, index_from_f64, CubicSegment, ForwardDifferences, Point,
-    UniformCubicBSpline, MAX_INDEX,
+    convex_hull, de_boor, hull_contains, CubicSegment, ForwardDifferences, Point,
+    UniformCubicBSpline,
 };
 use bspline_core_fuzz::{assert_finite, assert_finite_point, describe, Input};
 use libfuzzer_sys::fuzz_target;
@@ -14,12 +14,11 @@ use libfuzzer_sys::fuzz_target;
 fuzz_target!(|data: &[u8]| {
     let mut input = Input::new(data);
     while !input.is_empty() {
-        match input.byte() % 6 {
+        match input.byte() % 5 {
             0 => polygon(&mut input),
             1 => reference(&mut input),
-            2 => index(&mut input),
-            3 => blending(&mut input),
-            4 => hull(&mut input),
+            2 => blending(&mut input),
+            3 => hull(&mut input),
             _ => differences(&mut input),
         }
     }
@@ -82,20 +81,6 @@ fn reference(input: &mut Input) {
             );
         }
         (a, b) => panic!("de_boor {a:?} but the curve {b:?}"),
-    }
-}
-
-fn index(input: &mut Input) {
-    let value = input.f64();
-    match index_from_f64("i", value) {
-        Ok(i) => {
-            assert!(value.fract() == 0.0 && (0.0..=MAX_INDEX).contains(&value));
-            assert_eq!(i as f64, value + 0.0);
-        }
-        Err(e) => {
-            describe(&e);
-            assert!(!(value.fract() == 0.0 && (0.0..=MAX_INDEX).contains(&value)));
-        }
     }
 }
 

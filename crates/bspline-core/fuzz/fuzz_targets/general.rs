@@ -1,15 +1,13 @@
 //! General B-splines (any degree, knot vector and weights) and interpolation with hostile data:
 //! degrees, knots (generated or arbitrary, sorted or not), weights, parameters, sides and
-//! output buffers of any length. Never a panic, every `Ok` result finite, and the owning
-//! `BSpline` agrees with the flat functions.
+//! sampling windows of any length. Never a panic, every `Ok` result finite, and the `Curve`
+//! trait gives what the type's methods give.
 #![no_main]
 
 use bspline_core::{
-    bezier_segment_count, bspline_bezier_segments_into, bspline_de_boor_triangle,
-    bspline_derivative_at, bspline_derivative_limit, bspline_insert_knot_into, bspline_point_at,
-    bspline_sample_into, clamped_knots, de_boor_triangle_len, interpolate_uniform_cubic_into,
-    interpolation_point_count, interpolation_scratch_len, periodic_knots, uniform_knots,
-    validate_bspline, BSpline, Side, MAX_DEGREE,
+    bezier_segment_count, clamped_knots, de_boor_triangle_len, interpolate_uniform_cubic_into,
+    interpolation_point_count, interpolation_scratch_len, periodic_knots, uniform_knots, BSpline,
+    Curve, Point, SampleMethod, Side, MAX_DEGREE,
 };
 use bspline_core_fuzz::{assert_finite, assert_finite_point, describe, Input};
 use libfuzzer_sys::fuzz_target;
@@ -21,14 +19,9 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let spline = Spline::read(&mut input);
-    let valid = validate_bspline(
-        spline.degree,
-        &spline.knots,
-        &spline.coords,
-        spline.weights(),
-    );
-    if let Err(e) = &valid {
-        describe(e);
+    match bezier_segment_count(spline.degree, &spline.knots) {
+        Ok(count) => assert!(count >= 1, "a valid knot vector has a segment"),
+        Err(e) => describe(&e),
     }
     let owned = BSpline::new(
         spline.degree,
@@ -36,17 +29,19 @@ fuzz_target!(|data: &[u8]| {
         spline.coords.clone(),
         spline.weights.clone(),
     );
-    assert_eq!(
-        owned.is_ok(),
-        valid.is_ok(),
-        "BSpline::new and validate_bspline agree"
-    );
+    let curve = match owned {
+        Ok(curve) => curve,
+        Err(e) => {
+            describe(&e);
+            return;
+        }
+    };
     while !input.is_empty() {
-        spline.step(&mut input, owned.as_ref().ok());
+        spline.step(&mut input, &curve);
     }
 });
 
-/// The data of a general B-spline as the flat functions take it.
+/// The data of a general B-spline, before `BSpline::new` checks it.
 struct Spline {
     degree: usize,
     knots: Vec<f64>,
@@ -91,10 +86,6 @@ impl Spline {
         }
     }
 
-    fn weights(&self) -> Option<&[f64]> {
-        self.weights.as_deref()
-    }
-
     fn domain(&self) -> (f64, f64) {
         let n = self.coords.len() / 2;
         let at = |i: usize| self.knots.get(i).copied().unwrap_or(0.0);
@@ -115,29 +106,17 @@ impl Spline {
         }
     }
 
-    fn step(&self, input: &mut Input, owned: Option<&BSpline>) {
-        let (p, k, c, w) = (
-            self.degree,
-            &self.knots[..],
-            &self.coords[..],
-            self.weights(),
-        );
+    fn step(&self, input: &mut Input, curve: &BSpline) {
         let u = self.parameter(input);
         match input.byte() % 6 {
-            0 => {
-                let r = bspline_point_at(p, k, c, w, u);
-                if let Ok(q) = &r {
-                    assert_finite_point(*q, "bspline_point_at");
+            0 => match curve.point_at(u) {
+                Ok(q) => {
+                    assert_finite_point(q, "point_at");
+                    let dynamic: &dyn Curve = curve;
+                    assert_eq!(dynamic.point_at(u), Ok(q), "Curve::point_at");
                 }
-                if let Some(s) = owned {
-                    assert_eq!(
-                        format!("{:?}", s.point_at(u)),
-                        format!("{r:?}"),
-                        "owned point_at"
-                    );
-                }
-                r.map_err(|e| describe(&e)).ok();
-            }
+                Err(e) => describe(&e),
+            },
             1 => {
                 let order = u32::from(input.byte() % 8);
                 let side = if input.bool() {
@@ -146,149 +125,78 @@ impl Spline {
                     Side::Right
                 };
                 for r in [
-                    bspline_derivative_at(p, k, c, w, u, order),
-                    bspline_derivative_limit(p, k, c, w, u, order, side),
+                    curve.derivative_at(u, order),
+                    curve.derivative_limit(u, order, side),
                 ] {
                     match r {
-                        Ok(q) => assert_finite_point(q, "bspline derivative"),
+                        Ok(q) => assert_finite_point(q, "derivative"),
                         Err(e) => describe(&e),
                     }
                 }
-            }
-            2 => {
-                let exact = 2 * de_boor_triangle_len(p.min(MAX_DEGREE + 1));
-                let mut out = vec![
-                    f64::NAN;
-                    if input.bool() {
-                        exact
-                    } else {
-                        input.index(exact) % (exact + 8)
-                    }
-                ];
-                match bspline_de_boor_triangle(p, k, c, w, u, &mut out) {
-                    Ok(_) => assert_finite(&out, "bspline_de_boor_triangle"),
+                match curve.curvature_at(u) {
+                    Ok(k) => assert!(k.is_finite(), "curvature {k}"),
                     Err(e) => describe(&e),
                 }
             }
+            2 => match curve.de_boor_triangle(u) {
+                Ok(levels) => {
+                    let points: Vec<Point> = levels.into_iter().flatten().collect();
+                    assert_eq!(points.len(), de_boor_triangle_len(curve.degree()));
+                    for p in points {
+                        assert_finite_point(p, "de Boor triangle");
+                    }
+                }
+                Err(e) => describe(&e),
+            },
             3 => {
-                let count = usize::from(input.byte());
-                let mut out = vec![
-                    f64::NAN;
-                    if input.bool() {
-                        2 * count
-                    } else {
-                        usize::from(input.byte())
+                let mut out = vec![Point::ZERO; usize::from(input.byte())];
+                curve.sample_into(&mut out);
+                for p in out {
+                    assert_finite_point(p, "sample_into");
+                }
+                let per = usize::from(input.byte() % 32);
+                let window = usize::from(input.byte()) + 1;
+                match curve.sample_cursor(per, SampleMethod::Direct) {
+                    Ok(mut cursor) => {
+                        let total = cursor.total().min(1 << 14);
+                        let mut buffer = vec![f64::NAN; 2 * window];
+                        let mut seen = 0;
+                        while seen < total {
+                            let n = curve.sample_next(&mut cursor, &mut buffer);
+                            assert!(n > 0 && n <= window, "window of {n}");
+                            assert_finite(&buffer[..2 * n], "sample_next");
+                            seen += n;
+                        }
                     }
-                ];
-                match bspline_sample_into(p, k, c, w, count, &mut out) {
-                    Ok(()) => assert_finite(&out, "bspline_sample_into"),
                     Err(e) => describe(&e),
                 }
             }
-            4 => self.insert(input, u),
-            _ => self.bezier(input),
-        }
-    }
-
-    fn insert(&self, input: &mut Input, u: f64) {
-        let (p, k, c, w) = (
-            self.degree,
-            &self.knots[..],
-            &self.coords[..],
-            self.weights(),
-        );
-        let n = c.len() / 2;
-        let exact = input.bool();
-        let mut knots_out = vec![
-            f64::NAN;
-            if exact {
-                k.len() + 1
-            } else {
-                input.index(k.len() + 2) % (k.len() + 3)
-            }
-        ];
-        let mut coords_out = vec![
-            f64::NAN;
-            if exact {
-                2 * n + 2
-            } else {
-                input.index(2 * n + 3) % (2 * n + 4)
-            }
-        ];
-        let mut weights_out = w.map(|_| {
-            vec![
-                f64::NAN;
-                if exact {
-                    n + 1
-                } else {
-                    input.index(n + 2) % (n + 3)
+            4 => match curve.insert_knot(u) {
+                Ok(inserted) => {
+                    assert_eq!(inserted.point_count(), curve.point_count() + 1);
+                    assert_finite(inserted.knots(), "inserted knots");
+                    assert_finite(inserted.coords(), "inserted coordinates");
+                    if let Some(ws) = inserted.weights() {
+                        assert_finite(ws, "inserted weights");
+                    }
                 }
-            ]
-        });
-        match bspline_insert_knot_into(
-            p,
-            k,
-            c,
-            w,
-            u,
-            &mut knots_out,
-            &mut coords_out,
-            weights_out.as_deref_mut(),
-        ) {
-            Ok(_) => {
-                assert_finite(&knots_out, "inserted knots");
-                assert_finite(&coords_out, "inserted coordinates");
-                if let Some(ws) = &weights_out {
-                    assert_finite(ws, "inserted weights");
+                Err(e) => describe(&e),
+            },
+            _ => {
+                let segments = curve.bezier_segments();
+                assert_eq!(
+                    Ok(segments.len()),
+                    bezier_segment_count(self.degree, &self.knots)
+                );
+                for segment in &segments {
+                    for &p in segment.points() {
+                        assert_finite_point(p, "Bézier point");
+                    }
+                    if let Some(ws) = segment.weights() {
+                        assert_finite(ws, "Bézier weights");
+                    }
                 }
             }
-            Err(e) => describe(&e),
-        }
-    }
-
-    fn bezier(&self, input: &mut Input) {
-        let (p, k, c, w) = (
-            self.degree,
-            &self.knots[..],
-            &self.coords[..],
-            self.weights(),
-        );
-        let segments = match bezier_segment_count(p, k) {
-            Ok(s) => s.min(4096),
-            Err(e) => {
-                describe(&e);
-                input.index(8) % 8
-            }
-        };
-        let exact = input.bool();
-        let points = segments * (p.min(MAX_DEGREE) + 1);
-        let mut coords_out = vec![
-            f64::NAN;
-            if exact {
-                2 * points
-            } else {
-                input.index(2 * points + 1) % (2 * points + 4)
-            }
-        ];
-        let mut weights_out = w.map(|_| {
-            vec![
-                f64::NAN;
-                if exact {
-                    points
-                } else {
-                    input.index(points + 1) % (points + 4)
-                }
-            ]
-        });
-        match bspline_bezier_segments_into(p, k, c, w, &mut coords_out, weights_out.as_deref_mut())
-        {
-            Ok(_) => {
-                assert_finite(&coords_out, "Bézier segments");
-                if let Some(ws) = &weights_out {
-                    assert_finite(ws, "Bézier weights");
-                }
-            }
-            Err(e) => describe(&e),
         }
     }
 }

@@ -5,7 +5,11 @@
 //! the coordinate bound 1e300 and its neighbours, −0, subnormals, index and count limits) and
 //! arbitrary bit patterns, so that a few bytes reach every branch of the checks.
 
-use bspline_core::{Point, MAX_ABS_COORDINATE, MAX_INDEX, MAX_POINT_COUNT, MAX_SAMPLE_POINTS};
+use bspline_core::{Point, MAX_ABS_COORDINATE, MAX_POINT_COUNT, MAX_SAMPLE_POINTS};
+
+/// The largest index the wasm bindings accept from a JavaScript number, `u32::MAX`, and so a
+/// boundary worth trying.
+const MAX_INDEX: f64 = u32::MAX as f64;
 use libfuzzer_sys::arbitrary::Unstructured;
 
 /// The largest number of points a target builds (the fuzzer's inputs are a few KiB anyway).
