@@ -8,7 +8,7 @@ mod de_boor;
 mod knot_insertion;
 mod knots;
 #[cfg(test)]
-pub(crate) mod test_splines;
+mod test_splines;
 
 pub use self::basis::{basis_function_value, nonzero_basis, nonzero_basis_derivatives};
 pub use self::bspline::{de_boor_triangle_len, BSpline};
