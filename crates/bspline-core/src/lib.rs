@@ -1,17 +1,19 @@
-//! Uniform cubic B-spline curves in the plane: the basis matrix and blending functions,
-//! segment evaluation (Horner, forward differences, Bézier form, de Boor), convex hulls, and a
-//! validated curve type with cached coefficients.
+//! B-spline curves in the plane: the notes' uniform cubic curve ([`UniformCubicBSpline`]: the
+//! basis matrix and blending functions, segment evaluation by Horner, forward differences, the
+//! Bézier form and de Boor, convex hulls, interpolation) and the general curve ([`BSpline`]:
+//! any degree, knot vector and weights, knot insertion, Bézier segments), both behind the
+//! [`Curve`] trait.
 //!
-//! A segment with control points `P_{i−3}, P_{i−2}, P_{i−1}, P_i` is
+//! A segment of the uniform cubic curve with control points `P_{i−3}, P_{i−2}, P_{i−1}, P_i` is
 //!
 //! ```text
 //! Q_i(t) = ⅙[(1−t)³ P_{i−3} + (3t³−6t²+4) P_{i−2} + (−3t³+3t²+3t+1) P_{i−1} + t³ P_i],  t ∈ [0, 1]
 //!        = a t³ + b t² + c t + d,   [a b c d]ᵀ = M_BS · [P_{i−3} P_{i−2} P_{i−1} P_i]ᵀ
 //! ```
 //!
-//! Neighbouring segments join with C² continuity. The curve type [`UniformCubicBSpline`]
-//! numbers its segments from 0 (the notes' `Q_3`) and uses the parameter
-//! `u ∈ [0, segment_count]`.
+//! Neighbouring segments join with C² continuity. [`UniformCubicBSpline`] numbers its segments
+//! from 0 (the notes' `Q_3`) and uses the parameter `u ∈ [0, segment_count]`; a general curve
+//! built with [`BSpline::with_default_knots`] is parametrised the same way.
 //!
 //! ```
 //! use bspline_core::{Point, SampleMethod, UniformCubicBSpline};
@@ -25,75 +27,61 @@
 //! # Ok::<(), bspline_core::CurveError>(())
 //! ```
 //!
-//! All fallible operations return [`CurveError`]; nothing panics on user input.
+//! All fallible operations return [`CurveError`]; nothing panics on user input. Every limit on
+//! the inputs ([`MAX_ABS_COORDINATE`], [`MAX_POINT_COUNT`], [`MAX_DEGREE`], [`MIN_WEIGHT`] …
+//! [`MAX_WEIGHT`], [`MAX_SAMPLE_POINTS`], …) is a constant of this crate.
+//!
+//! ## Layout
+//! Every module is private; the public items are re-exported here, flat.
+//! - At the top level, what both curves share: `point` ([`Point`], curvature), `error`
+//!   ([`CurveError`] and its messages), `limits` (every limit), `checks` (the checks that
+//!   enforce them, among them the one parameter check), `curve` (the [`Curve`] trait) and
+//!   `sampling` ([`SampleCursor`], [`SampleMethod`]).
+//! - `uniform/`: the uniform cubic curve and what only it uses (`curve`, `segment`,
+//!   `forward_diff`, `basis` (the basis matrix), `join`, `hull`, `bezier`, `weights`, `de_boor`
+//!   (the reference evaluator), `interpolate`, `sampling`).
+//! - `general/`: the general curve (`bspline`, the one [`BSpline`] type) and what only it uses
+//!   (`basis` (the functions `N_{i,p}`), `knots`, `de_boor` (de Boor's algorithm and the
+//!   derivatives on validated data), `knot_insertion`).
+//!
+//! No module imports one that imports it (`tests/module_graph.rs` checks the graph).
 
-mod basis;
-mod bezier;
-mod bspline;
-mod bspline_basis;
-mod bspline_curve;
-mod bspline_owned;
-mod bspline_slices;
+mod checks;
 mod curve;
-mod de_boor;
 mod error;
-mod error_display;
-mod forward_diff;
-mod hull;
-mod index;
-mod interpolate;
-mod join;
-mod knot_insertion;
-mod knots;
+mod general;
 mod limits;
 mod point;
 mod sampling;
-mod segment;
-mod small_sort;
-mod weights;
+mod uniform;
 
-#[cfg(test)]
-mod test_splines;
 #[cfg(test)]
 mod test_util;
 
-pub use crate::basis::{
-    blending_derivatives, blending_functions, checked_blending_derivatives, BASIS_MATRIX,
-};
-pub use crate::bezier::{
-    bezier_of_polygon, bezier_of_polygon_into, CubicBez, MAX_BEZIER_POLYGON_WORK,
-};
-pub use crate::curve::{SegmentSet, UniformCubicBSpline, CURVATURE_SPEED_TOLERANCE_REL};
-pub use crate::de_boor::de_boor;
+pub use crate::checks::check_point;
+pub use crate::curve::Curve;
 pub use crate::error::{Axis, CurveError, ErrorKind};
-pub use crate::forward_diff::ForwardDifferences;
-pub use crate::hull::{convex_hull, hull_contains};
-pub use crate::index::{index_from_f64, MAX_INDEX};
-pub use crate::join::JoinDerivatives;
-pub use crate::limits::{check_point, minimum_points, MAX_ABS_COORDINATE, MAX_POINT_COUNT};
-pub use crate::point::Point;
-pub use crate::sampling::{SampleCursor, SampleMethod, MAX_SAMPLE_POINTS};
-pub use crate::segment::CubicSegment;
-pub use crate::weights::SegmentWeights;
+pub use crate::limits::{
+    minimum_points, MAX_ABS_COORDINATE, MAX_ABS_INTERPOLATION_DATA, MAX_DEGREE, MAX_POINT_COUNT,
+    MAX_SAMPLE_POINTS, MAX_WEIGHT, MIN_WEIGHT,
+};
+pub use crate::point::{Point, CURVATURE_SPEED_TOLERANCE_REL};
+pub use crate::sampling::{SampleCursor, SampleMethod};
+
+// The notes' uniform cubic curve.
+pub use crate::uniform::{
+    bezier_of_polygon, bezier_of_polygon_into, blending_derivatives, blending_functions,
+    checked_blending_derivatives, convex_hull, de_boor, hull_contains, interpolate_uniform_cubic,
+    interpolate_uniform_cubic_into, interpolation_point_count, interpolation_scratch_len, CubicBez,
+    CubicSegment, ForwardDifferences, JoinDerivatives, SegmentSet, SegmentWeights,
+    UniformCubicBSpline, BASIS_MATRIX, MAX_BEZIER_POLYGON_WORK,
+};
 
 // General B-splines: any degree, knot vectors, weights (NURBS), knot insertion, Bézier
-// segments, interpolation.
-pub use crate::bspline::{MAX_WEIGHT, MIN_WEIGHT};
-pub use crate::bspline_basis::{basis_function_value, nonzero_basis, nonzero_basis_derivatives};
-pub use crate::bspline_curve::uniform_knots_from_zero;
-pub use crate::bspline_owned::BSpline;
-pub use crate::bspline_slices::{
-    bspline_de_boor_triangle, bspline_derivative_at, bspline_derivative_limit, bspline_point_at,
-    bspline_sample_into, de_boor_triangle_len, validate_bspline,
-};
-pub use crate::interpolate::{
-    interpolate_uniform_cubic, interpolate_uniform_cubic_into, interpolation_point_count,
-    interpolation_scratch_len, MAX_ABS_INTERPOLATION_DATA,
-};
-pub use crate::knot_insertion::{
-    bezier_segment_count, bspline_bezier_segments_into, bspline_insert_knot_into, BezierSegment,
-};
-pub use crate::knots::{
-    clamped_knots, closed_control_points, distinct_knots, find_span, find_span_on_side,
-    knot_multiplicity, periodic_knots, uniform_knots, validate_knots, Side, MAX_DEGREE,
+// segments.
+pub use crate::general::{
+    basis_function_value, bezier_segment_count, clamped_knots, closed_control_points,
+    de_boor_triangle_len, distinct_knots, find_span, find_span_on_side, knot_multiplicity,
+    nonzero_basis, nonzero_basis_derivatives, periodic_knots, uniform_knots,
+    uniform_knots_from_zero, validate_knots, BSpline, BezierSegment, Side,
 };
