@@ -55,14 +55,9 @@ export async function writeCoreTables(packageFile, cubicFile, out) {
   const general = full.names.filter((name) => !cubic.names.includes(name));
 
   const limits = record(full.exports, full.exports.bs_limits, LIMIT_NAMES.length);
-  const codes = [];
-  for (let count = 1; codes.length < count; ) {
-    const first = codes.length;
-    const window = record(full.exports, () => full.exports.bs_error_codes(first), 32);
-    count = window[0];
-    codes.push(...window.slice(1, 1 + Math.min(31, count - first)));
-  }
-
+  const resultLength = full.exports.bs_result_len();
+  const [count, ...rest] = record(full.exports, full.exports.bs_error_codes, resultLength);
+  const codes = rest.slice(0, count);
   const list = (names) =>
     `[\n${names.map((n) => `  ${JSON.stringify(n)},`).join("\n")}\n] as const`;
   const limitsObject = (values) =>

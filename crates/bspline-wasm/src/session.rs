@@ -221,7 +221,9 @@ pub(crate) const NO_CURVE: i32 = 16;
 pub(crate) const NOT_UNIFORM: i32 = 254;
 
 /// The codes of [`error_record`], one per variant of `CurveError`, ascending (a test checks
-/// that every variant's code is here and nothing else is).
+/// that every variant's code is here and nothing else is). Exported by `bs_error_codes` in the
+/// package's module.
+#[cfg(any(feature = "general", test))]
 pub(crate) const CURVE_ERROR_CODES: [i32; 30] = [
     1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27,
     28, 29, 30, 31,
@@ -233,7 +235,7 @@ pub(crate) const CURVE_ERROR_CODES: [i32; 30] = [
 pub(crate) const BINDING_CODES: [i32; 3] = [NO_CURVE, NOT_UNIFORM, BUSY];
 /// The statuses of the bindings' own failures, ascending: every status a call can return is 0,
 /// one of [`CURVE_ERROR_CODES`] or one of these.
-#[cfg(not(feature = "general"))]
+#[cfg(all(not(feature = "general"), test))]
 pub(crate) const BINDING_CODES: [i32; 2] = [NO_CURVE, BUSY];
 
 /// Why a call failed: the core refused its arguments, or the slot holds no curve.

@@ -60,6 +60,7 @@ export class Core {
     const staging = this.raw.bs_staging();
     const buffer = this.raw.memory.buffer;
     this.#buffer = buffer;
+    // The longest record JavaScript reads is 18 numbers; the area holds RESULT_LEN (64).
     this.#result = new Float64Array(buffer, result, 32);
     this.#staging = new Float64Array(buffer, staging, this.stagingLength);
   }
