@@ -222,7 +222,7 @@ export function svgOfDataUrl(data) {
  * TypeDoc's filters (the settings that hide inherited or external members) add their rules to a
  * `<style>` element of their own, which `style-src 'self'` refuses. This stands in for that
  * element: what the filters write to its `innerHTML` goes into a constructed style sheet, which
- * the policy allows (the element does the same, web/src/dom.ts).
+ * the policy allows (the element does the same, web/src/figure/csp-dom.ts).
  */
 const TYPEDOC_FILTER_STYLE = 'document.head.appendChild(document.createElement("style"))';
 const FILTER_SHEET = `((sheet, text = "") => {

@@ -29,4 +29,4 @@ export {
   type PointObject,
   type PointsInput,
   type PointTuple,
-} from "./curve/points.js";
+} from "./curve/point-input.js";

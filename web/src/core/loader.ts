@@ -108,7 +108,7 @@ async function fetchCore(source: string | URL): Promise<Response> {
 
 /**
  * The address (and HTTP status) of a failed load, as properties a page can read to say what to
- * allow (`url`, `status`; see load-failure.ts).
+ * allow (`url`, `status`; see core/load-failure.ts).
  */
 function withUrl<E extends Error>(error: E, url: string, status?: number): E {
   Object.defineProperty(error, "url", { value: url, configurable: true, writable: true });

@@ -25,7 +25,7 @@ import {
 } from "../core/residency.js";
 import { isFloat64Array, streamCounted, streamInto, typedLength } from "../core/stream.js";
 import { checkNumber, checkOptions, describeType, toNumberList } from "./arguments.js";
-import { type PointsInput, toFlatCoordinates } from "./points.js";
+import { type PointsInput, toFlatCoordinates } from "./point-input.js";
 import type {
   BezierSegments,
   CurveOptions,

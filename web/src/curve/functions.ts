@@ -7,7 +7,7 @@
 import { core } from "../core/raw.js";
 import { streamCounted } from "../core/stream.js";
 import { checkNumber } from "./arguments.js";
-import { type PointsInput, toFlatCoordinates } from "./points.js";
+import { type PointsInput, toFlatCoordinates } from "./point-input.js";
 
 /**
  * M_BS, the uniform cubic B-spline basis matrix, rows of `[a, b, c, d]ᵀ = M_BS · [P_{i−3}, P_{i−2},

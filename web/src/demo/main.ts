@@ -32,7 +32,7 @@ import { mountPrint } from "./page/print.js";
 import { mountStickyStage } from "./page/stage.js";
 import type { DemoState } from "./page/state.js";
 import { MAX_COORDINATE, MAX_POINTS } from "./page/state-limits.js";
-import { mountThemeSelect } from "./page/theme.js";
+import { mountThemeSelect } from "./page/theme-choice.js";
 import { mountAffinePanel } from "./panels/affine-panel.js";
 import { type BruteForcePanel, mountBruteForcePanel } from "./panels/brute-force-panel.js";
 import { mountCollapsibles } from "./panels/collapsible.js";

@@ -2,7 +2,7 @@
  * The attributes of `<bspline-demo>`, in one table: name, reflecting property, how it reflects,
  * a number's range. The element's `observedAttributes`, its reflected properties and the embed
  * page's query come from here; what each value means, its default and its example figure (the
- * README's attribute table and the reference page) are in `element-attribute-docs.ts`, which
+ * README's attribute table and the reference page) are in `attribute-docs.ts`, which
  * the element does not load.
  * @module
  */

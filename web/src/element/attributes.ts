@@ -11,7 +11,7 @@
  */
 
 import { MAX_FIGURE_POINTS } from "../curve/limits.js";
-import { MAX_ABS_COORDINATE } from "../curve/points.js";
+import { MAX_ABS_COORDINATE } from "../curve/point-input.js";
 import { type Translator, translator } from "../i18n/index.js";
 import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "../lessons/catalogue.js";
 import {

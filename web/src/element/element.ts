@@ -74,7 +74,7 @@ export class BSplineDemoElement extends Base {
     }
   }
 
-  /** The shadow root's parts, the figure and its life (element-figure.ts). */
+  /** The shadow root's parts, the figure and its life (figure-host.ts). */
   readonly #figure: ElementFigure;
   #config: ElementConfig;
   #reflecting = false;

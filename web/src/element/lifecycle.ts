@@ -3,7 +3,7 @@
  * not asked for), loading, ready (the curve is drawn) or failed. Shown to page CSS as
  * `bspline-demo:state(ready)` (custom states) and inside the shadow root as `data-state`; the
  * element's `ready` promise settles with it. A failed load is said in the element's alert (its
- * `role="alert"` part under the figure): the cause and what the page must allow (load-failure.ts).
+ * `role="alert"` part under the figure): the cause and what the page must allow (core/load-failure.ts).
  * @module
  */
 

@@ -5,7 +5,7 @@
  * @module
  */
 
-import { toFlatCoordinates } from "../curve/points.js";
+import { toFlatCoordinates } from "../curve/point-input.js";
 import type { Affine, WorldPoint } from "../model/model.js";
 
 /** Points in either accepted shape, as the figure's constructor and `setPoints` take them. */

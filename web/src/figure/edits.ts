@@ -82,7 +82,7 @@ export function triplicatePoint(points: readonly WorldPoint[], i: number): EditR
 
 const same = (a: WorldPoint, b: WorldPoint) => a.x === b.x && a.y === b.y;
 
-/** Why the ends cannot be clamped: the key of its message (see i18n/en.ts). */
+/** Why the ends cannot be clamped: the key of its message (see i18n/en/strings.ts). */
 export type ClampRefusal = "figure.clamp.closed" | "figure.clamp.few" | "figure.clamp.done";
 
 /**

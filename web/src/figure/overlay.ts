@@ -3,7 +3,7 @@
  * copied, so that later changes to the caller's arrays do not reach the figure.
  * @module
  */
-import { toFlatCoordinates } from "../curve/points.js";
+import { toFlatCoordinates } from "../curve/point-input.js";
 import type { OverlayPath } from "./types.js";
 
 function readDash(dash: unknown, name: string): number[] {

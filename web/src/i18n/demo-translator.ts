@@ -1,6 +1,6 @@
 /**
- * The demo's strings: the figure's and the element's tables (`en.ts`, `de.ts`) together with
- * those of the demo's own panels (`demo-en.ts`, `demo-de.ts`), and their translator. Code under
+ * The demo's strings: the figure's and the element's tables (`en/strings.ts`, `de/strings.ts`) together with
+ * those of the demo's own panels (`en/demo.ts`, `de/demo.ts`), and their translator. Code under
  * `demo/` imports from here; the figure and the element import from `index.ts`, so that the
  * standalone element does not carry the demo's text.
  *

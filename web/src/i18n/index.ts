@@ -15,9 +15,9 @@
  * keys `name.one` / `name.other` (both languages here have these two categories). Visible text
  * uses the locale's numbers; JSON, links and attribute values never do.
  *
- * This module's {@link translator} knows the figure's and the element's strings (`en.ts`, `de.ts`),
+ * This module's {@link translator} knows the figure's and the element's strings (`en/strings.ts`, `de/strings.ts`),
  * which is all `standalone.js` carries; the demo's translator (`demo.ts`, made by
- * {@link translators}) adds the tables of the demo's own panels (`demo-en.ts`, `demo-de.ts`).
+ * {@link translators}) adds the tables of the demo's own panels (`en/demo.ts`, `de/demo.ts`).
  * @module
  */
 import { de } from "./de/strings.js";

@@ -1,6 +1,6 @@
 /**
  * Translations of the demo's lesson texts, by lesson id (the English texts are in
- * web/src/demo/lessons.ts, next to each lesson's figure). Titles and variant labels are UI: the
+ * web/src/demo/page/course.ts, next to each lesson's figure). Titles and variant labels are UI: the
  * lesson list shows them, so every lesson has a German title (a unit test checks it).
  *
  * A translated text (`html`) names the English text it translates by its fingerprint (`source`,
@@ -9,7 +9,7 @@
  * translates it again (then updates `source`; the unit test prints the new fingerprint). A
  * translation without `source` follows its English by construction (built from the same tables).
  *
- * The translations themselves are in `lessons-de.ts`, which the demo loads with its German table
+ * The translations themselves are in `de/lesson-translations.ts`, which the demo loads with its German table
  * when it first shows German (`demo.ts` `loadLocale` calls {@link addLessonTexts}); until
  * then a lesson has no German text here.
  * @module

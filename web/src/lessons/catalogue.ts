@@ -1,7 +1,7 @@
 /**
  * The lesson presets: the figures that illustrate the claims of the lecture notes, keyed by name.
  * ONE set, used both by the `lesson` attribute of `<bspline-demo>` (and `embed.html?lesson=…`) and
- * by the teaching demo's guided lessons (web/src/demo/lessons.ts adds their longer texts and, where
+ * by the teaching demo's guided lessons (web/src/demo/page/course.ts adds their longer texts and, where
  * a lesson needs it, a few changes on top of a preset).
  *
  * Plain data, no DOM and no WebAssembly. Points are in the default 640 × 360 design size

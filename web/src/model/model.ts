@@ -5,7 +5,7 @@
  * @module
  */
 import type { SampleMethod, Vec2 } from "../curve/bspline-curve.js";
-import type { PointObject, PointTuple } from "../curve/points.js";
+import type { PointObject, PointTuple } from "../curve/point-input.js";
 
 export type { PointObject, PointTuple, SampleMethod, Vec2 };
 

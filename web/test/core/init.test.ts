@@ -1,6 +1,6 @@
 // The npm contract of issue #2, this part: init with each accepted input kind (in child
-// processes: init is once per process). The contract-*.test.ts files together are the contract
-// of #2 as an outside check would exercise it; curve.test.ts covers the basics.
+// processes: init is once per process). The contract tests (curve/{domain,errors,point-input,references,sampling}.test.ts, core/{init,memory-bounds}.test.ts) together are the contract
+// of #2 as an outside check would exercise it; bspline-curve.test.ts covers the basics.
 import { execFileSync } from "node:child_process";
 import { copyFileSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";

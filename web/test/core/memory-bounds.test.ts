@@ -1,6 +1,6 @@
 // The npm contract of issue #2, this part: wasm memory across many curves, and the extras
-// outside the contract being bounded. The contract-*.test.ts files together are the contract of
-// #2 as an outside check would exercise it; curve.test.ts covers the basics.
+// outside the contract being bounded. The contract tests (curve/{domain,errors,point-input,references,sampling}.test.ts, core/{init,memory-bounds}.test.ts) together are the contract of
+// #2 as an outside check would exercise it; bspline-curve.test.ts covers the basics.
 import { beforeAll, describe, expect, it } from "vitest";
 import { core } from "../../src/core/raw.js";
 import { BSplineCurve, init, sampleBezierOfPolygon } from "../../src/node.js";

@@ -1,4 +1,4 @@
-// Helpers shared by the contract-*.test.ts files (the npm contract of issue #2): the error and
+// Helpers shared by the contract tests (curve/{domain,errors,point-input,references,sampling}.test.ts, core/{init,memory-bounds}.test.ts) (the npm contract of issue #2): the error and
 // no-leak assertions, snapshots and bit-for-bit comparison, and the independent references
 // (the hodograph) and awkward random polygons the parts check against.
 import { expect } from "vitest";

@@ -1,6 +1,6 @@
 // The npm contract of issue #2, this part: minimum-size curves, knots and the ends of the
-// domain. The contract-*.test.ts files together are the contract of #2 as an outside check would
-// exercise it; curve.test.ts covers the basics.
+// domain. The contract tests (curve/{domain,errors,point-input,references,sampling}.test.ts, core/{init,memory-bounds}.test.ts) together are the contract of #2 as an outside check would
+// exercise it; bspline-curve.test.ts covers the basics.
 import { beforeAll, describe, expect, it } from "vitest";
 import { deBoor, mulberry32 } from "../../../tests/reference.js";
 import { BSplineCurve, init } from "../../src/node.js";

@@ -1,6 +1,6 @@
 // The npm contract of issue #2, this part: every method with wrong types and edge values, and
-// use after free. The contract-*.test.ts files together are the contract of #2 as an outside
-// check would exercise it; curve.test.ts covers the basics.
+// use after free. The contract tests (curve/{domain,errors,point-input,references,sampling}.test.ts, core/{init,memory-bounds}.test.ts) together are the contract of #2 as an outside
+// check would exercise it; bspline-curve.test.ts covers the basics.
 import { beforeAll, describe, expect, it } from "vitest";
 import { BASIS_MATRIX, BSplineCurve, blendingFunctions, init } from "../../src/node.js";
 import { expectError, type P, SQUARE, snapshot, ULP } from "./curve-checks.js";

@@ -1,6 +1,6 @@
 // The npm contract of issue #2, this part: setPoint against freshly built curves, and independent
-// references (de Boor, the hodograph) at awkward scales. The contract-*.test.ts files together
-// are the contract of #2 as an outside check would exercise it; curve.test.ts covers the basics.
+// references (de Boor, the hodograph) at awkward scales. The contract tests (curve/{domain,errors,point-input,references,sampling}.test.ts, core/{init,memory-bounds}.test.ts) together
+// are the contract of #2 as an outside check would exercise it; bspline-curve.test.ts covers the basics.
 import { beforeAll, describe, expect, it } from "vitest";
 import { deBoor, mulberry32 } from "../../../tests/reference.js";
 import { BSplineCurve, init, MAX_ABS_COORDINATE } from "../../src/node.js";

@@ -1,5 +1,5 @@
-// The attribute table of <bspline-demo> (web/src/element-attribute-table.ts) and its documentation
-// (element-attribute-docs.ts).
+// The attribute table of <bspline-demo> (web/src/element/attribute-table.ts) and its documentation
+// (element/attribute-docs.ts).
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import {

@@ -1,4 +1,4 @@
-// Attribute parsing of <bspline-demo> (web/src/element-attributes.ts): pure, no DOM, no wasm.
+// Attribute parsing of <bspline-demo> (web/src/element/attributes.ts): pure, no DOM, no wasm.
 import { describe, expect, it } from "vitest";
 import { ATTRIBUTES, type AttributeName } from "../../src/element/attribute-table.js";
 import {

@@ -1,6 +1,6 @@
 // Every language's whole demo table (the figure's keys and the demo's own), built from the
 // sources at once, for the unit tests: the demo itself loads the German one on demand
-// (i18n/demo.ts loadLocale), which the tables' test checks gives the same.
+// (i18n/demo-translator.ts loadLocale), which the tables' test checks gives the same.
 
 import { demoDe } from "../../src/i18n/de/demo.js";
 import { de } from "../../src/i18n/de/strings.js";

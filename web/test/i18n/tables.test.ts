@@ -1,5 +1,5 @@
 // The string tables (web/src/i18n/): the same keys and parameters in every language, German
-// complete, in each part (the figure's and the element's, en.ts/de.ts, which standalone.js
+// complete, in each part (the figure's and the element's, en/strings.ts, de/strings.ts, which standalone.js
 // carries; the demo's own, in parts by feature, demo-en-*.ts/demo-de-*.ts), the figure's part
 // holding only what code outside demo/ can name, the page's markup naming only keys that exist,
 // and the translator's formatting.
@@ -29,14 +29,14 @@ const keys = (table: object) => Object.keys(table).sort();
 
 /** The parts of the tables, each complete in every language on its own. */
 const PARTS: Record<string, Readonly<Record<string, Readonly<Record<string, string>>>>> = {
-  "figure and element (en.ts, de.ts)": LOCALES,
+  "figure and element (en/strings.ts, de/strings.ts)": LOCALES,
   ...Object.fromEntries(
     Object.entries(DEMO_EN_PARTS).map(([name, table]) => [
-      `demo's ${name} (demo-en-${name}.ts, demo-de-${name}.ts)`,
+      `demo's ${name} (en/demo-${name}.ts, de/demo-${name}.ts)`,
       { en: table, de: DEMO_DE_PARTS[name as keyof typeof DEMO_EN_PARTS] },
     ]),
   ),
-  "demo, joined (demo-en.ts, demo-de.ts)": { en: demoEn, de: demoDe },
+  "demo, joined (en/demo.ts, de/demo.ts)": { en: demoEn, de: demoDe },
 };
 
 /** The TypeScript sources outside demo/ and i18n/: what the figure, the element and embed.html run. */
@@ -48,7 +48,7 @@ function sharedSources(): string {
   return files.map((f) => readFileSync(join(src, f), "utf8")).join("\n");
 }
 
-describe("loading German on demand (i18n/demo.ts)", () => {
+describe("loading German on demand (i18n/demo-translator.ts)", () => {
   it("gives the English translator until it is loaded, then the whole German table and the lesson texts", async () => {
     // Nothing this file imports loads it (the page's script does not either).
     expect(isLoaded("de")).toBe(false);
@@ -105,7 +105,7 @@ describe("the string tables", () => {
 
   it("keep in the figure's part only keys that code outside demo/ names (standalone.js carries them)", () => {
     // Static keys are checked by the types (StringKey); the one key made at run time outside
-    // demo/ is a lesson preset's caption (`preset.${name}.caption`, element-attributes.ts).
+    // demo/ is a lesson preset's caption (`preset.${name}.caption`, element/attributes.ts).
     const text = sharedSources();
     const unnamed = keys(en).filter((key) => {
       if (/^preset\.[^.]+\.caption$/.test(key)) return false;
@@ -188,7 +188,7 @@ describe("lesson texts", () => {
     const stale = LESSONS.filter((l) => LESSONS_DE[l.id]?.html && !fresh.includes(l));
     for (const l of stale) {
       console.info(
-        `i18n/lessons.ts: "${l.id}" translates an older English text (now ${fingerprint(l.html)})`,
+        `i18n/lesson-texts.ts: "${l.id}" translates an older English text (now ${fingerprint(l.html)})`,
       );
     }
     const lesson = LESSONS[0];

@@ -1,4 +1,4 @@
-// The shared lesson presets (web/src/lessons.ts): used by <bspline-demo lesson> and the demo's lessons.
+// The shared lesson presets (web/src/lessons/catalogue.ts): used by <bspline-demo lesson> and the demo's lessons.
 import { beforeAll, describe, expect, it } from "vitest";
 import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "../../src/lessons/catalogue.js";
 import { DEFAULT_LAYERS } from "../../src/model/model.js";

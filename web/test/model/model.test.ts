@@ -1,4 +1,4 @@
-// The shared names and rules of web/src/model.ts: pure, no DOM, no wasm.
+// The shared names and rules of web/src/model/model.ts: pure, no DOM, no wasm.
 import { describe, expect, it } from "vitest";
 import {
   DEFAULT_LAYERS,

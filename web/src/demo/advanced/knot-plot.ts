@@ -13,7 +13,7 @@ import {
   preparePlotCanvas,
   watchPlotSize,
 } from "../maths/plot.js";
-import { isDark } from "../page/theme.js";
+import { isDark } from "../page/theme-choice.js";
 import { BlendingPanel } from "../panels/blending-panel.js";
 import { fmt } from "../panels/markup.js";
 import { basisFunctions } from "./basis.js";

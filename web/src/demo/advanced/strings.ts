@@ -1,5 +1,5 @@
 /**
- * The advanced panel's strings: the demo's string tables (`i18n/demo.ts`, keys `advanced.*`),
+ * The advanced panel's strings: the demo's string tables (`i18n/demo-translator.ts`, keys `advanced.*`),
  * in the page's language (`<html lang>`, as the figure's words for general curves).
  * @module
  */

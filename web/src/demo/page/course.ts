@@ -1,7 +1,7 @@
 /**
  * The guided lessons: one per section of the lecture notes, in the notes' order. Each has a short
  * text (static markup written for this demo, never user data) and a canvas: a preset of
- * web/src/lessons.ts (the same figures `<bspline-demo lesson="…">` shows), with the lesson's own
+ * web/src/lessons/catalogue.ts (the same figures `<bspline-demo lesson="…">` shows), with the lesson's own
  * changes on top.
  * @module
  */

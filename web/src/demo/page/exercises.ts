@@ -1,11 +1,11 @@
 /**
- * The exercises at the end of each lesson, as data: per lesson (by its id in lessons.ts) one to
+ * The exercises at the end of each lesson, as data: per lesson (by its id in course.ts) one to
  * three tasks, each a text, a hint and a pure checker of the figure's state. The exercise panel
  * (exercise-panel.ts) runs the checkers of the open lesson after every change and ticks a task
  * when its checker first returns true; progress is kept in localStorage.
  *
  * To add an exercise: append an entry to the lesson's list below with a new `id`, put its texts
- * (task, hint, done and any answer labels) into web/src/i18n/en.ts and de.ts, and write
+ * (task, hint, done and any answer labels) into web/src/i18n/en/strings.ts and de/strings.ts, and write
  * `check(s)` using only `s` (see {@link ExerciseState}) and the library's curve methods; add a
  * case to web/test/demo/exercises.test.ts that solves it and one that does not.
  * @module

@@ -1,7 +1,7 @@
 /**
  * The demo when the WebAssembly core did not load (a 404, a file that is not the core, a page
  * policy without `'wasm-unsafe-eval'`): where the figure would be, an alert says the cause and
- * what to allow (load-failure.ts); the rest of the page that needs no curve keeps working: the
+ * what to allow (core/load-failure.ts); the rest of the page that needs no curve keeps working: the
  * lessons' text (the list, Previous / Next), the glossary, the formulas, the language and the
  * theme menus. The controls of the figure are disabled, since there is no figure to edit.
  * @module
@@ -70,7 +70,7 @@ function renderLesson(i: number, go: (i: number) => void): void {
     h("span", { lang: "en", text: lesson.notesSection }),
   );
   const body = byId("lesson-body");
-  body.innerHTML = text.html; // static, trusted markup written for the demo (lessons.ts)
+  body.innerHTML = text.html; // static, trusted markup written for the demo (course.ts)
   if (text.htmlLang) body.lang = text.htmlLang;
   else body.removeAttribute("lang");
   renderFormulas(body);

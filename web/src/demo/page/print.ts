@@ -9,7 +9,7 @@
  */
 import type { DemoApp } from "../app.js";
 import { storage } from "./persistence.js";
-import { applyTheme, readThemeChoice } from "./theme.js";
+import { applyTheme, readThemeChoice } from "./theme-choice.js";
 
 export function mountPrint(app: DemoApp, redrawPanels: () => void): void {
   const root = document.documentElement;

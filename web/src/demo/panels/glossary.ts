@@ -1,6 +1,6 @@
 /**
  * Terms whose meaning differs between sources. Static markup written for this demo, in the string
- * tables (i18n/en.ts, de.ts) as `glossary.<term>.term` / `.html`.
+ * tables (i18n/en/strings.ts, de/strings.ts) as `glossary.<term>.term` / `.html`.
  * @module
  */
 import type { StringKey } from "../../i18n/demo-translator.js";

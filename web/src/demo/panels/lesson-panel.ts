@@ -1,12 +1,12 @@
 /**
  * The lesson panel: the list of lessons, Previous / Next / Reset, the open lesson's text (static,
- * trusted markup from lessons.ts) and its optional variant; or "Your figure" for a figure that
+ * trusted markup from course.ts) and its optional variant; or "Your figure" for a figure that
  * comes from a link, a saved session or an import. Loading a lesson is one undo step, and undoing
  * it brings back the lesson before (its text, layers and selection) with its figure. Under the
  * text a note says when the figure is no longer the lesson's own, so the text never describes a
  * figure that is not there.
  *
- * Titles, variant labels and texts are translated (i18n/lessons.ts); a lesson's text that has no
+ * Titles, variant labels and texts are translated (i18n/lesson-texts.ts); a lesson's text that has no
  * translation (or only one of an older English text) is shown in English and marked `lang="en"`,
  * so that a screen reader reads it in English on a German page.
  * @module
@@ -174,7 +174,7 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
       " ",
       h("span", { lang: "en", text: lesson.notesSection }),
     );
-    // Static, trusted markup written for the demo (see lessons.ts).
+    // Static, trusted markup written for the demo (see course.ts).
     body.innerHTML = text.html;
     setLang(body, text.htmlLang);
     renderFormulas(body); // the lesson's <div data-formula="…"> as MathML

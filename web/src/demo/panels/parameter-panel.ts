@@ -9,7 +9,7 @@ import type { WeightsAtParameter } from "../../index.js";
 import { BLENDING_FUNCTIONS, subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
 import { t } from "../page/locale.js";
-import { isDark } from "../page/theme.js";
+import { isDark } from "../page/theme-choice.js";
 import { BlendingPanel } from "./blending-panel.js";
 import { byId, fmt, h } from "./markup.js";
 

@@ -1,8 +1,8 @@
 /**
  * The German strings of one part of the demo's own panels (#9, advanced mode: the panel “Beyond
  * the notes” (general degree, knot vectors, weights, de Boor, knot insertion, interpolation) and
- * the exact-circle lesson): every key of `demo-en-advanced.ts`, with the same `{parameters}`. One
- * of the parts `demo-de.ts` joins.
+ * the exact-circle lesson): every key of `en/demo-advanced.ts`, with the same `{parameters}`. One
+ * of the parts `de/demo.ts` joins.
  * @module
  */
 import type { DemoAdvancedKey } from "../en/demo-advanced.js";

@@ -1,7 +1,7 @@
 /**
  * The German strings of one part of the demo's own panels (the student half of #11: the panels on
  * plotting (brute force), forward differences, speed, the derivation of d, and the exercises):
- * every key of `demo-en-classroom.ts`, with the same `{parameters}`. One of the parts `demo-de.ts`
+ * every key of `en/demo-classroom.ts`, with the same `{parameters}`. One of the parts `de/demo.ts`
  * joins.
  * @module
  */

@@ -2,7 +2,7 @@
  * The German strings of one part of the demo's own panels (the page and its header, the stage, the
  * lessons, the selection and matrix, blending, layers and sampling, affine invariance, export and
  * import, the glossary, the link's and the saved session's messages, the view): every key of
- * `demo-en-core.ts`, with the same `{parameters}`. One of the parts `demo-de.ts` joins.
+ * `en/demo-core.ts`, with the same `{parameters}`. One of the parts `de/demo.ts` joins.
  * @module
  */
 import type { DemoCoreKey } from "../en/demo-core.js";

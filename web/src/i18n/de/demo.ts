@@ -1,8 +1,8 @@
 /**
- * The German strings of the teaching demo's own panels (complete: every key of `demo-en.ts`,
- * the same `{parameters}`); the figure's and the element's are in `de.ts`. The terms of `de.ts`.
- * In the same parts as the English (`demo-de-core.ts`, `demo-de-advanced.ts`,
- * `demo-de-classroom.ts`), each with exactly its English twin's keys.
+ * The German strings of the teaching demo's own panels (complete: every key of `en/demo.ts`,
+ * the same `{parameters}`); the figure's and the element's are in `de/strings.ts`. The terms of `de/strings.ts`.
+ * In the same parts as the English (`de/demo-core.ts`, `de/demo-advanced.ts`,
+ * `de/demo-classroom.ts`), each with exactly its English twin's keys.
  * @module
  */
 

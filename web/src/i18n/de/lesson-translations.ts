@@ -1,5 +1,5 @@
 /**
- * The German lesson texts, by lesson id (see `lessons.ts` for what `source` means). Part of the
+ * The German lesson texts, by lesson id (see `../lesson-texts.ts` for what `source` means). Part of the
  * German the demo loads only when it shows German (`loadLocale` in `demo.ts`), with the
  * demo's German table.
  * @module

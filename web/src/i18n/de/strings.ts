@@ -1,6 +1,6 @@
 /**
  * The German strings of the figure and the element (complete: every key of `en.ts`, the same
- * `{parameters}`); the demo's own are in `demo-de.ts`. Terms as in German computer-graphics
+ * `{parameters}`); the demo's own are in `de/demo.ts`. Terms as in German computer-graphics
  * lectures: Kontrollpunkt, Kontrollpolygon, Segment, Knoten, konvexe Hülle, Blending-Funktion,
  * Vorwärtsdifferenzen, Krümmungskamm.
  * @module

@@ -1,14 +1,14 @@
 /**
  * The English strings of one part of the demo's own panels: #9, advanced mode: the panel “Beyond
  * the notes” (general degree, knot vectors, weights, de Boor, knot insertion, interpolation) and
- * the exact-circle lesson. One of the parts `demo-en.ts` joins into `demoEn`;
- * `demo-de-advanced.ts` has the same keys in German.
+ * the exact-circle lesson. One of the parts `en/demo.ts` joins into `demoEn`;
+ * `de/demo-advanced.ts` has the same keys in German.
  * @module
  */
 export const demoEnAdvanced = {
   // ── #9 advanced mode: the demo's panel "Beyond the notes" ────────────────────
   "advanced.heading": "Beyond the notes",
-  /** The layer table's label of the de Boor layer (model.ts LAYERS), for the layer labels' conversion. */
+  /** The layer table's label of the de Boor layer (model/model.ts LAYERS), for the layer labels' conversion. */
   "advanced.layer.deBoor": "de Boor construction",
   "advanced.toggle": "Advanced mode",
   "advanced.offNote":

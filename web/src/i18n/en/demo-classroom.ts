@@ -1,7 +1,7 @@
 /**
  * The English strings of one part of the demo's own panels: the student half of #11: the panels on
  * plotting (brute force), forward differences, speed, the derivation of d, and the exercises. One
- * of the parts `demo-en.ts` joins into `demoEn`; `demo-de-classroom.ts` has the same keys in
+ * of the parts `en/demo.ts` joins into `demoEn`; `de/demo-classroom.ts` has the same keys in
  * German.
  * @module
  */

@@ -2,7 +2,7 @@
  * The English strings of one part of the demo's own panels: the page and its header, the stage,
  * the lessons, the selection and matrix, blending, layers and sampling, affine invariance, export
  * and import, the glossary, the link's and the saved session's messages, the view. One of the
- * parts `demo-en.ts` joins into `demoEn`; `demo-de-core.ts` has the same keys in German.
+ * parts `en/demo.ts` joins into `demoEn`; `de/demo-core.ts` has the same keys in German.
  * @module
  */
 export const demoEnCore = {
@@ -11,11 +11,11 @@ export const demoEnCore = {
   // the language's table is loaded.)
   /** Between the numbers of a list: "0, 0.5, 1". */
   "number.listSeparator": ", ",
-  /** The German table is a chunk of its own (i18n/demo.ts loadLocale), which can fail to load. */
+  /** The German table is a chunk of its own (i18n/demo-translator.ts loadLocale), which can fail to load. */
   "demo.language.failed":
     "The German texts did not load ({detail}), so the page stays in English. Reload the page to try again.",
 
-  // ─── layers (the demo's check boxes; by the keys of model.ts's LAYERS) ────
+  // ─── layers (the demo's check boxes; by the keys of model/model.ts's LAYERS) ────
   "layer.polygon": "Control polygon",
   "layer.curve": "Curve",
   "layer.segmentColors": "Segment colours",

@@ -7,9 +7,9 @@
  * each part), and no key in two parts or in `en.ts`.
  *
  * The table is kept in parts by feature, each with its German twin (`demo-de-*.ts`):
- * `demo-en-core.ts` (the page, the stage, the lessons and the panels of the notes' first half,
- * export and import, the glossary, the link's messages), `demo-en-advanced.ts` (#9, "Beyond the
- * notes") and `demo-en-classroom.ts` (#11: plotting, forward differences, speed, derivation,
+ * `en/demo-core.ts` (the page, the stage, the lessons and the panels of the notes' first half,
+ * export and import, the glossary, the link's messages), `en/demo-advanced.ts` (#9, "Beyond the
+ * notes") and `en/demo-classroom.ts` (#11: plotting, forward differences, speed, derivation,
  * exercises).
  * @module
  */

@@ -1,11 +1,11 @@
 /**
- * The English strings of the figure and the element (`figure/`, `element*.ts`, `embed.ts`): the
+ * The English strings of the figure and the element (`figure/`, `element/`, `element/embed.ts`): the
  * default and the reference table, and all that `standalone.js` carries. Every user-visible
  * string (accessible names included) has a key here or, for the demo's own panels, in
- * `demo-en.ts`; `{name}` marks a parameter (numbers in it are formatted for the locale). A plural
+ * `en/demo.ts`; `{name}` marks a parameter (numbers in it are formatted for the locale). A plural
  * is two keys, `….one` and `….other` (`t.plural(key, count)`).
  *
- * Add a key here and its translation to every other table (`de.ts`); a unit test checks that
+ * Add a key here and its translation to every other table (`de/strings.ts`); a unit test checks that
  * the tables have the same keys and parameters. Keep the keys flat and one block per feature,
  * so that work on different features merges without conflicts. Only keys that code outside
  * `demo/` uses belong here (the demo's translator, `demo.ts`, sees both tables): every key here

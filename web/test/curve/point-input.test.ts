@@ -1,6 +1,6 @@
 // The npm contract of issue #2, this part: every accepted control-point shape and its near
-// misses, and the constructor's options. The contract-*.test.ts files together are the contract
-// of #2 as an outside check would exercise it; curve.test.ts covers the basics.
+// misses, and the constructor's options. The contract tests (curve/{domain,errors,point-input,references,sampling}.test.ts, core/{init,memory-bounds}.test.ts) together are the contract
+// of #2 as an outside check would exercise it; bspline-curve.test.ts covers the basics.
 import { beforeAll, describe, expect, it } from "vitest";
 import { BSplineCurve, init, MAX_ABS_COORDINATE } from "../../src/node.js";
 import { expectError, type P, SQUARE, snapshot } from "./curve-checks.js";
