@@ -53,7 +53,7 @@ const TABLES: Partial<Record<Locale, DemoTable>> = { en: { ...en, ...demoEn } };
 /** How each locale but English is loaded: a dynamic import, a chunk of the build. */
 const LOADERS: { readonly [L in Exclude<Locale, "en">]: () => Promise<void> } = {
   de: async () => {
-    const { demoDe, LESSONS_DE } = await import("./de/lazy.js");
+    const { demoDe, LESSONS_DE } = await import("./de/demo-de-lazy.js");
     TABLES.de = { ...de, ...demoDe };
     addLessonTexts("de", LESSONS_DE);
   },
