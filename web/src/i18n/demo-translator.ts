@@ -1,6 +1,6 @@
 /**
- * The demo's strings: the figure's and the element's tables (`en.ts`, `de.ts`) together with
- * those of the demo's own panels (`demo-en.ts`, `demo-de.ts`), and their translator. Code under
+ * The demo's strings: the figure's and the element's tables (`en/strings.ts`, `de/strings.ts`) together with
+ * those of the demo's own panels (`en/demo.ts`, `de/demo.ts`), and their translator. Code under
  * `demo/` imports from here; the figure and the element import from `index.ts`, so that the
  * standalone element does not carry the demo's text.
  *
@@ -53,7 +53,7 @@ const TABLES: Partial<Record<Locale, DemoTable>> = { en: { ...en, ...demoEn } };
 /** How each locale but English is loaded: a dynamic import, a chunk of the build. */
 const LOADERS: { readonly [L in Exclude<Locale, "en">]: () => Promise<void> } = {
   de: async () => {
-    const { demoDe, LESSONS_DE } = await import("./de/lazy.js");
+    const { demoDe, LESSONS_DE } = await import("./de/demo-de-lazy.js");
     TABLES.de = { ...de, ...demoDe };
     addLessonTexts("de", LESSONS_DE);
   },
