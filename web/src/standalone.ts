@@ -12,10 +12,12 @@
  * @module
  */
 // Explicit calls rather than bare side-effect imports: package.json's `sideEffects` would let a
-// bundler drop `import "./element.js"`.
-
-import { init, useInlinedCore } from "./element/inlined-core.js";
+// bundler drop `import "./element.js"`. The element first: esbuild then bundles the inlined core
+// (incompressible base64) after all the code, which keeps dist/standalone.js within its gzip budget.
+// biome-ignore-start assist/source/organizeImports: the order above
 import { BSplineDemoElement, defineBSplineDemo } from "./element.js";
+import { init, useInlinedCore } from "./element/inlined-core.js";
+// biome-ignore-end assist/source/organizeImports: the order above
 
 useInlinedCore();
 defineBSplineDemo();
