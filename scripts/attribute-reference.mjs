@@ -1,13 +1,14 @@
 // The attribute reference of <bspline-demo>, generated from the one attribute table
 // (web/src/element/attribute-table.ts) and its documentation (element/attribute-docs.ts): the
-// README's table between its markers, and a page of the site with a live example per attribute.
+// table between the markers of docs/embedding.md (once the README's, hence the names), and a page
+// of the site with a live example per attribute.
 //
-//   node scripts/attribute-reference.mjs --readme        rewrite the README's table
-//   node scripts/attribute-reference.mjs --check         exit 1 if the README's table is stale
+//   node scripts/attribute-reference.mjs --readme        rewrite the table in docs/embedding.md
+//   node scripts/attribute-reference.mjs --check         exit 1 if that table is stale
 //   node scripts/attribute-reference.mjs --site <dir>    write <dir>/attributes.html
 //
 // The functions are exported for the unit test (web/test/element/attribute-reference.test.ts),
-// which also checks that the README is up to date.
+// which also checks that docs/embedding.md is up to date.
 import { readFileSync, writeFileSync } from "node:fs";
 import { join, resolve } from "node:path";
 import { pathToFileURL } from "node:url";
@@ -32,7 +33,7 @@ export function replaceReadmeTable(text, table) {
   const start = text.indexOf(README_START);
   const end = text.indexOf(README_END);
   if (start < 0 || end < start)
-    throw new Error(`README.md: the markers ${README_START} … ${README_END} are missing`);
+    throw new Error(`docs/embedding.md: the markers ${README_START} … ${README_END} are missing`);
   return `${text.slice(0, start + README_START.length)}\n${table}\n${text.slice(end)}`;
 }
 
@@ -53,7 +54,7 @@ const REFLECTION = {
   own: (a) =>
     a.name === "lang"
       ? "the element's own <code>lang</code> (HTML's global attribute)"
-      : `<code>el.${a.property}</code> is a property of its own (see the README's scripting section)`,
+      : `<code>el.${a.property}</code> is a property of its own (see the scripting section of docs/embedding.md)`,
 };
 
 /** The attribute reference page: one section per attribute with its live example. */
@@ -119,7 +120,7 @@ ${sections}
     </main>
 
     <footer>
-      <p>Generated from <code>web/src/element/attribute-docs.ts</code>; the README's attribute table comes from the same rows.</p>
+      <p>Generated from <code>web/src/element/attribute-docs.ts</code>; the attribute table of <code>docs/embedding.md</code> comes from the same rows.</p>
     </footer>
   </body>
 </html>
@@ -146,20 +147,20 @@ export async function loadTable(root) {
 async function main(argv) {
   const root = resolve(import.meta.dirname, "..");
   const { table, markdown } = await loadTable(root);
-  const readmePath = join(root, "README.md");
+  const readmePath = join(root, "docs", "embedding.md");
   const readme = readFileSync(readmePath, "utf8");
   if (argv.includes("--readme")) {
     writeFileSync(readmePath, replaceReadmeTable(readme, markdown));
-    console.log("README.md: attribute table written");
+    console.log("docs/embedding.md: attribute table written");
   }
   if (argv.includes("--check")) {
     if (readmeTable(readme) !== markdown.trim()) {
       console.error(
-        "README.md: the attribute table is stale; run node scripts/attribute-reference.mjs --readme",
+        "docs/embedding.md: the attribute table is stale; run node scripts/attribute-reference.mjs --readme",
       );
       process.exit(1);
     }
-    console.log("README.md: the attribute table is up to date");
+    console.log("docs/embedding.md: the attribute table is up to date");
   }
   const site = argv.indexOf("--site");
   if (site >= 0) {

@@ -2,7 +2,7 @@
 // toBezier) against a tuned plain-JavaScript sampler, the `b-spline` package, d3-shape's
 // curveBasis and the two fill rooflines, at 100, 10,000 and 1,000,000 control points; the goals
 // as PASS/FAIL lines; sizes against their budgets; and the frame rate of a drag in headless
-// Chromium. Prints one table and writes it to docs/benchmark.md and the README's Performance
+// Chromium. Prints one table and writes it to docs/benchmark.md and docs/performance.md's
 // section, with a chart in docs/benchmark.svg. No goal or timing ever makes it fail: only a
 // disagreement between methods (or a drag that moved nothing, which would measure nothing).
 //   npm run bench                      full run (about two minutes; builds first if dist/ is missing)
@@ -164,8 +164,8 @@ writeFileSync(join(docs, `${base}.md`), md.join("\n"));
 writeFileSync(join(docs, `${base}.svg`), renderChart(result));
 console.log(`Wrote ${join(docs, base)}.md and .svg.`);
 if (!quick) {
-  // The README's Performance section shows the same table, between its two markers.
-  const readme = join(root, "README.md");
+  // docs/performance.md shows the same table, between its two markers.
+  const readme = join(root, "docs", "performance.md");
   const text = readFileSync(readme, "utf8");
   const start = "<!-- benchmark:start -->";
   const end = "<!-- benchmark:end -->";
@@ -174,7 +174,7 @@ if (!quick) {
   if (a >= 0 && b > a) {
     const block = [start, "", header, "", ...table, "", end].join("\n");
     writeFileSync(readme, text.slice(0, a) + block + text.slice(b + end.length));
-    console.log("Updated the table in README.md.");
+    console.log("Updated the table in docs/performance.md.");
   }
 }
 if (quick) console.log("✔ All methods agree (quick mode checks agreement, never timings).");

@@ -6,6 +6,7 @@ import { join } from "node:path";
 import { gzipSync } from "node:zlib";
 import { buildApiDocs } from "./api-docs.mjs";
 import { writeCoreTables } from "./core-tables.mjs";
+import { buildDocsSite } from "./docs-site.mjs";
 import {
   CUBIC_GLUE_NAME,
   CUBIC_WASM_FILE_NAME,
@@ -138,4 +139,5 @@ cpSync(join(root, "web", "examples"), join(dist, "site", "examples"), { recursiv
 step("Writing the attribute reference page dist/site/attributes.html");
 run("node", [join(root, "scripts", "attribute-reference.mjs"), "--site", join(dist, "site")]);
 await buildApiDocs(); // dist/site/api/: the TypeScript (TypeDoc) and Rust (cargo doc) reference
+await buildDocsSite(); // dist/site/docs/: the docs/*.md pages (scripts/docs-site.mjs)
 console.log("\nBuilt dist/ (npm package) and dist/site/ (static site).");

@@ -72,7 +72,7 @@ export const SIZE_BUDGETS = [
 
 /** The analysis profile and ignore rules of are-the-types-wrong, with the reason for each. */
 export const ATTW_ARGS = [
-  // ESM-only is deliberate (README, "Versioning"): skip the node10 and node16-from-CJS resolutions.
+  // ESM-only is deliberate (docs/versioning.md): skip the node10 and node16-from-CJS resolutions.
   "--profile",
   "esm-only",
   // `bspline-lab/wasm` and `/wasm-cubic` are raw .wasm files for custom hosting, not modules.

@@ -1,4 +1,4 @@
-// The attribute reference (scripts/attribute-reference.mjs): the README's table is generated from
+// The attribute reference (scripts/attribute-reference.mjs): docs/embedding.md's table is generated from
 // the one attribute table and up to date; the site's page has a live example per attribute.
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
@@ -9,10 +9,10 @@ import {
 } from "../../../scripts/attribute-reference.mjs";
 import { ATTRIBUTE_REFERENCE, attributeTableMarkdown } from "../../src/element/attribute-docs.js";
 
-const readme = readFileSync(new URL("../../../README.md", import.meta.url), "utf8");
+const readme = readFileSync(new URL("../../../docs/embedding.md", import.meta.url), "utf8");
 
 describe("the attribute reference", () => {
-  it("the README's table is the generated one (run node scripts/attribute-reference.mjs --readme)", () => {
+  it("docs/embedding.md's table is the generated one (run node scripts/attribute-reference.mjs --readme)", () => {
     expect(readmeTable(readme)).toBe(attributeTableMarkdown());
   });
 

@@ -18,10 +18,10 @@ describe("ATTRIBUTE_TABLE", () => {
       expect(a.default.length, a.name).toBeGreaterThan(0);
     }
   });
-  it("renders the README's attribute table rows, and the README names every attribute", () => {
+  it("renders the attribute table rows, and docs/embedding.md names every attribute", () => {
     const md = attributeTableMarkdown();
     expect(md.split("\n")).toHaveLength(ATTRIBUTE_TABLE.length + 2);
-    const readme = readFileSync(new URL("../../../README.md", import.meta.url), "utf8");
+    const readme = readFileSync(new URL("../../../docs/embedding.md", import.meta.url), "utf8");
     for (const a of ATTRIBUTE_TABLE) {
       expect(md).toContain(`| \`${a.name}\` |`);
       expect(readme).toContain(`\`${a.name}\``);
