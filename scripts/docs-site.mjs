@@ -74,6 +74,14 @@ async function markdown() {
         seen.set(base, count + 1);
         token.attrSet("id", count === 0 ? base : `${base}-${count}`);
       }
+      // Table alignment as a class: the policy ignores style attributes.
+      if (token.type === "th_open" || token.type === "td_open") {
+        const align = /^text-align:(\w+)$/.exec(token.attrGet("style") ?? "")?.[1];
+        if (align) {
+          token.attrs = token.attrs.filter(([name]) => name !== "style");
+          token.attrSet("class", `align-${align}`);
+        }
+      }
       if (token.type !== "inline") continue;
       const open = [];
       for (const child of token.children) {
@@ -172,6 +180,9 @@ pre code { background: none; padding: 0; font-size: 1em; }
 table { display: block; overflow-x: auto; border-collapse: collapse; margin: 1rem 0; }
 th, td { border: 1px solid var(--line); padding: 0.35rem 0.6rem; vertical-align: top; }
 th { background: var(--code); text-align: left; }
+.align-left { text-align: left; }
+.align-center { text-align: center; }
+.align-right { text-align: right; }
 img { max-width: 100%; }
 blockquote { margin: 0; padding: 0 1rem; color: var(--muted); border-left: 4px solid var(--line); }
 `;
