@@ -157,6 +157,8 @@ describe("the built site's Content-Security-Policy", () => {
         "embed.html",
         "attributes.html",
         "api/index.html",
+        "docs/index.html",
+        "docs/embedding.html",
         "api/classes/bspline-lab.BSplineCurve.html",
         "api/rust/bspline_core/index.html",
         "api/rust/help.html",

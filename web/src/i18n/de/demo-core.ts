@@ -46,6 +46,7 @@ export const demoDeCore: Readonly<Record<DemoCoreKey, string>> = {
   "demo.share.manual": "Kopieren Sie den Link zum Teilen aus dem Bereich „Export & Import“.",
   "demo.shareLink": "Link zum Teilen",
   "demo.api": "API-Referenz",
+  "demo.docs": "Dokumentation",
   "demo.attributes": "Die Attribute des Elements <bspline-demo>, mit Live-Beispielen",
   "demo.footer":
     "Folgt dem Vorlesungsskript „Uniform cubic B-splines“ (nach Foley & van Dam). Die Kurvenmathematik läuft in Rust, kompiliert zu WebAssembly.",

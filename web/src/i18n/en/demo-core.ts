@@ -47,6 +47,7 @@ export const demoEnCore = {
   "demo.share.manual": "Copy the share link from the Export & import panel.",
   "demo.shareLink": "Share link",
   "demo.api": "API reference",
+  "demo.docs": "Documentation",
   "demo.attributes": "The attributes of the <bspline-demo> element, with live examples",
   "demo.footer":
     "Follows the lecture notes “Uniform cubic B-splines” (after Foley & van Dam). The curve maths runs in Rust compiled to WebAssembly.",
