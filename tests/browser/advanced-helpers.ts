@@ -9,8 +9,6 @@ import {
   newPage,
   ROOT,
   SEVEN_POINTS,
-  SITE,
-  serveStatic,
   startTestSite,
   type TestSite,
 } from "./harness.js";
@@ -72,7 +70,7 @@ export function expectSameShape(a: [number, number][], b: [number, number][], to
  * advanced-*.test.ts part calls it once, at its top.
  */
 export function startSite(): void {
-  startTestSite(site, () => serveStatic(process.env.DEMO_SITE || SITE), SHOTS);
+  startTestSite(site, "demo", SHOTS);
 }
 
 /** Shared with the other browser tests (harness.ts). */

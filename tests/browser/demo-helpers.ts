@@ -10,9 +10,7 @@ import {
   handle,
   openDemoPage,
   SEVEN_POINTS,
-  SITE,
   screenOf,
-  serveStatic,
   startTestSite,
   type TestSite,
 } from "./harness.js";
@@ -44,7 +42,7 @@ export const segments = (page: Page) =>
  * demo-*.test.ts part calls it once, at its top.
  */
 export function startSite(): void {
-  startTestSite(site, () => serveStatic(process.env.DEMO_SITE || SITE));
+  startTestSite(site, "demo");
 }
 
 /** Shared with the other browser tests (harness.ts). */

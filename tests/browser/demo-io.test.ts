@@ -25,9 +25,12 @@ describe("demo page", () => {
         page.waitForEvent("download"),
         page.getByRole("button", { name: button }).click(),
       ]);
-      const path = await download.path();
-      const { readFile } = await import("node:fs/promises");
-      return { name: download.suggestedFilename(), bytes: await readFile(path) };
+      // A stream, not download.path(): the browser is the shared one, connected to remotely.
+      const { buffer } = await import("node:stream/consumers");
+      return {
+        name: download.suggestedFilename(),
+        bytes: await buffer(await download.createReadStream()),
+      };
     };
     const svg = await read("Download SVG");
     expect(svg.name).toBe("bspline.svg");

@@ -3,8 +3,6 @@
  * browser and servers, the strict CSP and the test pages they add, and a page that records
  * warnings, CSP violations, dialogs, requests and change events.
  */
-import { existsSync } from "node:fs";
-import { join } from "node:path";
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll } from "vitest";
 import {
@@ -12,59 +10,12 @@ import {
   cspHeaders,
   launchBrowser,
   newPage,
-  ROOT,
-  SITE,
-  SIX_POINTS_JSON,
   type StaticServer,
-  serveStatic,
+  sharedServer,
 } from "./harness.js";
 
 /** The browser and the servers (dist/site/ and dist/) of the running part, set by its beforeAll. */
 export const env = {} as { browser: Browser; site: StaticServer; dist: StaticServer };
-
-const page = (body: string, script = "/standalone.js"): { body: string } => ({
-  body: `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>test</title>
-<link rel="stylesheet" href="/t/test.css">
-<script type="module" src="${script}"></script></head><body>${body}</body></html>`,
-});
-
-const SIX = SIX_POINTS_JSON;
-
-export const ROUTES = {
-  "/favicon.ico": { type: "image/x-icon", body: "" },
-  // Small figures, so that all of them are in view at once (they load lazily otherwise).
-  "/t/test.css": {
-    type: "text/css",
-    body: "bspline-demo { display: inline-block; width: 300px; vertical-align: top; margin: 4px; }\n#spacer { height: 4000px; }",
-  },
-  "/t/figures.html": page(`
-    <bspline-demo id="good" points='${SIX}' caption="Good figure"></bspline-demo>
-    <bspline-demo id="html" points='<img src=x onerror=alert(1)>'></bspline-demo>
-    <bspline-demo id="json" points='[[1,2],[3,4'></bspline-demo>
-    <bspline-demo id="few" points='[[10,10],[50,50]]'></bspline-demo>
-    <bspline-demo id="text" points='[[1,"a"],[2,3],[4,5],[6,7]]'></bspline-demo>
-    <bspline-demo id="caption" lesson="closed-m6" caption='<img src=y onerror=alert(2)>'></bspline-demo>
-    <bspline-demo id="closed" points='[[100,100],[300,80],[320,260],[90,250]]' closed></bspline-demo>`),
-  "/t/lazy.html": page(`
-    <div id="spacer"></div>
-    <bspline-demo id="far1" points='${SIX}'></bspline-demo>
-    <bspline-demo id="far2" lesson="triplicate"></bspline-demo>`),
-  "/t/motion.html": page(
-    `<bspline-demo id="anim" lesson="blending" autoplay speed="1"></bspline-demo>`,
-  ),
-  "/t/esm.html": {
-    body: `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>esm</title>
-<script type="module" src="/t/esm.js"></script></head><body>
-<bspline-demo id="esm" points='${SIX}'></bspline-demo></body></html>`,
-  },
-  "/t/esm.js": {
-    type: "text/javascript",
-    body: `import { BSplineDemoElement } from "/element.js";
-await import("/standalone.js"); // a second copy on the page: must not throw
-window.__sameClass = customElements.get("bspline-demo") === BSplineDemoElement;
-window.__imported = true;`,
-  },
-};
 
 /** A page that records warnings, CSP violations, dialogs, requests and change events. */
 export async function open(
@@ -129,23 +80,19 @@ export const changes = (page: Page) =>
   >;
 
 /**
- * Starts the part's server and browser before its tests and stops them after: each
- * element-*.test.ts part calls it once, at its top.
+ * Before the part's tests: the shared servers (dist/site/ and dist/, under the strict CSP, with
+ * the test pages of pages.ts) and a connection to the shared browser; after them the connection
+ * is closed. Each element-*.test.ts part calls it once, at its top.
  */
 export function startSite(): void {
   beforeAll(async () => {
-    if (!existsSync(join(SITE, "standalone.js")) || !existsSync(join(ROOT, "dist", "element.js"))) {
-      throw new Error("dist/ is not built: run `node scripts/build.mjs` first");
-    }
-    env.site = await serveStatic(SITE, { headers: cspHeaders, routes: ROUTES });
-    env.dist = await serveStatic(join(ROOT, "dist"), { headers: cspHeaders, routes: ROUTES });
+    env.site = sharedServer("siteCsp");
+    env.dist = sharedServer("distCsp");
     env.browser = await launchBrowser();
   });
 
   afterAll(async () => {
     await env.browser?.close();
-    await env.site?.close();
-    await env.dist?.close();
   });
 }
 

@@ -1,92 +1,63 @@
 /**
- * Shared set-up of the browser tests: a static file server over dist/site/ (optionally with extra
- * response headers such as a Content-Security-Policy) and Debian's Chromium driven by playwright-core.
+ * Shared set-up of the browser tests. tests/browser/global-setup.ts starts, once per run, one
+ * Chromium (playwright-core's `launchServer`) and the static servers over dist/site/ and dist/
+ * (server.ts; the strict-CSP ones with the test pages of pages.ts); a test file connects to that
+ * browser (`launchBrowser`, one connection per file, a fresh context per test) and reads the
+ * servers' addresses (`sharedServer`) through Vitest's `inject`.
  */
-import { createReadStream, existsSync, mkdirSync, statSync } from "node:fs";
-import { createServer, type Server } from "node:http";
-import type { AddressInfo } from "node:net";
-import { extname, join, normalize, resolve } from "node:path";
+import { mkdirSync } from "node:fs";
 import { AxeBuilder } from "@axe-core/playwright";
 import { type Browser, type BrowserContext, chromium, type Page } from "playwright-core";
+import { afterAll, beforeAll, inject } from "vitest";
 // The launch flags that work on these machines (shared with scripts/screenshots.mjs).
-import { afterAll, beforeAll } from "vitest";
 import CHROMIUM_FLAGS from "../../scripts/chromium-flags.json" with { type: "json" };
+import { CHROMIUM, type StaticServer } from "./server.js";
 
-export const ROOT = resolve(import.meta.dirname, "../..");
-export const SITE = join(ROOT, "dist", "site");
-export const CHROMIUM = process.env.CHROMIUM_PATH || "/usr/bin/chromium";
+export { SIX_POINTS_JSON } from "./pages.js";
+export {
+  CHROMIUM,
+  cspHeaders,
+  ROOT,
+  SITE,
+  STRICT_CSP,
+  type StaticServer,
+  serveStatic,
+} from "./server.js";
 
-const TYPES: Record<string, string> = {
-  ".html": "text/html; charset=utf-8",
-  ".js": "text/javascript; charset=utf-8",
-  ".mjs": "text/javascript; charset=utf-8",
-  ".css": "text/css; charset=utf-8",
-  ".json": "application/json",
-  ".wasm": "application/wasm",
-  ".svg": "image/svg+xml",
-  ".png": "image/png",
-};
+/** The shared servers' addresses, provided by tests/browser/global-setup.ts. */
+export interface SharedServers {
+  /** dist/site/ as built. */
+  site: string;
+  /** The site the demo tests open: `DEMO_SITE` if set (another build of the demo), else `site`. */
+  demo: string;
+  /** dist/site/ with the strict CSP header on every page, and the test pages under /t/. */
+  siteCsp: string;
+  /** dist/ (the package's modules) with the strict CSP header, and the test pages under /t/. */
+  distCsp: string;
+}
 
-export interface StaticServer {
-  url: string;
-  close(): Promise<void>;
+declare module "vitest" {
+  export interface ProvidedContext {
+    /** The shared Chromium's address (`BrowserServer.wsEndpoint()`). */
+    wsEndpoint: string;
+    servers: SharedServers;
+  }
+}
+
+/** One of the shared servers (closing it is left to the global setup). */
+export function sharedServer(name: keyof SharedServers): StaticServer {
+  return { url: inject("servers")[name], close: async () => {} };
 }
 
 /**
- * Serves `dir` on 127.0.0.1 at a free port. `headers(path)` may add response headers per path;
- * `routes` may map a path to an in-memory page (for test pages that are not files), or to an
- * error status (a missing file).
+ * The shared Chromium (a connection of this test file's own; `close()` ends the connection and
+ * its contexts), or, outside the browser tests' config, a Chromium of its own with the flags that
+ * work on these machines.
  */
-export async function serveStatic(
-  dir: string,
-  options: {
-    headers?: (path: string) => Record<string, string>;
-    routes?: Record<string, { body: string; type?: string; status?: number }>;
-  } = {},
-): Promise<StaticServer> {
-  // Big enough for the longest URL a test uses (embed.html with 10,000 points in its query).
-  const server: Server = createServer({ maxHeaderSize: 4 << 20 }, (req, res) => {
-    const path = decodeURIComponent(new URL(req.url ?? "/", "http://x").pathname);
-    const extra = options.headers?.(path) ?? {};
-    const route = options.routes?.[path];
-    if (route) {
-      res.writeHead(route.status ?? 200, {
-        "content-type": route.type ?? TYPES[".html"],
-        ...extra,
-      });
-      res.end(route.body);
-      return;
-    }
-    let file = normalize(join(dir, path));
-    if (!file.startsWith(dir)) {
-      res.writeHead(403).end();
-      return;
-    }
-    if (existsSync(file) && statSync(file).isDirectory()) file = join(file, "index.html");
-    if (!existsSync(file)) {
-      res.writeHead(404, { "content-type": "text/plain" }).end("not found");
-      return;
-    }
-    res.writeHead(200, {
-      "content-type": TYPES[extname(file)] ?? "application/octet-stream",
-      ...extra,
-    });
-    createReadStream(file).pipe(res);
-  });
-  await new Promise<void>((done) => server.listen(0, "127.0.0.1", done));
-  const { port } = server.address() as AddressInfo;
-  return {
-    url: `http://127.0.0.1:${port}`,
-    close: () => new Promise((done) => server.close(() => done())),
-  };
-}
-
-/** Launches headless Chromium with the flags that work on these machines. */
 export function launchBrowser(): Promise<Browser> {
-  return chromium.launch({
-    executablePath: CHROMIUM,
-    args: CHROMIUM_FLAGS,
-  });
+  const wsEndpoint = inject("wsEndpoint");
+  if (wsEndpoint) return chromium.connect(wsEndpoint);
+  return chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_FLAGS });
 }
 
 /** Collects console errors and uncaught page errors; tests assert the list stays empty. */
@@ -131,13 +102,6 @@ export async function openDemoPage(
   return { page, errors, close: () => context.close() };
 }
 
-/** The strict policy the tests' servers send as a header with every page (README, the CSP). */
-export const STRICT_CSP =
-  "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
-/** `serveStatic`'s headers: the strict policy on every HTML page. */
-export const cspHeaders = (path: string): Record<string, string> =>
-  path.endsWith(".html") || path.endsWith("/") ? { "content-security-policy": STRICT_CSP } : {};
-
 /** The figure's handle of control point P_i (its accessible name starts "Control point P<i> "). */
 export const handle = (page: Page, i: number) =>
   page.getByRole("button", { name: new RegExp(`^Control point P${i} `) });
@@ -161,22 +125,18 @@ export interface TestSite {
 }
 
 /**
- * Before the file's tests: `serve()` starts its static server and a browser is launched into
- * `site` (and `shots`, if given, is made for its screenshots); after them both are closed.
+ * Before the file's tests: `site` gets the shared server `server` and a connection to the shared
+ * browser (and `shots`, if given, is made for its screenshots); after them the connection is
+ * closed, with the contexts the file left open.
  */
-export function startTestSite(
-  site: TestSite,
-  serve: () => Promise<StaticServer>,
-  shots?: string,
-): void {
+export function startTestSite(site: TestSite, server: keyof SharedServers, shots?: string): void {
   beforeAll(async () => {
     if (shots) mkdirSync(shots, { recursive: true });
-    site.server = await serve();
+    site.server = sharedServer(server);
     site.browser = await launchBrowser();
   });
   afterAll(async () => {
     await site.browser?.close();
-    await site.server?.close();
   });
 }
 
@@ -190,13 +150,3 @@ export async function axeViolations(page: Page, { seriousOnly = false } = {}): P
     .filter((v) => !seriousOnly || v.impact === "serious" || v.impact === "critical")
     .map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`);
 }
-
-/** Six control points as a `points` attribute value (JSON), for the element's test pages. */
-export const SIX_POINTS_JSON = JSON.stringify([
-  [60, 280],
-  [140, 80],
-  [300, 70],
-  [360, 280],
-  [500, 290],
-  [590, 100],
-]);

@@ -7,9 +7,6 @@ import {
   newPage,
   ROOT,
   SEVEN_POINTS,
-  SITE,
-  SIX_POINTS_JSON,
-  serveStatic,
   startTestSite,
   type TestSite,
 } from "./harness.js";
@@ -19,27 +16,6 @@ export const site = {} as TestSite;
 
 export const SHOTS = join(ROOT, "tests", ".tmp", "lecturer");
 export const SEVEN = SEVEN_POINTS;
-
-const FIGURES = SIX_POINTS_JSON;
-export const ROUTES = {
-  "/favicon.ico": { type: "image/x-icon", body: "" },
-  // Small figures, all in view at once (they load lazily otherwise).
-  "/t/small.css": {
-    type: "text/css",
-    body: "bspline-demo { display: inline-block; width: 380px; vertical-align: top; margin: 4px; }",
-  },
-  "/t/lang.html": {
-    body: `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>lang</title>
-<link rel="stylesheet" href="/t/small.css">
-<script type="module" src="/standalone.js"></script></head><body><main>
-<div id="section" lang="de-AT">
-  <bspline-demo id="inherit" points='${FIGURES}' controls></bspline-demo>
-</div>
-<bspline-demo id="own" lang="de" points='[[10,10],[50,50]]' layers="+nonsense"></bspline-demo>
-<bspline-demo id="english" points='${FIGURES}'></bspline-demo>
-</main></body></html>`,
-  },
-};
 
 export type Options = Parameters<Browser["newContext"]>[0];
 
@@ -95,7 +71,7 @@ export const printCopies = (page: Page) =>
  * lecturer-*.test.ts part calls it once, at its top.
  */
 export function startSite(): void {
-  startTestSite(site, () => serveStatic(SITE, { headers: cspHeaders, routes: ROUTES }), SHOTS);
+  startTestSite(site, "siteCsp", SHOTS);
 }
 
 /** Shared with the other browser tests (harness.ts). */

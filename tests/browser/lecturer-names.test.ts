@@ -42,11 +42,13 @@ describe("names and status messages", () => {
     await expect(message.textContent()).resolves.toMatch(/^P₁ selected/);
     await page.keyboard.press("Delete"); // P₁ is gone: so is the message about it
     await expect.poll(() => message.textContent()).not.toMatch(/P₁ selected/);
-    // Move mode's prompt lasts as long as the mode, and ends with it.
+    // Move mode's prompt lasts as long as the mode, and ends with it. (The page's timers run on
+    // Playwright's clock from here, which the test moves on instead of waiting.)
+    await page.clock.install();
     await page.getByRole("button", { name: /^Control point P2 / }).click();
     await page.getByRole("button", { name: "Move point…" }).click();
     await expect(message.textContent()).resolves.toMatch(/^Click where P₂ should go/);
-    await page.waitForTimeout(5600); // longer than a transient message lasts
+    await page.clock.runFor(5600); // longer than a transient message lasts
     await expect(message.textContent()).resolves.toMatch(/^Click where P₂ should go/);
     await page.keyboard.press("Escape");
     await expect.poll(() => message.textContent()).toBe("");

@@ -10,21 +10,19 @@ import {
   collectErrors,
   launchBrowser,
   newPage,
-  SITE,
   type StaticServer,
-  serveStatic,
+  sharedServer,
 } from "./harness.js";
 
 let server: StaticServer;
 let browser: Browser;
 
 beforeAll(async () => {
-  server = await serveStatic(SITE);
+  server = sharedServer("site");
   browser = await launchBrowser();
 });
 afterAll(async () => {
   await browser?.close();
-  await server?.close();
 });
 
 const points = (page: Page) =>

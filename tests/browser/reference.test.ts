@@ -6,9 +6,8 @@ import {
   collectErrors,
   launchBrowser,
   newPage,
-  SITE,
   type StaticServer,
-  serveStatic,
+  sharedServer,
 } from "./harness.js";
 
 let browser: Browser;
@@ -16,12 +15,11 @@ let server: StaticServer;
 
 beforeAll(async () => {
   browser = await launchBrowser();
-  server = await serveStatic(SITE);
+  server = sharedServer("site");
 });
 
 afterAll(async () => {
   await browser?.close();
-  await server?.close();
 });
 
 /** Types `query` into TypeDoc's search and returns the result links' texts and targets. */

@@ -16,7 +16,7 @@ import {
   newPage,
   SITE,
   type StaticServer,
-  serveStatic,
+  sharedServer,
 } from "./harness.js";
 
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
@@ -26,17 +26,12 @@ let plain: StaticServer;
 let withHeader: StaticServer;
 
 beforeAll(async () => {
-  plain = await serveStatic(SITE);
-  withHeader = await serveStatic(SITE, {
-    headers: (path): Record<string, string> =>
-      path.endsWith(".html") || path.endsWith("/") ? { "content-security-policy": CSP } : {},
-  });
+  plain = sharedServer("site");
+  withHeader = sharedServer("siteCsp"); // the strict policy (CSP) as a header on every page
   browser = await launchBrowser();
 });
 afterAll(async () => {
   await browser?.close();
-  await plain?.close();
-  await withHeader?.close();
 });
 
 /** Every HTML file of the built site. */

@@ -7,9 +7,7 @@ import {
   openDemoPage,
   ROOT,
   SEVEN_POINTS,
-  SITE,
   screenOf,
-  serveStatic,
   startTestSite,
   type TestSite,
 } from "./harness.js";
@@ -64,7 +62,7 @@ export async function shot(page: Page, name: string, selector?: string): Promise
  * student-*.test.ts part calls it once, at its top.
  */
 export function startSite(): void {
-  startTestSite(site, () => serveStatic(process.env.DEMO_SITE || SITE), SHOTS);
+  startTestSite(site, "demo", SHOTS);
 }
 
 /** Shared with the other browser tests (harness.ts). */

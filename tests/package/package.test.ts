@@ -18,7 +18,8 @@ const npm = (args: string[], cwd: string) =>
 let browser: Browser;
 
 beforeAll(async () => {
-  rmSync(TMP, { recursive: true, force: true });
+  // Only this file's project: tests/.tmp/ also holds the other files' (they run in parallel).
+  rmSync(CONSUMER, { recursive: true, force: true });
   mkdirSync(TMP, { recursive: true });
   const packed = JSON.parse(npm(["pack", "--json", "--pack-destination", TMP], ROOT));
   const tarball = join(TMP, packed[0].filename);
