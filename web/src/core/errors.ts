@@ -5,7 +5,9 @@
  * (so the `.wasm` carries no float-to-string code).
  * @module
  */
+
 import { CORE_LIMITS } from "../generated/core-abi.js";
+import { copyRange } from "./intrinsics.js";
 
 /** The argument names of the core's name codes, in the order of `NAMES` in the crate. */
 const NAMES = [
@@ -136,7 +138,7 @@ const TYPE_KIND = 0;
 export function coreError(code: number, record: Float64Array): Error {
   const words = MESSAGES[code];
   if (!words) return new Error(`bspline-lab: internal error ${code} (unknown status)`);
-  const message = words(record.subarray(1, 5));
+  const message = words(copyRange(record, 1, 5));
   if (code === 16 || code >= 254) return new Error(message);
   return record[5] === TYPE_KIND ? new TypeError(message) : new RangeError(message);
 }

@@ -19,7 +19,10 @@ export type WasmInput =
   | BufferSource
   | WebAssembly.Module;
 
-let loading: Promise<void> | undefined;
+/** The attempt a later call with the same input (or none) shares, while it is pending. */
+let loading: { input: WasmInput | undefined; promise: Promise<void> } | undefined;
+/** The attempt that installed the core: every later call returns it. */
+let loaded: Promise<void> | undefined;
 
 /** True once the WebAssembly core is instantiated. */
 export function isReady(): boolean {
@@ -29,25 +32,40 @@ export function isReady(): boolean {
 /**
  * Instantiates the core from `input`, or from `defaultInput()` when `input` is undefined, through
  * the entry point's wasm-bindgen `glue` (the package's or the uniform cubic module's).
- * Idempotent: later calls return the first call's promise; after a failure the next call retries.
+ * Idempotent: once loaded, later calls return the promise that loaded it; while one is pending,
+ * calls with the same input (or none, like it) share it and a call with another input starts its own (the
+ * first to finish installs the core); after a failure the next call retries.
  */
 export function initWith(
   input: WasmInput | undefined,
   defaultInput: () => WasmInput | Promise<WasmInput>,
   glue: CoreGlue,
 ): Promise<void> {
-  if (loading) return loading;
-  loading = (async () => {
+  if (loaded) return loaded;
+  // A pending attempt is shared by calls with the same input (or, like it, none); a call with
+  // another input does not wait on it: an earlier input may never settle (a thenable that never
+  // calls back) and must not keep a later, real one waiting. The first to finish installs.
+  if (loading && input === loading.input) return loading.promise;
+  const attempt = (async () => {
     const given = input ?? (await defaultInput());
     checkInput(given, true);
     const source = await given;
     checkInput(source, false);
-    installCore(await instantiateCore(await compile(source), glue));
+    const core = await instantiateCore(await compile(source), glue);
+    if (!hasCore()) installCore(core);
   })();
-  loading.catch(() => {
-    loading = undefined;
-  });
-  return loading;
+  const mine = { input, promise: attempt };
+  loading = mine;
+  attempt.then(
+    () => {
+      loaded ??= attempt;
+      if (loading === mine) loading = undefined;
+    },
+    () => {
+      if (loading === mine) loading = undefined;
+    },
+  );
+  return attempt;
 }
 
 async function compile(

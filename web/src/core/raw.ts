@@ -12,6 +12,7 @@ import { ABI_VERSION, CORE_EXPORTS, GENERAL_EXPORTS } from "../generated/core-ab
 import type { InitOutput as CubicExports } from "../wasm/bspline_cubic.js";
 import type { InitOutput as PackageExports } from "../wasm/bspline_wasm.js";
 import { coreError } from "./errors.js";
+import { memoryBuffer, newFloat64Array, setTyped, viewOf } from "./intrinsics.js";
 
 /**
  * The exports every core module has (numbers in, status codes and numbers out): the uniform
@@ -53,15 +54,15 @@ export class Core {
   }
 
   #refresh(): void {
-    if (this.raw.memory.buffer === this.#buffer) return;
+    if (memoryBuffer(this.raw.memory) === this.#buffer) return;
     // Ask for the addresses first: the first call allocates the staging area, which may grow
     // the memory (and detach a buffer read before it).
     const result = this.raw.bs_result();
     const staging = this.raw.bs_staging();
-    const buffer = this.raw.memory.buffer;
+    const buffer = memoryBuffer(this.raw.memory);
     this.#buffer = buffer;
-    this.#result = new Float64Array(buffer, result, 32);
-    this.#staging = new Float64Array(buffer, staging, this.stagingLength);
+    this.#result = viewOf(buffer, result, 32);
+    this.#staging = viewOf(buffer, staging, this.stagingLength);
   }
 
   /** The result area (small records, the error record), valid until the next core call. */
@@ -85,7 +86,7 @@ export class Core {
   writeInput(coords: Float64Array): void {
     const address = this.raw.bs_input(coords.length);
     if (address === 0) throw coreError(this.result[0], this.result);
-    new Float64Array(this.raw.memory.buffer, address, coords.length).set(coords);
+    setTyped.call(viewOf(memoryBuffer(this.raw.memory), address, coords.length), coords);
   }
 
   /** The general-curve exports; throws if this module was built without them. */
@@ -100,12 +101,14 @@ export class Core {
 
   /** A copy of `length` numbers of wasm memory at `address` (a result of the output area). */
   copyOut(address: number, length: number): Float64Array {
-    return new Float64Array(this.raw.memory.buffer, address, length).slice();
+    const copy = newFloat64Array(length);
+    setTyped.call(copy, viewOf(memoryBuffer(this.raw.memory), address, length));
+    return copy;
   }
 
   /** The size of wasm memory in bytes (for tests and the benchmark). */
   memoryBytes(): number {
-    return this.raw.memory.buffer.byteLength;
+    return memoryBuffer(this.raw.memory).byteLength;
   }
 }
 

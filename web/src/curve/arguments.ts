@@ -3,7 +3,7 @@
  * options argument is an object. Every rule about values (domains, ranges, counts) is the core's.
  * @module
  */
-import { typedArrayName, typedLength } from "../core/stream.js";
+import { copyTypedArray, typedArrayName, typedLength } from "../core/stream.js";
 import { MAX_POINT_COUNT } from "./limits.js";
 
 /** Describes a value for an error message without running any of its code. */
@@ -45,7 +45,7 @@ export function toNumberList(value: unknown, name: string): Float64Array {
       throw new TypeError(`${name} must hold numbers, got a typed array of BigInts (${kind})`);
     }
     checkListLength(typedLength(value as ArrayBufferView), name);
-    return new Float64Array(value as Float64Array);
+    return copyTypedArray(value as ArrayBufferView, name);
   }
   if (!Array.isArray(value)) {
     throw new TypeError(`${name} must be an array of numbers, got ${describeType(value)}`);

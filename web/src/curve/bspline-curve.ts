@@ -23,7 +23,15 @@ import {
   newCurveId,
   release,
 } from "../core/residency.js";
-import { isFloat64Array, streamCounted, streamInto, typedLength } from "../core/stream.js";
+import {
+  copyRange,
+  isFloat64Array,
+  newFloat64Array,
+  streamCounted,
+  streamInto,
+  typedLength,
+  view,
+} from "../core/stream.js";
 import { checkNumber, checkOptions, describeType, toNumberList } from "./arguments.js";
 import { type PointsInput, toFlatCoordinates } from "./points.js";
 import type {
@@ -298,12 +306,13 @@ export class BSplineCurve {
     const c = this.#core();
     const raw = c.requireGeneral("withKnotInserted");
     c.check(raw.bs_insert_knot(u));
-    const [address, coords, knots, weights, degree] = c.result;
+    const r = c.result;
+    const [address, coords, knots, weights, degree] = [r[0], r[1], r[2], r[3], r[4]];
     const all = c.copyOut(address, coords + knots + weights);
-    return new BSplineCurve(all.subarray(0, coords), {
+    return new BSplineCurve(view(all, 0, coords), {
       degree,
-      knots: all.subarray(coords, coords + knots),
-      weights: weights > 0 ? all.subarray(coords + knots) : undefined,
+      knots: view(all, coords, coords + knots),
+      weights: weights > 0 ? view(all, coords + knots, coords + knots + weights) : undefined,
     });
   }
 
@@ -318,14 +327,15 @@ export class BSplineCurve {
     const c = this.#core();
     const raw = c.requireGeneral("toBezierSegments");
     c.check(raw.bs_bezier_segments());
-    const [address, count, degree, rational] = c.result;
+    const r = c.result;
+    const [address, count, degree, rational] = [r[0], r[1], r[2], r[3]];
     const pointNumbers = 2 * count * (degree + 1);
     const all = c.copyOut(address, pointNumbers + (rational ? count * (degree + 1) : 0));
     return {
       degree,
       count,
-      points: all.slice(0, pointNumbers),
-      weights: rational ? all.slice(pointNumbers) : null,
+      points: copyRange(all, 0, pointNumbers),
+      weights: rational ? copyRange(all, pointNumbers, typedLength(all)) : null,
     };
   }
 
@@ -429,7 +439,7 @@ export class BSplineCurve {
     checkNumber(k, "k");
     const c = this.#uniformCore("segmentCoefficients");
     c.check(c.raw.bs_segment_coefficients(k));
-    return c.result.slice(0, 8);
+    return copyRange(c.result, 0, 8);
   }
 
   /** The coefficients of every segment, 8 numbers per segment as in {@link segmentCoefficients}. */
@@ -465,7 +475,7 @@ export class BSplineCurve {
    */
   sample(samplesPerSegment: number, options: SampleOptions = {}): Float64Array {
     const c = this.#beginSampling(samplesPerSegment, options);
-    const out = new Float64Array(2 * c.result[0]);
+    const out = newFloat64Array(2 * c.result[0]);
     streamInto(c, out, 2, () => c.raw.bs_sample_next());
     return out;
   }
@@ -533,7 +543,9 @@ export class BSplineCurve {
     const c = this.#uniformCore("segmentsAffectedBy");
     c.check(c.raw.bs_segments_affected_by(i));
     const r = c.result;
-    return Array.from(r.subarray(1, 1 + r[0]));
+    const out: number[] = [];
+    for (let i = 1; i <= r[0]; i++) out.push(r[i]);
+    return out;
   }
 
   /**
@@ -576,7 +588,7 @@ export class BSplineCurve {
     const c = this.#uniformCore("segmentHull");
     c.check(c.raw.bs_segment_hull(k));
     const r = c.result;
-    return r.slice(1, 1 + 2 * r[0]);
+    return copyRange(r, 1, 1 + 2 * r[0]);
   }
 
   /**

@@ -7,7 +7,7 @@
  * @module
  */
 
-import { typedArrayName, typedLength } from "../core/stream.js";
+import { copyTypedArray, typedArrayName, typedLength } from "../core/stream.js";
 import { CORE_LIMITS } from "../generated/core-abi.js";
 import { MAX_POINT_COUNT } from "./limits.js";
 
@@ -89,7 +89,7 @@ export function toFlatCoordinates(points: unknown, name = "points"): Float64Arra
     const length = typedLength(typed);
     checkPointCount(length / 2, name);
     checkEven(length, name);
-    const out = new Float64Array(typed);
+    const out = copyTypedArray(typed, name);
     for (let i = 0; i < out.length; i++) checkCoordinate(out[i], `${name}[${i}]`);
     return out;
   }

@@ -132,6 +132,16 @@ describe("init", () => {
       }, 20_000);
     }
 
+    it("an input that never settles does not keep a later init() with a real input waiting", () => {
+      for (const input of ["await bytes()", "undefined"]) {
+        const out = child(input, "init({ then() {} }); init(new Promise(() => {}));");
+        expect(out.error, input).toBeUndefined();
+        expect(out.same, input).toBe(true);
+        expect(out.point, input).toEqual([5, 1]);
+        expect(out.retry, input).toEqual([5, 5]);
+      }
+    }, 40_000);
+
     it("before init, curves and blendingFunctions throw a clear Error that says to call init()", () => {
       const out = child(
         "undefined",
