@@ -327,11 +327,24 @@ async function main(): Promise<void> {
   }
   adoptFigureStyles(document);
 
-  const { state, fresh, problems } = start;
+  const { state, fresh, problems, replaced } = start;
   checkInitialSpline(state, problems);
+  if (replaced) checkInitialSpline(replaced, []);
   const reducedMotion =
     globalThis.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
-  const figure = createFigure(state);
+  // A link with points over a saved figure: the figure starts as the saved one and takes the
+  // link's as one undo step, so that Undo brings the visitor's work back (and saves it again).
+  const figure = createFigure(
+    replaced
+      ? { ...state, points: replaced.points, closed: replaced.closed, spline: replaced.spline }
+      : state,
+  );
+  if (replaced) {
+    figure.batch("link", () => {
+      figure.setSpline(state.spline ?? null, { points: state.points });
+      if (figure.closed !== state.closed) figure.setClosed(state.closed, { record: true });
+    });
+  }
   let panels: Panels | undefined;
   const app = createApp(figure, state, () => panels as Panels);
   panels = mountPanels(app, state);
@@ -365,7 +378,13 @@ async function main(): Promise<void> {
   } else if (fresh) {
     lessons.apply(0, false, false);
   } else {
-    if (state.selection) figure.select(state.selection);
+    const sel = state.selection;
+    if (sel?.kind === "segment" && sel.index >= figure.segmentCount) {
+      // A segment the figure does not have is named, not dropped without a word.
+      problems.push(
+        say("demo.state.field", { key: "sel", value: JSON.stringify(`s${sel.index}`) }),
+      );
+    } else if (sel) figure.select(sel);
     lessons.render();
     app.refreshAll();
     if (state.parameter !== undefined) app.player.set(state.parameter);
@@ -376,6 +395,7 @@ async function main(): Promise<void> {
   const said = [
     problems.length ? say("advanced.state.ignored", { problems: problems.join(" ") }) : "",
     languageFailed ?? "",
+    replaced ? t.plural("demo.link.replaced", replaced.points.length) : "",
   ];
   if (said.some(Boolean)) byId("message").textContent = said.filter(Boolean).join(" ");
   Object.assign(globalThis, {

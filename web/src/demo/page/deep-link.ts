@@ -41,7 +41,8 @@ export function slugify(text: string): string {
 
 /** The name a link uses for lesson `lesson`. */
 export function lessonSlug(lesson: LinkedLesson): string {
-  return LESSON_SLUGS[lesson.id] ?? lesson.id;
+  // Ids are looked up as own keys only: `constructor` is no lesson's name.
+  return Object.hasOwn(LESSON_SLUGS, lesson.id) ? LESSON_SLUGS[lesson.id] : lesson.id;
 }
 
 /**

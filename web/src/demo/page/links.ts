@@ -11,6 +11,7 @@ import { LESSONS } from "./course.js";
 import { findLesson, readLink } from "./deep-link.js";
 import { t } from "./locale.js";
 import type { Start } from "./persistence.js";
+import { cut } from "./state.js";
 
 /** Opens the lesson a link names, or says that it names none and keeps the work. */
 export function followLessonLink(lessons: LessonPanel, start: Start): boolean {
@@ -22,7 +23,7 @@ export function followLessonLink(lessons: LessonPanel, start: Start): boolean {
     return true;
   }
   byId("message").textContent = t("demo.link.badLesson", {
-    value: link.bad,
+    value: cut(link.bad),
     count: LESSONS.length,
   });
   return false;
@@ -40,7 +41,7 @@ export function listenToLinks(app: DemoApp, lessons: LessonPanel): void {
     const index = findLesson(link.lesson);
     if (index === undefined) {
       byId("message").textContent = t("demo.link.badLesson", {
-        value: link.lesson,
+        value: cut(link.lesson),
         count: LESSONS.length,
       });
       app.save(); // the hash shows the current work again

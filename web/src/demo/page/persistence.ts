@@ -1,19 +1,22 @@
 /**
- * Where the demo keeps its state: the URL hash (the share link) and localStorage. A link with
- * points wins over a saved session; a lesson link (`#lesson=6`, `#lesson=closed-curves`) opens
- * that lesson over the saved session (one undo step brings the session back); a first visit
+ * Where the demo keeps its state: the URL hash (the share link) and localStorage. Both are read
+ * by the one reader (state.ts `readState`) with the same validation, every stored format too. A
+ * link with points opens over a saved session as one undo step (`Start.replaced`: Undo brings the
+ * saved figure back); a refused link (damaged or empty points, a repeated key, knots that cannot
+ * be drawn) changes nothing and says why; a lesson link (`#lesson=6`, `#lesson=closed-curves`)
+ * opens that lesson over the saved session (one undo step brings the session back); a first visit
  * starts from the defaults (and lesson 1). A link that names no lesson keeps the work and says so.
  * @module
  */
-import { isLocale } from "../../i18n/demo-translator.js";
+import { say } from "../advanced/strings.js";
 import { findLesson, readLink } from "./deep-link.js";
 import {
+  cut,
   type DemoState,
-  decodeState,
   defaultState,
   encodeState,
   limitProblems,
-  parsePoints,
+  readState,
 } from "./state.js";
 
 const STORAGE_KEY = "bspline-lab:demo:2";
@@ -29,20 +32,35 @@ export function storage(): Storage | undefined {
   }
 }
 
-/** The saved session, if any (what it had that advanced mode could not read goes to `problems`). */
+/**
+ * Lesson values of the older key's sessions: an index from 0, read by the same {@link findLesson}
+ * (so bounded by the lessons there are) as the current one's numbers from 1.
+ */
+function oldLesson(value: string): number | undefined {
+  return /^\d{1,6}$/.test(value) ? findLesson(String(Number(value) + 1)) : undefined;
+}
+
+/**
+ * The saved session, if any: the current key's, else the older key's, each through the one reader
+ * ({@link readState}) with the same validation as a link; a session whose points are refused is
+ * not used (what it had that could not be read goes to `problems`).
+ */
 function savedState(problems: string[]): DemoState | undefined {
   const store = storage();
-  try {
-    const saved = store?.getItem(STORAGE_KEY);
-    if (saved) return decodeState(saved, undefined, problems);
-    const old = store?.getItem(OLD_STORAGE_KEY);
-    if (old) {
-      return decodeState(old, undefined, problems, (v) =>
-        /^\d+$/.test(v) ? Number(v) : undefined,
-      );
+  for (const [key, lesson] of [
+    [STORAGE_KEY, findLesson],
+    [OLD_STORAGE_KEY, oldLesson],
+  ] as const) {
+    let text: string | null | undefined;
+    try {
+      text = store?.getItem(key);
+    } catch {
+      return undefined; // storage disabled
     }
-  } catch {
-    /* storage disabled */
+    if (!text) continue;
+    const read = readState(text, { findLesson: (v) => lesson(v), reportLesson: true });
+    problems.push(...read.problems);
+    if (read.points === "read") return read.state;
   }
   return undefined;
 }
@@ -54,36 +72,62 @@ export interface Start {
   fresh: boolean;
   /** A lesson link: the lesson to open (index), or the value that names none. */
   lessonLink?: { index: number } | { bad: string };
+  /**
+   * A link with points over a saved figure: the saved state, which the page starts from and
+   * replaces with the link's figure as one undo step (Undo brings the saved figure back).
+   */
+  replaced?: DemoState;
   /** What the link or the saved session had that could not be read (each field named). */
   problems: string[];
 }
 
+/** Whether two states show the same figure (points, closed, curve settings). */
+function sameFigure(a: DemoState, b: DemoState): boolean {
+  return (
+    a.closed === b.closed &&
+    a.points.length === b.points.length &&
+    a.points.every((p, i) => p.x === b.points[i].x && p.y === b.points[i].y) &&
+    JSON.stringify(a.spline ?? null) === JSON.stringify(b.spline ?? null)
+  );
+}
+
+/** The keys a link without points may carry: the rest is named as ignored. */
+const WITHOUT_POINTS = new Set(["lesson", "lang"]);
+
 /** The state to start from (see the module's comment). */
 export function initialState(hash = location.hash): Start {
-  const problems: string[] = [];
-  const link = readLink(hash);
-  // A link whose points cannot be read is damaged: the saved work stays (the page says why).
-  const damaged =
-    link.points && (link.pointsText === undefined || parsePoints(link.pointsText) === undefined);
-  if (damaged) {
-    decodeState(hash, undefined, problems, (v) => findLesson(v)); // only what it says is wrong
-  } else if (link.points) {
-    const state = decodeState(hash, undefined, problems, (v) => findLesson(v));
-    const saved = state.locale === undefined ? savedState([]) : undefined;
-    if (saved?.locale) state.locale = saved.locale;
-    const bad = link.lesson !== undefined && state.lesson === undefined;
-    const lessonLink = bad ? { bad: link.lesson as string } : undefined;
-    return { state, fresh: false, lessonLink, problems };
+  const link = readState(hash, { findLesson: (v) => findLesson(v) });
+  const problems = [...link.problems];
+  if (link.points === "read") {
+    const state = link.state;
+    const saved = savedState([]);
+    if (state.locale === undefined && saved?.locale) state.locale = saved.locale;
+    const lessonText = readLink(hash).lesson;
+    const bad = lessonText !== undefined && state.lesson === undefined;
+    const lessonLink = bad ? { bad: lessonText } : undefined;
+    const replaced = saved && !sameFigure(saved, state) ? saved : undefined;
+    return { state, fresh: false, lessonLink, replaced, problems };
   }
-  const saved = savedState(damaged ? [] : problems);
+  // A refused link (damaged points, a repeated p=, knots that cannot be drawn) changes nothing:
+  // the saved work opens as it was, and the page says why.
+  const saved = savedState(link.points === "refused" ? [] : problems);
   const base = saved ?? defaultState();
-  if (link.lang !== undefined && isLocale(link.lang)) base.locale = link.lang;
-  if (link.lesson === undefined) return { state: base, fresh: !saved, problems };
-  const index = findLesson(link.lesson);
+  if (link.points === "refused") return { state: base, fresh: !saved, problems };
+  const ignored = link.keys.filter((k) => !WITHOUT_POINTS.has(k));
+  if (ignored.length) {
+    const keys = ignored.slice(0, 5).map((k) => `${cut(k)}=`);
+    problems.push(say("demo.state.withoutPoints", { keys: keys.join(", ") }));
+  }
+  if (link.state.locale !== undefined) base.locale = link.state.locale;
+  const summary = readLink(hash);
+  if (summary.lesson === undefined || link.keys.indexOf("lesson") < 0) {
+    return { state: base, fresh: !saved, problems };
+  }
+  const index = link.state.lesson;
   return {
     state: base,
     fresh: !saved,
-    lessonLink: index === undefined ? { bad: link.lesson } : { index },
+    lessonLink: index === undefined ? { bad: summary.lesson } : { index },
     problems,
   };
 }

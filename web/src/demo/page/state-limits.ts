@@ -27,3 +27,18 @@ export const WEIGHT_RANGE = { min: CORE_LIMITS.minWeight, max: CORE_LIMITS.maxWe
 export const knotOk = (t: number): boolean => Number.isFinite(t) && Math.abs(t) <= MAX_ABS_KNOT;
 /** A weight a link holds (and an import accepts). */
 export const weightOk = (w: number): boolean => w >= WEIGHT_RANGE.min && w <= WEIGHT_RANGE.max;
+/**
+ * The shortest knot span a link holds (and the page writes): every span is 0 (a repeated knot)
+ * or at least this. Knots lie within ±{@link MAX_ABS_KNOT}, whose spacing of doubles is about
+ * 1e-10, so every span that is not empty holds parameters of its own, and the core's derivatives
+ * (up to the 7th, of degree 7) stay finite: a subnormal span such as 5e-324 never draws.
+ */
+export const MIN_KNOT_SPAN = 1e-9;
+/** Whether every span of `knots` is empty or at least {@link MIN_KNOT_SPAN} (order is the core's). */
+export function knotSpansOk(knots: readonly number[]): boolean {
+  for (let i = 1; i < knots.length; i++) {
+    const span = knots[i] - knots[i - 1];
+    if (span !== 0 && Math.abs(span) < MIN_KNOT_SPAN) return false;
+  }
+  return true;
+}

@@ -29,7 +29,14 @@ import {
   splineLimitProblems,
 } from "../advanced/state.js";
 import { say } from "../advanced/strings.js";
-import { MAX_COORDINATE, MAX_POINTS, SAMPLE_STEP_RANGE, SPEED_RANGE } from "./state-limits.js";
+import {
+  knotSpansOk,
+  MAX_COORDINATE,
+  MAX_POINTS,
+  MIN_KNOT_SPAN,
+  SAMPLE_STEP_RANGE,
+  SPEED_RANGE,
+} from "./state-limits.js";
 
 export interface DemoState extends AdvancedState {
   points: WorldPoint[];
@@ -113,7 +120,9 @@ export function limitProblems(s: DemoState): string[] {
     Number.isFinite(v) && Math.abs(Number(round(v, 1))) <= MAX_COORDINATE;
   const far = s.points.findIndex((p) => !inRange(p.x) || !inRange(p.y));
   if (far >= 0) problems.push(say("demo.state.far", { index: far, max: MAX_COORDINATE }));
+  if (s.points.length === 0) problems.push(say("demo.state.noPoints"));
   problems.push(...splineLimitProblems(s.spline));
+  if (s.spline?.knots && !knotSpansOk(s.spline.knots)) problems.push(knotSpansProblem());
   return problems;
 }
 
@@ -140,18 +149,29 @@ function clamp(v: number, lo: number, hi: number): number {
   return Math.min(hi, Math.max(lo, v));
 }
 
-/** The points of a link's `p=` value, or undefined when any is malformed or beyond a limit. */
+/**
+ * A plain decimal number as the link writes it (`-12.5`, `0`, `.5`), or NaN: no hex, binary or
+ * octal (`0x10`, `0b11`, `0o7`), no exponent (`1e2`), no spaces, no `Infinity`.
+ */
+export function decimal(text: string): number {
+  return /^[-+]?(\d+(\.\d*)?|\.\d+)$/.test(text) ? Number(text) : Number.NaN;
+}
+
+/**
+ * The points of a link's `p=` value, or undefined when any is malformed or beyond a limit, and
+ * for an empty value (a link or a saved session holds at least one point: an empty one would
+ * replace the saved figure with nothing).
+ */
 export function parsePoints(text: string): WorldPoint[] | undefined {
-  if (text === "") return [];
+  if (text === "") return undefined;
   const pairs = text.split(";");
   if (pairs.length > MAX_POINTS) return undefined;
   const out: WorldPoint[] = [];
   for (const pair of pairs) {
     const xy = pair.split(",");
     if (xy.length !== 2) return undefined;
-    const x = Number(xy[0]);
-    const y = Number(xy[1]);
-    if (xy[0].trim() === "" || xy[1].trim() === "") return undefined;
+    const x = decimal(xy[0]);
+    const y = decimal(xy[1]);
     if (!Number.isFinite(x) || !Number.isFinite(y)) return undefined;
     if (Math.abs(x) > MAX_COORDINATE || Math.abs(y) > MAX_COORDINATE) return undefined;
     out.push({ x, y });
@@ -160,6 +180,7 @@ export function parsePoints(text: string): WorldPoint[] | undefined {
 }
 
 const pointsProblem = () => say("demo.state.points", { max: MAX_COORDINATE, count: MAX_POINTS });
+const knotSpansProblem = () => say("demo.state.knotSpans", { min: String(MIN_KNOT_SPAN) });
 
 /** A lesson number from 1 → its index; anything else → undefined (the default way to read `lesson`). */
 export function lessonNumber(value: string): number | undefined {
@@ -167,46 +188,91 @@ export function lessonNumber(value: string): number | undefined {
   return /^\s*\d+\s*$/.test(value) && Number.isInteger(n) && n >= 1 ? n - 1 : undefined;
 }
 
+/** What {@link readState} makes of a hash. */
+export interface ReadState {
+  state: DemoState;
+  /** Each field that was not read, named for the page to show. */
+  problems: string[];
+  /**
+   * The one verdict on the points: `absent` (no `p=`), `read`, or `refused`: the hash is damaged
+   * (points malformed, empty, beyond a limit, not URL-encoded or given twice; knots with a span
+   * too short for the core), and none of it may replace the saved work.
+   */
+  points: "absent" | "read" | "refused";
+  /** The keys the hash gave (each once), for a caller that uses only some of them. */
+  keys: string[];
+}
+
+/** Options of {@link readState}. */
+export interface ReadOptions {
+  base?: DemoState;
+  /** How `lesson` is read (by default a number from 1, with no upper bound: pass findLesson). */
+  findLesson?: (value: string) => number | undefined;
+  /** Whether a `lesson` value that names no lesson is one of the problems (a saved session). */
+  reportLesson?: boolean;
+}
+
 /**
- * Reads a hash (with or without `#`) over `base`: keys that are missing or malformed keep the
- * base's value, so a damaged link still opens (with defaults where it is broken). Each
- * malformed field is also named in `problems`, for the page to show. `lesson` is read by
- * `findLesson` (by default a number from 1; the page says itself when a link names no lesson).
+ * Reads a hash (with or without `#`) over `base`, once, and says what it made of it: keys that
+ * are missing or malformed keep the base's value, so a damaged setting still opens (with
+ * defaults where it is broken); each malformed field is named in `problems`. A key given twice
+ * is an error (neither value is used; for `p`, the hash is refused). This is the only reader of
+ * the link and of the saved session: what reports and what applies are one verdict.
  */
-export function decodeState(
-  hash: string,
-  base: DemoState = DEFAULT_STATE,
-  problems: string[] = [],
-  findLesson: (value: string) => number | undefined = lessonNumber,
-): DemoState {
+export function readState(hash: string, options: ReadOptions = {}): ReadState {
+  const { base = DEFAULT_STATE, findLesson = lessonNumber, reportLesson = false } = options;
   const s = cloneState(base);
   s.parameter = undefined;
   s.lesson = undefined;
   s.selection = null;
+  const problems: string[] = [];
+  const out: ReadState = { state: s, problems, points: "absent", keys: [] };
   const text = hash.startsWith("#") ? hash.slice(1) : hash;
-  if (text === "") return s;
+  if (text === "") return out;
   const bad = (key: string, value: string) =>
-    problems.push(say("demo.state.field", { key, value: JSON.stringify(value.slice(0, 20)) }));
-  for (const part of text.split("&")) {
+    problems.push(say("demo.state.field", { key: cut(key), value: JSON.stringify(cut(value)) }));
+  const refuse = (problem: string) => {
+    if (out.points !== "refused") problems.push(problem);
+    out.points = "refused";
+  };
+  const parts = text.split("&");
+  // Keys are user text: counted in a Map, never looked up on an ordinary object.
+  const counts = new Map<string, number>();
+  for (const part of parts) {
     const eq = part.indexOf("=");
+    const key = eq < 0 ? part : part.slice(0, eq);
+    counts.set(key, (counts.get(key) ?? 0) + 1);
+  }
+  for (const [key, count] of counts) {
+    if (count < 2) continue;
+    if (key === "p") refuse(pointsProblem());
+    problems.push(say("demo.state.repeated", { key: JSON.stringify(cut(key)), count }));
+  }
+  out.keys = [...counts.keys()].filter((k) => k !== "");
+  for (const part of parts) {
+    const eq = part.indexOf("=");
+    const key = eq < 0 ? part : part.slice(0, eq);
+    if ((counts.get(key) ?? 0) > 1) continue;
     if (eq < 0) {
-      if (part === "p") problems.push(pointsProblem());
+      if (part === "p") refuse(pointsProblem());
+      else if (part !== "") bad(key, "");
       continue;
     }
-    const key = part.slice(0, eq);
     let value: string;
     try {
       value = decodeURIComponent(part.slice(eq + 1));
     } catch {
-      if (key === "p") problems.push(pointsProblem());
-      else problems.push(say("demo.state.encoding", { key: key.slice(0, 20) }));
+      if (key === "p") refuse(pointsProblem());
+      else problems.push(say("demo.state.encoding", { key: cut(key) }));
       continue;
     }
     switch (key) {
       case "p": {
         const pts = parsePoints(value);
-        if (pts) s.points = pts;
-        else problems.push(pointsProblem());
+        if (pts) {
+          s.points = pts;
+          if (out.points === "absent") out.points = "read";
+        } else refuse(pointsProblem());
         break;
       }
       case "c":
@@ -218,8 +284,8 @@ export function decodeState(
         break;
       }
       case "d": {
-        const d = Number(value);
-        if (value.trim() !== "" && Number.isFinite(d)) {
+        const d = decimal(value);
+        if (Number.isFinite(d)) {
           s.sampleStep = clamp(d, SAMPLE_STEP_RANGE.min, SAMPLE_STEP_RANGE.max);
         } else bad(key, value);
         break;
@@ -230,15 +296,14 @@ export function decodeState(
         else bad(key, value);
         break;
       case "s": {
-        const v = Number(value);
-        if (value.trim() !== "" && Number.isFinite(v))
-          s.speed = clamp(v, SPEED_RANGE.min, SPEED_RANGE.max);
+        const v = decimal(value);
+        if (Number.isFinite(v)) s.speed = clamp(v, SPEED_RANGE.min, SPEED_RANGE.max);
         else bad(key, value);
         break;
       }
       case "u": {
-        const u = Number(value);
-        if (value.trim() !== "" && Number.isFinite(u) && u >= 0) s.parameter = u;
+        const u = decimal(value);
+        if (Number.isFinite(u) && u >= 0) s.parameter = u;
         else bad(key, value);
         break;
       }
@@ -250,14 +315,42 @@ export function decodeState(
       }
       case "lesson":
         s.lesson = findLesson(value);
+        if (s.lesson === undefined && reportLesson) bad(key, value);
         break;
       case "lang":
         if (isLocale(value)) s.locale = value;
         else bad(key, value);
         break;
       default:
-        readAdvancedKey(key, value, s, problems);
+        if (!readAdvancedKey(key, value, s, problems)) bad(key, value);
     }
   }
-  return s;
+  // A selection the figure does not have is named, not kept (the figure would drop it silently).
+  const sel = s.selection;
+  if (sel && sel.index >= s.points.length) {
+    bad("sel", `${sel.kind === "point" ? "p" : "s"}${sel.index}`);
+    s.selection = null;
+  }
+  if (s.spline?.knots && !knotSpansOk(s.spline.knots)) refuse(knotSpansProblem());
+  return out;
+}
+
+/**
+ * Reads a hash over `base` (see {@link readState}); each malformed field is also named in
+ * `problems`. `lesson` is read by `findLesson` (by default a number from 1).
+ */
+export function decodeState(
+  hash: string,
+  base: DemoState = DEFAULT_STATE,
+  problems: string[] = [],
+  findLesson: (value: string) => number | undefined = lessonNumber,
+): DemoState {
+  const read = readState(hash, { base, findLesson });
+  problems.push(...read.problems);
+  return read.state;
+}
+
+/** User text echoed in a message: at most 40 characters (a link may hold a million). */
+export function cut(text: string, max = 40): string {
+  return text.length > max ? `${text.slice(0, max)}…` : text;
 }

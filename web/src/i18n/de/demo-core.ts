@@ -51,6 +51,10 @@ export const demoDeCore: Readonly<Record<DemoCoreKey, string>> = {
     "Folgt dem Vorlesungsskript „Uniform cubic B-splines“ (nach Foley & van Dam). Die Kurvenmathematik läuft in Rust, kompiliert zu WebAssembly.",
   "demo.failed": "Die Demo konnte nicht starten: {detail}",
   "demo.loading": "Der WebAssembly-Kern wird geladen …",
+  "demo.link.replaced.one":
+    "Der Link hat seine eigene Figur an Stelle Ihrer geöffnet: Rückgängig bringt Ihre Figur zurück ({count} Punkt).",
+  "demo.link.replaced.other":
+    "Der Link hat seine eigene Figur an Stelle Ihrer geöffnet: Rückgängig bringt Ihre Figur zurück ({count} Punkte).",
   "demo.link.badLesson":
     "Dieser Link verlangt die Lektion „{value}“, die es nicht gibt: Die Lektionen sind von 1 bis {count} nummeriert oder benannt wie in Links der Art #lesson=closed-curves. Ihre Abbildung ist unverändert.",
 
@@ -243,7 +247,14 @@ haben den <em>Grad</em> 3. „Kubischer B-Spline“ und „B-Spline der Ordnung 
 
   // ─── the demo's link and saved session: what is not read, what is not written ─
   "demo.state.points":
-    "die Punkte (Paare x,y von Zahlen innerhalb ±{max}, höchstens {count}; Ihre Figur ist unverändert)",
+    "die Punkte (Paare x,y von einfachen Dezimalzahlen innerhalb ±{max}, 1 bis {count}; Ihre Figur ist unverändert)",
+  "demo.state.repeated":
+    "der Schlüssel {key}, {count}-mal angegeben (keiner der Werte wird verwendet)",
+  "demo.state.knotSpans":
+    "die Knoten (jedes Intervall ist 0 oder mindestens {min}: ein kürzeres lässt sich nicht zeichnen; Ihre Figur ist unverändert)",
+  "demo.state.noPoints": "eine Figur ohne Punkte",
+  "demo.state.withoutPoints":
+    "{keys} (ein Link ohne Punkte öffnet nur lesson= und lang=; Ihre Figur ist unverändert)",
   "demo.state.field": "der Wert {key}={value}",
   "demo.state.encoding": "{key}= (kein URL-kodierter Text)",
   "demo.state.tooMany": "{count} Punkte, mehr als die {max}, die ein Link fasst",

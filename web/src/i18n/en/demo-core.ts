@@ -52,6 +52,10 @@ export const demoEnCore = {
     "Follows the lecture notes “Uniform cubic B-splines” (after Foley & van Dam). The curve maths runs in Rust compiled to WebAssembly.",
   "demo.failed": "The demo could not start: {detail}",
   "demo.loading": "Loading the WebAssembly core…",
+  "demo.link.replaced.one":
+    "The link opened its own figure in place of yours: Undo brings back your figure ({count} point).",
+  "demo.link.replaced.other":
+    "The link opened its own figure in place of yours: Undo brings back your figure ({count} points).",
   "demo.link.badLesson":
     "This link asks for lesson “{value}”, which does not exist: lessons are numbered 1 to {count}, or named as in links such as #lesson=closed-curves. Your figure is as it was.",
 
@@ -240,7 +244,13 @@ polynomials are of <em>degree</em> 3. “Cubic B-spline” and “B-spline of or
 
   // ─── the demo's link and saved session: what is not read, what is not written ─
   "demo.state.points":
-    "the points (pairs x,y of numbers within ±{max}, at most {count} of them; your figure is as it was)",
+    "the points (pairs x,y of plain decimal numbers within ±{max}, 1 to {count} of them; your figure is as it was)",
+  "demo.state.repeated": "the key {key}, given {count} times (neither value is used)",
+  "demo.state.knotSpans":
+    "the knots (every span is 0 or at least {min}: a shorter one cannot be drawn; your figure is as it was)",
+  "demo.state.noPoints": "a figure without points",
+  "demo.state.withoutPoints":
+    "{keys} (a link without points opens only a lesson= and a lang=; your figure is as it was)",
   "demo.state.field": "the value {key}={value}",
   "demo.state.encoding": "{key}= (not URL-encoded text)",
   "demo.state.tooMany": "{count} points, more than the {max} a link holds",

@@ -155,12 +155,12 @@ describe("the demo's link and saved session", () => {
     expect(hash).toBe(written);
   });
   const seed = Number(process.env.FUZZ_SEED ?? 20261215);
-  const sizes = [0, 2, 3, 4, 7, 12, 50, 500, 501, 1200, MAX_POINTS];
+  const sizes = [1, 2, 3, 4, 7, 12, 50, 500, 501, 1200, MAX_POINTS];
 
   it("read back every state they write, within the documented limits", () => {
     const r = random(seed);
     for (let round = 0; round < 40; round++) {
-      const n = round < sizes.length ? sizes[round] : Math.floor(r() * 80);
+      const n = round < sizes.length ? sizes[round] : 1 + Math.floor(r() * 80);
       const s = randomState(r, n);
       const refused = vi.fn();
       const link = write(s, refused);
@@ -183,6 +183,17 @@ describe("the demo's link and saved session", () => {
     const savedLink = hash;
     const beyond: [string, (s: DemoState) => void][] = [
       ["points", (s) => (s.points = [...s.points, ...Array(MAX_POINTS).fill({ x: 1, y: 2 })])],
+      ["no points", (s) => (s.points = [])],
+      [
+        "a subnormal knot span",
+        (s) =>
+          (s.spline = {
+            degree: 3,
+            knots: [0, 0, 0, 0, 5e-324, 5e-324, 5e-324, 5e-324, 1, 2, 3, 4, 5, 6, 7, 8],
+            weights: null,
+            interpolate: false,
+          }),
+      ],
       ["x", (s) => (s.points[3] = { x: MAX_COORDINATE + 0.1, y: 0 })],
       ["rounded y", (s) => (s.points[2] = { x: 0, y: -MAX_COORDINATE - 0.06 })],
       [
@@ -217,7 +228,7 @@ describe("the demo's link and saved session", () => {
       // (the points) or the rest of the link (a setting).
       const read = initialState(`#${encodeState(s)}`);
       expect(read.problems.length, name).toBeGreaterThan(0);
-      if (name === "points" || name === "x" || name === "rounded y") {
+      if (["points", "no points", "x", "rounded y", "a subnormal knot span"].includes(name)) {
         expect(read.state.points, name).toEqual(good.points);
       } else {
         expect(read.state.points, name).toEqual(s.points);

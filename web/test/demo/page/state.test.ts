@@ -74,7 +74,7 @@ describe("URL state", () => {
   it("rejects non-finite and huge coordinates, clamps δ and speed", () => {
     expect(decodeState("p=1,Infinity").points).toEqual(DEFAULT_STATE.points);
     expect(decodeState("p=1,1e9").points).toEqual(DEFAULT_STATE.points);
-    expect(decodeState("p=").points).toEqual([]);
+    expect(decodeState("p=").points).toEqual(DEFAULT_STATE.points); // a link holds a point at least
     expect(decodeState("d=5").sampleStep).toBe(0.5);
     expect(decodeState("s=0").speed).toBe(0.05);
   });
