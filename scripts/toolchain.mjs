@@ -1,7 +1,7 @@
 // Finds or installs every tool the build and the tests need, so that a fresh machine needs only
 // cargo (rustup) and node. Plain Node built-ins only: this runs before `npm ci`.
 import { execFileSync, spawnSync } from "node:child_process";
-import { existsSync, readFileSync, statSync } from "node:fs";
+import { existsSync, lstatSync, readFileSync, statSync } from "node:fs";
 import { delimiter, dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -124,6 +124,10 @@ export function ensureWasmTools() {
 /** `npm ci` when node_modules is missing or older than package-lock.json. */
 export function ensureNodeModules() {
   checkNode();
+  // A node_modules that is a link (a second worktree sharing one install) is left alone: `npm ci`
+  // would empty the folder it points to under the other checkout's feet.
+  const link = join(root, "node_modules");
+  if (existsSync(link) && lstatSync(link).isSymbolicLink()) return;
   const marker = join(root, "node_modules", ".package-lock.json");
   const lock = join(root, "package-lock.json");
   if (!existsSync(marker) || statSync(marker).mtimeMs < statSync(lock).mtimeMs) {

@@ -7,17 +7,10 @@
  */
 import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
-import {
-  collectErrors,
-  newPage,
-  SITE,
-  serveStatic,
-  startTestSite,
-  type TestSite,
-} from "./harness.js";
+import { collectErrors, newPage, startTestSite, type TestSite } from "./harness.js";
 
 const site = {} as TestSite;
-startTestSite(site, () => serveStatic(SITE));
+startTestSite(site, "site");
 
 const KEY = "bspline-lab:demo:2";
 const OLD_KEY = "bspline-lab:demo";
