@@ -22,7 +22,7 @@ async function probe(file) {
     .map((e) => e.name)
     .filter((name) => name === "memory" || name.startsWith("bs_"))
     .sort();
-  return { exports: instance.exports, names };
+  return { module, exports: instance.exports, names };
 }
 
 /** The numbers `call()` wrote into the result area, as a copy. */
@@ -47,6 +47,16 @@ export async function writeCoreTables(packageFile, cubicFile, out) {
   const full = await probe(packageFile);
   const cubic = await probe(cubicFile);
   const version = full.exports.bs_abi_version();
+  for (const [file, { module }] of [
+    [packageFile, full],
+    [cubicFile, cubic],
+  ]) {
+    // init() reads the version from this section, without instantiating the module.
+    const [section] = WebAssembly.Module.customSections(module, "bspline-abi");
+    const inSection = section?.byteLength === 4 ? new DataView(section).getUint32(0, true) : NaN;
+    if (inSection !== version)
+      throw new Error(`${file}: no bspline-abi section of version ${version}`);
+  }
   if (cubic.exports.bs_abi_version() !== version) {
     throw new Error("the package and the cubic module speak different interface versions");
   }

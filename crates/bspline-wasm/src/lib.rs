@@ -64,6 +64,14 @@ static ALLOCATOR: lol_alloc::AssumeSingleThreaded<lol_alloc::FreeListAllocator> 
 
 pub use session::{ABI_VERSION, RESULT_LEN, SLOTS, STAGING_LEN};
 
+/// The interface version in a custom section of the module, `bspline-abi` (four bytes,
+/// little-endian): JavaScript reads it from the compiled module
+/// (`WebAssembly.Module.customSections`) and refuses a module of another version before any
+/// glue instantiates it.
+#[link_section = "bspline-abi"]
+#[used]
+static ABI_SECTION: [u8; 4] = ABI_VERSION.to_le_bytes();
+
 /// The interface version, [`ABI_VERSION`].
 #[wasm_bindgen]
 pub fn bs_abi_version() -> u32 {

@@ -113,8 +113,9 @@ export class Core {
 /**
  * Instantiates the core from compiled code through its wasm-bindgen glue, after checking that it
  * is the module this package speaks to: its exports (the names come from the built modules, see
- * scripts/core-tables.mjs) and its interface version, read from an instance of its own that the
- * glue never sees. A wrong module is refused before the glue keeps it, so `init()` can be retried.
+ * scripts/core-tables.mjs) and its interface version, read from its `bspline-abi` custom section
+ * (four bytes, little-endian). Both checks read the compiled module only, so a wrong module is
+ * refused before the glue keeps it, `init()` can be retried, and the core is instantiated once.
  */
 export async function instantiateCore(module: WebAssembly.Module, glue: CoreGlue): Promise<Core> {
   const exported = new Set(WebAssembly.Module.exports(module).map((e) => e.name));
@@ -124,32 +125,14 @@ export async function instantiateCore(module: WebAssembly.Module, glue: CoreGlue
       `init(input): this WebAssembly module is not the bspline-lab core (it lacks ${missing.slice(0, 3).join(", ")})`,
     );
   }
-  const version = (await probe(module)).bs_abi_version();
+  const [section] = WebAssembly.Module.customSections(module, "bspline-abi");
+  const version = section?.byteLength === 4 ? new DataView(section).getUint32(0, true) : undefined;
   if (version !== ABI_VERSION) {
     throw new TypeError(
-      `init(input): this bspline-lab core speaks version ${version} of the interface, this package version ${ABI_VERSION}`,
+      `init(input): this bspline-lab core speaks ${version === undefined ? "an unknown version" : `version ${version}`} of the interface, this package version ${ABI_VERSION}`,
     );
   }
   return new Core(await glue({ module_or_path: module }));
-}
-
-/**
- * An instance of `module` outside any glue, to ask its interface version: each import it declares
- * gets a function that does nothing (asking the version calls none of them).
- */
-async function probe(module: WebAssembly.Module): Promise<Pick<RawExports, "bs_abi_version">> {
-  const imports: Record<string, Record<string, () => void>> = {};
-  for (const { module: from, name, kind } of WebAssembly.Module.imports(module)) {
-    if (kind !== "function") {
-      throw new TypeError(
-        `init(input): this WebAssembly module is not the bspline-lab core (it imports a ${kind})`,
-      );
-    }
-    imports[from] ??= {};
-    imports[from][name] = () => {};
-  }
-  const instance = await WebAssembly.instantiate(module, imports);
-  return instance.exports as unknown as Pick<RawExports, "bs_abi_version">;
 }
 
 let current: Core | undefined;
