@@ -67,9 +67,16 @@ export interface ElementConfig {
   lesson: string;
 }
 
-/** The layers as a lecturer writes them in `layers="…"`, and the figure's names for them. */
+/**
+ * The layers as a lecturer writes them in `layers="…"`, and the figure's names for them: a
+ * null-prototype object, so that `layers="constructor"` is an unknown name (#20), not
+ * `Object.prototype.constructor`.
+ */
 export const LAYER_NAMES: Readonly<Record<string, LayerKey>> = Object.freeze(
-  Object.fromEntries(LAYERS.map((l) => [l.attribute, l.key])),
+  Object.assign(
+    Object.create(null) as Record<string, LayerKey>,
+    Object.fromEntries(LAYERS.map((l) => [l.attribute, l.key])),
+  ),
 );
 
 /** English, for messages to programmers (thrown errors) and by default. */
@@ -233,7 +240,7 @@ export function parseLayers(
   for (const token of tokens) {
     const on = token[0] !== "-";
     const name = token.replace(/^[+-]/, "").toLowerCase();
-    const key = LAYER_NAMES[name];
+    const key = Object.hasOwn(LAYER_NAMES, name) ? LAYER_NAMES[name] : undefined;
     if (key === undefined) unknown.push(token);
     else layers[key] = on;
   }

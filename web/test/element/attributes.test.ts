@@ -151,6 +151,14 @@ describe("parseLayers", () => {
     expect(unknown.layers.polygon).toBe(true);
     expect(parseLayers("polygon +comb", DEFAULT_LAYERS).error).toMatch(/^layers: use either/);
   });
+  it("reports names of Object.prototype as unknown (#20)", () => {
+    for (const text of ["constructor", "polygon constructor", "+toString", "__proto__ curve"]) {
+      const { layers, error } = parseLayers(text, DEFAULT_LAYERS);
+      expect(error, text).toMatch(/^layers: unknown name/);
+      expect(Object.keys(layers).sort(), text).toEqual(Object.keys(DEFAULT_LAYERS).sort());
+    }
+    expect(parseLayers("polygon constructor", DEFAULT_LAYERS).layers.polygon).toBe(true);
+  });
 });
 
 describe("tooFewPointsMessage", () => {

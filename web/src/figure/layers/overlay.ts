@@ -15,7 +15,8 @@ export function overlayColor(color: string | undefined, theme: Theme): string {
   if (!c.startsWith("--")) return c;
   const m = /^--bspline-(?:fig-)?([a-z0-9]+)$/i.exec(c);
   const key = m?.[1] as keyof Theme | undefined;
-  const value = key && key !== "font" && key !== "palette" ? theme[key] : undefined;
+  const own = key !== undefined && key !== "font" && key !== "palette" && Object.hasOwn(theme, key);
+  const value = own ? theme[key] : undefined;
   return typeof value === "string" ? value : theme.accent;
 }
 
