@@ -11,6 +11,9 @@ import { fmt, h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
 import { say } from "./strings.js";
 
+/** The table lists this many data points at most (#20: one row each made 10,000 points slow). */
+export const MAX_TABLE_ROWS = 200;
+
 /** Distances |P_{j+1} − D_j| (indices mod the control point count when closed). */
 export function dataDistances(
   data: readonly { x: number; y: number }[],
@@ -58,7 +61,7 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     }
     const control = curve.getPoints();
     const d = dataDistances(figure.points, control);
-    const max = Math.max(...d);
+    const max = d.reduce((a, b) => Math.max(a, b), 0);
     const mean = d.reduce((a, b) => a + b, 0) / d.length;
     summary.textContent = say("advanced.interp.summary", {
       data: String(d.length),
@@ -82,15 +85,32 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
       h(
         "tbody",
         {},
-        ...d.map((dist, j) =>
-          h(
-            "tr",
-            {},
-            h("td", { text: `D${subscript(j)}` }),
-            h("td", { text: `P${subscript((j + 1) % n)}` }),
-            h("td", { text: fmt(dist, 1) }),
+        ...d
+          .slice(0, MAX_TABLE_ROWS)
+          .map((dist, j) =>
+            h(
+              "tr",
+              {},
+              h("td", { text: `D${subscript(j)}` }),
+              h("td", { text: `P${subscript((j + 1) % n)}` }),
+              h("td", { text: fmt(dist, 1) }),
+            ),
           ),
-        ),
+        ...(d.length > MAX_TABLE_ROWS
+          ? [
+              h(
+                "tr",
+                { class: "adv-more" },
+                h("td", {
+                  colspan: "3",
+                  text: say("advanced.interp.more", {
+                    count: String(d.length - MAX_TABLE_ROWS),
+                    shown: String(MAX_TABLE_ROWS),
+                  }),
+                }),
+              ),
+            ]
+          : []),
       ),
     );
   };

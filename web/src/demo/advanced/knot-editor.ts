@@ -11,7 +11,7 @@
 import { BSplineCurve, type CurveOptions } from "../../index.js";
 import { plotScales } from "../maths/plot.js";
 import { fmt, h } from "../panels/markup.js";
-import { type KnotModel, KnotPlot, knotGroups, PLOT_HEIGHT } from "./knot-plot.js";
+import { type KnotModel, KnotPlot, knotGroups, knotList, PLOT_HEIGHT } from "./knot-plot.js";
 import { say } from "./strings.js";
 
 export { type KnotModel, knotGroups } from "./knot-plot.js";
@@ -19,6 +19,13 @@ export { type KnotModel, knotGroups } from "./knot-plot.js";
 /** Pointer values snap to this step, and onto a neighbour within this many CSS px. */
 const SNAP_STEP = 0.05;
 const SNAP_PX = 8;
+/**
+ * At most this many knots have a slider at a time (#20: 10,008 sliders made advanced mode slow):
+ * a window around the selected point's knots, or the focused knot, moved on as focus nears an end.
+ */
+export const MAX_KNOT_HANDLES = 120;
+/** Focus this close to an end of the window moves the window. */
+const WINDOW_EDGE = 8;
 
 export interface KnotEditorHost {
   /** The constructor options the new knots would make, for checking them in the core. */
@@ -33,8 +40,12 @@ export class KnotEditor {
   readonly #line: HTMLElement;
   readonly #vector: HTMLElement;
   readonly #status: HTMLElement;
+  /** Which basis functions the plot draws, when not all of them. */
+  readonly #note: HTMLElement;
   readonly #host: KnotEditorHost;
   #handles: HTMLElement[] = [];
+  /** The knot index of the first slider. */
+  #first = 0;
   #model: KnotModel | undefined;
   #range: [number, number] = [0, 1];
   #frozen = false;
@@ -53,10 +64,12 @@ export class KnotEditor {
     });
     this.#vector = h("p", { class: "readout knot-vector" });
     this.#status = h("p", { class: "knot-status", role: "status" });
+    this.#note = h("p", { class: "hint knot-note", hidden: "" });
     this.element = h(
       "div",
       { class: "knot-editor" },
       h("div", { class: "knot-stage" }, this.#canvas, this.#line),
+      this.#note,
       this.#vector,
       this.#status,
     );
@@ -73,14 +86,16 @@ export class KnotEditor {
       const pad = (hi - lo) * 0.04 || 0.5;
       this.#range = [lo - pad, hi + pad];
     }
-    while (this.#handles.length < knots.length) this.#handles.push(this.#addHandle());
-    for (const extra of this.#handles.splice(knots.length)) extra.remove();
+    const count = Math.min(knots.length, MAX_KNOT_HANDLES);
+    while (this.#handles.length < count) this.#handles.push(this.#addHandle());
+    for (const extra of this.#handles.splice(count)) extra.remove();
+    this.#first = this.#windowStart(model);
     this.element.classList.toggle("locked", !model.editable);
     this.#syncHandles();
     const p = model.degree;
     const n = knots.length - p - 1;
     this.#vector.textContent = say("advanced.knots.vector", {
-      knots: knots.map((k) => fmt(k, 2)).join(say("number.listSeparator")),
+      knots: knotList(knots, say("number.listSeparator")),
       start: fmt(knots[p], 2),
       end: fmt(knots[n], 2),
     });
@@ -89,7 +104,10 @@ export class KnotEditor {
 
   /** Redraws the plot and the number line (after a theme or size change, or a new u). */
   draw(): void {
-    if (this.#model) this.#plot.draw(this.#model, this.#range);
+    if (!this.#model) return;
+    const note = this.#plot.draw(this.#model, this.#range);
+    if (this.#note.textContent !== note) this.#note.textContent = note;
+    this.#note.hidden = note === "";
   }
 
   /** Moves the cursor to u (the current parameter) and redraws. */
@@ -105,11 +123,56 @@ export class KnotEditor {
     this.#status.dataset.kind = kind;
   }
 
+  /** The first knot with a slider: the window keeps the focused knot, else shows the selected
+   * point's knots t_i … t_{i+p+1}. */
+  #windowStart(model: KnotModel): number {
+    const count = model.knots.length;
+    const size = Math.min(count, MAX_KNOT_HANDLES);
+    if (size === count) return 0;
+    const slot = this.#handles.indexOf(document.activeElement as HTMLElement);
+    const keep = slot >= 0 ? this.#first + slot : this.#drag?.index;
+    const centre =
+      keep ??
+      (model.selected !== undefined ? model.selected + (model.degree + 1) / 2 : undefined) ??
+      this.#first + size / 2;
+    const start = keep !== undefined && keep - this.#first >= 0 && keep - this.#first < size;
+    const first = start ? this.#first : Math.round(centre - size / 2);
+    return Math.max(0, Math.min(count - size, first));
+  }
+
+  /** Gives knot j a slider (moving the window onto it) and returns that slider. */
+  #handleOf(j: number): HTMLElement | undefined {
+    const model = this.#model;
+    if (!model) return undefined;
+    const size = this.#handles.length;
+    if (j < this.#first || j >= this.#first + size) {
+      this.#first = Math.max(0, Math.min(model.knots.length - size, j - Math.floor(size / 2)));
+      this.#syncHandles();
+    }
+    return this.#handles[j - this.#first];
+  }
+
   #addHandle(): HTMLElement {
     const el = h("div", { class: "knot-handle", role: "slider", tabindex: "0" });
-    el.addEventListener("keydown", (e) => this.#onKey(e, this.#handles.indexOf(el)));
+    el.addEventListener("keydown", (e) => {
+      const slot = this.#handles.indexOf(el);
+      this.#onKey(e, slot < 0 ? -1 : this.#first + slot);
+    });
     el.addEventListener("focus", () => {
       this.#session++;
+      // Near an end of the window: move it on, keeping the same knot focused.
+      const model = this.#model;
+      const slot = this.#handles.indexOf(el);
+      const size = this.#handles.length;
+      if (!model || slot < 0 || size === model.knots.length) return;
+      const j = this.#first + slot;
+      const atStart = slot < WINDOW_EDGE && this.#first > 0;
+      const atEnd = slot >= size - WINDOW_EDGE && this.#first + size < model.knots.length;
+      if (!atStart && !atEnd) return;
+      this.#first = Math.max(0, Math.min(model.knots.length - size, j - Math.floor(size / 2)));
+      this.#syncHandles();
+      const moved = this.#handles[j - this.#first];
+      if (moved !== el) moved?.focus({ preventScroll: true });
     });
     this.#line.append(el);
     return el;
@@ -120,9 +183,12 @@ export class KnotEditor {
     const { knots } = model;
     const groups = knotGroups(knots);
     const [lo, hi] = this.#range;
+    const from = this.#first;
+    const to = from + this.#handles.length;
     for (const [first, last] of groups) {
-      for (let j = first; j <= last; j++) {
-        const el = this.#handles[j];
+      if (last < from || first >= to) continue;
+      for (let j = Math.max(first, from); j <= Math.min(last, to - 1); j++) {
+        const el = this.#handles[j - from];
         const m = last - first + 1;
         el.setAttribute("aria-label", say("advanced.knots.knot", { index: String(j) }));
         el.setAttribute("aria-valuenow", String(knots[j]));
@@ -237,7 +303,7 @@ export class KnotEditor {
       this.#drag = { pointerId: e.pointerId, group: best, x0: e.clientX };
       // A single knot is the one dragged; a stack gives its first or last knot, by direction.
       if (best[0] === best[1]) this.#drag.index = best[0];
-      this.#handles[best[0] === best[1] ? best[0] : best[1]]?.focus({ preventScroll: true });
+      this.#handleOf(best[0] === best[1] ? best[0] : best[1])?.focus({ preventScroll: true });
       line.setPointerCapture?.(e.pointerId);
     });
     line.addEventListener("pointermove", (e) => {
@@ -247,7 +313,7 @@ export class KnotEditor {
       if (drag.index === undefined) {
         if (Math.abs(e.clientX - drag.x0) < 3) return;
         drag.index = e.clientX > drag.x0 ? drag.group[1] : drag.group[0];
-        this.#handles[drag.index]?.focus({ preventScroll: true });
+        this.#handleOf(drag.index)?.focus({ preventScroll: true });
       }
       const j = drag.index;
       let v = Math.round(this.#valueAt(e.clientX) / SNAP_STEP) * SNAP_STEP;

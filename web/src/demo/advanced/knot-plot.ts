@@ -8,6 +8,7 @@
 import { subscript } from "../../model/model.js";
 import {
   drawPlot,
+  PLOT_MARGIN,
   type PlotSeries,
   plotScales,
   preparePlotCanvas,
@@ -16,12 +17,28 @@ import {
 import { isDark } from "../page/theme.js";
 import { BlendingPanel } from "../panels/blending-panel.js";
 import { fmt } from "../panels/markup.js";
-import { basisFunctions } from "./basis.js";
+import { type BasisPiece, basisPieces, nonEmptySpans } from "./basis.js";
 import { say } from "./strings.js";
 
 /** Height of the knot number line under the plot (CSS px). */
 export const LINE_HEIGHT = 56;
 export const PLOT_HEIGHT = 170;
+/** Each function gets its own path and its name (N₃) while there are this many px per function. */
+const LABEL_PX = 24;
+/** Every function is drawn while each has this many px of the plot's width (else every k-th). */
+const PX_PER_FUNCTION = 2;
+const MIN_DRAWN = 64;
+/** The knots the plot's description and the vector readout list, at most (then "…"). */
+const LISTED_KNOTS = 40;
+
+/** The knots as a list, the first and last few of a long vector with "…" between. */
+export function knotList(knots: readonly number[], separator: string): string {
+  const show = (v: readonly number[]) => v.map((k) => fmt(k, 2)).join(separator);
+  if (knots.length <= LISTED_KNOTS) return show(knots);
+  const head = knots.slice(0, LISTED_KNOTS - 8);
+  const tail = knots.slice(knots.length - 8);
+  return `${show(head)}${separator}…${separator}${show(tail)}`;
+}
 
 /** What the editor shows and edits. */
 export interface KnotModel {
@@ -62,7 +79,9 @@ export class KnotPlot {
   readonly #canvas: HTMLCanvasElement;
   /** The basis functions of the last degree and knots drawn (recomputed when they change). */
   #basisKey = "";
-  #basis: Float64Array[] = [];
+  #basisFull = "";
+  #basisKnots: readonly number[] | undefined;
+  #basis: BasisPiece[] = [];
 
   /** `redraw` draws the plot again with the current model (after the canvas changed size). */
   constructor(canvas: HTMLCanvasElement, redraw: () => void) {
@@ -70,17 +89,23 @@ export class KnotPlot {
     watchPlotSize(canvas, redraw);
   }
 
-  /** Draws `model` over the knot range `range` (the plot, then the number line). */
-  draw(model: KnotModel, range: readonly [number, number]): void {
+  /**
+   * Draws `model` over the knot range `range` (the plot, then the number line); returns the note
+   * to show under it ("" or which functions are drawn, when not all of them).
+   */
+  draw(model: KnotModel, range: readonly [number, number]): string {
     const prepared = preparePlotCanvas(this.#canvas, PLOT_HEIGHT + LINE_HEIGHT);
-    if (!prepared) return;
+    if (!prepared) return "";
     const { ctx, w } = prepared;
     const { degree: p, knots } = model;
     const theme = BlendingPanel.theme(isDark());
-    const series = this.#series(model);
+    const series = this.#series(model, w);
     const [xMin, xMax] = range;
     const distinct = [...new Set(knots)];
-    const step = Math.ceil(distinct.length / Math.max(2, Math.floor(w / 48)));
+    // Room for each tick's label (big knot values are wide).
+    const widest = distinct.reduce((m, v) => Math.max(m, fmt(v, 2).length), 1);
+    const tickPx = Math.max(48, 7 * widest + 16);
+    const step = Math.ceil(distinct.length / Math.max(2, Math.floor(w / tickPx)));
     drawPlot(ctx, {
       width: w,
       height: PLOT_HEIGHT,
@@ -107,51 +132,122 @@ export class KnotPlot {
       "aria-label",
       say("advanced.knots.plot", {
         degree: String(p),
-        knots: knots.map((k) => fmt(k, 2)).join(say("number.listSeparator")),
+        knots: knotList(knots, say("number.listSeparator")),
       }),
     );
+    return this.note(model, w);
   }
 
-  #series(model: KnotModel): PlotSeries[] {
+  /** Which functions are drawn: all, or every `stride`-th and the selected one (#20). */
+  static drawn(model: KnotModel, w: number): { stride: number; indices: number[] } {
+    const p = model.degree;
+    const n = model.knots.length - p - 1;
+    const plotWidth = Math.max(1, w - PLOT_MARGIN.left - PLOT_MARGIN.right);
+    const most = Math.max(MIN_DRAWN, Math.floor(plotWidth / PX_PER_FUNCTION));
+    if (n <= most)
+      return { stride: 1, indices: Array.from({ length: Math.max(0, n) }, (_, i) => i) };
+    // A multiple of p + 1: the drawn functions never overlap, one curve of the core gives them.
+    const stride = (p + 1) * Math.ceil(Math.ceil(n / most) / (p + 1));
+    const indices: number[] = [];
+    for (let i = 0; i < n; i += stride) indices.push(i);
+    const sel = model.selected;
+    if (sel !== undefined && sel >= 0 && sel < n && sel % stride !== 0) indices.push(sel);
+    return { stride, indices };
+  }
+
+  /** The note under the plot when not every function is drawn, else "". */
+  note(model: KnotModel, w: number): string {
+    const { stride } = KnotPlot.drawn(model, w);
+    if (stride === 1) return "";
+    const n = model.knots.length - model.degree - 1;
+    return say("advanced.knots.some", {
+      stride: String(stride),
+      count: String(n),
+      last: `N${subscript(stride)}`,
+    });
+  }
+
+  #series(model: KnotModel, w: number): PlotSeries[] {
     const { degree: p, knots } = model;
-    const key = `${p}|${knots.join(",")}`;
-    if (key !== this.#basisKey) {
-      try {
-        this.#basis = basisFunctions(knots, p);
-      } catch {
-        this.#basis = [];
+    const spanCount = nonEmptySpans(knots).length;
+    // A few samples per pixel column over the whole plot, 2 … 24 per span: O(n · p) numbers.
+    const plotWidth = Math.max(1, w - PLOT_MARGIN.left - PLOT_MARGIN.right);
+    const perSpan = Math.max(2, Math.min(24, Math.ceil((3 * plotWidth) / Math.max(1, spanCount))));
+    const { stride, indices } = KnotPlot.drawn(model, w);
+    const key = `${p}|${perSpan}|${stride}|${indices.length}|${indices[indices.length - 1]}`;
+    if (knots !== this.#basisKnots || key !== this.#basisKey) {
+      const full = `${key}|${knots.join(",")}`;
+      if (full !== this.#basisFull) {
+        try {
+          this.#basis = basisPieces(knots, p, perSpan, indices);
+        } catch {
+          this.#basis = [];
+        }
+        this.#basisFull = full;
       }
+      this.#basisKnots = knots;
       this.#basisKey = key;
     }
     const colours = palette();
+    // Each function as one polyline over its support (its pieces are in span order).
+    const xs = new Map<number, number[]>();
+    const ys = new Map<number, number[]>();
+    for (const piece of this.#basis) {
+      let top = 0;
+      for (const v of piece.values) if (v > top) top = v;
+      if (!(top > 1e-9)) continue;
+      let fx = xs.get(piece.index);
+      let fy = ys.get(piece.index);
+      if (!fx || !fy) {
+        fx = [];
+        fy = [];
+        xs.set(piece.index, fx);
+        ys.set(piece.index, fy);
+      }
+      const m = piece.values.length - 1;
+      for (let k = fx.length ? 1 : 0; k <= m; k++) {
+        fx.push(piece.a + ((piece.b - piece.a) * k) / m);
+        fy.push(piece.values[k]);
+      }
+    }
+    const labelled = xs.size <= plotWidth / LABEL_PX;
     const series: PlotSeries[] = [];
-    const spans: [number, number][] = [];
-    for (let j = 0; j + 1 < knots.length; j++)
-      if (knots[j] < knots[j + 1]) spans.push([knots[j], knots[j + 1]]);
-    const per = (this.#basis[0]?.length ?? 0) / 2 - 1;
-    const perSpan = spans.length ? per / spans.length : 0;
-    this.#basis.forEach((samples, i) => {
+    // Many functions: one path per colour and width (NaN between functions), not one each.
+    const merged = new Map<string, PlotSeries & { xs: number[]; values: number[] }>();
+    for (const [i, fx] of xs) {
+      const fy = ys.get(i) as number[];
       const strong = model.selected === undefined || model.selected === i;
-      let peak = { value: -1, span: 0 };
-      const own: PlotSeries[] = [];
-      spans.forEach(([a, b], k) => {
-        const values: number[] = [];
-        for (let j = 0; j <= perSpan; j++) values.push(samples[2 * (k * perSpan + j) + 1]);
-        const top = Math.max(...values);
-        if (!(top > 1e-9)) return;
-        if (top > peak.value) peak = { value: top, span: own.length };
-        own.push({
-          values,
-          x0: a,
-          x1: b,
-          color: colours[i % colours.length],
-          width: strong ? 2.5 : 1.25,
+      const color = colours[Math.floor(i / stride) % colours.length];
+      const width = strong ? 2.5 : 1.25;
+      if (labelled || model.selected === i) {
+        series.push({
+          values: fy,
+          xs: fx,
+          x0: fx[0],
+          x1: fx[fx.length - 1],
+          color,
+          width,
+          peakLabel: `N${subscript(i)}`,
         });
-      });
-      if (own[peak.span]) own[peak.span].peakLabel = `N${subscript(i)}`;
-      series.push(...own);
-    });
-    return series;
+        continue;
+      }
+      const id = `${color}|${width}`;
+      let s = merged.get(id);
+      if (!s) {
+        s = { values: [], xs: [], x0: 0, x1: 1, color, width };
+        merged.set(id, s);
+      }
+      if (s.values.length) {
+        s.values.push(Number.NaN);
+        s.xs.push(Number.NaN);
+      }
+      for (let k = 0; k < fx.length; k++) {
+        s.xs.push(fx[k]);
+        s.values.push(fy[k]);
+      }
+    }
+    // The weak ones under the strong ones, the selected function last (on top).
+    return [...[...merged.values()].sort((a, b) => (a.width ?? 0) - (b.width ?? 0)), ...series];
   }
 
   #drawLine(
@@ -176,17 +272,29 @@ export class KnotPlot {
     ctx.font = "11px system-ui, sans-serif";
     ctx.textAlign = "center";
     ctx.textBaseline = "bottom";
-    for (const [first, last] of knotGroups(model.knots)) {
+    // The triangles as one path (10,000 knots: one fill, not 10,000).
+    const groups = knotGroups(model.knots);
+    ctx.beginPath();
+    let lastX = Number.NaN;
+    let lastM = 0;
+    for (const [first, last] of groups) {
       const m = last - first + 1;
       const cx = x(model.knots[first]);
+      // Several knots in one pixel column: one triangle stands for them.
+      if (Math.abs(cx - lastX) < 0.5 && m <= lastM) continue;
+      lastX = cx;
+      lastM = m;
       for (let r = 0; r < m; r++) {
-        ctx.beginPath();
         ctx.moveTo(cx, y - 3 - 7 * r);
         ctx.lineTo(cx - 5, y + 5 - 7 * r);
         ctx.lineTo(cx + 5, y + 5 - 7 * r);
         ctx.closePath();
-        ctx.fill();
       }
+    }
+    ctx.fill();
+    for (const [first, last] of groups) {
+      const m = last - first + 1;
+      const cx = x(model.knots[first]);
       if (m > 1) ctx.fillText(`×${m}`, cx, y - 6 - 7 * (m - 1));
     }
   }

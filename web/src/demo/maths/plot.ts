@@ -7,8 +7,10 @@
 import type { DrawingContext } from "../../figure/index.js";
 
 export interface PlotSeries {
-  /** Values at x = x0 + j·(x1 − x0)/(values.length − 1). */
+  /** Values at x = x0 + j·(x1 − x0)/(values.length − 1), or at `xs[j]`; NaN breaks the line. */
   values: ArrayLike<number>;
+  /** The x of each value, when they are not evenly spaced from x0 to x1. */
+  xs?: ArrayLike<number>;
   x0: number;
   x1: number;
   color: string;
@@ -68,6 +70,7 @@ type Scales = ReturnType<typeof plotScales>;
 
 /** The x of value j of a series. */
 function seriesX(s: PlotSeries, j: number): number {
+  if (s.xs) return s.xs[j];
   const n = s.values.length;
   return n === 1 ? s.x0 : s.x0 + ((s.x1 - s.x0) * j) / (n - 1);
 }
@@ -111,9 +114,14 @@ function drawSeries(ctx: DrawingContext, o: PlotOptions, { x, y }: Scales): void
     ctx.lineWidth = s.width ?? 2;
     ctx.setLineDash(s.dash ?? []);
     ctx.beginPath();
+    let open = false;
     for (let j = 0; j < n; j++) {
-      if (j === 0) ctx.moveTo(x(seriesX(s, j)), y(s.values[j]));
-      else ctx.lineTo(x(seriesX(s, j)), y(s.values[j]));
+      const v = s.values[j];
+      if (Number.isNaN(v)) open = false;
+      else if (!open) {
+        ctx.moveTo(x(seriesX(s, j)), y(v));
+        open = true;
+      } else ctx.lineTo(x(seriesX(s, j)), y(v));
     }
     ctx.stroke();
   }

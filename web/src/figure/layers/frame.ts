@@ -201,14 +201,15 @@ export class Frame {
     return this.#bezier;
   }
 
-  /** A general curve's samples per span, when a layer that needs them is on. */
+  /** A general curve's samples per span ({@link generalSamplesPerSpan}), when a layer that
+   * needs them is on. */
   get generalSamples(): GeneralSamples | undefined {
     if (this.#generalSamples === null) {
       const { curve } = this.state;
       const { layers, spans } = this;
       const needed = layers.curve || layers.knots || layers.labels;
       if (curve && spans && this.general && needed && spans.count > 0) {
-        const perSpan = RENDER_SIZES.generalSamplesPerSpan;
+        const perSpan = generalSamplesPerSpan(spans.count);
         this.#generalSamples = { spans, perSpan, samples: curve.sample(perSpan) };
       } else {
         this.#generalSamples = undefined;
@@ -337,4 +338,15 @@ export class Frame {
     }
     return { u, q, weights, weightLines, arrows };
   }
+}
+
+/** A general curve's samples per span: 32, fewer for many spans (at most
+ * `RENDER_BUDGET.generalSamples` in all, at least `RENDER_SIZES.generalMinSamplesPerSpan` each). */
+export function generalSamplesPerSpan(spans: number): number {
+  const most = RENDER_SIZES.generalSamplesPerSpan;
+  const least = RENDER_SIZES.generalMinSamplesPerSpan;
+  return Math.max(
+    least,
+    Math.min(most, Math.floor(RENDER_BUDGET.generalSamples / Math.max(1, spans))),
+  );
 }

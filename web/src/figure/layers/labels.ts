@@ -304,7 +304,9 @@ function placeSegmentLabels(l: LabelLayout): void {
 function placeGeneralKnotLabels(l: LabelLayout): void {
   const f = l.frame;
   const g = f.generalSamples;
-  if (!f.layers.labels || !g) return;
+  // As the uniform curve's knot labels: none beyond the label budget (#20: 10,000 general knots
+  // placed one by one were a 4-second task).
+  if (!f.layers.labels || !g || !l.full) return;
   for (let e = 0; e < generalKnotEnds(f); e++) {
     const p = f.flatToScreen(g.samples, e * g.perSpan);
     const text = knotGroupLabel(g.spans.knotsAt(e));

@@ -34,8 +34,11 @@ export const RENDER_SIZES = Object.freeze({
   combMaxTooth: 150,
   combSamplesPerSegment: 16,
   bezierCurveSamples: 200,
-  /** Samples per knot span of a general curve (drawn as a polyline). */
+  /** Samples per knot span of a general curve (drawn as a polyline), at most (see
+   * `RENDER_BUDGET.generalSamples`). */
   generalSamplesPerSpan: 32,
+  /** … and at least, however many spans. */
+  generalMinSamplesPerSpan: 4,
   /** The de Boor construction: radius of its intermediate points. */
   deBoorPointRadius: 3.5,
   /** Segments the selection does not emphasise: faded, but legible on both backgrounds. */
@@ -57,6 +60,11 @@ export const RENDER_BUDGET = Object.freeze({
   bezierPolygonPoints: 200,
   /** Sample dots. */
   samples: 50_000,
+  /**
+   * A general curve's samples in all (#20: 32 a span, 320,000 samples of degree 7 at 10,000
+   * points): fewer per span beyond 2,000 spans, down to `RENDER_SIZES.generalMinSamplesPerSpan`.
+   */
+  generalSamples: 64_000,
   /** Convex hulls (translucent polygons). */
   hulls: 2_000,
   /** Segments whose Bézier control points are drawn. */

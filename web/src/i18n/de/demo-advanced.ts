@@ -39,6 +39,8 @@ export const demoDeAdvanced: Readonly<Record<DemoAdvancedKey, string>> = {
   "advanced.knots.plot": "Basisfunktionen vom Grad {degree} über den Knoten {knots}",
   "advanced.knots.knot": "Knoten t{index}",
   "advanced.knots.value": "t{index} = {value}, Vielfachheit {multiplicity}",
+  "advanced.knots.some":
+    "Die Grafik zeigt jede {stride}. der {count} Basisfunktionen (N₀, {last}, …) und die des gewählten Punkts: alle wären eine geschlossene Fläche.",
   "advanced.knots.vector": "t = ({knots}), Definitionsbereich [{start}; {end}]",
   "advanced.knots.closed":
     "Eine geschlossene Kurve hat periodische Knoten (uniform, ringsum fortgesetzt): Öffnen Sie die Kurve, um ihren Knotenvektor zu bearbeiten.",
@@ -87,6 +89,7 @@ export const demoDeAdvanced: Readonly<Record<DemoAdvancedKey, string>> = {
   "advanced.interp.data": "Datenpunkt",
   "advanced.interp.control": "Kontrollpunkt",
   "advanced.interp.distance": "Abstand",
+  "advanced.interp.more": "… {count} weitere Datenpunkte (die Tabelle zeigt die ersten {shown})",
   "advanced.interp.tooFew":
     "Fügen Sie Datenpunkte hinzu: Die Kurve braucht mindestens 2 (geschlossen 3).",
   "advanced.interp.use": "Diese Kontrollpunkte übernehmen",

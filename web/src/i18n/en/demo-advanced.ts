@@ -38,6 +38,8 @@ export const demoEnAdvanced = {
   "advanced.knots.plot": "Basis functions of degree {degree} over the knots {knots}",
   "advanced.knots.knot": "Knot t{index}",
   "advanced.knots.value": "t{index} = {value}, multiplicity {multiplicity}",
+  "advanced.knots.some":
+    "The plot draws every {stride}th of the {count} basis functions (N₀, {last}, …) and the selected point's: all of them would be a solid band.",
   "advanced.knots.vector": "t = ({knots}); domain [{start}, {end}]",
   "advanced.knots.closed":
     "A closed curve uses periodic knots (uniform, wrapped around): open the curve to edit its knot vector.",
@@ -85,6 +87,7 @@ export const demoEnAdvanced = {
   "advanced.interp.data": "Data point",
   "advanced.interp.control": "Control point",
   "advanced.interp.distance": "Distance",
+  "advanced.interp.more": "… {count} more data points (the table lists the first {shown})",
   "advanced.interp.tooFew": "Add data points: the curve needs at least 2 (3 when closed).",
   "advanced.interp.use": "Use these control points",
   "advanced.interp.used":

@@ -2,7 +2,12 @@
 // independent Cox–de Boor recursion, the link fields (bad ones named, never fatal), the JSON
 // fields, and the string tables (same keys and parameters in English and German).
 import { beforeAll, describe, expect, it } from "vitest";
-import { basisFunctions, extendedKnots, greville } from "../../../src/demo/advanced/basis.js";
+import {
+  basisFunctions,
+  basisPieces,
+  extendedKnots,
+  greville,
+} from "../../../src/demo/advanced/basis.js";
 import { readSplineFields, splineFields } from "../../../src/demo/advanced/io.js";
 import { knotGroups } from "../../../src/demo/advanced/knot-editor.js";
 import { checkSpline, encodeAdvanced } from "../../../src/demo/advanced/state.js";
@@ -68,6 +73,31 @@ describe("the knot editor's basis functions", () => {
         expect(sum).toBeCloseTo(1, 9);
       }
     },
+  );
+
+  it.each([3, 7])(
+    "degree %i at 10,000 points: each function on its own p + 1 spans only, O(n · p) (#20)",
+    (p) => {
+      const n = 10_000;
+      const knots = Array.from({ length: n + p + 1 }, (_, j) => j - p + (j % 3) * 0.25);
+      const pieces = basisPieces(knots, p, 2);
+      // Every function on its p + 1 spans, and nothing else.
+      expect(pieces.length).toBe(n * (p + 1));
+      const outside = pieces.filter((q) => q.span < q.index || q.span > q.index + p);
+      expect(outside).toEqual([]);
+      // Values as Cox–de Boor, at a few functions; a subset costs one curve, as many numbers.
+      const some = [0, 997, 4000, 9999];
+      const subset = basisPieces(knots, p, 2, some);
+      expect(subset.map((q) => q.index)).toEqual(some.flatMap((i) => Array(p + 1).fill(i)));
+      for (const piece of subset) {
+        piece.values.forEach((v, s) => {
+          const u = piece.a + ((piece.b - piece.a) * s) / 2;
+          const expected = coxDeBoor(knots, piece.index, p, u);
+          expect(Math.abs(v - expected), `N${piece.index} at ${u}`).toBeLessThan(1e-9);
+        });
+      }
+    },
+    30_000,
   );
 
   it("extends the knots by p unit steps and takes Greville abscissae", () => {
