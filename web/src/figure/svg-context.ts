@@ -18,12 +18,25 @@ function n(v: number): string {
   return Object.is(r, -0) ? "0" : String(r);
 }
 
-/** Escapes text for an XML text node or attribute value. */
+/**
+ * Characters XML 1.0 forbids (#20: a caption with \u000B pasted from a word processor made the
+ * print copy unparsable): C0 controls but tab, line feed and carriage return; U+FFFE, U+FFFF;
+ * lone surrogates.
+ */
+// biome-ignore lint/suspicious/noControlCharactersInRegex: these are the characters XML forbids.
+const NOT_XML = /[\u0000-\u0008\u000B\u000C\u000E-\u001F]|[\uFFFE\uFFFF]|\p{Cs}/gu;
+
+/**
+ * Escapes text for an XML text node or attribute value. A character XML cannot hold becomes a
+ * space (a control character) or U+FFFD (a lone surrogate, U+FFFE, U+FFFF); U+0000 is dropped.
+ */
 export function escapeXml(text: string): string {
-  return text.replace(
-    /[&<>"']/g,
-    (c) => `&${{ "&": "amp", "<": "lt", ">": "gt", '"': "quot", "'": "apos" }[c]};`,
-  );
+  return text
+    .replace(NOT_XML, (c) => (c === "\u0000" ? "" : c.charCodeAt(0) < 0x20 ? " " : "\uFFFD"))
+    .replace(
+      /[&<>"']/g,
+      (c) => `&${{ "&": "amp", "<": "lt", ">": "gt", '"': "quot", "'": "apos" }[c]};`,
+    );
 }
 
 /** Splits a CSS font shorthand ("600 13px system-ui") into SVG attributes, best effort. */

@@ -59,6 +59,18 @@ describe("SvgContext", () => {
     expect(escapeXml(`"'`)).toBe("&quot;&apos;");
   });
 
+  it("drops or replaces the characters XML forbids, in text and attributes (#20)", () => {
+    const svg = new SvgContext(10, 10);
+    const caption = "a\u000Bb\u0000c\uFFFEd\uD800e\uDFFFf \uD83D\uDE00 \t\n";
+    svg.fillText(caption, 1, 2);
+    const out = svg.toString();
+    // XML 1.0's Char production, whole document.
+    const xmlChar = /^[\t\n\r\u0020-\uD7FF\uE000-\uFFFD\u{10000}-\u{10FFFF}]*$/u;
+    expect(xmlChar.test(out)).toBe(true);
+    expect(out).toContain(">a bc\uFFFDd\uFFFDe\uFFFDf \uD83D\uDE00 \t\n</text>");
+    expect(escapeXml("x\u001Fy")).toBe("x y");
+  });
+
   it("renders a whole figure as SVG: three cubic Béziers and the labels", () => {
     const points = [...SIX];
     const curve = new BSplineCurve(points);
