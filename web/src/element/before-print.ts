@@ -31,7 +31,7 @@ export function observePrint(el: Element, changed: (printing: boolean) => void):
   listeners.set(el, changed);
   const view = el.ownerDocument.defaultView;
   if (view) install(view);
-  if (printing || view?.matchMedia?.("print").matches) changed(true);
+  if (printing || view?.matchMedia?.("print")?.matches) changed(true);
 }
 
 export function unobservePrint(el: Element): void {

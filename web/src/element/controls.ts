@@ -38,7 +38,8 @@ const part = <K extends keyof HTMLElementTagNameMap>(tag: K, className: string, 
   element(document, tag, className, name);
 
 const reducedMotion = (): boolean =>
-  typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
+  typeof matchMedia === "function" &&
+  (matchMedia("(prefers-reduced-motion: reduce)")?.matches ?? false);
 
 export class ElementControls {
   /** The row under the figure (controls and blending panel). */
@@ -149,7 +150,7 @@ export class ElementControls {
   #createPanel(): void {
     this.#panel = new BlendingPanel(this.#blendingCanvas, this.#panelTheme(), this.#t);
     // Follow a switch between light and dark (the figure re-reads its own theme).
-    matchMedia("(prefers-color-scheme: dark)").addEventListener(
+    matchMedia("(prefers-color-scheme: dark)")?.addEventListener(
       "change",
       () => {
         requestAnimationFrame(() => {
@@ -201,8 +202,8 @@ export class ElementControls {
     // On paper: the light colours, whatever the screen's scheme.
     const dark =
       typeof matchMedia === "function" &&
-      matchMedia("(prefers-color-scheme: dark)").matches &&
-      !matchMedia("print").matches;
+      (matchMedia("(prefers-color-scheme: dark)")?.matches ?? false) &&
+      !matchMedia("print")?.matches;
     const theme = readTheme(getComputedStyle(source), dark);
     const p = theme.palette;
     return {

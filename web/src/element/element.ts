@@ -61,7 +61,9 @@ export class BSplineDemoElement extends Base {
       Object.defineProperty(BSplineDemoElement.prototype, a.property, {
         configurable: true,
         get(this: BSplineDemoElement) {
-          return a.reflect === "text" ? (this.getAttribute(a.name) ?? "") : this.#config[key];
+          if (a.reflect === "text") return this.getAttribute(a.name) ?? "";
+          this.#flush();
+          return this.#config[key];
         },
         set(this: BSplineDemoElement, value: unknown) {
           if (a.reflect === "flag") this.toggleAttribute(a.name, Boolean(value));
@@ -78,6 +80,9 @@ export class BSplineDemoElement extends Base {
   readonly #figure: ElementFigure;
   #config: ElementConfig;
   #reflecting = false;
+  /** Attributes changed since the last update (#20: 3,000 changes in one task were 3,000
+   * updates, 9.8 s): read again once, in a microtask, or when a property is read first. */
+  #pending: Set<AttributeName> | null = null;
   /** The language of the element's text (resolved from `lang` when connected). */
   #t: Translator = translator("en");
 
@@ -103,6 +108,12 @@ export class BSplineDemoElement extends Base {
     this.#figure.connect();
   }
 
+  /** Moved into another document (a same-origin iframe's): its style sheets are made again for
+   * that document (#20). */
+  adoptedCallback(): void {
+    this.#figure.adoptStyles();
+  }
+
   disconnectedCallback(): void {
     this.#figure.pause();
     // A move in the DOM (disconnect then connect in one task) keeps the figure.
@@ -115,14 +126,32 @@ export class BSplineDemoElement extends Base {
 
   attributeChangedCallback(name: string, oldValue: string | null, value: string | null): void {
     if (oldValue === value || this.#reflecting) return;
-    if (name === "lang") this.#updateLocale();
-    else this.#sync(name as AttributeName);
+    if (name === "lang") {
+      this.#flush();
+      this.#updateLocale();
+      return;
+    }
+    if (!this.#pending) {
+      this.#pending = new Set();
+      queueMicrotask(() => this.#flush());
+    }
+    this.#pending.add(name as AttributeName);
+  }
+
+  /** The attribute changes not read yet: one update for all of them. */
+  #flush(): void {
+    const pending = this.#pending;
+    if (!pending) return;
+    this.#pending = null;
+    if (pending.has("points") || pending.has("lesson")) this.#sync(null);
+    else this.#sync(pending);
   }
 
   // ─── properties ─────────────────────────────────────────────────────────────
 
   /** The control points as `[x, y]` pairs in design pixels (a copy). Setting re-renders. */
   get points(): Vec2[] {
+    this.#flush();
     return this.#figure.points;
   }
   set points(value: readonly (readonly [number, number] | { x: number; y: number })[]) {
@@ -133,15 +162,18 @@ export class BSplineDemoElement extends Base {
       const Kind = error instanceof RangeError ? RangeError : TypeError; // too many: a range
       throw new Kind(`<bspline-demo>.points: ${(error as Error).message}`);
     }
+    this.#flush();
     this.#figure.setPoints(points);
     this.#figure.pointsChanged();
   }
 
   /** Closed curve (reflects the `closed` attribute). */
   get closed(): boolean {
+    this.#flush();
     return this.#figure.closed;
   }
   set closed(value: boolean) {
+    this.#flush();
     const closed = Boolean(value);
     this.#figure.setClosed(closed);
     this.#reflect(() => this.toggleAttribute("closed", closed));
@@ -150,11 +182,13 @@ export class BSplineDemoElement extends Base {
 
   /** Number of segments: open n − 3, closed n, 0 with too few points. Read-only. */
   get segmentCount(): number {
+    this.#flush();
     return this.#figure.segmentCount;
   }
 
   /** Resolves when the figure is drawn (after it first scrolled near the viewport). */
   get ready(): Promise<void> {
+    this.#flush();
     return this.#figure.ready;
   }
 
@@ -169,18 +203,28 @@ export class BSplineDemoElement extends Base {
 
   // ─── attributes → state ─────────────────────────────────────────────────────
 
-  /** Re-reads the attributes. `changed` null: everything (first time). */
-  #sync(changed: AttributeName | null): void {
+  /**
+   * Re-reads the attributes. `changed` null: everything (first time, or the points or the lesson
+   * changed); else the attributes that changed.
+   */
+  #sync(changed: ReadonlySet<AttributeName> | null): void {
     const previous = this.#config;
     const { config, errors } = resolveConfig((name) => this.getAttribute(name), this.#t);
     const all = changed === null;
     this.#config = config;
-    const fromAttributes = all || changed === "points" || changed === "lesson";
     const report = this.#figure.report;
-    if (fromAttributes) report.errors = errors;
-    else report.keep(changed, config, errors, { count: this.points.length, closed: this.closed });
-    if (fromAttributes) this.#figure.reset(config.points, config.closed);
-    else if (changed === "closed") this.#figure.setClosed(config.closed);
+    if (all) report.errors = errors;
+    else {
+      const current = { count: this.#figure.points.length, closed: this.#figure.closed };
+      // keep() reads `changed` only for `closed`: one call stands for them all.
+      const name = changed.has("closed")
+        ? "closed"
+        : (changed.values().next().value as AttributeName);
+      report.keep(name, config, errors, current);
+    }
+    // A points or lesson change among others: everything is read again, their errors with it.
+    if (all) this.#figure.reset(config.points, config.closed);
+    else if (changed.has("closed")) this.#figure.setClosed(config.closed);
     this.#figure.update(previous.width !== config.width || previous.height !== config.height);
   }
 

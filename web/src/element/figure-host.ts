@@ -55,12 +55,13 @@ export class ElementFigure {
   #visible = false;
   /** Printing: every figure is drawn, on screen or not. */
   #printing = false;
+  readonly #root: ShadowRoot;
 
   /** Builds the parts into `root` (the element's shadow root). */
   constructor(root: ShadowRoot, internals: ElementInternals | undefined, host: FigureHost) {
     this.#host = host;
-    adoptFigureStyles(root);
-    adoptSheet(root, constructedSheet(ELEMENT_CSS));
+    this.#root = root;
+    this.adoptStyles();
 
     const outer = part("figure", "outer");
     const frame = part("div", "frame");
@@ -185,7 +186,18 @@ export class ElementFigure {
   // ─── on the page ────────────────────────────────────────────────────────────
 
   /** The element was connected: the figure is built, the core waits for the viewport or print. */
+  /**
+   * The shadow root's sheets, made for the document the element is in now (#20: moved into an
+   * iframe's document, the old document's sheets cannot be adopted there).
+   */
+  adoptStyles(): void {
+    const root = this.#root;
+    adoptFigureStyles(root);
+    adoptSheet(root, constructedSheet(ELEMENT_CSS, root.ownerDocument ?? undefined));
+  }
+
   connect(): void {
+    this.adoptStyles();
     const el = this.#host.element;
     observePrint(el, (printing) => this.#onPrint(printing));
     this.queueReport();

@@ -173,5 +173,6 @@ export const FIGURE_STYLES: CSSStyleSheet | string = constructedSheet(FIGURE_CSS
 
 /** Adds the figure's sheet to `root.adoptedStyleSheets` (once per root). */
 export function adoptFigureStyles(root: Document | ShadowRoot): void {
-  adoptSheet(root, constructedSheet(FIGURE_CSS));
+  const doc = root.nodeType === 9 ? (root as Document) : (root.ownerDocument ?? undefined);
+  adoptSheet(root, constructedSheet(FIGURE_CSS, doc));
 }

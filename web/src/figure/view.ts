@@ -148,8 +148,8 @@ export class FigureView {
     const view = this.#root.ownerDocument.defaultView;
     // Printed on paper: the light defaults, whatever the screen's scheme.
     const dark =
-      (view?.matchMedia?.("(prefers-color-scheme: dark)").matches ?? false) &&
-      !view?.matchMedia?.("print").matches;
+      (view?.matchMedia?.("(prefers-color-scheme: dark)")?.matches ?? false) &&
+      !view?.matchMedia?.("print")?.matches;
     try {
       this.#theme = view
         ? readTheme(view.getComputedStyle(this.#root), dark)
@@ -327,12 +327,13 @@ export class FigureView {
     }
     const view = this.#root.ownerDocument.defaultView;
     if (!view?.matchMedia) return;
-    view.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", on.scheme, {
+    // A window whose document is gone (a removed iframe) answers null (#20).
+    view.matchMedia("(prefers-color-scheme: dark)")?.addEventListener("change", on.scheme, {
       signal,
     });
     const watchDpr = () => {
       if (this.#destroyed) return;
-      view.matchMedia(`(resolution: ${view.devicePixelRatio || 1}dppx)`).addEventListener(
+      view.matchMedia(`(resolution: ${view.devicePixelRatio || 1}dppx)`)?.addEventListener(
         "change",
         () => {
           on.dpr();
