@@ -15,17 +15,17 @@ import "./styles/classroom.css";
 import "./styles/modes.css";
 import { adoptFigureStyles, Figure, historyShortcut } from "../figure/index.js";
 import { buildCurve, minimumPointsFor, readSpline } from "../figure/spline.js";
+import { t } from "../i18n/demo-translator.js";
 import { init } from "../index.js";
 import { DESIGN_HEIGHT, DESIGN_WIDTH } from "../model/model.js";
 import { browserScheduler, Player } from "../model/player.js";
 import { type AdvancedPanel, mountAdvancedPanel } from "./advanced/panel.js";
 import { checkSpline } from "./advanced/state.js";
-import { say } from "./advanced/strings.js";
 import type { DemoApp } from "./app.js";
 import { renderFormulas } from "./maths/formulas.js";
 import { followLessonLink, listenToLinks } from "./page/links.js";
 import { showLoadFailure } from "./page/load-failed.js";
-import { askedLocale, mountLanguageSelect, t, useLocale } from "./page/locale.js";
+import { askedLocale, mountLanguageSelect, useLocale } from "./page/locale.js";
 import { initialState, Persistence, storage } from "./page/persistence.js";
 import { mountPhoneLayout } from "./page/phone.js";
 import { mountPrint } from "./page/print.js";
@@ -374,7 +374,7 @@ async function main(): Promise<void> {
   else app.showParameter();
 
   const said = [
-    problems.length ? say("advanced.state.ignored", { problems: problems.join(" ") }) : "",
+    problems.length ? t("advanced.state.ignored", { problems: problems.join(" ") }) : "",
     languageFailed ?? "",
   ];
   if (said.some(Boolean)) byId("message").textContent = said.filter(Boolean).join(" ");

@@ -8,6 +8,11 @@
  * own, loaded by {@link loadLocale} when the demo first shows that language; until then
  * {@link translator} gives the English translator for it. Once loaded, the translator is
  * synchronous as before.
+ *
+ * {@link t} is the demo's one translation function: every panel, the advanced mode and the page
+ * ask it (`t("plotting.heading")`, `t("speed.caption", { points: 1e6 })`, `t.num(…)`), and it
+ * answers in the current language, which the page's language code (`demo/page/locale.ts`)
+ * switches with {@link switchTranslator}.
  * @module
  */
 import { de } from "./de/strings.js";
@@ -15,6 +20,7 @@ import { type DemoStringKey, demoEn } from "./en/demo.js";
 import { en, type StringKey as FigureStringKey } from "./en/strings.js";
 import {
   type Locale,
+  type Params,
   type PluralOf,
   type Tables,
   type Translator as TranslatorOf,
@@ -95,4 +101,30 @@ const cached = translators(TABLES as Tables<StringKey>);
  */
 export function translator(locale: Locale = "en"): Translator {
   return cached(isLoaded(locale) ? locale : "en");
+}
+
+let current: Translator = translator("en");
+
+/** The demo's strings in its current language, with `{name}` parameters filled in. */
+export const t: Translator = Object.defineProperties(
+  ((key: StringKey, params?: Params) => current(key, params)) as Translator,
+  {
+    locale: { get: () => current.locale, enumerable: true },
+    plural: { value: (key: PluralKey, n: number, p?: Params) => current.plural(key, n, p) },
+    num: { value: (v: number, digits?: number) => current.num(v, digits) },
+    short: { value: (v: number, digits?: number) => current.short(v, digits) },
+    pair: { value: (x: number, y: number, digits?: number) => current.pair(x, y, digits) },
+    int: { value: (v: number) => current.int(v) },
+    count: { value: (v: number) => current.count(v) },
+    lookup: { value: (key: string, p?: Params) => current.lookup(key, p) },
+  },
+);
+
+/**
+ * Makes {@link t} translate into `locale` (English while `locale`'s table is not loaded,
+ * {@link loadLocale}); returns the locale it translates into now.
+ */
+export function switchTranslator(locale: Locale): Locale {
+  current = translator(locale);
+  return current.locale;
 }

@@ -4,21 +4,21 @@
  * layer's, in the Layers panel; a level button turns it on.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import type { DemoApp } from "../app.js";
-import { t } from "../page/locale.js";
 import { fmt, h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
-import { say } from "./strings.js";
 
 /** Time per level while the construction plays (ms). */
 const LEVEL_MS = 900;
 
 export function mountDeBoor(app: DemoApp): { element: HTMLElement; show(): void; stop(): void } {
   const { figure } = app;
-  const previous = h("button", { type: "button", text: say("advanced.deBoor.previous") });
-  const next = h("button", { type: "button", text: say("advanced.deBoor.next") });
-  const all = h("button", { type: "button", text: say("advanced.deBoor.all") });
-  const play = h("button", { type: "button", text: say("advanced.deBoor.play") });
+  const previous = h("button", { type: "button", text: t("advanced.deBoor.previous") });
+  const next = h("button", { type: "button", text: t("advanced.deBoor.next") });
+  const all = h("button", { type: "button", text: t("advanced.deBoor.all") });
+  const play = h("button", { type: "button", text: t("advanced.deBoor.play") });
   const readout = h("p", { class: "readout de-boor-readout", "aria-live": "polite" });
   let timer: ReturnType<typeof setInterval> | undefined;
 
@@ -42,7 +42,7 @@ export function mountDeBoor(app: DemoApp): { element: HTMLElement; show(): void;
     if (timer === undefined) return;
     clearInterval(timer);
     timer = undefined;
-    play.textContent = say("advanced.deBoor.play");
+    play.textContent = t("advanced.deBoor.play");
   };
 
   function show(): void {
@@ -54,20 +54,20 @@ export function mountDeBoor(app: DemoApp): { element: HTMLElement; show(): void;
     setDisabled(all, !curve || r >= p);
     setDisabled(play, !curve);
     if (!curve || curve.segmentCount === 0) {
-      readout.textContent = say("advanced.noCurve");
+      readout.textContent = t("advanced.noCurve");
       return;
     }
     const levels = curve.deBoorPoints(figure.curveParameter);
     const pts = levels[r].map(([x, y]) => t.pair(x, y, 1)).join(t("number.listSeparator"));
-    const where = figure.layers.deBoor ? "" : ` ${say("advanced.deBoor.layerOff")}`;
+    const where = figure.layers.deBoor ? "" : ` ${t("advanced.deBoor.layerOff")}`;
     readout.textContent =
       r === p
-        ? say("advanced.deBoor.done", {
+        ? t("advanced.deBoor.done", {
             degree: String(p),
             u: fmt(figure.curveParameter, 3),
             point: pts,
           }) + where
-        : say("advanced.deBoor.level", {
+        : t("advanced.deBoor.level", {
             level: String(r),
             degree: String(p),
             count: String(levels[r].length),
@@ -94,7 +94,7 @@ export function mountDeBoor(app: DemoApp): { element: HTMLElement; show(): void;
     }
     app.player.pause();
     setLevel(0);
-    play.textContent = say("advanced.deBoor.stop");
+    play.textContent = t("advanced.deBoor.stop");
     timer = setInterval(() => {
       setLevel(level() + 1);
       if (level() >= degree()) stop();
@@ -103,7 +103,7 @@ export function mountDeBoor(app: DemoApp): { element: HTMLElement; show(): void;
 
   const element = titledSection(
     "advanced.deBoor.heading",
-    h("p", { class: "caption", text: say("advanced.deBoor.caption") }),
+    h("p", { class: "caption", text: t("advanced.deBoor.caption") }),
     h("div", { class: "row" }, previous, next, all, play),
     readout,
   );

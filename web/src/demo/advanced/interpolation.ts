@@ -5,11 +5,12 @@
  * point). "Use these control points" keeps the same curve as a B-spline of its control points.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import { subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
 import { fmt, h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
-import { say } from "./strings.js";
 
 /** Distances |P_{j+1} − D_j| (indices mod the control point count when closed). */
 export function dataDistances(
@@ -30,11 +31,11 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     "label",
     { class: "check", for: "interpolate-checkbox" },
     box,
-    ` ${say("advanced.interp.toggle")}`,
+    ` ${t("advanced.interp.toggle")}`,
   );
   const summary = h("p", { class: "readout", "aria-live": "polite" });
   const table = h("table", { class: "adv-table" });
-  const use = h("button", { type: "button", text: say("advanced.interp.use") });
+  const use = h("button", { type: "button", text: t("advanced.interp.use") });
   const status = h("p", { class: "adv-status", role: "status" });
   const details = h(
     "div",
@@ -52,7 +53,7 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     setDisabled(use, !on || !curve);
     if (!on) return;
     if (!curve) {
-      summary.textContent = say("advanced.interp.tooFew");
+      summary.textContent = t("advanced.interp.tooFew");
       table.replaceChildren();
       return;
     }
@@ -60,7 +61,7 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     const d = dataDistances(figure.points, control);
     const max = Math.max(...d);
     const mean = d.reduce((a, b) => a + b, 0) / d.length;
-    summary.textContent = say("advanced.interp.summary", {
+    summary.textContent = t("advanced.interp.summary", {
       data: String(d.length),
       control: String(control.length / 2),
       max: fmt(max, 1),
@@ -74,9 +75,9 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
         h(
           "tr",
           {},
-          h("th", { scope: "col", text: say("advanced.interp.data") }),
-          h("th", { scope: "col", text: say("advanced.interp.control") }),
-          h("th", { scope: "col", text: say("advanced.interp.distance") }),
+          h("th", { scope: "col", text: t("advanced.interp.data") }),
+          h("th", { scope: "col", text: t("advanced.interp.control") }),
+          h("th", { scope: "col", text: t("advanced.interp.distance") }),
         ),
       ),
       h(
@@ -106,12 +107,12 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     for (let j = 0; j < flat.length; j += 2) points.push({ x: flat[j], y: flat[j + 1] });
     // The same curve: the notes' uniform cubic curve of the interpolation's control points.
     figure.setSpline(null, { points });
-    status.textContent = say("advanced.interp.used", { count: String(points.length) });
+    status.textContent = t("advanced.interp.used", { count: String(points.length) });
   });
   const element = titledSection(
     "advanced.interp.heading",
     toggle,
-    h("p", { class: "caption", text: say("advanced.interp.caption") }),
+    h("p", { class: "caption", text: t("advanced.interp.caption") }),
     details,
     status,
   );

@@ -5,9 +5,10 @@
  * them is the notes' curve of its points.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../page/state-limits.js";
 import { type SplineState, UNIFORM_SPLINE } from "./state.js";
-import { say } from "./strings.js";
 
 /** The fields to add to an exported file. */
 export function splineFields(s: SplineState): Record<string, unknown> {
@@ -38,24 +39,22 @@ export function readSplineFields(data: unknown): { spline: SplineState; problems
     )
       spline.degree = d;
     else
-      problems.push(
-        say("advanced.state.degree", { value: JSON.stringify(d)?.slice(0, 20) ?? "?" }),
-      );
+      problems.push(t("advanced.state.degree", { value: JSON.stringify(d)?.slice(0, 20) ?? "?" }));
   }
   if (o.knots !== undefined && o.knots !== null) {
     // The limits of the link and the saved session, so that what is imported can be saved.
     if (isNumbers(o.knots) && o.knots.length <= MAX_KNOTS && o.knots.every(knotOk))
       spline.knots = [...o.knots];
-    else problems.push(say("advanced.state.knots"));
+    else problems.push(t("advanced.state.knots"));
   }
   if (o.weights !== undefined && o.weights !== null) {
     if (isNumbers(o.weights) && o.weights.length <= MAX_POINTS && o.weights.every(weightOk))
       spline.weights = [...o.weights];
-    else problems.push(say("advanced.state.weights"));
+    else problems.push(t("advanced.state.weights"));
   }
   if (o.interpolate !== undefined) {
     if (typeof o.interpolate === "boolean") spline.interpolate = o.interpolate;
-    else problems.push(say("advanced.state.interpolate"));
+    else problems.push(t("advanced.state.interpolate"));
   }
   return { spline, problems };
 }

@@ -8,11 +8,12 @@
  * applied and the status line says why. One drag or one focus visit is one undo step.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import { BSplineCurve, type CurveOptions } from "../../index.js";
 import { plotScales } from "../maths/plot.js";
 import { fmt, h } from "../panels/markup.js";
 import { type KnotModel, KnotPlot, knotGroups, PLOT_HEIGHT } from "./knot-plot.js";
-import { say } from "./strings.js";
 
 export { type KnotModel, knotGroups } from "./knot-plot.js";
 
@@ -49,7 +50,7 @@ export class KnotEditor {
     this.#line = h("div", {
       class: "knot-line",
       role: "group",
-      "aria-label": say("advanced.knots.line"),
+      "aria-label": t("advanced.knots.line"),
     });
     this.#vector = h("p", { class: "readout knot-vector" });
     this.#status = h("p", { class: "knot-status", role: "status" });
@@ -79,8 +80,8 @@ export class KnotEditor {
     this.#syncHandles();
     const p = model.degree;
     const n = knots.length - p - 1;
-    this.#vector.textContent = say("advanced.knots.vector", {
-      knots: knots.map((k) => fmt(k, 2)).join(say("number.listSeparator")),
+    this.#vector.textContent = t("advanced.knots.vector", {
+      knots: knots.map((k) => fmt(k, 2)).join(t("number.listSeparator")),
       start: fmt(knots[p], 2),
       end: fmt(knots[n], 2),
     });
@@ -124,13 +125,13 @@ export class KnotEditor {
       for (let j = first; j <= last; j++) {
         const el = this.#handles[j];
         const m = last - first + 1;
-        el.setAttribute("aria-label", say("advanced.knots.knot", { index: String(j) }));
+        el.setAttribute("aria-label", t("advanced.knots.knot", { index: String(j) }));
         el.setAttribute("aria-valuenow", String(knots[j]));
         el.setAttribute("aria-valuemin", String(j > 0 ? knots[j - 1] : lo));
         el.setAttribute("aria-valuemax", String(j + 1 < knots.length ? knots[j + 1] : hi));
         el.setAttribute(
           "aria-valuetext",
-          say("advanced.knots.value", {
+          t("advanced.knots.value", {
             index: String(j),
             value: fmt(knots[j], 2),
             multiplicity: String(m),
@@ -157,7 +158,7 @@ export class KnotEditor {
     try {
       new BSplineCurve(points, options).free();
     } catch (e) {
-      this.say(say("advanced.knots.rejected", { reason: (e as Error).message }), "error");
+      this.say(t("advanced.knots.rejected", { reason: (e as Error).message }), "error");
       return;
     }
     this.say("");
@@ -167,29 +168,29 @@ export class KnotEditor {
   #onKey(e: KeyboardEvent, j: number): void {
     const model = this.#model;
     if (!model || j < 0 || e.altKey || e.ctrlKey || e.metaKey) return;
-    const t = model.knots;
+    const knots = model.knots;
     const big = e.shiftKey ? 10 : 1;
     const moves: Record<string, () => number> = {
-      ArrowRight: () => t[j] + 0.1 * big,
-      ArrowUp: () => t[j] + 0.1 * big,
-      ArrowLeft: () => t[j] - 0.1 * big,
-      ArrowDown: () => t[j] - 0.1 * big,
-      PageUp: () => t[j] + 1,
-      PageDown: () => t[j] - 1,
-      Home: () => (j > 0 ? t[j - 1] : this.#range[0]),
-      End: () => (j + 1 < t.length ? t[j + 1] : this.#range[1]),
+      ArrowRight: () => knots[j] + 0.1 * big,
+      ArrowUp: () => knots[j] + 0.1 * big,
+      ArrowLeft: () => knots[j] - 0.1 * big,
+      ArrowDown: () => knots[j] - 0.1 * big,
+      PageUp: () => knots[j] + 1,
+      PageDown: () => knots[j] - 1,
+      Home: () => (j > 0 ? knots[j - 1] : this.#range[0]),
+      End: () => (j + 1 < knots.length ? knots[j + 1] : this.#range[1]),
     };
     const target = moves[e.key];
     if (!target) return;
     e.preventDefault();
     if (!model.editable) {
-      this.say(say("advanced.knots.locked"));
+      this.say(t("advanced.knots.locked"));
       return;
     }
-    const before = t[j];
+    const before = knots[j];
     this.#move(j, target(), `key:${this.#session}`);
     if (this.#model?.knots[j] === before && this.#status.dataset.kind !== "error") {
-      this.say(say("advanced.knots.held", { index: String(j) }));
+      this.say(t("advanced.knots.held", { index: String(j) }));
     }
   }
 

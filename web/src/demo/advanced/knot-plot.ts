@@ -5,6 +5,8 @@
  * (knot-editor.ts) owns the handles, the keyboard and the pointer.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import { subscript } from "../../model/model.js";
 import {
   drawPlot,
@@ -17,7 +19,6 @@ import { isDark } from "../page/theme-choice.js";
 import { BlendingPanel } from "../panels/blending-panel.js";
 import { fmt } from "../panels/markup.js";
 import { basisFunctions } from "./basis.js";
-import { say } from "./strings.js";
 
 /** Height of the knot number line under the plot (CSS px). */
 export const LINE_HEIGHT = 56;
@@ -105,9 +106,9 @@ export class KnotPlot {
     this.#drawLine(ctx, model, range, w, s.x, theme.text, theme.background);
     this.#canvas.setAttribute(
       "aria-label",
-      say("advanced.knots.plot", {
+      t("advanced.knots.plot", {
         degree: String(p),
-        knots: knots.map((k) => fmt(k, 2)).join(say("number.listSeparator")),
+        knots: knots.map((k) => fmt(k, 2)).join(t("number.listSeparator")),
       }),
     );
   }

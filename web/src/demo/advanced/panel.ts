@@ -13,6 +13,7 @@
 import "./advanced.css";
 import { spanGeometry } from "../../figure/spans.js";
 import { isClampedVector } from "../../figure/spline.js";
+import { t } from "../../i18n/demo-translator.js";
 import { clampedKnots } from "../../index.js";
 import { EXACT_CIRCLE_PRESET } from "../../lessons/catalogue.js";
 import type { DemoApp } from "../app.js";
@@ -21,7 +22,6 @@ import { mountDeBoor } from "./de-boor.js";
 import { mountInterpolation } from "./interpolation.js";
 import { KnotEditor } from "./knot-editor.js";
 import { fullKnots, showsGeneral, titledSection } from "./parts.js";
-import { say } from "./strings.js";
 import { mountWeights } from "./weights.js";
 
 /** The highest degree the select offers. */
@@ -46,7 +46,7 @@ function degreeSelect(): HTMLSelectElement {
   const select = h("select", { id: "degree-select" });
   for (let p = 1; p <= MAX_DEGREE; p++) {
     select.append(
-      h("option", { value: String(p), text: say("advanced.degree.option", { degree: String(p) }) }),
+      h("option", { value: String(p), text: t("advanced.degree.option", { degree: String(p) }) }),
     );
   }
   return select;
@@ -57,17 +57,17 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
   const toggleBox = h("input", { type: "checkbox", id: "advanced-checkbox" });
   const degree = degreeSelect();
   const presetButtons = {
-    uniform: h("button", { type: "button", text: say("advanced.preset.uniform") }),
-    clamped: h("button", { type: "button", text: say("advanced.preset.clamped") }),
-    bezier: h("button", { type: "button", text: say("advanced.preset.bezier") }),
-    circle: h("button", { type: "button", text: say("advanced.preset.circle") }),
+    uniform: h("button", { type: "button", text: t("advanced.preset.uniform") }),
+    clamped: h("button", { type: "button", text: t("advanced.preset.clamped") }),
+    bezier: h("button", { type: "button", text: t("advanced.preset.bezier") }),
+    circle: h("button", { type: "button", text: t("advanced.preset.circle") }),
   };
   const curveStatus = h("p", { class: "adv-status", role: "status" });
-  const hiddenNote = h("p", { class: "note adv-note", text: say("advanced.hiddenNote") });
+  const hiddenNote = h("p", { class: "note adv-note", text: t("advanced.hiddenNote") });
   const insert = h("button", {
     type: "button",
     id: "insert-knot-button",
-    text: say("advanced.insert.button"),
+    text: t("advanced.insert.button"),
   });
   const insertCaption = h("p", { class: "caption" });
   const insertStatus = h("p", { class: "adv-status", role: "status" });
@@ -88,15 +88,15 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
   const body = h(
     "div",
     { class: "advanced-body" },
-    h("p", { class: "caption", text: say("advanced.intro") }),
+    h("p", { class: "caption", text: t("advanced.intro") }),
     h(
       "div",
       { class: "row adv-curve" },
-      h("label", { class: "inline", for: "degree-select" }, say("advanced.degree"), " ", degree),
+      h("label", { class: "inline", for: "degree-select" }, t("advanced.degree"), " ", degree),
       h(
         "fieldset",
         { class: "adv-presets" },
-        h("legend", { text: say("advanced.presets") }),
+        h("legend", { text: t("advanced.presets") }),
         ...Object.values(presetButtons),
       ),
     ),
@@ -104,7 +104,7 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
     hiddenNote,
     titledSection(
       "advanced.knots.heading",
-      h("p", { class: "caption", text: say("advanced.knots.caption") }),
+      h("p", { class: "caption", text: t("advanced.knots.caption") }),
       knotNote,
       editor.element,
     ),
@@ -118,19 +118,19 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
     ),
     interpolation.element,
   );
-  const offNote = h("p", { class: "caption", text: say("advanced.offNote") });
+  const offNote = h("p", { class: "caption", text: t("advanced.offNote") });
   const section = h(
     "section",
     { class: "panel advanced", id: "advanced-panel", "aria-labelledby": "advanced-heading" },
     h(
       "div",
       { class: "panel-head" },
-      h("h2", { id: "advanced-heading", text: say("advanced.heading") }),
+      h("h2", { id: "advanced-heading", text: t("advanced.heading") }),
       h(
         "label",
         { class: "check", for: "advanced-checkbox" },
         toggleBox,
-        ` ${say("advanced.toggle")}`,
+        ` ${t("advanced.toggle")}`,
       ),
     ),
     offNote,
@@ -165,7 +165,7 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
   presetButtons.bezier.addEventListener("click", () => {
     const p = n() - 1;
     if (p < 1 || p > MAX_DEGREE) {
-      curveStatus.textContent = say("advanced.preset.bezierCount", {
+      curveStatus.textContent = t("advanced.preset.bezierCount", {
         points: String(n()),
         max: String(MAX_DEGREE + 1),
       });
@@ -173,7 +173,7 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
     }
     setCurve(
       { degree: p, knots: Array.from(clampedKnots(n(), p)), interpolate: false },
-      say("advanced.preset.bezierDone", { points: String(n()), degree: String(p) }),
+      t("advanced.preset.bezierDone", { points: String(n()), degree: String(p) }),
     );
   });
   presetButtons.circle.addEventListener("click", () => {
@@ -183,17 +183,17 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
       if (figure.closed) figure.setClosed(false);
       figure.setSpline({ ...preset.spline, interpolate: false }, { points });
     });
-    curveStatus.textContent = say("advanced.preset.circleDone");
+    curveStatus.textContent = t("advanced.preset.circleDone");
   });
   let ghost: ReturnType<typeof setTimeout> | undefined;
   insert.addEventListener("click", () => {
     const u = figure.curveParameter;
     const before = new Float64Array(figure.points.flatMap((p) => [p.x, p.y]));
     if (!figure.insertKnot()) {
-      insertStatus.textContent = say("advanced.insert.failed");
+      insertStatus.textContent = t("advanced.insert.failed");
       return;
     }
-    insertStatus.textContent = say("advanced.insert.done", { u: fmt(u, 3), points: String(n()) });
+    insertStatus.textContent = t("advanced.insert.done", { u: fmt(u, 3), points: String(n()) });
     // The polygon before, dashed, for a few seconds (or until the next edit): the new one
     // appears around the same curve.
     figure.setOverlay([
@@ -202,12 +202,12 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
         color: "--bspline-accent",
         width: 1.5,
         dash: [3, 4],
-        label: say("advanced.insert.before"),
+        label: t("advanced.insert.before"),
       },
     ]);
     clearTimeout(ghost);
     ghost = setTimeout(() => {
-      if (figure.overlay?.[0]?.label === say("advanced.insert.before")) figure.setOverlay(null);
+      if (figure.overlay?.[0]?.label === t("advanced.insert.before")) figure.setOverlay(null);
     }, 5000);
   });
   toggleBox.addEventListener("change", () => panel.setEnabled(toggleBox.checked));
@@ -227,11 +227,11 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
     // The knot editor: open curves of control points edit their knots; others show them.
     const editable = open && !s.interpolate && n() > s.degree;
     knotNote.textContent = s.interpolate
-      ? say("advanced.knots.interpolation")
+      ? t("advanced.knots.interpolation")
       : !open
-        ? say("advanced.knots.closed")
+        ? t("advanced.knots.closed")
         : n() <= s.degree
-          ? say("advanced.knots.tooFew", { degree: String(s.degree), needed: String(s.degree + 1) })
+          ? t("advanced.knots.tooFew", { degree: String(s.degree), needed: String(s.degree + 1) })
           : "";
     knotNote.hidden = knotNote.textContent === "";
     const g = curve && spanGeometry(curve);
@@ -252,8 +252,8 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
   const showParameter = () => {
     const curve = figure.curve;
     insertCaption.textContent = curve
-      ? say("advanced.insert.caption", { u: fmt(figure.curveParameter, 3) })
-      : say("advanced.noCurve");
+      ? t("advanced.insert.caption", { u: fmt(figure.curveParameter, 3) })
+      : t("advanced.noCurve");
     deBoor.show();
     if (!on) return;
     if (!editor.element.hidden) editor.cursor(curve ? figure.curveParameter : undefined);
@@ -265,8 +265,8 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
     const [x, y] = curve.pointAt(u);
     const input = byId<HTMLInputElement>("parameter-input");
     input.value = String(app.player.u);
-    input.setAttribute("aria-valuetext", say("advanced.readoutValue", { u: fmt(u, 2), span }));
-    byId("parameter-readout").textContent = say("advanced.readout", {
+    input.setAttribute("aria-valuetext", t("advanced.readoutValue", { u: fmt(u, 2), span }));
+    byId("parameter-readout").textContent = t("advanced.readout", {
       u: fmt(u, 3),
       span,
       x: fmt(x, 1),
@@ -280,12 +280,12 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
     if (!panel.general() || !curve || curve.segmentCount === 0) return;
     const g = spanGeometry(curve);
     byId("counts").textContent = figure.spline.interpolate
-      ? say("advanced.countsInterpolation", {
+      ? t("advanced.countsInterpolation", {
           points: String(n()),
           control: String(curve.pointCount),
           spans: String(g.count),
         })
-      : say("advanced.counts", {
+      : t("advanced.counts", {
           points: String(n()),
           degree: String(g.degree),
           spans: String(g.count),

@@ -5,9 +5,9 @@
  */
 import { isUniformCubic, readSpline } from "../../figure/spline.js";
 import type { StringKey } from "../../i18n/demo-translator.js";
+import { t } from "../../i18n/demo-translator.js";
 import type { DemoApp } from "../app.js";
 import { h } from "../panels/markup.js";
-import { say } from "./strings.js";
 
 let sections = 0;
 
@@ -17,7 +17,7 @@ export function titledSection(title: StringKey, ...children: (Node | string)[]):
   return h(
     "section",
     { class: "adv-section", "aria-labelledby": id },
-    h("h3", { id, text: say(title) }),
+    h("h3", { id, text: t(title) }),
     ...children,
   );
 }

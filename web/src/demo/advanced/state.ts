@@ -6,9 +6,10 @@
  * say, checked once at start-up by {@link checkSpline}.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import type { WorldPoint } from "../../model/model.js";
 import { DEGREE_RANGE, knotOk, MAX_KNOTS, MAX_POINTS, weightOk } from "../page/state-limits.js";
-import { say } from "./strings.js";
 
 /** The curve settings as the demo keeps them (`Figure.spline`'s shape). */
 export interface SplineState {
@@ -42,11 +43,11 @@ export function splineLimitProblems(sp: SplineState | undefined): string[] {
   if (!sp) return [];
   const problems: string[] = [];
   if (!Number.isInteger(sp.degree) || sp.degree < DEGREE_RANGE.min || sp.degree > DEGREE_RANGE.max)
-    problems.push(say("advanced.state.degree", { value: JSON.stringify(String(sp.degree)) }));
+    problems.push(t("advanced.state.degree", { value: JSON.stringify(String(sp.degree)) }));
   if (sp.knots && (sp.knots.length > MAX_KNOTS || !sp.knots.every(knotOk)))
-    problems.push(say("advanced.state.knots"));
+    problems.push(t("advanced.state.knots"));
   if (sp.weights && (sp.weights.length > MAX_POINTS || !sp.weights.every(weightOk)))
-    problems.push(say("advanced.state.weights"));
+    problems.push(t("advanced.state.weights"));
   return problems;
 }
 
@@ -92,20 +93,19 @@ export function readAdvancedKey(
       const d = Number(value);
       if (Number.isInteger(d) && d >= DEGREE_RANGE.min && d <= DEGREE_RANGE.max)
         spline().degree = d;
-      else
-        problems.push(say("advanced.state.degree", { value: JSON.stringify(value.slice(0, 20)) }));
+      else problems.push(t("advanced.state.degree", { value: JSON.stringify(value.slice(0, 20)) }));
       return true;
     }
     case "k": {
       const knots = numberList(value, MAX_KNOTS);
       if (knots?.every(knotOk)) spline().knots = knots;
-      else problems.push(say("advanced.state.knots"));
+      else problems.push(t("advanced.state.knots"));
       return true;
     }
     case "w": {
       const weights = numberList(value, MAX_POINTS);
       if (weights?.every(weightOk)) spline().weights = weights;
-      else problems.push(say("advanced.state.weights"));
+      else problems.push(t("advanced.state.weights"));
       return true;
     }
     case "ip":
@@ -133,7 +133,7 @@ export function checkSpline(
     build(points, closed, spline).free();
     return spline;
   } catch (e) {
-    problems.push(say("advanced.state.curve", { reason: (e as Error).message }));
+    problems.push(t("advanced.state.curve", { reason: (e as Error).message }));
     return undefined;
   }
 }

@@ -4,10 +4,11 @@
  * of the field are one undo step.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import type { DemoApp } from "../app.js";
 import { h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
-import { say } from "./strings.js";
 
 export function mountWeights(app: DemoApp): { element: HTMLElement; refresh(): void } {
   const { figure } = app;
@@ -23,8 +24,8 @@ export function mountWeights(app: DemoApp): { element: HTMLElement; refresh(): v
   const row = h("div", { class: "row weight-row" }, label, input);
   const hint = h("p", { class: "hint" });
   const status = h("p", { class: "adv-status", role: "status" });
-  const reset = h("button", { type: "button", text: say("advanced.weights.reset") });
-  const formula = h("p", { class: "caption", text: say("advanced.weights.formula") });
+  const reset = h("button", { type: "button", text: t("advanced.weights.reset") });
+  const formula = h("p", { class: "caption", text: t("advanced.weights.formula") });
   let session = 0;
   let index = -1;
 
@@ -35,11 +36,11 @@ export function mountWeights(app: DemoApp): { element: HTMLElement; refresh(): v
     index = sel?.kind === "point" && !s.interpolate ? sel.index : -1;
     row.hidden = index < 0;
     hint.hidden = index >= 0;
-    hint.textContent = say(
+    hint.textContent = t(
       s.interpolate ? "advanced.weights.interpolation" : "advanced.weights.none",
     );
     if (index >= 0) {
-      label.textContent = say("advanced.weights.label", { index: String(index) });
+      label.textContent = t("advanced.weights.label", { index: String(index) });
       const w = s.weights?.[index] ?? 1;
       if (Number(input.value) !== w || input.value === "") input.value = String(w);
     }
@@ -52,7 +53,7 @@ export function mountWeights(app: DemoApp): { element: HTMLElement; refresh(): v
     const w = Number(input.value);
     if (index < 0 || input.value.trim() === "") return;
     if (!(w > 0) || !Number.isFinite(w)) {
-      status.textContent = say("advanced.weights.invalid");
+      status.textContent = t("advanced.weights.invalid");
       return;
     }
     status.textContent = "";
@@ -66,7 +67,7 @@ export function mountWeights(app: DemoApp): { element: HTMLElement; refresh(): v
   });
   reset.addEventListener("click", () => {
     figure.setSpline({ weights: null });
-    status.textContent = say("advanced.weights.wasReset");
+    status.textContent = t("advanced.weights.wasReset");
   });
   const element = titledSection(
     "advanced.weights.heading",

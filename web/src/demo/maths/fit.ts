@@ -5,9 +5,9 @@
  * @module
  */
 import type { Figure } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import type { WorldPoint } from "../../model/model.js";
 import { fmt } from "../panels/markup.js";
-import { say } from "../panels/say.js";
 
 /** Coordinates more than this many design sizes outside the figure are "far outside". */
 export const FAR_OUTSIDE = 2;
@@ -40,8 +40,8 @@ export function fitByHand(figure: Figure): string {
   figure.fitToView();
   const w = figure.viewWindow;
   return w.x === 0 && w.y === 0 && w.width === figure.width
-    ? say("view.design")
-    : say("view.all", { count: figure.points.length });
+    ? t("view.design")
+    : t("view.all", { count: figure.points.length });
 }
 
 /**
@@ -53,9 +53,9 @@ export function fitAfter(figure: Figure, imported: boolean): string {
   figure.fitToView();
   const far = imported ? farOutside(figure.points, figure.width, figure.height) : undefined;
   if (far)
-    return say("view.far", {
+    return t("view.far", {
       where: `(${fmt(far.x, 0)}, ${fmt(far.y, 0)})`,
       size: `${figure.width} × ${figure.height}`,
     });
-  return say(imported ? "view.importFitted" : "view.affineFitted");
+  return t(imported ? "view.importFitted" : "view.affineFitted");
 }

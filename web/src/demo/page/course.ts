@@ -6,6 +6,7 @@
  * @module
  */
 import type { Selection } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import {
   EXACT_CIRCLE_PRESET,
   LESSON_PRESETS,
@@ -13,7 +14,6 @@ import {
   type LessonPreset,
 } from "../../lessons/catalogue.js";
 import type { Layers, SampleMethod, WorldPoint } from "../../model/model.js";
-import { say } from "../advanced/strings.js";
 
 /** The canvas a lesson sets up (a preset with the lesson's changes applied). */
 export interface LessonConfig {
@@ -50,9 +50,9 @@ export interface Lesson {
 }
 
 /** The exact circle's text (#9), from the string table. */
-const EXACT_CIRCLE_HTML = `<p>${say("advanced.lesson.circle1")}</p>
-<p>${say("advanced.lesson.circle2")}</p>
-<p>${say("advanced.lesson.circle3")}</p>`;
+const EXACT_CIRCLE_HTML = `<p>${t("advanced.lesson.circle1")}</p>
+<p>${t("advanced.lesson.circle2")}</p>
+<p>${t("advanced.lesson.circle3")}</p>`;
 
 /** Every lesson in the demo shows Q(t) as the weighted sum of its points (the player moves it). */
 const DEMO_LAYERS: Partial<Layers> = { weights: true };

@@ -4,12 +4,13 @@
  * lesson says so and keeps the work.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import type { DemoApp } from "../app.js";
 import type { LessonPanel } from "../panels/lesson-panel.js";
 import { byId } from "../panels/markup.js";
 import { LESSONS } from "./course.js";
 import { findLesson, readLink } from "./deep-link.js";
-import { t } from "./locale.js";
 import type { Start } from "./persistence.js";
 
 /** Opens the lesson a link names, or says that it names none and keeps the work. */

@@ -7,13 +7,14 @@
  * @module
  */
 import { loadFailureMessage } from "../../core/load-failure.js";
+import { t } from "../../i18n/demo-translator.js";
 import { renderFormulas } from "../maths/formulas.js";
 import { mountCollapsibles, openLinkedPanels } from "../panels/collapsible.js";
 import { mountGlossary } from "../panels/glossary.js";
 import { localized } from "../panels/lesson-panel.js";
 import { byId, h } from "../panels/markup.js";
 import { LESSONS } from "./course.js";
-import { mountLanguageSelect, t } from "./locale.js";
+import { mountLanguageSelect } from "./locale.js";
 import type { Start } from "./persistence.js";
 
 /** Shows the failure and a text-only page; `start` names the lesson to show first. */

@@ -1,7 +1,7 @@
 /**
- * The demo's language: the one current {@link Translator} every panel asks (`t("key")`,
- * `t.num(…)`), the page's static text (elements marked `data-i18n` in index.html) and the
- * language menu. Changing the language relabels the page and tells the panels to render again.
+ * The demo's language: the language of the demo's one translation function (`t` in
+ * `i18n/demo-translator.ts`, which every panel asks), the page's static text (elements marked
+ * `data-i18n` in index.html) and the language menu. Changing the language relabels the page and tells the panels to render again.
  *
  * Markup hooks: `data-i18n="key"` sets the text, `data-i18n-html="key"` trusted markup from the
  * table, `data-i18n-label` the `aria-label`, `data-i18n-title` the `title`, `data-i18n-placeholder`
@@ -18,14 +18,11 @@ import {
   LOCALE_CODES,
   type Locale,
   loadLocale,
-  type Params,
-  type PluralKey,
   type StringKey,
-  type Translator,
-  translator,
+  switchTranslator,
+  t,
 } from "../../i18n/demo-translator.js";
 
-let current: Translator = translator("en");
 /**
  * The language the reader asked for: the link's or the saved session's at the start, then the
  * menu's last choice that loaded. The page saves this one, so that a language whose tables did
@@ -56,21 +53,6 @@ function withinTime<T>(work: Promise<T>, ms: number): Promise<T> {
     );
   });
 }
-
-/** The current translator, as one object the panels import once. */
-export const t: Translator = Object.defineProperties(
-  ((key: StringKey, params?: Params) => current(key, params)) as Translator,
-  {
-    locale: { get: () => current.locale, enumerable: true },
-    plural: { value: (key: PluralKey, n: number, p?: Params) => current.plural(key, n, p) },
-    num: { value: (v: number, digits?: number) => current.num(v, digits) },
-    short: { value: (v: number, digits?: number) => current.short(v, digits) },
-    pair: { value: (x: number, y: number, digits?: number) => current.pair(x, y, digits) },
-    int: { value: (v: number) => current.int(v) },
-    count: { value: (v: number) => current.count(v) },
-    lookup: { value: (key: string, p?: Params) => current.lookup(key, p) },
-  },
-);
 
 const ATTRIBUTE_HOOKS = [
   ["i18nLabel", "aria-label"],
@@ -105,8 +87,7 @@ export function markupKeys(html: string): string[] {
  * whose table is not loaded yet ({@link useLocale} loads it) stays English.
  */
 export function setLocale(locale: Locale): void {
-  current = translator(locale);
-  document.documentElement.lang = current.locale;
+  document.documentElement.lang = switchTranslator(locale);
   localizeStatic();
 }
 

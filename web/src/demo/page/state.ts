@@ -12,7 +12,7 @@
  * `deg`, `k`, `w`, `ip` (see advanced/state.ts).
  * @module
  */
-import { isLocale, type Locale } from "../../i18n/demo-translator.js";
+import { isLocale, type Locale, t } from "../../i18n/demo-translator.js";
 import { SEVEN_POINTS } from "../../lessons/catalogue.js";
 import {
   DEFAULT_LAYERS,
@@ -28,7 +28,6 @@ import {
   readAdvancedKey,
   splineLimitProblems,
 } from "../advanced/state.js";
-import { say } from "../advanced/strings.js";
 import { MAX_COORDINATE, MAX_POINTS, SAMPLE_STEP_RANGE, SPEED_RANGE } from "./state-limits.js";
 
 export interface DemoState extends AdvancedState {
@@ -106,13 +105,13 @@ function round(v: number, digits: number): string {
 export function limitProblems(s: DemoState): string[] {
   const problems: string[] = [];
   if (s.points.length > MAX_POINTS) {
-    problems.push(say("demo.state.tooMany", { count: s.points.length, max: MAX_POINTS }));
+    problems.push(t("demo.state.tooMany", { count: s.points.length, max: MAX_POINTS }));
   }
   // What the link holds is the rounded coordinate.
   const inRange = (v: number) =>
     Number.isFinite(v) && Math.abs(Number(round(v, 1))) <= MAX_COORDINATE;
   const far = s.points.findIndex((p) => !inRange(p.x) || !inRange(p.y));
-  if (far >= 0) problems.push(say("demo.state.far", { index: far, max: MAX_COORDINATE }));
+  if (far >= 0) problems.push(t("demo.state.far", { index: far, max: MAX_COORDINATE }));
   problems.push(...splineLimitProblems(s.spline));
   return problems;
 }
@@ -159,7 +158,7 @@ export function parsePoints(text: string): WorldPoint[] | undefined {
   return out;
 }
 
-const pointsProblem = () => say("demo.state.points", { max: MAX_COORDINATE, count: MAX_POINTS });
+const pointsProblem = () => t("demo.state.points", { max: MAX_COORDINATE, count: MAX_POINTS });
 
 /** A lesson number from 1 → its index; anything else → undefined (the default way to read `lesson`). */
 export function lessonNumber(value: string): number | undefined {
@@ -186,7 +185,7 @@ export function decodeState(
   const text = hash.startsWith("#") ? hash.slice(1) : hash;
   if (text === "") return s;
   const bad = (key: string, value: string) =>
-    problems.push(say("demo.state.field", { key, value: JSON.stringify(value.slice(0, 20)) }));
+    problems.push(t("demo.state.field", { key, value: JSON.stringify(value.slice(0, 20)) }));
   for (const part of text.split("&")) {
     const eq = part.indexOf("=");
     if (eq < 0) {
@@ -199,7 +198,7 @@ export function decodeState(
       value = decodeURIComponent(part.slice(eq + 1));
     } catch {
       if (key === "p") problems.push(pointsProblem());
-      else problems.push(say("demo.state.encoding", { key: key.slice(0, 20) }));
+      else problems.push(t("demo.state.encoding", { key: key.slice(0, 20) }));
       continue;
     }
     switch (key) {

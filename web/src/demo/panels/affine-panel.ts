@@ -7,6 +7,7 @@
  */
 
 import type { Figure, OverlayPath } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import { BSplineCurve } from "../../index.js";
 import { type Affine, minimumPoints, type WorldPoint } from "../../model/model.js";
 import {
@@ -18,7 +19,6 @@ import {
   NEUTRAL_CONTROLS,
 } from "../maths/affine.js";
 import { fitAfter } from "../maths/fit.js";
-import { t } from "../page/locale.js";
 import { byId, fmtSmall, setDisabled } from "./markup.js";
 
 export const AFFINE_SAMPLES_PER_SEGMENT = 16;

@@ -6,6 +6,7 @@
  */
 
 import { blendingTable } from "../../curve/blending-table.js";
+import { t } from "../../i18n/demo-translator.js";
 import type { BSplineCurve } from "../../index.js";
 import { BLENDING_FUNCTIONS, subscript } from "../../model/model.js";
 import {
@@ -15,7 +16,6 @@ import {
   preparePlotCanvas,
   watchPlotSize,
 } from "../maths/plot.js";
-import { t } from "../page/locale.js";
 
 export const LOCAL_SAMPLES = 100;
 export const BASIS_SAMPLES_PER_SEGMENT = 24;

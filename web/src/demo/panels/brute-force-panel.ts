@@ -8,14 +8,13 @@
  */
 import type { BSplineCurve } from "../../curve/bspline-curve.js";
 import type { OverlayPath } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import type { SampleMethod } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
 import { notesLoop } from "../maths/plotting.js";
-import { t } from "../page/locale.js";
 import { setHeading } from "./collapsible.js";
 import { byId, h } from "./markup.js";
 import type { OverlayChannel } from "./overlays.js";
-import { say } from "./say.js";
 import { uniformCurve } from "./uniform-curve.js";
 
 /** The δ buttons: two coarse steps that show the facets, and the notes' own 0.05. */
@@ -42,7 +41,7 @@ export function loopFacts(delta: number, n: number): string {
   const loop = notesLoop(delta);
   const tail = loop.values.slice(-3).map(full).join(", ");
   const parts = [
-    say("plotting.facts.runs", {
+    t("plotting.facts.runs", {
       delta: full(delta),
       runs: String(loop.runs),
       tail,
@@ -50,15 +49,15 @@ export function loopFacts(delta: number, n: number): string {
     }),
   ];
   if (loop.intended === undefined) {
-    parts.push(say("plotting.facts.notWhole", { n: String(n), step: `1/${n}` }));
+    parts.push(t("plotting.facts.notWhole", { n: String(n), step: `1/${n}` }));
   } else if (loop.reachesOne) {
-    parts.push(say("plotting.facts.exact", { intended: String(loop.intended) }));
+    parts.push(t("plotting.facts.exact", { intended: String(loop.intended) }));
   } else if (loop.runs < loop.intended) {
-    parts.push(say("plotting.facts.lost", { intended: String(loop.intended) }));
+    parts.push(t("plotting.facts.lost", { intended: String(loop.intended) }));
   } else {
-    parts.push(say("plotting.facts.short", { last: full(loop.last) }));
+    parts.push(t("plotting.facts.short", { last: full(loop.last) }));
   }
-  parts.push(say("plotting.facts.robust", { runs: String(n + 1), n: String(n) }));
+  parts.push(t("plotting.facts.robust", { runs: String(n + 1), n: String(n) }));
   return parts.join(" ");
 }
 
@@ -118,8 +117,8 @@ function buildPanel(body: HTMLElement): Controls {
     method: h(
       "select",
       { id: "brute-method" },
-      h("option", { value: "direct", text: say("plotting.method.direct") }),
-      h("option", { value: "forward-differences", text: say("plotting.method.fd") }),
+      h("option", { value: "direct", text: t("plotting.method.direct") }),
+      h("option", { value: "forward-differences", text: t("plotting.method.fd") }),
     ),
     loopRadios: (["robust", "notes"] as const).map((value) =>
       h("input", { type: "radio", name: "brute-loop", value, checked: value === "robust" }),
@@ -132,33 +131,28 @@ function buildPanel(body: HTMLElement): Controls {
       "label",
       { class: "check" },
       r,
-      ` ${say(r.value === "robust" ? "plotting.loop.robust" : "plotting.loop.notes")}`,
+      ` ${t(r.value === "robust" ? "plotting.loop.robust" : "plotting.loop.notes")}`,
     );
   body.replaceChildren(
-    h("p", { text: say("plotting.intro") }),
+    h("p", { text: t("plotting.intro") }),
     h(
       "div",
       { class: "row" },
-      h(
-        "label",
-        { class: "check", for: c.polyline.id },
-        c.polyline,
-        ` ${say("plotting.polyline")}`,
-      ),
-      h("label", { class: "inline" }, say("plotting.method"), c.method),
+      h("label", { class: "check", for: c.polyline.id }, c.polyline, ` ${t("plotting.polyline")}`),
+      h("label", { class: "inline" }, t("plotting.method"), c.method),
     ),
-    h("div", { class: "row", role: "group", "aria-label": say("plotting.steps") }, ...c.steps),
+    h("div", { class: "row", role: "group", "aria-label": t("plotting.steps") }, ...c.steps),
     h(
       "fieldset",
       { class: "method" },
-      h("legend", { text: say("plotting.loop") }),
+      h("legend", { text: t("plotting.loop") }),
       ...c.loopRadios.map(loopLabel),
     ),
     h(
       "div",
       { class: "code-pair" },
-      code(NOTES_CODE, say("plotting.code.notes")),
-      code(ROBUST_CODE, say("plotting.code.robust")),
+      code(NOTES_CODE, t("plotting.code.notes")),
+      code(ROBUST_CODE, t("plotting.code.robust")),
     ),
     c.facts,
     c.legend,
@@ -191,7 +185,7 @@ export function notesLoopPaths(curve: BSplineCurve, delta: number, r: number): O
       closed: true,
       color: "--bspline-text",
       width: 2,
-      ...(k === 0 ? { label: say("plotting.lost.label") } : {}),
+      ...(k === 0 ? { label: t("plotting.lost.label") } : {}),
     });
   }
   return paths;
@@ -199,7 +193,7 @@ export function notesLoopPaths(curve: BSplineCurve, delta: number, r: number): O
 
 export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): BruteForcePanel {
   const { figure } = app;
-  setHeading("brute-force-heading", say("plotting.heading"));
+  setHeading("brute-force-heading", t("plotting.heading"));
   const { polyline, steps, method, loopRadios, facts, legend } = buildPanel(
     byId("brute-force-body"),
   );
@@ -219,9 +213,9 @@ export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): Bru
     const paths = drawNotesLoop();
     overlay.set(paths);
     legend.textContent = notesLoopChosen()
-      ? say("plotting.legend.notes")
+      ? t("plotting.legend.notes")
       : figure.layers.polyline
-        ? say("plotting.legend.robust")
+        ? t("plotting.legend.robust")
         : "";
   };
 

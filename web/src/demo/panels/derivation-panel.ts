@@ -13,6 +13,7 @@
 import type { BSplineCurve } from "../../curve/bspline-curve.js";
 import type { OverlayPath } from "../../figure/index.js";
 import { segmentLabel } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import type { WorldPoint } from "../../model/model.js";
 import { subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
@@ -21,7 +22,6 @@ import { setHeading } from "./collapsible.js";
 import { segmentToExplain } from "./differences-panel.js";
 import { byId, fmt, h } from "./markup.js";
 import type { OverlayChannel } from "./overlays.js";
-import { say } from "./say.js";
 import { uniformCurve } from "./uniform-curve.js";
 
 /** Samples of the shifted segment on the overlay. */
@@ -67,7 +67,7 @@ export function shiftPaths(curve: BSplineCurve, k: number, dx: number, dy: numbe
       color: "--bspline-text",
       width: 2.5,
       dash: [7, 5],
-      label: say("derivation.shifted.label", { segment: segmentLabel(k) }),
+      label: t("derivation.shifted.label", { segment: segmentLabel(k) }),
     },
   ];
   for (const u of [k, k + 1]) {
@@ -111,8 +111,8 @@ export function describeShift(curve: BSplineCurve, k: number, dx: number, dy: nu
   const e1 = curve.derivativeAt(k + 1, 1);
   const pair = (x: number, y: number) => `(${fmt(x, 1)}, ${fmt(y, 1)})`;
   if (dx === 0 && dy === 0)
-    return say("derivation.pinned", { segment: segmentLabel(k), d: pair(c[3], c[7]) });
-  return say("derivation.sliding", {
+    return t("derivation.pinned", { segment: segmentLabel(k), d: pair(c[3], c[7]) });
+  return t("derivation.sliding", {
     segment: segmentLabel(k),
     d: pair(c[3] + dx, c[7] + dy),
     pinned: pair(c[3], c[7]),
@@ -176,24 +176,24 @@ function buildPanel(body: HTMLElement): Controls {
   const c: Controls = {
     sx: slider("x"),
     sy: slider("y"),
-    pin: h("button", { type: "button", id: "derivation-pin", text: say("derivation.pin") }),
+    pin: h("button", { type: "button", id: "derivation-pin", text: t("derivation.pin") }),
     shiftReadout: h("p", { class: "readout", id: "derivation-shift", "aria-live": "polite" }),
     showWeights: h("input", { type: "checkbox", id: "derivation-weights" }),
     pull: h("p", { class: "readout", id: "derivation-pull", "aria-live": "polite" }),
   };
   body.replaceChildren(
-    h("p", { text: say("derivation.intro") }),
+    h("p", { text: t("derivation.intro") }),
     h("div", { class: "formula" }, continuityConditions()),
-    h("p", { text: say("derivation.free") }),
+    h("p", { text: t("derivation.free") }),
     h(
       "div",
       { class: "row" },
-      h("label", { class: "inline", for: c.sx.id }, say("derivation.shiftX"), c.sx),
-      h("label", { class: "inline", for: c.sy.id }, say("derivation.shiftY"), c.sy),
+      h("label", { class: "inline", for: c.sx.id }, t("derivation.shiftX"), c.sx),
+      h("label", { class: "inline", for: c.sy.id }, t("derivation.shiftY"), c.sy),
       c.pin,
     ),
     c.shiftReadout,
-    h("p", { text: say("derivation.condition") }),
+    h("p", { text: t("derivation.condition") }),
     h("div", { class: "formula" }, knotCondition()),
     h(
       "div",
@@ -202,7 +202,7 @@ function buildPanel(body: HTMLElement): Controls {
         "label",
         { class: "check", for: c.showWeights.id },
         c.showWeights,
-        ` ${say("derivation.weights")}`,
+        ` ${t("derivation.weights")}`,
       ),
     ),
     c.pull,
@@ -218,7 +218,7 @@ export function mountDerivationPanel(
   signal?: AbortSignal,
 ): DerivationPanel {
   const { figure } = app;
-  setHeading("derivation-heading", say("derivation.heading"));
+  setHeading("derivation-heading", t("derivation.heading"));
   const { sx, sy, pin, shiftReadout, showWeights, pull } = buildPanel(byId("derivation-body"));
   let shifted = false;
   const shift = (): [number, number] => [Number(sx.value), Number(sy.value)];
@@ -239,7 +239,7 @@ export function mountDerivationPanel(
     const curve = uniformCurve(figure);
     const k = segment();
     shiftReadout.textContent =
-      curve && k >= 0 ? describeShift(curve, k, ...shift()) : say("derivation.none");
+      curve && k >= 0 ? describeShift(curve, k, ...shift()) : t("derivation.none");
     draw();
     pin.disabled = shift()[0] === 0 && shift()[1] === 0;
   };
@@ -259,7 +259,7 @@ export function mountDerivationPanel(
     sx.focus();
   });
   showWeights.addEventListener("change", () => {
-    pull.textContent = showWeights.checked ? say("derivation.pull.hint") : "";
+    pull.textContent = showWeights.checked ? t("derivation.pull.hint") : "";
     refresh();
   });
 
@@ -269,7 +269,7 @@ export function mountDerivationPanel(
     if (!showWeights.checked) return;
     const m = meter.measure(uniformCurve(figure), figure.points);
     if (!m) return;
-    pull.textContent = say("derivation.pull", {
+    pull.textContent = t("derivation.pull", {
       point: `P${subscript(m.moved)}`,
       moved: fmt(m.dp, 0),
       knot: fmt(m.dk, 0),

@@ -7,6 +7,7 @@
  * @module
  */
 import { segmentLabel } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import type { DemoApp } from "../app.js";
 import { differenceFormulas, differenceStartFormulas, differenceStep } from "../maths/formulas.js";
 import {
@@ -18,7 +19,6 @@ import {
 } from "../maths/plotting.js";
 import { setHeading } from "./collapsible.js";
 import { byId, fmt, h } from "./markup.js";
-import { say } from "./say.js";
 import { uniformCurve } from "./uniform-curve.js";
 
 /** Rows of the table shown from the start (then the last one, t = 1). */
@@ -62,7 +62,7 @@ function startTable(start: { x: DifferenceStart; y: DifferenceStart }): HTMLElem
   return h(
     "table",
     { class: "numbers", id: "differences-start" },
-    h("caption", { text: say("differences.start.caption") }),
+    h("caption", { text: t("differences.start.caption") }),
     h(
       "thead",
       {},
@@ -70,7 +70,7 @@ function startTable(start: { x: DifferenceStart; y: DifferenceStart }): HTMLElem
         "tr",
         {},
         h("td", {}),
-        h("th", { scope: "col", text: say("differences.formula") }),
+        h("th", { scope: "col", text: t("differences.formula") }),
         h("th", { scope: "col", text: "x" }),
         h("th", { scope: "col", text: "y" }),
       ),
@@ -116,13 +116,13 @@ function stepsTable(
     body.splice(
       FIRST_ROWS,
       0,
-      h("tr", { class: "gap" }, h("td", { colspan: "6", text: say("differences.skipped") })),
+      h("tr", { class: "gap" }, h("td", { colspan: "6", text: t("differences.skipped") })),
     );
-  const head = ["j", "t = j/n", `f = ${axis}`, "Δf", "Δ²f", say("differences.library")];
+  const head = ["j", "t = j/n", `f = ${axis}`, "Δf", "Δ²f", t("differences.library")];
   const table = h(
     "table",
     { class: "numbers", id: "differences-steps" },
-    h("caption", { text: say("differences.steps.caption", { axis, d3: fmt(start.d3, 4) }) }),
+    h("caption", { text: t("differences.steps.caption", { axis, d3: fmt(start.d3, 4) }) }),
     h("thead", {}, h("tr", {}, ...head.map((t) => h("th", { scope: "col", text: t })))),
     h("tbody", {}, ...body),
   );
@@ -132,7 +132,7 @@ function stepsTable(
 export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
   const { figure } = app;
   const body = byId("differences-body");
-  setHeading("differences-heading", say("differences.heading"));
+  setHeading("differences-heading", t("differences.heading"));
   const axis = h(
     "select",
     { id: "differences-axis" },
@@ -144,15 +144,15 @@ export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
   const steps = h("div", { class: "table-wrap" });
   const check = h("p", { class: "readout", id: "differences-check", "aria-live": "polite" });
   body.replaceChildren(
-    h("p", { text: say("differences.intro") }),
+    h("p", { text: t("differences.intro") }),
     h("div", { class: "formula" }, differenceFormulas()),
-    h("p", { text: say("differences.atZero") }),
+    h("p", { text: t("differences.atZero") }),
     h("div", { class: "formula" }, differenceStartFormulas()),
-    h("p", { text: say("differences.step") }),
+    h("p", { text: t("differences.step") }),
     h("div", { class: "formula" }, differenceStep()),
     heading,
     starts,
-    h("div", { class: "row" }, h("label", { class: "inline" }, say("differences.axis"), axis)),
+    h("div", { class: "row" }, h("label", { class: "inline" }, t("differences.axis"), axis)),
     steps,
     check,
   );
@@ -163,7 +163,7 @@ export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
       ? segmentToExplain(figure.selection, (i) => curve.segmentsAffectedBy(i), curve.segmentCount)
       : -1;
     if (!curve || k < 0) {
-      heading.textContent = say("differences.none");
+      heading.textContent = t("differences.none");
       starts.replaceChildren();
       steps.replaceChildren();
       check.textContent = "";
@@ -173,7 +173,7 @@ export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
     const cubics = axisCubics(curve.segmentCoefficients(k));
     const start = { x: differenceStart(cubics.x, 1 / n), y: differenceStart(cubics.y, 1 / n) };
     const pair = (j: number) => `(${fmt(cubics.x[j], 2)}, ${fmt(cubics.y[j], 2)})`;
-    heading.textContent = say("differences.segment", {
+    heading.textContent = t("differences.segment", {
       segment: segmentLabel(k),
       n: String(n),
       delta: fmt(1 / n, 4),
@@ -188,7 +188,7 @@ export function mountDifferencesPanel(app: DemoApp): DifferencesPanel {
     const offset = a === "x" ? 0 : 1;
     const { table, worst } = stepsTable(a, start[a], n, (j) => exact[2 * (k * n + j) + offset]);
     steps.replaceChildren(table);
-    check.textContent = say("differences.check", {
+    check.textContent = t("differences.check", {
       worst: worst === 0 ? "0" : worst.toExponential(1),
     });
   };

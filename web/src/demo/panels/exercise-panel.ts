@@ -7,6 +7,7 @@
  * @module
  */
 import type { StringKey } from "../../i18n/demo-translator.js";
+import { t } from "../../i18n/demo-translator.js";
 import type { DemoApp } from "../app.js";
 import { LESSONS } from "../page/course.js";
 import {
@@ -18,7 +19,6 @@ import {
 } from "../page/exercises.js";
 import { storage } from "../page/persistence.js";
 import { byId, h } from "./markup.js";
-import { say } from "./say.js";
 import { uniformCurve } from "./uniform-curve.js";
 
 export const PROGRESS_KEY = "bspline-lab:exercises";
@@ -72,19 +72,19 @@ function answerControl(e: Exercise, onAnswer: (value: string) => void): HTMLElem
       size: 6,
     });
     input.addEventListener("input", () => onAnswer(input.value));
-    return h("label", { class: "inline answer-label", for: input.id }, say(a.label), input);
+    return h("label", { class: "inline answer-label", for: input.id }, t(a.label), input);
   }
   const name = `answer-${e.id}`;
   return h(
     "fieldset",
     { class: "choices" },
-    h("legend", { text: say(a.label) }),
+    h("legend", { text: t(a.label) }),
     ...a.options.map((o) => {
       const radio = h("input", { type: "radio", name, value: o.value });
       radio.addEventListener("change", () => {
         if (radio.checked) onAnswer(o.value);
       });
-      return h("label", { class: "check" }, radio, ` ${say(o.text)}`);
+      return h("label", { class: "check" }, radio, ` ${t(o.text)}`);
     }),
   );
 }
@@ -98,21 +98,21 @@ interface ExerciseItem {
 
 function exerciseItem(e: Exercise, n: number, onAnswer: (value: string) => void): ExerciseItem {
   const hintId = `hint-${e.id.replace(/\W/g, "-")}`;
-  const hint = h("p", { class: "hint-text", id: hintId, hidden: true, text: say(e.hint) });
+  const hint = h("p", { class: "hint-text", id: hintId, hidden: true, text: t(e.hint) });
   const hintButton = h("button", {
     type: "button",
     class: "hint-button",
     "aria-expanded": "false",
     "aria-controls": hintId,
-    text: say("exercises.hint"),
+    text: t("exercises.hint"),
   });
   hintButton.addEventListener("click", () => {
     hint.hidden = !hint.hidden;
     hintButton.setAttribute("aria-expanded", String(!hint.hidden));
-    hintButton.textContent = say(hint.hidden ? "exercises.hint" : "exercises.hideHint");
+    hintButton.textContent = t(hint.hidden ? "exercises.hint" : "exercises.hideHint");
   });
   const status = h("span", { class: "visually-hidden status" });
-  const doneText = h("p", { class: "done-text", hidden: true, text: say(e.done) });
+  const doneText = h("p", { class: "done-text", hidden: true, text: t(e.done) });
   const li = h(
     "li",
     { class: "exercise", "data-exercise": e.id },
@@ -120,7 +120,7 @@ function exerciseItem(e: Exercise, n: number, onAnswer: (value: string) => void)
     h(
       "div",
       { class: "exercise-body" },
-      h("p", { class: "task" }, h("span", { text: `${n + 1}. ${say(e.task)} ` }), status),
+      h("p", { class: "task" }, h("span", { text: `${n + 1}. ${t(e.task)} ` }), status),
       answerControl(e, onAnswer),
       h("div", { class: "row" }, hintButton),
       hint,
@@ -195,7 +195,7 @@ function countDone(done: ReadonlySet<string>): number {
 /** Shows an item as done (tick, "Done" for screen readers, why it works) or not yet. */
 function markItem(item: ExerciseItem, isDone: boolean): void {
   item.li.dataset.done = String(isDone);
-  item.status.textContent = say(isDone ? "exercises.done" : "exercises.todo");
+  item.status.textContent = t(isDone ? "exercises.done" : "exercises.todo");
   item.doneText.hidden = !isDone;
 }
 
@@ -224,8 +224,8 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
   const announce = byId("exercises-status");
   const reset = byId<HTMLButtonElement>("exercises-reset");
   const label = () => {
-    byId("exercises-heading").textContent = say("exercises.heading");
-    reset.textContent = say("exercises.reset");
+    byId("exercises-heading").textContent = t("exercises.heading");
+    reset.textContent = t("exercises.reset");
   };
   label();
   const done = loadProgress(storage());
@@ -238,7 +238,7 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
     app.lesson === undefined ? [] : exercisesFor(LESSONS[app.lesson]?.id);
   const showProgress = () => {
     const here = exercises().filter((e) => done.has(e.id)).length;
-    progress.textContent = say("exercises.progress", {
+    progress.textContent = t("exercises.progress", {
       done: here,
       total: exercises().length,
       all: countDone(done),
@@ -262,7 +262,7 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
     for (const e of solved) {
       done.add(e.id);
       mark(e, true);
-      announce.textContent = say("exercises.solved", { task: say(e.task) });
+      announce.textContent = t("exercises.solved", { task: t(e.task) });
     }
     if (solved.length === 0) return;
     saveProgress(storage(), done);

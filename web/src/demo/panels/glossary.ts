@@ -4,7 +4,7 @@
  * @module
  */
 import type { StringKey } from "../../i18n/demo-translator.js";
-import { t } from "../page/locale.js";
+import { t } from "../../i18n/demo-translator.js";
 import { h } from "./markup.js";
 
 /** The glossary's terms, in order: each has `glossary.<id>.term` and `glossary.<id>.html` in the string tables. */

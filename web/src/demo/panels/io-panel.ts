@@ -7,11 +7,10 @@
  * @module
  */
 import type { ExportOptions } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import { readSplineFields, splineFields } from "../advanced/io.js";
-import { say } from "../advanced/strings.js";
 import type { DemoApp } from "../app.js";
 import { farOutside, fitAfter } from "../maths/fit.js";
-import { t } from "../page/locale.js";
 import { download, parsePointsJSON, pointsToJSON } from "../page/points-file.js";
 import { byId } from "./markup.js";
 
@@ -63,7 +62,7 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
       if (closed !== undefined && closed !== figure.closed)
         figure.setClosed(closed, { record: true });
       if (!figure.setSpline(spline, { points })) {
-        problems.push(say("advanced.state.rejected"));
+        problems.push(t("advanced.state.rejected"));
         figure.setSpline(null, { points });
       }
     });
@@ -73,7 +72,7 @@ export function mountIoPanel(app: DemoApp, options: { onImported(): void }): voi
       fitted && farOutside(points, figure.width, figure.height) ? "error" : "ok";
     ioMessage.textContent = t.plural("demo.import.done", points.length, { source });
     if (problems.length)
-      ioMessage.textContent += ` ${say("advanced.io.ignored", { problems: problems.join(" ") })}`;
+      ioMessage.textContent += ` ${t("advanced.io.ignored", { problems: problems.join(" ") })}`;
     if (fitted) ioMessage.textContent += ` ${fitted}`;
   };
   byId("import-button").addEventListener("click", () => {

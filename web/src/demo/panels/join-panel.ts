@@ -7,9 +7,9 @@
  */
 
 import { knotLabel, segmentLabel } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import type { BSplineCurve, JoinDerivatives, Vec2 } from "../../index.js";
 import { subscript } from "../../model/model.js";
-import { t } from "../page/locale.js";
 import { fmtSmall, h } from "./markup.js";
 
 /** How close u must be to an integer to count as "at the knot". */

@@ -3,9 +3,10 @@
  * and the sampling method, with the largest distance between the two methods' points.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import { LAYERS, type LayerKey, type SampleMethod } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
-import { t } from "../page/locale.js";
 import { byId, fmt, fmtSmall, h } from "./markup.js";
 
 export interface LayersPanel {

@@ -12,11 +12,11 @@
  * @module
  */
 
+import { t } from "../../i18n/demo-translator.js";
 import { lessonText } from "../../i18n/lesson-texts.js";
 import type { DemoApp } from "../app.js";
 import { renderFormulas } from "../maths/formulas.js";
 import { LESSONS, type Lesson, type LessonConfig } from "../page/course.js";
-import { t } from "../page/locale.js";
 import { openLinkedPanels } from "./collapsible.js";
 import { byId, h, setDisabled } from "./markup.js";
 

@@ -1,5 +1,5 @@
 /** Small DOM and formatting helpers shared by the demo panels. @module */
-import { t } from "../page/locale.js";
+import { t } from "../../i18n/demo-translator.js";
 
 type Child = Node | string | null | undefined | false;
 

@@ -6,12 +6,12 @@
  * @module
  */
 
+import { t } from "../../i18n/demo-translator.js";
 import type { BSplineCurve } from "../../index.js";
 import type { WorldPoint } from "../../model/model.js";
 import { subscript } from "../../model/model.js";
 import { matrixEquation, matrixEquationWithNumbers } from "../maths/formulas.js";
 import { fenced, math, mi, mn, mo, mrow, msub, msup, num, sum } from "../maths/mathml.js";
-import { t } from "../page/locale.js";
 import { h } from "./markup.js";
 
 export { basisMatrixTimesSix } from "../maths/formulas.js";

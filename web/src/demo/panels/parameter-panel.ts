@@ -5,10 +5,10 @@
  * @module
  */
 
+import { t } from "../../i18n/demo-translator.js";
 import type { WeightsAtParameter } from "../../index.js";
 import { BLENDING_FUNCTIONS, subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
-import { t } from "../page/locale.js";
 import { isDark } from "../page/theme-choice.js";
 import { BlendingPanel } from "./blending-panel.js";
 import { byId, fmt, h } from "./markup.js";

@@ -8,15 +8,14 @@
  */
 
 import type { StringKey } from "../../i18n/demo-translator.js";
+import { t } from "../../i18n/demo-translator.js";
 import { BSplineCurve } from "../../index.js";
 import type { DemoApp } from "../app.js";
 import { countOperations, EVALUATION_METHODS, type EvaluationMethod } from "../maths/evaluation.js";
 import { measureSpeed, pageYield, SPEED_CASES, type SpeedResult } from "../maths/speed.js";
-import { t } from "../page/locale.js";
 import { DEFAULT_POINTS } from "../page/state.js";
 import { setHeading } from "./collapsible.js";
 import { byId, fmt, h } from "./markup.js";
-import { say } from "./say.js";
 
 const METHOD_NAMES: Record<EvaluationMethod, StringKey> = {
   "brute-force": "speed.method.brute-force",
@@ -38,14 +37,14 @@ function operationsTable(): HTMLElement {
     const setUp =
       c.perSegment.multiplications + c.perSegment.additions === 0
         ? "—"
-        : say("speed.ops.setUp", {
+        : t("speed.ops.setUp", {
             mul: String(c.perSegment.multiplications),
             add: String(c.perSegment.additions),
           });
     return h(
       "tr",
       {},
-      h("th", { scope: "row", text: say(METHOD_NAMES[m]) }),
+      h("th", { scope: "row", text: t(METHOD_NAMES[m]) }),
       h("td", { text: String(c.perPoint.multiplications) }),
       h("td", { text: String(c.perPoint.additions) }),
       h("td", { text: setUp }),
@@ -54,17 +53,17 @@ function operationsTable(): HTMLElement {
   return h(
     "table",
     { class: "numbers", id: "operation-counts" },
-    h("caption", { text: say("speed.ops.caption") }),
+    h("caption", { text: t("speed.ops.caption") }),
     h(
       "thead",
       {},
       h(
         "tr",
         {},
-        h("th", { scope: "col", text: say("speed.ops.method") }),
+        h("th", { scope: "col", text: t("speed.ops.method") }),
         h("th", { scope: "col", text: "×" }),
         h("th", { scope: "col", text: "+ −" }),
-        h("th", { scope: "col", text: say("speed.ops.perSegment") }),
+        h("th", { scope: "col", text: t("speed.ops.perSegment") }),
       ),
     ),
     h("tbody", {}, ...rows),
@@ -85,9 +84,9 @@ export function resultRows(results: readonly SpeedResult[]): HTMLTableRowElement
       h(
         "th",
         { scope: "row" },
-        say(r.case.where === "wasm" ? "speed.where.wasm" : "speed.where.js"),
+        t(r.case.where === "wasm" ? "speed.where.wasm" : "speed.where.js"),
         " · ",
-        say(SHORT_NAMES[r.case.method]),
+        t(SHORT_NAMES[r.case.method]),
       ),
       h("td", { text: `${fmt(r.milliseconds, 1)} ms` }),
       h("td", { text: Number.isFinite(rate) ? fmt(rate, 0) : "—" }),
@@ -98,14 +97,14 @@ export function resultRows(results: readonly SpeedResult[]): HTMLTableRowElement
 
 export function mountSpeedPanel(app: DemoApp): void {
   const body = byId("speed-body");
-  setHeading("speed-heading", say("speed.heading"));
-  const button = h("button", { type: "button", id: "speed-run", text: say("speed.run") });
+  setHeading("speed-heading", t("speed.heading"));
+  const button = h("button", { type: "button", id: "speed-run", text: t("speed.run") });
   const status = h("p", { class: "readout", id: "speed-status", "aria-live": "polite" });
   const chart = h("div", { class: "table-wrap", id: "speed-chart" });
   body.replaceChildren(
-    h("p", { text: say("speed.intro") }),
+    h("p", { text: t("speed.intro") }),
     h("div", { class: "table-wrap" }, operationsTable()),
-    h("p", { class: "caption", text: say("speed.ops.note") }),
+    h("p", { class: "caption", text: t("speed.ops.note") }),
     h("div", { class: "row" }, button),
     status,
     chart,
@@ -119,7 +118,7 @@ export function mountSpeedPanel(app: DemoApp): void {
     }
     running = true;
     stop = false;
-    button.textContent = say("speed.stop");
+    button.textContent = t("speed.stop");
     chart.replaceChildren();
     const points = app.figure.curve ? app.figure.points : DEFAULT_POINTS;
     const curve = new BSplineCurve(points, {
@@ -134,10 +133,10 @@ export function mountSpeedPanel(app: DemoApp): void {
         cancelled: () => stop,
         progress: (done, total, result) => {
           results.push(result);
-          status.textContent = say("speed.progress", { done: String(done), total: String(total) });
+          status.textContent = t("speed.progress", { done: String(done), total: String(total) });
           table.replaceChildren(
             h("caption", {
-              text: say("speed.caption", { points: t.count(result.points) }),
+              text: t("speed.caption", { points: t.count(result.points) }),
             }),
             h(
               "thead",
@@ -145,10 +144,10 @@ export function mountSpeedPanel(app: DemoApp): void {
               h(
                 "tr",
                 {},
-                h("th", { scope: "col", text: say("speed.ops.method") }),
-                h("th", { scope: "col", text: say("speed.time") }),
-                h("th", { scope: "col", text: say("speed.rate") }),
-                h("th", { scope: "col", text: say("speed.bar") }),
+                h("th", { scope: "col", text: t("speed.ops.method") }),
+                h("th", { scope: "col", text: t("speed.time") }),
+                h("th", { scope: "col", text: t("speed.rate") }),
+                h("th", { scope: "col", text: t("speed.bar") }),
               ),
             ),
             h("tbody", {}, ...resultRows(results)),
@@ -157,15 +156,15 @@ export function mountSpeedPanel(app: DemoApp): void {
         },
       });
       status.textContent = stop
-        ? say("speed.stopped")
-        : say("speed.done", { cases: String(SPEED_CASES.length) });
+        ? t("speed.stopped")
+        : t("speed.done", { cases: String(SPEED_CASES.length) });
       if (!stop) app.activity("speed-measured");
     } catch (e) {
-      status.textContent = say("speed.failed", { message: (e as Error).message });
+      status.textContent = t("speed.failed", { message: (e as Error).message });
     } finally {
       curve.free();
       running = false;
-      button.textContent = say("speed.run");
+      button.textContent = t("speed.run");
     }
   });
 }

@@ -5,10 +5,10 @@
  * @module
  */
 import { segmentLabel } from "../../figure/index.js";
+import { t } from "../../i18n/demo-translator.js";
 import { subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
 import { fitByHand } from "../maths/fit.js";
-import { t } from "../page/locale.js";
 import { byId, h, setDisabled } from "./markup.js";
 
 export interface Toolbar {
