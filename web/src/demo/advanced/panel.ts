@@ -1,9 +1,9 @@
 /**
  * "Beyond the notes" (#9): the advanced mode of the demo. Off, the page is the notes' uniform
- * cubic lessons, unchanged. On: the "Degree" select (1 … 7), knot-vector presets (uniform,
- * clamped, Bézier, the exact circle), the knot editor with the basis functions, "Weight of P<i>",
- * de Boor's construction level by level, "Insert knot" at the current parameter, and
- * interpolation. Every change of the curve is one undo step of the figure.
+ * cubic lessons, unchanged. On: the "Degree" select (`DEGREE_RANGE` of page/state-limits.ts),
+ * knot-vector presets (uniform, clamped, Bézier, the exact circle), the knot editor with the
+ * basis functions, "Weight of P<i>", de Boor's construction level by level, "Insert knot" at the
+ * current parameter, and interpolation. Every change of the curve is one undo step of the figure.
  *
  * While the curve is not the notes' uniform cubic curve of its points, the panels written for
  * that curve (weighted sum, blending functions, matrix equation, affine invariance) hide
@@ -17,15 +17,13 @@ import { t } from "../../i18n/demo-translator.js";
 import { clampedKnots } from "../../index.js";
 import { EXACT_CIRCLE_PRESET } from "../../lessons/catalogue.js";
 import type { DemoApp } from "../app.js";
+import { DEGREE_RANGE } from "../page/state-limits.js";
 import { byId, fmt, h, setDisabled } from "../panels/markup.js";
 import { mountDeBoor } from "./de-boor.js";
 import { mountInterpolation } from "./interpolation.js";
 import { KnotEditor } from "./knot-editor.js";
 import { fullKnots, showsGeneral, titledSection } from "./parts.js";
 import { mountWeights } from "./weights.js";
-
-/** The highest degree the select offers. */
-export const MAX_DEGREE = 7;
 
 export interface AdvancedPanel {
   /** Whether advanced mode is on. */
@@ -44,7 +42,7 @@ export interface AdvancedPanel {
 
 function degreeSelect(): HTMLSelectElement {
   const select = h("select", { id: "degree-select" });
-  for (let p = 1; p <= MAX_DEGREE; p++) {
+  for (let p = DEGREE_RANGE.min; p <= DEGREE_RANGE.max; p++) {
     select.append(
       h("option", { value: String(p), text: t("advanced.degree.option", { degree: String(p) }) }),
     );
@@ -164,10 +162,10 @@ export function mountAdvancedPanel(app: DemoApp, enabled: boolean): AdvancedPane
   });
   presetButtons.bezier.addEventListener("click", () => {
     const p = n() - 1;
-    if (p < 1 || p > MAX_DEGREE) {
+    if (p < DEGREE_RANGE.min || p > DEGREE_RANGE.max) {
       curveStatus.textContent = t("advanced.preset.bezierCount", {
         points: String(n()),
-        max: String(MAX_DEGREE + 1),
+        max: String(DEGREE_RANGE.max + 1),
       });
       return;
     }

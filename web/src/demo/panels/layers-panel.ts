@@ -7,6 +7,7 @@
 import { t } from "../../i18n/demo-translator.js";
 import { LAYERS, type LayerKey, type SampleMethod } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
+import { SAMPLE_STEP_RANGE } from "../page/state-limits.js";
 import { byId, fmt, fmtSmall, h } from "./markup.js";
 
 export interface LayersPanel {
@@ -22,6 +23,8 @@ export function mountLayersPanel(app: DemoApp): LayersPanel {
   const { figure } = app;
   const list = byId("layer-list");
   const deltaInput = byId<HTMLInputElement>("delta-input");
+  deltaInput.min = String(SAMPLE_STEP_RANGE.min);
+  deltaInput.max = String(SAMPLE_STEP_RANGE.max);
   const deltaOutput = byId<HTMLOutputElement>("delta-output");
   const differenceOutput = byId("difference-output");
   const radios = () => document.querySelectorAll<HTMLInputElement>('input[name="method"]');

@@ -9,6 +9,7 @@ import { t } from "../../i18n/demo-translator.js";
 import type { WeightsAtParameter } from "../../index.js";
 import { BLENDING_FUNCTIONS, subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
+import { SPEED_RANGE } from "../page/state-limits.js";
 import { isDark } from "../page/theme-choice.js";
 import { BlendingPanel } from "./blending-panel.js";
 import { byId, fmt, h } from "./markup.js";
@@ -45,6 +46,8 @@ function keyDelta(key: string, step: number): number | undefined {
 function mountPlayerControls(app: DemoApp, input: HTMLInputElement): void {
   const { player } = app;
   const speedInput = byId<HTMLInputElement>("speed-input");
+  speedInput.min = String(SPEED_RANGE.min);
+  speedInput.max = String(SPEED_RANGE.max);
   const speedOutput = byId<HTMLOutputElement>("speed-output");
   speedInput.value = String(player.speed);
   speedOutput.textContent = fmt(player.speed, 2);
