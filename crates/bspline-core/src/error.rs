@@ -331,8 +331,9 @@ impl std::error::Error for CurveError {}
 // The messages, worded like the JavaScript package's (`web/src/core/errors.ts` words the same
 // records itself, so the `.wasm` formats no floats).
 
-/// Formats a number the way JavaScript prints it for the common cases (`NaN`, `Infinity`,
-/// exponent notation for very large or very small magnitudes).
+/// Formats a number the way JavaScript's `String(number)` prints it (`NaN`, `Infinity`, `0` for
+/// −0, exponent notation with its sign for very large or very small magnitudes: `1e+300`,
+/// `1e-7`), so that these messages and `web/src/core/errors.ts`'s say the same.
 struct JsNumber(f64);
 
 impl fmt::Display for JsNumber {
@@ -342,8 +343,16 @@ impl fmt::Display for JsNumber {
             f.write_str("NaN")
         } else if v.is_infinite() {
             f.write_str(if v > 0.0 { "Infinity" } else { "-Infinity" })
-        } else if v != 0.0 && (v.abs() >= 1e21 || v.abs() < 1e-6) {
-            write!(f, "{v:e}")
+        } else if v == 0.0 {
+            f.write_str("0")
+        } else if v.abs() >= 1e21 || v.abs() < 1e-6 {
+            let text = format!("{v:e}");
+            match text.split_once('e') {
+                Some((mantissa, exponent)) if !exponent.starts_with('-') => {
+                    write!(f, "{mantissa}e+{exponent}")
+                }
+                _ => f.write_str(&text),
+            }
         } else {
             write!(f, "{v}")
         }
@@ -381,7 +390,10 @@ impl fmt::Display for CurveError {
                 min,
                 max,
             } => {
-                if value.is_finite() {
+                if min == -f64::MAX && max == f64::MAX {
+                    // Every finite number is in the domain (a scale).
+                    write!(f, "{name} must be a finite number, got {}", JsNumber(value))
+                } else if value.is_finite() {
                     write!(
                         f,
                         "{name} = {} is outside the domain [{}, {}]",
@@ -628,7 +640,7 @@ mod tests {
                     axis: Axis::X,
                     value: 1e305,
                 },
-                "points[2].x = 1e305 exceeds the largest accepted magnitude 1e300",
+                "points[2].x = 1e+305 exceeds the largest accepted magnitude 1e+300",
             ),
             (
                 CurveError::TooFewPoints {

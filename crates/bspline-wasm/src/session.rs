@@ -508,6 +508,175 @@ mod tests {
         );
     }
 
+    /// One error of every variant, and one more for each other branch of its wording (the
+    /// minimum of `TooFewPoints`, a closed or open join, the three ways a degree or a weight is
+    /// wrong, …). Integers and short decimals, so that Rust and JavaScript print them alike.
+    fn wording_samples() -> Vec<CurveError> {
+        let mut all = one_of_each();
+        all.extend([
+            E::TooFewPoints {
+                count: 2,
+                minimum: 3,
+            },
+            E::TooFewPoints {
+                count: 1,
+                minimum: 2,
+            },
+            E::TooFewPoints {
+                count: 0,
+                minimum: 1,
+            },
+            E::ParameterOutOfDomain {
+                name: "t",
+                value: -0.25,
+                min: 0.0,
+                max: 1.5,
+            },
+            E::ParameterOutOfDomain {
+                name: "u",
+                value: f64::NAN,
+                min: 0.0,
+                max: 3.0,
+            },
+            E::ParameterOutOfDomain {
+                name: "scale",
+                value: f64::INFINITY,
+                min: -f64::MAX,
+                max: f64::MAX,
+            },
+            E::IndexOutOfRange {
+                name: "k",
+                index: 5,
+                len: 3,
+            },
+            E::InvalidSampleCount {
+                value: 600_000,
+                max: 4_000_000,
+            },
+            E::JoinOutOfRange {
+                index: 7,
+                segments: 4,
+                closed: true,
+            },
+            E::JoinOutOfRange {
+                index: 0,
+                segments: 4,
+                closed: false,
+            },
+            E::TooManyPoints {
+                count: 1_000_001,
+                max: 1_000_000,
+            },
+            E::NotAnIndex {
+                name: "samples",
+                value: -1.0,
+            },
+            E::NotAnIndex {
+                name: "n",
+                value: f64::NEG_INFINITY,
+            },
+            E::PolygonTooLarge {
+                work: 3e9,
+                max: 1e8,
+            },
+            E::InvalidDegree {
+                degree: 33,
+                point_count: 40,
+            },
+            E::InvalidDegree {
+                degree: 3,
+                point_count: 2,
+            },
+            E::InvalidKnot {
+                index: 2,
+                value: -1e301,
+            },
+            E::InvalidKnot {
+                index: 3,
+                value: f64::INFINITY,
+            },
+            E::InvalidWeight {
+                index: 1,
+                value: f64::NAN,
+            },
+            E::InvalidWeight {
+                index: 2,
+                value: -0.5,
+            },
+            E::InvalidWeight {
+                index: 3,
+                value: 1e101,
+            },
+            E::InvalidWeight {
+                index: 4,
+                value: 1e-101,
+            },
+            E::DerivativeOverflow { order: 2, u: 0.125 },
+            E::TooFewDataPoints {
+                count: 2,
+                minimum: 3,
+            },
+            E::NonFiniteCoordinate {
+                index: 12,
+                axis: Axis::Y,
+            },
+        ]);
+        all
+    }
+
+    /// A record number in JSON: non-finite ones as the strings `"NaN"`, `"Infinity"`,
+    /// `"-Infinity"` (JSON has no such numbers; the Vitest test reads them back with `Number`).
+    fn json_number(v: f64) -> serde_json::Value {
+        if v.is_finite() {
+            serde_json::json!(v)
+        } else {
+            serde_json::json!(if v.is_nan() {
+                "NaN"
+            } else if v > 0.0 {
+                "Infinity"
+            } else {
+                "-Infinity"
+            })
+        }
+    }
+
+    /// `web/test/core/error-wording.json`: each sample's record as the bindings write it
+    /// (`[code, …numbers, kind]`) and its `Display` text. `web/test/core/error-wording.test.ts`
+    /// checks that `coreError` in `web/src/core/errors.ts` words every record the same.
+    #[test]
+    fn the_wording_file_is_current() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../web/test/core/error-wording.json"
+        );
+        let rows: Vec<serde_json::Value> = wording_samples()
+            .iter()
+            .map(|error| {
+                let (code, numbers) = error_record(error);
+                let kind = match error.kind() {
+                    ErrorKind::Type => 0.0,
+                    ErrorKind::Range => 1.0,
+                };
+                let mut record = vec![serde_json::json!(code)];
+                record.extend(numbers.iter().map(|&v| json_number(v)));
+                record.push(serde_json::json!(kind));
+                serde_json::json!({ "code": code, "record": record, "rust": error.to_string() })
+            })
+            .collect();
+        let text = serde_json::to_string_pretty(&rows).expect("serialisable") + "\n";
+        if std::env::var_os("UPDATE_WORDING").is_some() {
+            std::fs::write(path, &text).unwrap_or_else(|e| panic!("{path}: {e}"));
+            return;
+        }
+        let committed = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(
+            committed == text,
+            "{path} is not what the core's messages give; regenerate it with \
+             `UPDATE_WORDING=1 cargo test -p bspline-wasm` and run \
+             `npx vitest run web/test/core/error-wording.test.ts`"
+        );
+    }
+
     #[test]
     fn names_code_their_position() {
         for (code, name) in NAMES.iter().enumerate() {

@@ -45,7 +45,9 @@ function tooFew(count: number, minimum: number): string {
 }
 
 function outOfDomain(name: string, value: number, min: number, max: number): string {
-  if (name === "scale") return `scale must be a finite number, got ${value}`;
+  // Every finite number is in the domain (a scale): the domain says nothing.
+  if (min === -Number.MAX_VALUE && max === Number.MAX_VALUE)
+    return `${name} must be a finite number, got ${value}`;
   return Number.isFinite(value)
     ? `${name} = ${value} is outside the domain [${min}, ${max}]`
     : `${name} = ${value} is not a finite number (the domain is [${min}, ${max}])`;

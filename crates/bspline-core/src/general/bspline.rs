@@ -856,7 +856,7 @@ mod tests {
             ),
             (
                 &[1.0, 1e-101, 1.0],
-                "weights[1] = 1e-101 is outside the accepted range [1e-100, 1e100]",
+                "weights[1] = 1e-101 is outside the accepted range [1e-100, 1e+100]",
             ),
         ];
         for (w, message) in cases {

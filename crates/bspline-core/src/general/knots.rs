@@ -484,7 +484,7 @@ mod tests {
                 1,
                 2,
                 vec![0.0, 1.0, 2.0, 2e300],
-                "knots[3] = 2e300 exceeds the largest accepted magnitude 1e300",
+                "knots[3] = 2e+300 exceeds the largest accepted magnitude 1e+300",
             ),
             (
                 3,

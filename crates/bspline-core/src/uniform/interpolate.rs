@@ -462,8 +462,8 @@ mod tests {
         };
         assert_eq!(
             e.to_string(),
-            "the interpolating curve's control point 0 would have x = 5e300, beyond the \
-             largest accepted magnitude 1e300 (data coordinates up to 1.25e299 always fit)"
+            "the interpolating curve's control point 0 would have x = 5e+300, beyond the \
+             largest accepted magnitude 1e+300 (data coordinates up to 1.25e+299 always fit)"
         );
     }
 
