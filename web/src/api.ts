@@ -5,23 +5,9 @@
  */
 
 export { isReady, type WasmInput } from "./core/loader.js";
-export type {
-  BezierSegments,
-  CurveOptions,
-  JoinDerivatives,
-  JoinSide,
-  SampleMethod,
-  SampleOptions,
-  Vec2,
-  WeightsAtParameter,
-} from "./curve/bspline-curve.js";
-export {
-  BASIS_MATRIX,
-  BSplineCurve,
-  blendingDerivatives,
-  blendingFunctions,
-  sampleBezierOfPolygon,
-} from "./curve/bspline-curve.js";
+// The curve module exports just the package's curve API: the class, its option and result types
+// and the free functions (see curve/bspline-curve.ts).
+export * from "./curve/bspline-curve.js";
 export { clampedKnots, periodicKnots, uniformKnots } from "./curve/knots.js";
 export { MAX_POINT_COUNT } from "./curve/limits.js";
 export {

@@ -83,3 +83,25 @@ pub trait Curve {
     /// split into calls.
     fn sample_next(&self, cursor: &mut SampleCursor, out: &mut [f64]) -> usize;
 }
+
+/// A cursor at the start of a sampling of `curve` with `per_segment` steps in each segment
+/// (`parameters`: a table of the steps' local parameters, or empty): what both kinds of curve's
+/// `sample_cursor` make.
+///
+/// # Errors
+/// As [`Curve::sample_total`].
+pub(crate) fn start_sampling(
+    curve: &(impl Curve + ?Sized),
+    per_segment: usize,
+    method: SampleMethod,
+    parameters: Vec<f64>,
+) -> Result<SampleCursor, CurveError> {
+    let total = curve.sample_total(per_segment)?;
+    Ok(SampleCursor::new(
+        curve.segment_count(),
+        per_segment,
+        method,
+        total,
+        parameters,
+    ))
+}

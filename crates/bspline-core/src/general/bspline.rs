@@ -434,14 +434,7 @@ impl BSpline {
         per_segment: usize,
         method: SampleMethod,
     ) -> Result<SampleCursor, CurveError> {
-        let total = self.sample_total(per_segment)?;
-        Ok(SampleCursor::new(
-            self.segment_count(),
-            per_segment,
-            method,
-            total,
-            Vec::new(),
-        ))
+        crate::curve::start_sampling(self, per_segment, method, Vec::new())
     }
 
     /// Writes the next points of `cursor`'s sampling into `out` (interleaved, as many as fit and

@@ -106,7 +106,6 @@ impl UniformCubicBSpline {
         per_segment: usize,
         method: SampleMethod,
     ) -> Result<SampleCursor, CurveError> {
-        let total = self.sample_total(per_segment)?;
         let parameters = if method == SampleMethod::Direct && per_segment <= PARAMETER_TABLE_MAX {
             (0..per_segment)
                 .map(|j| j as f64 / per_segment as f64)
@@ -114,13 +113,7 @@ impl UniformCubicBSpline {
         } else {
             Vec::new()
         };
-        Ok(SampleCursor::new(
-            self.segment_count(),
-            per_segment,
-            method,
-            total,
-            parameters,
-        ))
+        crate::curve::start_sampling(self, per_segment, method, parameters)
     }
 
     /// Writes the next points of `cursor`'s sampling into `out` (interleaved `[x, y, …]`, as many
