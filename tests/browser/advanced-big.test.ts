@@ -9,13 +9,7 @@
 import { join } from "node:path";
 import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
-import {
-  collectErrors,
-  newPage,
-  ROOT,
-  startTestSite,
-  type TestSite,
-} from "./harness.js";
+import { collectErrors, newPage, ROOT, startTestSite, type TestSite } from "./harness.js";
 
 const site = {} as TestSite;
 const SHOTS = join(ROOT, "tests", ".tmp", "screenshots");

@@ -434,14 +434,7 @@ impl BSpline {
         per_segment: usize,
         method: SampleMethod,
     ) -> Result<SampleCursor, CurveError> {
-        let total = self.sample_total(per_segment)?;
-        Ok(SampleCursor::new(
-            self.segment_count(),
-            per_segment,
-            method,
-            total,
-            Vec::new(),
-        ))
+        crate::curve::start_sampling(self, per_segment, method, Vec::new())
     }
 
     /// Writes the next points of `cursor`'s sampling into `out` (interleaved, as many as fit and
@@ -856,7 +849,7 @@ mod tests {
             ),
             (
                 &[1.0, 1e-101, 1.0],
-                "weights[1] = 1e-101 is outside the accepted range [1e-100, 1e100]",
+                "weights[1] = 1e-101 is outside the accepted range [1e-100, 1e+100]",
             ),
         ];
         for (w, message) in cases {

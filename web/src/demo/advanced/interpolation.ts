@@ -5,11 +5,12 @@
  * point). "Use these control points" keeps the same curve as a B-spline of its control points.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import { subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
 import { fmt, h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
-import { say } from "./strings.js";
 
 /** The table lists this many data points at most (#20: one row each made 10,000 points slow). */
 export const MAX_TABLE_ROWS = 200;
@@ -33,11 +34,11 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     "label",
     { class: "check", for: "interpolate-checkbox" },
     box,
-    ` ${say("advanced.interp.toggle")}`,
+    ` ${t("advanced.interp.toggle")}`,
   );
   const summary = h("p", { class: "readout", "aria-live": "polite" });
   const table = h("table", { class: "adv-table" });
-  const use = h("button", { type: "button", text: say("advanced.interp.use") });
+  const use = h("button", { type: "button", text: t("advanced.interp.use") });
   const status = h("p", { class: "adv-status", role: "status" });
   const details = h(
     "div",
@@ -55,7 +56,7 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     setDisabled(use, !on || !curve);
     if (!on) return;
     if (!curve) {
-      summary.textContent = say("advanced.interp.tooFew");
+      summary.textContent = t("advanced.interp.tooFew");
       table.replaceChildren();
       return;
     }
@@ -63,7 +64,7 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     const d = dataDistances(figure.points, control);
     const max = d.reduce((a, b) => Math.max(a, b), 0);
     const mean = d.reduce((a, b) => a + b, 0) / d.length;
-    summary.textContent = say("advanced.interp.summary", {
+    summary.textContent = t("advanced.interp.summary", {
       data: String(d.length),
       control: String(control.length / 2),
       max: fmt(max, 1),
@@ -77,9 +78,9 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
         h(
           "tr",
           {},
-          h("th", { scope: "col", text: say("advanced.interp.data") }),
-          h("th", { scope: "col", text: say("advanced.interp.control") }),
-          h("th", { scope: "col", text: say("advanced.interp.distance") }),
+          h("th", { scope: "col", text: t("advanced.interp.data") }),
+          h("th", { scope: "col", text: t("advanced.interp.control") }),
+          h("th", { scope: "col", text: t("advanced.interp.distance") }),
         ),
       ),
       h(
@@ -103,7 +104,7 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
                 { class: "adv-more" },
                 h("td", {
                   colspan: "3",
-                  text: say("advanced.interp.more", {
+                  text: t("advanced.interp.more", {
                     count: String(d.length - MAX_TABLE_ROWS),
                     shown: String(MAX_TABLE_ROWS),
                   }),
@@ -126,12 +127,12 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     for (let j = 0; j < flat.length; j += 2) points.push({ x: flat[j], y: flat[j + 1] });
     // The same curve: the notes' uniform cubic curve of the interpolation's control points.
     figure.setSpline(null, { points });
-    status.textContent = say("advanced.interp.used", { count: String(points.length) });
+    status.textContent = t("advanced.interp.used", { count: String(points.length) });
   });
   const element = titledSection(
     "advanced.interp.heading",
     toggle,
-    h("p", { class: "caption", text: say("advanced.interp.caption") }),
+    h("p", { class: "caption", text: t("advanced.interp.caption") }),
     details,
     status,
   );

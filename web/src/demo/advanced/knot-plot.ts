@@ -5,6 +5,8 @@
  * (knot-editor.ts) owns the handles, the keyboard and the pointer.
  * @module
  */
+
+import { t } from "../../i18n/demo-translator.js";
 import { subscript } from "../../model/model.js";
 import {
   drawPlot,
@@ -18,7 +20,6 @@ import { isDark } from "../page/theme-choice.js";
 import { BlendingPanel } from "../panels/blending-panel.js";
 import { fmt } from "../panels/markup.js";
 import { type BasisPiece, basisPieces, nonEmptySpans } from "./basis.js";
-import { say } from "./strings.js";
 
 /** Height of the knot number line under the plot (CSS px). */
 export const LINE_HEIGHT = 56;
@@ -130,9 +131,9 @@ export class KnotPlot {
     this.#drawLine(ctx, model, range, w, s.x, theme.text, theme.background);
     this.#canvas.setAttribute(
       "aria-label",
-      say("advanced.knots.plot", {
+      t("advanced.knots.plot", {
         degree: String(p),
-        knots: knotList(knots, say("number.listSeparator")),
+        knots: knotList(knots, t("number.listSeparator")),
       }),
     );
     return this.note(model, w);
@@ -160,7 +161,7 @@ export class KnotPlot {
     const { stride } = KnotPlot.drawn(model, w);
     if (stride === 1) return "";
     const n = model.knots.length - model.degree - 1;
-    return say("advanced.knots.some", {
+    return t("advanced.knots.some", {
       stride: String(stride),
       count: String(n),
       last: `N${subscript(stride)}`,

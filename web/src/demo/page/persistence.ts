@@ -8,7 +8,7 @@
  * starts from the defaults (and lesson 1). A link that names no lesson keeps the work and says so.
  * @module
  */
-import { say } from "../advanced/strings.js";
+import { t } from "../../i18n/demo-translator.js";
 import { findLesson, readLink } from "./deep-link.js";
 import {
   cut,
@@ -116,7 +116,7 @@ export function initialState(hash = location.hash): Start {
   const ignored = link.keys.filter((k) => !WITHOUT_POINTS.has(k));
   if (ignored.length) {
     const keys = ignored.slice(0, 5).map((k) => `${cut(k)}=`);
-    problems.push(say("demo.state.withoutPoints", { keys: keys.join(", ") }));
+    problems.push(t("demo.state.withoutPoints", { keys: keys.join(", ") }));
   }
   if (link.state.locale !== undefined) base.locale = link.state.locale;
   const summary = readLink(hash);

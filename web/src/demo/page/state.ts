@@ -12,7 +12,7 @@
  * `deg`, `k`, `w`, `ip` (see advanced/state.ts).
  * @module
  */
-import { isLocale, type Locale } from "../../i18n/demo-translator.js";
+import { isLocale, type Locale, t } from "../../i18n/demo-translator.js";
 import { SEVEN_POINTS } from "../../lessons/catalogue.js";
 import {
   DEFAULT_LAYERS,
@@ -28,7 +28,6 @@ import {
   readAdvancedKey,
   splineLimitProblems,
 } from "../advanced/state.js";
-import { say } from "../advanced/strings.js";
 import {
   knotSpansOk,
   MAX_COORDINATE,
@@ -113,14 +112,14 @@ function round(v: number, digits: number): string {
 export function limitProblems(s: DemoState): string[] {
   const problems: string[] = [];
   if (s.points.length > MAX_POINTS) {
-    problems.push(say("demo.state.tooMany", { count: s.points.length, max: MAX_POINTS }));
+    problems.push(t("demo.state.tooMany", { count: s.points.length, max: MAX_POINTS }));
   }
   // What the link holds is the rounded coordinate.
   const inRange = (v: number) =>
     Number.isFinite(v) && Math.abs(Number(round(v, 1))) <= MAX_COORDINATE;
   const far = s.points.findIndex((p) => !inRange(p.x) || !inRange(p.y));
-  if (far >= 0) problems.push(say("demo.state.far", { index: far, max: MAX_COORDINATE }));
-  if (s.points.length === 0) problems.push(say("demo.state.noPoints"));
+  if (far >= 0) problems.push(t("demo.state.far", { index: far, max: MAX_COORDINATE }));
+  if (s.points.length === 0) problems.push(t("demo.state.noPoints"));
   problems.push(...splineLimitProblems(s.spline));
   if (s.spline?.knots && !knotSpansOk(s.spline.knots)) problems.push(knotSpansProblem());
   return problems;
@@ -179,8 +178,8 @@ export function parsePoints(text: string): WorldPoint[] | undefined {
   return out;
 }
 
-const pointsProblem = () => say("demo.state.points", { max: MAX_COORDINATE, count: MAX_POINTS });
-const knotSpansProblem = () => say("demo.state.knotSpans", { min: String(MIN_KNOT_SPAN) });
+const pointsProblem = () => t("demo.state.points", { max: MAX_COORDINATE, count: MAX_POINTS });
+const knotSpansProblem = () => t("demo.state.knotSpans", { min: String(MIN_KNOT_SPAN) });
 
 /** A lesson number from 1 → its index; anything else → undefined (the default way to read `lesson`). */
 export function lessonNumber(value: string): number | undefined {
@@ -230,7 +229,7 @@ export function readState(hash: string, options: ReadOptions = {}): ReadState {
   const text = hash.startsWith("#") ? hash.slice(1) : hash;
   if (text === "") return out;
   const bad = (key: string, value: string) =>
-    problems.push(say("demo.state.field", { key: cut(key), value: JSON.stringify(cut(value)) }));
+    problems.push(t("demo.state.field", { key: cut(key), value: JSON.stringify(cut(value)) }));
   const refuse = (problem: string) => {
     if (out.points !== "refused") problems.push(problem);
     out.points = "refused";
@@ -246,7 +245,7 @@ export function readState(hash: string, options: ReadOptions = {}): ReadState {
   for (const [key, count] of counts) {
     if (count < 2) continue;
     if (key === "p") refuse(pointsProblem());
-    problems.push(say("demo.state.repeated", { key: JSON.stringify(cut(key)), count }));
+    problems.push(t("demo.state.repeated", { key: JSON.stringify(cut(key)), count }));
   }
   out.keys = [...counts.keys()].filter((k) => k !== "");
   for (const part of parts) {
@@ -263,7 +262,7 @@ export function readState(hash: string, options: ReadOptions = {}): ReadState {
       value = decodeURIComponent(part.slice(eq + 1));
     } catch {
       if (key === "p") refuse(pointsProblem());
-      else problems.push(say("demo.state.encoding", { key: cut(key) }));
+      else problems.push(t("demo.state.encoding", { key: cut(key) }));
       continue;
     }
     switch (key) {
