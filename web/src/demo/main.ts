@@ -291,7 +291,10 @@ function listen(app: DemoApp, panels: Panels): void {
   figure.addEventListener("historychange", () => toolbar.refreshButtons());
   figure.addEventListener("parameterchange", (e) => {
     const u = (e as CustomEvent<{ u: number }>).detail?.u;
-    if (typeof u === "number" && Math.abs(u - player.u) > 1e-9) player.set(u);
+    if (typeof u === "number" && Math.abs(u - player.u) > 1e-9) {
+      player.set(u); // the reader dragged Q(u) or moved it with the figure's keys
+      app.activity("parameter");
+    }
   });
   // Text fields keep their own undo; from anywhere else (buttons, sliders, selects, check
   // boxes) the figure's undo shortcut undoes the last edit of the figure.

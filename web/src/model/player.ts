@@ -15,6 +15,19 @@ export const browserScheduler: Scheduler = {
   cancel: (id) => cancelAnimationFrame(id),
 };
 
+/**
+ * The next multiple of `step` after `u` in `direction` (±1): from 1.5 with a step of 1, 2 forward
+ * and 1 back; from a multiple, the one after it. Rounded to the grid (no 0.30000000000000004).
+ */
+export function nextOnGrid(u: number, step: number, direction: number): number {
+  if (!(step > 0)) return u;
+  const k = u / step;
+  const near = Math.abs(k - Math.round(k)) < 1e-9;
+  const base = near ? Math.round(k) : direction > 0 ? Math.floor(k) : Math.ceil(k);
+  const next = base + Math.sign(direction);
+  return Math.round(next * step * 1e9) / 1e9;
+}
+
 export class Player {
   #u = 0;
   #domain = 0;
@@ -59,13 +72,16 @@ export class Player {
     this.#onChange(v, "set");
   }
 
-  /** Moves by `direction` steps, wrapping around the ends like playback does. */
+  /**
+   * Moves to the next multiple of the step in `direction` (±1), wrapping around the ends like
+   * playback does: with a step of 1 (a segment) it lands on the next knot from anywhere.
+   */
   stepBy(direction: number): void {
     if (this.#domain <= 0) {
       this.set(0);
       return;
     }
-    let u = this.#u + direction * this.step;
+    let u = nextOnGrid(this.#u, this.step, direction);
     if (u > this.#domain + 1e-9) u = 0;
     else if (u < -1e-9) u = this.#domain;
     this.set(u);

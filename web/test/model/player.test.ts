@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { Player, type Scheduler } from "../../src/model/player.js";
+import { nextOnGrid, Player, type Scheduler } from "../../src/model/player.js";
 
 function manualScheduler() {
   const pending = new Map<number, (t: number) => void>();
@@ -76,5 +76,22 @@ describe("Player", () => {
     expect(p.u).toBe(1);
     p.setDomain(0.5);
     expect(p.u).toBe(0.5);
+  });
+
+  it("steps land on the grid of the step: a step of 1 goes from anywhere to the next knot", () => {
+    const p = new Player({ scheduler: manualScheduler().scheduler, onChange: () => {} });
+    p.setDomain(4);
+    p.step = 1;
+    p.set(1.5);
+    p.stepBy(1);
+    expect(p.u).toBe(2);
+    p.set(1.5);
+    p.stepBy(-1);
+    expect(p.u).toBe(1);
+    p.step = 0.1;
+    p.set(0.2);
+    p.stepBy(1);
+    expect(p.u).toBe(0.3);
+    expect(nextOnGrid(0.30000000000000004, 0.1, 1)).toBe(0.4);
   });
 });

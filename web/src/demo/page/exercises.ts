@@ -30,6 +30,12 @@ export interface ExerciseState extends Shape {
   selection: Selection;
   /** The global parameter u of the cursor. */
   parameter: number;
+  /**
+   * Whether the reader put the cursor at `parameter` since the lesson opened (the slider, its
+   * keys, the step buttons, dragging Q(u)) and no animation has moved it since: false for the
+   * lesson's own u and while Play runs, so that watching is never credited.
+   */
+  parameterChosen: boolean;
   sampleStep: number;
   samplesPerSegment: number;
   sampleMethod: SampleMethod;
@@ -99,7 +105,7 @@ const near = (a: readonly number[], b: WorldPoint, tolerance = 0.5) =>
 
 /** The weights at the cursor, or undefined without a curve. */
 function weights(s: ExerciseState): number[] | undefined {
-  if (!s.curve || s.curve.segmentCount === 0) return undefined;
+  if (!s.parameterChosen || !s.curve || s.curve.segmentCount === 0) return undefined;
   return s.curve.weightsAt(Math.min(s.parameter, s.curve.segmentCount)).weights;
 }
 
@@ -185,7 +191,7 @@ export const EXERCISES: Readonly<Record<string, readonly Exercise[]>> = Object.f
           { value: "halves", text: "exercise.blending.knot.halves" },
         ],
       },
-      check: (s) => s.answer === "141" && onKnot(s.parameter),
+      check: (s) => s.answer === "141" && s.parameterChosen && onKnot(s.parameter),
     },
   ],
   plotting: [

@@ -138,6 +138,8 @@ export class ExerciseSession {
   start: Shape = { points: [], closed: false };
   lastEdit: ExerciseState["lastEdit"];
   activities = new Set<string>();
+  /** The reader set u since the lesson opened, and no animation moved it since. */
+  parameterChosen = false;
   readonly answers = new Map<string, string>();
   #current: Shape = { points: [], closed: false };
 
@@ -147,7 +149,8 @@ export class ExerciseSession {
     this.#current = copyShape(shape);
     this.lastEdit = undefined;
     this.activities = new Set();
-    this.answers.clear();
+    this.parameterChosen = false;
+    // The answers typed stay: they belong to the list shown, which a variant does not rebuild.
   }
 
   /** An edit of the figure, which now is `shape` ("lesson": a lesson was loaded). */
@@ -164,11 +167,12 @@ export class ExerciseSession {
 
 /** The figure's state for the checkers. */
 function exerciseState(
-  figure: DemoApp["figure"],
+  { figure, player }: Pick<DemoApp, "figure" | "player">,
   session: ExerciseSession,
   answer: string,
 ): ExerciseState {
   return {
+    parameterChosen: session.parameterChosen && !player.playing,
     points: figure.points,
     closed: figure.closed,
     curve: uniformCurve(figure), // the checkers ask the notes' curve (none in advanced mode)
@@ -251,10 +255,12 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
     if (item) markItem(item, isDone);
   };
   const check = () => {
+    // A lesson being opened: its list and session start with the panel's refresh.
+    if (shown !== app.lesson) return;
     const solved = exercises().filter((e) => {
       if (done.has(e.id)) return false;
       try {
-        return e.check(exerciseState(figure, session, session.answers.get(e.id) ?? ""));
+        return e.check(exerciseState(app, session, session.answers.get(e.id) ?? ""));
       } catch {
         return false; // a checker never breaks the page
       }
@@ -270,6 +276,7 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
   };
   const render = () => {
     section.hidden = exercises().length === 0;
+    session.answers.clear(); // new fields, empty
     items = renderList(list, exercises(), (e, value) => {
       session.answers.set(e.id, value);
       check();
@@ -282,7 +289,12 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
     session.edited((ev as CustomEvent<{ kind: string }>).detail?.kind ?? "", figure);
     check();
   });
-  for (const type of ["selectionchange", "parameterchange"]) figure.addEventListener(type, check);
+  figure.addEventListener("selectionchange", check);
+  figure.addEventListener("parameterchange", () => {
+    // The animation moved the cursor: where it is now is not the reader's choice.
+    if (app.player.playing) session.parameterChosen = false;
+    check();
+  });
   reset.addEventListener("click", () => {
     for (const e of exercises()) done.delete(e.id);
     saveProgress(storage(), done);
@@ -304,7 +316,8 @@ export function mountExercisePanel(app: DemoApp): ExercisePanel {
       render();
     },
     activity(name) {
-      session.activities.add(name);
+      if (name === "parameter") session.parameterChosen = true;
+      else session.activities.add(name);
       check();
     },
   };

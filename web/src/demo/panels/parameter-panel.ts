@@ -7,6 +7,7 @@
 
 import type { WeightsAtParameter } from "../../index.js";
 import { BLENDING_FUNCTIONS, subscript } from "../../model/model.js";
+import { nextOnGrid } from "../../model/player.js";
 import type { DemoApp } from "../app.js";
 import { t } from "../page/locale.js";
 import { isDark } from "../page/theme.js";
@@ -29,17 +30,20 @@ function relabelSteps(select: HTMLSelectElement): void {
   }
 }
 
-/** Arrow keys move u by the chosen Step (the slider's own step, 0.001, is for dragging). */
-function keyDelta(key: string, step: number): number | undefined {
-  const delta: Record<string, number> = {
-    ArrowRight: step,
-    ArrowUp: step,
-    ArrowLeft: -step,
-    ArrowDown: -step,
-    PageUp: 1,
-    PageDown: -1,
+/**
+ * Arrow keys move u to the next multiple of the chosen Step (the slider's own step, 0.001, is for
+ * dragging), Page Up / Page Down to the next knot (a whole u); the direction and the grid.
+ */
+function keyStep(key: string, step: number): { direction: number; step: number } | undefined {
+  const steps: Record<string, { direction: number; step: number }> = {
+    ArrowRight: { direction: 1, step },
+    ArrowUp: { direction: 1, step },
+    ArrowLeft: { direction: -1, step },
+    ArrowDown: { direction: -1, step },
+    PageUp: { direction: 1, step: 1 },
+    PageDown: { direction: -1, step: 1 },
   };
-  return delta[key];
+  return steps[key];
 }
 
 function mountPlayerControls(app: DemoApp, input: HTMLInputElement): void {
@@ -56,6 +60,7 @@ function mountPlayerControls(app: DemoApp, input: HTMLInputElement): void {
     byId(id).addEventListener("click", () => {
       player.pause();
       player.stepBy(direction);
+      app.activity("parameter");
       app.save();
     });
   }
@@ -70,16 +75,18 @@ function mountPlayerControls(app: DemoApp, input: HTMLInputElement): void {
   });
   // Page Up / Page Down move by a whole segment; Home / End work natively.
   input.addEventListener("keydown", (e) => {
-    const d = keyDelta(e.key, player.step);
-    if (d === undefined || e.altKey || e.ctrlKey || e.metaKey) return;
+    const k = keyStep(e.key, player.step);
+    if (k === undefined || e.altKey || e.ctrlKey || e.metaKey) return;
     e.preventDefault();
     player.pause();
-    player.set(Math.round((player.u + d) / 1e-9) * 1e-9);
+    player.set(nextOnGrid(player.u, k.step, k.direction));
+    app.activity("parameter");
     app.save();
   });
   input.addEventListener("input", () => {
     player.pause();
     player.set(Number(input.value));
+    app.activity("parameter");
     app.save();
   });
 }

@@ -149,7 +149,7 @@ export const demoDeClassroom: Readonly<Record<DemoClassroomKey, string>> = {
   "exercise.matrix.pull.task":
     "Zeigen Sie die Gewichte des Knotens und ziehen Sie den Kontrollpunkt, der viermal so stark zieht.",
   "exercise.matrix.pull.hint":
-    "Aktivieren Sie „Die Gewichte … des Knotens zeigen“ im Herleitungsfeld. Für das gewählte Segment Q₄ (i = 4) ist es Pᵢ₋₂.",
+    "Aktivieren Sie „Die Gewichte 1/6, 4/6, 1/6 des Knotens in der Figur zeigen“ im Herleitungsfeld. Für das gewählte Segment Q₄ (i = 4) ist es Pᵢ₋₂.",
   "exercise.matrix.pull.done":
     "Der Knoten hat sich um 4/6 des Wegs von Pᵢ₋₂ bewegt: das mittlere Gewicht von 1, 4, 1.",
   "exercise.blending.equal.task": "Finden Sie ein t, bei dem Bᵢ₋₂ und Bᵢ₋₁ gleich sind.",
@@ -160,7 +160,7 @@ export const demoDeClassroom: Readonly<Record<DemoClassroomKey, string>> = {
   "exercise.blending.knot.task":
     "Setzen Sie den Cursor genau auf einen Knoten. Welche Gewichte bekommen die vier Punkte dort?",
   "exercise.blending.knot.hint":
-    "Stellen Sie die Schrittweite auf „1 (ein Segment)“ und drücken Sie Schritt ▶, oder Bild ab auf dem Schieberegler.",
+    "Stellen Sie „Schrittweite Δu“ auf „1 (ein Segment)“ und drücken Sie „Vor ▶“ (oder Bild auf auf dem Parameter-Schieberegler): u geht zum nächsten Knoten. Lesen Sie dann die Gewichte ab.",
   "exercise.blending.knot.label": "Die Gewichte an einem Knoten",
   "exercise.blending.knot.quarters": "1/4, 1/4, 1/4, 1/4",
   "exercise.blending.knot.141": "1/6, 4/6, 1/6, 0",
@@ -193,7 +193,7 @@ export const demoDeClassroom: Readonly<Record<DemoClassroomKey, string>> = {
     "Eine geschlossene Kurve mit n Punkten hat n Segmente: Die Indizes laufen im Kreis.",
   "exercise.closed.three.task": "Bilden Sie eine geschlossene Kurve aus nur drei Kontrollpunkten.",
   "exercise.closed.three.hint":
-    "Wählen Sie bei eingeschalteter „Geschlossener Kurve“ Punkte aus und löschen Sie sie, bis drei übrig sind.",
+    "Schalten Sie „Geschlossene Kurve“ ein, wählen Sie Punkte aus und löschen Sie sie, bis drei übrig sind.",
   "exercise.closed.three.done":
     "Drei Punkte sind das Minimum für eine geschlossene Kurve: drei Segmente.",
   "exercise.interpolation.through.task":
@@ -204,7 +204,7 @@ export const demoDeClassroom: Readonly<Record<DemoClassroomKey, string>> = {
   "exercise.interpolation.ends.task":
     "Lassen Sie die Kurve bei P₀ beginnen und beim letzten Punkt enden.",
   "exercise.interpolation.ends.hint":
-    "„Enden einspannen“ verdreifacht den ersten und den letzten Punkt.",
+    "„Enden klemmen“ verdreifacht den ersten und den letzten Punkt.",
   "exercise.interpolation.ends.done":
     "Eingespannt: Jedes Ende ist ein dreifacher Punkt, also erreicht die Kurve es.",
   "exercise.properties.hull.task":
@@ -221,7 +221,7 @@ export const demoDeClassroom: Readonly<Record<DemoClassroomKey, string>> = {
   "exercise.properties.affine.task":
     "Wenden Sie eine affine Abbildung auf die Punkte an und prüfen Sie, dass die Kurve mit ihnen abgebildet wird.",
   "exercise.properties.affine.hint":
-    "Bewegen Sie einen Schieberegler im Feld Affine Invarianz, vergleichen Sie die beiden Kurven und drücken Sie dann „Auf die Figur anwenden“.",
+    "Bewegen Sie einen Schieberegler im Feld Affine Invarianz, vergleichen Sie die beiden Kurven und drücken Sie dann „Auf die Abbildung anwenden“.",
   "exercise.properties.affine.done":
     "Die Kurve der bewegten Punkte ist die bewegte Kurve: Die Gewichte hängen nicht davon ab, wo die Punkte liegen.",
   "exercise.bezier.degree.task":
@@ -242,7 +242,7 @@ export const demoDeClassroom: Readonly<Record<DemoClassroomKey, string>> = {
     "Die Bézierkurve: Jeder Punkt gewichtet die ganze Kurve. Der B-Spline bewegt sich nur in den vier Segmenten von P₃.",
   "exercise.circle.radius.task": "Wie weit ist jeder Punkt dieser Kurve vom Mittelpunkt entfernt?",
   "exercise.circle.radius.hint":
-    "Drücken Sie Abspielen und beobachten Sie den Abstand, oder vergleichen Sie die Kurve mit dem Kreis durch ihren ersten Punkt.",
+    "Der Mittelpunkt ist (320; 180). Bewegen Sie den Parameter-Schieberegler und lesen Sie Q in der Anzeige darunter ab: Rechnen Sie √((x − 320)² + (y − 180)²) bei mehreren u aus und vergleichen Sie.",
   "exercise.circle.radius.label": "Jeder Punkt der Kurve ist",
   "exercise.circle.radius.nearly": "fast, aber nicht genau, gleich weit entfernt",
   "exercise.circle.radius.same": "genau gleich weit entfernt: Es ist ein Kreis",

@@ -152,7 +152,7 @@ export const demoEnClassroom = {
   "exercise.blending.knot.task":
     "Put the cursor exactly on a knot. Which weights do the four points get there?",
   "exercise.blending.knot.hint":
-    "Set the step to “1 (a segment)” and press Step ▶, or press Page Down on the slider.",
+    "Set “Step size Δu” to “1 (a segment)” and press “Forward ▶” (or Page Up on the parameter slider): u goes to the next knot. Then read the weights list.",
   "exercise.blending.knot.label": "The weights at a knot",
   "exercise.blending.knot.quarters": "1/4, 1/4, 1/4, 1/4",
   "exercise.blending.knot.141": "1/6, 4/6, 1/6, 0",
@@ -227,7 +227,7 @@ export const demoEnClassroom = {
     "The Bézier curve: every point weights the whole curve. The B-spline moves only in the four segments of P₃.",
   "exercise.circle.radius.task": "How far from the centre is each point of this curve?",
   "exercise.circle.radius.hint":
-    "Press Play and watch the distance, or compare the curve with the circle drawn through its first point.",
+    "The centre is (320, 180). Move the parameter slider and read Q in the readout under it: work out √((x − 320)² + (y − 180)²) at several u and compare.",
   "exercise.circle.radius.label": "Each point of the curve is",
   "exercise.circle.radius.nearly": "nearly, but not exactly, the same distance away",
   "exercise.circle.radius.same": "exactly the same distance away: it is a circle",

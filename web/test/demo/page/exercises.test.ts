@@ -38,6 +38,7 @@ function state(points: WorldPoint[], changes: Partial<ExerciseState> = {}): Exer
     layers: { ...DEFAULT_LAYERS },
     selection: null,
     parameter: 0,
+    parameterChosen: true,
     sampleStep: 0.05,
     samplesPerSegment: 20,
     sampleMethod: "direct",
@@ -130,10 +131,15 @@ describe("exercises", () => {
     expect(equal.check(state(SEVEN, { parameter: 2.5 }))).toBe(true);
     expect(equal.check(state(SEVEN, { parameter: 1.3 }))).toBe(false);
     expect(equal.check(state(SEVEN, { parameter: 1 }))).toBe(false);
+    // Where the lesson or the animation put the cursor is not the reader's answer (issue 19).
+    expect(equal.check(state(SEVEN, { parameter: 1.5, parameterChosen: false }))).toBe(false);
     const knot = find("blending.knot");
     expect(knot.check(state(SEVEN, { parameter: 2, answer: "141" }))).toBe(true);
     expect(knot.check(state(SEVEN, { parameter: 2.4, answer: "141" }))).toBe(false);
     expect(knot.check(state(SEVEN, { parameter: 2, answer: "quarters" }))).toBe(false);
+    expect(knot.check(state(SEVEN, { parameter: 0, answer: "141", parameterChosen: false }))).toBe(
+      false,
+    );
   });
 
   it("plotting: two lines per segment; the notes' loop runs 20 times; forward differences", () => {
@@ -226,6 +232,28 @@ describe("exercises", () => {
       false,
     );
     expect(weight.check(state(SEVEN))).toBe(false);
+  });
+
+  it("no exercise is done by its lesson's own opening figure, before the reader does anything", () => {
+    for (const lesson of LESSONS) {
+      const c = lesson.config;
+      const curve = c.spline ? undefined : new BSplineCurve(c.points, { closed: c.closed });
+      for (const e of EXERCISES[lesson.id] ?? []) {
+        const opening = state(c.points, {
+          closed: c.closed,
+          curve,
+          layers: c.layers,
+          selection: c.selection,
+          parameter: c.parameter ?? 0,
+          parameterChosen: false,
+          sampleStep: c.sampleStep ?? 0.05,
+          samplesPerSegment: Math.round(1 / (c.sampleStep ?? 0.05)),
+          sampleMethod: c.sampleMethod ?? "direct",
+          weights: c.spline?.weights ? [...c.spline.weights] : null,
+        });
+        expect(e.check(opening), `${lesson.id}: ${e.id}`).toBe(false);
+      }
+    }
   });
 
   it("progress survives storage, and damaged storage counts as none", () => {
