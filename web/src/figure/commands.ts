@@ -6,9 +6,12 @@
  * @module
  */
 import { focusAfterDelete } from "./edits.js";
-import { showPrintCopy } from "./export.js";
+import { type PrintSketch, showPrintCopy } from "./export.js";
 import type { FigureCallbacks } from "./hosts.js";
+import { RENDER_SIZES } from "./layers/sizes.js";
 import type { FigureParts } from "./parts.js";
+import { sketchPathData } from "./print-sketch.js";
+import { Viewport } from "./viewport.js";
 
 /** `Figure.deletePoint`: never throws; the focus stays on a handle next to the deleted one. */
 export function deletePoint(p: FigureParts, i: number): void {
@@ -45,9 +48,33 @@ export function showReadOnly(p: FigureParts, readOnly: boolean): void {
   }
 }
 
-/** `Figure.setPrinting`: draws, then shows (or removes) the vector copy of `figure`. */
+/**
+ * `Figure.setPrinting`: draws, then shows (or removes) the vector copy of `figure`. Before the
+ * core has loaded, the copy of the notes' curve gets the curve sketched in plain arithmetic
+ * (print-sketch.ts): a printout never lacks its curve (the host sets the copy again once the
+ * core is there).
+ */
 export function setPrinting(p: FigureParts, figure: FigureCallbacks, printing: boolean): void {
   if (p.destroyed) return;
   p.view.draw();
-  showPrintCopy(p.root, printing ? figure.toSVG({ background: "light" }) : undefined);
+  if (!printing) {
+    showPrintCopy(p.root, undefined);
+    return;
+  }
+  showPrintCopy(p.root, figure.toSVG({ background: "light" }), curveSketch(p));
+}
+
+/** The curve of the copy while there is no live curve, for the notes' uniform cubic curve. */
+function curveSketch(p: FigureParts): PrintSketch | undefined {
+  const s = p.doc.spline;
+  const notes = s.degree === 3 && !s.knots && !s.weights && !s.interpolate;
+  if (p.doc.curve || !notes || !p.display.layers.curve) return undefined;
+  const source = p.exportSource("", { background: "light" });
+  const vp = new Viewport({
+    worldWidth: source.width,
+    worldHeight: source.height,
+    window: source.window,
+  });
+  const d = sketchPathData(p.doc.points, p.doc.closed, (q) => vp.toScreen(q));
+  return d ? { d, stroke: source.theme.curve, width: RENDER_SIZES.curveWidth } : undefined;
 }

@@ -75,7 +75,11 @@ export const PRINT_COPY_CLASS = "bspline-figure__print";
  * an earlier one; `undefined` removes it. Parsed as XML and imported: no markup is injected as
  * HTML, and the SVG uses presentation attributes only, so a strict CSP allows it.
  */
-export function showPrintCopy(root: HTMLElement, svg: string | undefined): void {
+export function showPrintCopy(
+  root: HTMLElement,
+  svg: string | undefined,
+  sketch?: PrintSketch,
+): void {
   root.querySelector(`:scope > .${PRINT_COPY_CLASS}`)?.remove();
   if (svg === undefined) return;
   const doc = root.ownerDocument;
@@ -86,7 +90,28 @@ export function showPrintCopy(root: HTMLElement, svg: string | undefined): void 
   copy.setAttribute("aria-hidden", "true");
   copy.removeAttribute("width");
   copy.removeAttribute("height");
+  if (sketch) {
+    // Over the background, under everything else (the polygon, the points, the labels).
+    const path = doc.createElementNS(SVG_NS, "path");
+    path.setAttribute("d", sketch.d);
+    path.setAttribute("fill", "none");
+    path.setAttribute("stroke", sketch.stroke);
+    path.setAttribute("stroke-width", String(sketch.width));
+    path.setAttribute("stroke-linecap", "round");
+    path.setAttribute("data-sketch", "");
+    const first = [...copy.children].find((c) => c.localName !== "title" && c.localName !== "rect");
+    copy.insertBefore(path, first ?? null);
+  }
   root.prepend(copy);
+}
+
+const SVG_NS = "http://www.w3.org/2000/svg";
+
+/** The curve of a print copy made before the core loaded: SVG path data and its stroke. */
+export interface PrintSketch {
+  d: string;
+  stroke: string;
+  width: number;
 }
 
 /** The figure as a PNG at `scale` × the design size, drawn on a canvas of `doc`. */
