@@ -19,6 +19,11 @@ export interface DemoApp {
   refreshAll(): void;
   /** Redraws what depends on u (readout, weights, blending plots, join). */
   showParameter(): void;
+  /**
+   * A lesson was opened (or came back with undo): every panel drops what it showed on the figure
+   * for the figure before (the shifted d, the knot's weights, the notes' loop, an affine preview).
+   */
+  lessonOpened(): void;
   /** Sets the layer check boxes and the sampling controls from the figure. */
   syncControls(): void;
   /** Redraws what depends on the sample step δ and the method (plotting panels). */

@@ -56,7 +56,7 @@ interface Panels {
   parameter: ParameterPanel;
   selection: SelectionPanel;
   layers: LayersPanel;
-  affine: { refresh(): void };
+  affine: { refresh(): void; reset(): void };
   lessons: LessonPanel;
   bruteForce: BruteForcePanel;
   differences: DifferencesPanel;
@@ -182,6 +182,12 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       p.advanced.showParameter();
     },
     syncControls: () => panels().layers.sync(),
+    lessonOpened: () => {
+      const p = panels();
+      p.derivation.reset();
+      p.bruteForce.reset();
+      p.affine.reset();
+    },
   };
   return app;
 }

@@ -7,6 +7,7 @@
  */
 import { subscript } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
+import { fitAfter } from "../maths/fit.js";
 import { fmt, h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
 import { say } from "./strings.js";
@@ -106,7 +107,11 @@ export function mountInterpolation(app: DemoApp): { element: HTMLElement; refres
     for (let j = 0; j < flat.length; j += 2) points.push({ x: flat[j], y: flat[j + 1] });
     // The same curve: the notes' uniform cubic curve of the interpolation's control points.
     figure.setSpline(null, { points });
-    status.textContent = say("advanced.interp.used", { count: String(points.length) });
+    // Control points of an interpolation overshoot the points it passes through: show them all.
+    const fitted = fitAfter(figure, "control-points");
+    status.textContent = [say("advanced.interp.used", { count: String(points.length) }), fitted]
+      .filter(Boolean)
+      .join(" ");
   });
   const element = titledSection(
     "advanced.interp.heading",

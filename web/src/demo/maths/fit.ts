@@ -45,17 +45,20 @@ export function fitByHand(figure: Figure): string {
 }
 
 /**
- * After an import or an affine map: fits the view if points left it and says so ("" when
- * nothing was out of view); `imported` adds the far-outside warning.
+ * After an import, an affine map or the interpolation's control points taken as the figure's
+ * ("control-points"): fits the view if points left it and says so ("" when nothing was out of
+ * view); `imported` (true, or "import") adds the far-outside warning.
  */
-export function fitAfter(figure: Figure, imported: boolean): string {
+export function fitAfter(figure: Figure, imported: boolean | "control-points"): string {
   if (figure.pointsOutOfView === 0) return "";
   figure.fitToView();
-  const far = imported ? farOutside(figure.points, figure.width, figure.height) : undefined;
+  const far =
+    imported === true ? farOutside(figure.points, figure.width, figure.height) : undefined;
   if (far)
     return say("view.far", {
       where: `(${fmt(far.x, 0)}, ${fmt(far.y, 0)})`,
       size: `${figure.width} × ${figure.height}`,
     });
+  if (imported === "control-points") return say("view.controlPointsFitted");
   return say(imported ? "view.importFitted" : "view.affineFitted");
 }

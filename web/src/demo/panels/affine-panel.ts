@@ -111,7 +111,7 @@ const SLIDERS = {
 export function mountAffinePanel(
   figure: Figure,
   overlay: { set(paths: OverlayPath[] | null): void } = { set: (p) => figure.setOverlay(p) },
-): { refresh(): void } {
+): { refresh(): void; reset(): void } {
   const keys = Object.keys(SLIDERS) as (keyof AffineControls)[];
   const inputs = keys.map((k) => byId<HTMLInputElement>(SLIDERS[k]));
   const outputs = keys.map((k) => byId(`${SLIDERS[k]}-out`));
@@ -170,5 +170,6 @@ export function mountAffinePanel(
       toNeutral();
     }
   });
-  return { refresh };
+  // Another lesson opened: no preview of a map chosen for the last one.
+  return { refresh, reset: toNeutral };
 }

@@ -65,6 +65,8 @@ export function loopFacts(delta: number, n: number): string {
 export interface BruteForcePanel {
   /** After an edit, or after δ or the method changed. */
   refresh(): void;
+  /** Another lesson opened: back to the library's loop (the notes' rings leave the figure). */
+  reset(): void;
 }
 
 function code(lines: string[], label: string): HTMLElement {
@@ -257,5 +259,11 @@ export function mountBruteForcePanel(app: DemoApp, overlay: OverlayChannel): Bru
       app.refreshSampling();
     });
   }
-  return { refresh };
+  return {
+    refresh,
+    reset() {
+      loopRadios[0].checked = true;
+      refresh();
+    },
+  };
 }

@@ -46,6 +46,8 @@ export function nearestWeight(ratio: number): { label: string; value: number } {
 
 export interface DerivationPanel {
   refresh(): void;
+  /** Another lesson opened: d pinned, the knot's weights hidden (nothing of the last one stays). */
+  reset(): void;
 }
 
 /** A world-coordinate line from a to b, for the overlay. */
@@ -303,5 +305,15 @@ export function mountDerivationPanel(
     { signal },
   );
   settle();
-  return { refresh };
+  return {
+    refresh,
+    reset() {
+      sx.value = "0";
+      sy.value = "0";
+      shifted = false;
+      showWeights.checked = false;
+      pull.textContent = "";
+      refresh();
+    },
+  };
 }

@@ -13,6 +13,7 @@
  */
 
 import { lessonText } from "../../i18n/lesson-texts.js";
+import { DEFAULT_SAMPLE_STEP } from "../../model/model.js";
 import type { DemoApp } from "../app.js";
 import { renderFormulas } from "../maths/formulas.js";
 import { LESSONS, type Lesson, type LessonConfig } from "../page/course.js";
@@ -64,8 +65,9 @@ function loadConfig(app: DemoApp, c: LessonConfig, record: boolean): void {
 function showConfig(app: DemoApp, c: LessonConfig): void {
   const { figure, player } = app;
   figure.setLayers(c.layers);
-  if (c.sampleStep !== undefined) figure.sampleStep = c.sampleStep;
-  if (c.sampleMethod !== undefined) figure.sampleMethod = c.sampleMethod;
+  // Every lesson sets the sampling too: none keeps the δ or the method of the lesson before.
+  figure.sampleStep = c.sampleStep ?? DEFAULT_SAMPLE_STEP;
+  figure.sampleMethod = c.sampleMethod ?? "direct";
   figure.select(c.selection);
   player.setDomain(figure.segmentCount);
   player.set(c.parameter ?? 0);
@@ -109,6 +111,7 @@ function trackLessonHistory(app: DemoApp, onReturn: () => void): { remember(): v
           ? lesson.variant.config
           : lesson.config;
       showConfig(app, c);
+      app.lessonOpened();
       app.syncControls();
     }
     onReturn();
@@ -199,6 +202,7 @@ export function mountLessonPanel(app: DemoApp): LessonPanel {
     app.lesson = index;
     const lesson = LESSONS[index];
     loadConfig(app, variant && lesson.variant ? lesson.variant.config : lesson.config, record);
+    app.lessonOpened();
     app.syncControls();
     render();
     app.refreshAll();

@@ -51,6 +51,48 @@ function polynomial(eq: AxisEquation, segment: number): Element {
   return math("block", mrow(name, fenced("(", mi("t"), ")"), mo("="), sum(terms)));
 }
 
+/** The smallest size an equation is set at to fit its box (of the panel's text size). */
+const SMALLEST = 0.5;
+
+/**
+ * Sets an equation smaller until it fits its box, so that every number is visible at once (a
+ * 390 px phone cut "90.0" to "90.(" while the box scrolled with nothing to show it): its natural
+ * width against the box's, again whenever the box changes width. Below {@link SMALLEST} it
+ * scrolls sideways, as before.
+ */
+function fitEquation(box: HTMLElement): void {
+  box.style.fontSize = "";
+  const natural = box.scrollWidth;
+  const room = box.clientWidth;
+  if (room <= 0 || natural <= room) return;
+  // A little under the ratio: the brackets and the rounding of glyph widths.
+  box.style.fontSize = `${Math.max(SMALLEST, Math.floor((room / natural) * 97) / 100)}em`;
+}
+
+const fitting =
+  typeof ResizeObserver === "function"
+    ? new ResizeObserver((entries) => {
+        for (const e of entries) {
+          const box = e.target as HTMLElement;
+          const width = Math.round(e.contentRect.width);
+          if (box.dataset.fitWidth === String(width)) continue; // its own change of size
+          box.dataset.fitWidth = String(width);
+          fitEquation(box);
+        }
+      })
+    : undefined;
+
+/**
+ * Keeps the equation boxes in `host` fitted to their width (`observe`), or stops for the boxes
+ * about to leave it. The observer reports a new box after its first layout: no forced layout here.
+ */
+function fitEquations(host: HTMLElement, observe: boolean): void {
+  for (const box of host.querySelectorAll<HTMLElement>(".equation")) {
+    if (observe) fitting?.observe(box);
+    else fitting?.unobserve(box);
+  }
+}
+
 /** The attributes of an equation's box: a keyboard-reachable region with a name. */
 function scrollable(label: string): Record<string, string> {
   return { class: "equation", tabindex: "0", role: "group", "aria-label": label };
@@ -71,6 +113,7 @@ export function renderSelectionPanel(
   points: readonly WorldPoint[],
   selection: { kind: "point" | "segment"; index: number } | null,
 ): void {
+  fitEquations(host, false);
   host.replaceChildren();
   if (!curve || curve.segmentCount === 0) {
     host.append(h("p", { text: t("demo.matrix.noCurve") }));
@@ -126,4 +169,5 @@ export function renderSelectionPanel(
       text: t("demo.matrix.typo"),
     }),
   );
+  fitEquations(host, true);
 }

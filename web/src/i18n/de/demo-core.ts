@@ -260,6 +260,8 @@ haben den <em>Grad</em> 3. „Kubischer B-Spline“ und „B-Spline der Ordnung 
     "Die importierten Punkte reichen bis {where}, weit außerhalb der Figur von {size}: Die Ansicht wurde angepasst, um alle zu zeigen. Prüfen Sie die Koordinaten, falls das nicht gemeint war.",
   "view.importFitted":
     "Einige importierte Punkte lagen außerhalb der Figur: Die Ansicht wurde angepasst, um alle zu zeigen.",
+  "view.controlPointsFitted":
+    "Einige dieser Kontrollpunkte lagen außerhalb der Figur: Die Ansicht wurde angepasst, sodass alle zu sehen sind.",
   "view.affineFitted":
     "Die abgebildeten Punkte haben die Figur verlassen: Die Ansicht wurde angepasst, um alle zu zeigen.",
   "lesson.changed":

@@ -257,6 +257,8 @@ polynomials are of <em>degree</em> 3. “Cubic B-spline” and “B-spline of or
     "The imported points reach {where}, far outside the {size} figure: the view was fitted to show them all. Check the coordinates if that is not what you meant.",
   "view.importFitted":
     "Some imported points lay outside the figure: the view was fitted to show them all.",
+  "view.controlPointsFitted":
+    "Some of these control points lay outside the figure: the view was fitted to show them all.",
   "view.affineFitted":
     "The transformed points left the figure: the view was fitted to show them all.",
   "lesson.changed":
