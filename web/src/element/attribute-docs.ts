@@ -6,7 +6,18 @@
  * this module, so that `standalone.js` does not carry the text.
  * @module
  */
+import { LESSON_ALIASES, LESSON_PRESETS } from "../lessons/catalogue.js";
+import { LAYERS } from "../model/model.js";
 import { ATTRIBUTE_TABLE, type AttributeInfo, type AttributeName } from "./attribute-table.js";
+
+const code = (names: readonly string[]) => names.map((n) => `\`${n}\``).join(", ");
+/** The lessons by name (an alias said with its name), listed where the value is described. */
+const LESSON_NAMES = code(Object.keys(LESSON_PRESETS));
+const ALIASES = Object.entries(LESSON_ALIASES)
+  .map(([alias, name]) => `\`${alias}\` for \`${name}\``)
+  .join(", ");
+/** The layers by attribute name. */
+const LAYER_NAMES = code(LAYERS.map((l) => l.attribute));
 
 /** The documentation of one attribute. */
 export interface AttributeDoc {
@@ -36,12 +47,12 @@ export const ATTRIBUTE_DOCS: { readonly [N in AttributeName]: AttributeDoc } = {
       '<bspline-demo points="[[190,80],[470,70],[540,280],[130,290]]" closed height="300"></bspline-demo>',
   },
   lesson: {
-    value: "a preset (points, layers, caption), see below; the other attributes override it",
+    value: `a preset (points, layers, caption): ${LESSON_NAMES} (also ${ALIASES}); the other attributes override it`,
     default: "none",
     example: '<bspline-demo lesson="local-control"></bspline-demo>',
   },
   layers: {
-    value: "which layers show, see below",
+    value: `which layers show, by name: ${LAYER_NAMES}; plain names are the whole list (\`polygon curve comb\`), names with + or - change the defaults or the lesson's (\`+comb -labels\`); \`none\` shows only the points`,
     default: "`polygon curve segment-colors labels knots`",
     example: '<bspline-demo lesson="segments" layers="+hulls +comb -knots"></bspline-demo>',
   },

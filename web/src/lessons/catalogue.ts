@@ -231,7 +231,17 @@ export const EXACT_CIRCLE_PRESET: LessonPreset = Object.freeze({
 /** The name of a preset. */
 export type LessonName = keyof typeof LESSON_PRESETS;
 
-/** The preset called `name`, or undefined (names on `Object.prototype` are not presets). */
+/**
+ * Other names a preset answers to: the demo's lesson links spell Bézier vs B-spline
+ * `bezier-vs-b-spline` (a slug of its title); the preset's own name, the documented one, is
+ * `bezier-vs-bspline`. Both work in `lesson`.
+ */
+export const LESSON_ALIASES: Readonly<Record<string, LessonName>> = Object.freeze({
+  "bezier-vs-b-spline": "bezier-vs-bspline",
+});
+
+/** The preset called `name` (or an alias of it), or undefined (names on `Object.prototype` are not presets). */
 export function lessonPreset(name: string): LessonPreset | undefined {
-  return Object.hasOwn(LESSON_PRESETS, name) ? LESSON_PRESETS[name as LessonName] : undefined;
+  const own = Object.hasOwn(LESSON_ALIASES, name) ? LESSON_ALIASES[name] : name;
+  return Object.hasOwn(LESSON_PRESETS, own) ? LESSON_PRESETS[own as LessonName] : undefined;
 }

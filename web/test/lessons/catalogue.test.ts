@@ -1,7 +1,8 @@
 // The shared lesson presets (web/src/lessons.ts): used by <bspline-demo lesson> and the demo's lessons.
 import { beforeAll, describe, expect, it } from "vitest";
+import { ATTRIBUTE_DOCS } from "../../src/element/attribute-docs.js";
 import { LESSON_PRESETS, type LessonPreset, lessonPreset } from "../../src/lessons/catalogue.js";
-import { DEFAULT_LAYERS } from "../../src/model/model.js";
+import { DEFAULT_LAYERS, LAYERS } from "../../src/model/model.js";
 import { init } from "../../src/node.js";
 import { expectValidCanvas } from "./lesson-canvas.js";
 
@@ -24,6 +25,16 @@ describe("lesson presets", () => {
     for (const name of ["constructor", "__proto__", "toString"]) {
       expect(lessonPreset(name)).toBeUndefined();
     }
+  });
+
+  it("answers to the demo's link name of Bézier vs B-spline too; the reference lists every name", () => {
+    expect(lessonPreset("bezier-vs-b-spline")).toBe(LESSON_PRESETS["bezier-vs-bspline"]);
+    // attributes.html and the README said "see below" and never listed them (issue 19).
+    const { lesson, layers } = ATTRIBUTE_DOCS;
+    for (const name of Object.keys(LESSON_PRESETS)) expect(lesson.value).toContain(`\`${name}\``);
+    expect(lesson.value).toContain("`bezier-vs-b-spline`");
+    for (const l of LAYERS) expect(layers.value).toContain(`\`${l.attribute}\``);
+    expect(`${lesson.value} ${layers.value}`).not.toMatch(/see below/);
   });
 
   it.each(Object.entries<LessonPreset>(LESSON_PRESETS))(

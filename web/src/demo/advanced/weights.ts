@@ -5,17 +5,20 @@
  * @module
  */
 import type { DemoApp } from "../app.js";
-import { h, setDisabled } from "../panels/markup.js";
+import { fmt, h, setDisabled } from "../panels/markup.js";
 import { titledSection } from "./parts.js";
 import { say } from "./strings.js";
+
+/** The weights the field takes (its min and max): outside, a value is refused and the range said. */
+export const WEIGHT_RANGE = { min: 0.1, max: 100 } as const;
 
 export function mountWeights(app: DemoApp): { element: HTMLElement; refresh(): void } {
   const { figure } = app;
   const input = h("input", {
     type: "number",
     id: "weight-input",
-    min: "0.1",
-    max: "100",
+    min: String(WEIGHT_RANGE.min),
+    max: String(WEIGHT_RANGE.max),
     step: "0.1",
     inputmode: "decimal",
   });
@@ -51,10 +54,16 @@ export function mountWeights(app: DemoApp): { element: HTMLElement; refresh(): v
   input.addEventListener("input", () => {
     const w = Number(input.value);
     if (index < 0 || input.value.trim() === "") return;
-    if (!(w > 0) || !Number.isFinite(w)) {
-      status.textContent = say("advanced.weights.invalid");
+    if (!(w >= WEIGHT_RANGE.min && w <= WEIGHT_RANGE.max)) {
+      // Refused, not clamped: the field keeps what was typed, the curve its weight, until it fits.
+      status.textContent = say("advanced.weights.invalid", {
+        min: fmt(WEIGHT_RANGE.min, 1),
+        max: fmt(WEIGHT_RANGE.max, 0),
+      });
+      input.setAttribute("aria-invalid", "true");
       return;
     }
+    input.removeAttribute("aria-invalid");
     status.textContent = "";
     const n = figure.points.length;
     const weights = figure.spline.weights ?? new Array<number>(n).fill(1);

@@ -42,6 +42,7 @@ export function mountLayersPanel(app: DemoApp): LayersPanel {
       figure.setLayers({ [key]: box.checked });
       app.save();
       app.refreshSampling();
+      app.showParameter(); // texts that say whether a layer is on (the de Boor readout)
     });
     boxes.set(key, box);
     const text = h("span", { text: layerLabel(key, label) });

@@ -57,7 +57,8 @@ export const demoDeAdvanced: Readonly<Record<DemoAdvancedKey, string>> = {
   "advanced.weights.interpolation": "Die Datenpunkte einer Interpolation haben keine Gewichte.",
   "advanced.weights.reset": "Alle Gewichte 1",
   "advanced.weights.wasReset": "Jedes Gewicht ist wieder 1.",
-  "advanced.weights.invalid": "Ein Gewicht muss eine positive Zahl sein.",
+  "advanced.weights.invalid":
+    "Ein Gewicht ist eine Zahl von {min} bis {max}: Diese wird nicht verwendet (die Kurve behält ihr bisheriges Gewicht).",
   "advanced.deBoor.heading": "Der Algorithmus von de Boor",
   "advanced.deBoor.caption":
     "Beim aktuellen Parameter u sind die p + 1 Kontrollpunkte seines Intervalls die Stufe 0; jede weitere Stufe teilt jede Strecke der vorigen im Verhältnis α = (u − tᵢ)/(tᵢ₊ₚ₊₁₋ᵣ − tᵢ), und der letzte Punkt ist Q(u). Das Kontrollkästchen „de-Boor-Konstruktion“ (Ebenen) zeigt sie; Abspielen bewegt u entlang der Kurve.",

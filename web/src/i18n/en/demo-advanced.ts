@@ -55,7 +55,8 @@ export const demoEnAdvanced = {
   "advanced.weights.interpolation": "An interpolation's data points have no weights.",
   "advanced.weights.reset": "All weights 1",
   "advanced.weights.wasReset": "Every weight is 1 again.",
-  "advanced.weights.invalid": "A weight must be a positive number.",
+  "advanced.weights.invalid":
+    "A weight is a number from {min} to {max}: this one is not used (the curve keeps the weight it had).",
   "advanced.deBoor.heading": "de Boor's algorithm",
   "advanced.deBoor.caption":
     "At the current parameter u, level 0 is the p + 1 control points of its span; each next level cuts every leg of the one before at the ratio α = (u − tᵢ)/(tᵢ₊ₚ₊₁₋ᵣ − tᵢ), and the last point is Q(u). The check box “de Boor construction” (Layers) shows it; Play moves u along the curve.",
