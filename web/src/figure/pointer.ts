@@ -57,6 +57,12 @@ export class PointerInput {
   #drag: Drag | undefined;
   #parameterDrag: number | undefined;
   #press: Press | undefined;
+  /**
+   * The handle a drag that moved its point just ended on: the click the browser sends it after
+   * the release is the end of the drag, not a click that selects the point (which would drop a
+   * selected segment and its hull). Cleared by that click or the next press.
+   */
+  #draggedHandle: EventTarget | undefined;
   #hover: Hover = null;
   #hitSamples: Float64Array | undefined;
 
@@ -94,6 +100,9 @@ export class PointerInput {
       fn: (e: HTMLElementEventMap[K]) => void,
     ) => el.addEventListener(type, fn, { signal });
     on(handleLayer, "click", (e) => {
+      const dragged = this.#draggedHandle;
+      this.#draggedHandle = undefined;
+      if (dragged !== undefined && e.target === dragged) return;
       const i = handles.indexOf(e.target);
       if (i === undefined) return;
       if (this.#mode.movingPoint !== undefined) this.#canvasClick({ ...doc.points[i] }, "mouse");
@@ -167,6 +176,7 @@ export class PointerInput {
   }
 
   #onHandlePointerDown(e: PointerEvent): void {
+    this.#draggedHandle = undefined;
     const { handles } = this.#host;
     const i = handles.indexOf(e.target);
     if (i === undefined || !this.#isPrimary(e) || this.#drag) return;
@@ -308,7 +318,10 @@ export class PointerInput {
     this.#drag = undefined;
     if (!drag) return;
     this.#host.cool();
-    if (drag.moved) this.#host.doc.endDrag();
+    if (drag.moved) {
+      this.#host.doc.endDrag();
+      if (drag.element !== this.#host.canvas) this.#draggedHandle = drag.element;
+    }
     // A press on a point without moving selects it (the handle's own click does this for handles).
     else if (drag.element === this.#host.canvas)
       this.#host.userSelect({ kind: "point", index: drag.index });

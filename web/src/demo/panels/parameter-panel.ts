@@ -32,16 +32,16 @@ function relabelSteps(select: HTMLSelectElement): void {
 
 /**
  * Arrow keys move u to the next multiple of the chosen Step (the slider's own step, 0.001, is for
- * dragging), Page Up / Page Down to the next knot (a whole u); the direction and the grid.
+ * dragging); Page Up / Page Down move it by a whole segment (`step` undefined: no grid).
  */
-function keyStep(key: string, step: number): { direction: number; step: number } | undefined {
-  const steps: Record<string, { direction: number; step: number }> = {
+function keyStep(key: string, step: number): { direction: number; step?: number } | undefined {
+  const steps: Record<string, { direction: number; step?: number }> = {
     ArrowRight: { direction: 1, step },
     ArrowUp: { direction: 1, step },
     ArrowLeft: { direction: -1, step },
     ArrowDown: { direction: -1, step },
-    PageUp: { direction: 1, step: 1 },
-    PageDown: { direction: -1, step: 1 },
+    PageUp: { direction: 1 },
+    PageDown: { direction: -1 },
   };
   return steps[key];
 }
@@ -79,7 +79,11 @@ function mountPlayerControls(app: DemoApp, input: HTMLInputElement): void {
     if (k === undefined || e.altKey || e.ctrlKey || e.metaKey) return;
     e.preventDefault();
     player.pause();
-    player.set(nextOnGrid(player.u, k.step, k.direction));
+    player.set(
+      k.step === undefined
+        ? Math.round((player.u + k.direction) / 1e-9) * 1e-9
+        : nextOnGrid(player.u, k.step, k.direction),
+    );
     app.activity("parameter");
     app.save();
   });

@@ -160,7 +160,7 @@ export const demoDeClassroom: Readonly<Record<DemoClassroomKey, string>> = {
   "exercise.blending.knot.task":
     "Setzen Sie den Cursor genau auf einen Knoten. Welche Gewichte bekommen die vier Punkte dort?",
   "exercise.blending.knot.hint":
-    "Stellen Sie „Schrittweite Δu“ auf „1 (ein Segment)“ und drücken Sie „Vor ▶“ (oder Bild auf auf dem Parameter-Schieberegler): u geht zum nächsten Knoten. Lesen Sie dann die Gewichte ab.",
+    "Stellen Sie „Schrittweite Δu“ auf „1 (ein Segment)“ und drücken Sie „Vor ▶“: u geht zum nächsten Knoten. Lesen Sie dann die Gewichte ab.",
   "exercise.blending.knot.label": "Die Gewichte an einem Knoten",
   "exercise.blending.knot.quarters": "1/4, 1/4, 1/4, 1/4",
   "exercise.blending.knot.141": "1/6, 4/6, 1/6, 0",

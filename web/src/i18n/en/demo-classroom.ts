@@ -152,7 +152,7 @@ export const demoEnClassroom = {
   "exercise.blending.knot.task":
     "Put the cursor exactly on a knot. Which weights do the four points get there?",
   "exercise.blending.knot.hint":
-    "Set “Step size Δu” to “1 (a segment)” and press “Forward ▶” (or Page Up on the parameter slider): u goes to the next knot. Then read the weights list.",
+    "Set “Step size Δu” to “1 (a segment)” and press “Forward ▶”: u goes to the next knot. Then read the weights list.",
   "exercise.blending.knot.label": "The weights at a knot",
   "exercise.blending.knot.quarters": "1/4, 1/4, 1/4, 1/4",
   "exercise.blending.knot.141": "1/6, 4/6, 1/6, 0",
