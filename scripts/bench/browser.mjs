@@ -234,10 +234,11 @@ const DEMO = {
   ready: (page) => page.waitForSelector("html[data-ready='true']", { timeout: 120_000 }),
 };
 
-/** The demo's own limit on points (`MAX_POINTS` in web/src/demo/state.ts). */
+/** The demo's own limit on points (`MAX_FIGURE_POINTS` in web/src/curve/limits.ts, which the
+ * demo's `MAX_POINTS` is). */
 function demoLimit(root) {
-  const text = readFileSync(join(root, "web", "src", "demo", "state.ts"), "utf8");
-  const m = /export const MAX_POINTS = ([\d_]+)/.exec(text);
+  const text = readFileSync(join(root, "web", "src", "curve", "limits.ts"), "utf8");
+  const m = /export const MAX_FIGURE_POINTS = ([\d_]+)/.exec(text);
   return m ? Number(m[1].replaceAll("_", "")) : Number.POSITIVE_INFINITY;
 }
 

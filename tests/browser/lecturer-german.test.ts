@@ -43,7 +43,10 @@ describe("German", () => {
           .locator("#own")
           .evaluate((el) => el.shadowRoot?.querySelector(".bspline-figure__message")?.textContent),
       )
-      .toMatch(/unbekannter Name "\+nonsense".*\n.*2 Punkte ergeben kein Segment/s);
+      // Both messages, one a line (the attributes are read together, in one update).
+      .toMatch(
+        /^(?=[\s\S]*unbekannter Name "\+nonsense")(?=[\s\S]*2 Punkte ergeben kein Segment)[^\n]*\n[^\n]*$/,
+      );
     // An English figure stays English.
     await expect(
       page

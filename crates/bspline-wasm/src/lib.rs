@@ -48,6 +48,8 @@ mod index;
 mod session;
 #[cfg(feature = "general")]
 mod tables;
+#[cfg(feature = "general")]
+pub use tables::{bs_error_codes, bs_limits, bs_result_len};
 mod uniform;
 
 use bspline_core::{CurveError, UniformCubicBSpline, MAX_POINT_COUNT};

@@ -56,7 +56,7 @@ interface Panels {
   parameter: ParameterPanel;
   selection: SelectionPanel;
   layers: LayersPanel;
-  affine: { refresh(): void };
+  affine: { refresh(): void; reset(): void };
   lessons: LessonPanel;
   bruteForce: BruteForcePanel;
   differences: DifferencesPanel;
@@ -182,6 +182,12 @@ function createApp(figure: Figure, state: DemoState, panels: () => Panels): Demo
       p.advanced.showParameter();
     },
     syncControls: () => panels().layers.sync(),
+    lessonOpened: () => {
+      const p = panels();
+      p.derivation.reset();
+      p.bruteForce.reset();
+      p.affine.reset();
+    },
   };
   return app;
 }
@@ -291,7 +297,10 @@ function listen(app: DemoApp, panels: Panels): void {
   figure.addEventListener("historychange", () => toolbar.refreshButtons());
   figure.addEventListener("parameterchange", (e) => {
     const u = (e as CustomEvent<{ u: number }>).detail?.u;
-    if (typeof u === "number" && Math.abs(u - player.u) > 1e-9) player.set(u);
+    if (typeof u === "number" && Math.abs(u - player.u) > 1e-9) {
+      player.set(u); // the reader dragged Q(u) or moved it with the figure's keys
+      app.activity("parameter");
+    }
   });
   // Text fields keep their own undo; from anywhere else (buttons, sliders, selects, check
   // boxes) the figure's undo shortcut undoes the last edit of the figure.
