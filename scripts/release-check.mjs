@@ -62,10 +62,13 @@ export const SIZE_BUDGETS = [
   // their seams (curve.ts, the figure's document and pointer input, the element's figure) cost
   // 0.4 KB of module boundaries: 70.9 KB. The wasm-bindgen boundary (the cubic module's glue, its
   // externref table and start function, the generated export list and the transactional check)
-  // added 1.6 KB: 72.5 KB. The boundary issue allows 2 KB over 70.9; this line guards growth.
+  // added 1.6 KB: 72.5 KB (the boundary issue allows 2 KB over 70.9). #20's element fixes (the
+  // intrinsics captured up front, adoption into another document, XML-safe captions, attribute
+  // changes read once per task) added 0.6 KB and #19's print sketch (a curve in the print copy
+  // before the core is there) 0.6 KB: 73.7 KB. This line guards against growth.
   {
     file: "dist/standalone.js",
-    maxGzipBytes: 72_900,
+    maxGzipBytes: 74_000,
     what: "the standalone element (JS with the inlined core)",
   },
 ];
