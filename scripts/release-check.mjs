@@ -28,7 +28,7 @@ export const METADATA_FILES = ["package.json", "README.md", "LICENSE", "CHANGELO
 /** Never in the package, whatever else changes. */
 export const FORBIDDEN = [
   { pattern: /^dist\/site\//, why: "the demo site" },
-  { pattern: /^dist\/generated\//, why: "generated internals (the inlined core)" },
+  { pattern: /^dist\/generated\/wasm-inline\./, why: "generated internals (the inlined core)" },
   { pattern: /^(web|tests|crates|scripts|docs|screenshots|target)\//, why: "sources and tests" },
   { pattern: /\.map$/, why: "a source map (the sources do not ship)" },
   { pattern: /(?<!\.d)\.ts$/, why: "TypeScript source" },

@@ -80,11 +80,11 @@ describe("advanced mode", () => {
     const near = await distanceToP3();
     expect(near).toBeLessThan(far / 2);
     await expect(onFigure(page, (f) => f.curve?.weights?.[3])).resolves.toBe(5);
-    // A weight that is not positive is refused, visibly.
+    // A weight that is not positive is refused, visibly, with the range.
     await weight.fill("-2");
-    await expect(page.getByText("A weight must be a positive number.").isVisible()).resolves.toBe(
-      true,
-    );
+    await expect(
+      page.getByText("A weight is a number from 0.1 to 100", { exact: false }).isVisible(),
+    ).resolves.toBe(true);
     await expect(spline(page).then((s) => s.weights?.[3])).resolves.toBe(5);
     await undo(page);
     await expect.poll(() => spline(page).then((s) => s.weights)).toBeNull();

@@ -66,8 +66,10 @@ describe("the packed tarball", () => {
       expect(files).toContain(needed);
     }
     expect(files.some((f: string) => f.startsWith("dist/site/"))).toBe(false);
-    // The inlined core lives only inside the standalone bundle, not twice.
-    expect(files.some((f: string) => f.startsWith("dist/generated/"))).toBe(false);
+    // The inlined core lives only inside the standalone bundle, not twice; the core's tables
+    // (generated/core-abi, which the package's modules import) ship.
+    expect(files.some((f: string) => f.startsWith("dist/generated/wasm-inline."))).toBe(false);
+    expect(files).toContain("dist/generated/core-abi.js");
     expect(files.some((f: string) => f.startsWith("web/") || f.startsWith("crates/"))).toBe(false);
   });
 });

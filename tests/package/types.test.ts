@@ -21,6 +21,7 @@ const LIFECYCLE = [
   "connectedCallback",
   "disconnectedCallback",
   "attributeChangedCallback",
+  "adoptedCallback",
 ];
 
 const baseOptions = {
