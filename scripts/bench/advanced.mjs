@@ -6,10 +6,10 @@
 // figure, and for the uniform figure itself (the budget: ready within 2 s, no task over 200 ms,
 // heap growth proportional to n). Reported, never asserted.
 //   node scripts/bench/advanced.mjs [--points 1000,2000,10000] [--timeout 60000] [--site dist/site]
-import { createReadStream, existsSync, readFileSync, statSync } from "node:fs";
-import { createServer } from "node:http";
-import { extname, join, normalize, resolve } from "node:path";
+import { readFileSync } from "node:fs";
+import { join, resolve } from "node:path";
 import { chromium } from "playwright-core";
+import { serve } from "./browser.mjs";
 
 const ROOT = resolve(import.meta.dirname, "../..");
 const FLAGS = JSON.parse(readFileSync(join(ROOT, "scripts", "chromium-flags.json"), "utf8"));
@@ -20,36 +20,6 @@ const arg = (name, fallback) => {
 const SITE = resolve(arg("site", join(ROOT, "dist", "site")));
 const COUNTS = arg("points", "1000,2000,10000").split(",").map(Number);
 const TIMEOUT = Number(arg("timeout", "60000"));
-const TYPES = {
-  ".html": "text/html; charset=utf-8",
-  ".js": "text/javascript; charset=utf-8",
-  ".css": "text/css; charset=utf-8",
-  ".json": "application/json",
-  ".wasm": "application/wasm",
-  ".svg": "image/svg+xml",
-  ".png": "image/png",
-};
-
-function serve(dir) {
-  const server = createServer({ maxHeaderSize: 4 << 20 }, (req, res) => {
-    const path = decodeURIComponent(new URL(req.url ?? "/", "http://x").pathname);
-    let file = normalize(join(dir, path));
-    if (!file.startsWith(dir)) return res.writeHead(403).end();
-    if (existsSync(file) && statSync(file).isDirectory()) file = join(file, "index.html");
-    if (!existsSync(file)) return res.writeHead(404).end();
-    res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream" });
-    createReadStream(file).pipe(res);
-  });
-  return new Promise((done) =>
-    server.listen(0, "127.0.0.1", () =>
-      done({
-        url: `http://127.0.0.1:${server.address().port}`,
-        close: () => new Promise((closed) => server.close(closed)),
-      }),
-    ),
-  );
-}
-
 /** n points on a wave across the design area, as the demo's link writes them. */
 export function wave(n) {
   return Array.from({ length: n }, (_, i) => {

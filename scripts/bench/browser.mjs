@@ -25,9 +25,10 @@ const ELEMENT_LAYERS =
 const DEMO_LAYERS =
   "polygon.curve.segmentColors.labels.knots.hulls.samples.derivatives.comb.bezierPoints.bezierCurve.weights";
 
-/** A static server over `dir` on 127.0.0.1 (what the browser tests use, in plain Node). */
-function serve(dir) {
-  const server = createServer((req, res) => {
+/** A static server over `dir` on 127.0.0.1 (what the browser tests use, in plain Node); its
+ * headers may be long, for the demo's links of thousands of points. */
+export function serve(dir) {
+  const server = createServer({ maxHeaderSize: 4 << 20 }, (req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? "/", "http://x").pathname);
     let file = normalize(join(dir, path));
     if (!file.startsWith(dir)) return res.writeHead(403).end();
