@@ -27,6 +27,12 @@ const ROUTES = {
   "/t/inner.html": {
     body: `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>inner</title></head><body></body></html>`,
   },
+  "/t/tall.html": {
+    body: `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>tall</title>
+<script type="module" src="/standalone.js"></script></head><body><div style="width:700px">
+<bspline-demo width="40" height="4000" points="[[5,100],[35,900],[5,2000],[35,3000],[20,3900]]"></bspline-demo>
+</div></body></html>`,
+  },
   "/t/one.html": {
     body: `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>one</title>
 <script type="module" src="/standalone.js"></script></head><body>${FIGURE}</body></html>`,
@@ -141,6 +147,41 @@ describe("<bspline-demo> attribute changes (#20)", () => {
       expect(result.speed).toBe(1 + (2999 % 3));
       expect(result.caption).toBe("Caption 2999");
       expect(result.mutations).toBeLessThan(100);
+      expect(errors).toEqual([]);
+    } finally {
+      await close();
+    }
+  }, 60_000);
+});
+
+describe("<bspline-demo> larger than a canvas can be (#20, item 8)", () => {
+  it("width=40 height=4000 in a 700 px column: a drawn, reduced canvas and a message saying so", async () => {
+    const { page, errors, close } = await open("/t/tall.html");
+    try {
+      const read = () =>
+        page.evaluate(() => {
+          const root = (document.querySelector("bspline-demo") as HTMLElement).shadowRoot;
+          const canvas = root?.querySelector("canvas[part=canvas]") as HTMLCanvasElement;
+          // The curve crosses every row band: count drawn pixels in the top band of the store.
+          const band = canvas.getContext("2d")?.getImageData(0, 0, canvas.width, 2000).data;
+          let drawn = 0;
+          for (let i = 3; band && i < band.length; i += 4) if (band[i] > 0) drawn++;
+          return {
+            width: canvas.width,
+            height: canvas.height,
+            cssHeight: canvas.getBoundingClientRect().height,
+            drawn,
+            message: root?.querySelector(".bspline-figure__message")?.textContent ?? "",
+          };
+        });
+      await expect
+        .poll(async () => (await read()).message)
+        .toMatch(/larger than a browser can draw/);
+      const result = await read();
+      expect(result.cssHeight).toBeGreaterThan(60_000);
+      expect(result.height).toBeLessThanOrEqual(16_384);
+      expect(result.width * result.height).toBeLessThanOrEqual(16_777_216);
+      expect(result.drawn).toBeGreaterThan(0);
       expect(errors).toEqual([]);
     } finally {
       await close();

@@ -231,7 +231,21 @@ export class FigureParts {
   layout(): void {
     if (this.#destroyed) return;
     if (this.view.layout()) this.handles.position(this.doc.points, this.view.viewport);
+    // A canvas larger than browsers draw is reduced (see Viewport.backingReduction): said in a
+    // message that lasts while it holds (edits do not end it), once per change of the reduction.
+    const reduction = this.view.viewport.backingReduction;
+    if (reduction === this.#reduction) return;
+    this.#reduction = reduction;
+    if (this.#reductionText) this.messages.withdraw(this.#reductionText);
+    this.#reductionText =
+      reduction < 1
+        ? this.#t("figure.canvasReduced", { percent: Math.max(1, Math.floor(reduction * 100)) })
+        : "";
+    if (this.#reductionText) this.prompt(this.#reductionText);
   }
+  /** The backing-store reduction of the last layout, and the message that says it ("" if none). */
+  #reduction = 1;
+  #reductionText = "";
 
   /**
    * Everything the renderer draws, for the figure's viewport or an export's (`clean`: without

@@ -77,6 +77,23 @@ function positive(value: number | undefined, fallback: number): number {
 }
 
 /** An immutable world ↔ screen mapping. */
+/**
+ * The largest canvas backing store that every current browser draws: 16,384 device pixels a side
+ * and 16,777,216 in all (Safari's area limit; Chromium and Firefox allow more). A larger canvas
+ * stays blank, so the viewport reduces its backing store to fit.
+ */
+export const MAX_BACKING_SIDE = 16_384;
+export const MAX_BACKING_AREA = 16_777_216;
+
+/** Device pixels of a side: rounded at full resolution, rounded down when reduced (to stay within
+ * the limits). */
+function backingPixels(devicePixels: number, reduction: number): number {
+  return Math.max(
+    1,
+    reduction < 1 ? Math.floor(devicePixels * reduction) : Math.round(devicePixels),
+  );
+}
+
 export class Viewport {
   readonly worldWidth: number;
   readonly worldHeight: number;
@@ -132,12 +149,27 @@ export class Viewport {
   get cssHeight(): number {
     return (this.#cssWidth * this.worldHeight) / this.worldWidth;
   }
-  /** Size of the canvas backing store in device pixels (integers, at least 1). */
+  /**
+   * How much the backing store is reduced from `css size × dpr` so that every browser draws it
+   * ({@link MAX_BACKING_SIDE}, {@link MAX_BACKING_AREA}): 1 when it fits, else below 1 (the
+   * figure is drawn at that fraction of the device's resolution instead of not at all).
+   */
+  get backingReduction(): number {
+    const w = this.cssWidth * this.dpr;
+    const h = this.cssHeight * this.dpr;
+    return Math.min(
+      1,
+      MAX_BACKING_SIDE / w,
+      MAX_BACKING_SIDE / h,
+      Math.sqrt(MAX_BACKING_AREA / (w * h)),
+    );
+  }
+  /** Size of the canvas backing store in device pixels (integers, at least 1, within the limits). */
   get backingWidth(): number {
-    return Math.max(1, Math.round(this.cssWidth * this.dpr));
+    return backingPixels(this.cssWidth * this.dpr, this.backingReduction);
   }
   get backingHeight(): number {
-    return Math.max(1, Math.round(this.cssHeight * this.dpr));
+    return backingPixels(this.cssHeight * this.dpr, this.backingReduction);
   }
 
   /** World → screen (CSS px). */

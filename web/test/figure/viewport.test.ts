@@ -1,5 +1,11 @@
 import { describe, expect, it } from "vitest";
-import { designWindow, fitWindow, Viewport } from "../../src/figure/viewport.js";
+import {
+  designWindow,
+  fitWindow,
+  MAX_BACKING_AREA,
+  MAX_BACKING_SIDE,
+  Viewport,
+} from "../../src/figure/viewport.js";
 import { screenPoint } from "../../src/model/model.js";
 
 describe("Viewport", () => {
@@ -83,5 +89,30 @@ describe("Viewport", () => {
     // The aspect ratio stays the design's, and the margin keeps points off the edge.
     expect(w.width).toBeGreaterThan(5000);
     expect(vp.toScreen(far[1]).x).toBeLessThan(640 - 10);
+  });
+});
+
+describe("the canvas backing store stays within what browsers draw (#20, item 8)", () => {
+  it("a width=40 height=4000 figure in a 700 px column is reduced to fit, drawn at that scale", () => {
+    const vp = Viewport.fit(40, 4000, 700, 2);
+    expect(vp.cssHeight).toBe(70_000);
+    expect(vp.backingReduction).toBeLessThan(1);
+    expect(vp.backingHeight).toBeLessThanOrEqual(MAX_BACKING_SIDE);
+    expect(vp.backingWidth * vp.backingHeight).toBeLessThanOrEqual(MAX_BACKING_AREA);
+    // The transform maps the whole CSS box onto the reduced store.
+    const [sx, , , sy] = vp.backingTransform();
+    expect(sx * vp.cssWidth).toBeCloseTo(vp.backingWidth, 6);
+    expect(sy * vp.cssHeight).toBeCloseTo(vp.backingHeight, 6);
+  });
+
+  it("an ordinary figure keeps its full resolution", () => {
+    const vp = Viewport.fit(640, 360, 700, 2);
+    expect(vp.backingReduction).toBe(1);
+    expect([vp.backingWidth, vp.backingHeight]).toEqual([1400, Math.round((700 * 360 * 2) / 640)]);
+  });
+
+  it("a very wide figure is reduced by its side, not only its area", () => {
+    const vp = Viewport.fit(4000, 10, 20_000, 1);
+    expect(vp.backingWidth).toBeLessThanOrEqual(MAX_BACKING_SIDE);
   });
 });

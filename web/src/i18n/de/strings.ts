@@ -24,6 +24,8 @@ export const de: Readonly<Record<StringKey, string>> = {
     "Die Pfeiltasten verschieben den Punkt um 1 (mit Umschalt um 10). Entf löscht ihn. Eingabe wählt ihn aus. Strg+Z macht rückgängig.",
   "figure.helpRoving":
     "Die Pfeiltasten verschieben den Punkt um 1 (mit Umschalt um 10). Entf löscht ihn. Eingabe wählt ihn aus. Strg+Z macht rückgängig. Bild auf und Bild ab gehen zum vorigen und zum nächsten Punkt.",
+  "figure.canvasReduced":
+    "Diese Abbildung ist größer, als ein Browser in voller Auflösung zeichnen kann: Sie wird mit {percent} % davon gezeichnet. Eine kleinere Breite oder Höhe zeichnet sie scharf.",
   "figure.limit.points":
     "Eine Abbildung hier fasst höchstens {max} Kontrollpunkte: Es wurde nichts hinzugefügt. Löschen Sie zuerst Punkte, oder beginnen Sie eine neue Abbildung.",
   "figure.limit.coordinate":

@@ -29,6 +29,8 @@ export const en = {
     "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes.",
   "figure.helpRoving":
     "Arrow keys move the point by 1 (with Shift by 10). Delete removes it. Enter selects it. Ctrl+Z undoes. Page Up and Page Down go to the previous and the next point.",
+  "figure.canvasReduced":
+    "This figure is larger than a browser can draw at full resolution: it is drawn at {percent} % of it. A smaller width or height draws it sharp.",
   "figure.limit.points":
     "A figure here holds at most {max} control points: nothing was added. Delete points first, or start a new figure.",
   "figure.limit.coordinate":
