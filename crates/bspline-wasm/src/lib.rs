@@ -112,7 +112,10 @@ pub fn bs_staging_len() -> usize {
 pub fn bs_input(len: usize) -> usize {
     with_session_or(0, |s| {
         let code = status(s, |s| {
-            if len > 2 * (MAX_POINT_COUNT + 1) {
+            // The area holds a call's whole input: coordinates, knots and weights of the largest
+            // curve together. What a count may be is the core's to say, with the user's own count,
+            // when the curve is made; this bound only keeps a request from reserving more.
+            if len > MAX_INPUT_LEN {
                 return Err(CurveError::TooManyPoints {
                     count: len / 2,
                     max: MAX_POINT_COUNT,
@@ -136,6 +139,11 @@ pub fn bs_input(len: usize) -> usize {
         }
     })
 }
+
+/// The most numbers one call's input holds: the coordinates (2 per point), the knots (at most
+/// points + degree + 1) and the weights (1 per point) of a curve of [`MAX_POINT_COUNT`] points and
+/// the largest degree, with room for a closed curve's wrapped points.
+const MAX_INPUT_LEN: usize = 4 * (MAX_POINT_COUNT + 2 * bspline_core::MAX_DEGREE + 2);
 
 /// Loads the curve of the first `len` input numbers (interleaved coordinates) into `slot` and
 /// makes it current. On error the slot is emptied.
