@@ -65,10 +65,11 @@ export const SIZE_BUDGETS = [
   // added 1.6 KB: 72.5 KB (the boundary issue allows 2 KB over 70.9). #20's element fixes (the
   // intrinsics captured up front, adoption into another document, XML-safe captions, attribute
   // changes read once per task) added 0.6 KB and #19's print sketch (a curve in the print copy
-  // before the core is there) 0.6 KB: 73.7 KB. This line guards against growth.
+  // before the core is there) 0.6 KB: 73.7 KB; #20's reduced canvas and its message in both
+  // languages 0.4 KB: 74.1 KB. This line guards against growth.
   {
     file: "dist/standalone.js",
-    maxGzipBytes: 74_000,
+    maxGzipBytes: 74_500,
     what: "the standalone element (JS with the inlined core)",
   },
 ];

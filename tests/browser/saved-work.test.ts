@@ -37,11 +37,13 @@ const saved = (page: Page, key = KEY) => page.evaluate((k) => localStorage.getIt
  */
 async function openOver(hash: string, session: Record<string, string> = { [KEY]: SESSION }) {
   const { context, page } = await newPage(site.browser, { reducedMotion: "reduce" });
-  await page.goto(`${site.server.url}/no-demo-here`); // the site's origin, without the demo
+  // The site's origin without the demo (a static docs page: no script, no request that fails,
+  // so no console message of it can arrive late and count as the demo's).
+  await page.goto(`${site.server.url}/docs/index.html`);
   await page.evaluate((entries) => {
     for (const [k, v] of Object.entries(entries)) localStorage.setItem(k, v);
   }, session);
-  const errors = collectErrors(page); // from here: the 404 above is not the demo's
+  const errors = collectErrors(page);
   await page.goto(`${site.server.url}/index.html${hash}`);
   await page.waitForSelector("html[data-ready='true']", { timeout: 20_000 });
   return { page, errors, close: () => context.close() };
@@ -109,7 +111,7 @@ describe("a link never costs the saved work", () => {
 
   it("a good link while playing (the autoplay saves it) keeps the saved figure one Undo away", async () => {
     const { context, page } = await newPage(site.browser);
-    await page.goto(`${site.server.url}/no-demo-here`);
+    await page.goto(`${site.server.url}/docs/index.html`); // the origin, no failed request
     await page.evaluate((s) => localStorage.setItem("bspline-lab:demo:2", s), SESSION);
     const errors = collectErrors(page);
     const link = "p=40,250;100,110;180,70;250,200;400,100";
