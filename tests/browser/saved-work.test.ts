@@ -7,7 +7,7 @@
  */
 import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
-import { collectErrors, newPage, startTestSite, type TestSite } from "./harness.js";
+import { newPage, startTestSite, type TestSite } from "./harness.js";
 
 const site = {} as TestSite;
 startTestSite(site, "site");
@@ -43,10 +43,32 @@ async function openOver(hash: string, session: Record<string, string> = { [KEY]:
   await page.evaluate((entries) => {
     for (const [k, v] of Object.entries(entries)) localStorage.setItem(k, v);
   }, session);
-  const errors = collectErrors(page);
+  const errors = demoErrors(page);
   await page.goto(`${site.server.url}/index.html${hash}`);
   await page.waitForSelector("html[data-ready='true']", { timeout: 20_000 });
   return { page, errors, close: () => context.close() };
+}
+
+/**
+ * The page's errors, with each failed request named by its address (the console's "Failed to load
+ * resource" line names none). The browser's own request for /favicon.ico is not the demo's (the
+ * site's icon is favicon.svg; under load the browser may ask before the page has named it).
+ */
+function demoErrors(page: Page): string[] {
+  const errors: string[] = [];
+  page.on("console", (msg) => {
+    if (msg.type() === "error" && !msg.text().startsWith("Failed to load resource")) {
+      errors.push(`console.error: ${msg.text()}`);
+    }
+  });
+  page.on("pageerror", (err) => errors.push(`pageerror: ${err.message}`));
+  page.on("response", (response) => {
+    const path = new URL(response.url()).pathname;
+    if (response.status() >= 400 && path !== "/favicon.ico") {
+      errors.push(`failed request: ${response.status()} ${path}`);
+    }
+  });
+  return errors;
 }
 
 /** The page opened again without a link: what the saved session holds. */
@@ -113,7 +135,7 @@ describe("a link never costs the saved work", () => {
     const { context, page } = await newPage(site.browser);
     await page.goto(`${site.server.url}/docs/index.html`); // the origin, no failed request
     await page.evaluate((s) => localStorage.setItem("bspline-lab:demo:2", s), SESSION);
-    const errors = collectErrors(page);
+    const errors = demoErrors(page);
     const link = "p=40,250;100,110;180,70;250,200;400,100";
     await page.goto(`${site.server.url}/index.html#${link}`);
     await page.waitForSelector("html[data-ready='true']");
