@@ -3,10 +3,9 @@ import type { Browser, Page } from "playwright-core";
 import { expect } from "vitest";
 import type { Figure } from "../../web/src/figure/index.js";
 import {
-  collectErrors,
   DEFAULT_LAYERS,
   handle,
-  newPage,
+  openDemoPage,
   ROOT,
   SEVEN_POINTS,
   startTestSite,
@@ -24,11 +23,7 @@ export async function open(
   hash = `#${SEVEN}&${LAYERS}&a=1`,
   options: Parameters<Browser["newContext"]>[0] = {},
 ): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
-  const { context, page } = await newPage(site.browser, { reducedMotion: "reduce", ...options });
-  const errors = collectErrors(page);
-  await page.goto(`${site.server.url}/index.html${hash}`);
-  await page.waitForSelector("html[data-ready='true']");
-  return { page, errors, close: () => context.close() };
+  return openDemoPage(site.browser, site.server.url, hash, options);
 }
 
 type Demo = { bsplineDemo: { figure: Figure } };

@@ -4,20 +4,10 @@
  * figure and player. Only harness.ts's exported helpers, as they are. CLASSROOM_SITE=<dir>
  * (or DEMO_SITE) tests another build of the site, e.g. one of the code before a fix.
  */
-import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import type { Browser, Page } from "playwright-core";
-import { afterAll, beforeAll } from "vitest";
 import type { Figure } from "../../web/src/figure/index.js";
-import {
-  collectErrors,
-  launchBrowser,
-  newPage,
-  ROOT,
-  SITE,
-  serveStatic,
-  type TestSite,
-} from "./harness.js";
+import { openDemoPage, ROOT, SITE, serveStatic, startTestSite, type TestSite } from "./harness.js";
 
 export const site = {} as TestSite;
 export const SITE_DIR = process.env.CLASSROOM_SITE || process.env.DEMO_SITE || SITE;
@@ -28,15 +18,7 @@ export const SHOTS = join(ROOT, "tests", ".tmp", "screenshots", "classroom");
 export function startClassroomSite(
   routes: Record<string, { body: string; type?: string; status?: number }> = {},
 ): void {
-  beforeAll(async () => {
-    mkdirSync(SHOTS, { recursive: true });
-    site.server = await serveStatic(SITE_DIR, { routes });
-    site.browser = await launchBrowser();
-  });
-  afterAll(async () => {
-    await site.browser?.close();
-    await site.server?.close();
-  });
+  startTestSite(site, () => serveStatic(SITE_DIR, { routes }), SHOTS);
 }
 
 /** Opens the demo with `hash` in a fresh context (reduced motion unless `options` say otherwise). */
@@ -44,11 +26,7 @@ export async function openDemo(
   hash: string,
   options: Parameters<Browser["newContext"]>[0] = {},
 ): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
-  const { context, page } = await newPage(site.browser, { reducedMotion: "reduce", ...options });
-  const errors = collectErrors(page);
-  await page.goto(`${site.server.url}/index.html${hash}`);
-  await page.waitForSelector("html[data-ready='true']");
-  return { page, errors, close: () => context.close() };
+  return openDemoPage(site.browser, site.server.url, hash, options);
 }
 
 type Demo = { bsplineDemo: { figure: Figure; player: { u: number; playing: boolean } } };

@@ -5,13 +5,13 @@
  * in one task are one update (counted as mutations of the shadow DOM, not timed).
  */
 import type { Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { describe, expect, it } from "vitest";
 import {
   collectErrors,
-  launchBrowser,
   newPage,
   SITE,
   serveStatic,
+  startTestSite,
   type TestSite,
 } from "./harness.js";
 
@@ -39,14 +39,7 @@ const ROUTES = {
   },
 };
 // Its own server (its pages are routes of this file), on the shared browser.
-beforeAll(async () => {
-  site.server = await serveStatic(SITE, { routes: ROUTES });
-  site.browser = await launchBrowser();
-});
-afterAll(async () => {
-  await site.browser?.close();
-  await site.server?.close();
-});
+startTestSite(site, () => serveStatic(SITE, { routes: ROUTES }));
 
 async function open(
   path: string,

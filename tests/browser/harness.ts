@@ -129,14 +129,20 @@ export interface TestSite {
  * browser (and `shots`, if given, is made for its screenshots); after them the connection is
  * closed, with the contexts the file left open.
  */
-export function startTestSite(site: TestSite, server: keyof SharedServers, shots?: string): void {
+export function startTestSite(
+  site: TestSite,
+  server: keyof SharedServers | (() => Promise<StaticServer>),
+  shots?: string,
+): void {
   beforeAll(async () => {
     if (shots) mkdirSync(shots, { recursive: true });
-    site.server = sharedServer(server);
+    site.server = typeof server === "function" ? await server() : sharedServer(server);
     site.browser = await launchBrowser();
   });
   afterAll(async () => {
     await site.browser?.close();
+    // A file's own server (pages of its own as routes) closes with it; shared ones stay.
+    if (typeof server === "function") await site.server?.close();
   });
 }
 
